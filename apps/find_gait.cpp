@@ -6,26 +6,62 @@
 //
 //   find_gait --particles 30 --iterations 30 --seed 1 --out out/gait
 //
-// Writes <out>/report.json, convergence.csv/png and swarm_journal.csv (every evaluation, for
-// resuming after Ctrl-C). Progress on stderr.
+//   find_gait --start params/walk_best_eta.json --settle 30 --out out/gait
+//
+// --start adds a second candidate: an Eq. (18) state (for example the walker's best start) from
+// which P is iterated --settle times; an attracting fixed point pulls these iterates in, and the
+// refinement starts from whichever of the swarm's best and the settled point has the lower cost.
+// --particles 0 skips the swarm (then --start is required).
+//
+// Writes <out>/report.json, convergence.csv/png (swarm), settle.csv/png (the iterates from
+// --start), eigenvalues.png, fixed_point_state.json (for walk --state-file) and swarm_journal.csv (every evaluation, for resuming after Ctrl-C). Progress on stderr.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cmath>
+#include <mutex>
 
 #include "apps/app_common.hpp"
+#include "apps/eta_file.hpp"
 #include "runtime/fixed_point.hpp"
 #include "runtime/interrupt.hpp"
 #include "runtime/poincare_map.hpp"
 #include "runtime/pso.hpp"
 #include "runtime/resumable_results.hpp"
 
+namespace {
+
+// <stem>.csv (index, cost) and <stem>.png (log scale) of a cost history.
+void write_history(const std::string& stem, const std::string& title, const std::string& xlabel,
+                   const std::string& cost_label, const std::vector<double>& costs) {
+  gait::AtomicFile csv(stem + ".csv");
+  csv.stream() << xlabel << ",cost\n";
+  gait::Series s{cost_label, {}, {}, "linespoints"};
+  for (std::size_t i = 0; i < costs.size(); ++i) {
+    csv.stream() << i << "," << gait::format_field(costs[i]) << "\n";
+    s.x.push_back(static_cast<double>(i));
+    s.y.push_back(costs[i]);
+  }
+  csv.commit();
+  gait::Figure fig;
+  fig.title = title;
+  fig.xlabel = xlabel;
+  fig.ylabel = cost_label;
+  fig.logy = true;
+  fig.series = {s};
+  gait::write_png(fig, stem + ".png");
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"Find and judge a periodic gait of the coupled model (PSO + Ceres + eigenvalues)"};
   gait::PsoOptions pso;
   pso.threads = 0;
-  std::string out = "out/gait", params;
-  int max_strides = 200;
+  std::string out = "out/gait", params, cpg_file = "cpg_walk.yaml", start_file;
+  int max_strides = 200, settle = 8, refine_iterations = 30;
+  double cpg_phase = -1;
   bool central = false;
   app.add_option("--particles", pso.particles, "swarm size (paper: 30)");
   app.add_option("--iterations", pso.iterations, "PSO iterations (paper: 30)");
@@ -38,97 +74,221 @@ int main(int argc, char** argv) {
   app.add_flag("--central", central, "central differences for the Jacobian of P");
   app.add_option("--params", params, "parameter folder");
   app.add_option("--out", out, "output folder");
+  app.add_option("--cpg", cpg_file, "CPG parameter file in the parameter folder (default cpg_walk.yaml)");
+  app.add_option("--cpg-phase", cpg_phase,
+                 "CPG phase the map resets to at heel strike, in [0, 1) (default: the --start file's, else params/walk.yaml)");
+  app.add_option("--start", start_file, "Eq. (18) JSON file ({\"eta\": [...], \"cpg_phase\": p}) iterated --settle times as a second candidate");
+  app.add_option("--settle", settle, "iterations of the full-state map from --start before refining");
+  app.add_option("--refine-iterations", refine_iterations, "Levenberg-Marquardt iterations of the refinement");
   CLI11_PARSE(app, argc, argv);
   return gait::run_app([&] {
     using clock = std::chrono::steady_clock;
     gait::ensure_directory(out);
     gait::InterruptGuard guard;
+    if (pso.particles < 0 || (pso.particles == 0 && start_file.empty()))
+      throw gait::ParameterError("--particles must be positive (0 only with --start)");
+    if (settle < 0) throw gait::ParameterError("--settle must be >= 0");
     gait::PoincareOptions map_options;
     map_options.model.params_dir = params;
+    map_options.model.cpg_file = cpg_file;
+    gait::Eq18Vector start_eta{};
+    double file_phase = -1;
+    if (!start_file.empty()) start_eta = gait::read_eta_file(start_file, &file_phase);
+    {
+      // The CPG phase of the reset at heel strike (PoincareMap: the model's walk settings).
+      gait::WalkSettings ws = gait::CoupledGaitModel(map_options.model).walk_settings();
+      if (cpg_phase != -1) ws.cpg_phase = gait::check_range("--cpg-phase", cpg_phase, 0, 0.999999);
+      else if (file_phase != -1) ws.cpg_phase = gait::check_range(start_file + ": cpg_phase", file_phase, 0, 0.999999);
+      map_options.model.walk_settings = std::make_shared<const gait::WalkSettings>(ws);
+    }
     const gait::PoincareMap P(map_options);
     Eigen::VectorXd lo, hi;
     gait::paper_search_box(lo, hi);
 
     // 1. Particle swarm (Eq. 19). Every evaluation goes to a journal (swarm_journal.csv), so an
     // interrupted search (Ctrl-C) resumes where it stopped when rerun with the same options.
-    const std::string fingerprint = "find_gait v1 particles=" + std::to_string(pso.particles) +
-                                    " iterations=" + std::to_string(pso.iterations) + " seed=" + std::to_string(pso.seed) +
-                                    " w=" + gait::format_field(pso.inertia) + " c1=" + gait::format_field(pso.c1) +
-                                    " c2=" + gait::format_field(pso.c2) + " params=" + (params.empty() ? "default" : params);
-    gait::ResumableResults journal_file(out + "/swarm_journal.csv", fingerprint, gait::pso_journal_columns(10),
-                                        false, static_cast<std::size_t>(pso.particles));
-    const gait::PsoJournal journal = gait::pso_journal(journal_file);
-    const auto t0 = clock::now();
-    const gait::PsoResult swarm = gait::minimize_pso(
-        [&](const Eigen::VectorXd& x) { return P.cost(gait::to_eta(x)); }, lo, hi, pso,
-        [&](const gait::PsoIteration& it) {
-          std::fprintf(stderr, "swarm: iteration %d, best cost %.6g\n", it.iteration, it.best_cost);
-          return true;
-        },
-        &journal);
-    journal_file.flush();
-    if (swarm.status == gait::RunStatus::interrupted) {
-      std::fprintf(stderr, "find_gait: interrupted; rerun the same command to resume from %s/swarm_journal.csv\n",
-                   out.c_str());
-      return static_cast<int>(gait::exit_interrupted);
-    }
-    const double swarm_s = std::chrono::duration<double>(clock::now() - t0).count();
-    // The paper's unscaled |P(eta) - eta| at the swarm's best, for comparison with f_min = 1.448.
-    const gait::MapResult at_best = P(gait::to_eta(swarm.best_x));
-    const double unscaled = at_best.ok() ? (gait::to_vector(at_best.eta_next) - swarm.best_x).norm() : NAN;
-    {
-      gait::AtomicFile csv(out + "/convergence.csv");
-      csv.stream() << "iteration,best_cost\n";
-      gait::Series s{"best cost f (Eq. 17)", {}, {}, "linespoints"};
-      for (std::size_t i = 0; i < swarm.history.size(); ++i) {
-        csv.stream() << i << "," << swarm.history[i] << "\n";
-        s.x.push_back(i);
-        s.y.push_back(swarm.history[i]);
+    gait::PsoResult swarm;
+    double swarm_s = 0, unscaled = NAN;
+    gait::MapResult at_best;
+    if (pso.particles > 0) {
+      const std::string fingerprint = "find_gait v2 particles=" + std::to_string(pso.particles) +
+                                      " iterations=" + std::to_string(pso.iterations) + " seed=" + std::to_string(pso.seed) +
+                                      " w=" + gait::format_field(pso.inertia) + " c1=" + gait::format_field(pso.c1) +
+                                      " c2=" + gait::format_field(pso.c2) + " params=" + (params.empty() ? "default" : params) +
+                                      " cpg=" + cpg_file + " phase=" + gait::format_field(map_options.model.walk_settings->cpg_phase);
+      gait::ResumableResults journal_file(out + "/swarm_journal.csv", fingerprint, gait::pso_journal_columns(10),
+                                          false, static_cast<std::size_t>(pso.particles));
+      const gait::PsoJournal journal = gait::pso_journal(journal_file);
+      const auto t0 = clock::now();
+      swarm = gait::minimize_pso(
+          [&](const Eigen::VectorXd& x) { return P.cost(gait::to_eta(x)); }, lo, hi, pso,
+          [&](const gait::PsoIteration& it) {
+            std::fprintf(stderr, "swarm: iteration %d, best cost %.6g\n", it.iteration, it.best_cost);
+            return true;
+          },
+          &journal);
+      journal_file.flush();
+      if (swarm.status == gait::RunStatus::interrupted) {
+        std::fprintf(stderr, "find_gait: interrupted; rerun the same command to resume from %s/swarm_journal.csv\n",
+                     out.c_str());
+        return static_cast<int>(gait::exit_interrupted);
       }
-      csv.commit();
-      gait::Figure fig;
-      fig.title = "Particle swarm: best cost per iteration (cf. paper FIGURE 8)";
-      fig.xlabel = "iteration";
-      fig.ylabel = "f = |S (P(eta) - eta)|";
-      fig.series = {s};
-      gait::write_png(fig, out + "/convergence.png");
+      swarm_s = std::chrono::duration<double>(clock::now() - t0).count();
+      // The paper's unscaled |P(eta) - eta| at the swarm's best, for comparison with f_min = 1.448.
+      at_best = P(gait::to_eta(swarm.best_x));
+      unscaled = at_best.ok() ? (gait::to_vector(at_best.eta_next) - swarm.best_x).norm() : NAN;
+      write_history(out + "/convergence", "Particle swarm: best cost per iteration (cf. paper FIGURE 8)", "iteration",
+                    "f = |S (P(eta) - eta)| (Eq. 17)", swarm.history);
     }
 
-    // 2. Ceres refinement of P(eta) = eta from the swarm's best.
+    // 2. Onto the full state. The 10 numbers of Eq. (18) do not determine the future (see
+    // StrideStateMap); the refinement, the stability and the long run use the full-state map F on
+    // the section's 46 independent coordinates, with the CPG carried, not reset. Candidates: the
+    // swarm's best and the --start state, each simulated to its first prosthetic heel strike;
+    // from --start, F is iterated --settle times (an attracting orbit pulls the iterates in).
+    gait::PoincareOptions full_options = map_options;
+    {
+      const gait::ParameterSet solver_file = gait::load_params(params.empty() ? gait::default_params_dir() : params, "solver.yaml");
+      gait::SolverOptions tight = gait::SolverOptions::from(solver_file);
+      tight.relative_tolerance = solver_file.get_positive("fixed_point_relative_tolerance", "1");
+      tight.absolute_tolerance = solver_file.get_positive("fixed_point_absolute_tolerance", "1");
+      full_options.model.solver_options = std::make_shared<const gait::SolverOptions>(tight);
+    }
+    const gait::StrideStateMap F(full_options);
+    const Eigen::VectorXd S = F.scales();
+    struct Candidate {
+      std::string source;
+      Eigen::VectorXd s;
+      double cost = INFINITY;
+      std::vector<double> history;  // cost per iterate
+      std::string message;
+    };
+    std::vector<Candidate> candidates;
+    const auto add_candidate = [&](const std::string& source, const gait::Eq18Vector& eta, int iterates) {
+      Candidate c{source, {}, INFINITY, {}, {}};
+      gait::StateMapResult r = F.from_eq18(eta);
+      for (int i = 0; r.ok() && !gait::interrupted(); ++i) {
+        const gait::StateMapResult next = F(r.s_next);
+        if (!next.ok()) {
+          c.message = std::string(gait::map_outcome_name(next.outcome)) + " at iterate " + std::to_string(i) + ": " + next.message;
+          break;
+        }
+        const double f = (next.s_next - r.s_next).cwiseProduct(S).norm();
+        std::fprintf(stderr, "%s: iterate %d of F, cost %.6g, stride %.4f s, %.3f m\n", source.c_str(), i, f,
+                     next.stride_time, next.hip_advance);
+        c.history.push_back(f);
+        c.s = r.s_next, c.cost = f;
+        if (i >= iterates) break;
+        r = next;
+      }
+      if (!r.ok()) c.message = std::string(gait::map_outcome_name(r.outcome)) + " reaching the section: " + r.message;
+      candidates.push_back(c);
+    };
+    if (pso.particles > 0) add_candidate("swarm best", gait::to_eta(swarm.best_x), 0);
+    if (!start_file.empty()) {
+      add_candidate("start " + start_file, start_eta, settle);
+      if (candidates.back().history.size() > 1)
+        write_history(out + "/settle", "Full-state stride map F iterated from " + start_file, "iterate",
+                      "|S (F(s) - s)|, 46 section coordinates", candidates.back().history);
+    }
+    if (gait::interrupted()) return static_cast<int>(gait::exit_interrupted);
+    const Candidate* best = nullptr;
+    for (const auto& c : candidates)
+      if (c.s.size() && (!best || c.cost < best->cost)) best = &c;
+    if (!best) {
+      std::string why;
+      for (const auto& c : candidates) why += " " + c.source + ": " + c.message + ";";
+      std::fprintf(stderr, "find_gait: no candidate reaches a second prosthetic heel strike:%s\n", why.c_str());
+      return static_cast<int>(gait::exit_fall);
+    }
+    std::fprintf(stderr, "find_gait: refining from the %s (cost %.4g)\n", best->source.c_str(), best->cost);
+
+    // 3. Ceres refinement of F(s) = s.
+    std::mutex log_mutex;
     gait::PointMap map = [&](const Eigen::VectorXd& x, Eigen::VectorXd& px) {
-      const gait::MapResult r = P(gait::to_eta(x));
-      if (!r.ok()) return false;
-      px = gait::to_vector(r.eta_next);
+      const gait::StateMapResult r = F(x);
+      if (!r.ok()) {
+        std::lock_guard<std::mutex> lock(log_mutex);
+        std::fprintf(stderr, "stride map failed (%s): %s\n", gait::map_outcome_name(r.outcome), r.message.c_str());
+        return false;
+      }
+      px = r.s_next;
       return true;
     };
-    Eigen::VectorXd steps(10);
-    for (int i = 0; i < 10; ++i) steps[i] = i < 5 ? 1e-5 : 1e-4;  // the paper's perturbations
     gait::FixedPointOptions fp;
-    fp.scales = P.scales().cwiseInverse();  // r = (P - x) / scales: 1 rad, 10 rad/s
+    fp.scales = S.cwiseInverse();  // r = S (F - s): angles in rad, rates in units of 10 rad/s
     fp.scheme = gait::DifferenceScheme::forward;
-    fp.steps = steps;
+    fp.steps = F.perturbations();  // Eq. (20): 1e-5 on positions (and CPG states), 1e-4 on rates
     fp.threads = pso.threads;
     fp.residual_tolerance = 1e-8;
-    const gait::FixedPointResult fixed = gait::refine_fixed_point(map, swarm.best_x, fp);
+    fp.max_iterations = refine_iterations;
+    const gait::FixedPointResult fixed = gait::refine_fixed_point(map, best->s, fp);
+    std::fprintf(stderr, "refinement: %s, scaled residual %.3g after %d iterations, %ld map evaluations, %.1f s\n",
+                 fixed.message.c_str(), fixed.scaled_residual_norm, fixed.iterations, fixed.map_evaluations,
+                 fixed.wall_seconds);
+    if (fixed.status == gait::FixedPointStatus::interrupted) return static_cast<int>(gait::exit_interrupted);
 
-    // 3. Stability: Jacobian of P at the refined point and its eigenvalues (Eq. 20).
-    const Eigen::VectorXd star = fixed.x.size() ? fixed.x : swarm.best_x;
+    // 4. Stability: Jacobian of F at the refined point and its eigenvalues (Eq. 20).
+    const Eigen::VectorXd star = fixed.x.size() ? fixed.x : best->s;
+    const auto tj = clock::now();
     const gait::MapJacobian J = gait::map_jacobian(
-        map, star, steps, central ? gait::DifferenceScheme::central : gait::DifferenceScheme::forward, pso.threads);
+        map, star, F.perturbations(), central ? gait::DifferenceScheme::central : gait::DifferenceScheme::forward,
+        pso.threads);
+    const double jacobian_s = std::chrono::duration<double>(clock::now() - tj).count();
     gait::EigenAnalysis eig;
     if (J.ok) eig = gait::analyse_eigenvalues(J.J);
+    std::fprintf(stderr, "stability: %s, largest |eigenvalue| %.4g\n", J.ok ? "Jacobian ok" : J.message.c_str(),
+                 eig.largest_modulus);
 
-    // 4. Iterate P from the fixed point: strides until a failure (or the cap).
-    int strides = 0;
-    std::string long_run_end = "cap reached";
-    gait::Eq18Vector eta = gait::to_eta(star);
-    for (; strides < max_strides; ++strides) {
-      const gait::MapResult r = P(eta);
-      if (!r.ok()) {
-        long_run_end = std::string(gait::map_outcome_name(r.outcome)) + ": " + r.message;
-        break;
+    if (J.ok) {
+      // Eigenvalues in the complex plane against the unit circle (stable inside).
+      gait::Series circle{"unit circle", {}, {}, "lines"}, multipliers{"eigenvalues of dF/ds", {}, {}, "points"};
+      for (int i = 0; i <= 200; ++i) {
+        circle.x.push_back(std::cos(2 * M_PI * i / 200));
+        circle.y.push_back(std::sin(2 * M_PI * i / 200));
       }
-      eta = r.eta_next;
+      for (int i = 0; i < eig.eigenvalues.size(); ++i) {
+        multipliers.x.push_back(eig.eigenvalues[i].real());
+        multipliers.y.push_back(eig.eigenvalues[i].imag());
+      }
+      gait::Figure fig;
+      char title[160];
+      std::snprintf(title, sizeof title, "Eigenvalues of the stride map at the fixed point (largest modulus %.3f; paper 5.94)",
+                    eig.largest_modulus);
+      fig.title = title;
+      fig.xlabel = "real part";
+      fig.ylabel = "imaginary part";
+      fig.series = {circle, multipliers};
+      fig.equal_aspect = true;
+      const double r = std::max(1.1, eig.largest_modulus * 1.1);
+      fig.xrange = std::make_pair(-r, r);
+      fig.yrange = std::make_pair(-r, r);
+      fig.width = 800;
+      fig.height = 800;
+      gait::write_png(fig, out + "/eigenvalues.png");
+    }
+
+    // 5. The long run: the continuous model (no resets) walking from the fixed point.
+    std::vector<double> y_star;
+    std::string why;
+    if (!F.state(star, y_star, &why)) throw std::runtime_error("fixed point off the section: " + why);
+    const gait::CoupledGaitModel model(map_options.model);
+    const gait::WalkResult walk = gait::simulate_walk(model, y_star, max_strides, model.walk_settings(),
+        [&](const gait::WalkProgress& p) {
+          if (static_cast<int>(p.t) % 20 == 0)
+            std::fprintf(stderr, "long run: t = %.0f s, %d strides\n", p.t, p.strides);
+        });
+    const int strides = static_cast<int>(walk.gait.strides.size());
+    const std::string long_run_end = walk.outcome + (walk.message.empty() ? "" : ": " + walk.message);
+    {
+      nlohmann::json st;
+      st["note"] = "Full state of the coupled model at the prosthetic heel strike of the fixed point (x = 0); "
+                   "walk --state-file this_file simulates from it";
+      st["names"] = model.state_names();
+      st["y"] = y_star;
+      st["section_coordinates"] = std::vector<double>(star.data(), star.data() + star.size());
+      st["section_names"] = F.names();
+      gait::write_file_atomic(out + "/fixed_point_state.json", st.dump(2) + "\n");
     }
 
     nlohmann::json j;
@@ -141,22 +301,38 @@ int main(int argc, char** argv) {
     std::vector<double> hist;
     for (double h : swarm.history) hist.push_back(h);
     j["swarm"]["history"] = hist;
-    j["refinement"] = {{"status", fixed.message}, {"converged", fixed.status == gait::FixedPointStatus::converged},
-                       {"scaled_residual_norm", fixed.scaled_residual_norm}, {"iterations", fixed.iterations},
-                       {"map_evaluations", fixed.map_evaluations}, {"wall_seconds", fixed.wall_seconds},
-                       {"eta", std::vector<double>(star.data(), star.data() + star.size())}};
+    j["candidates"] = nlohmann::json::array();
+    for (const auto& c : candidates)
+      j["candidates"].push_back({{"source", c.source}, {"cost", std::isfinite(c.cost) ? nlohmann::json(c.cost) : nlohmann::json()},
+                                 {"cost_per_iterate", c.history}, {"message", c.message}});
+    j["refinement"] = {{"map", "full-state stride map F (46 section coordinates, CPG carried)"},
+                       {"from", best->source}, {"status", fixed.message},
+                       {"converged", fixed.status == gait::FixedPointStatus::converged},
+                       {"scaled_residual_norm", fixed.scaled_residual_norm}, {"residual_norm", fixed.residual_norm},
+                       {"iterations", fixed.iterations}, {"map_evaluations", fixed.map_evaluations},
+                       {"wall_seconds", fixed.wall_seconds}, {"section_names", F.names()},
+                       {"fixed_point", std::vector<double>(star.data(), star.data() + star.size())}};
     std::vector<std::vector<double>> eigenvalues;
     for (int i = 0; i < eig.eigenvalues.size(); ++i) eigenvalues.push_back({eig.eigenvalues[i].real(), eig.eigenvalues[i].imag()});
-    j["stability"] = {{"jacobian_ok", J.ok}, {"eigenvalues_re_im", eigenvalues}, {"largest_modulus", eig.largest_modulus},
-                      {"stable", eig.stable}, {"scheme", central ? "central" : "forward"}};
-    j["long_run"] = {{"strides", strides}, {"cap", max_strides}, {"ended", long_run_end}};
+    j["stability"] = {{"jacobian_ok", J.ok}, {"message", J.message}, {"eigenvalues_re_im", eigenvalues},
+                      {"largest_modulus", eig.largest_modulus}, {"stable", eig.stable},
+                      {"scheme", central ? "central" : "forward"}, {"map_evaluations", J.evaluations},
+                      {"wall_seconds", jacobian_s}};
+    j["long_run"] = {{"model", "continuous, no resets"}, {"strides", strides}, {"cap", max_strides},
+                     {"ended", long_run_end}, {"mean_speed_m_s", walk.gait.mean_speed},
+                     {"mean_stride_time_s", walk.gait.mean_stride_time}, {"wall_seconds", walk.wall_seconds}};
     j["paper"] = {{"f_min", 1.448}, {"largest_modulus", 5.94}, {"strides_before_fall", 5}};
-    j["cost_definition"] = "f = |S (P(eta) - eta)|, S = 1 on angles [rad], 0.1 s on rates [rad/s]; CPG reset at heel strike";
+    j["cost_definition"] = "swarm: f = |S (P(eta) - eta)| over Eq. (18)'s 10 numbers, S = 1 on angles [rad], 0.1 s on rates "
+                           "[rad/s], CPG reset at heel strike; refinement: |S (F(s) - s)| over the 46 section coordinates, "
+                           "S = 1 on angles and CPG states, 0.1 s on rates";
     gait::write_file_atomic(out + "/report.json", j.dump(2) + "\n");
-    std::printf("swarm best f = %.4g scaled, %.4g unscaled (paper 1.448); refined scaled residual %.3g after %d iterations; largest "
-                "|eigenvalue| %.3g (paper 5.94); %d strides from the fixed point (%s)\n",
-                swarm.best_cost, unscaled, fixed.scaled_residual_norm, fixed.iterations, eig.largest_modulus, strides,
-                long_run_end.c_str());
+    std::printf("swarm best f = %.4g scaled, %.4g unscaled (paper 1.448); refined from the %s: scaled residual %.3g after "
+                "%d iterations (%s); largest |eigenvalue| %.4g (paper 5.94); the continuous model walks %d strides from the "
+                "fixed point (%s)\n",
+                swarm.best_cost, unscaled, best->source.c_str(), fixed.scaled_residual_norm, fixed.iterations,
+                fixed.status == gait::FixedPointStatus::converged ? "converged" : "not converged", eig.largest_modulus,
+                strides, long_run_end.c_str());
+    if (fixed.status != gait::FixedPointStatus::converged) return static_cast<int>(gait::exit_error);
     return 0;
   });
 }

@@ -1,13 +1,15 @@
 // fit_knee: fit the hydraulic knee's stiffness k and damping c to the measured knee angle
 // (paper section 3.2: k = 20400 N/m, c/k = 0.05). Writes <out>/fit.json (k, c, c/k, standard
 // errors, RMS, simulations, wall time, the model matching), fit.csv and fit.png (fitted curve
-// over the measured one).
+// over the measured one). Every simulation goes to <out>/fit_journal.csv: a fit stopped with
+// Ctrl-C (exit status 130) resumes from it when the same command is run again.
 //
 //   fit_knee --k-start 10200 --c-start 510 --out out/fit
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "apps/app_common.hpp"
+#include "runtime/interrupt.hpp"
 #include "runtime/knee_fit.hpp"
 
 int main(int argc, char** argv) {
@@ -22,12 +24,22 @@ int main(int argc, char** argv) {
   app.add_option("--max-iterations", fit.max_iterations, "Levenberg-Marquardt iterations");
   app.add_option("--threads", fit.threads, "threads for the finite-difference runs (0: all cores)");
   app.add_option("--out", out, "output folder");
+  bool fresh = false;
+  app.add_flag("--fresh", fresh, "start afresh: replace <out>/fit_journal.csv even if it belongs to another configuration");
   CLI11_PARSE(app, argc, argv);
   return gait::run_app([&] {
     gait::ensure_directory(out);
+    gait::InterruptGuard guard;
+    fit.journal_path = out + "/fit_journal.csv";
+    fit.journal_overwrite = fresh;
     const gait::ProsthesisExperiment experiment(options);
     std::fprintf(stderr, "fit_knee: %s\n", experiment.describe().c_str());
     const gait::KneeFitResult r = gait::fit_knee(experiment, fit);
+    if (r.interrupted) {
+      std::fprintf(stderr, "fit_knee: interrupted after %d simulations (%d reused); rerun the same command to resume from %s\n",
+                   r.simulations, r.reused_simulations, fit.journal_path.c_str());
+      return static_cast<int>(gait::exit_interrupted);
+    }
     if (!r.best.ok()) {
       std::cerr << "fit_knee: the simulation at the fitted k, c failed: " << r.best.sim.message << "\n";
       return gait::exit_code(r.best.sim.outcome);
@@ -40,6 +52,7 @@ int main(int argc, char** argv) {
     j["se_c_N_s_per_m"] = r.se_c;
     j["rms_deg"] = r.rms_deg;
     j["simulations"] = r.simulations;
+    j["reused_simulations"] = r.reused_simulations;
     j["iterations"] = r.iterations;
     j["wall_seconds"] = r.wall_seconds;
     j["converged"] = r.converged;

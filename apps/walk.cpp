@@ -5,6 +5,7 @@
 //   walk --strides 5 --out out/walk                          # the paper's optimal particle g
 //   walk --eta -0.22,0.38,0.02,0.04,-0.01,-0.13,-1.9,0.63,0.62,0.14 --out out/walk
 //   walk --eta-file eta.json --out out/walk   # {"eta": [10 numbers], "cpg_phase": p} or [10 numbers]
+//   walk --state-file out/gait/fixed_point_state.json --strides 100   # a full state (find_gait's fixed point)
 //
 // Simulates N strides (prosthetic heel strike to prosthetic heel strike) or until a fall, and
 // writes into --out: trajectory.csv (coordinates, rates, joint angles, torques, contact forces,
@@ -26,6 +27,7 @@
 #include <sstream>
 
 #include "apps/app_common.hpp"
+#include "apps/eta_file.hpp"
 #include "runtime/atomic_file.hpp"
 #include "runtime/coupled_gait.hpp"
 #include "runtime/gait_data.hpp"
@@ -58,33 +60,6 @@ Eq18Vector parse_eta_list(const std::string& text) {
   for (int i = 0; i < 10; ++i) {
     if (!std::isfinite(v[i])) throw ParameterError(std::string("--eta: entry ") + eq18_names()[i] + " is not finite");
     eta[i] = v[i];
-  }
-  return eta;
-}
-
-// {"eta": [...], "cpg_phase": p} (cpg_phase optional) or a bare array of 10 numbers.
-Eq18Vector read_eta_file(const std::string& path, double* cpg_phase) {
-  std::ifstream in(path);
-  if (!in) throw ParameterError("--eta-file: cannot read '" + path + "'");
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const std::exception& e) {
-    throw ParameterError("--eta-file '" + path + "': not JSON (" + e.what() + ")");
-  }
-  if (j.is_object() && j.contains("cpg_phase")) {
-    if (!j["cpg_phase"].is_number()) throw ParameterError("--eta-file '" + path + "': cpg_phase is not a number");
-    *cpg_phase = j["cpg_phase"].get<double>();
-  }
-  if (j.is_object() && j.contains("eta")) j = j["eta"];
-  if (!j.is_array() || j.size() != 10)
-    throw ParameterError("--eta-file '" + path + "': expected an array of 10 numbers or {\"eta\": [10 numbers]}");
-  Eq18Vector eta;
-  for (int i = 0; i < 10; ++i) {
-    if (!j[i].is_number() || !std::isfinite(j[i].get<double>()))
-      throw ParameterError("--eta-file '" + path + "': entry " + std::to_string(i) + " (" + eq18_names()[i] +
-                           ") is not a finite number");
-    eta[i] = j[i].get<double>();
   }
   return eta;
 }
@@ -235,12 +210,13 @@ void write_steps_csv(const WalkResult& w, const std::string& path) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Simulate the coupled healthy-limb + prosthesis model walking from an Eq. (18) initial state"};
-  std::string eta_text, eta_file, out = "out/walk", params_dir, cpg_file = "cpg_walk.yaml";
+  std::string eta_text, eta_file, state_file, out = "out/walk", params_dir, cpg_file = "cpg_walk.yaml";
   int strides = 5;
   double cpg_phase = -1, hydraulic_k = 0, hydraulic_c = -1;
   bool quiet = false;
   app.add_option("--eta", eta_text, "Eq. (18) vector: a1,a2,a1-a11,a2-a22,b1 and their rates (10 numbers; default: paper's g)");
   app.add_option("--eta-file", eta_file, "JSON file with the Eq. (18) vector ([10 numbers] or {\"eta\": [...], \"cpg_phase\": p})");
+  app.add_option("--state-file", state_file, "JSON file with a full state {\"names\": [...], \"y\": [...]} (find_gait's fixed_point_state.json); CPG state included");
   app.add_option("--strides", strides, "strides to walk (prosthetic heel strike to prosthetic heel strike)");
   app.add_option("--out", out, "output folder");
   app.add_option("--params", params_dir, "parameter folder (default: the project's params/)");
@@ -251,7 +227,8 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet", quiet, "no progress on stderr");
   CLI11_PARSE(app, argc, argv);
   return run_app([&]() -> int {
-    if (!eta_text.empty() && !eta_file.empty()) throw ParameterError("give --eta or --eta-file, not both");
+    if (!eta_text.empty() + !eta_file.empty() + !state_file.empty() > 1)
+      throw ParameterError("give one of --eta, --eta-file and --state-file");
     if (strides < 1) throw ParameterError("--strides must be at least 1");
     Eq18Vector eta = kPaperOptimalEta;
     std::string eta_source = "paper's optimal particle g (section 3.3)";
@@ -271,14 +248,25 @@ int main(int argc, char** argv) {
     else if (file_phase != -1) settings.cpg_phase = check_range(eta_file + ": cpg_phase", file_phase, 0, 0.999999);
     double cpg_period = 0;
     const std::vector<double> cpg0 = model.drive()->limit_cycle_state(settings.cpg_phase, &cpg_period);
-    const Completion c = complete_eq18(model, eta, 1e-12, cpg0);
-    if (!c.ok) throw ParameterError("initial state from eta (" + eta_source + "): " + c.message);
+    std::vector<double> y0;
+    double completion_residual = 0;  // m, of the Eq. (18) completion (0 for a full state)
+    if (!state_file.empty()) {
+      y0 = read_state_file(state_file, model);
+      eta = eq18_of_state(model, y0);
+      eta_source = state_file + " (full state)";
+      if (!quiet) std::fprintf(stderr, "walk: full state from %s, %d strides\n", state_file.c_str(), strides);
+    } else {
+      const Completion c = complete_eq18(model, eta, 1e-12, cpg0);
+      if (!c.ok) throw ParameterError("initial state from eta (" + eta_source + "): " + c.message);
+      y0 = c.y;
+      completion_residual = c.position_residual;
+      if (!quiet)
+        std::fprintf(stderr, "walk: eta from %s, CPG phase %.4f (CPG period %.4f s), %d strides; completion residual %.1e m\n",
+                     eta_source.c_str(), settings.cpg_phase, cpg_period, strides, c.position_residual);
+    }
     ensure_directory(out);
-    if (!quiet)
-      std::fprintf(stderr, "walk: eta from %s, CPG phase %.4f (CPG period %.4f s), %d strides; completion residual %.1e m\n",
-                   eta_source.c_str(), settings.cpg_phase, cpg_period, strides, c.position_residual);
 
-    WalkResult w = simulate_walk(model, c.y, strides, settings, [&](const WalkProgress& p) {
+    WalkResult w = simulate_walk(model, y0, strides, settings, [&](const WalkProgress& p) {
       if (!quiet)
         std::fprintf(stderr, "walk: t = %.2f s, %d stride(s), hip at x = %.3f m, y = %.3f m\n", p.t, p.strides, p.hip_x, p.hip_y);
     });
@@ -319,9 +307,10 @@ int main(int argc, char** argv) {
     j["cpg_initial_phase"] = settings.cpg_phase;
     j["cpg_file"] = cpg_file;
     j["cpg_period_s"] = cpg_period;
-    j["completion_residual_m"] = c.position_residual;
+    j["completion_residual_m"] = completion_residual;
     j["cvode"] = {{"steps", w.run.stats.steps}, {"rhs_evals", w.run.stats.rhs_evals}, {"jac_evals", w.run.stats.jac_evals},
-                  {"newton_iters", w.run.stats.newton_iters}, {"error_test_fails", w.run.stats.error_test_fails}};
+                  {"newton_iters", w.run.stats.newton_iters}, {"error_test_fails", w.run.stats.error_test_fails},
+                  {"newton_convergence_fails", w.run.stats.newton_conv_fails}};
     j["wall_time_s"] = w.wall_seconds;
     std::string cmd;
     for (int i = 0; i < argc; ++i) cmd += (i ? " " : "") + std::string(argv[i]);

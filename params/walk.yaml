@@ -1,6 +1,6 @@
 # The coupled walking model (runtime/coupled_gait.hpp, apps/walk.cpp; seed paper section 3.3).
 contact_force_scale: {value: 100.0, unit: N, note: "F_ref of the CPG contact flag tanh((F_heel + F_toe) / F_ref) of each foot: 0.96 at 200 N (under a third of body weight), so the flag is 'loaded' soon after heel strike"}
-cpg_initial_phase:   {value: 0.2865, unit: "1", note: "CPG state at the start (prosthetic heel strike): this fraction of the period after theta_ref_hip2's upward crossing of its cycle mean; 1.80 rad / 2 pi, where params/cpg.yaml puts the prosthetic heel strike"}
+cpg_initial_phase:   {value: 0.463667, unit: "1", note: "CPG state at the start (prosthetic heel strike) and, in the Poincare map, after every reset at heel strike: this fraction of the period after theta_ref_hip2 upward crossing of its cycle mean. 0.463667 is the phase found with the walking network params/cpg_walk.yaml (params/walk_best_eta.json, docs/cpg.md section 10); with params/cpg.yaml use 0.2865 (1.80 rad / 2 pi, where that network puts the prosthetic heel strike)"}
 min_swing_time:      {value: 0.10, unit: s, note: "a foot counts a new step only after being airborne (heel and toe above the ground) this long: rejects contact bounces"}
 max_stride_time:     {value: 3.0, unit: s, note: "no prosthetic step for this long = stalled (standing or shuffling), the walk ends"}
 output_dt:           {value: 0.005, unit: s, note: "trajectory sampling of apps/walk (rows are added at every contact event)"}

@@ -49,7 +49,7 @@ CoupledGaitModel::CoupledGaitModel(const CoupledGaitOptions& o) {
       std::vector<const ModelDescriptor*>{find_model("healthy"), find_model("prosthesis")}, coupled_coordinate_order());
   contact_ = ContactParameters::from(load_params(params_dir_, "contact.yaml"));
   walk_ = o.walk_settings ? *o.walk_settings : WalkSettings::from(load_params(params_dir_, "walk.yaml"));
-  solver_ = SolverOptions::from(load_params(params_dir_, "solver.yaml"));
+  solver_ = o.solver_options ? *o.solver_options : SolverOptions::from(load_params(params_dir_, "solver.yaml"));
 
   ForceList forces = ground_contacts(*system_, kContactPoints, contact_);
   for (auto& f : prosthesis_passive_elements(*system_, load_params(params_dir_, "prosthesis.yaml"),
@@ -97,7 +97,30 @@ int CoupledGaitModel::y_index(const std::string& coord) const {
   return static_cast<int>(std::find(f.begin(), f.end(), z) - f.begin());
 }
 
+std::vector<std::string> CoupledGaitModel::state_names() const {
+  std::vector<std::string> names;
+  for (const std::string prefix : {"", "d"})
+    for (int z : dynamics_->free_coords()) names.push_back(prefix + system_->coord_names()[z]);
+  const std::vector<std::string> cpg = drive_ ? cpg_state_names() : std::vector<std::string>{};
+  for (int i = 0; i < dynamics_->n_internal(); ++i)
+    names.push_back(i < static_cast<int>(cpg.size()) ? cpg[i] : "internal" + std::to_string(i));
+  return names;
+}
+
 // ---- Eq. (18) -------------------------------------------------------------------------------------
+
+void linkage_branch_start(const MultibodySystem& sys, std::vector<double>& q) {
+  const int ia2 = sys.coord("a2"), ia22 = sys.coord("a22");
+  // thA, thB of the working assembly near the straight knee, rotated with the thigh and shank:
+  // Newton on the closure converges from here to the working branch.
+  q[sys.coord("thA")] = q[ia22] + 0.011740 + 0.5 * (q[ia2] - q[ia22]);
+  q[sys.coord("thB")] = q[ia2] - 0.205124;
+}
+
+bool on_working_branch(const MultibodySystem& sys, const Kinematics& k) {
+  // The working assembly: D below A (MODEL.md four-bar; the crossed assembly has D above A).
+  return k.r[2 * sys.point("D") + 1] < k.r[2 * sys.point("A") + 1];
+}
 
 Completion complete_eq18(const CoupledGaitModel& model, const Eq18Vector& eta, double tolerance,
                          const std::vector<double>& cpg_state) {
@@ -135,8 +158,7 @@ Completion complete_eq18(const CoupledGaitModel& model, const Eq18Vector& eta, d
                rf1 = sys.parameter("r_f1");
   q[ix] = -lf1 * (1 - rf1) * std::cos(q[ib1]) - ls1 * std::sin(q[ia11]) - lt1 * std::sin(q[ia1]);
   q[iy] = -lf1 * (1 - rf1) * std::sin(q[ib1]) + ls1 * std::cos(q[ia11]) + lt1 * std::cos(q[ia1]);
-  q[ithA] = q[ia22] + 0.011740 + 0.5 * (q[ia2] - q[ia22]);
-  q[ithB] = q[ia2] - 0.205124;
+  linkage_branch_start(sys, q);
   q[ib2] = q[ia22];
 
   const int unknown[5] = {ix, iy, ib2, ithA, ithB};
@@ -185,9 +207,7 @@ Completion complete_eq18(const CoupledGaitModel& model, const Eq18Vector& eta, d
     out.message = os.str();
     return out;
   }
-  // The working assembly: D below A, and the cylinder length near l0 (MODEL.md: 168.77 mm at rest).
-  const double Ay = k.r[2 * sys.point("A") + 1], Dy = k.r[2 * sys.point("D") + 1];
-  if (!(Dy < Ay)) {
+  if (!on_working_branch(sys, k)) {
     out.message = "Eq. (18) completion landed on the wrong four-bar branch (D above A)";
     return out;
   }
@@ -393,6 +413,7 @@ WalkResult simulate_walk(const CoupledGaitModel& model, const std::vector<double
     m.stats.jac_evals += r.stats.jac_evals;
     m.stats.newton_iters += r.stats.newton_iters;
     m.stats.error_test_fails += r.stats.error_test_fails;
+    m.stats.newton_conv_fails += r.stats.newton_conv_fails;
     m.stats.root_evals += r.stats.root_evals;
     m.t_end = r.t_end;
     m.y_end = r.y_end;

@@ -37,7 +37,7 @@ const std::vector<std::string>& coupled_coordinate_order();
 
 struct WalkSettings {
   double contact_force_scale = 100;  // N, F_ref of the CPG contact flags
-  double cpg_phase = 0.2865;         // initial CPG phase (fraction of the period after hip2's upward crossing)
+  double cpg_phase = 0.463667;        // initial CPG phase (fraction of the period after hip2's upward crossing)
   double min_swing_time = 0.1;       // s, a foot must be airborne this long before its next strike counts
   double min_step_reach = 0.05;      // m, a touch-down counts as a step only this far ahead of the hip (not a scuff)
   double max_stride_time = 3.0;      // s, no new stride for this long = stalled
@@ -62,6 +62,8 @@ struct CoupledGaitOptions {
   std::shared_ptr<const ParameterSet> cpg_parameters;
   // Walking settings instead of <params_dir>/walk.yaml.
   std::shared_ptr<const WalkSettings> walk_settings;
+  // Integrator settings instead of <params_dir>/solver.yaml (e.g. the fixed-point tolerances).
+  std::shared_ptr<const SolverOptions> solver_options;
   // Additional force elements built on the system (e.g. JointSprings holding a standing posture).
   std::function<ForceList(const MultibodySystem&)> extra_forces;
 };
@@ -90,6 +92,8 @@ class CoupledGaitModel {
   double gravity() const { return system_->parameter("g"); }
   // Index in y of free coordinate z-index `z` (positions; add n_free for rates).
   int y_index(const std::string& coord) const;
+  // Names of the entries of the state y: free coordinates, "d" + their names, internal states.
+  std::vector<std::string> state_names() const;
 
  private:
   std::string params_dir_;
@@ -123,6 +127,10 @@ struct Completion {
 };
 Completion complete_eq18(const CoupledGaitModel& model, const Eq18Vector& eta, double tolerance = 1e-12,
                          const std::vector<double>& cpg_state = {});
+// Newton start for the four-bar's thA, thB on its working branch, from a2 and a22 in q (z order).
+void linkage_branch_start(const MultibodySystem& sys, std::vector<double>& q);
+// True when the kinematics `k` show the four-bar's working assembly (D below A), not the crossed one.
+bool on_working_branch(const MultibodySystem& sys, const Kinematics& k);
 // eta of a state (the inverse of complete_eq18's free part).
 Eq18Vector eq18_of_state(const CoupledGaitModel& model, const std::vector<double>& y);
 

@@ -60,8 +60,14 @@ struct CountedMap {
   }
 };
 
+// `previous` (refinement only): a forward-difference evaluation x + h_j e_j that fails is retried
+// at x - h_j e_j (a backward difference for that column), and if that fails too, column j is
+// taken from *previous when it has the right size (the last good Jacobian, a Broyden-like reuse).
+// The refinement's Jacobian is only a search direction, and one perturbed stride that fails
+// (CVODE at a nearby kink of the contact or stop forces) must not end the search; the stability
+// Jacobian (map_jacobian) stays strict.
 MapJacobian jacobian_impl(const PointMap& P, const Eigen::VectorXd& x, const Eigen::VectorXd& steps,
-                          DifferenceScheme scheme, unsigned threads) {
+                          DifferenceScheme scheme, unsigned threads, const Eigen::MatrixXd* previous = nullptr) {
   const Eigen::Index n = x.size();
   const bool central = scheme == DifferenceScheme::central;
   // Evaluation k: 0 = x; 1..n = x + h_j e_j; n+1..2n = x - h_j e_j (central only).
@@ -77,6 +83,23 @@ MapJacobian jacobian_impl(const PointMap& P, const Eigen::VectorXd& x, const Eig
       xk[k - 1 - n] -= steps[k - 1 - n];
     ok[k] = call_map(P, xk, out[k], &why[k]);
   });
+  std::vector<double> h(steps.data(), steps.data() + n);
+  std::vector<char> reused(static_cast<std::size_t>(n), 0);
+  if (previous && !central && ok[0]) {
+    std::vector<std::size_t> retry;
+    for (std::size_t k = 1; k < count; ++k)
+      if (!ok[k]) retry.push_back(k);
+    parallel_for(retry.size(), threads, [&](std::size_t i) {
+      const std::size_t k = retry[i];
+      Eigen::VectorXd xk = x;
+      xk[k - 1] -= steps[k - 1];
+      ok[k] = call_map(P, xk, out[k], &why[k]);
+    });
+    for (std::size_t k : retry) {
+      if (ok[k]) h[k - 1] = -steps[k - 1];
+      else if (previous->rows() == n && previous->cols() == n) ok[k] = reused[k - 1] = 1;
+    }
+  }
 
   MapJacobian r;
   r.evaluations = static_cast<long>(count);
@@ -92,8 +115,9 @@ MapJacobian jacobian_impl(const PointMap& P, const Eigen::VectorXd& x, const Eig
   }
   r.J.resize(n, n);
   for (Eigen::Index j = 0; j < n; ++j)
-    r.J.col(j) = central ? Eigen::VectorXd((out[1 + j] - out[1 + n + j]) / (2 * steps[j]))
-                         : Eigen::VectorXd((out[1 + j] - out[0]) / steps[j]);
+    r.J.col(j) = reused[j] ? Eigen::VectorXd(previous->col(j))
+                 : central ? Eigen::VectorXd((out[1 + j] - out[1 + n + j]) / (2 * steps[j]))
+                           : Eigen::VectorXd((out[1 + j] - out[0]) / h[j]);
   r.ok = true;
   return r;
 }
@@ -121,8 +145,9 @@ class FixedPointCost : public ceres::CostFunction {
         PointMap counted = [this](const Eigen::VectorXd& y, Eigen::VectorXd& py) {
           return map_(y, py);
         };
-        MapJacobian mj = jacobian_impl(counted, x, steps_, scheme_, threads_);
+        MapJacobian mj = jacobian_impl(counted, x, steps_, scheme_, threads_, &last_jacobian_);
         if (!mj.ok) return false;  // Ceres rejects the point; never NaN into the solver
+        last_jacobian_ = mj.J;
         px = mj.px;
         // Ceres wants row-major d r_i / d x_j.
         Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> jac(
@@ -151,21 +176,27 @@ class FixedPointCost : public ceres::CostFunction {
   Eigen::VectorXd scales_, steps_;
   DifferenceScheme scheme_;
   unsigned threads_;
+  mutable Eigen::MatrixXd last_jacobian_;  // of the last accepted Jacobian evaluation (reuse on failure)
   mutable std::mutex error_mutex_;
   mutable std::exception_ptr error_;
 };
 
 // Ends the solve early on an exception from P or an interrupt request.
+// Aborts on an error or a signal; ends the solve successfully as soon as the residual is at the
+// goal (Ceres' own tolerances are relative and would go on polishing numerical noise).
 class AbortCallback : public ceres::IterationCallback {
  public:
-  explicit AbortCallback(const FixedPointCost& cost) : cost_(cost) {}
-  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
+  AbortCallback(const FixedPointCost& cost, double residual_tolerance) : cost_(cost), tolerance_(residual_tolerance) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& it) override {
     if (cost_.error() || interrupted()) return ceres::SOLVER_ABORT;
+    // Ceres' cost is |r|^2 / 2 at the current (last accepted) point.
+    if (std::sqrt(2 * it.cost) <= tolerance_) return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     return ceres::SOLVER_CONTINUE;
   }
 
  private:
   const FixedPointCost& cost_;
+  double tolerance_;
 };
 
 }  // namespace
@@ -276,7 +307,7 @@ FixedPointResult refine_fixed_point(const PointMap& P, const Eigen::VectorXd& x0
   auto* cost = new FixedPointCost(map, scales, steps, o.scheme, o.threads);
   ceres::Problem problem;  // takes ownership of cost
   problem.AddResidualBlock(cost, nullptr, x.data());
-  AbortCallback abort(*cost);
+  AbortCallback abort(*cost, o.residual_tolerance);
 
   ceres::Solver::Options so;
   so.minimizer_type = ceres::TRUST_REGION;

@@ -6,20 +6,88 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
+#include <mutex>
+#include <optional>
 
+#include "runtime/interrupt.hpp"
 #include "runtime/parallel_map.hpp"
+#include "runtime/resumable_results.hpp"
 
 namespace gait {
 
 namespace {
 
+// The fit's simulations, numbered in the (deterministic) order the fit asks for them: the grid
+// 0..g^2-1, the start g^2, then three per Ceres evaluation (base, +log k, +log c). With a journal
+// each one is looked up first and recorded after it ran, so a resumed fit replays the same numbers.
+class KneeRuns {
+ public:
+  KneeRuns(const ProsthesisExperiment& e, const KneeFitOptions& o, const std::vector<double>& target)
+      : e_(e), o_(o) {
+    if (o.journal_path.empty()) return;
+    std::string config = "fit_knee v1; start " + format_field(o.k_start) + " " + format_field(o.c_start) + "; bounds " +
+                         format_field(o.k_min) + " " + format_field(o.k_max) + " " + format_field(o.c_min) + " " +
+                         format_field(o.c_max) + "; cycles " + std::to_string(o.cycles) + "; iterations " +
+                         std::to_string(o.max_iterations) + "; step " + format_field(o.relative_step) + "; grid " +
+                         std::to_string(o.grid_points) + " x " + format_field(o.grid_span) + "; target";
+    for (double v : target) config += " " + format_field(v);
+    std::vector<std::string> columns = {"k", "c", "ok"};
+    for (std::size_t i = 0; i < target.size(); ++i) columns.push_back("knee_" + std::to_string(i));
+    journal_ = std::make_unique<ResumableResults>(
+        o.journal_path, "fit_knee v1 " + fingerprint_hash(config + "; " + e.fingerprint()), columns, o.journal_overwrite);
+  }
+
+  // Knee curve of run `index` at (k, c); nullopt if the simulation failed or was interrupted.
+  std::optional<std::vector<double>> knee(long index, double k, double c) {
+    if (journal_ && journal_->done(index)) {
+      const std::vector<std::string> f = journal_->fields(index);
+      if (f[0] != format_field(k) || f[1] != format_field(c))
+        throw ResultsFileError(o_.journal_path + ": run " + std::to_string(index) + " was k = " + f[0] + ", c = " + f[1] +
+                               ", this fit asks for k = " + format_field(k) + ", c = " + format_field(c) +
+                               " (delete the journal to start afresh)");
+      ++reused;
+      if (f[2] != "1") return std::nullopt;
+      std::vector<double> knee;
+      for (std::size_t i = 3; i < f.size(); ++i) knee.push_back(std::stod(f[i]));
+      return knee;
+    }
+    if (interrupted()) return std::nullopt;
+    const ProsthesisRun run = e_.simulate(k, c, o_.cycles, 200);
+    const int count = ++simulated;
+    if (o_.on_simulation) {
+      std::lock_guard<std::mutex> lock(callback_mutex_);
+      o_.on_simulation(count);
+    }
+    if (run.sim.outcome == Outcome::interrupted) return std::nullopt;  // not a result: not journaled
+    if (journal_) {
+      std::vector<std::string> f = {format_field(k), format_field(c), run.ok() ? "1" : "0"};
+      for (std::size_t i = 0; i < run.knee_model.size() && run.ok(); ++i) f.push_back(format_field(run.knee_model[i]));
+      while (f.size() < journal_->columns().size()) f.push_back("nan");
+      journal_->record(index, f);
+    }
+    if (!run.ok()) return std::nullopt;
+    return run.knee_model;
+  }
+  void flush() {
+    if (journal_) journal_->flush();
+  }
+
+  std::atomic<int> simulated{0}, reused{0};
+
+ private:
+  const ProsthesisExperiment& e_;
+  const KneeFitOptions& o_;
+  std::unique_ptr<ResumableResults> journal_;
+  std::mutex callback_mutex_;
+};
+
 // Residuals knee_model - target for parameters (log k, log c); failed simulations make Ceres'
 // evaluation fail (it then shortens the step) instead of feeding it non-finite numbers.
 class KneeCost : public ceres::CostFunction {
  public:
-  KneeCost(const ProsthesisExperiment& e, const KneeFitOptions& o, const std::vector<double>& target,
-           std::atomic<int>& sims)
-      : e_(e), o_(o), target_(target), sims_(sims) {
+  KneeCost(KneeRuns& runs, long first_index, const KneeFitOptions& o, const std::vector<double>& target)
+      : runs_(runs), next_index_(first_index), o_(o), target_(target) {
     set_num_residuals(static_cast<int>(target.size()));
     mutable_parameter_block_sizes()->push_back(2);
   }
@@ -29,13 +97,13 @@ class KneeCost : public ceres::CostFunction {
     const int runs = jacobians && jacobians[0] ? 3 : 1;
     std::vector<std::vector<double>> knees(runs);
     std::vector<char> ok(runs, 0);
+    const long first = next_index_;
+    next_index_ += 3;  // three numbers per evaluation, used or not: the numbering stays fixed
     parallel_for(runs, o_.threads, [&](std::size_t i) {
       const double k = std::exp(lk + (i == 1 ? o_.relative_step : 0));
       const double c = std::exp(lc + (i == 2 ? o_.relative_step : 0));
-      const ProsthesisRun run = e_.simulate(k, c, o_.cycles, 200);
-      ++sims_;
-      if (run.ok()) {
-        knees[i] = run.knee_model;
+      if (auto knee = runs_.knee(first + static_cast<long>(i), k, c)) {
+        knees[i] = std::move(*knee);
         ok[i] = 1;
       }
     });
@@ -52,10 +120,10 @@ class KneeCost : public ceres::CostFunction {
   }
 
  private:
-  const ProsthesisExperiment& e_;
+  KneeRuns& runs_;
+  mutable long next_index_;  // Ceres evaluates serially (num_threads 1)
   const KneeFitOptions& o_;
   const std::vector<double>& target_;
-  std::atomic<int>& sims_;
 };
 
 class Progress : public ceres::IterationCallback {
@@ -64,7 +132,7 @@ class Progress : public ceres::IterationCallback {
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
     history_.push_back(s.cost);
     if (print_) std::fprintf(stderr, "fit: iteration %d, cost %.6g, |step| %.3g\n", s.iteration, s.cost, s.step_norm);
-    return ceres::SOLVER_CONTINUE;
+    return interrupted() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
   }
 
  private:
@@ -83,16 +151,24 @@ KneeFitResult fit_knee(const ProsthesisExperiment& experiment, const KneeFitOpti
                          std::to_string(experiment.cycle().t.size()));
   const auto t0 = std::chrono::steady_clock::now();
   KneeFitResult result;
-  std::atomic<int> sims{0};
+  KneeRuns runs(experiment, o, target);
+  const auto stop_interrupted = [&] {
+    runs.flush();
+    result.interrupted = true;
+    result.k = o.k_start, result.c = o.c_start;
+    result.simulations = runs.simulated.load();
+    result.reused_simulations = runs.reused.load();
+    result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return result;
+  };
   double x[2] = {std::log(o.k_start), std::log(o.c_start)};
-  if (o.grid_points > 1) {
-    const int g = o.grid_points;
-    auto sse = [&](double k, double c) {
-      const ProsthesisRun run = experiment.simulate(k, c, o.cycles, 200);
-      ++sims;
-      if (!run.ok()) return static_cast<double>(INFINITY);
+  const int g = o.grid_points > 1 ? o.grid_points : 0;
+  if (g > 1) {
+    auto sse = [&](long index, double k, double c) {
+      const auto knee = runs.knee(index, k, c);
+      if (!knee) return static_cast<double>(INFINITY);
       double s = 0;
-      for (std::size_t i = 0; i < target.size(); ++i) s += (run.knee_model[i] - target[i]) * (run.knee_model[i] - target[i]);
+      for (std::size_t i = 0; i < target.size(); ++i) s += ((*knee)[i] - target[i]) * ((*knee)[i] - target[i]);
       return s;
     };
     auto node = [&](double start, int i, double lo, double hi) {
@@ -100,9 +176,11 @@ KneeFitResult fit_knee(const ProsthesisExperiment& experiment, const KneeFitOpti
       return std::min(hi, std::max(lo, v));
     };
     const std::vector<double> costs = parallel_map<double>(g * g, o.threads, [&](std::size_t idx) {
-      return sse(node(o.k_start, static_cast<int>(idx) / g, o.k_min, o.k_max), node(o.c_start, static_cast<int>(idx) % g, o.c_min, o.c_max));
+      return sse(static_cast<long>(idx), node(o.k_start, static_cast<int>(idx) / g, o.k_min, o.k_max),
+                 node(o.c_start, static_cast<int>(idx) % g, o.c_min, o.c_max));
     });
-    double best = sse(o.k_start, o.c_start);
+    double best = sse(g * g, o.k_start, o.c_start);
+    if (interrupted()) return stop_interrupted();
     for (int idx = 0; idx < g * g; ++idx)
       if (costs[idx] < best) {
         best = costs[idx];
@@ -114,7 +192,7 @@ KneeFitResult fit_knee(const ProsthesisExperiment& experiment, const KneeFitOpti
                    std::exp(x[0]), std::exp(x[1]));
   }
   ceres::Problem problem;
-  auto* cost = new KneeCost(experiment, o, target, sims);
+  auto* cost = new KneeCost(runs, g * g + 1, o, target);
   problem.AddResidualBlock(cost, nullptr, x);
   problem.SetParameterLowerBound(x, 0, std::log(o.k_min));
   problem.SetParameterUpperBound(x, 0, std::log(o.k_max));
@@ -132,6 +210,7 @@ KneeFitResult fit_knee(const ProsthesisExperiment& experiment, const KneeFitOpti
   so.callbacks.push_back(&progress);
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
+  if (interrupted()) return stop_interrupted();
   result.report = summary.BriefReport();
   result.converged = summary.termination_type == ceres::CONVERGENCE;
   result.iterations = static_cast<int>(summary.iterations.size()) - 1;
@@ -153,10 +232,11 @@ KneeFitResult fit_knee(const ProsthesisExperiment& experiment, const KneeFitOpti
     result.se_k = result.k * std::sqrt(cov[0] * s2);
     result.se_c = result.c * std::sqrt(cov[3] * s2);
   }
+  runs.flush();
   result.best = experiment.simulate(result.k, result.c, o.cycles);
-  ++sims;
   result.rms_deg = std::sqrt(2 * summary.final_cost / target.size()) * 180 / M_PI;
-  result.simulations = sims.load();
+  result.simulations = runs.simulated.load() + 1;
+  result.reused_simulations = runs.reused.load();
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

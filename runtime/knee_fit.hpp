@@ -7,6 +7,7 @@
 // evaluated in parallel. Standard errors come from Ceres' covariance of the log parameters,
 // scaled by the residual variance s^2 = 2 cost / (N - 2), and mapped back (se_k = k se_logk).
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,14 @@ struct KneeFitOptions {
   // refinement starts from its best point. grid_points = 0 disables it.
   int grid_points = 5;
   double grid_span = 3.0;
+  // Journal of every simulation (its k, c and knee curve; ResumableResults): a fit interrupted by
+  // Ctrl-C (gait::interrupted()) and rerun with the same inputs and options takes the journaled
+  // simulations instead of repeating them and reaches the identical result. Empty: no journal.
+  // A journal of another configuration (fingerprint) is a ResultsFileError naming the file.
+  std::string journal_path;
+  bool journal_overwrite = false;  // replace a journal of another configuration instead of refusing it
+  // Called after every simulation this run performs (not the reused ones), with their count.
+  std::function<void(int)> on_simulation;
 };
 
 struct KneeFitResult {
@@ -37,6 +46,8 @@ struct KneeFitResult {
   double se_k = 0, se_c = 0;  // standard errors (NaN if the covariance is rank-deficient)
   double rms_deg = 0;         // RMS of the final residual, degrees
   int simulations = 0, iterations = 0;
+  int reused_simulations = 0;  // taken from the journal instead of simulated
+  bool interrupted = false;    // stopped by gait::interrupted(); rerun with the journal to resume
   double wall_seconds = 0;
   bool converged = false;
   std::string report;                        // Ceres' brief report
@@ -45,6 +56,7 @@ struct KneeFitResult {
 };
 
 // Fits to `target` (rad, one value per sample of experiment.cycle()); empty = the measured knee.
+// When interrupted, returns at once with interrupted = true (k, c: the start; nothing else valid).
 KneeFitResult fit_knee(const ProsthesisExperiment& experiment, const KneeFitOptions& options,
                        std::vector<double> target = {});
 

@@ -58,14 +58,6 @@ std::string clean_message(std::string s) {
   return s;
 }
 
-std::string file_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return "<missing " + path + ">";
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 std::string key_of(const PointParameters& p) {
   return format_field(p.hip_y_scale) + "|" + format_field(p.thigh_scale) + "|" + format_field(p.hip_y_offset);
 }
@@ -187,21 +179,6 @@ PeriodSweep::PeriodSweep(const ProsthesisExperimentOptions& experiment, const Pe
   settings_.validate();
   base_ = std::make_shared<const ProsthesisExperiment>(experiment_options_);
   experiment_options_ = base_->options();  // with the default paths filled in
-  // The fingerprint covers the input files' contents, not only their names.
-  const ProsthesisExperimentOptions& o = experiment_options_;
-  std::string inputs;
-  for (const std::string& path : {o.gait_csv, o.events_csv, o.subject_file, o.params_dir + "/prosthesis.yaml",
-                                  o.params_dir + "/contact.yaml", o.params_dir + "/solver.yaml"})
-    inputs += path + "\n" + file_text(path) + "\n";
-  inputs_hash_ = fingerprint_hash(inputs);
-  // The solver settings as the simulator resolves them (file values and code defaults alike, e.g.
-  // the Jacobian kind), so a changed default does not silently resume an older results file.
-  const SolverOptions so = SolverOptions::from(load_params(o.params_dir, "solver.yaml"));
-  solver_text_ = "rtol " + format_field(so.relative_tolerance) + ", atol " + format_field(so.absolute_tolerance) +
-                 ", max step " + format_field(so.max_step) + " s, max steps " + std::to_string(so.max_steps) +
-                 ", projection " + (so.project_constraints ? "on " + format_field(so.projection_tolerance) : "off") +
-                 ", Baumgarte " + format_field(so.stabilisation.alpha) + "/" + format_field(so.stabilisation.beta) +
-                 ", Jacobian " + (so.analytic_jacobian ? "analytic" : "difference quotients");
 }
 
 PeriodSweep::~PeriodSweep() = default;
@@ -428,8 +405,7 @@ SweepPoint PeriodSweep::parse(long index, const std::vector<std::string>& f) con
 }
 
 std::string PeriodSweep::fingerprint() const {
-  return "period_sweep v2; " + settings_.describe() + "; experiment: " + base_->describe() + "; solver: " + solver_text_ +
-         "; inputs " + inputs_hash_;
+  return "period_sweep v2; " + settings_.describe() + "; " + base_->fingerprint();
 }
 
 SweepRunResult PeriodSweep::run(const std::string& path, const SweepRunOptions& options) const {

@@ -177,7 +177,6 @@ class PeriodSweep {
   PeriodSweepSettings settings_;
   ProsthesisExperimentOptions experiment_options_;
   std::shared_ptr<const ProsthesisExperiment> base_;
-  std::string inputs_hash_, solver_text_;
   struct CacheEntry;
   mutable std::mutex cache_mutex_;
   mutable std::map<std::string, std::shared_ptr<CacheEntry>> cache_;

@@ -100,6 +100,10 @@ void validate(const Figure& figure) {
     for (std::size_t i = 0; i < s.x.size() && !any; ++i)
       any = std::isfinite(s.x[i]) && std::isfinite(s.y[i]);
     if (!any) throw std::invalid_argument(name + ": no finite point to draw");
+    if (figure.logy)
+      for (double y : s.y)
+        if (std::isfinite(y) && y <= 0)
+          throw std::invalid_argument(name + ": value " + std::to_string(y) + " <= 0 on a logarithmic y axis");
   }
   for (const auto* range : {&figure.xrange, &figure.yrange}) {
     if (*range && !((*range)->first < (*range)->second))
@@ -151,6 +155,7 @@ std::string figure_commands(const Figure& figure, const TempDir& dir, const std:
   else
     gp << "set autoscale y\n";
   gp << (figure.equal_aspect ? "set size ratio -1\n" : "set size noratio\n");
+  gp << (figure.logy ? "set logscale y\n" : "unset logscale y\n");
   gp << "plot ";
   for (std::size_t i = 0; i < figure.series.size(); ++i) {
     const Series& s = figure.series[i];

@@ -30,6 +30,7 @@ struct Figure {
   int width = 1000, height = 600; // px; for a multi-panel PNG, height is the panel's share
   std::optional<std::pair<double, double>> xrange, yrange;  // automatic when empty
   bool equal_aspect = false;      // one x unit as long as one y unit (stick figures)
+  bool logy = false;              // logarithmic y axis (convergence histories; values must be > 0)
 };
 
 // True when a gnuplot executable is on PATH.

@@ -48,6 +48,74 @@ Eigen::VectorXd PoincareMap::scales() const {
   return s;
 }
 
+namespace {
+
+// The coupled model simulated from (0, y0) to the next prosthetic heel strike: the downward
+// crossing of heel2 through y = 0 that ends the prosthetic foot's swing (after toe-off, toe2
+// rising with heel2 already in the air after `min_time`, and min_swing_time into the swing), so a
+// bounce of the heel that just struck or a scuff early in the swing does not end the stride.
+struct StrikeRun {
+  MapOutcome outcome = MapOutcome::solver_failure;
+  std::string message;
+  double t = 0;            // s, time of the strike
+  std::vector<double> y;   // state there (on G)
+  double heel_height = 0;  // m, heel2 height at y
+};
+
+StrikeRun next_prosthetic_heel_strike(const CoupledGaitModel& model, const std::vector<double>& y0,
+                                      const PoincareOptions& options) {
+  StrikeRun r;
+  const MultibodySystem& sys = model.system();
+  const int heel2 = sys.point("heel2"), toe2 = sys.point("toe2");
+  const auto height = [&](const SimulationResult& run, int point) {
+    return model.dynamics().evaluate(run.t_end, run.y_end.data()).r[2 * point + 1];
+  };
+  // A run's failure as the map's outcome; true when the run ended without reaching its target.
+  const auto failed = [&](const SimulationResult& run, const std::string& phase) {
+    if (run.ok()) return false;
+    r.outcome = run.outcome == Outcome::fall ? MapOutcome::fall : MapOutcome::solver_failure;
+    r.message = phase + ": " + run.message;
+    return true;
+  };
+  const auto stalled = [&](const std::string& what) {
+    r.outcome = MapOutcome::stalled;
+    r.message = "no " + what + " within " + std::to_string(options.max_time) + " s";
+    return r;
+  };
+  // 1. to toe-off: the first rising crossing of toe2 after min_time with heel2 already airborne;
+  Simulator to_toe_off(model.dynamics(), model.solver_options());
+  to_toe_off.add_event({"toe_off:toe2", EventSpec::Kind::point_height, toe2, kContactEventLevel, +1, true});
+  to_toe_off.add_fall_event();
+  SimulationResult run = to_toe_off.run(0, y0, options.max_time, 0.0);
+  while (true) {
+    if (failed(run, "before toe-off")) return r;
+    if (run.outcome != Outcome::terminal_event) return stalled("prosthetic toe-off");
+    if (run.t_end >= options.min_time && height(run, heel2) > kContactEventLevel) break;
+    run = to_toe_off.run(run.t_end, run.y_end, options.max_time, 0.0);
+  }
+  // 2. through the first min_swing_time of the swing (touches there are scuffs, not strikes);
+  const double swing_from = run.t_end + model.walk_settings().min_swing_time;
+  if (swing_from >= options.max_time) return stalled("prosthetic heel strike");
+  Simulator swing(model.dynamics(), model.solver_options());
+  swing.add_fall_event();
+  run = swing.run(run.t_end, run.y_end, swing_from, 0.0);
+  if (failed(run, "in swing")) return r;
+  // 3. to the heel strike: the downward crossing of heel2 through y = 0, which ends the run on G.
+  Simulator strike(model.dynamics(), model.solver_options());
+  strike.add_event({"heel_strike:heel2", EventSpec::Kind::point_height, heel2, 0.0, -1, true});
+  strike.add_fall_event();
+  run = strike.run(run.t_end, run.y_end, options.max_time, 0.0);
+  if (failed(run, "to heel strike")) return r;
+  if (run.outcome != Outcome::terminal_event) return stalled("prosthetic heel strike");
+  r.outcome = MapOutcome::crossed;
+  r.t = run.t_end;
+  r.heel_height = height(run, heel2);
+  r.y = std::move(run.y_end);
+  return r;
+}
+
+}  // namespace
+
 MapResult PoincareMap::operator()(const Eq18Vector& eta) const {
   MapResult r;
   for (double v : eta)
@@ -61,44 +129,14 @@ MapResult PoincareMap::operator()(const Eq18Vector& eta) const {
     r.message = "completion failed: " + start.message;
     return r;
   }
-  const MultibodySystem& sys = model.system();
-  // First past min_time (heel2 crossings there are the start's own contact chatter), then to the
-  // first downward crossing of heel2 through y = 0, which ends the run exactly on G.
-  Simulator sim(model.dynamics(), model.solver_options());
-  sim.add_fall_event();
-  SimulationResult run = sim.run(0, start.y, options_.min_time, 0.0);
-  if (!run.ok()) {
-    r.outcome = run.outcome == Outcome::fall ? MapOutcome::fall : MapOutcome::solver_failure;
-    r.message = run.message;
-    return r;
-  }
-  const double t0 = run.t_end;
-  const std::vector<double> y = run.y_end;
-  Simulator strike(model.dynamics(), model.solver_options());
-  strike.add_event({"heel_strike:heel2", EventSpec::Kind::point_height, sys.point("heel2"), 0.0, -1, true});
-  strike.add_fall_event();
-  run = strike.run(t0, y, options_.max_time, 0.0);
-  if (run.outcome == Outcome::fall) {
-    r.outcome = MapOutcome::fall;
-    r.message = run.message;
-    return r;
-  }
-  if (!run.ok()) {
-    r.outcome = MapOutcome::solver_failure;
-    r.message = run.message;
-    return r;
-  }
-  if (run.outcome != Outcome::terminal_event) {
-    r.outcome = MapOutcome::stalled;
-    r.message = "no prosthetic heel strike within " + std::to_string(options_.max_time) + " s";
-    return r;
-  }
-  const Kinematics& k = model.dynamics().evaluate(run.t_end, run.y_end.data());
-  r.heel_height = k.r[2 * sys.point("heel2") + 1];
-  r.hip_advance = run.y_end[model.y_index("x")] - start.y[model.y_index("x")];
-  r.stride_time = run.t_end;
-  r.eta_next = eq18_of_state(model, run.y_end);
-  r.outcome = MapOutcome::crossed;
+  const StrikeRun strike = next_prosthetic_heel_strike(model, start.y, options_);
+  r.outcome = strike.outcome;
+  r.message = strike.message;
+  if (strike.outcome != MapOutcome::crossed) return r;
+  r.heel_height = strike.heel_height;
+  r.hip_advance = strike.y[model.y_index("x")] - start.y[model.y_index("x")];
+  r.stride_time = strike.t;
+  r.eta_next = eq18_of_state(model, strike.y);
   return r;
 }
 
@@ -107,6 +145,112 @@ double PoincareMap::cost(const Eq18Vector& eta) const {
   if (!r.ok()) return options_.failure_cost;
   const Eigen::VectorXd d = (to_vector(r.eta_next) - to_vector(eta)).cwiseProduct(scales());
   const double f = d.norm();
+  return std::isfinite(f) ? f : options_.failure_cost;
+}
+
+// ---- StrideStateMap -------------------------------------------------------------------------
+
+namespace {
+const std::vector<std::string> kSectionPositions = {"a1", "a2", "a11", "b1", "a22", "b2"};
+const std::vector<std::string> kSectionRates = {"x", "y", "a1", "a2", "a11", "b1", "a22", "b2"};
+}  // namespace
+
+StrideStateMap::StrideStateMap(PoincareOptions options) : options_(std::move(options)) {
+  check_range("Poincare min_time [s]", options_.min_time, 0.0, 10.0);
+  check_range("Poincare max_time [s]", options_.max_time, options_.min_time, 100.0);
+  check_range("Poincare velocity_scale [s]", options_.velocity_scale, 1e-6, 10.0);
+  const CoupledGaitModel model(options_.model);
+  const int nf = model.dynamics().n_free();
+  for (const auto& c : kSectionPositions) names_.push_back(c), y_of_s_.push_back(model.y_index(c));
+  for (const auto& c : kSectionRates) names_.push_back("d" + c), y_of_s_.push_back(nf + model.y_index(c));
+  n_positions_ = static_cast<int>(kSectionPositions.size());
+  n_rates_ = static_cast<int>(kSectionRates.size());
+  const std::vector<std::string> state = model.state_names();
+  for (int i = 0; i < model.dynamics().n_internal(); ++i) names_.push_back(state[2 * nf + i]), y_of_s_.push_back(2 * nf + i);
+}
+
+Eigen::VectorXd StrideStateMap::scales() const {
+  Eigen::VectorXd w = Eigen::VectorXd::Ones(size());
+  w.segment(n_positions_, n_rates_).setConstant(options_.velocity_scale);
+  return w;
+}
+
+Eigen::VectorXd StrideStateMap::perturbations() const {
+  Eigen::VectorXd h = Eigen::VectorXd::Constant(size(), 1e-5);
+  h.segment(n_positions_, n_rates_).setConstant(1e-4);
+  return h;
+}
+
+Eigen::VectorXd StrideStateMap::coordinates(const std::vector<double>& y) const {
+  Eigen::VectorXd s(size());
+  for (int i = 0; i < size(); ++i) s[i] = y[y_of_s_[i]];
+  return s;
+}
+
+bool StrideStateMap::state(const Eigen::VectorXd& s, std::vector<double>& y, std::string* why) const {
+  const auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (s.size() != size()) return fail("expected " + std::to_string(size()) + " section coordinates");
+  for (int i = 0; i < size(); ++i)
+    if (!std::isfinite(s[i])) return fail("section coordinate " + names_[i] + " is not finite");
+  const CoupledGaitModel model(options_.model);
+  const MultibodySystem& sys = model.system();
+  const ConstrainedDynamics& dyn = model.dynamics();
+  y.assign(dyn.state_size(), 0.0);
+  for (int i = 0; i < size(); ++i) y[y_of_s_[i]] = s[i];
+  // The closure's start on the working branch (z order -> y), then Gauss-Newton moving thA, thB.
+  std::vector<double> q(sys.n_coords(), 0.0);
+  for (const auto& c : {"a2", "a22"}) q[sys.coord(c)] = y[model.y_index(c)];
+  linkage_branch_start(sys, q);
+  for (const auto& c : {"thA", "thB"}) y[model.y_index(c)] = q[sys.coord(c)];
+  if (!dyn.project(0, y.data(), 1e-13, {sys.coord("thA"), sys.coord("thB")}))
+    return fail("the four-bar does not close at a2 = " + std::to_string(s[1]) + ", a22 = " + std::to_string(s[4]));
+  const int heel2 = sys.point("heel2");
+  const Kinematics& k = dyn.evaluate(0, y.data());
+  if (!on_working_branch(sys, k)) return fail("the four-bar closed on the crossed assembly");
+  // heel2 height = y + (terms without y): one exact shift puts the heel on the ground.
+  y[model.y_index("y")] -= k.r[2 * heel2 + 1];
+  return true;
+}
+
+StateMapResult StrideStateMap::simulate(const CoupledGaitModel& model, const std::vector<double>& y0) const {
+  StateMapResult r;
+  const StrikeRun strike = next_prosthetic_heel_strike(model, y0, options_);
+  r.outcome = strike.outcome;
+  r.message = strike.message;
+  if (!r.ok()) return r;
+  r.stride_time = strike.t;
+  r.heel_height = strike.heel_height;
+  r.hip_advance = strike.y[model.y_index("x")] - y0[model.y_index("x")];
+  r.y_next = strike.y;
+  r.s_next = coordinates(strike.y);
+  return r;
+}
+
+StateMapResult StrideStateMap::operator()(const Eigen::VectorXd& s) const {
+  StateMapResult r;
+  std::vector<double> y0;
+  if (!state(s, y0, &r.message)) return r;
+  return simulate(CoupledGaitModel(options_.model), y0);
+}
+
+StateMapResult StrideStateMap::from_eq18(const Eq18Vector& eta) const {
+  StateMapResult r;
+  const CoupledGaitModel model(options_.model);
+  const Completion start = complete_eq18(model, eta);
+  if (!start.ok) {
+    r.message = "completion failed: " + start.message;
+    return r;
+  }
+  return simulate(model, start.y);
+}
+
+double StrideStateMap::cost(const Eigen::VectorXd& s) const {
+  const StateMapResult r = (*this)(s);
+  if (!r.ok()) return options_.failure_cost;
+  const double f = (r.s_next - s).cwiseProduct(scales()).norm();
   return std::isfinite(f) ? f : options_.failure_cost;
 }
 

@@ -69,6 +69,11 @@ class ProsthesisExperiment {
   const ProsthesisExperimentOptions& options() const { return options_; }
   // One-line description of the matching (scale, offset, data, drive) for reports.
   std::string describe() const;
+  // What a resumable run's results depend on: describe(), the solver settings as the simulator
+  // resolves them (file values and code defaults alike, e.g. the Jacobian kind, so a changed
+  // default does not silently resume an older results file) and a hash of the input files'
+  // contents (data, events, subject, prosthesis, contact and solver parameters), not only names.
+  std::string fingerprint() const;
   // The prosthesis with the matched geometry (for callers that evaluate kinematics).
   const MultibodySystem& system() const { return *system_; }
   // Model knee angle and foot angle at the start of the cycle, used for the initial state.

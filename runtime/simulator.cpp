@@ -316,6 +316,7 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
   CVodeGetNumLinRhsEvals(mem, &result.stats.jac_rhs_evals);
   CVodeGetNumNonlinSolvIters(mem, &result.stats.newton_iters);
   CVodeGetNumErrTestFails(mem, &result.stats.error_test_fails);
+  CVodeGetNumNonlinSolvConvFails(mem, &result.stats.newton_conv_fails);
   CVodeGetNumGEvals(mem, &result.stats.root_evals);
   cleanup();
   return result;

@@ -229,6 +229,33 @@ TEST(FixedPoint, JacobianNextToTheFailureRegionFails) {
                std::invalid_argument);
 }
 
+// The Fragile map with thin failing slabs on both sides of the fixed point's x0 = 1, at 0.5 to 1.5
+// Jacobian steps away: once the iterates are that close, both the forward perturbation and the
+// mirrored one fail, so the refinement must take column 0 from its previous Jacobian (the
+// stability Jacobian there must still fail: it has no such fallback).
+TEST(FixedPoint, PerturbedFailuresNearTheFixedPointDoNotEndTheRefinement) {
+  const double h = 1e-5;
+  std::atomic<long> slab_hits{0};
+  gait::PointMap map = [&](const Eigen::VectorXd& x, Eigen::VectorXd& px) {
+    const double d = std::abs(x[0] - 1);
+    if (d > 0.5 * h && d < 1.5 * h) {
+      ++slab_hits;
+      return false;
+    }
+    px = x - Eigen::Vector2d(std::atan(x[0] - 1), 0.5 * std::atan(x[1] + 2));
+    return true;
+  };
+  gait::FixedPointOptions o;
+  o.scheme = gait::DifferenceScheme::forward;
+  o.steps = Eigen::Vector2d(h, h);
+  o.residual_tolerance = 1e-12;
+  const gait::FixedPointResult r = gait::refine_fixed_point(map, Eigen::Vector2d(1.3, -1.8), o);
+  EXPECT_EQ(r.status, gait::FixedPointStatus::converged) << r.message;
+  EXPECT_LT((r.x - Eigen::Vector2d(1, -2)).norm(), 1e-11);
+  EXPECT_GT(slab_hits.load(), 0) << "the slabs were never hit: the test does not test the fallback";
+  EXPECT_FALSE(gait::map_jacobian(map, Eigen::Vector2d(1 + 0.2 * h, -2), o.steps, o.scheme).ok);
+}
+
 TEST(FixedPoint, ExceptionsAndInterruptsEndTheSolve) {
   std::atomic<int> calls{0};
   gait::PointMap throwing = [&](const Eigen::VectorXd& x, Eigen::VectorXd& px) {

@@ -2,9 +2,15 @@
 // refusal of non-physical input.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
 #include <random>
 
+#include "runtime/interrupt.hpp"
 #include "runtime/knee_fit.hpp"
+#include "runtime/resumable_results.hpp"
 
 using namespace gait;
 
@@ -37,4 +43,50 @@ TEST(KneeFit, RefusesNonPhysicalParameters) {
   KneeFitOptions bad;
   bad.k_start = -5;
   EXPECT_THROW(fit_knee(experiment, bad), ParameterError);
+}
+
+// Issue 9: a fit interrupted (gait::interrupted(), as after Ctrl-C) and rerun with its journal
+// reuses the journaled simulations and ends at exactly the uninterrupted fit's k and c.
+TEST(KneeFit, InterruptedFitResumesFromItsJournalToTheSameResult) {
+  const ProsthesisExperiment experiment(ProsthesisExperimentOptions{});
+  KneeFitOptions options;
+  options.cycles = 3;
+  options.grid_points = 3;
+  options.progress = false;
+  const KneeFitResult reference = fit_knee(experiment, options);
+  ASSERT_FALSE(reference.interrupted);
+
+  char dir_template[] = "/tmp/gait_fit_journal_XXXXXX";
+  ASSERT_NE(mkdtemp(dir_template), nullptr);
+  const std::string journal = std::string(dir_template) + "/fit_journal.csv";
+  options.journal_path = journal;
+  clear_interrupt();
+  options.on_simulation = [](int count) {
+    if (count == 12) request_interrupt();  // in the Ceres phase: 9 grid runs and the start come first
+  };
+  const KneeFitResult stopped = fit_knee(experiment, options);
+  clear_interrupt();
+  EXPECT_TRUE(stopped.interrupted);
+  EXPECT_GE(stopped.simulations, 12);
+  EXPECT_LT(stopped.simulations, reference.simulations);
+
+  options.on_simulation = {};
+  const KneeFitResult resumed = fit_knee(experiment, options);
+  EXPECT_FALSE(resumed.interrupted);
+  EXPECT_GE(resumed.reused_simulations, 10);
+  EXPECT_EQ(resumed.k, reference.k);
+  EXPECT_EQ(resumed.c, reference.c);
+  EXPECT_EQ(resumed.rms_deg, reference.rms_deg);
+  EXPECT_EQ(resumed.simulations + resumed.reused_simulations, reference.simulations);
+
+  // A journal of another configuration is refused, naming the file.
+  options.k_start *= 1.5;
+  try {
+    fit_knee(experiment, options);
+    ADD_FAILURE() << "a foreign journal was accepted";
+  } catch (const ResultsFileError& e) {
+    EXPECT_NE(std::string(e.what()).find(journal), std::string::npos) << e.what();
+  }
+  std::remove(journal.c_str());
+  rmdir(dir_template);
 }

@@ -39,3 +39,66 @@ TEST(PoincareMap, InvalidStartIsAnOutcomeNotAnException) {
   EXPECT_EQ(P(eta).outcome, MapOutcome::invalid_start);
   EXPECT_EQ(P.cost(eta), P.options().failure_cost);
 }
+
+// ---- the full-state stride map ----------------------------------------------------------------
+
+// A state of G reached by the model, its section coordinates, and back: state(coordinates(y))
+// reproduces y up to the dropped horizontal position, with heel2 on the ground and the four-bar
+// closed; the map's image lies on G.
+TEST(StrideStateMap, SectionCoordinatesRoundTripOnTheSection) {
+  const StrideStateMap F;
+  EXPECT_EQ(F.size(), 6 + 8 + 32);
+  const StateMapResult first = F.from_eq18(kPaperOptimalEta);
+  ASSERT_TRUE(first.ok()) << map_outcome_name(first.outcome) << ": " << first.message;
+  EXPECT_LT(std::abs(first.heel_height), 1e-9);
+
+  std::vector<double> y;
+  std::string why;
+  ASSERT_TRUE(F.state(first.s_next, y, &why)) << why;
+  const CoupledGaitModel model;
+  const Kinematics& k = model.dynamics().evaluate(0, y.data());
+  EXPECT_LT(std::abs(k.r[2 * model.system().point("heel2") + 1]), 1e-12);
+  EXPECT_LT(k.xi.lpNorm<Eigen::Infinity>(), 1e-12);
+  EXPECT_EQ(y[model.y_index("x")], 0.0);
+  // Same state as the simulated one but for x: y, thA, thB and the closure's rates recovered.
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    if (static_cast<int>(i) == model.y_index("x")) continue;
+    EXPECT_NEAR(y[i], first.y_next[i], 1e-8) << model.state_names()[i];
+  }
+  EXPECT_EQ(F.coordinates(y), first.s_next);
+
+  const StateMapResult next = F(first.s_next);
+  ASSERT_TRUE(next.ok()) << next.message;
+  EXPECT_LT(std::abs(next.heel_height), 1e-9);
+  EXPECT_GT(next.stride_time, F.options().min_time);
+  EXPECT_TRUE(next.s_next.allFinite());
+
+  Eigen::VectorXd bad = first.s_next;
+  bad[0] = std::nan("");
+  EXPECT_FALSE(F.state(bad, y, &why));
+  EXPECT_NE(why.find("a1"), std::string::npos) << why;
+  EXPECT_EQ(F(bad).outcome, MapOutcome::invalid_start);
+  EXPECT_EQ(F.cost(bad), F.options().failure_cost);
+}
+
+// The walking network (params/cpg_walk.yaml) has an attracting periodic gait: iterating the
+// full-state map from the walker's start contracts the stride-to-stride change by more than an
+// order of magnitude in eight strides (find_gait then refines it to 1e-8; docs/results/gait_search).
+TEST(StrideStateMap, TheWalkingGaitAttractsItsIterates) {
+  const StrideStateMap F;
+  // params/walk_best_eta.json (and its CPG phase, which params/walk.yaml now holds).
+  const Eq18Vector start = {-0.234553, 0.337769, 0.117795, 0.052429, -0.152307,
+                            -0.797845, -1.045345, 1.070118, 0.640250, -1.022823};
+  StateMapResult r = F.from_eq18(start);
+  ASSERT_TRUE(r.ok()) << r.message;
+  std::vector<double> change;
+  for (int i = 0; i < 9; ++i) {
+    const StateMapResult next = F(r.s_next);
+    ASSERT_TRUE(next.ok()) << "iterate " << i << ": " << next.message;
+    change.push_back((next.s_next - r.s_next).cwiseProduct(F.scales()).norm());
+    EXPECT_NEAR(next.stride_time, 1.195, 0.02) << "iterate " << i;
+    r = next;
+  }
+  EXPECT_LT(change.back(), change.front() / 10);
+  EXPECT_LT(change.back(), 2e-3);
+}
