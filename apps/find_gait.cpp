@@ -20,11 +20,11 @@
 
 #include <chrono>
 #include <cmath>
-#include <mutex>
 
 #include "apps/app_common.hpp"
 #include "apps/eta_file.hpp"
 #include "runtime/fixed_point.hpp"
+#include "runtime/gait_stability.hpp"
 #include "runtime/interrupt.hpp"
 #include "runtime/poincare_map.hpp"
 #include "runtime/pso.hpp"
@@ -59,9 +59,9 @@ int main(int argc, char** argv) {
   CLI::App app{"Find and judge a periodic gait of the coupled model (PSO + Ceres + eigenvalues)"};
   gait::PsoOptions pso;
   pso.threads = 0;
-  std::string out = "out/gait", params, cpg_file = "cpg_walk.yaml", start_file;
+  std::string out = "out/gait", params, cpg_file = "cpg_walk.yaml", start_file, start_state_file;
   int max_strides = 200, settle = 8, refine_iterations = 30;
-  double cpg_phase = -1;
+  double cpg_phase = -1, hydraulic_k = 0, hydraulic_c = -1;
   bool central = false;
   app.add_option("--particles", pso.particles, "swarm size (paper: 30)");
   app.add_option("--iterations", pso.iterations, "PSO iterations (paper: 30)");
@@ -78,6 +78,11 @@ int main(int argc, char** argv) {
   app.add_option("--cpg-phase", cpg_phase,
                  "CPG phase the map resets to at heel strike, in [0, 1) (default: the --start file's, else params/walk.yaml)");
   app.add_option("--start", start_file, "Eq. (18) JSON file ({\"eta\": [...], \"cpg_phase\": p}) iterated --settle times as a second candidate");
+  app.add_option("--k", hydraulic_k, "hydraulic stiffness [N/m] (default: params/prosthesis.yaml)");
+  app.add_option("--c", hydraulic_c, "hydraulic damping [N s/m] (default: params/prosthesis.yaml)");
+  app.add_option("--start-state", start_state_file,
+                 "full state on the section ({\"names\", \"y\"}, e.g. another run's fixed_point_state.json) as a candidate, "
+                 "iterated --settle times: continuation from a neighbouring parameter value");
   app.add_option("--settle", settle, "iterations of the full-state map from --start before refining");
   app.add_option("--refine-iterations", refine_iterations, "Levenberg-Marquardt iterations of the refinement");
   CLI11_PARSE(app, argc, argv);
@@ -85,12 +90,14 @@ int main(int argc, char** argv) {
     using clock = std::chrono::steady_clock;
     gait::ensure_directory(out);
     gait::InterruptGuard guard;
-    if (pso.particles < 0 || (pso.particles == 0 && start_file.empty()))
-      throw gait::ParameterError("--particles must be positive (0 only with --start)");
+    if (pso.particles < 0 || (pso.particles == 0 && start_file.empty() && start_state_file.empty()))
+      throw gait::ParameterError("--particles must be positive (0 only with --start or --start-state)");
     if (settle < 0) throw gait::ParameterError("--settle must be >= 0");
     gait::PoincareOptions map_options;
     map_options.model.params_dir = params;
     map_options.model.cpg_file = cpg_file;
+    if (hydraulic_k != 0) map_options.model.hydraulic_stiffness = gait::check_range("--k [N/m]", hydraulic_k, 1.0, 1e7);
+    if (hydraulic_c != -1) map_options.model.hydraulic_damping = gait::check_range("--c [N s/m]", hydraulic_c, 0.0, 1e6);
     gait::Eq18Vector start_eta{};
     double file_phase = -1;
     if (!start_file.empty()) start_eta = gait::read_eta_file(start_file, &file_phase);
@@ -115,7 +122,8 @@ int main(int argc, char** argv) {
                                       " iterations=" + std::to_string(pso.iterations) + " seed=" + std::to_string(pso.seed) +
                                       " w=" + gait::format_field(pso.inertia) + " c1=" + gait::format_field(pso.c1) +
                                       " c2=" + gait::format_field(pso.c2) + " params=" + (params.empty() ? "default" : params) +
-                                      " cpg=" + cpg_file + " phase=" + gait::format_field(map_options.model.walk_settings->cpg_phase);
+                                      " cpg=" + cpg_file + " phase=" + gait::format_field(map_options.model.walk_settings->cpg_phase) +
+                                      " k=" + gait::format_field(hydraulic_k) + " c=" + gait::format_field(hydraulic_c);
       gait::ResumableResults journal_file(out + "/swarm_journal.csv", fingerprint, gait::pso_journal_columns(10),
                                           false, static_cast<std::size_t>(pso.particles));
       const gait::PsoJournal journal = gait::pso_journal(journal_file);
@@ -146,126 +154,54 @@ int main(int argc, char** argv) {
     // the section's 46 independent coordinates, with the CPG carried, not reset. Candidates: the
     // swarm's best and the --start state, each simulated to its first prosthetic heel strike;
     // from --start, F is iterated --settle times (an attracting orbit pulls the iterates in).
-    gait::PoincareOptions full_options = map_options;
-    {
-      const gait::ParameterSet solver_file = gait::load_params(params.empty() ? gait::default_params_dir() : params, "solver.yaml");
-      gait::SolverOptions tight = gait::SolverOptions::from(solver_file);
-      tight.relative_tolerance = solver_file.get_positive("fixed_point_relative_tolerance", "1");
-      tight.absolute_tolerance = solver_file.get_positive("fixed_point_absolute_tolerance", "1");
-      full_options.model.solver_options = std::make_shared<const gait::SolverOptions>(tight);
-    }
-    const gait::StrideStateMap F(full_options);
-    const Eigen::VectorXd S = F.scales();
+    const gait::StrideStateMap F(gait::fixed_point_map_options(map_options));
     struct Candidate {
       std::string source;
-      Eigen::VectorXd s;
-      double cost = INFINITY;
-      std::vector<double> history;  // cost per iterate
-      std::string message;
+      gait::SettleResult settled;
+      double cost() const { return settled.costs.empty() ? INFINITY : settled.costs.back(); }
     };
     std::vector<Candidate> candidates;
-    const auto add_candidate = [&](const std::string& source, const gait::Eq18Vector& eta, int iterates) {
-      Candidate c{source, {}, INFINITY, {}, {}};
-      gait::StateMapResult r = F.from_eq18(eta);
-      for (int i = 0; r.ok() && !gait::interrupted(); ++i) {
-        const gait::StateMapResult next = F(r.s_next);
-        if (!next.ok()) {
-          c.message = std::string(gait::map_outcome_name(next.outcome)) + " at iterate " + std::to_string(i) + ": " + next.message;
-          break;
-        }
-        const double f = (next.s_next - r.s_next).cwiseProduct(S).norm();
-        std::fprintf(stderr, "%s: iterate %d of F, cost %.6g, stride %.4f s, %.3f m\n", source.c_str(), i, f,
-                     next.stride_time, next.hip_advance);
-        c.history.push_back(f);
-        c.s = r.s_next, c.cost = f;
-        if (i >= iterates) break;
-        r = next;
-      }
-      if (!r.ok()) c.message = std::string(gait::map_outcome_name(r.outcome)) + " reaching the section: " + r.message;
-      candidates.push_back(c);
-    };
-    if (pso.particles > 0) add_candidate("swarm best", gait::to_eta(swarm.best_x), 0);
-    if (!start_file.empty()) {
-      add_candidate("start " + start_file, start_eta, settle);
-      if (candidates.back().history.size() > 1)
-        write_history(out + "/settle", "Full-state stride map F iterated from " + start_file, "iterate",
-                      "|S (F(s) - s)|, 46 section coordinates", candidates.back().history);
+    if (pso.particles > 0)
+      candidates.push_back({"swarm best", gait::settle(F, F.from_eq18(gait::to_eta(swarm.best_x)), 0, "swarm best")});
+    if (!start_file.empty())
+      candidates.push_back({"start " + start_file, gait::settle(F, F.from_eq18(start_eta), settle, "start")});
+    if (!start_state_file.empty()) {
+      gait::StateMapResult given;
+      given.outcome = gait::MapOutcome::crossed;
+      given.s_next = F.coordinates(gait::read_state_file(start_state_file, gait::CoupledGaitModel(map_options.model)));
+      candidates.push_back({"state " + start_state_file, gait::settle(F, given, settle, "start state")});
     }
     if (gait::interrupted()) return static_cast<int>(gait::exit_interrupted);
+    if (candidates.back().source != "swarm best" && candidates.back().settled.costs.size() > 1)
+      write_history(out + "/settle", "Full-state stride map F iterated from the " + candidates.back().source, "iterate",
+                    "|S (F(s) - s)|, 46 section coordinates", candidates.back().settled.costs);
     const Candidate* best = nullptr;
     for (const auto& c : candidates)
-      if (c.s.size() && (!best || c.cost < best->cost)) best = &c;
+      if (c.settled.s.size() && (!best || c.cost() < best->cost())) best = &c;
     if (!best) {
       std::string why;
-      for (const auto& c : candidates) why += " " + c.source + ": " + c.message + ";";
+      for (const auto& c : candidates) why += " " + c.source + ": " + c.settled.message + ";";
       std::fprintf(stderr, "find_gait: no candidate reaches a second prosthetic heel strike:%s\n", why.c_str());
       return static_cast<int>(gait::exit_fall);
     }
-    std::fprintf(stderr, "find_gait: refining from the %s (cost %.4g)\n", best->source.c_str(), best->cost);
+    std::fprintf(stderr, "find_gait: refining from the %s (cost %.4g)\n", best->source.c_str(), best->cost());
 
-    // 3. Ceres refinement of F(s) = s.
-    std::mutex log_mutex;
-    gait::PointMap map = [&](const Eigen::VectorXd& x, Eigen::VectorXd& px) {
-      const gait::StateMapResult r = F(x);
-      if (!r.ok()) {
-        std::lock_guard<std::mutex> lock(log_mutex);
-        std::fprintf(stderr, "stride map failed (%s): %s\n", gait::map_outcome_name(r.outcome), r.message.c_str());
-        return false;
-      }
-      px = r.s_next;
-      return true;
-    };
-    gait::FixedPointOptions fp;
-    fp.scales = S.cwiseInverse();  // r = S (F - s): angles in rad, rates in units of 10 rad/s
-    fp.scheme = gait::DifferenceScheme::forward;
-    fp.steps = F.perturbations();  // Eq. (20): 1e-5 on positions (and CPG states), 1e-4 on rates
-    fp.threads = pso.threads;
-    fp.residual_tolerance = 1e-8;
-    fp.max_iterations = refine_iterations;
-    const gait::FixedPointResult fixed = gait::refine_fixed_point(map, best->s, fp);
-    std::fprintf(stderr, "refinement: %s, scaled residual %.3g after %d iterations, %ld map evaluations, %.1f s\n",
-                 fixed.message.c_str(), fixed.scaled_residual_norm, fixed.iterations, fixed.map_evaluations,
-                 fixed.wall_seconds);
-    if (fixed.status == gait::FixedPointStatus::interrupted) return static_cast<int>(gait::exit_interrupted);
-
-    // 4. Stability: Jacobian of F at the refined point and its eigenvalues (Eq. 20).
-    const Eigen::VectorXd star = fixed.x.size() ? fixed.x : best->s;
-    const auto tj = clock::now();
-    const gait::MapJacobian J = gait::map_jacobian(
-        map, star, F.perturbations(), central ? gait::DifferenceScheme::central : gait::DifferenceScheme::forward,
-        pso.threads);
-    const double jacobian_s = std::chrono::duration<double>(clock::now() - tj).count();
-    gait::EigenAnalysis eig;
-    if (J.ok) eig = gait::analyse_eigenvalues(J.J);
-    std::fprintf(stderr, "stability: %s, largest |eigenvalue| %.4g\n", J.ok ? "Jacobian ok" : J.message.c_str(),
-                 eig.largest_modulus);
-
+    // 3. Ceres refinement of F(s) = s; 4. stability: the Jacobian of F there and its eigenvalues.
+    gait::GaitStabilityOptions go;
+    go.threads = pso.threads;
+    go.refine_iterations = refine_iterations;
+    go.central = central;
+    const gait::GaitStability g = gait::refine_and_judge(F, best->settled.s, go);
+    if (g.fixed.status == gait::FixedPointStatus::interrupted) return static_cast<int>(gait::exit_interrupted);
+    const gait::FixedPointResult& fixed = g.fixed;
+    const gait::MapJacobian& J = g.jacobian;
+    const gait::EigenAnalysis& eig = g.eigen;
+    const Eigen::VectorXd& star = g.fixed_point;
     if (J.ok) {
-      // Eigenvalues in the complex plane against the unit circle (stable inside).
-      gait::Series circle{"unit circle", {}, {}, "lines"}, multipliers{"eigenvalues of dF/ds", {}, {}, "points"};
-      for (int i = 0; i <= 200; ++i) {
-        circle.x.push_back(std::cos(2 * M_PI * i / 200));
-        circle.y.push_back(std::sin(2 * M_PI * i / 200));
-      }
-      for (int i = 0; i < eig.eigenvalues.size(); ++i) {
-        multipliers.x.push_back(eig.eigenvalues[i].real());
-        multipliers.y.push_back(eig.eigenvalues[i].imag());
-      }
-      gait::Figure fig;
       char title[160];
       std::snprintf(title, sizeof title, "Eigenvalues of the stride map at the fixed point (largest modulus %.3f; paper 5.94)",
                     eig.largest_modulus);
-      fig.title = title;
-      fig.xlabel = "real part";
-      fig.ylabel = "imaginary part";
-      fig.series = {circle, multipliers};
-      fig.equal_aspect = true;
-      const double r = std::max(1.1, eig.largest_modulus * 1.1);
-      fig.xrange = std::make_pair(-r, r);
-      fig.yrange = std::make_pair(-r, r);
-      fig.width = 800;
-      fig.height = 800;
-      gait::write_png(fig, out + "/eigenvalues.png");
+      gait::write_eigenvalue_figure(eig, title, out + "/eigenvalues.png");
     }
 
     // 5. The long run: the continuous model (no resets) walking from the fixed point.
@@ -303,8 +239,9 @@ int main(int argc, char** argv) {
     j["swarm"]["history"] = hist;
     j["candidates"] = nlohmann::json::array();
     for (const auto& c : candidates)
-      j["candidates"].push_back({{"source", c.source}, {"cost", std::isfinite(c.cost) ? nlohmann::json(c.cost) : nlohmann::json()},
-                                 {"cost_per_iterate", c.history}, {"message", c.message}});
+      j["candidates"].push_back({{"source", c.source}, {"cost", std::isfinite(c.cost()) ? nlohmann::json(c.cost()) : nlohmann::json()},
+                                 {"cost_per_iterate", c.settled.costs}, {"stride_times_s", c.settled.stride_times},
+                                 {"message", c.settled.message}});
     j["refinement"] = {{"map", "full-state stride map F (46 section coordinates, CPG carried)"},
                        {"from", best->source}, {"status", fixed.message},
                        {"converged", fixed.status == gait::FixedPointStatus::converged},
@@ -317,7 +254,7 @@ int main(int argc, char** argv) {
     j["stability"] = {{"jacobian_ok", J.ok}, {"message", J.message}, {"eigenvalues_re_im", eigenvalues},
                       {"largest_modulus", eig.largest_modulus}, {"stable", eig.stable},
                       {"scheme", central ? "central" : "forward"}, {"map_evaluations", J.evaluations},
-                      {"wall_seconds", jacobian_s}};
+                      {"wall_seconds", g.jacobian_seconds}};
     j["long_run"] = {{"model", "continuous, no resets"}, {"strides", strides}, {"cap", max_strides},
                      {"ended", long_run_end}, {"mean_speed_m_s", walk.gait.mean_speed},
                      {"mean_stride_time_s", walk.gait.mean_stride_time}, {"wall_seconds", walk.wall_seconds}};

@@ -173,6 +173,34 @@ TEST(BadInput, MissingParamsFolder) {
   EXPECT_EQ(files_in(dir / "out"), 0u);
 }
 
+TEST(BadInput, StateFileOfAnotherModel) {
+  TempDir dir;
+  write_lines(dir / "state.json", {R"({"names": ["x", "y"], "y": [0, 0.9]})"});
+  const AppRun walk = run_app_cmd("walk", "--state-file state.json --strides 1 --out out", dir);
+  EXPECT_EQ(walk.status, exit_bad_input) << walk.err;
+  EXPECT_NE(walk.err.find("state.json"), std::string::npos) << walk.err;
+  EXPECT_NE(walk.err.find("2 values"), std::string::npos) << walk.err;
+  EXPECT_EQ(files_in(dir / "out"), 0u);
+  const AppRun cont = run_app_cmd("gait_continuation", "--start-state state.json --k 20400 --out out", dir);
+  EXPECT_EQ(cont.status, exit_bad_input) << cont.err;
+  EXPECT_NE(cont.err.find("state.json"), std::string::npos) << cont.err;
+  EXPECT_EQ(files_in(dir / "out"), 0u);
+}
+
+TEST(BadInput, GaitSearchOptions) {
+  TempDir dir;
+  const AppRun list = run_app_cmd("gait_continuation", "--start-state s.json --k 20400,abc --out out", dir);
+  EXPECT_EQ(list.status, exit_bad_input) << list.err;
+  EXPECT_NE(list.err.find("'abc'"), std::string::npos) << list.err;
+  const AppRun nothing = run_app_cmd("find_gait", "--particles 0 --out out", dir);
+  EXPECT_EQ(nothing.status, exit_bad_input) << nothing.err;
+  EXPECT_NE(nothing.err.find("--particles"), std::string::npos) << nothing.err;
+  const AppRun phase = run_app_cmd("find_gait", "--particles 2 --iterations 1 --cpg-phase 1.5 --out out", dir);
+  EXPECT_EQ(phase.status, exit_bad_input) << phase.err;
+  EXPECT_NE(phase.err.find("--cpg-phase"), std::string::npos) << phase.err;
+  EXPECT_EQ(files_in(dir / "out"), 0u);
+}
+
 // ---- solver failures as outcomes (runtime API) ----
 
 namespace {

@@ -1,0 +1,170 @@
+// gait_continuation: the periodic gait of the coupled model followed through a range of the
+// prosthesis' hydraulic stiffness k (the knee parameter a prosthetist sets; paper section 3.2
+// studies it for the driven prosthesis, this asks the same of the walker): at each k, from the
+// previous k's fixed point, a few iterates of the full-state stride map F, the Ceres refinement
+// of F(s) = s and the eigenvalues of its Jacobian (runtime/gait_stability.hpp), and a short
+// continuous walk from the fixed point.
+//
+//   gait_continuation --start-state docs/results/gait_search/fixed_point_state.json \
+//       --k 20400,18000,16000,14000,12000,10000,8000 --out docs/results/gait_k
+//
+// Writes <out>/continuation.csv (one row per k, written as it is done: Ctrl-C and rerun resumes
+// after the last finished k, whose fixed point is in the file) and continuation.png (largest
+// eigenvalue modulus, stride time and speed against k). c stays at params/prosthesis.yaml unless
+// --c-over-k is given (the paper's prosthesis: c/k = 0.05 s).
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <sstream>
+
+#include "apps/app_common.hpp"
+#include "apps/eta_file.hpp"
+#include "runtime/gait_stability.hpp"
+#include "runtime/interrupt.hpp"
+#include "runtime/resumable_results.hpp"
+
+using namespace gait;
+
+namespace {
+
+std::vector<double> parse_list(const std::string& text, const std::string& what) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    std::size_t used = 0;
+    double x = NAN;
+    try {
+      x = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || item.find_first_not_of(" \t", used) != std::string::npos || !std::isfinite(x))
+      throw ParameterError(what + ": '" + item + "' is not a number");
+    v.push_back(x);
+  }
+  if (v.empty()) throw ParameterError(what + ": empty list");
+  return v;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Follow the periodic gait of the coupled model through a range of the hydraulic stiffness k"};
+  std::string k_text = "20400,18000,16000,14000,12000,10000,8000", start_state, out = "out/gait_k", params;
+  double c_over_k = -1;
+  int settle_iterates = 3, walk_strides = 20;
+  unsigned threads = 0;
+  app.add_option("--k", k_text, "hydraulic stiffness values [N/m], comma-separated, in continuation order");
+  app.add_option("--c-over-k", c_over_k, "damping c = (this) k [s] (default: c of params/prosthesis.yaml)");
+  app.add_option("--start-state", start_state, "fixed point of the first k's neighbour (find_gait's fixed_point_state.json)")
+      ->required();
+  app.add_option("--settle", settle_iterates, "iterates of F before each refinement");
+  app.add_option("--strides", walk_strides, "strides of the continuous walk from each fixed point");
+  app.add_option("--threads", threads, "threads (0: all cores)");
+  app.add_option("--params", params, "parameter folder");
+  app.add_option("--out", out, "output folder");
+  CLI11_PARSE(app, argc, argv);
+  return run_app([&]() -> int {
+    const std::vector<double> ks = parse_list(k_text, "--k");
+    for (double k : ks) check_range("--k [N/m]", k, 1.0, 1e7);
+    if (c_over_k != -1) check_range("--c-over-k [s]", c_over_k, 0.0, 10.0);
+    if (settle_iterates < 0 || walk_strides < 1) throw ParameterError("--settle must be >= 0 and --strides >= 1");
+    PoincareOptions base;
+    base.model.params_dir = params;
+    const CoupledGaitModel reference(base.model);
+    const StrideStateMap F0(base);
+    Eigen::VectorXd s = F0.coordinates(read_state_file(start_state, reference));
+    ensure_directory(out);
+    InterruptGuard guard;
+    const double default_damping =
+        load_params(params.empty() ? default_params_dir() : params, "prosthesis.yaml").get_nonnegative("hydraulic_damping", "N s/m");
+    std::vector<std::string> columns = {"k",        "c",           "converged",       "scaled_residual", "largest_modulus",
+                                        "stable",   "stride_time", "stride_length",   "strides_walked",  "walk_speed"};
+    for (const auto& n : F0.names()) columns.push_back("s_" + n);
+    std::string fingerprint = "gait_continuation v1; k " + k_text + "; c/k " + format_field(c_over_k) + "; settle " +
+                              std::to_string(settle_iterates) + "; strides " + std::to_string(walk_strides) +
+                              "; start " + start_state + "; params " + (params.empty() ? default_params_dir() : params);
+    ResumableResults results(out + "/continuation.csv", fingerprint, columns);
+
+    for (std::size_t i = 0; i < ks.size(); ++i) {
+      const long index = static_cast<long>(i);
+      if (results.done(index)) {  // resume: this k's fixed point is the next start
+        const std::vector<std::string> f = results.fields(index);
+        for (int j = 0; j < s.size(); ++j) s[j] = std::stod(f[10 + j]);
+        std::fprintf(stderr, "gait_continuation: k = %g N/m done before, reusing its fixed point\n", ks[i]);
+        continue;
+      }
+      if (interrupted()) break;
+      PoincareOptions o = base;
+      o.model.hydraulic_stiffness = ks[i];
+      if (c_over_k != -1) o.model.hydraulic_damping = c_over_k * ks[i];
+      const StrideStateMap F(fixed_point_map_options(o));
+      std::fprintf(stderr, "gait_continuation: k = %g N/m (%zu of %zu)\n", ks[i], i + 1, ks.size());
+      StateMapResult start;
+      start.outcome = MapOutcome::crossed;
+      start.s_next = s;
+      const SettleResult settled = settle(F, start, settle_iterates, "settle");
+      if (interrupted()) break;
+      std::vector<double> row = {ks[i], c_over_k != -1 ? c_over_k * ks[i] : default_damping};
+      if (settled.s.size() == 0) {
+        std::fprintf(stderr, "gait_continuation: at k = %g the gait is lost (%s); stopping\n", ks[i], settled.message.c_str());
+        row.insert(row.end(), {0, NAN, NAN, 0, NAN, NAN, 0, NAN});
+        for (int j = 0; j < s.size(); ++j) row.push_back(NAN);
+        results.record(index, row);
+        break;
+      }
+      GaitStabilityOptions go;
+      go.threads = threads;
+      const GaitStability g = refine_and_judge(F, settled.s, go);
+      if (g.fixed.status == FixedPointStatus::interrupted) break;
+      std::vector<double> y;
+      std::string why;
+      WalkResult walk;
+      const CoupledGaitModel model(o.model);
+      if (F.state(g.fixed_point, y, &why)) walk = simulate_walk(model, y, walk_strides, model.walk_settings());
+      row.insert(row.end(), {g.converged() ? 1.0 : 0.0, g.fixed.scaled_residual_norm,
+                             g.jacobian.ok ? g.eigen.largest_modulus : NAN, g.jacobian.ok && g.eigen.stable ? 1.0 : 0.0,
+                             settled.stride_times.back(), settled.stride_lengths.back(),
+                             static_cast<double>(walk.gait.strides.size()), walk.gait.mean_speed});
+      for (int j = 0; j < g.fixed_point.size(); ++j) row.push_back(g.fixed_point[j]);
+      results.record(index, row);
+      std::fprintf(stderr, "gait_continuation: k = %g N/m: %s, largest |eigenvalue| %.4f, stride %.4f s, %zu of %d strides walked\n",
+                   ks[i], g.converged() ? "converged" : "not converged", g.eigen.largest_modulus, settled.stride_times.back(),
+                   walk.gait.strides.size(), walk_strides);
+      if (g.converged()) s = g.fixed_point;
+    }
+    results.flush();
+    if (interrupted()) {
+      std::fprintf(stderr, "gait_continuation: interrupted; rerun the same command to resume from %s/continuation.csv\n",
+                   out.c_str());
+      return static_cast<int>(exit_interrupted);
+    }
+
+    // Figures from the file (every finished k, this run's and earlier ones).
+    Series modulus{"largest |eigenvalue| of dF/ds", {}, {}, "linespoints"}, unit{"stability limit", {}, {}, "lines"};
+    Series stride{"stride time [s]", {}, {}, "linespoints"}, speed{"walking speed [m/s]", {}, {}, "linespoints"};
+    for (std::size_t i = 0; i < ks.size(); ++i) {
+      if (!results.done(static_cast<long>(i))) continue;
+      const std::vector<std::string> f = results.fields(static_cast<long>(i));
+      modulus.x.push_back(ks[i]), modulus.y.push_back(std::stod(f[4]));
+      unit.x.push_back(ks[i]), unit.y.push_back(1.0);
+      stride.x.push_back(ks[i]), stride.y.push_back(std::stod(f[6]));
+      speed.x.push_back(ks[i]), speed.y.push_back(std::stod(f[9]));
+    }
+    Figure a, b;
+    a.title = "Periodic gait of the coupled model against the hydraulic knee stiffness k";
+    a.xlabel = "k [N/m]";
+    a.ylabel = "largest eigenvalue modulus";
+    a.series = {modulus, unit};
+    a.height = 400;
+    b.xlabel = "k [N/m]";
+    b.ylabel = "s, m/s";
+    b.series = {stride, speed};
+    b.height = 400;
+    write_png({a, b}, out + "/continuation.png");
+    std::printf("gait_continuation: %zu values of k; table %s/continuation.csv, figure %s/continuation.png\n", ks.size(),
+                out.c_str(), out.c_str());
+    return 0;
+  });
+}

@@ -1,0 +1,120 @@
+#include "runtime/gait_stability.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <mutex>
+
+#include "runtime/interrupt.hpp"
+#include "runtime/parameters.hpp"
+#include "runtime/plot.hpp"
+
+namespace gait {
+
+PoincareOptions fixed_point_map_options(PoincareOptions options) {
+  const std::string dir = options.model.params_dir.empty() ? default_params_dir() : options.model.params_dir;
+  const ParameterSet solver_file = load_params(dir, "solver.yaml");
+  SolverOptions tight = options.model.solver_options ? *options.model.solver_options : SolverOptions::from(solver_file);
+  tight.relative_tolerance = solver_file.get_positive("fixed_point_relative_tolerance", "1");
+  tight.absolute_tolerance = solver_file.get_positive("fixed_point_absolute_tolerance", "1");
+  options.model.solver_options = std::make_shared<const SolverOptions>(tight);
+  return options;
+}
+
+SettleResult settle(const StrideStateMap& F, const StateMapResult& start, int iterates, const std::string& label) {
+  SettleResult out;
+  if (!start.ok()) {
+    out.message = std::string(map_outcome_name(start.outcome)) + " reaching the section: " + start.message;
+    return out;
+  }
+  const Eigen::VectorXd S = F.scales();
+  Eigen::VectorXd s = start.s_next;
+  for (int i = 0; i <= iterates; ++i) {
+    if (interrupted()) {
+      out.message = "interrupted";
+      break;
+    }
+    const StateMapResult next = F(s);
+    if (!next.ok()) {
+      out.message = std::string(map_outcome_name(next.outcome)) + " at iterate " + std::to_string(i) + ": " + next.message;
+      break;
+    }
+    const double f = (next.s_next - s).cwiseProduct(S).norm();
+    if (!label.empty())
+      std::fprintf(stderr, "%s: iterate %d of F, cost %.6g, stride %.4f s, %.3f m\n", label.c_str(), i, f,
+                   next.stride_time, next.hip_advance);
+    out.costs.push_back(f);
+    out.stride_times.push_back(next.stride_time);
+    out.stride_lengths.push_back(next.hip_advance);
+    out.s = s;
+    if (i < iterates) s = next.s_next;
+  }
+  return out;
+}
+
+GaitStability refine_and_judge(const StrideStateMap& F, const Eigen::VectorXd& start, const GaitStabilityOptions& o) {
+  GaitStability g;
+  std::mutex log_mutex;
+  const PointMap map = [&](const Eigen::VectorXd& x, Eigen::VectorXd& px) {
+    const StateMapResult r = F(x);
+    if (!r.ok()) {
+      if (o.progress) {
+        std::lock_guard<std::mutex> lock(log_mutex);
+        std::fprintf(stderr, "stride map failed (%s): %s\n", map_outcome_name(r.outcome), r.message.c_str());
+      }
+      return false;
+    }
+    px = r.s_next;
+    return true;
+  };
+  FixedPointOptions fp;
+  fp.scales = F.scales().cwiseInverse();  // r = S (F - s): angles in rad, rates in units of 10 rad/s
+  fp.scheme = DifferenceScheme::forward;
+  fp.steps = F.perturbations();           // Eq. (20)
+  fp.threads = o.threads;
+  fp.residual_tolerance = o.residual_tolerance;
+  fp.max_iterations = o.refine_iterations;
+  g.fixed = refine_fixed_point(map, start, fp);
+  if (o.progress)
+    std::fprintf(stderr, "refinement: %s, scaled residual %.3g after %d iterations, %ld map evaluations, %.1f s\n",
+                 g.fixed.message.c_str(), g.fixed.scaled_residual_norm, g.fixed.iterations, g.fixed.map_evaluations,
+                 g.fixed.wall_seconds);
+  g.fixed_point = g.fixed.x.size() ? g.fixed.x : start;
+  if (g.fixed.status == FixedPointStatus::interrupted) return g;
+  const auto t0 = std::chrono::steady_clock::now();
+  g.jacobian = map_jacobian(map, g.fixed_point, F.perturbations(),
+                            o.central ? DifferenceScheme::central : DifferenceScheme::forward, o.threads);
+  g.jacobian_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (g.jacobian.ok) g.eigen = analyse_eigenvalues(g.jacobian.J);
+  if (o.progress)
+    std::fprintf(stderr, "stability: %s, largest |eigenvalue| %.4g\n", g.jacobian.ok ? "Jacobian ok" : g.jacobian.message.c_str(),
+                 g.eigen.largest_modulus);
+  return g;
+}
+
+void write_eigenvalue_figure(const EigenAnalysis& eigen, const std::string& title, const std::string& png_path) {
+  Series circle{"unit circle", {}, {}, "lines"}, multipliers{"eigenvalues of dF/ds", {}, {}, "points"};
+  for (int i = 0; i <= 200; ++i) {
+    circle.x.push_back(std::cos(2 * M_PI * i / 200));
+    circle.y.push_back(std::sin(2 * M_PI * i / 200));
+  }
+  for (int i = 0; i < eigen.eigenvalues.size(); ++i) {
+    multipliers.x.push_back(eigen.eigenvalues[i].real());
+    multipliers.y.push_back(eigen.eigenvalues[i].imag());
+  }
+  Figure fig;
+  fig.title = title;
+  fig.xlabel = "real part";
+  fig.ylabel = "imaginary part";
+  fig.series = {circle, multipliers};
+  fig.equal_aspect = true;
+  const double r = std::max(1.1, eigen.largest_modulus * 1.1);
+  fig.xrange = std::make_pair(-r, r);
+  fig.yrange = std::make_pair(-r, r);
+  fig.width = fig.height = 800;
+  write_png(fig, png_path);
+}
+
+}  // namespace gait

@@ -1,0 +1,56 @@
+// A periodic gait of the coupled model and its stability (paper section 3.3, Eqs. 16-20), on the
+// full-state stride map F (runtime/poincare_map.hpp, StrideStateMap):
+//
+//   settle:   s_{j+1} = F(s_j) from a point of G (an attracting orbit pulls the iterates in);
+//   refine:   F(s) = s by Ceres (fixed_point.hpp), residual S (F(s) - s), forward differences
+//             with the paper's perturbations (1e-5 on positions and CPG states, 1e-4 on rates);
+//   judge:    the Jacobian of F at the fixed point by finite differences and its eigenvalues
+//             (the orbit's Floquet multipliers): stable iff all moduli < 1.
+//
+// Shared by apps/find_gait (one gait) and apps/gait_continuation (a gait followed in a parameter).
+#pragma once
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "runtime/fixed_point.hpp"
+#include "runtime/poincare_map.hpp"
+
+namespace gait {
+
+// The map options with the fixed-point integrator tolerances of <params_dir>/solver.yaml
+// (fixed_point_relative_tolerance, fixed_point_absolute_tolerance): at the default tolerances
+// the map's own noise stops the refinement above 1e-8 and blurs the Jacobian.
+PoincareOptions fixed_point_map_options(PoincareOptions options);
+
+struct SettleResult {
+  Eigen::VectorXd s;             // the last point of G reached (empty if none)
+  std::vector<double> costs;     // |S (F(s_j) - s_j)| per iterate
+  std::vector<double> stride_times, stride_lengths;  // s, m, per iterate
+  std::string message;           // why it stopped early (empty: all iterates done)
+};
+// From `start` (a point of G or the failure to reach one), `iterates` + 1 evaluations of F.
+// `label` prefixes the progress lines on stderr (empty: quiet).
+SettleResult settle(const StrideStateMap& F, const StateMapResult& start, int iterates, const std::string& label = "");
+
+struct GaitStabilityOptions {
+  unsigned threads = 0;           // map evaluations in parallel (0: all cores)
+  int refine_iterations = 30;     // Levenberg-Marquardt iterations
+  double residual_tolerance = 1e-8;  // on |S (F(s) - s)|
+  bool central = false;           // central differences for the stability Jacobian
+  bool progress = true;           // lines on stderr (and failed map evaluations)
+};
+struct GaitStability {
+  FixedPointResult fixed;         // the refinement
+  Eigen::VectorXd fixed_point;    // fixed.x, or the start if the map failed there
+  MapJacobian jacobian;           // of F at fixed_point
+  EigenAnalysis eigen;            // of jacobian.J (empty if the Jacobian failed)
+  double jacobian_seconds = 0;
+  bool converged() const { return fixed.status == FixedPointStatus::converged; }
+};
+GaitStability refine_and_judge(const StrideStateMap& F, const Eigen::VectorXd& start, const GaitStabilityOptions& options);
+
+// eigenvalues.png: the multipliers in the complex plane against the unit circle.
+void write_eigenvalue_figure(const EigenAnalysis& eigen, const std::string& title, const std::string& png_path);
+
+}  // namespace gait
