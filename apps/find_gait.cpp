@@ -251,7 +251,9 @@ int main(int argc, char** argv) {
                        {"fixed_point", std::vector<double>(star.data(), star.data() + star.size())}};
     std::vector<std::vector<double>> eigenvalues;
     for (int i = 0; i < eig.eigenvalues.size(); ++i) eigenvalues.push_back({eig.eigenvalues[i].real(), eig.eigenvalues[i].imag()});
-    j["stability"] = {{"jacobian_ok", J.ok}, {"message", J.message}, {"eigenvalues_re_im", eigenvalues},
+    std::vector<std::string> backward;
+    for (int c : J.backward_components) backward.push_back(F.names()[c]);
+    j["stability"] = {{"jacobian_ok", J.ok}, {"message", J.message}, {"backward_difference_columns", backward}, {"eigenvalues_re_im", eigenvalues},
                       {"largest_modulus", eig.largest_modulus}, {"stable", eig.stable},
                       {"scheme", central ? "central" : "forward"}, {"map_evaluations", J.evaluations},
                       {"wall_seconds", g.jacobian_seconds}};

@@ -304,7 +304,7 @@ int main(int argc, char** argv) {
       const Eq18Vector e = eq18_of_state(model, w.run.y_end);
       return std::vector<double>(e.begin(), e.end());
     }();
-    j["cpg_initial_phase"] = settings.cpg_phase;
+    j["cpg_initial_phase"] = state_file.empty() ? nlohmann::json(settings.cpg_phase) : nlohmann::json();  // a full state carries its CPG
     j["cpg_file"] = cpg_file;
     j["cpg_period_s"] = cpg_period;
     j["completion_residual_m"] = completion_residual;

@@ -28,7 +28,9 @@ add_custom_command(
   COMMENT "Deriving the dynamics and emitting kernels into ${GAIT_GENERATED_DIR}")
 add_library(gait_generated STATIC ${generated_sources})
 target_include_directories(gait_generated PUBLIC ${GAIT_GENERATED_DIR})
-target_compile_options(gait_generated PRIVATE -O3)
+# Compiler flags of the generated kernels (README "Performance": the measured effect of -march).
+set(GAIT_KERNEL_FLAGS "-O3" CACHE STRING "compile options of the generated kernels, e.g. -O3;-march=native")
+target_compile_options(gait_generated PRIVATE ${GAIT_KERNEL_FLAGS})
 
 # Refresh the checked-in copies in the source tree.
 add_custom_target(regen
@@ -61,4 +63,4 @@ add_custom_command(
 add_library(gait_generated_folded STATIC ${folded_sources})
 target_include_directories(gait_generated_folded PUBLIC ${GAIT_GENERATED_FOLDED_DIR})
 target_link_libraries(gait_generated_folded PUBLIC gait_generated)
-target_compile_options(gait_generated_folded PRIVATE -O3)
+target_compile_options(gait_generated_folded PRIVATE ${GAIT_KERNEL_FLAGS})

@@ -60,14 +60,15 @@ struct CountedMap {
   }
 };
 
-// `previous` (refinement only): a forward-difference evaluation x + h_j e_j that fails is retried
-// at x - h_j e_j (a backward difference for that column), and if that fails too, column j is
-// taken from *previous when it has the right size (the last good Jacobian, a Broyden-like reuse).
-// The refinement's Jacobian is only a search direction, and one perturbed stride that fails
-// (CVODE at a nearby kink of the contact or stop forces) must not end the search; the stability
-// Jacobian (map_jacobian) stays strict.
+// `mirror`: a forward-difference evaluation x + h_j e_j that fails is retried at x - h_j e_j (a
+// backward difference for that column, same order; listed in backward_components). `previous`
+// (refinement only): if that fails too, column j is taken from *previous when it has the right
+// size (the last good Jacobian, a Broyden-like reuse; listed in reused_components). The
+// refinement's Jacobian is only a search direction, and one perturbed stride that fails (CVODE
+// giving up near a contact or stop transition) must not end the search.
 MapJacobian jacobian_impl(const PointMap& P, const Eigen::VectorXd& x, const Eigen::VectorXd& steps,
-                          DifferenceScheme scheme, unsigned threads, const Eigen::MatrixXd* previous = nullptr) {
+                          DifferenceScheme scheme, unsigned threads, bool mirror = false,
+                          const Eigen::MatrixXd* previous = nullptr) {
   const Eigen::Index n = x.size();
   const bool central = scheme == DifferenceScheme::central;
   // Evaluation k: 0 = x; 1..n = x + h_j e_j; n+1..2n = x - h_j e_j (central only).
@@ -85,7 +86,7 @@ MapJacobian jacobian_impl(const PointMap& P, const Eigen::VectorXd& x, const Eig
   });
   std::vector<double> h(steps.data(), steps.data() + n);
   std::vector<char> reused(static_cast<std::size_t>(n), 0);
-  if (previous && !central && ok[0]) {
+  if (mirror && !central && ok[0]) {
     std::vector<std::size_t> retry;
     for (std::size_t k = 1; k < count; ++k)
       if (!ok[k]) retry.push_back(k);
@@ -97,7 +98,7 @@ MapJacobian jacobian_impl(const PointMap& P, const Eigen::VectorXd& x, const Eig
     });
     for (std::size_t k : retry) {
       if (ok[k]) h[k - 1] = -steps[k - 1];
-      else if (previous->rows() == n && previous->cols() == n) ok[k] = reused[k - 1] = 1;
+      else if (previous && previous->rows() == n && previous->cols() == n) ok[k] = reused[k - 1] = 1;
     }
   }
 
@@ -114,6 +115,10 @@ MapJacobian jacobian_impl(const PointMap& P, const Eigen::VectorXd& x, const Eig
     return r;
   }
   r.J.resize(n, n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (reused[j]) r.reused_components.push_back(static_cast<int>(j));
+    else if (h[j] < 0) r.backward_components.push_back(static_cast<int>(j));
+  }
   for (Eigen::Index j = 0; j < n; ++j)
     r.J.col(j) = reused[j] ? Eigen::VectorXd(previous->col(j))
                  : central ? Eigen::VectorXd((out[1 + j] - out[1 + n + j]) / (2 * steps[j]))
@@ -145,7 +150,7 @@ class FixedPointCost : public ceres::CostFunction {
         PointMap counted = [this](const Eigen::VectorXd& y, Eigen::VectorXd& py) {
           return map_(y, py);
         };
-        MapJacobian mj = jacobian_impl(counted, x, steps_, scheme_, threads_, &last_jacobian_);
+        MapJacobian mj = jacobian_impl(counted, x, steps_, scheme_, threads_, /*mirror=*/true, &last_jacobian_);
         if (!mj.ok) return false;  // Ceres rejects the point; never NaN into the solver
         last_jacobian_ = mj.J;
         px = mj.px;
@@ -202,9 +207,9 @@ class AbortCallback : public ceres::IterationCallback {
 }  // namespace
 
 MapJacobian map_jacobian(const PointMap& P, const Eigen::VectorXd& x, const Eigen::VectorXd& steps,
-                         DifferenceScheme scheme, unsigned threads) {
+                         DifferenceScheme scheme, unsigned threads, bool backward_on_failure) {
   check_steps(x, steps, "map_jacobian");
-  return jacobian_impl(P, x, steps, scheme, threads);
+  return jacobian_impl(P, x, steps, scheme, threads, backward_on_failure);
 }
 
 EigenAnalysis analyse_eigenvalues(const Eigen::MatrixXd& J) {

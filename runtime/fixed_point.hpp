@@ -14,6 +14,7 @@
 #include <Eigen/Dense>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace gait {
 
@@ -32,15 +33,20 @@ struct MapJacobian {
   Eigen::VectorXd px;         // P(x); empty if P failed at x
   int failed_component = -1;  // when !ok: the j whose perturbed evaluation failed, -1 for x itself
   long evaluations = 0;       // calls of P
+  std::vector<int> backward_components;  // columns by backward differences (forward one failed)
+  std::vector<int> reused_components;    // refinement only: columns kept from the previous Jacobian
   std::string message;        // why it failed
 };
 
 // Finite-difference Jacobian of P at x with steps[j] > 0 (absolute, same unit as x[j]) for
 // component j. The perturbed evaluations run on `threads` threads (0 = all cores); a failed one
-// makes the whole Jacobian fail (no silent one-sided fallback). Throws std::invalid_argument if
-// the sizes differ or a step is not positive and finite.
+// makes the whole Jacobian fail, unless `backward_on_failure` (forward scheme only): then a
+// failed x + h_j e_j is retried at x - h_j e_j, the column is a backward difference (same order)
+// and j is listed in backward_components, never silently. Throws std::invalid_argument if the
+// sizes differ or a step is not positive and finite.
 MapJacobian map_jacobian(const PointMap& P, const Eigen::VectorXd& x, const Eigen::VectorXd& steps,
-                         DifferenceScheme scheme = DifferenceScheme::central, unsigned threads = 1);
+                         DifferenceScheme scheme = DifferenceScheme::central, unsigned threads = 1,
+                         bool backward_on_failure = false);
 
 struct EigenAnalysis {
   Eigen::VectorXcd eigenvalues;  // sorted by decreasing modulus (ties: real, then imaginary part)

@@ -84,12 +84,17 @@ GaitStability refine_and_judge(const StrideStateMap& F, const Eigen::VectorXd& s
   g.fixed_point = g.fixed.x.size() ? g.fixed.x : start;
   if (g.fixed.status == FixedPointStatus::interrupted) return g;
   const auto t0 = std::chrono::steady_clock::now();
+  // A perturbed stride that CVODE gives up on (seen a few times: "too much work" while the healthy
+  // heel alone carries the body late in the prosthetic swing) costs a backward difference for
+  // that column instead of the whole analysis; the columns are reported (backward_components).
   g.jacobian = map_jacobian(map, g.fixed_point, F.perturbations(),
-                            o.central ? DifferenceScheme::central : DifferenceScheme::forward, o.threads);
+                            o.central ? DifferenceScheme::central : DifferenceScheme::forward, o.threads,
+                            /*backward_on_failure=*/true);
   g.jacobian_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (g.jacobian.ok) g.eigen = analyse_eigenvalues(g.jacobian.J);
   if (o.progress)
-    std::fprintf(stderr, "stability: %s, largest |eigenvalue| %.4g\n", g.jacobian.ok ? "Jacobian ok" : g.jacobian.message.c_str(),
+    std::fprintf(stderr, "stability: %s (%zu backward columns), largest |eigenvalue| %.4g\n",
+                 g.jacobian.ok ? "Jacobian ok" : g.jacobian.message.c_str(), g.jacobian.backward_components.size(),
                  g.eigen.largest_modulus);
   return g;
 }

@@ -215,6 +215,13 @@ TEST(FixedPoint, JacobianNextToTheFailureRegionFails) {
   EXPECT_EQ(mj.J.size(), 0);
   EXPECT_EQ(mj.px.size(), 2);  // P(x) itself was fine
   EXPECT_NE(mj.message.find("x + h e_0"), std::string::npos) << mj.message;
+  // With backward_on_failure the failed column is a backward difference, and says so.
+  gait::MapJacobian back = gait::map_jacobian(fr.map(), Eigen::Vector2d(4 - 1e-6, 0), steps,
+                                              gait::DifferenceScheme::forward, 1, /*backward_on_failure=*/true);
+  ASSERT_TRUE(back.ok) << back.message;
+  EXPECT_EQ(back.backward_components, std::vector<int>{0});
+  EXPECT_NEAR(back.J(0, 0), 1 - 1 / (1 + 9.0), 1e-5);  // u = x0 - 1 = 3
+  EXPECT_NEAR(back.J(1, 1), 1 - 0.5 / (1 + 4.0), 1e-4);  // v = x1 + 2 = 2
   // Outside: fails at x itself.
   gait::MapJacobian out = gait::map_jacobian(fr.map(), Eigen::Vector2d(9, 0), steps);
   EXPECT_FALSE(out.ok);
