@@ -2,7 +2,8 @@
 // (paper section 3.2: k = 20400 N/m, c/k = 0.05). Writes <out>/fit.json (k, c, c/k, standard
 // errors, RMS, simulations, wall time, the model matching), fit.csv and fit.png (fitted curve
 // over the measured one). Every simulation goes to <out>/fit_journal.csv: a fit stopped with
-// Ctrl-C (exit status 130) resumes from it when the same command is run again.
+// Ctrl-C (exit status 130) resumes from it when the same command is run again (a journal of
+// another configuration is replaced, with a message).
 //
 //   fit_knee --k-start 10200 --c-start 510 --out out/fit
 #include <CLI/CLI.hpp>
@@ -11,6 +12,7 @@
 #include "apps/app_common.hpp"
 #include "runtime/interrupt.hpp"
 #include "runtime/knee_fit.hpp"
+#include "runtime/resumable_results.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Fit the hydraulic k and c to the measured knee angle (Ceres)"};
@@ -25,7 +27,7 @@ int main(int argc, char** argv) {
   app.add_option("--threads", fit.threads, "threads for the finite-difference runs (0: all cores)");
   app.add_option("--out", out, "output folder");
   bool fresh = false;
-  app.add_flag("--fresh", fresh, "start afresh: replace <out>/fit_journal.csv even if it belongs to another configuration");
+  app.add_flag("--fresh", fresh, "start afresh: ignore and replace <out>/fit_journal.csv (a journal of another configuration is replaced anyway)");
   CLI11_PARSE(app, argc, argv);
   return gait::run_app([&] {
     gait::ensure_directory(out);
@@ -34,7 +36,16 @@ int main(int argc, char** argv) {
     fit.journal_overwrite = fresh;
     const gait::ProsthesisExperiment experiment(options);
     std::fprintf(stderr, "fit_knee: %s\n", experiment.describe().c_str());
-    const gait::KneeFitResult r = gait::fit_knee(experiment, fit);
+    gait::KneeFitResult r;
+    try {
+      r = gait::fit_knee(experiment, fit);
+    } catch (const gait::ResultsFileError& e) {
+      // A journal of another configuration (changed data, parameters or options): a fit is
+      // seconds, not hours, so start afresh rather than refuse, and say so.
+      std::fprintf(stderr, "fit_knee: %s\nfit_knee: starting afresh, replacing %s\n", e.what(), fit.journal_path.c_str());
+      fit.journal_overwrite = true;
+      r = gait::fit_knee(experiment, fit);
+    }
     if (r.interrupted) {
       std::fprintf(stderr, "fit_knee: interrupted after %d simulations (%d reused); rerun the same command to resume from %s\n",
                    r.simulations, r.reused_simulations, fit.journal_path.c_str());

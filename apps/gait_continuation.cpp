@@ -14,6 +14,7 @@
 // --c-over-k is given (the paper's prosthesis: c/k = 0.05 s).
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -45,6 +46,16 @@ std::vector<double> parse_list(const std::string& text, const std::string& what)
   }
   if (v.empty()) throw ParameterError(what + ": empty list");
   return v;
+}
+
+// max - min of the last six stride durations of a walk [s]: 0 on a period-1 gait, the size of
+// the alternation on a period-2 one (NaN with fewer than six strides).
+double stride_spread(const WalkResult& walk) {
+  const auto& st = walk.gait.strides;
+  if (st.size() < 6) return NAN;
+  double lo = INFINITY, hi = -INFINITY;
+  for (std::size_t i = st.size() - 6; i < st.size(); ++i) lo = std::min(lo, st[i].duration), hi = std::max(hi, st[i].duration);
+  return hi - lo;
 }
 
 }  // namespace
@@ -79,10 +90,15 @@ int main(int argc, char** argv) {
     InterruptGuard guard;
     const double default_damping =
         load_params(params.empty() ? default_params_dir() : params, "prosthesis.yaml").get_nonnegative("hydraulic_damping", "N s/m");
-    std::vector<std::string> columns = {"k",        "c",           "converged",       "scaled_residual", "largest_modulus",
-                                        "stable",   "stride_time", "stride_length",   "strides_walked",  "walk_speed"};
+    // The leading multiplier's real and imaginary parts tell how stability is lost: through -1 (a
+    // flip: period doubling), +1, or a complex pair (a torus).
+    std::vector<std::string> columns = {"k",           "c",             "converged",      "scaled_residual",
+                                        "largest_modulus", "stable",    "stride_time",    "stride_length",
+                                        "strides_walked",  "walk_speed", "leading_re",    "leading_im",
+                                        "backward_columns", "walk_stride_spread"};
+    const int first_s = static_cast<int>(columns.size());
     for (const auto& n : F0.names()) columns.push_back("s_" + n);
-    std::string fingerprint = "gait_continuation v1; k " + k_text + "; c/k " + format_field(c_over_k) + "; settle " +
+    std::string fingerprint = "gait_continuation v2; k " + k_text + "; c/k " + format_field(c_over_k) + "; settle " +
                               std::to_string(settle_iterates) + "; strides " + std::to_string(walk_strides) +
                               "; start " + start_state + "; params " + (params.empty() ? default_params_dir() : params);
     ResumableResults results(out + "/continuation.csv", fingerprint, columns);
@@ -91,7 +107,7 @@ int main(int argc, char** argv) {
       const long index = static_cast<long>(i);
       if (results.done(index)) {  // resume: this k's fixed point is the next start
         const std::vector<std::string> f = results.fields(index);
-        for (int j = 0; j < s.size(); ++j) s[j] = std::stod(f[10 + j]);
+        for (int j = 0; j < s.size(); ++j) s[j] = std::stod(f[first_s + j]);
         std::fprintf(stderr, "gait_continuation: k = %g N/m done before, reusing its fixed point\n", ks[i]);
         continue;
       }
@@ -109,7 +125,7 @@ int main(int argc, char** argv) {
       std::vector<double> row = {ks[i], c_over_k != -1 ? c_over_k * ks[i] : default_damping};
       if (settled.s.size() == 0) {
         std::fprintf(stderr, "gait_continuation: at k = %g the gait is lost (%s); stopping\n", ks[i], settled.message.c_str());
-        row.insert(row.end(), {0, NAN, NAN, 0, NAN, NAN, 0, NAN});
+        row.insert(row.end(), {0, NAN, NAN, 0, NAN, NAN, 0, NAN, NAN, NAN, 0, NAN});
         for (int j = 0; j < s.size(); ++j) row.push_back(NAN);
         results.record(index, row);
         break;
@@ -126,11 +142,14 @@ int main(int argc, char** argv) {
       row.insert(row.end(), {g.converged() ? 1.0 : 0.0, g.fixed.scaled_residual_norm,
                              g.jacobian.ok ? g.eigen.largest_modulus : NAN, g.jacobian.ok && g.eigen.stable ? 1.0 : 0.0,
                              settled.stride_times.back(), settled.stride_lengths.back(),
-                             static_cast<double>(walk.gait.strides.size()), walk.gait.mean_speed});
+                             static_cast<double>(walk.gait.strides.size()), walk.gait.mean_speed,
+                             g.jacobian.ok ? g.eigen.eigenvalues[0].real() : NAN, g.jacobian.ok ? g.eigen.eigenvalues[0].imag() : NAN,
+                             static_cast<double>(g.jacobian.backward_components.size()), stride_spread(walk)});
       for (int j = 0; j < g.fixed_point.size(); ++j) row.push_back(g.fixed_point[j]);
       results.record(index, row);
-      std::fprintf(stderr, "gait_continuation: k = %g N/m: %s, largest |eigenvalue| %.4f, stride %.4f s, %zu of %d strides walked\n",
-                   ks[i], g.converged() ? "converged" : "not converged", g.eigen.largest_modulus, settled.stride_times.back(),
+      std::fprintf(stderr, "gait_continuation: k = %g N/m: %s, leading eigenvalue %.4f%+.4fi (|.| %.4f), stride %.4f s, %zu of %d strides walked\n",
+                   ks[i], g.converged() ? "converged" : "not converged", g.jacobian.ok ? g.eigen.eigenvalues[0].real() : NAN,
+                   g.jacobian.ok ? g.eigen.eigenvalues[0].imag() : NAN, g.eigen.largest_modulus, settled.stride_times.back(),
                    walk.gait.strides.size(), walk_strides);
       if (g.converged()) s = g.fixed_point;
     }

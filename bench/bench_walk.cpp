@@ -1,4 +1,10 @@
-// One stride of the coupled walking model (issue 6 performance target: under 20 ms per stride).
+// One stride of the coupled walking model (issue 6 performance target: under 20 ms per stride),
+// one evaluation of each Poincare map (issue 7) and the particle swarm over the paper's map
+// (issue 7 target: the 30 x 30 swarm under 20 s), on 1 and 2 threads in the same run.
+//
+//   bench_walk --benchmark_filter='Stride|Map'        # seconds
+//   bench_walk --benchmark_filter=Swarm/10            # 10 particles x 3 iterations, 1 and 2 threads
+//   bench_walk --benchmark_filter=Swarm/30            # the full 30 x 30 swarm (minutes)
 //
 // The initial state is the best one found so far (params/walk_best_eta.json, Eq. 18 + CPG phase;
 // the paper's optimal particle g when the file is missing), completed by the ground constraints.
@@ -13,6 +19,9 @@
 #include <nlohmann/json.hpp>
 
 #include "runtime/coupled_gait.hpp"
+#include "runtime/gait_stability.hpp"
+#include "runtime/poincare_map.hpp"
+#include "runtime/pso.hpp"
 
 using namespace gait;
 
@@ -75,6 +84,64 @@ void BM_CoupledStride(benchmark::State& state) {
   state.counters["run_ok"] = ok ? 1 : 0;
   state.SetLabel(setup.source + (stride ? ", first stride" : ", no stride completed: one CPG period"));
 }
+
+// One evaluation of the paper's map P over Eq. (18)'s 10 numbers (CPG reset), from the best start.
+void BM_PoincareMap(benchmark::State& state) {
+  const Setup setup = best_known();
+  const PoincareMap P;
+  double stride = 0;
+  for (auto _ : state) {
+    const MapResult r = P(setup.eta);
+    benchmark::DoNotOptimize(r.eta_next.data());
+    stride = r.ok() ? r.stride_time : -1;
+  }
+  state.counters["stride_time_s"] = stride;
+}
+BENCHMARK(BM_PoincareMap)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// One evaluation of the full-state stride map F at the first heel strike reached from the best
+// start; Arg 0: params/solver.yaml tolerances, 1: the fixed-point tolerances find_gait uses.
+void BM_StrideStateMap(benchmark::State& state) {
+  const Setup setup = best_known();
+  PoincareOptions o;
+  const StrideStateMap F(state.range(0) ? fixed_point_map_options(o) : o);
+  const StateMapResult start = F.from_eq18(setup.eta);
+  if (!start.ok()) {
+    state.SkipWithError(start.message.c_str());
+    return;
+  }
+  double stride = 0;
+  for (auto _ : state) {
+    const StateMapResult r = F(start.s_next);
+    benchmark::DoNotOptimize(r.s_next.data());
+    stride = r.ok() ? r.stride_time : -1;
+  }
+  state.counters["stride_time_s"] = stride;
+  state.SetLabel(state.range(0) ? "fixed-point tolerances" : "default tolerances");
+}
+BENCHMARK(BM_StrideStateMap)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// The particle swarm of find_gait (Eq. 19, the paper's box, seed 1): Args particles, iterations,
+// threads. Wall time is what counts (UseRealTime).
+void BM_Swarm(benchmark::State& state) {
+  const PoincareMap P;
+  Eigen::VectorXd lo, hi;
+  paper_search_box(lo, hi);
+  PsoOptions o;
+  o.particles = static_cast<int>(state.range(0));
+  o.iterations = static_cast<int>(state.range(1));
+  o.threads = static_cast<unsigned>(state.range(2));
+  double best = 0;
+  long evaluations = 0;
+  for (auto _ : state) {
+    const PsoResult r = minimize_pso([&](const Eigen::VectorXd& x) { return P.cost(to_eta(x)); }, lo, hi, o);
+    best = r.best_cost;
+    evaluations = r.evaluations;
+  }
+  state.counters["best_cost"] = best;
+  state.counters["map_evaluations"] = static_cast<double>(evaluations);
+}
+BENCHMARK(BM_Swarm)->Args({10, 3, 1})->Args({10, 3, 2})->Args({30, 30, 2})->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 

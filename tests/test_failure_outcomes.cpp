@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <nlohmann/json.hpp>
+
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -199,6 +201,33 @@ TEST(BadInput, GaitSearchOptions) {
   EXPECT_EQ(phase.status, exit_bad_input) << phase.err;
   EXPECT_NE(phase.err.find("--cpg-phase"), std::string::npos) << phase.err;
   EXPECT_EQ(files_in(dir / "out"), 0u);
+}
+
+// fit_knee's journal: the same command again reuses every simulation; another configuration
+// replaces the journal, says so, and still fits.
+TEST(Resume, FitKneeRerunReusesItsJournal) {
+  TempDir dir;
+  const auto fit_json = [&] {
+    std::ifstream in(dir / "out/fit.json");
+    nlohmann::json j;
+    in >> j;
+    return j;
+  };
+  const std::string args = "--cycles 3 --out out";
+  AppRun first = run_app_cmd("fit_knee", args, dir);
+  ASSERT_EQ(first.status, exit_ok) << first.err;
+  const nlohmann::json a = fit_json();
+  AppRun again = run_app_cmd("fit_knee", args, dir);
+  ASSERT_EQ(again.status, exit_ok) << again.err;
+  const nlohmann::json b = fit_json();
+  EXPECT_EQ(b["simulations"].get<int>(), 1) << "only the final run at the fitted k, c is simulated again";
+  EXPECT_EQ(b["reused_simulations"].get<int>(), a["simulations"].get<int>() - 1);
+  EXPECT_EQ(b["k_N_per_m"].get<double>(), a["k_N_per_m"].get<double>());
+  EXPECT_EQ(b["c_N_s_per_m"].get<double>(), a["c_N_s_per_m"].get<double>());
+  AppRun other = run_app_cmd("fit_knee", "--cycles 3 --k-start 15000 --out out", dir);
+  ASSERT_EQ(other.status, exit_ok) << other.err;
+  EXPECT_NE(other.err.find("starting afresh"), std::string::npos) << other.err;
+  EXPECT_EQ(fit_json()["reused_simulations"].get<int>(), 0);
 }
 
 // ---- solver failures as outcomes (runtime API) ----
