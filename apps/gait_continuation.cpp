@@ -1,7 +1,8 @@
 // gait_continuation: the periodic gait of the coupled model followed through a range of the
 // prosthesis' hydraulic stiffness k (the knee parameter a prosthetist sets; paper section 3.2
 // studies it for the driven prosthesis, this asks the same of the walker): at each k, from the
-// previous k's fixed point, a few iterates of the full-state stride map F, the Ceres refinement
+// previous k's fixed point, a few iterates of the full-state stride map F (none once the orbit
+// has lost stability: they would push away from it), the Ceres refinement
 // of F(s) = s and the eigenvalues of its Jacobian (runtime/gait_stability.hpp), and a short
 // continuous walk from the fixed point.
 //
@@ -86,6 +87,7 @@ int main(int argc, char** argv) {
     const CoupledGaitModel reference(base.model);
     const StrideStateMap F0(base);
     Eigen::VectorXd s = F0.coordinates(read_state_file(start_state, reference));
+    bool previous_unstable = false;  // the last finished k's orbit had a multiplier outside the unit circle
     ensure_directory(out);
     InterruptGuard guard;
     const double default_damping =
@@ -108,6 +110,7 @@ int main(int argc, char** argv) {
       if (results.done(index)) {  // resume: this k's fixed point is the next start
         const std::vector<std::string> f = results.fields(index);
         for (int j = 0; j < s.size(); ++j) s[j] = std::stod(f[first_s + j]);
+        previous_unstable = std::stod(f[4]) > 1;
         std::fprintf(stderr, "gait_continuation: k = %g N/m done before, reusing its fixed point\n", ks[i]);
         continue;
       }
@@ -120,7 +123,9 @@ int main(int argc, char** argv) {
       StateMapResult start;
       start.outcome = MapOutcome::crossed;
       start.s_next = s;
-      const SettleResult settled = settle(F, start, settle_iterates, "settle");
+      // Iterating F pulls towards a stable orbit but pushes away from an unstable one: past the
+      // previous k's loss of stability, refine from its fixed point directly.
+      const SettleResult settled = settle(F, start, previous_unstable ? 0 : settle_iterates, "settle");
       if (interrupted()) break;
       std::vector<double> row = {ks[i], c_over_k != -1 ? c_over_k * ks[i] : default_damping};
       if (settled.s.size() == 0) {
@@ -152,6 +157,7 @@ int main(int argc, char** argv) {
                    g.jacobian.ok ? g.eigen.eigenvalues[0].imag() : NAN, g.eigen.largest_modulus, settled.stride_times.back(),
                    walk.gait.strides.size(), walk_strides);
       if (g.converged()) s = g.fixed_point;
+      previous_unstable = g.jacobian.ok && g.eigen.largest_modulus > 1;
     }
     results.flush();
     if (interrupted()) {
@@ -160,19 +166,20 @@ int main(int argc, char** argv) {
       return static_cast<int>(exit_interrupted);
     }
 
-    // Figures from the file (every finished k, this run's and earlier ones).
+    // Figures from the file (every finished k whose refinement converged, this run's and earlier ones).
     Series modulus{"largest |eigenvalue| of dF/ds", {}, {}, "linespoints"}, unit{"stability limit", {}, {}, "lines"};
     Series stride{"stride time [s]", {}, {}, "linespoints"}, speed{"walking speed [m/s]", {}, {}, "linespoints"};
     for (std::size_t i = 0; i < ks.size(); ++i) {
       if (!results.done(static_cast<long>(i))) continue;
       const std::vector<std::string> f = results.fields(static_cast<long>(i));
+      if (f[2] != "1") continue;  // not converged: no fixed point, nothing to show
       modulus.x.push_back(ks[i]), modulus.y.push_back(std::stod(f[4]));
       unit.x.push_back(ks[i]), unit.y.push_back(1.0);
       stride.x.push_back(ks[i]), stride.y.push_back(std::stod(f[6]));
       speed.x.push_back(ks[i]), speed.y.push_back(std::stod(f[9]));
     }
     Figure a, b;
-    a.title = "Periodic gait of the coupled model against the hydraulic knee stiffness k";
+    a.title = "Periodic gait of the coupled model against the hydraulic knee stiffness k (converged fixed points)";
     a.xlabel = "k [N/m]";
     a.ylabel = "largest eigenvalue modulus";
     a.series = {modulus, unit};
