@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 out=${OUT:-out}
 bin=${BUILD_DIR:-build}/apps
 mkdir -p "$out"
-build/generator/gaitgen --out "$out/generated" models/double_pendulum.yaml models/free_rod.yaml \
+"${BUILD_DIR:-build}/generator/gaitgen" --out "$out/generated" models/double_pendulum.yaml models/free_rod.yaml \
   models/healthy.yaml models/prosthesis.yaml models/coupled.yaml | tee "$out/generator_summary.txt"
 "$bin/prosthesis_sim" --k 20400 --c 1020 --cycles 10 --out "$out/prosthesis_paper_kc"
 "$bin/fit_knee" --k-start 10200 --c-start 510 --out "$out/fit"
