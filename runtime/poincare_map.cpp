@@ -36,11 +36,17 @@ void paper_search_box(Eigen::VectorXd& lo, Eigen::VectorXd& hi) {
   hi << -10 * d, 30 * d, 10 * d, 10 * d, 0, 2, 0, 1, 1, 0;
 }
 
-PoincareMap::PoincareMap(PoincareOptions options) : options_(std::move(options)) {
-  check_range("Poincare min_time [s]", options_.min_time, 0.0, 10.0);
-  check_range("Poincare max_time [s]", options_.max_time, options_.min_time, 100.0);
-  check_range("Poincare velocity_scale [s]", options_.velocity_scale, 1e-6, 10.0);
+namespace {
+// Both maps' options (ParameterError naming the value).
+const PoincareOptions& checked(const PoincareOptions& o) {
+  check_range("Poincare min_time [s]", o.min_time, 0.0, 10.0);
+  check_range("Poincare max_time [s]", o.max_time, o.min_time, 100.0);
+  check_range("Poincare velocity_scale [s]", o.velocity_scale, 1e-6, 10.0);
+  return o;
 }
+}  // namespace
+
+PoincareMap::PoincareMap(PoincareOptions options) : options_(checked(options)) {}
 
 Eigen::VectorXd PoincareMap::scales() const {
   Eigen::VectorXd s(10);
@@ -155,10 +161,7 @@ const std::vector<std::string> kSectionPositions = {"a1", "a2", "a11", "b1", "a2
 const std::vector<std::string> kSectionRates = {"x", "y", "a1", "a2", "a11", "b1", "a22", "b2"};
 }  // namespace
 
-StrideStateMap::StrideStateMap(PoincareOptions options) : options_(std::move(options)) {
-  check_range("Poincare min_time [s]", options_.min_time, 0.0, 10.0);
-  check_range("Poincare max_time [s]", options_.max_time, options_.min_time, 100.0);
-  check_range("Poincare velocity_scale [s]", options_.velocity_scale, 1e-6, 10.0);
+StrideStateMap::StrideStateMap(PoincareOptions options) : options_(checked(options)) {
   const CoupledGaitModel model(options_.model);
   const int nf = model.dynamics().n_free();
   for (const auto& c : kSectionPositions) names_.push_back(c), y_of_s_.push_back(model.y_index(c));
@@ -188,6 +191,11 @@ Eigen::VectorXd StrideStateMap::coordinates(const std::vector<double>& y) const 
 }
 
 bool StrideStateMap::state(const Eigen::VectorXd& s, std::vector<double>& y, std::string* why) const {
+  return state(CoupledGaitModel(options_.model), s, y, why);
+}
+
+bool StrideStateMap::state(const CoupledGaitModel& model, const Eigen::VectorXd& s, std::vector<double>& y,
+                           std::string* why) const {
   const auto fail = [&](const std::string& m) {
     if (why) *why = m;
     return false;
@@ -195,7 +203,6 @@ bool StrideStateMap::state(const Eigen::VectorXd& s, std::vector<double>& y, std
   if (s.size() != size()) return fail("expected " + std::to_string(size()) + " section coordinates");
   for (int i = 0; i < size(); ++i)
     if (!std::isfinite(s[i])) return fail("section coordinate " + names_[i] + " is not finite");
-  const CoupledGaitModel model(options_.model);
   const MultibodySystem& sys = model.system();
   const ConstrainedDynamics& dyn = model.dynamics();
   y.assign(dyn.state_size(), 0.0);
@@ -231,9 +238,10 @@ StateMapResult StrideStateMap::simulate(const CoupledGaitModel& model, const std
 
 StateMapResult StrideStateMap::operator()(const Eigen::VectorXd& s) const {
   StateMapResult r;
+  const CoupledGaitModel model(options_.model);
   std::vector<double> y0;
-  if (!state(s, y0, &r.message)) return r;
-  return simulate(CoupledGaitModel(options_.model), y0);
+  if (!state(model, s, y0, &r.message)) return r;
+  return simulate(model, y0);
 }
 
 StateMapResult StrideStateMap::from_eq18(const Eq18Vector& eta) const {

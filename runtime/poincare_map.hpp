@@ -112,6 +112,8 @@ class StrideStateMap {
 
  private:
   StateMapResult simulate(const CoupledGaitModel& model, const std::vector<double>& y0) const;
+  // state() with a model the caller already built (one model per map evaluation).
+  bool state(const CoupledGaitModel& model, const Eigen::VectorXd& s, std::vector<double>& y, std::string* why) const;
   PoincareOptions options_;
   std::vector<std::string> names_;
   std::vector<int> y_of_s_;   // y index of each section coordinate
