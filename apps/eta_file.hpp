@@ -12,16 +12,22 @@
 
 namespace gait {
 
-// *cpg_phase is set only when the file has one.
-inline Eq18Vector read_eta_file(const std::string& path, double* cpg_phase) {
+// The JSON document in `path`; `what` ("eta file", "state file") names it in the errors.
+inline nlohmann::json read_json_file(const std::string& path, const std::string& what) {
   std::ifstream in(path);
-  if (!in) throw ParameterError("eta file: cannot read '" + path + "'");
+  if (!in) throw ParameterError(what + ": cannot read '" + path + "'");
   nlohmann::json j;
   try {
     in >> j;
   } catch (const std::exception& e) {
-    throw ParameterError("eta file '" + path + "': not JSON (" + e.what() + ")");
+    throw ParameterError(what + " '" + path + "': not JSON (" + e.what() + ")");
   }
+  return j;
+}
+
+// *cpg_phase is set only when the file has one.
+inline Eq18Vector read_eta_file(const std::string& path, double* cpg_phase) {
+  nlohmann::json j = read_json_file(path, "eta file");
   if (j.is_object() && j.contains("cpg_phase")) {
     if (!j["cpg_phase"].is_number()) throw ParameterError("eta file '" + path + "': cpg_phase is not a number");
     *cpg_phase = j["cpg_phase"].get<double>();
@@ -42,14 +48,7 @@ inline Eq18Vector read_eta_file(const std::string& path, double* cpg_phase) {
 // A full state of the coupled model: {"names": [...], "y": [...]} (find_gait's
 // fixed_point_state.json). The names must be the model's state_names(), in order.
 inline std::vector<double> read_state_file(const std::string& path, const CoupledGaitModel& model) {
-  std::ifstream in(path);
-  if (!in) throw ParameterError("state file: cannot read '" + path + "'");
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const std::exception& e) {
-    throw ParameterError("state file '" + path + "': not JSON (" + e.what() + ")");
-  }
+  const nlohmann::json j = read_json_file(path, "state file");
   if (!j.is_object() || !j.contains("names") || !j.contains("y") || !j["names"].is_array() || !j["y"].is_array())
     throw ParameterError("state file '" + path + "': expected {\"names\": [...], \"y\": [...]}");
   const std::vector<std::string> expected = model.state_names();
