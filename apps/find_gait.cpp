@@ -166,9 +166,8 @@ int main(int argc, char** argv) {
     if (!start_file.empty())
       candidates.push_back({"start " + start_file, gait::settle(F, F.from_eq18(start_eta), settle, "start")});
     if (!start_state_file.empty()) {
-      gait::StateMapResult given;
-      given.outcome = gait::MapOutcome::crossed;
-      given.s_next = F.coordinates(gait::read_state_file(start_state_file, gait::CoupledGaitModel(map_options.model)));
+      const Eigen::VectorXd given =
+          F.coordinates(gait::read_state_file(start_state_file, gait::CoupledGaitModel(map_options.model)));
       candidates.push_back({"state " + start_state_file, gait::settle(F, given, settle, "start state")});
     }
     if (gait::interrupted()) return static_cast<int>(gait::exit_interrupted);

@@ -107,11 +107,16 @@ int main(int argc, char** argv) {
 
     for (std::size_t i = 0; i < ks.size(); ++i) {
       const long index = static_cast<long>(i);
-      if (results.done(index)) {  // resume: this k's fixed point is the next start
+      if (results.done(index)) {  // resume: carry on exactly as the run that recorded this k did
         const std::vector<std::string> f = results.fields(index);
-        for (int j = 0; j < s.size(); ++j) s[j] = std::stod(f[first_s + j]);
+        if (std::isnan(std::stod(f[6]))) {  // the gait was lost here (no stride time): that run stopped
+          std::fprintf(stderr, "gait_continuation: k = %g N/m: the gait was lost here before; stopping\n", ks[i]);
+          break;
+        }
+        if (f[2] == "1")  // a converged fixed point is the next start
+          for (int j = 0; j < s.size(); ++j) s[j] = std::stod(f[first_s + j]);
         previous_unstable = std::stod(f[4]) > 1;
-        std::fprintf(stderr, "gait_continuation: k = %g N/m done before, reusing its fixed point\n", ks[i]);
+        std::fprintf(stderr, "gait_continuation: k = %g N/m done before\n", ks[i]);
         continue;
       }
       if (interrupted()) break;
@@ -120,12 +125,9 @@ int main(int argc, char** argv) {
       if (c_over_k != -1) o.model.hydraulic_damping = c_over_k * ks[i];
       const StrideStateMap F(fixed_point_map_options(o));
       std::fprintf(stderr, "gait_continuation: k = %g N/m (%zu of %zu)\n", ks[i], i + 1, ks.size());
-      StateMapResult start;
-      start.outcome = MapOutcome::crossed;
-      start.s_next = s;
       // Iterating F pulls towards a stable orbit but pushes away from an unstable one: past the
       // previous k's loss of stability, refine from its fixed point directly.
-      const SettleResult settled = settle(F, start, previous_unstable ? 0 : settle_iterates, "settle");
+      const SettleResult settled = settle(F, s, previous_unstable ? 0 : settle_iterates, "settle");
       if (interrupted()) break;
       std::vector<double> row = {ks[i], c_over_k != -1 ? c_over_k * ks[i] : default_damping};
       if (settled.s.size() == 0) {

@@ -24,13 +24,16 @@ PoincareOptions fixed_point_map_options(PoincareOptions options) {
 }
 
 SettleResult settle(const StrideStateMap& F, const StateMapResult& start, int iterates, const std::string& label) {
+  if (start.ok()) return settle(F, start.s_next, iterates, label);
   SettleResult out;
-  if (!start.ok()) {
-    out.message = std::string(map_outcome_name(start.outcome)) + " reaching the section: " + start.message;
-    return out;
-  }
+  out.message = std::string(map_outcome_name(start.outcome)) + " reaching the section: " + start.message;
+  return out;
+}
+
+SettleResult settle(const StrideStateMap& F, const Eigen::VectorXd& start, int iterates, const std::string& label) {
+  SettleResult out;
   const Eigen::VectorXd S = F.scales();
-  Eigen::VectorXd s = start.s_next;
+  Eigen::VectorXd s = start;
   for (int i = 0; i <= iterates; ++i) {
     if (interrupted()) {
       out.message = "interrupted";

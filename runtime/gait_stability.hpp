@@ -29,8 +29,10 @@ struct SettleResult {
   std::vector<double> stride_times, stride_lengths;  // s, m, per iterate
   std::string message;           // why it stopped early (empty: all iterates done)
 };
-// From `start` (a point of G or the failure to reach one), `iterates` + 1 evaluations of F.
+// From the point of G with section coordinates `start`, `iterates` + 1 evaluations of F.
 // `label` prefixes the progress lines on stderr (empty: quiet).
+SettleResult settle(const StrideStateMap& F, const Eigen::VectorXd& start, int iterates, const std::string& label = "");
+// The same from F's result on the way to G (e.g. F.from_eq18); its failure is the message.
 SettleResult settle(const StrideStateMap& F, const StateMapResult& start, int iterates, const std::string& label = "");
 
 struct GaitStabilityOptions {
