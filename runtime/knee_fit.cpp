@@ -38,7 +38,8 @@ class KneeRuns {
         o.journal_path, "fit_knee v1 " + fingerprint_hash(config + "; " + e.fingerprint()), columns, o.journal_overwrite);
   }
 
-  // Knee curve of run `index` at (k, c); nullopt if the simulation failed or was interrupted.
+  // Knee curve of run `index` at (k, c); nullopt if the simulation failed (journaled as such) or
+  // the fit was interrupted before it started (not journaled: rerun, it is simulated then).
   std::optional<std::vector<double>> knee(long index, double k, double c) {
     if (journal_ && journal_->done(index)) {
       const std::vector<std::string> f = journal_->fields(index);
@@ -59,7 +60,6 @@ class KneeRuns {
       std::lock_guard<std::mutex> lock(callback_mutex_);
       o_.on_simulation(count);
     }
-    if (run.sim.outcome == Outcome::interrupted) return std::nullopt;  // not a result: not journaled
     if (journal_) {
       std::vector<std::string> f = {format_field(k), format_field(c), run.ok() ? "1" : "0"};
       for (std::size_t i = 0; i < run.knee_model.size() && run.ok(); ++i) f.push_back(format_field(run.knee_model[i]));
