@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/temp_dir.hpp"
 #include "apps/app_common.hpp"
 #include "runtime/constrained_dynamics.hpp"
 #include "runtime/force_elements.hpp"
@@ -34,21 +35,9 @@ struct AppRun {
   std::string err;
 };
 
-// A fresh temporary folder per test, removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("gait_failure_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  std::string str() const { return path_.string(); }
-  std::string operator/(const std::string& s) const { return (path_ / s).string(); }
-
- private:
-  fs::path path_;
+// A fresh folder per test (tests/temp_dir.hpp), named after this suite.
+struct TempDir : gait_test::TempDir {
+  TempDir() : gait_test::TempDir("gait_failure") {}
 };
 
 std::string quote(const std::string& s) { return "'" + s + "'"; }

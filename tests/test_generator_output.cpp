@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/temp_dir.hpp"
 #include "derivation.hpp"
 #include "description.hpp"
 #include "emit_cpp.hpp"
@@ -41,25 +42,9 @@ void write(const fs::path& p, const std::string& text) {
   out << text;
 }
 
-// A fresh folder under the system temp dir, removed with everything in it.
-class TempDir {
- public:
-  TempDir() {
-    static std::atomic<int> counter{0};
-    path_ = fs::temp_directory_path() /
-            ("gaitgen_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
+// A fresh folder per test (tests/temp_dir.hpp), named after this suite.
+struct TempDir : gait_test::TempDir {
+  TempDir() : gait_test::TempDir("gaitgen_test") {}
 };
 
 // name -> content of every regular file in a folder.

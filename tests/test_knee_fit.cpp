@@ -2,15 +2,12 @@
 // refusal of non-physical input.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
-#include <cstdio>
-#include <cstdlib>
 #include <random>
 
 #include "runtime/interrupt.hpp"
 #include "runtime/knee_fit.hpp"
 #include "runtime/resumable_results.hpp"
+#include "tests/temp_dir.hpp"
 
 using namespace gait;
 
@@ -56,9 +53,8 @@ TEST(KneeFit, InterruptedFitResumesFromItsJournalToTheSameResult) {
   const KneeFitResult reference = fit_knee(experiment, options);
   ASSERT_FALSE(reference.interrupted);
 
-  char dir_template[] = "/tmp/gait_fit_journal_XXXXXX";
-  ASSERT_NE(mkdtemp(dir_template), nullptr);
-  const std::string journal = std::string(dir_template) + "/fit_journal.csv";
+  const gait_test::TempDir dir("gait_fit_journal");
+  const std::string journal = dir.file("fit_journal.csv");
   options.journal_path = journal;
   clear_interrupt();
   options.on_simulation = [](int count) {
@@ -87,6 +83,4 @@ TEST(KneeFit, InterruptedFitResumesFromItsJournalToTheSameResult) {
   } catch (const ResultsFileError& e) {
     EXPECT_NE(std::string(e.what()).find(journal), std::string::npos) << e.what();
   }
-  std::remove(journal.c_str());
-  rmdir(dir_template);
 }

@@ -15,6 +15,7 @@
 #include <set>
 #include <sstream>
 
+#include "tests/temp_dir.hpp"
 #include "runtime/interrupt.hpp"
 #include "runtime/period_sweep.hpp"
 
@@ -22,20 +23,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("gait_period_sweep_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  ~TempDir() { fs::remove_all(dir_); }
-  std::string file(const std::string& name) const { return (dir_ / name).string(); }
-  const fs::path& path() const { return dir_; }
-
- private:
-  fs::path dir_;
+// A fresh folder per test (tests/temp_dir.hpp), named after this suite.
+struct TempDir : gait_test::TempDir {
+  TempDir() : gait_test::TempDir("gait_period_sweep") {}
 };
 
 std::string slurp(const std::string& path) {

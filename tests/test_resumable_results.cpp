@@ -14,6 +14,7 @@
 #include <sstream>
 #include <thread>
 
+#include "tests/temp_dir.hpp"
 #include "runtime/interrupt.hpp"
 #include "runtime/parallel_map.hpp"
 #include "runtime/resumable_results.hpp"
@@ -22,27 +23,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A fresh directory per test, removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("gait_resumable_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  ~TempDir() { fs::remove_all(dir_); }
-  std::string file(const std::string& name) const { return (dir_ / name).string(); }
-  // Names of the files in the directory (a stale temporary file would show up here).
-  std::vector<std::string> names() const {
-    std::vector<std::string> out;
-    for (const auto& e : fs::directory_iterator(dir_)) out.push_back(e.path().filename().string());
-    return out;
-  }
-
- private:
-  fs::path dir_;
+// A fresh folder per test (tests/temp_dir.hpp), named after this suite.
+struct TempDir : gait_test::TempDir {
+  TempDir() : gait_test::TempDir("gait_resumable") {}
 };
 
 std::string slurp(const std::string& path) {
