@@ -96,7 +96,7 @@ void write_snapshots(const CoupledGaitModel& model, const WalkResult& w, const s
     const double ts = t0 + (t1 - t0) * s / (shots - 1);
     while (next + 1 < tr.rows.size() && tr.rows[next][0] < ts - 1e-12) ++next;
     const auto& row = tr.rows[next];
-    sys.evaluate(&row[1], &row[1 + n], k, false);
+    sys.evaluate(&row[1], &row[1 + n], k);
     const double hx = k.r[2 * H], hy = k.r[2 * H + 1];
     trunk.x.insert(trunk.x.end(), {hx, hx, kNaN});
     trunk.y.insert(trunk.y.end(), {hy, hy + 0.45, kNaN});
@@ -108,7 +108,7 @@ void write_snapshots(const CoupledGaitModel& model, const WalkResult& w, const s
   }
   for (const auto& row : tr.rows)
     if (row[0] >= t0 && row[0] <= t1) {
-      sys.evaluate(&row[1], &row[1 + n], k, false);
+      sys.evaluate(&row[1], &row[1 + n], k);
       hip.x.push_back(k.r[2 * H]), hip.y.push_back(k.r[2 * H + 1]);
     }
   Series ground{"ground", {xmin - 0.2, xmax + 0.2}, {0, 0}, "lines"};

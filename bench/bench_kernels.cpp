@@ -55,13 +55,15 @@ States make_states(const ModelDescriptor& m) {
 }
 
 struct Buffers {
-  std::vector<double> M, h, N, Phi, cb, r, v, l, dl;
+  std::vector<double> M, h, N, xi, Phi, cb, r, v, J, l, dl, theta, G;
   explicit Buffers(const ModelDescriptor& m) {
     auto size = [](int k) { return static_cast<std::size_t>(std::max(k, 1)); };
     const int n = m.n_coords;
     M.resize(size(n * n)), h.resize(size(n)), N.resize(size(n)), Phi.resize(size(m.n_constraints * n));
     cb.resize(size(m.n_constraints)), r.resize(size(2 * m.n_points)), v.resize(size(2 * m.n_points));
     l.resize(size(m.n_forces)), dl.resize(size(m.n_forces * n));
+    xi.resize(size(m.n_constraints)), J.resize(size(2 * m.n_points * n));
+    theta.resize(size(m.n_joints)), G.resize(size(m.n_joints * n));
   }
 };
 
@@ -115,8 +117,8 @@ void run_kernel(benchmark::State& state, const ModelDescriptor* m, Kernel kernel
         benchmark::DoNotOptimize(b.v.data());
         break;
       case Kernel::dynamics:
-        m->dynamics_terms(q, qd, p, b.M.data(), b.h.data(), b.N.data(), b.Phi.data(), b.cb.data(), b.r.data(),
-                          b.v.data(), b.l.data(), b.dl.data());
+        m->dynamics_terms(q, qd, p, b.M.data(), b.h.data(), b.N.data(), b.xi.data(), b.Phi.data(), b.cb.data(),
+                          b.r.data(), b.v.data(), b.J.data(), b.l.data(), b.dl.data(), b.theta.data(), b.G.data());
         benchmark::DoNotOptimize(b.M.data());
         break;
     }

@@ -57,8 +57,8 @@ void joint_angles(const double* q, const double* p, double* theta);
 void joint_gradients(const double* q, const double* p, double* G);
 // kinetic and potential energy. Writes T (1), V (1). Operations: 130 add, 234 mul, 0 div, 20 calls (384 total).
 void energies(const double* q, const double* qd, const double* p, double* T, double* V);
-// M, h, N, Phi, dPhi/dt qd, point positions and velocities, force lengths and dl/dq. Writes as in the separate kernels. Operations: 449 add, 802 mul, 1 div, 22 calls (1274 total).
-void dynamics_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* Phi, double* cbias, double* r, double* v, double* l, double* dl);
+// M, h, N, xi, Phi, dPhi/dt qd, point positions, velocities and Jacobians, force lengths and dl/dq, joint angles and d theta/dq. Writes as in the separate kernels. Operations: 465 add, 802 mul, 1 div, 22 calls (1290 total).
+void dynamics_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl, double* theta, double* G);
 // derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills). Writes dMa, dh_dq, dh_dqd, dN (10 x 10), dPhimu (10 x 10), dPhib, dcb_dq, dcb_dqd (2 x 10), Hr (24 x 2 x 10 x 10), Hl (1 x 10 x 10), HG (6 x 10 x 10). Operations: 377 add, 1694 mul, 1 div, 22 calls (2094 total).
 void jacobian_terms(const double* q, const double* qd, const double* a, const double* b, const double* mu, const double* p, double* dMa, double* dh_dq, double* dh_dqd, double* dN, double* dPhimu, double* dPhib, double* dcb_dq, double* dcb_dqd, double* Hr, double* Hl, double* HG);
 

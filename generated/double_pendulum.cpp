@@ -238,9 +238,9 @@ void energies(const double* q, const double* qd, const double* p, double* T, dou
   V[0] = -(0.5*m1*l1*c_th1*g + 0.5*(l2*c_th2 + 2.0*l1*c_th1)*m2*g);
 }
 
-// M, h, N, Phi, dPhi/dt qd, point positions and velocities, force lengths and dl/dq.
-// Writes as in the separate kernels. Operations: 19 add, 90 mul, 0 div, 4 calls (113 total).
-void dynamics_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* Phi, double* cbias, double* r, double* v, double* l, double* dl) {
+// M, h, N, xi, Phi, dPhi/dt qd, point positions, velocities and Jacobians, force lengths and dl/dq, joint angles and d theta/dq.
+// Writes as in the separate kernels. Operations: 20 add, 90 mul, 0 div, 4 calls (114 total).
+void dynamics_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl, double* theta, double* G) {
   const double th1 = q[coord::th1];
   const double th2 = q[coord::th2];
   const double qd_th1 = qd[coord::th1];
@@ -266,8 +266,14 @@ void dynamics_terms(const double* q, const double* qd, const double* p, double* 
   const double t7 = l2*c_th2*t4 + 2.0*t5*l1*c_th1;
   const double t8 = s_th1*l1;
   const double t9 = l1*c_th1;
-  const double t10 = l1*qd_th1*c_th1;
-  const double t11 = s_th1*l1*qd_th1;
+  const double t10 = l2*s_th2;
+  const double t11 = l2*c_th2;
+  const double t12 = 0.5*s_th1*l1;
+  const double t13 = 0.5*l1*c_th1;
+  const double t14 = 0.5*l2*s_th2;
+  const double t15 = 0.5*l2*c_th2;
+  const double t16 = l1*qd_th1*c_th1;
+  const double t17 = s_th1*l1*qd_th1;
   M[0] = t1*m2 + I1 + 0.25*m1*t1;
   M[1] = t2;
   M[2] = t2;
@@ -280,22 +286,45 @@ void dynamics_terms(const double* q, const double* qd, const double* p, double* 
   r[1] = 0.0;
   r[2] = t8;
   r[3] = -t9;
-  r[4] = l2*s_th2 + t8;
-  r[5] = -(l2*c_th2 + t9);
-  r[6] = 0.5*s_th1*l1;
-  r[7] = -0.5*l1*c_th1;
-  r[8] = 0.5*l2*s_th2 + t8;
-  r[9] = -(0.5*l2*c_th2 + t9);
+  r[4] = t10 + t8;
+  r[5] = -(t11 + t9);
+  r[6] = t12;
+  r[7] = -t13;
+  r[8] = t14 + t8;
+  r[9] = -(t15 + t9);
   v[0] = 0.0;
   v[1] = 0.0;
-  v[2] = t10;
-  v[3] = t11;
-  v[4] = l2*c_th2*qd_th2 + t10;
-  v[5] = t11 + l2*s_th2*qd_th2;
+  v[2] = t16;
+  v[3] = t17;
+  v[4] = l2*c_th2*qd_th2 + t16;
+  v[5] = t17 + l2*s_th2*qd_th2;
   v[6] = 0.5*l1*qd_th1*c_th1;
   v[7] = 0.5*s_th1*l1*qd_th1;
-  v[8] = t10 + 0.5*l2*c_th2*qd_th2;
-  v[9] = t11 + 0.5*l2*s_th2*qd_th2;
+  v[8] = t16 + 0.5*l2*c_th2*qd_th2;
+  v[9] = t17 + 0.5*l2*s_th2*qd_th2;
+  J[0] = 0.0;
+  J[1] = 0.0;
+  J[2] = 0.0;
+  J[3] = 0.0;
+  J[4] = t9;
+  J[5] = 0.0;
+  J[6] = t8;
+  J[7] = 0.0;
+  J[8] = t9;
+  J[9] = t11;
+  J[10] = t8;
+  J[11] = t10;
+  J[12] = t13;
+  J[13] = 0.0;
+  J[14] = t12;
+  J[15] = 0.0;
+  J[16] = t9;
+  J[17] = t15;
+  J[18] = t8;
+  J[19] = t14;
+  theta[0] = -(th2 - th1);
+  G[0] = 1.0;
+  G[1] = -1.0;
 }
 
 // derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills).

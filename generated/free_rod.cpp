@@ -179,9 +179,9 @@ void energies(const double* q, const double* qd, const double* p, double* T, dou
   V[0] = m_rod*y*g;
 }
 
-// M, h, N, Phi, dPhi/dt qd, point positions and velocities, force lengths and dl/dq.
+// M, h, N, xi, Phi, dPhi/dt qd, point positions, velocities and Jacobians, force lengths and dl/dq, joint angles and d theta/dq.
 // Writes as in the separate kernels. Operations: 8 add, 11 mul, 0 div, 2 calls (21 total).
-void dynamics_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* Phi, double* cbias, double* r, double* v, double* l, double* dl) {
+void dynamics_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl, double* theta, double* G) {
   const double x = q[coord::x];
   const double y = q[coord::y];
   const double th = q[coord::th];
@@ -225,6 +225,28 @@ void dynamics_terms(const double* q, const double* qd, const double* p, double* 
   v[3] = qd_y - t3;
   v[4] = -(t2 - qd_x);
   v[5] = qd_y + t3;
+  J[0] = 1.0;
+  J[1] = 0.0;
+  J[2] = 0.0;
+  J[3] = 0.0;
+  J[4] = 1.0;
+  J[5] = 0.0;
+  J[6] = 1.0;
+  J[7] = 0.0;
+  J[8] = t1;
+  J[9] = 0.0;
+  J[10] = 1.0;
+  J[11] = -t0;
+  J[12] = 1.0;
+  J[13] = 0.0;
+  J[14] = -t1;
+  J[15] = 0.0;
+  J[16] = 1.0;
+  J[17] = t0;
+  theta[0] = th;
+  G[0] = 0.0;
+  G[1] = 0.0;
+  G[2] = 1.0;
 }
 
 // derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills).

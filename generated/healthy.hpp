@@ -57,8 +57,8 @@ void joint_angles(const double* q, const double* p, double* theta);
 void joint_gradients(const double* q, const double* p, double* G);
 // kinetic and potential energy. Writes T (1), V (1). Operations: 42 add, 92 mul, 0 div, 8 calls (142 total).
 void energies(const double* q, const double* qd, const double* p, double* T, double* V);
-// M, h, N, Phi, dPhi/dt qd, point positions and velocities, force lengths and dl/dq. Writes as in the separate kernels. Operations: 123 add, 247 mul, 0 div, 8 calls (378 total).
-void dynamics_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* Phi, double* cbias, double* r, double* v, double* l, double* dl);
+// M, h, N, xi, Phi, dPhi/dt qd, point positions, velocities and Jacobians, force lengths and dl/dq, joint angles and d theta/dq. Writes as in the separate kernels. Operations: 127 add, 247 mul, 0 div, 8 calls (382 total).
+void dynamics_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl, double* theta, double* G);
 // derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills). Writes dMa, dh_dq, dh_dqd, dN (6 x 6), dPhimu (6 x 6), dPhib, dcb_dq, dcb_dqd (0 x 6), Hr (9 x 2 x 6 x 6), Hl (0 x 6 x 6), HG (4 x 6 x 6). Operations: 84 add, 452 mul, 0 div, 8 calls (544 total).
 void jacobian_terms(const double* q, const double* qd, const double* a, const double* b, const double* mu, const double* p, double* dMa, double* dh_dq, double* dh_dqd, double* dN, double* dPhimu, double* dPhib, double* dcb_dq, double* dcb_dqd, double* Hr, double* Hl, double* HG);
 

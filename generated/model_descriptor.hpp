@@ -38,9 +38,11 @@ struct ModelDescriptor {
   void (*joint_angles)(const double* q, const double* p, double* theta);                      // (nj)
   void (*joint_gradients)(const double* q, const double* p, double* G);                       // (nj x n)
   void (*energies)(const double* q, const double* qd, const double* p, double* T, double* V); // (1), (1)
-  // All of M, h, N, Phi, dPhi/dt qd, point positions/velocities, force lengths/gradients at once.
+  // Everything one right-hand side needs at once: M, h, N, xi, Phi, dPhi/dt qd, point positions,
+  // velocities and Jacobians, force lengths and gradients, joint angles and gradients.
   void (*dynamics_terms)(const double* q, const double* qd, const double* p, double* M, double* h, double* N,
-                         double* Phi, double* cbias, double* r, double* v, double* l, double* dl);
+                         double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l,
+                         double* dl, double* theta, double* G);
   // Derivatives for the analytic Jacobian of the right-hand side, for given a, b (n) and mu (nc):
   // d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq (n x n); d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd
   // (nc x n); d^2 r/dq^2 of the points (npt x 2 x n x n), of the force lengths (nf x n x n) and of

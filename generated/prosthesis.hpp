@@ -57,8 +57,8 @@ void joint_angles(const double* q, const double* p, double* theta);
 void joint_gradients(const double* q, const double* p, double* G);
 // kinetic and potential energy. Writes T (1), V (1). Operations: 86 add, 146 mul, 0 div, 14 calls (246 total).
 void energies(const double* q, const double* qd, const double* p, double* T, double* V);
-// M, h, N, Phi, dPhi/dt qd, point positions and velocities, force lengths and dl/dq. Writes as in the separate kernels. Operations: 318 add, 558 mul, 1 div, 16 calls (893 total).
-void dynamics_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* Phi, double* cbias, double* r, double* v, double* l, double* dl);
+// M, h, N, xi, Phi, dPhi/dt qd, point positions, velocities and Jacobians, force lengths and dl/dq, joint angles and d theta/dq. Writes as in the separate kernels. Operations: 330 add, 558 mul, 1 div, 16 calls (905 total).
+void dynamics_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl, double* theta, double* G);
 // derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills). Writes dMa, dh_dq, dh_dqd, dN (7 x 7), dPhimu (7 x 7), dPhib, dcb_dq, dcb_dqd (2 x 7), Hr (16 x 2 x 7 x 7), Hl (1 x 7 x 7), HG (2 x 7 x 7). Operations: 287 add, 1249 mul, 1 div, 16 calls (1553 total).
 void jacobian_terms(const double* q, const double* qd, const double* a, const double* b, const double* mu, const double* p, double* dMa, double* dh_dq, double* dh_dqd, double* dN, double* dPhimu, double* dPhib, double* dcb_dq, double* dcb_dqd, double* Hr, double* Hl, double* HG);
 

@@ -139,17 +139,24 @@ ModelReport emit_model(const Derived& d, const std::string& out_dir, const EmitO
       {"energies", "kinetic and potential energy", "T (1), V (1)", true,
        {{"T", fold({d.kinetic_energy})}, {"V", fold({d.potential_energy})}}},
       // Everything one right-hand-side evaluation needs, with subexpressions shared across them.
-      {"dynamics_terms", "M, h, N, Phi, dPhi/dt qd, point positions and velocities, force lengths and dl/dq",
+      // One call per RHS: the sines and cosines of each angle are computed once for all of them.
+      {"dynamics_terms",
+       "M, h, N, xi, Phi, dPhi/dt qd, point positions, velocities and Jacobians, force lengths and dl/dq, joint "
+       "angles and d theta/dq",
        "as in the separate kernels", true,
        {{"M", fold(d.mass_matrix)},
         {"h", fold(d.bias_forces)},
         {"N", fold(d.gravity_forces)},
+        {"xi", fold(d.constraint_residual)},
         {"Phi", fold(d.constraint_jacobian)},
         {"cbias", fold(d.constraint_bias)},
         {"r", fold(d.point_positions)},
         {"v", fold(d.point_velocities)},
+        {"J", fold(d.point_jacobians)},
         {"l", fold(d.force_lengths)},
-        {"dl", fold(d.force_gradients)}}},
+        {"dl", fold(d.force_gradients)},
+        {"theta", fold(d.joint_angles)},
+        {"G", fold(d.joint_gradients)}}},
   };
   // The derivatives the analytic Jacobian of the right-hand side needs (derivation.hpp).
   {
@@ -332,9 +339,11 @@ struct ModelDescriptor {
   void (*joint_angles)(const double* q, const double* p, double* theta);                      // (nj)
   void (*joint_gradients)(const double* q, const double* p, double* G);                       // (nj x n)
   void (*energies)(const double* q, const double* qd, const double* p, double* T, double* V); // (1), (1)
-  // All of M, h, N, Phi, dPhi/dt qd, point positions/velocities, force lengths/gradients at once.
+  // Everything one right-hand side needs at once: M, h, N, xi, Phi, dPhi/dt qd, point positions,
+  // velocities and Jacobians, force lengths and gradients, joint angles and gradients.
   void (*dynamics_terms)(const double* q, const double* qd, const double* p, double* M, double* h, double* N,
-                         double* Phi, double* cbias, double* r, double* v, double* l, double* dl);
+                         double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l,
+                         double* dl, double* theta, double* G);
   // Derivatives for the analytic Jacobian of the right-hand side, for given a, b (n) and mu (nc):
   // d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq (n x n); d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd
   // (nc x n); d^2 r/dq^2 of the points (npt x 2 x n x n), of the force lengths (nf x n x n) and of

@@ -33,19 +33,27 @@ void ConstrainedDynamics::full_state(double t, const double* y, double* q, doubl
   for (int i = 0; i < nf; ++i) q[free_[i]] = y[i], qd[free_[i]] = y[nf + i];
   const int np = static_cast<int>(prescribed_.coords.size());
   if (np == 0) return;
-  double pq[kMaxCoords], pqd[kMaxCoords], pqdd[kMaxCoords];
-  prescribed_.motion(t, pq, pqd, pqdd);
+  if (!(t == drive_t_)) {  // the motion is a function of t alone: same t, same values
+    prescribed_.motion(t, drive_q_, drive_qd_, drive_qdd_);
+    drive_t_ = t;
+  }
   for (int i = 0; i < np; ++i) {
-    q[prescribed_.coords[i]] = pq[i];
-    qd[prescribed_.coords[i]] = pqd[i];
-    if (qdd_p) qdd_p[i] = pqdd[i];
+    q[prescribed_.coords[i]] = drive_q_[i];
+    qd[prescribed_.coords[i]] = drive_qd_[i];
+    if (qdd_p) qdd_p[i] = drive_qdd_[i];
   }
 }
 
-const Kinematics& ConstrainedDynamics::evaluate(double t, const double* y, bool with_jacobians) const {
+const Kinematics& ConstrainedDynamics::evaluate(double t, const double* y) const {
   full_state(t, y, q_.data(), qd_.data(), pqdd_.data());
-  system_.evaluate(q_.data(), qd_.data(), k_, with_jacobians);
+  system_.evaluate(q_.data(), qd_.data(), k_);
   return k_;
+}
+
+const std::vector<double>& ConstrainedDynamics::point_positions(double t, const double* y) const {
+  full_state(t, y, q_.data(), qd_.data());
+  system_.point_positions(q_.data(), k_);
+  return k_.r;
 }
 
 DynamicsStatus ConstrainedDynamics::derivatives(double t, const double* y, double* ydot) const {
@@ -53,7 +61,7 @@ DynamicsStatus ConstrainedDynamics::derivatives(double t, const double* y, doubl
   const int np = static_cast<int>(prescribed_.coords.size());
   for (int i = 0; i < state_size(); ++i)
     if (!std::isfinite(y[i])) return DynamicsStatus::non_finite;
-  evaluate(t, y, true);
+  evaluate(t, y);
 
   // Generalized forces of every element (and the rates of their internal states).
   Q_.setZero();
@@ -133,7 +141,7 @@ DynamicsStatus ConstrainedDynamics::jacobian(double t, const double* y, double* 
       CoordVector& Q = side ? Qm : Qp;
       std::vector<double>& rate = side ? sm : sp;
       Q.setZero();
-      evaluate(t, yp.data(), true);
+      evaluate(t, yp.data());
       ForceContext c{t, q_.data(), qd_.data(), &k_, nullptr};
       for (std::size_t e : elements) {
         c.state = forces_[e]->state_size() ? yp.data() + internal_offset_[e] : nullptr;
@@ -171,7 +179,7 @@ DynamicsStatus ConstrainedDynamics::jacobian(double t, const double* y, double* 
     for (int col = 0; col < 2 * nf; ++col) differenced(numeric, col);
     for (std::size_t e : numeric)
       for (int k = 0; k < forces_[e]->state_size(); ++k) differenced({e}, internal_offset_[e] + k);
-    evaluate(t, y, true);  // leave the workspace at y
+    evaluate(t, y);  // leave the workspace at y
   }
 
   Eigen::MatrixXd R1 = Eigen::MatrixXd::Zero(nf, size), R2 = Eigen::MatrixXd::Zero(nc, size);
@@ -208,10 +216,10 @@ DynamicsStatus ConstrainedDynamics::jacobian(double t, const double* y, double* 
 bool ConstrainedDynamics::project(double t, double* y, double tolerance, const std::vector<int>& movable) const {
   const int n = system_.n_coords(), nf = n_free(), nc = system_.n_constraints();
   if (nc == 0) return true;
-  std::vector<int> cols;  // positions in y (0..nf) that may move
+  int cols[kMaxCoords];  // positions in y (0..nf) that may move; no allocation (called every step)
+  int m = 0;
   for (int a = 0; a < nf; ++a)
-    if (movable.empty() || std::find(movable.begin(), movable.end(), free_[a]) != movable.end()) cols.push_back(a);
-  const int m = static_cast<int>(cols.size());
+    if (movable.empty() || std::find(movable.begin(), movable.end(), free_[a]) != movable.end()) cols[m++] = a;
   ConstraintVector xi;
   ConstraintMatrix Phi;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxConstraints, kMaxCoords> A(nc, m);
@@ -219,24 +227,20 @@ bool ConstrainedDynamics::project(double t, double* y, double tolerance, const s
   for (int it = 0; it < 30; ++it) {
     full_state(t, y, q_.data(), qd_.data());
     system_.constraint(q_.data(), xi, Phi);
-    if (xi.lpNorm<Eigen::Infinity>() < tolerance) {
-      converged = true;
-      break;
-    }
     for (int r = 0; r < nc; ++r)
       for (int a = 0; a < m; ++a) A(r, a) = Phi(r, free_[cols[a]]);
+    if (xi.lpNorm<Eigen::Infinity>() < tolerance) {
+      converged = true;  // q_, qd_ and A are at the final positions
+      break;
+    }
     // Minimum-norm Gauss-Newton step: dq = -A' (A A')^-1 xi.
     const ConstraintVector w = (A * A.transpose()).ldlt().solve(xi);
     const CoordVector dq = -A.transpose() * w;
     for (int a = 0; a < m; ++a) y[cols[a]] += dq[a];
   }
   if (!converged) return false;
-  // Velocities: remove the component that violates Phi qd = 0.
-  full_state(t, y, q_.data(), qd_.data());
-  system_.constraint(q_.data(), xi, Phi);
-  ConstraintVector violation = Phi * qd_.head(n);
-  for (int r = 0; r < nc; ++r)
-    for (int a = 0; a < m; ++a) A(r, a) = Phi(r, free_[cols[a]]);
+  // Velocities: remove the component that violates Phi qd = 0 (Phi at the projected positions).
+  const ConstraintVector violation = Phi * qd_.head(n);
   const ConstraintVector w = (A * A.transpose()).ldlt().solve(violation);
   const CoordVector dqd = -A.transpose() * w;
   for (int a = 0; a < m; ++a) y[nf + cols[a]] += dqd[a];
@@ -259,7 +263,7 @@ std::vector<std::string> ConstrainedDynamics::output_names() const {
 }
 
 void ConstrainedDynamics::outputs(double t, const double* y, double* out) const {
-  evaluate(t, y, true);
+  evaluate(t, y);
   const int nj = system_.n_joints();
   for (int j = 0; j < nj; ++j) out[j] = k_.theta[j], out[nj + j] = k_.theta_rate[j];
   double* o = out + 2 * nj;

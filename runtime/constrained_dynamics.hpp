@@ -39,6 +39,7 @@
 // state rates (the rows of y's internal part) too; the rows of q_f are d qd_f / dy = [0 I 0].
 #pragma once
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -88,8 +89,10 @@ class ConstrainedDynamics {
   // Reported quantities at a state: joint angles, force outputs, |xi|, Lagrange multipliers.
   std::vector<std::string> output_names() const;
   void outputs(double t, const double* y, double* out) const;
-  // The kinematics at the last evaluate (for callers that need point positions).
-  const Kinematics& evaluate(double t, const double* y, bool with_jacobians = false) const;
+  // Everything the right-hand side needs at (t, y); the reference stays valid until the next call.
+  const Kinematics& evaluate(double t, const double* y) const;
+  // Only the point positions at (t, y) (npt x 2), for event functions; valid until the next call.
+  const std::vector<double>& point_positions(double t, const double* y) const;
 
  private:
   const MultibodySystem& system_;
@@ -102,6 +105,11 @@ class ConstrainedDynamics {
   mutable Kinematics k_;
   mutable KinematicsDerivatives dk_;
   mutable CoordVector q_, qd_, Q_, pq_, pqd_, pqdd_;
+  // The prescribed motion at the last time asked for: CVODE evaluates the right-hand side, the
+  // projection and the event functions several times at one t (Newton iterations), and the
+  // drive's Fourier series is a sizeable part of one evaluation.
+  mutable double drive_t_ = std::numeric_limits<double>::quiet_NaN();
+  mutable double drive_q_[kMaxCoords], drive_qd_[kMaxCoords], drive_qdd_[kMaxCoords];
   // The last derivatives() solve, reused by jacobian().
   using PhiTMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCoords, kMaxConstraints>;
   using SchurMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxConstraints, kMaxConstraints>;

@@ -184,7 +184,7 @@ Completion complete_eq18(const CoupledGaitModel& model, const Eq18Vector& eta, d
   double worst = 0;
   bool converged = false;
   for (int it = 0; it < 50; ++it) {
-    sys.evaluate(q.data(), qd.data(), k, true);
+    sys.evaluate(q.data(), qd.data(), k);
     residual(F.data());
     worst = F.lpNorm<Eigen::Infinity>();
     out.iterations = it;
@@ -227,7 +227,7 @@ Completion complete_eq18(const CoupledGaitModel& model, const Eq18Vector& eta, d
   }
   // Rates: the same five rows, linear in qd.
   for (int i : unknown) qd[i] = 0;
-  sys.evaluate(q.data(), qd.data(), k, true);
+  sys.evaluate(q.data(), qd.data(), k);
   Eigen::Matrix<double, 5, 1> b;
   for (int r = 0; r < 5; ++r) {
     double s = 0;
@@ -242,7 +242,7 @@ Completion complete_eq18(const CoupledGaitModel& model, const Eq18Vector& eta, d
   }
   const Eigen::Matrix<double, 5, 1> v = lu.solve(b);
   for (int c = 0; c < 5; ++c) qd[unknown[c]] = v[c];
-  sys.evaluate(q.data(), qd.data(), k, true);
+  sys.evaluate(q.data(), qd.data(), k);
   double vres = 0;
   for (int r = 0; r < 5; ++r) {
     double s = 0;
@@ -311,7 +311,7 @@ GaitSteps detect_steps(const CoupledGaitModel& model, const SimulationResult& ru
                        double t0, const WalkSettings& settings) {
   const double min_swing_time = settings.min_swing_time, min_stride_length = settings.min_stride_length;
   const MultibodySystem& sys = model.system();
-  const Kinematics& k = model.dynamics().evaluate(t0, y0.data(), false);
+  const Kinematics& k = model.dynamics().evaluate(t0, y0.data());
   const int cx = run.trajectory.rows.empty() ? -1 : run.trajectory.column("x");
   auto hip_x = [&](double t) { return cx < 0 ? kNaN : hip_x_at(run.trajectory, cx, t); };
   // How far point p is ahead of the hip at event time t (NaN without a row at t).
@@ -322,7 +322,7 @@ GaitSteps detect_steps(const CoupledGaitModel& model, const SimulationResult& ru
     const auto& rows = run.trajectory.rows;
     auto it = std::lower_bound(rows.begin(), rows.end(), t, [](const std::vector<double>& r, double v) { return r[0] < v; });
     if (it == rows.end() || (*it)[0] != t) return kNaN;
-    sys.evaluate(&(*it)[1], &(*it)[1 + n], kw, false);
+    sys.evaluate(&(*it)[1], &(*it)[1 + n], kw);
     return kw.r[2 * sys.point(p)] - kw.r[2 * H];
   };
   // Point p of foot f: 0 heel, 1 toe.

@@ -41,6 +41,12 @@ MultibodySystem::MultibodySystem(std::vector<const ModelDescriptor*> models, std
     claim(m->n_joints, m->joint_names, joint_names_, joints_);
   }
   if (n_constraints_ > kMaxConstraints) throw ParameterError("too many constraint rows for the runtime");
+  // One subsystem in its own coordinate order: z is its coordinate vector, and the kernel's
+  // row-major arrays are already laid out as the Kinematics workspace's.
+  single_in_order_ = subsystems_.size() == 1;
+  for (int i = 0; single_in_order_ && i < subsystems_[0].model->n_coords; ++i)
+    single_in_order_ = subsystems_[0].z_index[i] == i;
+  single_in_order_ = single_in_order_ && subsystems_[0].model->n_coords == n_coords();
 }
 
 namespace {
@@ -115,6 +121,7 @@ Kinematics MultibodySystem::make_workspace() const {
     s.h.assign(ns, 0);
     s.N.assign(ns, 0);
     s.Phi.assign(std::max(1, m.n_constraints * ns), 0);
+    s.xi.assign(std::max(1, m.n_constraints), 0);
     s.cbias.assign(std::max(1, m.n_constraints), 0);
     s.r.assign(std::max(1, 2 * m.n_points), 0);
     s.v.assign(std::max(1, 2 * m.n_points), 0);
@@ -128,8 +135,20 @@ Kinematics MultibodySystem::make_workspace() const {
   return k;
 }
 
-void MultibodySystem::evaluate(const double* q, const double* qd, Kinematics& k, bool with_jacobians) const {
+void MultibodySystem::evaluate(const double* q, const double* qd, Kinematics& k) const {
   const int n = n_coords();
+  if (single_in_order_) {  // the kernel writes every entry of k directly: no zero-fill, no scatter
+    const Subsystem& sub = subsystems_[0];
+    sub.model->dynamics_terms(q, qd, sub.params.data(), k.M.data(), k.h.data(), k.N.data(), k.xi.data(),
+                              k.Phi.data(), k.cbias.data(), k.r.data(), k.v.data(), k.J.data(), k.l.data(),
+                              k.dl.data(), k.theta.data(), k.G.data());
+    for (int j = 0; j < n_joints(); ++j) {
+      double rate = 0;
+      for (int i = 0; i < n; ++i) rate += k.G[j * n + i] * qd[i];
+      k.theta_rate[j] = rate;
+    }
+    return;
+  }
   k.M.setZero();
   k.h.setZero();
   k.N.setZero();
@@ -144,8 +163,10 @@ void MultibodySystem::evaluate(const double* q, const double* qd, Kinematics& k,
     const int ns = m.n_coords;
     const int* z = sub.z_index.data();
     for (int i = 0; i < ns; ++i) w.q[i] = q[z[i]], w.qd[i] = qd[z[i]];
-    m.dynamics_terms(w.q.data(), w.qd.data(), sub.params.data(), w.M.data(), w.h.data(), w.N.data(), w.Phi.data(),
-                     w.cbias.data(), w.r.data(), w.v.data(), w.l.data(), w.dl.data());
+    // One fused kernel per subsystem (sines and cosines of each angle once, shared subexpressions).
+    m.dynamics_terms(w.q.data(), w.qd.data(), sub.params.data(), w.M.data(), w.h.data(), w.N.data(), w.xi.data(),
+                     w.Phi.data(), w.cbias.data(), w.r.data(), w.v.data(), w.J.data(), w.l.data(), w.dl.data(),
+                     w.theta.data(), w.G.data());
     // Eq. (15): scatter M_s, h_s, N_s onto z (M_z = sum P_s' M_s P_s).
     for (int i = 0; i < ns; ++i) {
       k.h[z[i]] += w.h[i];
@@ -153,19 +174,10 @@ void MultibodySystem::evaluate(const double* q, const double* qd, Kinematics& k,
       for (int j = 0; j < ns; ++j) k.M(z[i], z[j]) += w.M[i * ns + j];
     }
     const int row0 = constraint_offset_[s];
-    if (m.n_constraints > 0) {
-      m.constraint_residual(w.q.data(), sub.params.data(), w.cbias.data() /*reused below*/);
-      for (int c = 0; c < m.n_constraints; ++c) k.xi[row0 + c] = w.cbias[c];
-      m.constraint_bias(w.q.data(), w.qd.data(), sub.params.data(), w.cbias.data());
-      for (int c = 0; c < m.n_constraints; ++c) {
-        k.cbias[row0 + c] = w.cbias[c];
-        for (int i = 0; i < ns; ++i) k.Phi(row0 + c, z[i]) = w.Phi[c * ns + i];
-      }
-    }
-    if (with_jacobians && m.n_points > 0) m.point_jacobians(w.q.data(), sub.params.data(), w.J.data());
-    if (m.n_joints > 0) {
-      m.joint_angles(w.q.data(), sub.params.data(), w.theta.data());
-      m.joint_gradients(w.q.data(), sub.params.data(), w.G.data());
+    for (int c = 0; c < m.n_constraints; ++c) {
+      k.xi[row0 + c] = w.xi[c];
+      k.cbias[row0 + c] = w.cbias[c];
+      for (int i = 0; i < ns; ++i) k.Phi(row0 + c, z[i]) = w.Phi[c * ns + i];
     }
   }
   for (int p = 0; p < n_points(); ++p) {
@@ -176,8 +188,7 @@ void MultibodySystem::evaluate(const double* q, const double* qd, Kinematics& k,
     for (int d = 0; d < 2; ++d) {
       k.r[2 * p + d] = w.r[2 * o.index + d];
       k.v[2 * p + d] = w.v[2 * o.index + d];
-      if (with_jacobians)
-        for (int i = 0; i < ns; ++i) k.J[(2 * p + d) * n + z[i]] = w.J[(2 * o.index + d) * ns + i];
+      for (int i = 0; i < ns; ++i) k.J[(2 * p + d) * n + z[i]] = w.J[(2 * o.index + d) * ns + i];
     }
   }
   for (int f = 0; f < n_forces(); ++f) {
@@ -200,6 +211,23 @@ void MultibodySystem::evaluate(const double* q, const double* qd, Kinematics& k,
       rate += w.G[o.index * ns + i] * qd[z[i]];
     }
     k.theta_rate[j] = rate;
+  }
+}
+
+void MultibodySystem::point_positions(const double* q, Kinematics& k) const {
+  if (single_in_order_) {
+    if (n_points() > 0) subsystems_[0].model->point_positions(q, subsystems_[0].params.data(), k.r.data());
+    return;
+  }
+  for (std::size_t s = 0; s < subsystems_.size(); ++s) {
+    const Subsystem& sub = subsystems_[s];
+    Kinematics::Scratch& w = k.scratch[s];
+    for (int i = 0; i < sub.model->n_coords; ++i) w.q[i] = q[sub.z_index[i]];
+    if (sub.model->n_points > 0) sub.model->point_positions(w.q.data(), sub.params.data(), w.r.data());
+  }
+  for (int p = 0; p < n_points(); ++p) {
+    const Owned& o = points_[p];
+    for (int d = 0; d < 2; ++d) k.r[2 * p + d] = k.scratch[o.subsystem].r[2 * o.index + d];
   }
 }
 
@@ -287,6 +315,15 @@ void MultibodySystem::evaluate_derivatives(const double* q, const double* qd, co
 
 void MultibodySystem::constraint(const double* q, ConstraintVector& xi, ConstraintMatrix& Phi) const {
   const int n = n_coords();
+  if (single_in_order_) {
+    xi.resize(n_constraints_);
+    Phi.resize(n_constraints_, n);
+    if (n_constraints_ > 0) {
+      subsystems_[0].model->constraint_residual(q, subsystems_[0].params.data(), xi.data());
+      subsystems_[0].model->constraint_jacobian(q, subsystems_[0].params.data(), Phi.data());
+    }
+    return;
+  }
   xi.setZero(n_constraints_);
   Phi.setZero(n_constraints_, n);
   double local_q[kMaxCoords], local_xi[kMaxConstraints], local_phi[kMaxConstraints * kMaxCoords];

@@ -48,7 +48,7 @@ struct Kinematics {
   std::vector<double> theta, theta_rate, G;  // (nj), (nj), (nj x n) joint angles, rates, gradients
   // Per-subsystem scratch in subsystem coordinates (sized by make_workspace).
   struct Scratch {
-    std::vector<double> q, qd, M, h, N, Phi, cbias, r, v, J, l, dl, theta, G;
+    std::vector<double> q, qd, M, h, N, xi, Phi, cbias, r, v, J, l, dl, theta, G;
   };
   std::vector<Scratch> scratch;
 };
@@ -99,8 +99,10 @@ class MultibodySystem {
   void apply_parameters(const ParameterSet& set);
 
   Kinematics make_workspace() const;
-  // Fills k at (q, qd) (both n). With `with_jacobians` false the point Jacobians are skipped.
-  void evaluate(const double* q, const double* qd, Kinematics& k, bool with_jacobians = true) const;
+  // Fills k at (q, qd) (both n): one fused generated kernel per subsystem.
+  void evaluate(const double* q, const double* qd, Kinematics& k) const;
+  // Fills only k.r, the point positions at q (event functions need nothing else).
+  void point_positions(const double* q, Kinematics& k) const;
   KinematicsDerivatives make_derivative_workspace() const;
   // Fills d at (q, qd) for the given a, b (n) and mu (nc).
   void evaluate_derivatives(const double* q, const double* qd, const double* a, const double* b, const double* mu,
@@ -119,6 +121,7 @@ class MultibodySystem {
   std::vector<Owned> points_, forces_, joints_;
   std::vector<int> constraint_offset_;  // (subsystems) first row in Phi_z
   int n_constraints_ = 0;
+  bool single_in_order_ = false;  // one subsystem whose coordinates are z in order (no scatter)
 };
 
 }  // namespace gait

@@ -131,13 +131,13 @@ int jacobian_callback(realtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void
 int root_callback(realtype t, N_Vector y, realtype* g, void* user) {
   auto* d = static_cast<CallbackData*>(user);
   const double* yy = N_VGetArrayPointer(y);
-  const Kinematics* k = d->events_need_points ? &d->dyn->evaluate(t, yy, false) : nullptr;
+  const std::vector<double>* r = d->events_need_points ? &d->dyn->point_positions(t, yy) : nullptr;
   const int n = d->dyn->system().n_coords();
   d->qbuf.resize(2 * n);
   d->dyn->full_state(t, yy, d->qbuf.data(), d->qbuf.data() + n);
   for (std::size_t i = 0; i < d->events->size(); ++i) {
     const EventSpec& e = (*d->events)[i];
-    g[i] = (e.kind == EventSpec::Kind::point_height ? k->r[2 * e.index + 1] : d->qbuf[e.index]) - e.level;
+    g[i] = (e.kind == EventSpec::Kind::point_height ? (*r)[2 * e.index + 1] : d->qbuf[e.index]) - e.level;
   }
   return 0;
 }

@@ -76,7 +76,7 @@ double worst_column_error(const ConstrainedDynamics& dyn, double t, const std::v
 // Contact state of each contact element: +1 pressing (well away from the switches), 0 in the
 // air (well above the ground), -1 too close to a switch for a derivative.
 int contact_state(const ConstrainedDynamics& dyn, double t, const std::vector<double>& y, const std::string& point) {
-  const Kinematics& k = dyn.evaluate(t, y.data(), false);
+  const Kinematics& k = dyn.evaluate(t, y.data());
   const int p = dyn.system().point(point);
   const double h = k.r[2 * p + 1], xd = k.v[2 * p], yd = k.v[2 * p + 1];
   if (h > 1e-3) return 0;
@@ -89,7 +89,7 @@ int contact_state(const ConstrainedDynamics& dyn, double t, const std::vector<do
 
 // Joint angles well away from the stops' switches (theta = limit).
 bool joints_clear(const ConstrainedDynamics& dyn, double t, const std::vector<double>& y) {
-  const Kinematics& k = dyn.evaluate(t, y.data(), false);
+  const Kinematics& k = dyn.evaluate(t, y.data());
   const MultibodySystem& sys = dyn.system();
   const double knee = k.theta[sys.joint("knee2")], ankle = k.theta[sys.joint("ankle2")];
   const double lower = kProsthesis.get("knee_stop_angle", "rad");
@@ -184,7 +184,7 @@ TEST(AnalyticJacobian, FreeCoupledModelWithContactsMatchesFiniteDifferences) {
     if (!dyn.project(0, y.data(), 1e-12, {sys.coord("thA"), sys.coord("thB")})) continue;
     // Lower the hip so that the lowest contact point presses in by 0.3-6 mm (a translation keeps
     // the closure); the others are wherever the posture puts them.
-    const Kinematics& k = dyn.evaluate(0, y.data(), false);
+    const Kinematics& k = dyn.evaluate(0, y.data());
     double lowest = 1e9;
     for (const char* c : contacts) lowest = std::min(lowest, k.r[2 * sys.point(c) + 1]);
     y[slot(dyn, "y")] -= lowest + (attempt % 4 == 0 ? -0.05 : depth(rng));  // every 4th in the air

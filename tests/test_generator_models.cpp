@@ -369,15 +369,16 @@ TEST_P(EveryModel, FusedDynamicsTermsEqualTheSeparateKernelsExactly) {
     s.sample(m, q, qd);
     const Eval e = evaluate(m, q, qd, p);
     Eval f;
-    f.M = buffer(m.n_coords * m.n_coords), f.h = buffer(m.n_coords), f.N = buffer(m.n_coords);
-    f.Phi = buffer(m.n_constraints * m.n_coords), f.cbias = buffer(m.n_constraints);
-    f.r = buffer(2 * m.n_points), f.v = buffer(2 * m.n_points), f.l = buffer(m.n_forces);
-    f.dl = buffer(m.n_forces * m.n_coords);
-    m.dynamics_terms(q.data(), qd.data(), p.data(), f.M.data(), f.h.data(), f.N.data(), f.Phi.data(), f.cbias.data(),
-                     f.r.data(), f.v.data(), f.l.data(), f.dl.data());
-    trim(f.M, m.n_coords * m.n_coords), trim(f.h, m.n_coords), trim(f.N, m.n_coords);
-    trim(f.Phi, m.n_constraints * m.n_coords), trim(f.cbias, m.n_constraints), trim(f.r, 2 * m.n_points);
-    trim(f.v, 2 * m.n_points), trim(f.l, m.n_forces), trim(f.dl, m.n_forces * m.n_coords);
+    const int n = m.n_coords, nc = m.n_constraints, np = m.n_points, nf = m.n_forces, nj = m.n_joints;
+    f.M = buffer(n * n), f.h = buffer(n), f.N = buffer(n), f.xi = buffer(nc), f.Phi = buffer(nc * n);
+    f.cbias = buffer(nc), f.r = buffer(2 * np), f.v = buffer(2 * np), f.J = buffer(2 * np * n);
+    f.l = buffer(nf), f.dl = buffer(nf * n), f.theta = buffer(nj), f.G = buffer(nj * n);
+    m.dynamics_terms(q.data(), qd.data(), p.data(), f.M.data(), f.h.data(), f.N.data(), f.xi.data(), f.Phi.data(),
+                     f.cbias.data(), f.r.data(), f.v.data(), f.J.data(), f.l.data(), f.dl.data(), f.theta.data(),
+                     f.G.data());
+    trim(f.M, n * n), trim(f.h, n), trim(f.N, n), trim(f.xi, nc), trim(f.Phi, nc * n), trim(f.cbias, nc);
+    trim(f.r, 2 * np), trim(f.v, 2 * np), trim(f.J, 2 * np * n), trim(f.l, nf), trim(f.dl, nf * n);
+    trim(f.theta, nj), trim(f.G, nj * n);
     ASSERT_EQ(f.M, e.M) << "trial " << trial;
     ASSERT_EQ(f.h, e.h) << "trial " << trial;
     ASSERT_EQ(f.N, e.N) << "trial " << trial;
@@ -387,6 +388,10 @@ TEST_P(EveryModel, FusedDynamicsTermsEqualTheSeparateKernelsExactly) {
     ASSERT_EQ(f.v, e.v) << "trial " << trial;
     ASSERT_EQ(f.l, e.l) << "trial " << trial;
     ASSERT_EQ(f.dl, e.dl) << "trial " << trial;
+    ASSERT_EQ(f.xi, e.xi) << "trial " << trial;
+    ASSERT_EQ(f.J, e.J) << "trial " << trial;
+    ASSERT_EQ(f.theta, e.theta) << "trial " << trial;
+    ASSERT_EQ(f.G, e.G) << "trial " << trial;
   }
 }
 

@@ -79,7 +79,7 @@ struct Context {
   std::vector<double> T, c;        // nv x n, nv
   std::vector<double> z, zd, p;    // kStates x n, kStates x n, n_params
   std::vector<double> qpos, qvel;  // kStates x nv, mapped
-  std::vector<double> M, h, N, Mfull, Phi, cb, r, v, l, dl;
+  std::vector<double> M, h, N, Mfull, xi, Phi, cb, r, v, J, l, dl, theta, G;
 } ctx;
 
 bool build_map(std::string& err) {
@@ -129,6 +129,8 @@ void make_states() {
   ctx.M.resize(n * n), ctx.Mfull.resize(n * n), ctx.h.resize(n), ctx.N.resize(n);
   ctx.Phi.resize(gc::n_constraints * n), ctx.cb.resize(gc::n_constraints), ctx.r.resize(2 * gc::n_points);
   ctx.v.resize(2 * gc::n_points), ctx.l.resize(gc::n_forces), ctx.dl.resize(gc::n_forces * n);
+  ctx.xi.resize(gc::n_constraints), ctx.J.resize(2 * gc::n_points * n);
+  ctx.theta.resize(gc::n_joints), ctx.G.resize(gc::n_joints * n);
 }
 
 // MuJoCo M and bias at state s (qvel scaled by vscale: 0 gives gravity only), mapped to z: T' X T, T' x.
@@ -325,7 +327,8 @@ void BM_gen_dynamics(benchmark::State& st) {
   int s = 0;
   for (auto _ : st) {
     gc::dynamics_terms(&ctx.z[s * n], &ctx.zd[s * n], ctx.p.data(), ctx.M.data(), ctx.h.data(), ctx.N.data(),
-                       ctx.Phi.data(), ctx.cb.data(), ctx.r.data(), ctx.v.data(), ctx.l.data(), ctx.dl.data());
+                       ctx.xi.data(), ctx.Phi.data(), ctx.cb.data(), ctx.r.data(), ctx.v.data(), ctx.J.data(),
+                       ctx.l.data(), ctx.dl.data(), ctx.theta.data(), ctx.G.data());
     benchmark::DoNotOptimize(ctx.M.data());
     benchmark::ClobberMemory();
     if (++s == kStates) s = 0;
