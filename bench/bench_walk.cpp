@@ -62,7 +62,10 @@ void BM_CoupledStride(benchmark::State& state) {
   const bool stride = !first.gait.strides.empty();
   const double T = stride ? first.gait.strides[0].duration : period;
 
-  Simulator sim(model.dynamics(), model.solver_options());
+  // Arg 0: CVODE's own dense LU (SUNLinSol_Dense); 1: Eigen's LU (the default), in one run.
+  SolverOptions options = model.solver_options();
+  options.eigen_linear_solver = state.range(0) != 0;
+  Simulator sim(model.dynamics(), options);
   add_gait_events(sim);
   IntegratorStats total;
   long runs = 0;
@@ -82,7 +85,8 @@ void BM_CoupledStride(benchmark::State& state) {
   state.counters["stride_time_s"] = T;
   state.counters["stride_completed"] = stride ? 1 : 0;
   state.counters["run_ok"] = ok ? 1 : 0;
-  state.SetLabel(setup.source + (stride ? ", first stride" : ", no stride completed: one CPG period"));
+  state.SetLabel(std::string(options.eigen_linear_solver ? "Eigen LU, " : "SUNLinSol_Dense, ") + setup.source +
+                 (stride ? ", first stride" : ", no stride completed: one CPG period"));
 }
 
 // One evaluation of the paper's map P over Eq. (18)'s 10 numbers (CPG reset), from the best start.
@@ -145,6 +149,6 @@ BENCHMARK(BM_Swarm)->Args({10, 3, 1})->Args({10, 3, 2})->Args({30, 30, 2})->Unit
 
 }  // namespace
 
-BENCHMARK(BM_CoupledStride)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_CoupledStride)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 BENCHMARK_MAIN();

@@ -1,5 +1,7 @@
 #include "runtime/simulator.hpp"
 
+#include "runtime/eigen_linear_solver.hpp"
+
 #include <cvode/cvode.h>
 #include <cvode/cvode_proj.h>
 #include <nvector/nvector_serial.h>
@@ -27,6 +29,7 @@ SolverOptions SolverOptions::from(const ParameterSet& s) {
   o.stabilisation.beta = s.get_nonnegative("baumgarte_beta", "1/s");
   o.fall_hip_height = s.get("fall_hip_height", "m");
   if (s.has("analytic_jacobian")) o.analytic_jacobian = s.get("analytic_jacobian", "1") != 0;
+  if (s.has("eigen_linear_solver")) o.eigen_linear_solver = s.get("eigen_linear_solver", "1") != 0;
   return o;
 }
 
@@ -230,7 +233,12 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
   for (int i = 0; i < size; ++i) NV_Ith_S(y, i) = y0[i];
   void* mem = CVodeCreate(CV_BDF, ctx);
   SUNMatrix A = SUNDenseMatrix(size, size, ctx);
-  SUNLinearSolver LS = SUNLinSol_Dense(y, A, ctx);
+  SUNLinearSolver LS = opt_.eigen_linear_solver ? make_eigen_dense_solver(size, ctx) : SUNLinSol_Dense(y, A, ctx);
+  if (LS == nullptr) {
+    SUNMatDestroy(A);
+    N_VDestroy(y);
+    throw std::runtime_error("cannot create the CVODE linear solver");
+  }
   auto cleanup = [&] {
     CVodeFree(&mem);
     SUNLinSolFree(LS);
