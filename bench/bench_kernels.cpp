@@ -24,6 +24,7 @@
 #include "description.hpp"
 #include "emit_cpp.hpp"
 #include "model_descriptor.hpp"
+#include "trig_batch.hpp"
 #include "prosthesis.hpp"
 #include "prosthesis_folded.hpp"
 
@@ -67,13 +68,23 @@ struct Buffers {
   }
 };
 
-enum class Kernel { mass_matrix, bias_forces, gravity_forces, constraint_jacobian, constraint_bias, points, dynamics };
+enum class Kernel {
+  mass_matrix,
+  bias_forces,
+  gravity_forces,
+  equations_of_motion,
+  constraint_jacobian,
+  constraint_bias,
+  points,
+  dynamics
+};
 
 const char* kernel_name(Kernel k) {
   switch (k) {
     case Kernel::mass_matrix: return "mass_matrix";
     case Kernel::bias_forces: return "bias_forces";
     case Kernel::gravity_forces: return "gravity_forces";
+    case Kernel::equations_of_motion: return "equations_of_motion";
     case Kernel::constraint_jacobian: return "constraint_jacobian";
     case Kernel::constraint_bias: return "constraint_bias";
     case Kernel::points: return "positions+velocities";
@@ -101,6 +112,10 @@ void run_kernel(benchmark::State& state, const ModelDescriptor* m, Kernel kernel
       case Kernel::gravity_forces:
         m->gravity_forces(q, p, b.N.data());
         benchmark::DoNotOptimize(b.N.data());
+        break;
+      case Kernel::equations_of_motion:
+        m->equations_of_motion(q, qd, p, b.M.data(), b.h.data(), b.N.data());
+        benchmark::DoNotOptimize(b.M.data());
         break;
       case Kernel::constraint_jacobian:
         m->constraint_jacobian(q, p, b.Phi.data());
@@ -146,8 +161,8 @@ void run_generator(benchmark::State& state, const std::string& model) {
 
 int register_all() {
   const Kernel kernels[] = {Kernel::mass_matrix,         Kernel::bias_forces,     Kernel::gravity_forces,
-                            Kernel::constraint_jacobian, Kernel::constraint_bias, Kernel::points,
-                            Kernel::dynamics};
+                            Kernel::equations_of_motion, Kernel::constraint_jacobian, Kernel::constraint_bias,
+                            Kernel::points,              Kernel::dynamics};
   for (Kernel k : kernels)
     for (int i = 0; i < gait_generated::n_models; ++i) {
       const ModelDescriptor* m = gait_generated::all_models[i];
@@ -172,6 +187,43 @@ int register_all() {
   }
   return 0;
 }
+
+// The kernels' trigonometry: the sines and cosines of the coupled model's 10 angles by the batched
+// routine the generator emits (trig_batch.hpp) and by libm's sincos, one call per angle.
+constexpr int kAngles = 10;
+std::vector<double> random_angles() {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-3.5, 3.5);
+  std::vector<double> a(static_cast<std::size_t>(kStates) * kAngles);
+  for (double& x : a) x = u(rng);
+  return a;
+}
+void BM_TrigBatch(benchmark::State& state) {
+  const std::vector<double> a = random_angles();
+  double s[kAngles], c[kAngles];
+  int i = 0;
+  for (auto _ : state) {
+    gait_generated::sincos_batch<kAngles>(&a[static_cast<std::size_t>(i) * kAngles], s, c);
+    benchmark::DoNotOptimize(s);
+    benchmark::DoNotOptimize(c);
+    i = (i + 1) & (kStates - 1);
+  }
+  state.SetItemsProcessed(state.iterations() * kAngles);
+}
+BENCHMARK(BM_TrigBatch);
+void BM_TrigLibm(benchmark::State& state) {
+  const std::vector<double> a = random_angles();
+  double s[kAngles], c[kAngles];
+  int i = 0;
+  for (auto _ : state) {
+    for (int j = 0; j < kAngles; ++j) ::sincos(a[static_cast<std::size_t>(i) * kAngles + j], &s[j], &c[j]);
+    benchmark::DoNotOptimize(s);
+    benchmark::DoNotOptimize(c);
+    i = (i + 1) & (kStates - 1);
+  }
+  state.SetItemsProcessed(state.iterations() * kAngles);
+}
+BENCHMARK(BM_TrigLibm);
 
 const int registered = register_all();
 

@@ -7,11 +7,13 @@
 
 #include <cmath>
 
+#include "trig_batch.hpp"
+
 namespace gait_generated {
 namespace double_pendulum {
 
 // M(q), symmetric positive definite.
-// Writes M (2 x 2). Operations: 6 add, 23 mul, 0 div, 4 calls (33 total).
+// Writes M (2 x 2). Operations: 6 add, 23 mul, 0 div, 2 calls (31 total).
 void mass_matrix(const double* q, const double* p, double* M) {
   const double th1 = q[coord::th1];
   const double th2 = q[coord::th2];
@@ -22,13 +24,17 @@ void mass_matrix(const double* q, const double* p, double* M) {
   const double I1 = p[param::I1];
   const double I2 = p[param::I2];
   const double t0 = l1*l1;
-  const double c_th1 = std::cos(th1);
-  const double s_th1 = std::sin(th1);
-  const double t1 = t0*(c_th1*c_th1) + t0*(s_th1*s_th1);
-  const double s_th2 = std::sin(th2);
-  const double c_th2 = std::cos(th2);
-  const double t2 = 0.5*(l2*s_th1*l1*s_th2 + l2*l1*c_th2*c_th1)*m2;
   const double t3 = l2*l2;
+  // The sines and cosines of 2 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[2] = {th1, th2};
+  double sin_of[2], cos_of[2];
+  sincos_batch<2>(trig_argument, sin_of, cos_of);
+  const double c_th1 = cos_of[0];
+  const double s_th1 = sin_of[0];
+  const double t1 = t0*(c_th1*c_th1) + t0*(s_th1*s_th1);
+  const double s_th2 = sin_of[1];
+  const double c_th2 = cos_of[1];
+  const double t2 = 0.5*(l2*s_th1*l1*s_th2 + l2*l1*c_th2*c_th1)*m2;
   M[0] = t1*m2 + I1 + 0.25*m1*t1;
   M[1] = t2;
   M[2] = t2;
@@ -36,7 +42,7 @@ void mass_matrix(const double* q, const double* p, double* M) {
 }
 
 // h(q, qd) = C(q, qd) qd, Coriolis and centrifugal forces.
-// Writes h (2). Operations: 4 add, 24 mul, 0 div, 4 calls (32 total).
+// Writes h (2). Operations: 4 add, 24 mul, 0 div, 2 calls (30 total).
 void bias_forces(const double* q, const double* qd, const double* p, double* h) {
   const double th1 = q[coord::th1];
   const double th2 = q[coord::th2];
@@ -45,13 +51,17 @@ void bias_forces(const double* q, const double* qd, const double* p, double* h) 
   const double l1 = p[param::l1];
   const double l2 = p[param::l2];
   const double m2 = p[param::m2];
-  const double s_th2 = std::sin(th2);
   const double t0 = qd_th2*qd_th2;
-  const double s_th1 = std::sin(th1);
   const double t1 = qd_th1*qd_th1;
+  // The sines and cosines of 2 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[2] = {th2, th1};
+  double sin_of[2], cos_of[2];
+  sincos_batch<2>(trig_argument, sin_of, cos_of);
+  const double s_th2 = sin_of[0];
+  const double s_th1 = sin_of[1];
   const double t2 = l2*s_th2*t0 + 2.0*s_th1*t1*l1;
-  const double c_th1 = std::cos(th1);
-  const double c_th2 = std::cos(th2);
+  const double c_th1 = cos_of[1];
+  const double c_th2 = cos_of[0];
   const double t3 = l2*c_th2*t0 + 2.0*t1*l1*c_th1;
   h[0] = -0.5*m2*(l1*t2*c_th1 - s_th1*t3*l1);
   h[1] = -0.25*(l2*c_th2*t2 - l2*t3*s_th2)*m2;
@@ -67,9 +77,13 @@ void gravity_forces(const double* q, const double* p, double* N) {
   const double l2 = p[param::l2];
   const double m1 = p[param::m1];
   const double m2 = p[param::m2];
-  const double s_th1 = std::sin(th1);
+  // The sines and cosines of 2 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[2] = {th1, th2};
+  double sin_of[2], cos_of[2];
+  sincos_batch<2>(trig_argument, sin_of, cos_of);
+  const double s_th1 = sin_of[0];
   N[0] = 0.5*s_th1*m1*l1*g + s_th1*l1*m2*g;
-  N[1] = 0.5*l2*m2*std::sin(th2)*g;
+  N[1] = 0.5*l2*m2*sin_of[1]*g;
 }
 
 // xi(q), loop closure (0 when closed).
@@ -95,18 +109,22 @@ void constraint_bias(const double* q, const double* qd, const double* p, double*
 }
 
 // positions of the named points.
-// Writes r (5 x 2). Operations: 4 add, 12 mul, 0 div, 4 calls (20 total).
+// Writes r (5 x 2). Operations: 4 add, 12 mul, 0 div, 2 calls (18 total).
 void point_positions(const double* q, const double* p, double* r) {
   const double th1 = q[coord::th1];
   const double th2 = q[coord::th2];
   const double l1 = p[param::l1];
   const double l2 = p[param::l2];
-  const double s_th1 = std::sin(th1);
+  // The sines and cosines of 2 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[2] = {th1, th2};
+  double sin_of[2], cos_of[2];
+  sincos_batch<2>(trig_argument, sin_of, cos_of);
+  const double s_th1 = sin_of[0];
   const double t0 = s_th1*l1;
-  const double c_th1 = std::cos(th1);
+  const double c_th1 = cos_of[0];
   const double t1 = l1*c_th1;
-  const double s_th2 = std::sin(th2);
-  const double c_th2 = std::cos(th2);
+  const double s_th2 = sin_of[1];
+  const double c_th2 = cos_of[1];
   r[0] = 0.0;
   r[1] = 0.0;
   r[2] = t0;
@@ -120,7 +138,7 @@ void point_positions(const double* q, const double* p, double* r) {
 }
 
 // velocities of the named points.
-// Writes v (5 x 2). Operations: 4 add, 20 mul, 0 div, 4 calls (28 total).
+// Writes v (5 x 2). Operations: 4 add, 20 mul, 0 div, 2 calls (26 total).
 void point_velocities(const double* q, const double* qd, const double* p, double* v) {
   const double th1 = q[coord::th1];
   const double th2 = q[coord::th2];
@@ -128,12 +146,16 @@ void point_velocities(const double* q, const double* qd, const double* p, double
   const double qd_th2 = qd[coord::th2];
   const double l1 = p[param::l1];
   const double l2 = p[param::l2];
-  const double c_th1 = std::cos(th1);
+  // The sines and cosines of 2 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[2] = {th1, th2};
+  double sin_of[2], cos_of[2];
+  sincos_batch<2>(trig_argument, sin_of, cos_of);
+  const double c_th1 = cos_of[0];
   const double t0 = l1*qd_th1*c_th1;
-  const double s_th1 = std::sin(th1);
+  const double s_th1 = sin_of[0];
   const double t1 = s_th1*l1*qd_th1;
-  const double c_th2 = std::cos(th2);
-  const double s_th2 = std::sin(th2);
+  const double c_th2 = cos_of[1];
+  const double s_th2 = sin_of[1];
   v[0] = 0.0;
   v[1] = 0.0;
   v[2] = t0;
@@ -147,18 +169,22 @@ void point_velocities(const double* q, const double* qd, const double* p, double
 }
 
 // d r / d q of the named points.
-// Writes J (5 x 2 x 2). Operations: 0 add, 12 mul, 0 div, 4 calls (16 total).
+// Writes J (5 x 2 x 2). Operations: 0 add, 12 mul, 0 div, 2 calls (14 total).
 void point_jacobians(const double* q, const double* p, double* J) {
   const double th1 = q[coord::th1];
   const double th2 = q[coord::th2];
   const double l1 = p[param::l1];
   const double l2 = p[param::l2];
-  const double c_th1 = std::cos(th1);
+  // The sines and cosines of 2 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[2] = {th1, th2};
+  double sin_of[2], cos_of[2];
+  sincos_batch<2>(trig_argument, sin_of, cos_of);
+  const double c_th1 = cos_of[0];
   const double t0 = l1*c_th1;
-  const double s_th1 = std::sin(th1);
+  const double s_th1 = sin_of[0];
   const double t1 = s_th1*l1;
-  const double c_th2 = std::cos(th2);
-  const double s_th2 = std::sin(th2);
+  const double c_th2 = cos_of[1];
+  const double s_th2 = sin_of[1];
   J[0] = 0.0;
   J[1] = 0.0;
   J[2] = 0.0;
@@ -214,7 +240,7 @@ void joint_gradients(const double* q, const double* p, double* G) {
 }
 
 // kinetic and potential energy.
-// Writes T (1), V (1). Operations: 9 add, 39 mul, 0 div, 4 calls (52 total).
+// Writes T (1), V (1). Operations: 9 add, 39 mul, 0 div, 2 calls (50 total).
 void energies(const double* q, const double* qd, const double* p, double* T, double* V) {
   const double th1 = q[coord::th1];
   const double th2 = q[coord::th2];
@@ -227,19 +253,63 @@ void energies(const double* q, const double* qd, const double* p, double* T, dou
   const double m2 = p[param::m2];
   const double I1 = p[param::I1];
   const double I2 = p[param::I2];
-  const double c_th1 = std::cos(th1);
-  const double c_th2 = std::cos(th2);
-  const double t0 = 2.0*l1*qd_th1*c_th1 + l2*c_th2*qd_th2;
-  const double s_th1 = std::sin(th1);
-  const double t1 = l2*std::sin(th2)*qd_th2 + 2.0*s_th1*l1*qd_th1;
   const double t2 = qd_th1*qd_th1;
   const double t3 = l1*l1;
+  // The sines and cosines of 2 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[2] = {th1, th2};
+  double sin_of[2], cos_of[2];
+  sincos_batch<2>(trig_argument, sin_of, cos_of);
+  const double c_th1 = cos_of[0];
+  const double c_th2 = cos_of[1];
+  const double t0 = 2.0*l1*qd_th1*c_th1 + l2*c_th2*qd_th2;
+  const double s_th1 = sin_of[0];
+  const double t1 = l2*sin_of[1]*qd_th2 + 2.0*s_th1*l1*qd_th1;
   T[0] = 0.125*m2*(t0*t0 + t1*t1) + 0.5*t2*I1 + 0.5*I2*(qd_th2*qd_th2) + 0.125*(t3*t2*(s_th1*s_th1) + t3*t2*(c_th1*c_th1))*m1;
   V[0] = -(0.5*m1*l1*c_th1*g + 0.5*(l2*c_th2 + 2.0*l1*c_th1)*m2*g);
 }
 
+// M, h = C qd and N together.
+// Writes M (2 x 2), h (2), N (2). Operations: 11 add, 58 mul, 0 div, 2 calls (71 total).
+void equations_of_motion(const double* q, const double* qd, const double* p, double* M, double* h, double* N) {
+  const double th1 = q[coord::th1];
+  const double th2 = q[coord::th2];
+  const double qd_th1 = qd[coord::th1];
+  const double qd_th2 = qd[coord::th2];
+  const double g = p[param::g];
+  const double l1 = p[param::l1];
+  const double l2 = p[param::l2];
+  const double m1 = p[param::m1];
+  const double m2 = p[param::m2];
+  const double I1 = p[param::I1];
+  const double I2 = p[param::I2];
+  const double t0 = l1*l1;
+  const double t3 = l2*l2;
+  const double t4 = qd_th2*qd_th2;
+  const double t5 = qd_th1*qd_th1;
+  // The sines and cosines of 2 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[2] = {th1, th2};
+  double sin_of[2], cos_of[2];
+  sincos_batch<2>(trig_argument, sin_of, cos_of);
+  const double c_th1 = cos_of[0];
+  const double s_th1 = sin_of[0];
+  const double t1 = t0*(c_th1*c_th1) + t0*(s_th1*s_th1);
+  const double s_th2 = sin_of[1];
+  const double c_th2 = cos_of[1];
+  const double t2 = 0.5*(l2*s_th1*l1*s_th2 + l2*l1*c_th2*c_th1)*m2;
+  const double t6 = l2*s_th2*t4 + 2.0*s_th1*t5*l1;
+  const double t7 = l2*c_th2*t4 + 2.0*t5*l1*c_th1;
+  M[0] = t1*m2 + I1 + 0.25*m1*t1;
+  M[1] = t2;
+  M[2] = t2;
+  M[3] = I2 + 0.25*(t3*(c_th2*c_th2) + (s_th2*s_th2)*t3)*m2;
+  h[0] = -0.5*m2*(l1*t6*c_th1 - s_th1*t7*l1);
+  h[1] = -0.25*(l2*c_th2*t6 - l2*t7*s_th2)*m2;
+  N[0] = 0.5*s_th1*m1*l1*g + s_th1*l1*m2*g;
+  N[1] = 0.5*l2*m2*s_th2*g;
+}
+
 // M, h, N, xi, Phi, dPhi/dt qd, point positions, velocities and Jacobians, force lengths and dl/dq, joint angles and d theta/dq.
-// Writes as in the separate kernels. Operations: 20 add, 90 mul, 0 div, 4 calls (114 total).
+// Writes as in the separate kernels. Operations: 20 add, 90 mul, 0 div, 2 calls (112 total).
 void dynamics_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl, double* theta, double* G) {
   const double th1 = q[coord::th1];
   const double th2 = q[coord::th2];
@@ -253,15 +323,19 @@ void dynamics_terms(const double* q, const double* qd, const double* p, double* 
   const double I1 = p[param::I1];
   const double I2 = p[param::I2];
   const double t0 = l1*l1;
-  const double c_th1 = std::cos(th1);
-  const double s_th1 = std::sin(th1);
-  const double t1 = t0*(c_th1*c_th1) + t0*(s_th1*s_th1);
-  const double s_th2 = std::sin(th2);
-  const double c_th2 = std::cos(th2);
-  const double t2 = 0.5*(l2*s_th1*l1*s_th2 + l2*l1*c_th2*c_th1)*m2;
   const double t3 = l2*l2;
   const double t4 = qd_th2*qd_th2;
   const double t5 = qd_th1*qd_th1;
+  // The sines and cosines of 2 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[2] = {th1, th2};
+  double sin_of[2], cos_of[2];
+  sincos_batch<2>(trig_argument, sin_of, cos_of);
+  const double c_th1 = cos_of[0];
+  const double s_th1 = sin_of[0];
+  const double t1 = t0*(c_th1*c_th1) + t0*(s_th1*s_th1);
+  const double s_th2 = sin_of[1];
+  const double c_th2 = cos_of[1];
+  const double t2 = 0.5*(l2*s_th1*l1*s_th2 + l2*l1*c_th2*c_th1)*m2;
   const double t6 = l2*s_th2*t4 + 2.0*s_th1*t5*l1;
   const double t7 = l2*c_th2*t4 + 2.0*t5*l1*c_th1;
   const double t8 = s_th1*l1;
@@ -328,7 +402,7 @@ void dynamics_terms(const double* q, const double* qd, const double* p, double* 
 }
 
 // derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills).
-// Writes dMa, dh_dq, dh_dqd, dN (2 x 2), dPhimu (2 x 2), dPhib, dcb_dq, dcb_dqd (0 x 2), Hr (5 x 2 x 2 x 2), Hl (0 x 2 x 2), HG (1 x 2 x 2). Operations: 14 add, 113 mul, 0 div, 4 calls (131 total).
+// Writes dMa, dh_dq, dh_dqd, dN (2 x 2), dPhimu (2 x 2), dPhib, dcb_dq, dcb_dqd (0 x 2), Hr (5 x 2 x 2 x 2), Hl (0 x 2 x 2), HG (1 x 2 x 2). Operations: 14 add, 113 mul, 0 div, 2 calls (129 total).
 void jacobian_terms(const double* q, const double* qd, const double* a, const double* b, const double* mu, const double* p, double* dMa, double* dh_dq, double* dh_dqd, double* dN, double* dPhimu, double* dPhib, double* dcb_dq, double* dcb_dqd, double* Hr, double* Hl, double* HG) {
   const double th1 = q[coord::th1];
   const double th2 = q[coord::th2];
@@ -349,19 +423,23 @@ void jacobian_terms(const double* q, const double* qd, const double* a, const do
   (void)dcb_dqd;
   (void)Hl;
   (void)HG;
-  const double s_th1 = std::sin(th1);
-  const double c_th2 = std::cos(th2);
-  const double s_th2 = std::sin(th2);
-  const double c_th1 = std::cos(th1);
+  const double t3 = qd_th2*qd_th2;
+  const double t4 = qd_th1*qd_th1;
+  const double t6 = l1*l1;
+  const double t8 = l2*l2;
+  // The sines and cosines of 2 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[2] = {th1, th2};
+  double sin_of[2], cos_of[2];
+  sincos_batch<2>(trig_argument, sin_of, cos_of);
+  const double s_th1 = sin_of[0];
+  const double c_th2 = cos_of[1];
+  const double s_th2 = sin_of[1];
+  const double c_th1 = cos_of[0];
   const double t0 = l2*s_th1*l1*c_th2 - l2*l1*s_th2*c_th1;
   const double t1 = 0.5*m2*t0*a_th2;
   const double t2 = 0.5*m2*t0*a_th1;
-  const double t3 = qd_th2*qd_th2;
-  const double t4 = qd_th1*qd_th1;
   const double t5 = l2*c_th2*t3 + 2.0*t4*l1*c_th1;
-  const double t6 = l1*l1;
   const double t7 = l2*s_th2*t3 + 2.0*s_th1*t4*l1;
-  const double t8 = l2*l2;
   const double t9 = s_th1*l1;
   const double t10 = l1*c_th1;
   dMa[0] = -t1;
@@ -410,7 +488,7 @@ const ModelDescriptor descriptor = {
     constraint_names, body_names, body_subsystems,
     mass_matrix, bias_forces, gravity_forces, constraint_residual, constraint_jacobian, constraint_bias,
     point_positions, point_velocities, point_jacobians, force_lengths, force_gradients, joint_angles,
-    joint_gradients, energies, dynamics_terms, jacobian_terms};
+    joint_gradients, energies, equations_of_motion, dynamics_terms, jacobian_terms};
 
 }  // namespace double_pendulum
 }  // namespace gait_generated

@@ -29,9 +29,9 @@ enum : int { relative = 0, count = 1 };
 }  // namespace joint
 constexpr int n_coords = 2, n_params = 7, n_constraints = 0, n_points = 5, n_forces = 0, n_joints = 1;
 
-// M(q), symmetric positive definite. Writes M (2 x 2). Operations: 6 add, 23 mul, 0 div, 4 calls (33 total).
+// M(q), symmetric positive definite. Writes M (2 x 2). Operations: 6 add, 23 mul, 0 div, 2 calls (31 total).
 void mass_matrix(const double* q, const double* p, double* M);
-// h(q, qd) = C(q, qd) qd, Coriolis and centrifugal forces. Writes h (2). Operations: 4 add, 24 mul, 0 div, 4 calls (32 total).
+// h(q, qd) = C(q, qd) qd, Coriolis and centrifugal forces. Writes h (2). Operations: 4 add, 24 mul, 0 div, 2 calls (30 total).
 void bias_forces(const double* q, const double* qd, const double* p, double* h);
 // N(q) = dV/dq. Writes N (2). Operations: 1 add, 11 mul, 0 div, 2 calls (14 total).
 void gravity_forces(const double* q, const double* p, double* N);
@@ -41,11 +41,11 @@ void constraint_residual(const double* q, const double* p, double* xi);
 void constraint_jacobian(const double* q, const double* p, double* Phi);
 // dPhi/dt qd, the velocity part of the constraint acceleration. Writes out (0). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
 void constraint_bias(const double* q, const double* qd, const double* p, double* out);
-// positions of the named points. Writes r (5 x 2). Operations: 4 add, 12 mul, 0 div, 4 calls (20 total).
+// positions of the named points. Writes r (5 x 2). Operations: 4 add, 12 mul, 0 div, 2 calls (18 total).
 void point_positions(const double* q, const double* p, double* r);
-// velocities of the named points. Writes v (5 x 2). Operations: 4 add, 20 mul, 0 div, 4 calls (28 total).
+// velocities of the named points. Writes v (5 x 2). Operations: 4 add, 20 mul, 0 div, 2 calls (26 total).
 void point_velocities(const double* q, const double* qd, const double* p, double* v);
-// d r / d q of the named points. Writes J (5 x 2 x 2). Operations: 0 add, 12 mul, 0 div, 4 calls (16 total).
+// d r / d q of the named points. Writes J (5 x 2 x 2). Operations: 0 add, 12 mul, 0 div, 2 calls (14 total).
 void point_jacobians(const double* q, const double* p, double* J);
 // lengths of the force elements. Writes l (0). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
 void force_lengths(const double* q, const double* p, double* l);
@@ -55,11 +55,13 @@ void force_gradients(const double* q, const double* p, double* dl);
 void joint_angles(const double* q, const double* p, double* theta);
 // d theta / d q. Writes G (1 x 2). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
 void joint_gradients(const double* q, const double* p, double* G);
-// kinetic and potential energy. Writes T (1), V (1). Operations: 9 add, 39 mul, 0 div, 4 calls (52 total).
+// kinetic and potential energy. Writes T (1), V (1). Operations: 9 add, 39 mul, 0 div, 2 calls (50 total).
 void energies(const double* q, const double* qd, const double* p, double* T, double* V);
-// M, h, N, xi, Phi, dPhi/dt qd, point positions, velocities and Jacobians, force lengths and dl/dq, joint angles and d theta/dq. Writes as in the separate kernels. Operations: 20 add, 90 mul, 0 div, 4 calls (114 total).
+// M, h = C qd and N together. Writes M (2 x 2), h (2), N (2). Operations: 11 add, 58 mul, 0 div, 2 calls (71 total).
+void equations_of_motion(const double* q, const double* qd, const double* p, double* M, double* h, double* N);
+// M, h, N, xi, Phi, dPhi/dt qd, point positions, velocities and Jacobians, force lengths and dl/dq, joint angles and d theta/dq. Writes as in the separate kernels. Operations: 20 add, 90 mul, 0 div, 2 calls (112 total).
 void dynamics_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl, double* theta, double* G);
-// derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills). Writes dMa, dh_dq, dh_dqd, dN (2 x 2), dPhimu (2 x 2), dPhib, dcb_dq, dcb_dqd (0 x 2), Hr (5 x 2 x 2 x 2), Hl (0 x 2 x 2), HG (1 x 2 x 2). Operations: 14 add, 113 mul, 0 div, 4 calls (131 total).
+// derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills). Writes dMa, dh_dq, dh_dqd, dN (2 x 2), dPhimu (2 x 2), dPhib, dcb_dq, dcb_dqd (0 x 2), Hr (5 x 2 x 2 x 2), Hl (0 x 2 x 2), HG (1 x 2 x 2). Operations: 14 add, 113 mul, 0 div, 2 calls (129 total).
 void jacobian_terms(const double* q, const double* qd, const double* a, const double* b, const double* mu, const double* p, double* dMa, double* dh_dq, double* dh_dqd, double* dN, double* dPhimu, double* dPhib, double* dcb_dq, double* dcb_dqd, double* Hr, double* Hl, double* HG);
 
 extern const ModelDescriptor descriptor;

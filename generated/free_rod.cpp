@@ -7,6 +7,8 @@
 
 #include <cmath>
 
+#include "trig_batch.hpp"
+
 namespace gait_generated {
 namespace free_rod {
 
@@ -72,14 +74,18 @@ void constraint_bias(const double* q, const double* qd, const double* p, double*
 }
 
 // positions of the named points.
-// Writes r (3 x 2). Operations: 4 add, 4 mul, 0 div, 2 calls (10 total).
+// Writes r (3 x 2). Operations: 4 add, 4 mul, 0 div, 1 calls (9 total).
 void point_positions(const double* q, const double* p, double* r) {
   const double x = q[coord::x];
   const double y = q[coord::y];
   const double th = q[coord::th];
   const double l_rod = p[param::l_rod];
-  const double t0 = 0.5*std::cos(th)*l_rod;
-  const double t1 = 0.5*std::sin(th)*l_rod;
+  // The sines and cosines of 1 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[1] = {th};
+  double sin_of[1], cos_of[1];
+  sincos_batch<1>(trig_argument, sin_of, cos_of);
+  const double t0 = 0.5*cos_of[0]*l_rod;
+  const double t1 = 0.5*sin_of[0]*l_rod;
   r[0] = x;
   r[1] = y;
   r[2] = -(t0 - x);
@@ -89,15 +95,19 @@ void point_positions(const double* q, const double* p, double* r) {
 }
 
 // velocities of the named points.
-// Writes v (3 x 2). Operations: 4 add, 6 mul, 0 div, 2 calls (12 total).
+// Writes v (3 x 2). Operations: 4 add, 6 mul, 0 div, 1 calls (11 total).
 void point_velocities(const double* q, const double* qd, const double* p, double* v) {
   const double th = q[coord::th];
   const double qd_x = qd[coord::x];
   const double qd_y = qd[coord::y];
   const double qd_th = qd[coord::th];
   const double l_rod = p[param::l_rod];
-  const double t0 = 0.5*qd_th*std::sin(th)*l_rod;
-  const double t1 = 0.5*qd_th*std::cos(th)*l_rod;
+  // The sines and cosines of 1 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[1] = {th};
+  double sin_of[1], cos_of[1];
+  sincos_batch<1>(trig_argument, sin_of, cos_of);
+  const double t0 = 0.5*qd_th*sin_of[0]*l_rod;
+  const double t1 = 0.5*qd_th*cos_of[0]*l_rod;
   v[0] = qd_x;
   v[1] = qd_y;
   v[2] = t0 + qd_x;
@@ -107,12 +117,16 @@ void point_velocities(const double* q, const double* qd, const double* p, double
 }
 
 // d r / d q of the named points.
-// Writes J (3 x 2 x 3). Operations: 0 add, 4 mul, 0 div, 2 calls (6 total).
+// Writes J (3 x 2 x 3). Operations: 0 add, 4 mul, 0 div, 1 calls (5 total).
 void point_jacobians(const double* q, const double* p, double* J) {
   const double th = q[coord::th];
   const double l_rod = p[param::l_rod];
-  const double t0 = 0.5*std::sin(th)*l_rod;
-  const double t1 = 0.5*std::cos(th)*l_rod;
+  // The sines and cosines of 1 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[1] = {th};
+  double sin_of[1], cos_of[1];
+  sincos_batch<1>(trig_argument, sin_of, cos_of);
+  const double t0 = 0.5*sin_of[0]*l_rod;
+  const double t1 = 0.5*cos_of[0]*l_rod;
   J[0] = 1.0;
   J[1] = 0.0;
   J[2] = 0.0;
@@ -179,8 +193,33 @@ void energies(const double* q, const double* qd, const double* p, double* T, dou
   V[0] = m_rod*y*g;
 }
 
+// M, h = C qd and N together.
+// Writes M (3 x 3), h (3), N (3). Operations: 0 add, 1 mul, 0 div, 0 calls (1 total).
+void equations_of_motion(const double* q, const double* qd, const double* p, double* M, double* h, double* N) {
+  const double g = p[param::g];
+  const double m_rod = p[param::m_rod];
+  const double I_rod = p[param::I_rod];
+  (void)q;
+  (void)qd;
+  M[0] = m_rod;
+  M[1] = 0.0;
+  M[2] = 0.0;
+  M[3] = 0.0;
+  M[4] = m_rod;
+  M[5] = 0.0;
+  M[6] = 0.0;
+  M[7] = 0.0;
+  M[8] = I_rod;
+  h[0] = 0.0;
+  h[1] = 0.0;
+  h[2] = 0.0;
+  N[0] = 0.0;
+  N[1] = m_rod*g;
+  N[2] = 0.0;
+}
+
 // M, h, N, xi, Phi, dPhi/dt qd, point positions, velocities and Jacobians, force lengths and dl/dq, joint angles and d theta/dq.
-// Writes as in the separate kernels. Operations: 8 add, 11 mul, 0 div, 2 calls (21 total).
+// Writes as in the separate kernels. Operations: 8 add, 11 mul, 0 div, 1 calls (20 total).
 void dynamics_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl, double* theta, double* G) {
   const double x = q[coord::x];
   const double y = q[coord::y];
@@ -192,9 +231,13 @@ void dynamics_terms(const double* q, const double* qd, const double* p, double* 
   const double m_rod = p[param::m_rod];
   const double l_rod = p[param::l_rod];
   const double I_rod = p[param::I_rod];
-  const double c_th = std::cos(th);
+  // The sines and cosines of 1 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[1] = {th};
+  double sin_of[1], cos_of[1];
+  sincos_batch<1>(trig_argument, sin_of, cos_of);
+  const double c_th = cos_of[0];
   const double t0 = 0.5*c_th*l_rod;
-  const double s_th = std::sin(th);
+  const double s_th = sin_of[0];
   const double t1 = 0.5*s_th*l_rod;
   const double t2 = 0.5*qd_th*s_th*l_rod;
   const double t3 = 0.5*qd_th*c_th*l_rod;
@@ -250,7 +293,7 @@ void dynamics_terms(const double* q, const double* qd, const double* p, double* 
 }
 
 // derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills).
-// Writes dMa, dh_dq, dh_dqd, dN (3 x 3), dPhimu (3 x 3), dPhib, dcb_dq, dcb_dqd (0 x 3), Hr (3 x 2 x 3 x 3), Hl (0 x 3 x 3), HG (1 x 3 x 3). Operations: 0 add, 4 mul, 0 div, 2 calls (6 total).
+// Writes dMa, dh_dq, dh_dqd, dN (3 x 3), dPhimu (3 x 3), dPhib, dcb_dq, dcb_dqd (0 x 3), Hr (3 x 2 x 3 x 3), Hl (0 x 3 x 3), HG (1 x 3 x 3). Operations: 0 add, 4 mul, 0 div, 1 calls (5 total).
 void jacobian_terms(const double* q, const double* qd, const double* a, const double* b, const double* mu, const double* p, double* dMa, double* dh_dq, double* dh_dqd, double* dN, double* dPhimu, double* dPhib, double* dcb_dq, double* dcb_dqd, double* Hr, double* Hl, double* HG) {
   const double th = q[coord::th];
   const double l_rod = p[param::l_rod];
@@ -268,8 +311,12 @@ void jacobian_terms(const double* q, const double* qd, const double* a, const do
   (void)dcb_dqd;
   (void)Hl;
   (void)HG;
-  const double t0 = 0.5*std::cos(th)*l_rod;
-  const double t1 = 0.5*std::sin(th)*l_rod;
+  // The sines and cosines of 1 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[1] = {th};
+  double sin_of[1], cos_of[1];
+  sincos_batch<1>(trig_argument, sin_of, cos_of);
+  const double t0 = 0.5*cos_of[0]*l_rod;
+  const double t1 = 0.5*sin_of[0]*l_rod;
   Hr[26] = t0;
   Hr[35] = t1;
   Hr[44] = -t0;
@@ -296,7 +343,7 @@ const ModelDescriptor descriptor = {
     constraint_names, body_names, body_subsystems,
     mass_matrix, bias_forces, gravity_forces, constraint_residual, constraint_jacobian, constraint_bias,
     point_positions, point_velocities, point_jacobians, force_lengths, force_gradients, joint_angles,
-    joint_gradients, energies, dynamics_terms, jacobian_terms};
+    joint_gradients, energies, equations_of_motion, dynamics_terms, jacobian_terms};
 
 }  // namespace free_rod
 }  // namespace gait_generated

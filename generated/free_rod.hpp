@@ -41,11 +41,11 @@ void constraint_residual(const double* q, const double* p, double* xi);
 void constraint_jacobian(const double* q, const double* p, double* Phi);
 // dPhi/dt qd, the velocity part of the constraint acceleration. Writes out (0). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
 void constraint_bias(const double* q, const double* qd, const double* p, double* out);
-// positions of the named points. Writes r (3 x 2). Operations: 4 add, 4 mul, 0 div, 2 calls (10 total).
+// positions of the named points. Writes r (3 x 2). Operations: 4 add, 4 mul, 0 div, 1 calls (9 total).
 void point_positions(const double* q, const double* p, double* r);
-// velocities of the named points. Writes v (3 x 2). Operations: 4 add, 6 mul, 0 div, 2 calls (12 total).
+// velocities of the named points. Writes v (3 x 2). Operations: 4 add, 6 mul, 0 div, 1 calls (11 total).
 void point_velocities(const double* q, const double* qd, const double* p, double* v);
-// d r / d q of the named points. Writes J (3 x 2 x 3). Operations: 0 add, 4 mul, 0 div, 2 calls (6 total).
+// d r / d q of the named points. Writes J (3 x 2 x 3). Operations: 0 add, 4 mul, 0 div, 1 calls (5 total).
 void point_jacobians(const double* q, const double* p, double* J);
 // lengths of the force elements. Writes l (0). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
 void force_lengths(const double* q, const double* p, double* l);
@@ -57,9 +57,11 @@ void joint_angles(const double* q, const double* p, double* theta);
 void joint_gradients(const double* q, const double* p, double* G);
 // kinetic and potential energy. Writes T (1), V (1). Operations: 2 add, 9 mul, 0 div, 0 calls (11 total).
 void energies(const double* q, const double* qd, const double* p, double* T, double* V);
-// M, h, N, xi, Phi, dPhi/dt qd, point positions, velocities and Jacobians, force lengths and dl/dq, joint angles and d theta/dq. Writes as in the separate kernels. Operations: 8 add, 11 mul, 0 div, 2 calls (21 total).
+// M, h = C qd and N together. Writes M (3 x 3), h (3), N (3). Operations: 0 add, 1 mul, 0 div, 0 calls (1 total).
+void equations_of_motion(const double* q, const double* qd, const double* p, double* M, double* h, double* N);
+// M, h, N, xi, Phi, dPhi/dt qd, point positions, velocities and Jacobians, force lengths and dl/dq, joint angles and d theta/dq. Writes as in the separate kernels. Operations: 8 add, 11 mul, 0 div, 1 calls (20 total).
 void dynamics_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl, double* theta, double* G);
-// derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills). Writes dMa, dh_dq, dh_dqd, dN (3 x 3), dPhimu (3 x 3), dPhib, dcb_dq, dcb_dqd (0 x 3), Hr (3 x 2 x 3 x 3), Hl (0 x 3 x 3), HG (1 x 3 x 3). Operations: 0 add, 4 mul, 0 div, 2 calls (6 total).
+// derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills). Writes dMa, dh_dq, dh_dqd, dN (3 x 3), dPhimu (3 x 3), dPhib, dcb_dq, dcb_dqd (0 x 3), Hr (3 x 2 x 3 x 3), Hl (0 x 3 x 3), HG (1 x 3 x 3). Operations: 0 add, 4 mul, 0 div, 1 calls (5 total).
 void jacobian_terms(const double* q, const double* qd, const double* a, const double* b, const double* mu, const double* p, double* dMa, double* dh_dq, double* dh_dqd, double* dN, double* dPhimu, double* dPhib, double* dcb_dq, double* dcb_dqd, double* Hr, double* Hl, double* HG);
 
 extern const ModelDescriptor descriptor;

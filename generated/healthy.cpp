@@ -7,11 +7,13 @@
 
 #include <cmath>
 
+#include "trig_batch.hpp"
+
 namespace gait_generated {
 namespace healthy {
 
 // M(q), symmetric positive definite.
-// Writes M (6 x 6). Operations: 31 add, 93 mul, 0 div, 8 calls (132 total).
+// Writes M (6 x 6). Operations: 31 add, 93 mul, 0 div, 4 calls (128 total).
 void mass_matrix(const double* q, const double* p, double* M) {
   const double a1 = q[coord::a1];
   const double a2 = q[coord::a2];
@@ -34,37 +36,41 @@ void mass_matrix(const double* q, const double* p, double* M) {
   const double c_st = p[param::c_st];
   const double I_st = p[param::I_st];
   const double t0 = m_st + m_trunk + m_t1 + m_f1 + m_s1;
-  const double c_a1 = std::cos(a1);
-  const double t1 = c_a1*l_t1*m_f1 + c_a1*l_t1*m_s1 + c_t1*c_a1*m_t1;
-  const double c_a2 = std::cos(a2);
-  const double t2 = c_st*m_st*c_a2;
-  const double c_a11 = std::cos(a11);
-  const double t3 = m_s1*c_a11*c_s1 + m_f1*c_a11*l_s1;
-  const double s_b1 = std::sin(b1);
   const double t4 = 1.0 - r_f1;
+  const double t13 = c_t1*c_t1;
+  const double t15 = l_t1*l_t1;
+  const double t19 = c_st*c_st;
+  const double t20 = c_s1*c_s1;
+  const double t23 = l_s1*l_s1;
+  // The sines and cosines of 4 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[4] = {a1, a2, a11, b1};
+  double sin_of[4], cos_of[4];
+  sincos_batch<4>(trig_argument, sin_of, cos_of);
+  const double c_a1 = cos_of[0];
+  const double t1 = c_a1*l_t1*m_f1 + c_a1*l_t1*m_s1 + c_t1*c_a1*m_t1;
+  const double c_a2 = cos_of[1];
+  const double t2 = c_st*m_st*c_a2;
+  const double c_a11 = cos_of[2];
+  const double t3 = m_s1*c_a11*c_s1 + m_f1*c_a11*l_s1;
+  const double s_b1 = sin_of[3];
   const double t5 = l_f1*s_b1*t4 - l_f1*s_b1*r_f1;
   const double t6 = 0.5*t5*m_f1;
-  const double s_a1 = std::sin(a1);
+  const double s_a1 = sin_of[0];
   const double t7 = c_t1*s_a1*m_t1 + s_a1*l_t1*m_s1 + s_a1*l_t1*m_f1;
-  const double s_a2 = std::sin(a2);
+  const double s_a2 = sin_of[1];
   const double t8 = c_st*s_a2*m_st;
-  const double s_a11 = std::sin(a11);
+  const double s_a11 = sin_of[2];
   const double t9 = s_a11*m_f1*l_s1 + s_a11*m_s1*c_s1;
-  const double c_b1 = std::cos(b1);
+  const double c_b1 = cos_of[3];
   const double t10 = l_f1*c_b1*t4 - l_f1*r_f1*c_b1;
   const double t11 = 0.5*t10*m_f1;
   const double t12 = c_a1*c_a1;
-  const double t13 = c_t1*c_t1;
   const double t14 = s_a1*s_a1;
-  const double t15 = l_t1*l_t1;
   const double t16 = t12*t15 + t15*t14;
   const double t17 = (c_a1*l_t1*c_a11*c_s1 + s_a11*s_a1*l_t1*c_s1)*m_s1 + m_f1*(c_a1*l_t1*c_a11*l_s1 + s_a11*s_a1*l_t1*l_s1);
   const double t18 = 0.5*(t10*s_a1*l_t1 - t5*c_a1*l_t1)*m_f1;
-  const double t19 = c_st*c_st;
-  const double t20 = c_s1*c_s1;
   const double t21 = c_a11*c_a11;
   const double t22 = s_a11*s_a11;
-  const double t23 = l_s1*l_s1;
   const double t24 = 0.5*(t5*c_a11*l_s1 - s_a11*t10*l_s1)*m_f1;
   M[0] = t0;
   M[1] = 0.0;
@@ -105,7 +111,7 @@ void mass_matrix(const double* q, const double* p, double* M) {
 }
 
 // h(q, qd) = C(q, qd) qd, Coriolis and centrifugal forces.
-// Writes h (6). Operations: 22 add, 78 mul, 0 div, 8 calls (108 total).
+// Writes h (6). Operations: 22 add, 78 mul, 0 div, 4 calls (104 total).
 void bias_forces(const double* q, const double* qd, const double* p, double* h) {
   const double a1 = q[coord::a1];
   const double a2 = q[coord::a2];
@@ -127,24 +133,28 @@ void bias_forces(const double* q, const double* qd, const double* p, double* h) 
   const double m_st = p[param::m_st];
   const double c_st = p[param::c_st];
   const double t0 = qd_a2*qd_a2;
-  const double s_a1 = std::sin(a1);
   const double t1 = qd_a1*qd_a1;
-  const double s_a11 = std::sin(a11);
   const double t2 = qd_a11*qd_a11;
-  const double t3 = s_a1*l_t1*t1 + s_a11*c_s1*t2;
   const double t4 = qd_b1*qd_b1;
-  const double c_b1 = std::cos(b1);
   const double t5 = 1.0 - r_f1;
+  // The sines and cosines of 4 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[4] = {a2, a1, a11, b1};
+  double sin_of[4], cos_of[4];
+  sincos_batch<4>(trig_argument, sin_of, cos_of);
+  const double s_a1 = sin_of[1];
+  const double s_a11 = sin_of[2];
+  const double t3 = s_a1*l_t1*t1 + s_a11*c_s1*t2;
+  const double c_b1 = cos_of[3];
   const double t6 = l_f1*c_b1*t5 - l_f1*r_f1*c_b1;
   const double t7 = t4*t6 + 2.0*s_a1*l_t1*t1 + 2.0*s_a11*l_s1*t2;
-  const double c_a1 = std::cos(a1);
-  const double c_a11 = std::cos(a11);
+  const double c_a1 = cos_of[1];
+  const double c_a11 = cos_of[2];
   const double t8 = c_a1*l_t1*t1 + c_a11*c_s1*t2;
-  const double s_b1 = std::sin(b1);
+  const double s_b1 = sin_of[3];
   const double t9 = l_f1*s_b1*t5 - l_f1*s_b1*r_f1;
   const double t10 = t4*t9 - 2.0*c_a1*l_t1*t1 - 2.0*c_a11*l_s1*t2;
-  h[0] = -(c_st*std::sin(a2)*m_st*t0 + m_s1*t3 + c_t1*s_a1*m_t1*t1 + 0.5*t7*m_f1);
-  h[1] = c_t1*c_a1*m_t1*t1 + t8*m_s1 + c_st*m_st*std::cos(a2)*t0 - 0.5*t10*m_f1;
+  h[0] = -(c_st*sin_of[0]*m_st*t0 + m_s1*t3 + c_t1*s_a1*m_t1*t1 + 0.5*t7*m_f1);
+  h[1] = c_t1*c_a1*m_t1*t1 + t8*m_s1 + c_st*m_st*cos_of[0]*t0 - 0.5*t10*m_f1;
   h[2] = -(0.5*m_f1*(c_a1*t7*l_t1 + s_a1*t10*l_t1) - (t8*s_a1*l_t1 - c_a1*l_t1*t3)*m_s1);
   h[3] = 0.0;
   h[4] = -(m_s1*(c_a11*c_s1*t3 - s_a11*t8*c_s1) + 0.5*m_f1*(s_a11*t10*l_s1 + t7*c_a11*l_s1));
@@ -171,13 +181,17 @@ void gravity_forces(const double* q, const double* p, double* N) {
   const double m_f1 = p[param::m_f1];
   const double m_st = p[param::m_st];
   const double c_st = p[param::c_st];
-  const double s_a1 = std::sin(a1);
-  const double s_a11 = std::sin(a11);
-  const double c_b1 = std::cos(b1);
+  // The sines and cosines of 4 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[4] = {a1, a2, a11, b1};
+  double sin_of[4], cos_of[4];
+  sincos_batch<4>(trig_argument, sin_of, cos_of);
+  const double s_a1 = sin_of[0];
+  const double s_a11 = sin_of[2];
+  const double c_b1 = cos_of[3];
   N[0] = 0.0;
   N[1] = m_s1*g + m_st*g + m_t1*g + m_trunk*g + m_f1*g;
   N[2] = s_a1*l_t1*m_f1*g + s_a1*l_t1*m_s1*g + c_t1*s_a1*m_t1*g;
-  N[3] = c_st*std::sin(a2)*m_st*g;
+  N[3] = c_st*sin_of[1]*m_st*g;
   N[4] = s_a11*m_f1*l_s1*g + s_a11*m_s1*c_s1*g;
   N[5] = 0.5*(l_f1*c_b1*(1.0 - r_f1) - l_f1*r_f1*c_b1)*m_f1*g;
 }
@@ -205,7 +219,7 @@ void constraint_bias(const double* q, const double* qd, const double* p, double*
 }
 
 // positions of the named points.
-// Writes r (9 x 2). Operations: 35 add, 30 mul, 0 div, 8 calls (73 total).
+// Writes r (9 x 2). Operations: 35 add, 30 mul, 0 div, 4 calls (69 total).
 void point_positions(const double* q, const double* p, double* r) {
   const double x = q[coord::x];
   const double y = q[coord::y];
@@ -220,17 +234,21 @@ void point_positions(const double* q, const double* p, double* r) {
   const double l_f1 = p[param::l_f1];
   const double r_f1 = p[param::r_f1];
   const double c_st = p[param::c_st];
-  const double s_a1 = std::sin(a1);
-  const double t0 = s_a1*l_t1;
-  const double c_a1 = std::cos(a1);
-  const double t1 = c_a1*l_t1;
-  const double s_a11 = std::sin(a11);
-  const double t2 = s_a11*l_s1;
-  const double c_a11 = std::cos(a11);
-  const double t3 = c_a11*l_s1;
-  const double c_b1 = std::cos(b1);
-  const double s_b1 = std::sin(b1);
   const double t4 = 1.0 - r_f1;
+  // The sines and cosines of 4 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[4] = {a1, a11, b1, a2};
+  double sin_of[4], cos_of[4];
+  sincos_batch<4>(trig_argument, sin_of, cos_of);
+  const double s_a1 = sin_of[0];
+  const double t0 = s_a1*l_t1;
+  const double c_a1 = cos_of[0];
+  const double t1 = c_a1*l_t1;
+  const double s_a11 = sin_of[1];
+  const double t2 = s_a11*l_s1;
+  const double c_a11 = cos_of[1];
+  const double t3 = c_a11*l_s1;
+  const double c_b1 = cos_of[2];
+  const double s_b1 = sin_of[2];
   r[0] = x;
   r[1] = y;
   r[2] = t0 + x;
@@ -247,12 +265,12 @@ void point_positions(const double* q, const double* p, double* r) {
   r[13] = y - t1 - c_a11*c_s1;
   r[14] = t2 + t0 + 0.5*l_f1*c_b1*t4 + x - 0.5*l_f1*r_f1*c_b1;
   r[15] = y - 0.5*l_f1*s_b1*r_f1 - t1 - t3 + 0.5*l_f1*s_b1*t4;
-  r[16] = x + c_st*std::sin(a2);
-  r[17] = -(c_st*std::cos(a2) - y);
+  r[16] = x + c_st*sin_of[3];
+  r[17] = -(c_st*cos_of[3] - y);
 }
 
 // velocities of the named points.
-// Writes v (9 x 2). Operations: 35 add, 44 mul, 0 div, 8 calls (87 total).
+// Writes v (9 x 2). Operations: 35 add, 44 mul, 0 div, 4 calls (83 total).
 void point_velocities(const double* q, const double* qd, const double* p, double* v) {
   const double a1 = q[coord::a1];
   const double a2 = q[coord::a2];
@@ -271,17 +289,21 @@ void point_velocities(const double* q, const double* qd, const double* p, double
   const double l_f1 = p[param::l_f1];
   const double r_f1 = p[param::r_f1];
   const double c_st = p[param::c_st];
-  const double c_a1 = std::cos(a1);
-  const double t0 = c_a1*l_t1*qd_a1;
-  const double s_a1 = std::sin(a1);
-  const double t1 = s_a1*l_t1*qd_a1;
-  const double c_a11 = std::cos(a11);
-  const double t2 = c_a11*qd_a11*l_s1;
-  const double s_a11 = std::sin(a11);
-  const double t3 = s_a11*qd_a11*l_s1;
-  const double s_b1 = std::sin(b1);
-  const double c_b1 = std::cos(b1);
   const double t4 = 1.0 - r_f1;
+  // The sines and cosines of 4 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[4] = {a1, a11, b1, a2};
+  double sin_of[4], cos_of[4];
+  sincos_batch<4>(trig_argument, sin_of, cos_of);
+  const double c_a1 = cos_of[0];
+  const double t0 = c_a1*l_t1*qd_a1;
+  const double s_a1 = sin_of[0];
+  const double t1 = s_a1*l_t1*qd_a1;
+  const double c_a11 = cos_of[1];
+  const double t2 = c_a11*qd_a11*l_s1;
+  const double s_a11 = sin_of[1];
+  const double t3 = s_a11*qd_a11*l_s1;
+  const double s_b1 = sin_of[2];
+  const double c_b1 = cos_of[2];
   v[0] = qd_x;
   v[1] = qd_y;
   v[2] = t0 + qd_x;
@@ -298,12 +320,12 @@ void point_velocities(const double* q, const double* qd, const double* p, double
   v[13] = qd_y + t1 + s_a11*c_s1*qd_a11;
   v[14] = -(0.5*(l_f1*s_b1*t4 - l_f1*s_b1*r_f1)*qd_b1 - t0 - t2 - qd_x);
   v[15] = qd_y + t1 + 0.5*(l_f1*c_b1*t4 - l_f1*r_f1*c_b1)*qd_b1 + t3;
-  v[16] = c_st*std::cos(a2)*qd_a2 + qd_x;
-  v[17] = qd_y + c_st*std::sin(a2)*qd_a2;
+  v[16] = c_st*cos_of[3]*qd_a2 + qd_x;
+  v[17] = qd_y + c_st*sin_of[3]*qd_a2;
 }
 
 // d r / d q of the named points.
-// Writes J (9 x 2 x 6). Operations: 3 add, 30 mul, 0 div, 8 calls (41 total).
+// Writes J (9 x 2 x 6). Operations: 3 add, 30 mul, 0 div, 4 calls (37 total).
 void point_jacobians(const double* q, const double* p, double* J) {
   const double a1 = q[coord::a1];
   const double a2 = q[coord::a2];
@@ -316,17 +338,21 @@ void point_jacobians(const double* q, const double* p, double* J) {
   const double l_f1 = p[param::l_f1];
   const double r_f1 = p[param::r_f1];
   const double c_st = p[param::c_st];
-  const double c_a1 = std::cos(a1);
-  const double t0 = c_a1*l_t1;
-  const double s_a1 = std::sin(a1);
-  const double t1 = s_a1*l_t1;
-  const double c_a11 = std::cos(a11);
-  const double t2 = c_a11*l_s1;
-  const double s_a11 = std::sin(a11);
-  const double t3 = s_a11*l_s1;
-  const double s_b1 = std::sin(b1);
-  const double c_b1 = std::cos(b1);
   const double t4 = 1.0 - r_f1;
+  // The sines and cosines of 4 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[4] = {a1, a11, b1, a2};
+  double sin_of[4], cos_of[4];
+  sincos_batch<4>(trig_argument, sin_of, cos_of);
+  const double c_a1 = cos_of[0];
+  const double t0 = c_a1*l_t1;
+  const double s_a1 = sin_of[0];
+  const double t1 = s_a1*l_t1;
+  const double c_a11 = cos_of[1];
+  const double t2 = c_a11*l_s1;
+  const double s_a11 = sin_of[1];
+  const double t3 = s_a11*l_s1;
+  const double s_b1 = sin_of[2];
+  const double c_b1 = cos_of[2];
   J[0] = 1.0;
   J[1] = 0.0;
   J[2] = 0.0;
@@ -426,13 +452,13 @@ void point_jacobians(const double* q, const double* p, double* J) {
   J[96] = 1.0;
   J[97] = 0.0;
   J[98] = 0.0;
-  J[99] = c_st*std::cos(a2);
+  J[99] = c_st*cos_of[3];
   J[100] = 0.0;
   J[101] = 0.0;
   J[102] = 0.0;
   J[103] = 1.0;
   J[104] = 0.0;
-  J[105] = c_st*std::sin(a2);
+  J[105] = c_st*sin_of[3];
   J[106] = 0.0;
   J[107] = 0.0;
 }
@@ -497,7 +523,7 @@ void joint_gradients(const double* q, const double* p, double* G) {
 }
 
 // kinetic and potential energy.
-// Writes T (1), V (1). Operations: 42 add, 92 mul, 0 div, 8 calls (142 total).
+// Writes T (1), V (1). Operations: 42 add, 92 mul, 0 div, 4 calls (138 total).
 void energies(const double* q, const double* qd, const double* p, double* T, double* V) {
   const double y = q[coord::y];
   const double a1 = q[coord::a1];
@@ -527,21 +553,25 @@ void energies(const double* q, const double* qd, const double* p, double* T, dou
   const double m_st = p[param::m_st];
   const double c_st = p[param::c_st];
   const double I_st = p[param::I_st];
-  const double t0 = qd_y + c_st*std::sin(a2)*qd_a2;
-  const double c_a2 = std::cos(a2);
+  const double t6 = 1.0 - r_f1;
+  // The sines and cosines of 4 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[4] = {a2, a1, a11, b1};
+  double sin_of[4], cos_of[4];
+  sincos_batch<4>(trig_argument, sin_of, cos_of);
+  const double t0 = qd_y + c_st*sin_of[0]*qd_a2;
+  const double c_a2 = cos_of[0];
   const double t1 = c_st*c_a2*qd_a2 + qd_x;
-  const double c_a1 = std::cos(a1);
-  const double c_a11 = std::cos(a11);
+  const double c_a1 = cos_of[1];
+  const double c_a11 = cos_of[2];
   const double t2 = c_a1*l_t1*qd_a1 + c_a11*c_s1*qd_a11 + qd_x;
-  const double s_a1 = std::sin(a1);
-  const double s_a11 = std::sin(a11);
+  const double s_a1 = sin_of[1];
+  const double s_a11 = sin_of[2];
   const double t3 = qd_y + s_a1*l_t1*qd_a1 + s_a11*c_s1*qd_a11;
   const double t4 = qd_y + c_t1*s_a1*qd_a1;
   const double t5 = c_t1*c_a1*qd_a1 + qd_x;
-  const double c_b1 = std::cos(b1);
-  const double t6 = 1.0 - r_f1;
+  const double c_b1 = cos_of[3];
   const double t7 = 2.0*qd_y + (l_f1*c_b1*t6 - l_f1*r_f1*c_b1)*qd_b1 + 2.0*s_a1*l_t1*qd_a1 + 2.0*s_a11*qd_a11*l_s1;
-  const double s_b1 = std::sin(b1);
+  const double s_b1 = sin_of[3];
   const double t8 = l_f1*s_b1*t6;
   const double t9 = l_f1*s_b1*r_f1;
   const double t10 = 2.0*c_a1*l_t1*qd_a1 - (t8 - t9)*qd_b1 + 2.0*qd_x + 2.0*c_a11*qd_a11*l_s1;
@@ -549,8 +579,131 @@ void energies(const double* q, const double* qd, const double* p, double* T, dou
   V[0] = m_s1*(y - c_a1*l_t1 - c_a11*c_s1)*g + 0.5*m_f1*(2.0*y - 2.0*c_a1*l_t1 + t8 - t9 - 2.0*c_a11*l_s1)*g + m_t1*(y - c_t1*c_a1)*g + y*m_trunk*g - (c_st*c_a2 - y)*m_st*g;
 }
 
+// M, h = C qd and N together.
+// Writes M (6 x 6), h (6), N (6). Operations: 57 add, 189 mul, 0 div, 4 calls (250 total).
+void equations_of_motion(const double* q, const double* qd, const double* p, double* M, double* h, double* N) {
+  const double a1 = q[coord::a1];
+  const double a2 = q[coord::a2];
+  const double a11 = q[coord::a11];
+  const double b1 = q[coord::b1];
+  const double qd_a1 = qd[coord::a1];
+  const double qd_a2 = qd[coord::a2];
+  const double qd_a11 = qd[coord::a11];
+  const double qd_b1 = qd[coord::b1];
+  const double g = p[param::g];
+  const double m_trunk = p[param::m_trunk];
+  const double l_t1 = p[param::l_t1];
+  const double m_t1 = p[param::m_t1];
+  const double c_t1 = p[param::c_t1];
+  const double I_t1 = p[param::I_t1];
+  const double l_s1 = p[param::l_s1];
+  const double m_s1 = p[param::m_s1];
+  const double c_s1 = p[param::c_s1];
+  const double I_s1 = p[param::I_s1];
+  const double l_f1 = p[param::l_f1];
+  const double r_f1 = p[param::r_f1];
+  const double m_f1 = p[param::m_f1];
+  const double I_f1 = p[param::I_f1];
+  const double m_st = p[param::m_st];
+  const double c_st = p[param::c_st];
+  const double I_st = p[param::I_st];
+  const double t0 = m_st + m_trunk + m_t1 + m_f1 + m_s1;
+  const double t4 = 1.0 - r_f1;
+  const double t13 = c_t1*c_t1;
+  const double t15 = l_t1*l_t1;
+  const double t19 = c_st*c_st;
+  const double t20 = c_s1*c_s1;
+  const double t23 = l_s1*l_s1;
+  const double t25 = qd_a2*qd_a2;
+  const double t26 = qd_a1*qd_a1;
+  const double t27 = qd_a11*qd_a11;
+  const double t29 = qd_b1*qd_b1;
+  // The sines and cosines of 4 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[4] = {a1, a2, a11, b1};
+  double sin_of[4], cos_of[4];
+  sincos_batch<4>(trig_argument, sin_of, cos_of);
+  const double c_a1 = cos_of[0];
+  const double t1 = c_a1*l_t1*m_f1 + c_a1*l_t1*m_s1 + c_t1*c_a1*m_t1;
+  const double c_a2 = cos_of[1];
+  const double t2 = c_st*m_st*c_a2;
+  const double c_a11 = cos_of[2];
+  const double t3 = m_s1*c_a11*c_s1 + m_f1*c_a11*l_s1;
+  const double s_b1 = sin_of[3];
+  const double t5 = l_f1*s_b1*t4 - l_f1*s_b1*r_f1;
+  const double t6 = 0.5*t5*m_f1;
+  const double s_a1 = sin_of[0];
+  const double t7 = c_t1*s_a1*m_t1 + s_a1*l_t1*m_s1 + s_a1*l_t1*m_f1;
+  const double s_a2 = sin_of[1];
+  const double t8 = c_st*s_a2*m_st;
+  const double s_a11 = sin_of[2];
+  const double t9 = s_a11*m_f1*l_s1 + s_a11*m_s1*c_s1;
+  const double c_b1 = cos_of[3];
+  const double t10 = l_f1*c_b1*t4 - l_f1*r_f1*c_b1;
+  const double t11 = 0.5*t10*m_f1;
+  const double t12 = c_a1*c_a1;
+  const double t14 = s_a1*s_a1;
+  const double t16 = t12*t15 + t15*t14;
+  const double t17 = (c_a1*l_t1*c_a11*c_s1 + s_a11*s_a1*l_t1*c_s1)*m_s1 + m_f1*(c_a1*l_t1*c_a11*l_s1 + s_a11*s_a1*l_t1*l_s1);
+  const double t18 = 0.5*(t10*s_a1*l_t1 - t5*c_a1*l_t1)*m_f1;
+  const double t21 = c_a11*c_a11;
+  const double t22 = s_a11*s_a11;
+  const double t24 = 0.5*(t5*c_a11*l_s1 - s_a11*t10*l_s1)*m_f1;
+  const double t28 = s_a1*l_t1*t26 + s_a11*c_s1*t27;
+  const double t30 = t29*t10 + 2.0*s_a1*l_t1*t26 + 2.0*s_a11*l_s1*t27;
+  const double t31 = c_a1*l_t1*t26 + c_a11*c_s1*t27;
+  const double t32 = t29*t5 - 2.0*c_a1*l_t1*t26 - 2.0*c_a11*l_s1*t27;
+  M[0] = t0;
+  M[1] = 0.0;
+  M[2] = t1;
+  M[3] = t2;
+  M[4] = t3;
+  M[5] = -t6;
+  M[6] = 0.0;
+  M[7] = t0;
+  M[8] = t7;
+  M[9] = t8;
+  M[10] = t9;
+  M[11] = t11;
+  M[12] = t1;
+  M[13] = t7;
+  M[14] = I_t1 + (t12*t13 + t13*t14)*m_t1 + m_f1*t16 + m_s1*t16;
+  M[15] = 0.0;
+  M[16] = t17;
+  M[17] = t18;
+  M[18] = t2;
+  M[19] = t8;
+  M[20] = 0.0;
+  M[21] = m_st*((c_a2*c_a2)*t19 + (s_a2*s_a2)*t19) + I_st;
+  M[22] = 0.0;
+  M[23] = 0.0;
+  M[24] = t3;
+  M[25] = t9;
+  M[26] = t17;
+  M[27] = 0.0;
+  M[28] = I_s1 + (t20*t21 + t20*t22)*m_s1 + (t23*t21 + t23*t22)*m_f1;
+  M[29] = -t24;
+  M[30] = -t6;
+  M[31] = t11;
+  M[32] = t18;
+  M[33] = 0.0;
+  M[34] = -t24;
+  M[35] = I_f1 + 0.25*(t5*t5 + t10*t10)*m_f1;
+  h[0] = -(c_st*s_a2*m_st*t25 + m_s1*t28 + c_t1*s_a1*m_t1*t26 + 0.5*t30*m_f1);
+  h[1] = c_t1*c_a1*m_t1*t26 + t31*m_s1 + c_st*m_st*c_a2*t25 - 0.5*t32*m_f1;
+  h[2] = -(0.5*m_f1*(c_a1*t30*l_t1 + s_a1*t32*l_t1) - (t31*s_a1*l_t1 - c_a1*l_t1*t28)*m_s1);
+  h[3] = 0.0;
+  h[4] = -(m_s1*(c_a11*c_s1*t28 - s_a11*t31*c_s1) + 0.5*m_f1*(s_a11*t32*l_s1 + t30*c_a11*l_s1));
+  h[5] = -0.25*m_f1*(t10*t32 - t5*t30);
+  N[0] = 0.0;
+  N[1] = m_s1*g + m_st*g + m_t1*g + m_trunk*g + m_f1*g;
+  N[2] = s_a1*l_t1*m_f1*g + s_a1*l_t1*m_s1*g + c_t1*s_a1*m_t1*g;
+  N[3] = c_st*s_a2*m_st*g;
+  N[4] = s_a11*m_f1*l_s1*g + s_a11*m_s1*c_s1*g;
+  N[5] = 0.5*t10*m_f1*g;
+}
+
 // M, h, N, xi, Phi, dPhi/dt qd, point positions, velocities and Jacobians, force lengths and dl/dq, joint angles and d theta/dq.
-// Writes as in the separate kernels. Operations: 127 add, 247 mul, 0 div, 8 calls (382 total).
+// Writes as in the separate kernels. Operations: 127 add, 247 mul, 0 div, 4 calls (378 total).
 void dynamics_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl, double* theta, double* G) {
   const double x = q[coord::x];
   const double y = q[coord::y];
@@ -582,47 +735,51 @@ void dynamics_terms(const double* q, const double* qd, const double* p, double* 
   const double c_st = p[param::c_st];
   const double I_st = p[param::I_st];
   const double t0 = m_st + m_trunk + m_t1 + m_f1 + m_s1;
-  const double c_a1 = std::cos(a1);
-  const double t1 = c_a1*l_t1*m_f1 + c_a1*l_t1*m_s1 + c_t1*c_a1*m_t1;
-  const double c_a2 = std::cos(a2);
-  const double t2 = c_st*m_st*c_a2;
-  const double c_a11 = std::cos(a11);
-  const double t3 = m_s1*c_a11*c_s1 + m_f1*c_a11*l_s1;
-  const double s_b1 = std::sin(b1);
   const double t4 = 1.0 - r_f1;
+  const double t17 = c_t1*c_t1;
+  const double t19 = l_t1*l_t1;
+  const double t23 = c_st*c_st;
+  const double t24 = c_s1*c_s1;
+  const double t27 = l_s1*l_s1;
+  const double t29 = qd_a2*qd_a2;
+  const double t30 = qd_a1*qd_a1;
+  const double t31 = qd_a11*qd_a11;
+  const double t33 = qd_b1*qd_b1;
+  // The sines and cosines of 4 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[4] = {a1, a2, a11, b1};
+  double sin_of[4], cos_of[4];
+  sincos_batch<4>(trig_argument, sin_of, cos_of);
+  const double c_a1 = cos_of[0];
+  const double t1 = c_a1*l_t1*m_f1 + c_a1*l_t1*m_s1 + c_t1*c_a1*m_t1;
+  const double c_a2 = cos_of[1];
+  const double t2 = c_st*m_st*c_a2;
+  const double c_a11 = cos_of[2];
+  const double t3 = m_s1*c_a11*c_s1 + m_f1*c_a11*l_s1;
+  const double s_b1 = sin_of[3];
   const double t5 = l_f1*s_b1*t4;
   const double t6 = l_f1*s_b1*r_f1;
   const double t7 = t5 - t6;
   const double t8 = 0.5*t7*m_f1;
-  const double s_a1 = std::sin(a1);
+  const double s_a1 = sin_of[0];
   const double t9 = c_t1*s_a1*m_t1 + s_a1*l_t1*m_s1 + s_a1*l_t1*m_f1;
-  const double s_a2 = std::sin(a2);
+  const double s_a2 = sin_of[1];
   const double t10 = c_st*s_a2*m_st;
-  const double s_a11 = std::sin(a11);
+  const double s_a11 = sin_of[2];
   const double t11 = s_a11*m_f1*l_s1 + s_a11*m_s1*c_s1;
-  const double c_b1 = std::cos(b1);
+  const double c_b1 = cos_of[3];
   const double t12 = l_f1*c_b1*t4;
   const double t13 = l_f1*r_f1*c_b1;
   const double t14 = t12 - t13;
   const double t15 = 0.5*t14*m_f1;
   const double t16 = c_a1*c_a1;
-  const double t17 = c_t1*c_t1;
   const double t18 = s_a1*s_a1;
-  const double t19 = l_t1*l_t1;
   const double t20 = t16*t19 + t19*t18;
   const double t21 = (c_a1*l_t1*c_a11*c_s1 + s_a11*s_a1*l_t1*c_s1)*m_s1 + m_f1*(c_a1*l_t1*c_a11*l_s1 + s_a11*s_a1*l_t1*l_s1);
   const double t22 = 0.5*(t14*s_a1*l_t1 - t7*c_a1*l_t1)*m_f1;
-  const double t23 = c_st*c_st;
-  const double t24 = c_s1*c_s1;
   const double t25 = c_a11*c_a11;
   const double t26 = s_a11*s_a11;
-  const double t27 = l_s1*l_s1;
   const double t28 = 0.5*(t7*c_a11*l_s1 - s_a11*t14*l_s1)*m_f1;
-  const double t29 = qd_a2*qd_a2;
-  const double t30 = qd_a1*qd_a1;
-  const double t31 = qd_a11*qd_a11;
   const double t32 = s_a1*l_t1*t30 + s_a11*c_s1*t31;
-  const double t33 = qd_b1*qd_b1;
   const double t34 = t33*t14 + 2.0*s_a1*l_t1*t30 + 2.0*s_a11*l_s1*t31;
   const double t35 = c_a1*l_t1*t30 + c_a11*c_s1*t31;
   const double t36 = t33*t7 - 2.0*c_a1*l_t1*t30 - 2.0*c_a11*l_s1*t31;
@@ -867,7 +1024,7 @@ void dynamics_terms(const double* q, const double* qd, const double* p, double* 
 }
 
 // derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills).
-// Writes dMa, dh_dq, dh_dqd, dN (6 x 6), dPhimu (6 x 6), dPhib, dcb_dq, dcb_dqd (0 x 6), Hr (9 x 2 x 6 x 6), Hl (0 x 6 x 6), HG (4 x 6 x 6). Operations: 84 add, 452 mul, 0 div, 8 calls (544 total).
+// Writes dMa, dh_dq, dh_dqd, dN (6 x 6), dPhimu (6 x 6), dPhib, dcb_dq, dcb_dqd (0 x 6), Hr (9 x 2 x 6 x 6), Hl (0 x 6 x 6), HG (4 x 6 x 6). Operations: 84 add, 452 mul, 0 div, 4 calls (540 total).
 void jacobian_terms(const double* q, const double* qd, const double* a, const double* b, const double* mu, const double* p, double* dMa, double* dh_dq, double* dh_dqd, double* dN, double* dPhimu, double* dPhib, double* dcb_dq, double* dcb_dqd, double* Hr, double* Hl, double* HG) {
   const double a1 = q[coord::a1];
   const double a2 = q[coord::a2];
@@ -903,22 +1060,33 @@ void jacobian_terms(const double* q, const double* qd, const double* a, const do
   (void)dcb_dqd;
   (void)Hl;
   (void)HG;
-  const double s_a1 = std::sin(a1);
-  const double t0 = c_t1*s_a1*m_t1 + s_a1*l_t1*m_s1 + s_a1*l_t1*m_f1;
-  const double s_a2 = std::sin(a2);
-  const double s_a11 = std::sin(a11);
-  const double t1 = s_a11*m_f1*l_s1 + s_a11*m_s1*c_s1;
-  const double c_b1 = std::cos(b1);
   const double t2 = 1.0 - r_f1;
+  const double t20 = qd_a1*qd_a1;
+  const double t21 = qd_a2*qd_a2;
+  const double t22 = qd_a11*qd_a11;
+  const double t23 = qd_b1*qd_b1;
+  const double t27 = l_t1*l_t1;
+  const double t31 = c_s1*c_s1;
+  const double t34 = l_s1*l_s1;
+  // The sines and cosines of 4 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[4] = {a1, a2, a11, b1};
+  double sin_of[4], cos_of[4];
+  sincos_batch<4>(trig_argument, sin_of, cos_of);
+  const double s_a1 = sin_of[0];
+  const double t0 = c_t1*s_a1*m_t1 + s_a1*l_t1*m_s1 + s_a1*l_t1*m_f1;
+  const double s_a2 = sin_of[1];
+  const double s_a11 = sin_of[2];
+  const double t1 = s_a11*m_f1*l_s1 + s_a11*m_s1*c_s1;
+  const double c_b1 = cos_of[3];
   const double t3 = l_f1*c_b1*t2;
   const double t4 = l_f1*r_f1*c_b1;
   const double t5 = t3 - t4;
-  const double c_a1 = std::cos(a1);
+  const double c_a1 = cos_of[0];
   const double t6 = c_a1*l_t1*m_f1 + c_a1*l_t1*m_s1 + c_t1*c_a1*m_t1;
-  const double c_a2 = std::cos(a2);
-  const double c_a11 = std::cos(a11);
+  const double c_a2 = cos_of[1];
+  const double c_a11 = cos_of[2];
   const double t7 = m_s1*c_a11*c_s1 + m_f1*c_a11*l_s1;
-  const double s_b1 = std::sin(b1);
+  const double s_b1 = sin_of[3];
   const double t8 = l_f1*s_b1*t2;
   const double t9 = l_f1*s_b1*r_f1;
   const double t10 = t8 - t9;
@@ -931,21 +1099,14 @@ void jacobian_terms(const double* q, const double* qd, const double* a, const do
   const double t17 = 0.5*t16*a_b1*m_f1;
   const double t18 = 0.5*a_a1*t11*m_f1;
   const double t19 = 0.5*t16*a_a11*m_f1;
-  const double t20 = qd_a1*qd_a1;
-  const double t21 = qd_a2*qd_a2;
-  const double t22 = qd_a11*qd_a11;
-  const double t23 = qd_b1*qd_b1;
   const double t24 = t23*t10 - 2.0*c_a1*l_t1*t20 - 2.0*c_a11*l_s1*t22;
   const double t25 = t23*t5 + 2.0*s_a1*l_t1*t20 + 2.0*s_a11*l_s1*t22;
   const double t26 = c_a1*c_a1;
-  const double t27 = l_t1*l_t1;
   const double t28 = s_a1*s_a1;
   const double t29 = c_a1*l_t1*t20 + c_a11*c_s1*t22;
   const double t30 = s_a1*l_t1*t20 + s_a11*c_s1*t22;
-  const double t31 = c_s1*c_s1;
   const double t32 = s_a11*s_a11;
   const double t33 = c_a11*c_a11;
-  const double t34 = l_s1*l_s1;
   const double t35 = s_a1*l_t1;
   const double t36 = c_a1*l_t1;
   const double t37 = s_a11*l_s1;
@@ -1057,7 +1218,7 @@ const ModelDescriptor descriptor = {
     constraint_names, body_names, body_subsystems,
     mass_matrix, bias_forces, gravity_forces, constraint_residual, constraint_jacobian, constraint_bias,
     point_positions, point_velocities, point_jacobians, force_lengths, force_gradients, joint_angles,
-    joint_gradients, energies, dynamics_terms, jacobian_terms};
+    joint_gradients, energies, equations_of_motion, dynamics_terms, jacobian_terms};
 
 }  // namespace healthy
 }  // namespace gait_generated

@@ -29,9 +29,9 @@ enum : int { hip1 = 0, hip2 = 1, knee1 = 2, ankle1 = 3, count = 4 };
 }  // namespace joint
 constexpr int n_coords = 6, n_params = 17, n_constraints = 0, n_points = 9, n_forces = 0, n_joints = 4;
 
-// M(q), symmetric positive definite. Writes M (6 x 6). Operations: 31 add, 93 mul, 0 div, 8 calls (132 total).
+// M(q), symmetric positive definite. Writes M (6 x 6). Operations: 31 add, 93 mul, 0 div, 4 calls (128 total).
 void mass_matrix(const double* q, const double* p, double* M);
-// h(q, qd) = C(q, qd) qd, Coriolis and centrifugal forces. Writes h (6). Operations: 22 add, 78 mul, 0 div, 8 calls (108 total).
+// h(q, qd) = C(q, qd) qd, Coriolis and centrifugal forces. Writes h (6). Operations: 22 add, 78 mul, 0 div, 4 calls (104 total).
 void bias_forces(const double* q, const double* qd, const double* p, double* h);
 // N(q) = dV/dq. Writes N (6). Operations: 9 add, 30 mul, 0 div, 4 calls (43 total).
 void gravity_forces(const double* q, const double* p, double* N);
@@ -41,11 +41,11 @@ void constraint_residual(const double* q, const double* p, double* xi);
 void constraint_jacobian(const double* q, const double* p, double* Phi);
 // dPhi/dt qd, the velocity part of the constraint acceleration. Writes out (0). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
 void constraint_bias(const double* q, const double* qd, const double* p, double* out);
-// positions of the named points. Writes r (9 x 2). Operations: 35 add, 30 mul, 0 div, 8 calls (73 total).
+// positions of the named points. Writes r (9 x 2). Operations: 35 add, 30 mul, 0 div, 4 calls (69 total).
 void point_positions(const double* q, const double* p, double* r);
-// velocities of the named points. Writes v (9 x 2). Operations: 35 add, 44 mul, 0 div, 8 calls (87 total).
+// velocities of the named points. Writes v (9 x 2). Operations: 35 add, 44 mul, 0 div, 4 calls (83 total).
 void point_velocities(const double* q, const double* qd, const double* p, double* v);
-// d r / d q of the named points. Writes J (9 x 2 x 6). Operations: 3 add, 30 mul, 0 div, 8 calls (41 total).
+// d r / d q of the named points. Writes J (9 x 2 x 6). Operations: 3 add, 30 mul, 0 div, 4 calls (37 total).
 void point_jacobians(const double* q, const double* p, double* J);
 // lengths of the force elements. Writes l (0). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
 void force_lengths(const double* q, const double* p, double* l);
@@ -55,11 +55,13 @@ void force_gradients(const double* q, const double* p, double* dl);
 void joint_angles(const double* q, const double* p, double* theta);
 // d theta / d q. Writes G (4 x 6). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
 void joint_gradients(const double* q, const double* p, double* G);
-// kinetic and potential energy. Writes T (1), V (1). Operations: 42 add, 92 mul, 0 div, 8 calls (142 total).
+// kinetic and potential energy. Writes T (1), V (1). Operations: 42 add, 92 mul, 0 div, 4 calls (138 total).
 void energies(const double* q, const double* qd, const double* p, double* T, double* V);
-// M, h, N, xi, Phi, dPhi/dt qd, point positions, velocities and Jacobians, force lengths and dl/dq, joint angles and d theta/dq. Writes as in the separate kernels. Operations: 127 add, 247 mul, 0 div, 8 calls (382 total).
+// M, h = C qd and N together. Writes M (6 x 6), h (6), N (6). Operations: 57 add, 189 mul, 0 div, 4 calls (250 total).
+void equations_of_motion(const double* q, const double* qd, const double* p, double* M, double* h, double* N);
+// M, h, N, xi, Phi, dPhi/dt qd, point positions, velocities and Jacobians, force lengths and dl/dq, joint angles and d theta/dq. Writes as in the separate kernels. Operations: 127 add, 247 mul, 0 div, 4 calls (378 total).
 void dynamics_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl, double* theta, double* G);
-// derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills). Writes dMa, dh_dq, dh_dqd, dN (6 x 6), dPhimu (6 x 6), dPhib, dcb_dq, dcb_dqd (0 x 6), Hr (9 x 2 x 6 x 6), Hl (0 x 6 x 6), HG (4 x 6 x 6). Operations: 84 add, 452 mul, 0 div, 8 calls (544 total).
+// derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills). Writes dMa, dh_dq, dh_dqd, dN (6 x 6), dPhimu (6 x 6), dPhib, dcb_dq, dcb_dqd (0 x 6), Hr (9 x 2 x 6 x 6), Hl (0 x 6 x 6), HG (4 x 6 x 6). Operations: 84 add, 452 mul, 0 div, 4 calls (540 total).
 void jacobian_terms(const double* q, const double* qd, const double* a, const double* b, const double* mu, const double* p, double* dMa, double* dh_dq, double* dh_dqd, double* dN, double* dPhimu, double* dPhib, double* dcb_dq, double* dcb_dqd, double* Hr, double* Hl, double* HG);
 
 extern const ModelDescriptor descriptor;

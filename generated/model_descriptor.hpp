@@ -38,6 +38,8 @@ struct ModelDescriptor {
   void (*joint_angles)(const double* q, const double* p, double* theta);                      // (nj)
   void (*joint_gradients)(const double* q, const double* p, double* G);                       // (nj x n)
   void (*energies)(const double* q, const double* qd, const double* p, double* T, double* V); // (1), (1)
+  // M, h and N in one call.
+  void (*equations_of_motion)(const double* q, const double* qd, const double* p, double* M, double* h, double* N);
   // Everything one right-hand side needs at once: M, h, N, xi, Phi, dPhi/dt qd, point positions,
   // velocities and Jacobians, force lengths and gradients, joint angles and gradients.
   void (*dynamics_terms)(const double* q, const double* qd, const double* p, double* M, double* h, double* N,

@@ -7,11 +7,13 @@
 
 #include <cmath>
 
+#include "trig_batch.hpp"
+
 namespace gait_generated {
 namespace prosthesis {
 
 // M(q), symmetric positive definite.
-// Writes M (7 x 7). Operations: 83 add, 221 mul, 0 div, 14 calls (318 total).
+// Writes M (7 x 7). Operations: 83 add, 221 mul, 0 div, 7 calls (311 total).
 void mass_matrix(const double* q, const double* p, double* M) {
   const double a2 = q[coord::a2];
   const double a22 = q[coord::a22];
@@ -46,59 +48,63 @@ void mass_matrix(const double* q, const double* p, double* M) {
   const double I_f2 = p[param::I_f2];
   const double t0 = m_s2 + m_AD + m_t2 + m_BC + m_CD + m_f2 + m_AB;
   const double t1 = a2 - gamma1;
-  const double t2 = l_AB*std::cos(t1);
-  const double c_a2 = std::cos(a2);
+  const double t6 = a22 + gamma2;
+  const double t11 = 1.0 - r_f2;
+  const double t24 = l_t2*l_t2;
+  const double t28 = c_t2*c_t2;
+  const double t35 = c_s2*c_s2;
+  const double t37 = l_CD*l_CD;
+  const double t38 = l_s2*l_s2;
+  const double t41 = l_AD*l_AD;
+  const double t44 = l_BC*l_BC;
+  // The sines and cosines of 7 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[7] = {t1, a2, t6, a22, thA, thB, b2};
+  double sin_of[7], cos_of[7];
+  sincos_batch<7>(trig_argument, sin_of, cos_of);
+  const double t2 = l_AB*cos_of[0];
+  const double c_a2 = cos_of[1];
   const double t3 = t2 + c_a2*l_t2;
   const double t4 = 2.0*c_a2*l_t2 + t2;
   const double t5 = m_BC*t3 + m_s2*c_a2*l_t2 + m_t2*c_a2*c_t2 + m_CD*c_a2*l_t2 + m_AD*c_a2*l_t2 + m_f2*c_a2*l_t2 + 0.5*t4*m_AB;
-  const double t6 = a22 + gamma2;
-  const double t7 = std::cos(t6);
-  const double c_a22 = std::cos(a22);
+  const double t7 = cos_of[2];
+  const double c_a22 = cos_of[3];
   const double t8 = 0.5*l_CD*m_CD*t7 - l_s2*c_a22*m_f2 - m_s2*c_a22*c_s2;
-  const double c_thA = std::cos(thA);
+  const double c_thA = cos_of[4];
   const double t9 = 0.5*m_AD*l_AD*c_thA + m_s2*l_AD*c_thA + l_AD*c_thA*m_f2 + l_AD*m_CD*c_thA;
-  const double c_thB = std::cos(thB);
+  const double c_thB = cos_of[5];
   const double t10 = 0.5*c_thB*m_BC*l_BC;
-  const double s_b2 = std::sin(b2);
-  const double t11 = 1.0 - r_f2;
+  const double s_b2 = sin_of[6];
   const double t12 = l_f2*r_f2*s_b2 - l_f2*s_b2*t11;
   const double t13 = 0.5*t12*m_f2;
-  const double s_a2 = std::sin(a2);
-  const double t14 = l_AB*std::sin(t1);
+  const double s_a2 = sin_of[1];
+  const double t14 = l_AB*sin_of[0];
   const double t15 = s_a2*l_t2 + t14;
   const double t16 = 2.0*s_a2*l_t2 + t14;
   const double t17 = s_a2*m_t2*c_t2 + m_s2*s_a2*l_t2 + m_AD*s_a2*l_t2 + m_BC*t15 + s_a2*m_f2*l_t2 + 0.5*t16*m_AB + s_a2*m_CD*l_t2;
-  const double s_a22 = std::sin(a22);
-  const double t18 = std::sin(t6);
+  const double s_a22 = sin_of[3];
+  const double t18 = sin_of[2];
   const double t19 = m_s2*s_a22*c_s2 + l_s2*s_a22*m_f2 - 0.5*t18*l_CD*m_CD;
-  const double s_thA = std::sin(thA);
+  const double s_thA = sin_of[4];
   const double t20 = l_AD*s_thA*m_f2 + l_AD*s_thA*m_CD + m_s2*l_AD*s_thA + 0.5*m_AD*l_AD*s_thA;
-  const double s_thB = std::sin(thB);
+  const double s_thB = sin_of[5];
   const double t21 = 0.5*s_thB*m_BC*l_BC;
-  const double c_b2 = std::cos(b2);
+  const double c_b2 = cos_of[6];
   const double t22 = c_b2*l_f2*r_f2 - c_b2*l_f2*t11;
   const double t23 = 0.5*m_f2*t22;
-  const double t24 = l_t2*l_t2;
   const double t25 = s_a2*s_a2;
   const double t26 = c_a2*c_a2;
   const double t27 = t24*t25 + t26*t24;
-  const double t28 = c_t2*c_t2;
   const double t29 = 0.5*(s_a2*t18*l_CD*l_t2 + l_CD*t7*c_a2*l_t2)*m_CD - (l_s2*s_a22*s_a2*l_t2 + l_s2*c_a22*c_a2*l_t2)*m_f2 - m_s2*(c_a22*c_a2*l_t2*c_s2 + s_a22*s_a2*l_t2*c_s2);
   const double t30 = l_AD*c_thA*c_a2*l_t2 + s_a2*l_AD*s_thA*l_t2;
   const double t31 = m_s2*t30 + t30*m_f2 + t30*m_CD + 0.5*m_AD*t30;
   const double t32 = 0.5*(s_thB*t15*l_BC + c_thB*t3*l_BC)*m_BC;
   const double t33 = 0.5*(t12*c_a2*l_t2 - s_a2*l_t2*t22)*m_f2;
   const double t34 = s_a22*s_a22;
-  const double t35 = c_s2*c_s2;
   const double t36 = c_a22*c_a22;
-  const double t37 = l_CD*l_CD;
-  const double t38 = l_s2*l_s2;
   const double t39 = (l_s2*s_a22*l_AD*s_thA + l_s2*l_AD*c_a22*c_thA)*m_f2 + (s_a22*l_AD*s_thA*c_s2 + l_AD*c_a22*c_thA*c_s2)*m_s2 - 0.5*(t18*l_AD*s_thA*l_CD + l_AD*l_CD*t7*c_thA)*m_CD;
   const double t40 = 0.5*m_f2*(t12*l_s2*c_a22 - l_s2*s_a22*t22);
-  const double t41 = l_AD*l_AD;
   const double t42 = t41*(s_thA*s_thA) + t41*(c_thA*c_thA);
   const double t43 = 0.5*(t12*l_AD*c_thA - l_AD*s_thA*t22)*m_f2;
-  const double t44 = l_BC*l_BC;
   M[0] = t0;
   M[1] = 0.0;
   M[2] = t5;
@@ -151,7 +157,7 @@ void mass_matrix(const double* q, const double* p, double* M) {
 }
 
 // h(q, qd) = C(q, qd) qd, Coriolis and centrifugal forces.
-// Writes h (7). Operations: 62 add, 172 mul, 0 div, 14 calls (248 total).
+// Writes h (7). Operations: 62 add, 172 mul, 0 div, 7 calls (241 total).
 void bias_forces(const double* q, const double* qd, const double* p, double* h) {
   const double a2 = q[coord::a2];
   const double a22 = q[coord::a22];
@@ -182,46 +188,50 @@ void bias_forces(const double* q, const double* qd, const double* p, double* h) 
   const double l_f2 = p[param::l_f2];
   const double r_f2 = p[param::r_f2];
   const double m_f2 = p[param::m_f2];
-  const double s_thA = std::sin(thA);
   const double t0 = qd_thA*qd_thA;
-  const double t1 = l_AD*s_thA*t0;
-  const double s_a22 = std::sin(a22);
   const double t2 = qd_a22*qd_a22;
-  const double s_a2 = std::sin(a2);
   const double t3 = qd_a2*qd_a2;
-  const double t4 = t1 + s_a22*c_s2*t2 + s_a2*l_t2*t3;
   const double t5 = a2 - gamma1;
-  const double t6 = l_AB*std::sin(t5);
-  const double t7 = s_a2*l_t2 + t6;
   const double t8 = qd_thB*qd_thB;
-  const double s_thB = std::sin(thB);
-  const double t9 = 2.0*t7*t3 + t8*s_thB*l_BC;
   const double t10 = qd_b2*qd_b2;
-  const double c_b2 = std::cos(b2);
   const double t11 = 1.0 - r_f2;
+  const double t17 = a22 + gamma2;
+  // The sines and cosines of 7 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[7] = {thA, a22, a2, t5, thB, b2, t17};
+  double sin_of[7], cos_of[7];
+  sincos_batch<7>(trig_argument, sin_of, cos_of);
+  const double s_thA = sin_of[0];
+  const double t1 = l_AD*s_thA*t0;
+  const double s_a22 = sin_of[1];
+  const double s_a2 = sin_of[2];
+  const double t4 = t1 + s_a22*c_s2*t2 + s_a2*l_t2*t3;
+  const double t6 = l_AB*sin_of[3];
+  const double t7 = s_a2*l_t2 + t6;
+  const double s_thB = sin_of[4];
+  const double t9 = 2.0*t7*t3 + t8*s_thB*l_BC;
+  const double c_b2 = cos_of[5];
   const double t12 = c_b2*l_f2*r_f2 - c_b2*l_f2*t11;
   const double t13 = 2.0*s_a2*l_t2*t3;
   const double t14 = 2.0*l_AD*s_thA*t0;
   const double t15 = t10*t12 - 2.0*l_s2*s_a22*t2 - t13 - t14;
   const double t16 = t1 + t13;
-  const double t17 = a22 + gamma2;
-  const double t18 = std::sin(t17);
+  const double t18 = sin_of[6];
   const double t19 = t13 - t18*l_CD*t2 + t14;
-  const double c_thB = std::cos(thB);
-  const double t20 = l_AB*std::cos(t5);
-  const double c_a2 = std::cos(a2);
+  const double c_thB = cos_of[4];
+  const double t20 = l_AB*cos_of[3];
+  const double c_a2 = cos_of[2];
   const double t21 = t20 + c_a2*l_t2;
   const double t22 = t8*c_thB*l_BC + 2.0*t21*t3;
-  const double c_thA = std::cos(thA);
+  const double c_thA = cos_of[0];
   const double t23 = l_AD*t0*c_thA;
-  const double c_a22 = std::cos(a22);
+  const double c_a22 = cos_of[1];
   const double t24 = t23 + c_a2*l_t2*t3 + c_a22*c_s2*t2;
   const double t25 = 2.0*c_a2*l_t2*t3;
-  const double s_b2 = std::sin(b2);
+  const double s_b2 = sin_of[5];
   const double t26 = l_f2*r_f2*s_b2 - l_f2*s_b2*t11;
   const double t27 = 2.0*l_AD*t0*c_thA;
   const double t28 = t25 + 2.0*l_s2*c_a22*t2 + t26*t10 + t27;
-  const double t29 = std::cos(t17);
+  const double t29 = cos_of[6];
   const double t30 = t25 + t27 - l_CD*t29*t2;
   const double t31 = t25 + t23;
   h[0] = -(t4*m_s2 + 0.5*t9*m_BC - 0.5*m_f2*t15 + 0.5*m_AD*t16 + s_a2*m_t2*t3*c_t2 + 0.5*t19*m_CD + 0.5*(2.0*s_a2*l_t2 + t6)*t3*m_AB);
@@ -261,22 +271,26 @@ void gravity_forces(const double* q, const double* p, double* N) {
   const double l_f2 = p[param::l_f2];
   const double r_f2 = p[param::r_f2];
   const double m_f2 = p[param::m_f2];
-  const double s_a2 = std::sin(a2);
-  const double t0 = l_AB*std::sin(a2 - gamma1);
-  const double s_a22 = std::sin(a22);
-  const double s_thA = std::sin(thA);
-  const double c_b2 = std::cos(b2);
+  // The sines and cosines of 7 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[7] = {a2, a2 - gamma1, a22, a22 + gamma2, thA, thB, b2};
+  double sin_of[7], cos_of[7];
+  sincos_batch<7>(trig_argument, sin_of, cos_of);
+  const double s_a2 = sin_of[0];
+  const double t0 = l_AB*sin_of[1];
+  const double s_a22 = sin_of[2];
+  const double s_thA = sin_of[4];
+  const double c_b2 = cos_of[6];
   N[0] = 0.0;
   N[1] = m_AB*g + m_f2*g + m_CD*g + m_BC*g + m_t2*g + m_AD*g + m_s2*g;
   N[2] = m_AD*s_a2*l_t2*g + m_s2*s_a2*l_t2*g + s_a2*m_f2*l_t2*g + s_a2*m_t2*c_t2*g + m_BC*(s_a2*l_t2 + t0)*g + s_a2*m_CD*l_t2*g + 0.5*(2.0*s_a2*l_t2 + t0)*m_AB*g;
-  N[3] = m_s2*s_a22*c_s2*g + l_s2*s_a22*m_f2*g - 0.5*std::sin(a22 + gamma2)*l_CD*m_CD*g;
+  N[3] = m_s2*s_a22*c_s2*g + l_s2*s_a22*m_f2*g - 0.5*sin_of[3]*l_CD*m_CD*g;
   N[4] = l_AD*s_thA*m_f2*g + m_s2*l_AD*s_thA*g + l_AD*s_thA*m_CD*g + 0.5*m_AD*l_AD*s_thA*g;
-  N[5] = 0.5*std::sin(thB)*m_BC*g*l_BC;
+  N[5] = 0.5*sin_of[5]*m_BC*g*l_BC;
   N[6] = -0.5*m_f2*(c_b2*l_f2*r_f2 - c_b2*l_f2*(1.0 - r_f2))*g;
 }
 
 // xi(q), loop closure (0 when closed).
-// Writes xi (2). Operations: 8 add, 8 mul, 0 div, 8 calls (24 total).
+// Writes xi (2). Operations: 8 add, 8 mul, 0 div, 4 calls (20 total).
 void constraint_residual(const double* q, const double* p, double* xi) {
   const double a2 = q[coord::a2];
   const double a22 = q[coord::a22];
@@ -290,12 +304,16 @@ void constraint_residual(const double* q, const double* p, double* xi) {
   const double gamma2 = p[param::gamma2];
   const double t0 = a22 + gamma2;
   const double t1 = a2 - gamma1;
-  xi[0] = std::sin(t0)*l_CD + std::sin(thB)*l_BC - l_AD*std::sin(thA) + l_AB*std::sin(t1);
-  xi[1] = l_AD*std::cos(thA) - l_CD*std::cos(t0) - l_AB*std::cos(t1) - std::cos(thB)*l_BC;
+  // The sines and cosines of 4 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[4] = {t0, thB, thA, t1};
+  double sin_of[4], cos_of[4];
+  sincos_batch<4>(trig_argument, sin_of, cos_of);
+  xi[0] = sin_of[0]*l_CD + sin_of[1]*l_BC - l_AD*sin_of[2] + l_AB*sin_of[3];
+  xi[1] = l_AD*cos_of[2] - l_CD*cos_of[0] - l_AB*cos_of[3] - cos_of[1]*l_BC;
 }
 
 // Phi(q) = d xi / d q.
-// Writes Phi (2 x 7). Operations: 2 add, 8 mul, 0 div, 8 calls (18 total).
+// Writes Phi (2 x 7). Operations: 2 add, 8 mul, 0 div, 4 calls (14 total).
 void constraint_jacobian(const double* q, const double* p, double* Phi) {
   const double a2 = q[coord::a2];
   const double a22 = q[coord::a22];
@@ -309,24 +327,28 @@ void constraint_jacobian(const double* q, const double* p, double* Phi) {
   const double gamma2 = p[param::gamma2];
   const double t0 = a2 - gamma1;
   const double t1 = a22 + gamma2;
+  // The sines and cosines of 4 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[4] = {t0, t1, thA, thB};
+  double sin_of[4], cos_of[4];
+  sincos_batch<4>(trig_argument, sin_of, cos_of);
   Phi[0] = 0.0;
   Phi[1] = 0.0;
-  Phi[2] = l_AB*std::cos(t0);
-  Phi[3] = l_CD*std::cos(t1);
-  Phi[4] = -l_AD*std::cos(thA);
-  Phi[5] = std::cos(thB)*l_BC;
+  Phi[2] = l_AB*cos_of[0];
+  Phi[3] = l_CD*cos_of[1];
+  Phi[4] = -l_AD*cos_of[2];
+  Phi[5] = cos_of[3]*l_BC;
   Phi[6] = 0.0;
   Phi[7] = 0.0;
   Phi[8] = 0.0;
-  Phi[9] = l_AB*std::sin(t0);
-  Phi[10] = std::sin(t1)*l_CD;
-  Phi[11] = -l_AD*std::sin(thA);
-  Phi[12] = std::sin(thB)*l_BC;
+  Phi[9] = l_AB*sin_of[0];
+  Phi[10] = sin_of[1]*l_CD;
+  Phi[11] = -l_AD*sin_of[2];
+  Phi[12] = sin_of[3]*l_BC;
   Phi[13] = 0.0;
 }
 
 // dPhi/dt qd, the velocity part of the constraint acceleration.
-// Writes out (2). Operations: 8 add, 20 mul, 0 div, 8 calls (36 total).
+// Writes out (2). Operations: 8 add, 20 mul, 0 div, 4 calls (32 total).
 void constraint_bias(const double* q, const double* qd, const double* p, double* out) {
   const double a2 = q[coord::a2];
   const double a22 = q[coord::a22];
@@ -348,12 +370,16 @@ void constraint_bias(const double* q, const double* qd, const double* p, double*
   const double t3 = a22 + gamma2;
   const double t4 = qd_a22*qd_a22;
   const double t5 = qd_thB*qd_thB;
-  out[0] = -(l_AB*std::sin(t0)*t1 - l_AD*std::sin(thA)*t2 + std::sin(t3)*l_CD*t4 + t5*std::sin(thB)*l_BC);
-  out[1] = -(l_AD*t2*std::cos(thA) - t5*std::cos(thB)*l_BC - l_AB*std::cos(t0)*t1 - l_CD*std::cos(t3)*t4);
+  // The sines and cosines of 4 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[4] = {t0, thA, t3, thB};
+  double sin_of[4], cos_of[4];
+  sincos_batch<4>(trig_argument, sin_of, cos_of);
+  out[0] = -(l_AB*sin_of[0]*t1 - l_AD*sin_of[1]*t2 + sin_of[2]*l_CD*t4 + t5*sin_of[3]*l_BC);
+  out[1] = -(l_AD*t2*cos_of[1] - t5*cos_of[3]*l_BC - l_AB*cos_of[0]*t1 - l_CD*cos_of[2]*t4);
 }
 
 // positions of the named points.
-// Writes r (16 x 2). Operations: 85 add, 52 mul, 0 div, 14 calls (151 total).
+// Writes r (16 x 2). Operations: 85 add, 52 mul, 0 div, 7 calls (144 total).
 void point_positions(const double* q, const double* p, double* r) {
   const double x = q[coord::x];
   const double y = q[coord::y];
@@ -374,31 +400,35 @@ void point_positions(const double* q, const double* p, double* r) {
   const double c_s2 = p[param::c_s2];
   const double l_f2 = p[param::l_f2];
   const double r_f2 = p[param::r_f2];
-  const double s_a2 = std::sin(a2);
-  const double t0 = s_a2*l_t2;
-  const double c_a2 = std::cos(a2);
-  const double t1 = c_a2*l_t2;
   const double t2 = a2 - gamma1;
-  const double t3 = std::sin(t2);
-  const double t4 = l_AB*t3;
-  const double t5 = std::cos(t2);
-  const double t6 = l_AB*t5;
-  const double s_thA = std::sin(thA);
-  const double t7 = l_AD*s_thA;
-  const double c_thA = std::cos(thA);
-  const double t8 = l_AD*c_thA;
-  const double s_thB = std::sin(thB);
-  const double c_thB = std::cos(thB);
   const double t9 = a22 + gamma2;
-  const double t10 = std::sin(t9);
-  const double t11 = std::cos(t9);
-  const double s_a22 = std::sin(a22);
-  const double t12 = l_s2*s_a22;
-  const double c_a22 = std::cos(a22);
-  const double t13 = l_s2*c_a22;
-  const double c_b2 = std::cos(b2);
-  const double s_b2 = std::sin(b2);
   const double t14 = 1.0 - r_f2;
+  // The sines and cosines of 7 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[7] = {a2, t2, thA, thB, t9, a22, b2};
+  double sin_of[7], cos_of[7];
+  sincos_batch<7>(trig_argument, sin_of, cos_of);
+  const double s_a2 = sin_of[0];
+  const double t0 = s_a2*l_t2;
+  const double c_a2 = cos_of[0];
+  const double t1 = c_a2*l_t2;
+  const double t3 = sin_of[1];
+  const double t4 = l_AB*t3;
+  const double t5 = cos_of[1];
+  const double t6 = l_AB*t5;
+  const double s_thA = sin_of[2];
+  const double t7 = l_AD*s_thA;
+  const double c_thA = cos_of[2];
+  const double t8 = l_AD*c_thA;
+  const double s_thB = sin_of[3];
+  const double c_thB = cos_of[3];
+  const double t10 = sin_of[4];
+  const double t11 = cos_of[4];
+  const double s_a22 = sin_of[5];
+  const double t12 = l_s2*s_a22;
+  const double c_a22 = cos_of[5];
+  const double t13 = l_s2*c_a22;
+  const double c_b2 = cos_of[6];
+  const double s_b2 = sin_of[6];
   r[0] = x;
   r[1] = y;
   r[2] = t0 + x;
@@ -434,7 +464,7 @@ void point_positions(const double* q, const double* p, double* r) {
 }
 
 // velocities of the named points.
-// Writes v (16 x 2). Operations: 81 add, 84 mul, 0 div, 14 calls (179 total).
+// Writes v (16 x 2). Operations: 81 add, 84 mul, 0 div, 7 calls (172 total).
 void point_velocities(const double* q, const double* qd, const double* p, double* v) {
   const double a2 = q[coord::a2];
   const double a22 = q[coord::a22];
@@ -460,31 +490,35 @@ void point_velocities(const double* q, const double* qd, const double* p, double
   const double c_s2 = p[param::c_s2];
   const double l_f2 = p[param::l_f2];
   const double r_f2 = p[param::r_f2];
-  const double c_a2 = std::cos(a2);
-  const double t0 = c_a2*l_t2*qd_a2;
-  const double s_a2 = std::sin(a2);
-  const double t1 = s_a2*l_t2*qd_a2;
   const double t2 = a2 - gamma1;
-  const double t3 = l_AB*std::cos(t2);
-  const double t4 = (t3 + c_a2*l_t2)*qd_a2;
-  const double t5 = l_AB*std::sin(t2);
-  const double t6 = (s_a2*l_t2 + t5)*qd_a2;
-  const double c_thA = std::cos(thA);
-  const double t7 = l_AD*c_thA*qd_thA;
-  const double s_thA = std::sin(thA);
-  const double t8 = l_AD*s_thA*qd_thA;
-  const double c_thB = std::cos(thB);
-  const double s_thB = std::sin(thB);
   const double t9 = a22 + gamma2;
-  const double t10 = std::cos(t9);
-  const double t11 = std::sin(t9);
-  const double c_a22 = std::cos(a22);
-  const double t12 = l_s2*c_a22*qd_a22;
-  const double s_a22 = std::sin(a22);
-  const double t13 = l_s2*s_a22*qd_a22;
-  const double s_b2 = std::sin(b2);
-  const double c_b2 = std::cos(b2);
   const double t14 = 1.0 - r_f2;
+  // The sines and cosines of 7 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[7] = {a2, t2, thA, thB, t9, a22, b2};
+  double sin_of[7], cos_of[7];
+  sincos_batch<7>(trig_argument, sin_of, cos_of);
+  const double c_a2 = cos_of[0];
+  const double t0 = c_a2*l_t2*qd_a2;
+  const double s_a2 = sin_of[0];
+  const double t1 = s_a2*l_t2*qd_a2;
+  const double t3 = l_AB*cos_of[1];
+  const double t4 = (t3 + c_a2*l_t2)*qd_a2;
+  const double t5 = l_AB*sin_of[1];
+  const double t6 = (s_a2*l_t2 + t5)*qd_a2;
+  const double c_thA = cos_of[2];
+  const double t7 = l_AD*c_thA*qd_thA;
+  const double s_thA = sin_of[2];
+  const double t8 = l_AD*s_thA*qd_thA;
+  const double c_thB = cos_of[3];
+  const double s_thB = sin_of[3];
+  const double t10 = cos_of[4];
+  const double t11 = sin_of[4];
+  const double c_a22 = cos_of[5];
+  const double t12 = l_s2*c_a22*qd_a22;
+  const double s_a22 = sin_of[5];
+  const double t13 = l_s2*s_a22*qd_a22;
+  const double s_b2 = sin_of[6];
+  const double c_b2 = cos_of[6];
   v[0] = qd_x;
   v[1] = qd_y;
   v[2] = t0 + qd_x;
@@ -520,7 +554,7 @@ void point_velocities(const double* q, const double* qd, const double* p, double
 }
 
 // d r / d q of the named points.
-// Writes J (16 x 2 x 7). Operations: 9 add, 52 mul, 0 div, 14 calls (75 total).
+// Writes J (16 x 2 x 7). Operations: 9 add, 52 mul, 0 div, 7 calls (68 total).
 void point_jacobians(const double* q, const double* p, double* J) {
   const double a2 = q[coord::a2];
   const double a22 = q[coord::a22];
@@ -539,31 +573,35 @@ void point_jacobians(const double* q, const double* p, double* J) {
   const double c_s2 = p[param::c_s2];
   const double l_f2 = p[param::l_f2];
   const double r_f2 = p[param::r_f2];
-  const double c_a2 = std::cos(a2);
-  const double t0 = c_a2*l_t2;
-  const double s_a2 = std::sin(a2);
-  const double t1 = s_a2*l_t2;
   const double t2 = a2 - gamma1;
-  const double t3 = std::cos(t2);
-  const double t4 = l_AB*t3 + t0;
-  const double t5 = std::sin(t2);
-  const double t6 = t1 + l_AB*t5;
-  const double c_thA = std::cos(thA);
-  const double t7 = l_AD*c_thA;
-  const double s_thA = std::sin(thA);
-  const double t8 = l_AD*s_thA;
-  const double c_thB = std::cos(thB);
-  const double s_thB = std::sin(thB);
   const double t9 = a22 + gamma2;
-  const double t10 = std::cos(t9);
-  const double t11 = std::sin(t9);
-  const double c_a22 = std::cos(a22);
-  const double t12 = l_s2*c_a22;
-  const double s_a22 = std::sin(a22);
-  const double t13 = l_s2*s_a22;
-  const double s_b2 = std::sin(b2);
-  const double c_b2 = std::cos(b2);
   const double t14 = 1.0 - r_f2;
+  // The sines and cosines of 7 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[7] = {a2, t2, thA, thB, t9, a22, b2};
+  double sin_of[7], cos_of[7];
+  sincos_batch<7>(trig_argument, sin_of, cos_of);
+  const double c_a2 = cos_of[0];
+  const double t0 = c_a2*l_t2;
+  const double s_a2 = sin_of[0];
+  const double t1 = s_a2*l_t2;
+  const double t3 = cos_of[1];
+  const double t4 = l_AB*t3 + t0;
+  const double t5 = sin_of[1];
+  const double t6 = t1 + l_AB*t5;
+  const double c_thA = cos_of[2];
+  const double t7 = l_AD*c_thA;
+  const double s_thA = sin_of[2];
+  const double t8 = l_AD*s_thA;
+  const double c_thB = cos_of[3];
+  const double s_thB = sin_of[3];
+  const double t10 = cos_of[4];
+  const double t11 = sin_of[4];
+  const double c_a22 = cos_of[5];
+  const double t12 = l_s2*c_a22;
+  const double s_a22 = sin_of[5];
+  const double t13 = l_s2*s_a22;
+  const double s_b2 = sin_of[6];
+  const double c_b2 = cos_of[6];
   J[0] = 1.0;
   J[1] = 0.0;
   J[2] = 0.0;
@@ -791,7 +829,7 @@ void point_jacobians(const double* q, const double* p, double* J) {
 }
 
 // lengths of the force elements.
-// Writes l (1). Operations: 5 add, 8 mul, 0 div, 5 calls (18 total).
+// Writes l (1). Operations: 5 add, 8 mul, 0 div, 3 calls (16 total).
 void force_lengths(const double* q, const double* p, double* l) {
   const double a2 = q[coord::a2];
   const double thA = q[coord::thA];
@@ -799,25 +837,33 @@ void force_lengths(const double* q, const double* p, double* l) {
   const double l_AD = p[param::l_AD];
   const double gamma1 = p[param::gamma1];
   const double t0 = a2 - gamma1;
-  const double t1 = l_AD*std::cos(thA) - l_AB*std::cos(t0);
-  const double t2 = l_AD*std::sin(thA) - l_AB*std::sin(t0);
+  // The sines and cosines of 2 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[2] = {thA, t0};
+  double sin_of[2], cos_of[2];
+  sincos_batch<2>(trig_argument, sin_of, cos_of);
+  const double t1 = l_AD*cos_of[0] - l_AB*cos_of[1];
+  const double t2 = l_AD*sin_of[0] - l_AB*sin_of[1];
   l[0] = std::sqrt(t1*t1 + t2*t2);
 }
 
 // dl/dq of the force elements.
-// Writes dl (1 x 7). Operations: 7 add, 18 mul, 1 div, 5 calls (31 total).
+// Writes dl (1 x 7). Operations: 7 add, 18 mul, 1 div, 3 calls (29 total).
 void force_gradients(const double* q, const double* p, double* dl) {
   const double a2 = q[coord::a2];
   const double thA = q[coord::thA];
   const double l_AB = p[param::l_AB];
   const double l_AD = p[param::l_AD];
   const double gamma1 = p[param::gamma1];
-  const double c_thA = std::cos(thA);
   const double t0 = a2 - gamma1;
-  const double t1 = std::cos(t0);
+  // The sines and cosines of 2 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[2] = {thA, t0};
+  double sin_of[2], cos_of[2];
+  sincos_batch<2>(trig_argument, sin_of, cos_of);
+  const double c_thA = cos_of[0];
+  const double t1 = cos_of[1];
   const double t2 = l_AD*c_thA - l_AB*t1;
-  const double s_thA = std::sin(thA);
-  const double t3 = std::sin(t0);
+  const double s_thA = sin_of[0];
+  const double t3 = sin_of[1];
   const double t4 = l_AD*s_thA - l_AB*t3;
   const double t5 = 1.0/std::sqrt(t2*t2 + t4*t4);
   dl[0] = 0.0;
@@ -862,7 +908,7 @@ void joint_gradients(const double* q, const double* p, double* G) {
 }
 
 // kinetic and potential energy.
-// Writes T (1), V (1). Operations: 86 add, 146 mul, 0 div, 14 calls (246 total).
+// Writes T (1), V (1). Operations: 86 add, 146 mul, 0 div, 7 calls (239 total).
 void energies(const double* q, const double* qd, const double* p, double* T, double* V) {
   const double y = q[coord::y];
   const double a2 = q[coord::a2];
@@ -904,59 +950,248 @@ void energies(const double* q, const double* qd, const double* p, double* T, dou
   const double r_f2 = p[param::r_f2];
   const double m_f2 = p[param::m_f2];
   const double I_f2 = p[param::I_f2];
-  const double s_a2 = std::sin(a2);
   const double t0 = a2 - gamma1;
-  const double t1 = l_AB*std::sin(t0);
   const double t2 = 2.0*qd_y;
-  const double t3 = 2.0*(s_a2*l_t2 + t1)*qd_a2 + t2 + qd_thB*std::sin(thB)*l_BC;
-  const double t4 = std::cos(t0);
-  const double t5 = l_AB*t4;
-  const double c_a2 = std::cos(a2);
-  const double t6 = c_a2*l_t2;
-  const double c_thB = std::cos(thB);
   const double t7 = 2.0*qd_x;
-  const double t8 = 2.0*(t5 + t6)*qd_a2 + qd_thB*c_thB*l_BC + t7;
   const double t9 = a22 + gamma2;
-  const double t10 = std::cos(t9);
+  const double t17 = qd_a22*qd_a22;
+  const double t30 = 1.0 - r_f2;
+  const double t34 = qd_a2*qd_a2;
+  const double t36 = 2.0*y;
+  // The sines and cosines of 7 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[7] = {a2, t0, thB, t9, thA, a22, b2};
+  double sin_of[7], cos_of[7];
+  sincos_batch<7>(trig_argument, sin_of, cos_of);
+  const double s_a2 = sin_of[0];
+  const double t1 = l_AB*sin_of[1];
+  const double t3 = 2.0*(s_a2*l_t2 + t1)*qd_a2 + t2 + qd_thB*sin_of[2]*l_BC;
+  const double t4 = cos_of[1];
+  const double t5 = l_AB*t4;
+  const double c_a2 = cos_of[0];
+  const double t6 = c_a2*l_t2;
+  const double c_thB = cos_of[2];
+  const double t8 = 2.0*(t5 + t6)*qd_a2 + qd_thB*c_thB*l_BC + t7;
+  const double t10 = cos_of[3];
   const double t11 = 2.0*c_a2*l_t2*qd_a2;
-  const double c_thA = std::cos(thA);
+  const double c_thA = cos_of[4];
   const double t12 = 2.0*l_AD*c_thA*qd_thA;
   const double t13 = l_CD*qd_a22*t10 - t11 - t12 - t7;
-  const double s_thA = std::sin(thA);
+  const double s_thA = sin_of[4];
   const double t14 = 2.0*l_AD*s_thA*qd_thA;
   const double t15 = 2.0*s_a2*l_t2*qd_a2;
-  const double t16 = std::sin(t9)*l_CD*qd_a22 - t2 - t14 - t15;
-  const double t17 = qd_a22*qd_a22;
+  const double t16 = sin_of[3]*l_CD*qd_a22 - t2 - t14 - t15;
   const double t18 = c_a2*c_t2*qd_a2 + qd_x;
   const double t19 = s_a2*c_t2*qd_a2 + qd_y;
   const double t20 = l_AD*s_thA*qd_thA;
   const double t21 = t20 + t2 + t15;
   const double t22 = l_AD*c_thA*qd_thA;
   const double t23 = t11 + t22 + t7;
-  const double c_a22 = std::cos(a22);
+  const double c_a22 = cos_of[5];
   const double t24 = c_a22*qd_a22*c_s2 + t22 + c_a2*l_t2*qd_a2 + qd_x;
-  const double s_a22 = std::sin(a22);
+  const double s_a22 = sin_of[5];
   const double t25 = qd_y + t20 + s_a22*qd_a22*c_s2 + s_a2*l_t2*qd_a2;
   const double t26 = 2.0*c_a2*l_t2;
   const double t27 = (t26 + t5)*qd_a2 + t7;
   const double t28 = (2.0*s_a2*l_t2 + t1)*qd_a2 + t2;
-  const double s_b2 = std::sin(b2);
+  const double s_b2 = sin_of[6];
   const double t29 = l_f2*r_f2*s_b2;
-  const double t30 = 1.0 - r_f2;
   const double t31 = l_f2*s_b2*t30;
   const double t32 = t11 + 2.0*l_s2*c_a22*qd_a22 + (t29 - t31)*qd_b2 + t12 + t7;
-  const double c_b2 = std::cos(b2);
+  const double c_b2 = cos_of[6];
   const double t33 = t2 + t14 - qd_b2*(c_b2*l_f2*r_f2 - c_b2*l_f2*t30) + 2.0*l_s2*s_a22*qd_a22 + t15;
-  const double t34 = qd_a2*qd_a2;
   const double t35 = l_AD*c_thA;
-  const double t36 = 2.0*y;
   const double t37 = 2.0*l_AD*c_thA;
   T[0] = 0.5*I_BC*(qd_thB*qd_thB) + 0.125*m_BC*(t3*t3 + t8*t8) + 0.125*(t13*t13 + t16*t16)*m_CD + 0.5*I_CD*t17 + 0.5*m_t2*(t18*t18 + t19*t19) + 0.125*m_AD*(t21*t21 + t23*t23) + 0.5*I_f2*(qd_b2*qd_b2) + 0.5*m_s2*(t24*t24 + t25*t25) + 0.125*(t27*t27 + t28*t28)*m_AB + 0.5*(qd_thA*qd_thA)*I_AD + 0.125*(t32*t32 + t33*t33)*m_f2 + 0.5*I_t2*t34 + 0.5*I_AB*t34 + 0.5*I_s2*t17;
   V[0] = m_t2*(y - c_a2*c_t2)*g - 0.5*m_AD*(t35 + t26 - t36)*g - 0.5*m_CD*(t26 + t37 - t36 - l_CD*t10)*g - 0.5*m_f2*(t26 + t37 - t36 + t29 - t31 + 2.0*l_s2*c_a22)*g - m_s2*(t35 - y + c_a22*c_s2 + t6)*g - 0.5*(t26 - t36 + t5)*m_AB*g - 0.5*(t26 - t36 + 2.0*l_AB*t4 + c_thB*l_BC)*m_BC*g;
 }
 
+// M, h = C qd and N together.
+// Writes M (7 x 7), h (7), N (7). Operations: 153 add, 434 mul, 0 div, 7 calls (594 total).
+void equations_of_motion(const double* q, const double* qd, const double* p, double* M, double* h, double* N) {
+  const double a2 = q[coord::a2];
+  const double a22 = q[coord::a22];
+  const double thA = q[coord::thA];
+  const double thB = q[coord::thB];
+  const double b2 = q[coord::b2];
+  const double qd_a2 = qd[coord::a2];
+  const double qd_a22 = qd[coord::a22];
+  const double qd_thA = qd[coord::thA];
+  const double qd_thB = qd[coord::thB];
+  const double qd_b2 = qd[coord::b2];
+  const double g = p[param::g];
+  const double l_t2 = p[param::l_t2];
+  const double m_t2 = p[param::m_t2];
+  const double c_t2 = p[param::c_t2];
+  const double I_t2 = p[param::I_t2];
+  const double l_AB = p[param::l_AB];
+  const double m_AB = p[param::m_AB];
+  const double I_AB = p[param::I_AB];
+  const double l_AD = p[param::l_AD];
+  const double m_AD = p[param::m_AD];
+  const double I_AD = p[param::I_AD];
+  const double l_BC = p[param::l_BC];
+  const double m_BC = p[param::m_BC];
+  const double I_BC = p[param::I_BC];
+  const double l_CD = p[param::l_CD];
+  const double m_CD = p[param::m_CD];
+  const double I_CD = p[param::I_CD];
+  const double gamma1 = p[param::gamma1];
+  const double gamma2 = p[param::gamma2];
+  const double l_s2 = p[param::l_s2];
+  const double m_s2 = p[param::m_s2];
+  const double c_s2 = p[param::c_s2];
+  const double I_s2 = p[param::I_s2];
+  const double l_f2 = p[param::l_f2];
+  const double r_f2 = p[param::r_f2];
+  const double m_f2 = p[param::m_f2];
+  const double I_f2 = p[param::I_f2];
+  const double t0 = m_s2 + m_AD + m_t2 + m_BC + m_CD + m_f2 + m_AB;
+  const double t1 = a2 - gamma1;
+  const double t6 = a22 + gamma2;
+  const double t11 = 1.0 - r_f2;
+  const double t24 = l_t2*l_t2;
+  const double t28 = c_t2*c_t2;
+  const double t35 = c_s2*c_s2;
+  const double t37 = l_CD*l_CD;
+  const double t38 = l_s2*l_s2;
+  const double t41 = l_AD*l_AD;
+  const double t44 = l_BC*l_BC;
+  const double t45 = qd_thA*qd_thA;
+  const double t47 = qd_a22*qd_a22;
+  const double t48 = qd_a2*qd_a2;
+  const double t50 = qd_thB*qd_thB;
+  const double t52 = qd_b2*qd_b2;
+  // The sines and cosines of 7 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[7] = {t1, a2, t6, a22, thA, thB, b2};
+  double sin_of[7], cos_of[7];
+  sincos_batch<7>(trig_argument, sin_of, cos_of);
+  const double t2 = l_AB*cos_of[0];
+  const double c_a2 = cos_of[1];
+  const double t3 = t2 + c_a2*l_t2;
+  const double t4 = 2.0*c_a2*l_t2 + t2;
+  const double t5 = m_BC*t3 + m_s2*c_a2*l_t2 + m_t2*c_a2*c_t2 + m_CD*c_a2*l_t2 + m_AD*c_a2*l_t2 + m_f2*c_a2*l_t2 + 0.5*t4*m_AB;
+  const double t7 = cos_of[2];
+  const double c_a22 = cos_of[3];
+  const double t8 = 0.5*l_CD*m_CD*t7 - l_s2*c_a22*m_f2 - m_s2*c_a22*c_s2;
+  const double c_thA = cos_of[4];
+  const double t9 = 0.5*m_AD*l_AD*c_thA + m_s2*l_AD*c_thA + l_AD*c_thA*m_f2 + l_AD*m_CD*c_thA;
+  const double c_thB = cos_of[5];
+  const double t10 = 0.5*c_thB*m_BC*l_BC;
+  const double s_b2 = sin_of[6];
+  const double t12 = l_f2*r_f2*s_b2 - l_f2*s_b2*t11;
+  const double t13 = 0.5*t12*m_f2;
+  const double s_a2 = sin_of[1];
+  const double t14 = l_AB*sin_of[0];
+  const double t15 = s_a2*l_t2 + t14;
+  const double t16 = 2.0*s_a2*l_t2 + t14;
+  const double t17 = s_a2*m_t2*c_t2 + m_s2*s_a2*l_t2 + m_AD*s_a2*l_t2 + m_BC*t15 + s_a2*m_f2*l_t2 + 0.5*t16*m_AB + s_a2*m_CD*l_t2;
+  const double s_a22 = sin_of[3];
+  const double t18 = sin_of[2];
+  const double t19 = m_s2*s_a22*c_s2 + l_s2*s_a22*m_f2 - 0.5*t18*l_CD*m_CD;
+  const double s_thA = sin_of[4];
+  const double t20 = l_AD*s_thA*m_f2 + l_AD*s_thA*m_CD + m_s2*l_AD*s_thA + 0.5*m_AD*l_AD*s_thA;
+  const double s_thB = sin_of[5];
+  const double t21 = 0.5*s_thB*m_BC*l_BC;
+  const double c_b2 = cos_of[6];
+  const double t22 = c_b2*l_f2*r_f2 - c_b2*l_f2*t11;
+  const double t23 = 0.5*m_f2*t22;
+  const double t25 = s_a2*s_a2;
+  const double t26 = c_a2*c_a2;
+  const double t27 = t24*t25 + t26*t24;
+  const double t29 = 0.5*(s_a2*t18*l_CD*l_t2 + l_CD*t7*c_a2*l_t2)*m_CD - (l_s2*s_a22*s_a2*l_t2 + l_s2*c_a22*c_a2*l_t2)*m_f2 - m_s2*(c_a22*c_a2*l_t2*c_s2 + s_a22*s_a2*l_t2*c_s2);
+  const double t30 = l_AD*c_thA*c_a2*l_t2 + s_a2*l_AD*s_thA*l_t2;
+  const double t31 = m_s2*t30 + t30*m_f2 + t30*m_CD + 0.5*m_AD*t30;
+  const double t32 = 0.5*(s_thB*t15*l_BC + c_thB*t3*l_BC)*m_BC;
+  const double t33 = 0.5*(t12*c_a2*l_t2 - s_a2*l_t2*t22)*m_f2;
+  const double t34 = s_a22*s_a22;
+  const double t36 = c_a22*c_a22;
+  const double t39 = (l_s2*s_a22*l_AD*s_thA + l_s2*l_AD*c_a22*c_thA)*m_f2 + (s_a22*l_AD*s_thA*c_s2 + l_AD*c_a22*c_thA*c_s2)*m_s2 - 0.5*(t18*l_AD*s_thA*l_CD + l_AD*l_CD*t7*c_thA)*m_CD;
+  const double t40 = 0.5*m_f2*(t12*l_s2*c_a22 - l_s2*s_a22*t22);
+  const double t42 = t41*(s_thA*s_thA) + t41*(c_thA*c_thA);
+  const double t43 = 0.5*(t12*l_AD*c_thA - l_AD*s_thA*t22)*m_f2;
+  const double t46 = l_AD*s_thA*t45;
+  const double t49 = t46 + s_a22*c_s2*t47 + s_a2*l_t2*t48;
+  const double t51 = 2.0*t15*t48 + t50*s_thB*l_BC;
+  const double t53 = 2.0*s_a2*l_t2*t48;
+  const double t54 = 2.0*l_AD*s_thA*t45;
+  const double t55 = t52*t22 - 2.0*l_s2*s_a22*t47 - t53 - t54;
+  const double t56 = t46 + t53;
+  const double t57 = t53 - t18*l_CD*t47 + t54;
+  const double t58 = t50*c_thB*l_BC + 2.0*t3*t48;
+  const double t59 = l_AD*t45*c_thA;
+  const double t60 = t59 + c_a2*l_t2*t48 + c_a22*c_s2*t47;
+  const double t61 = 2.0*c_a2*l_t2*t48;
+  const double t62 = 2.0*l_AD*t45*c_thA;
+  const double t63 = t61 + 2.0*l_s2*c_a22*t47 + t12*t52 + t62;
+  const double t64 = t61 + t62 - l_CD*t7*t47;
+  const double t65 = t61 + t59;
+  M[0] = t0;
+  M[1] = 0.0;
+  M[2] = t5;
+  M[3] = -t8;
+  M[4] = t9;
+  M[5] = t10;
+  M[6] = t13;
+  M[7] = 0.0;
+  M[8] = t0;
+  M[9] = t17;
+  M[10] = t19;
+  M[11] = t20;
+  M[12] = t21;
+  M[13] = -t23;
+  M[14] = t5;
+  M[15] = t17;
+  M[16] = 0.25*(t16*t16 + t4*t4)*m_AB + m_BC*(t3*t3 + t15*t15) + t27*m_f2 + I_AB + I_t2 + t27*m_AD + (t26*t28 + t28*t25)*m_t2 + t27*m_s2 + t27*m_CD;
+  M[17] = -t29;
+  M[18] = t31;
+  M[19] = t32;
+  M[20] = t33;
+  M[21] = -t8;
+  M[22] = t19;
+  M[23] = -t29;
+  M[24] = I_CD + I_s2 + m_s2*(t34*t35 + t36*t35) + 0.25*(t37*(t18*t18) + (t7*t7)*t37)*m_CD + m_f2*(t36*t38 + t38*t34);
+  M[25] = t39;
+  M[26] = 0.0;
+  M[27] = t40;
+  M[28] = t9;
+  M[29] = t20;
+  M[30] = t31;
+  M[31] = t39;
+  M[32] = t42*m_f2 + 0.25*t42*m_AD + m_s2*t42 + I_AD + t42*m_CD;
+  M[33] = 0.0;
+  M[34] = t43;
+  M[35] = t10;
+  M[36] = t21;
+  M[37] = t32;
+  M[38] = 0.0;
+  M[39] = 0.0;
+  M[40] = I_BC + 0.25*(t44*(c_thB*c_thB) + t44*(s_thB*s_thB))*m_BC;
+  M[41] = 0.0;
+  M[42] = t13;
+  M[43] = -t23;
+  M[44] = t33;
+  M[45] = t40;
+  M[46] = t43;
+  M[47] = 0.0;
+  M[48] = I_f2 + 0.25*m_f2*(t12*t12 + t22*t22);
+  h[0] = -(t49*m_s2 + 0.5*t51*m_BC - 0.5*m_f2*t55 + 0.5*m_AD*t56 + s_a2*m_t2*t48*c_t2 + 0.5*t57*m_CD + 0.5*t16*t48*m_AB);
+  h[1] = 0.5*t58*m_BC + m_s2*t60 + 0.5*t63*m_f2 + 0.5*t4*t48*m_AB + 0.5*m_CD*t64 + 0.5*m_AD*t65 + m_t2*c_a2*t48*c_t2;
+  h[2] = 0.5*(c_a2*l_t2*t55 + t63*s_a2*l_t2)*m_f2 - 0.5*m_AD*(c_a2*l_t2*t56 - s_a2*t65*l_t2) + 0.5*(s_a2*t64*l_t2 - t57*c_a2*l_t2)*m_CD + 0.5*(t58*t15 - t51*t3)*m_BC - (t49*c_a2*l_t2 - s_a2*t60*l_t2)*m_s2;
+  h[3] = -((t49*c_a22*c_s2 - s_a22*t60*c_s2)*m_s2 + 0.25*m_CD*(t18*l_CD*t64 - t57*l_CD*t7) - 0.5*(t63*l_s2*s_a22 + l_s2*c_a22*t55)*m_f2);
+  h[4] = 0.5*m_CD*(l_AD*s_thA*t64 - t57*l_AD*c_thA) - 0.25*m_AD*(l_AD*c_thA*t56 - t65*l_AD*s_thA) + 0.5*m_f2*(t63*l_AD*s_thA + l_AD*c_thA*t55) - m_s2*(t49*l_AD*c_thA - l_AD*s_thA*t60);
+  h[5] = -0.25*m_BC*(c_thB*t51*l_BC - t58*s_thB*l_BC);
+  h[6] = 0.25*(t12*t55 - t63*t22)*m_f2;
+  N[0] = 0.0;
+  N[1] = m_AB*g + m_f2*g + m_CD*g + m_BC*g + m_t2*g + m_AD*g + m_s2*g;
+  N[2] = m_AD*s_a2*l_t2*g + m_s2*s_a2*l_t2*g + s_a2*m_f2*l_t2*g + s_a2*m_t2*c_t2*g + m_BC*t15*g + s_a2*m_CD*l_t2*g + 0.5*t16*m_AB*g;
+  N[3] = m_s2*s_a22*c_s2*g + l_s2*s_a22*m_f2*g - 0.5*t18*l_CD*m_CD*g;
+  N[4] = l_AD*s_thA*m_f2*g + m_s2*l_AD*s_thA*g + l_AD*s_thA*m_CD*g + 0.5*m_AD*l_AD*s_thA*g;
+  N[5] = 0.5*s_thB*m_BC*g*l_BC;
+  N[6] = -0.5*m_f2*t22*g;
+}
+
 // M, h, N, xi, Phi, dPhi/dt qd, point positions, velocities and Jacobians, force lengths and dl/dq, joint angles and d theta/dq.
-// Writes as in the separate kernels. Operations: 330 add, 558 mul, 1 div, 16 calls (905 total).
+// Writes as in the separate kernels. Operations: 330 add, 558 mul, 1 div, 9 calls (898 total).
 void dynamics_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl, double* theta, double* G) {
   const double x = q[coord::x];
   const double y = q[coord::y];
@@ -1001,76 +1236,80 @@ void dynamics_terms(const double* q, const double* qd, const double* p, double* 
   const double I_f2 = p[param::I_f2];
   const double t0 = m_s2 + m_AD + m_t2 + m_BC + m_CD + m_f2 + m_AB;
   const double t1 = a2 - gamma1;
-  const double t2 = std::cos(t1);
+  const double t8 = a22 + gamma2;
+  const double t14 = 1.0 - r_f2;
+  const double t32 = l_t2*l_t2;
+  const double t36 = c_t2*c_t2;
+  const double t43 = c_s2*c_s2;
+  const double t45 = l_CD*l_CD;
+  const double t46 = l_s2*l_s2;
+  const double t49 = l_AD*l_AD;
+  const double t52 = l_BC*l_BC;
+  const double t53 = qd_thA*qd_thA;
+  const double t55 = qd_a22*qd_a22;
+  const double t56 = qd_a2*qd_a2;
+  const double t58 = qd_thB*qd_thB;
+  const double t61 = qd_b2*qd_b2;
+  // The sines and cosines of 7 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[7] = {t1, a2, t8, a22, thA, thB, b2};
+  double sin_of[7], cos_of[7];
+  sincos_batch<7>(trig_argument, sin_of, cos_of);
+  const double t2 = cos_of[0];
   const double t3 = l_AB*t2;
-  const double c_a2 = std::cos(a2);
+  const double c_a2 = cos_of[1];
   const double t4 = c_a2*l_t2;
   const double t5 = t3 + t4;
   const double t6 = 2.0*c_a2*l_t2 + t3;
   const double t7 = m_BC*t5 + m_s2*c_a2*l_t2 + m_t2*c_a2*c_t2 + m_CD*c_a2*l_t2 + m_AD*c_a2*l_t2 + m_f2*c_a2*l_t2 + 0.5*t6*m_AB;
-  const double t8 = a22 + gamma2;
-  const double t9 = std::cos(t8);
-  const double c_a22 = std::cos(a22);
+  const double t9 = cos_of[2];
+  const double c_a22 = cos_of[3];
   const double t10 = 0.5*l_CD*m_CD*t9 - l_s2*c_a22*m_f2 - m_s2*c_a22*c_s2;
-  const double c_thA = std::cos(thA);
+  const double c_thA = cos_of[4];
   const double t11 = 0.5*m_AD*l_AD*c_thA + m_s2*l_AD*c_thA + l_AD*c_thA*m_f2 + l_AD*m_CD*c_thA;
-  const double c_thB = std::cos(thB);
+  const double c_thB = cos_of[5];
   const double t12 = 0.5*c_thB*m_BC*l_BC;
-  const double s_b2 = std::sin(b2);
+  const double s_b2 = sin_of[6];
   const double t13 = l_f2*r_f2*s_b2;
-  const double t14 = 1.0 - r_f2;
   const double t15 = l_f2*s_b2*t14;
   const double t16 = t13 - t15;
   const double t17 = 0.5*t16*m_f2;
-  const double s_a2 = std::sin(a2);
+  const double s_a2 = sin_of[1];
   const double t18 = s_a2*l_t2;
-  const double t19 = std::sin(t1);
+  const double t19 = sin_of[0];
   const double t20 = l_AB*t19;
   const double t21 = t18 + t20;
   const double t22 = 2.0*s_a2*l_t2 + t20;
   const double t23 = s_a2*m_t2*c_t2 + m_s2*s_a2*l_t2 + m_AD*s_a2*l_t2 + m_BC*t21 + s_a2*m_f2*l_t2 + 0.5*t22*m_AB + s_a2*m_CD*l_t2;
-  const double s_a22 = std::sin(a22);
-  const double t24 = std::sin(t8);
+  const double s_a22 = sin_of[3];
+  const double t24 = sin_of[2];
   const double t25 = m_s2*s_a22*c_s2 + l_s2*s_a22*m_f2 - 0.5*t24*l_CD*m_CD;
-  const double s_thA = std::sin(thA);
+  const double s_thA = sin_of[4];
   const double t26 = l_AD*s_thA*m_f2 + l_AD*s_thA*m_CD + m_s2*l_AD*s_thA + 0.5*m_AD*l_AD*s_thA;
-  const double s_thB = std::sin(thB);
+  const double s_thB = sin_of[5];
   const double t27 = 0.5*s_thB*m_BC*l_BC;
-  const double c_b2 = std::cos(b2);
+  const double c_b2 = cos_of[6];
   const double t28 = c_b2*l_f2*r_f2;
   const double t29 = c_b2*l_f2*t14;
   const double t30 = t28 - t29;
   const double t31 = 0.5*m_f2*t30;
-  const double t32 = l_t2*l_t2;
   const double t33 = s_a2*s_a2;
   const double t34 = c_a2*c_a2;
   const double t35 = t32*t33 + t34*t32;
-  const double t36 = c_t2*c_t2;
   const double t37 = 0.5*(s_a2*t24*l_CD*l_t2 + l_CD*t9*c_a2*l_t2)*m_CD - (l_s2*s_a22*s_a2*l_t2 + l_s2*c_a22*c_a2*l_t2)*m_f2 - m_s2*(c_a22*c_a2*l_t2*c_s2 + s_a22*s_a2*l_t2*c_s2);
   const double t38 = l_AD*c_thA*c_a2*l_t2 + s_a2*l_AD*s_thA*l_t2;
   const double t39 = m_s2*t38 + t38*m_f2 + t38*m_CD + 0.5*m_AD*t38;
   const double t40 = 0.5*(s_thB*t21*l_BC + c_thB*t5*l_BC)*m_BC;
   const double t41 = 0.5*(t16*c_a2*l_t2 - s_a2*l_t2*t30)*m_f2;
   const double t42 = s_a22*s_a22;
-  const double t43 = c_s2*c_s2;
   const double t44 = c_a22*c_a22;
-  const double t45 = l_CD*l_CD;
-  const double t46 = l_s2*l_s2;
   const double t47 = (l_s2*s_a22*l_AD*s_thA + l_s2*l_AD*c_a22*c_thA)*m_f2 + (s_a22*l_AD*s_thA*c_s2 + l_AD*c_a22*c_thA*c_s2)*m_s2 - 0.5*(t24*l_AD*s_thA*l_CD + l_AD*l_CD*t9*c_thA)*m_CD;
   const double t48 = 0.5*m_f2*(t16*l_s2*c_a22 - l_s2*s_a22*t30);
-  const double t49 = l_AD*l_AD;
   const double t50 = t49*(s_thA*s_thA) + t49*(c_thA*c_thA);
   const double t51 = 0.5*(t16*l_AD*c_thA - l_AD*s_thA*t30)*m_f2;
-  const double t52 = l_BC*l_BC;
-  const double t53 = qd_thA*qd_thA;
   const double t54 = l_AD*s_thA*t53;
-  const double t55 = qd_a22*qd_a22;
-  const double t56 = qd_a2*qd_a2;
   const double t57 = t54 + s_a22*c_s2*t55 + s_a2*l_t2*t56;
-  const double t58 = qd_thB*qd_thB;
   const double t59 = t58*s_thB*l_BC;
   const double t60 = 2.0*t21*t56 + t59;
-  const double t61 = qd_b2*qd_b2;
   const double t62 = 2.0*s_a2*l_t2*t56;
   const double t63 = 2.0*l_AD*s_thA*t53;
   const double t64 = t61*t30 - 2.0*l_s2*s_a22*t55 - t62 - t63;
@@ -1519,7 +1758,7 @@ void dynamics_terms(const double* q, const double* qd, const double* p, double* 
 }
 
 // derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills).
-// Writes dMa, dh_dq, dh_dqd, dN (7 x 7), dPhimu (7 x 7), dPhib, dcb_dq, dcb_dqd (2 x 7), Hr (16 x 2 x 7 x 7), Hl (1 x 7 x 7), HG (2 x 7 x 7). Operations: 287 add, 1249 mul, 1 div, 16 calls (1553 total).
+// Writes dMa, dh_dq, dh_dqd, dN (7 x 7), dPhimu (7 x 7), dPhib, dcb_dq, dcb_dqd (2 x 7), Hr (16 x 2 x 7 x 7), Hl (1 x 7 x 7), HG (2 x 7 x 7). Operations: 287 add, 1249 mul, 1 div, 9 calls (1546 total).
 void jacobian_terms(const double* q, const double* qd, const double* a, const double* b, const double* mu, const double* p, double* dMa, double* dh_dq, double* dh_dqd, double* dN, double* dPhimu, double* dPhib, double* dcb_dq, double* dcb_dqd, double* Hr, double* Hl, double* HG) {
   const double a2 = q[coord::a2];
   const double a22 = q[coord::a22];
@@ -1565,40 +1804,56 @@ void jacobian_terms(const double* q, const double* qd, const double* a, const do
   const double r_f2 = p[param::r_f2];
   const double m_f2 = p[param::m_f2];
   (void)HG;
-  const double s_a2 = std::sin(a2);
-  const double t0 = s_a2*l_t2;
   const double t1 = a2 - gamma1;
-  const double t2 = std::sin(t1);
+  const double t7 = a22 + gamma2;
+  const double t12 = 1.0 - r_f2;
+  const double t49 = qd_a2*qd_a2;
+  const double t50 = qd_a22*qd_a22;
+  const double t51 = qd_thA*qd_thA;
+  const double t52 = qd_thB*qd_thB;
+  const double t53 = qd_b2*qd_b2;
+  const double t59 = l_t2*l_t2;
+  const double t81 = c_s2*c_s2;
+  const double t83 = l_s2*l_s2;
+  const double t84 = l_CD*l_CD;
+  const double t86 = l_AD*l_AD;
+  const double t93 = l_BC*l_BC;
+  const double t106 = l_AB*l_AB;
+  // The sines and cosines of 7 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[7] = {a2, t1, t7, a22, thA, thB, b2};
+  double sin_of[7], cos_of[7];
+  sincos_batch<7>(trig_argument, sin_of, cos_of);
+  const double s_a2 = sin_of[0];
+  const double t0 = s_a2*l_t2;
+  const double t2 = sin_of[1];
   const double t3 = l_AB*t2;
   const double t4 = t0 + t3;
   const double t5 = 2.0*s_a2*l_t2 + t3;
   const double t6 = 2.0*m_BC*t4 + 2.0*s_a2*m_f2*l_t2 + 2.0*s_a2*m_CD*l_t2 + 2.0*m_s2*s_a2*l_t2 + 2.0*m_AD*s_a2*l_t2 + 2.0*s_a2*m_t2*c_t2 + t5*m_AB;
-  const double t7 = a22 + gamma2;
-  const double t8 = std::sin(t7);
-  const double s_a22 = std::sin(a22);
+  const double t8 = sin_of[2];
+  const double s_a22 = sin_of[3];
   const double t9 = t8*l_CD*m_CD - 2.0*l_s2*s_a22*m_f2 - 2.0*m_s2*s_a22*c_s2;
-  const double s_thA = std::sin(thA);
+  const double s_thA = sin_of[4];
   const double t10 = 2.0*m_s2*l_AD*s_thA + 2.0*l_AD*s_thA*m_CD + 2.0*l_AD*s_thA*m_f2 + m_AD*l_AD*s_thA;
-  const double s_thB = std::sin(thB);
-  const double c_b2 = std::cos(b2);
+  const double s_thB = sin_of[5];
+  const double c_b2 = cos_of[6];
   const double t11 = c_b2*l_f2*r_f2;
-  const double t12 = 1.0 - r_f2;
   const double t13 = c_b2*l_f2*t12;
   const double t14 = t11 - t13;
-  const double c_a2 = std::cos(a2);
-  const double t15 = std::cos(t1);
+  const double c_a2 = cos_of[0];
+  const double t15 = cos_of[1];
   const double t16 = l_AB*t15;
   const double t17 = 2.0*c_a2*l_t2 + t16;
   const double t18 = c_a2*l_t2;
   const double t19 = t16 + t18;
   const double t20 = 2.0*m_s2*c_a2*l_t2 + 2.0*m_t2*c_a2*c_t2 + 2.0*m_AD*c_a2*l_t2 + 2.0*m_f2*c_a2*l_t2 + t17*m_AB + 2.0*m_CD*c_a2*l_t2 + 2.0*m_BC*t19;
-  const double t21 = std::cos(t7);
-  const double c_a22 = std::cos(a22);
+  const double t21 = cos_of[2];
+  const double c_a22 = cos_of[3];
   const double t22 = l_CD*m_CD*t21 - 2.0*m_s2*c_a22*c_s2 - 2.0*l_s2*c_a22*m_f2;
-  const double c_thA = std::cos(thA);
+  const double c_thA = cos_of[4];
   const double t23 = m_AD*l_AD*c_thA + 2.0*m_s2*l_AD*c_thA + 2.0*l_AD*m_CD*c_thA + 2.0*l_AD*c_thA*m_f2;
-  const double c_thB = std::cos(thB);
-  const double s_b2 = std::sin(b2);
+  const double c_thB = cos_of[5];
+  const double s_b2 = sin_of[6];
   const double t24 = l_f2*r_f2*s_b2;
   const double t25 = l_f2*s_b2*t12;
   const double t26 = t24 - t25;
@@ -1624,17 +1879,11 @@ void jacobian_terms(const double* q, const double* qd, const double* a, const do
   const double t46 = 0.5*t31*m_f2*a_a2;
   const double t47 = 0.5*t39*m_f2*a_a22;
   const double t48 = 0.5*a_thA*m_f2*t43;
-  const double t49 = qd_a2*qd_a2;
-  const double t50 = qd_a22*qd_a22;
-  const double t51 = qd_thA*qd_thA;
-  const double t52 = qd_thB*qd_thB;
-  const double t53 = qd_b2*qd_b2;
   const double t54 = t52*s_thB*l_BC;
   const double t55 = 2.0*t4*t49 + t54;
   const double t56 = t52*c_thB*l_BC;
   const double t57 = t56 + 2.0*t19*t49;
   const double t58 = c_a2*c_a2;
-  const double t59 = l_t2*l_t2;
   const double t60 = 2.0*t58*t59*t49;
   const double t61 = s_a2*s_a2;
   const double t62 = 2.0*t59*t61*t49;
@@ -1656,19 +1905,14 @@ void jacobian_terms(const double* q, const double* qd, const double* a, const do
   const double t78 = t67 + c_a2*l_t2*t49 + c_a22*c_s2*t50;
   const double t79 = l_AD*t51*c_thA*c_a2*l_t2 + s_a2*l_AD*s_thA*t51*l_t2;
   const double t80 = s_a22*s_a22;
-  const double t81 = c_s2*c_s2;
   const double t82 = c_a22*c_a22;
-  const double t83 = l_s2*l_s2;
-  const double t84 = l_CD*l_CD;
   const double t85 = s_a2*l_AD*s_thA*l_t2*t49 + l_AD*c_thA*c_a2*l_t2*t49;
-  const double t86 = l_AD*l_AD;
   const double t87 = c_thA*c_thA;
   const double t88 = 2.0*t86*t87*t51;
   const double t89 = s_thA*s_thA;
   const double t90 = 2.0*t86*t51*t89;
   const double t91 = t86*t87*t51;
   const double t92 = t86*t51*t89;
-  const double t93 = l_BC*l_BC;
   const double t94 = l_AD*s_thA*c_a2*l_t2*qd_thA - s_a2*l_AD*c_thA*l_t2*qd_thA;
   const double t95 = s_a2*l_AD*c_thA*l_t2*qd_a2 - l_AD*s_thA*c_a2*l_t2*qd_a2;
   const double t96 = l_AD*s_thA;
@@ -1681,7 +1925,6 @@ void jacobian_terms(const double* q, const double* qd, const double* a, const do
   const double t103 = std::pow(t102, -1.5);
   const double t104 = l_AB*t2*t100 - l_AB*t15*t101;
   const double t105 = 1.0/std::sqrt(t102);
-  const double t106 = l_AB*l_AB;
   const double t107 = l_AD*s_thA*t100 - l_AD*c_thA*t101;
   const double t108 = t105*(l_AB*t2*l_AD*s_thA + l_AB*t15*l_AD*c_thA) - t107*t104*t103;
   dMa[2] = -0.5*t6*a_a2;
@@ -1897,7 +2140,7 @@ const ModelDescriptor descriptor = {
     constraint_names, body_names, body_subsystems,
     mass_matrix, bias_forces, gravity_forces, constraint_residual, constraint_jacobian, constraint_bias,
     point_positions, point_velocities, point_jacobians, force_lengths, force_gradients, joint_angles,
-    joint_gradients, energies, dynamics_terms, jacobian_terms};
+    joint_gradients, energies, equations_of_motion, dynamics_terms, jacobian_terms};
 
 }  // namespace prosthesis
 }  // namespace gait_generated

@@ -29,37 +29,39 @@ enum : int { knee2 = 0, ankle2 = 1, count = 2 };
 }  // namespace joint
 constexpr int n_coords = 7, n_params = 27, n_constraints = 2, n_points = 16, n_forces = 1, n_joints = 2;
 
-// M(q), symmetric positive definite. Writes M (7 x 7). Operations: 83 add, 221 mul, 0 div, 14 calls (318 total).
+// M(q), symmetric positive definite. Writes M (7 x 7). Operations: 83 add, 221 mul, 0 div, 7 calls (311 total).
 void mass_matrix(const double* q, const double* p, double* M);
-// h(q, qd) = C(q, qd) qd, Coriolis and centrifugal forces. Writes h (7). Operations: 62 add, 172 mul, 0 div, 14 calls (248 total).
+// h(q, qd) = C(q, qd) qd, Coriolis and centrifugal forces. Writes h (7). Operations: 62 add, 172 mul, 0 div, 7 calls (241 total).
 void bias_forces(const double* q, const double* qd, const double* p, double* h);
 // N(q) = dV/dq. Writes N (7). Operations: 23 add, 65 mul, 0 div, 7 calls (95 total).
 void gravity_forces(const double* q, const double* p, double* N);
-// xi(q), loop closure (0 when closed). Writes xi (2). Operations: 8 add, 8 mul, 0 div, 8 calls (24 total).
+// xi(q), loop closure (0 when closed). Writes xi (2). Operations: 8 add, 8 mul, 0 div, 4 calls (20 total).
 void constraint_residual(const double* q, const double* p, double* xi);
-// Phi(q) = d xi / d q. Writes Phi (2 x 7). Operations: 2 add, 8 mul, 0 div, 8 calls (18 total).
+// Phi(q) = d xi / d q. Writes Phi (2 x 7). Operations: 2 add, 8 mul, 0 div, 4 calls (14 total).
 void constraint_jacobian(const double* q, const double* p, double* Phi);
-// dPhi/dt qd, the velocity part of the constraint acceleration. Writes out (2). Operations: 8 add, 20 mul, 0 div, 8 calls (36 total).
+// dPhi/dt qd, the velocity part of the constraint acceleration. Writes out (2). Operations: 8 add, 20 mul, 0 div, 4 calls (32 total).
 void constraint_bias(const double* q, const double* qd, const double* p, double* out);
-// positions of the named points. Writes r (16 x 2). Operations: 85 add, 52 mul, 0 div, 14 calls (151 total).
+// positions of the named points. Writes r (16 x 2). Operations: 85 add, 52 mul, 0 div, 7 calls (144 total).
 void point_positions(const double* q, const double* p, double* r);
-// velocities of the named points. Writes v (16 x 2). Operations: 81 add, 84 mul, 0 div, 14 calls (179 total).
+// velocities of the named points. Writes v (16 x 2). Operations: 81 add, 84 mul, 0 div, 7 calls (172 total).
 void point_velocities(const double* q, const double* qd, const double* p, double* v);
-// d r / d q of the named points. Writes J (16 x 2 x 7). Operations: 9 add, 52 mul, 0 div, 14 calls (75 total).
+// d r / d q of the named points. Writes J (16 x 2 x 7). Operations: 9 add, 52 mul, 0 div, 7 calls (68 total).
 void point_jacobians(const double* q, const double* p, double* J);
-// lengths of the force elements. Writes l (1). Operations: 5 add, 8 mul, 0 div, 5 calls (18 total).
+// lengths of the force elements. Writes l (1). Operations: 5 add, 8 mul, 0 div, 3 calls (16 total).
 void force_lengths(const double* q, const double* p, double* l);
-// dl/dq of the force elements. Writes dl (1 x 7). Operations: 7 add, 18 mul, 1 div, 5 calls (31 total).
+// dl/dq of the force elements. Writes dl (1 x 7). Operations: 7 add, 18 mul, 1 div, 3 calls (29 total).
 void force_gradients(const double* q, const double* p, double* dl);
 // joint angles (MODEL.md: flexion positive). Writes theta (2). Operations: 2 add, 0 mul, 0 div, 0 calls (2 total).
 void joint_angles(const double* q, const double* p, double* theta);
 // d theta / d q. Writes G (2 x 7). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
 void joint_gradients(const double* q, const double* p, double* G);
-// kinetic and potential energy. Writes T (1), V (1). Operations: 86 add, 146 mul, 0 div, 14 calls (246 total).
+// kinetic and potential energy. Writes T (1), V (1). Operations: 86 add, 146 mul, 0 div, 7 calls (239 total).
 void energies(const double* q, const double* qd, const double* p, double* T, double* V);
-// M, h, N, xi, Phi, dPhi/dt qd, point positions, velocities and Jacobians, force lengths and dl/dq, joint angles and d theta/dq. Writes as in the separate kernels. Operations: 330 add, 558 mul, 1 div, 16 calls (905 total).
+// M, h = C qd and N together. Writes M (7 x 7), h (7), N (7). Operations: 153 add, 434 mul, 0 div, 7 calls (594 total).
+void equations_of_motion(const double* q, const double* qd, const double* p, double* M, double* h, double* N);
+// M, h, N, xi, Phi, dPhi/dt qd, point positions, velocities and Jacobians, force lengths and dl/dq, joint angles and d theta/dq. Writes as in the separate kernels. Operations: 330 add, 558 mul, 1 div, 9 calls (898 total).
 void dynamics_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl, double* theta, double* G);
-// derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills). Writes dMa, dh_dq, dh_dqd, dN (7 x 7), dPhimu (7 x 7), dPhib, dcb_dq, dcb_dqd (2 x 7), Hr (16 x 2 x 7 x 7), Hl (1 x 7 x 7), HG (2 x 7 x 7). Operations: 287 add, 1249 mul, 1 div, 16 calls (1553 total).
+// derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills). Writes dMa, dh_dq, dh_dqd, dN (7 x 7), dPhimu (7 x 7), dPhib, dcb_dq, dcb_dqd (2 x 7), Hr (16 x 2 x 7 x 7), Hl (1 x 7 x 7), HG (2 x 7 x 7). Operations: 287 add, 1249 mul, 1 div, 9 calls (1546 total).
 void jacobian_terms(const double* q, const double* qd, const double* a, const double* b, const double* mu, const double* p, double* dMa, double* dh_dq, double* dh_dqd, double* dN, double* dPhimu, double* dPhib, double* dcb_dq, double* dcb_dqd, double* Hr, double* Hl, double* HG);
 
 extern const ModelDescriptor descriptor;

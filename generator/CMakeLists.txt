@@ -15,7 +15,8 @@ set(GAIT_MODEL_DIR ${CMAKE_SOURCE_DIR}/models CACHE INTERNAL "")
 set(GAIT_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated CACHE INTERNAL "")
 file(GLOB GAIT_MODEL_FILES ${GAIT_MODEL_DIR}/*.yaml)
 
-set(generated_sources ${GAIT_GENERATED_DIR}/model_descriptor.hpp ${GAIT_GENERATED_DIR}/model_registry.cpp)
+set(generated_sources ${GAIT_GENERATED_DIR}/model_descriptor.hpp ${GAIT_GENERATED_DIR}/trig_batch.hpp
+                      ${GAIT_GENERATED_DIR}/model_registry.cpp)
 foreach(m ${GAIT_MODELS})
   list(APPEND generated_sources ${GAIT_GENERATED_DIR}/${m}.hpp ${GAIT_GENERATED_DIR}/${m}.cpp)
   list(APPEND model_args ${GAIT_MODEL_DIR}/${m}.yaml)
@@ -41,8 +42,8 @@ add_custom_target(regen
 # The same models with every parameter folded to its default value (gaitgen --fold-parameters),
 # namespaces gait_generated::<model>_folded. tests/test_generator_models.cpp checks that they agree
 # with the parametrised kernels; bench/bench_kernels.cpp compares their speed. Only the model
-# sources are compiled: the run's own model_descriptor.hpp (identical to the one in
-# ${GAIT_GENERATED_DIR}) and model_registry.cpp (which would define all_models a second time)
+# sources are compiled: the run's own model_descriptor.hpp and trig_batch.hpp (identical to the
+# ones in ${GAIT_GENERATED_DIR}) and model_registry.cpp (which would define all_models a second time)
 # are deleted, so the folded headers include the descriptor of gait_generated.
 set(GAIT_FOLDED_MODELS prosthesis coupled CACHE INTERNAL "")
 set(GAIT_GENERATED_FOLDED_DIR ${CMAKE_BINARY_DIR}/generated_folded CACHE INTERNAL "")
@@ -57,7 +58,7 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -E env LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/.ci/lsan.supp
           $<TARGET_FILE:gaitgen> -q --fold-parameters --name-suffix _folded --out ${GAIT_GENERATED_FOLDED_DIR} ${folded_args}
   COMMAND ${CMAKE_COMMAND} -E remove ${GAIT_GENERATED_FOLDED_DIR}/model_descriptor.hpp
-          ${GAIT_GENERATED_FOLDED_DIR}/model_registry.cpp
+          ${GAIT_GENERATED_FOLDED_DIR}/trig_batch.hpp ${GAIT_GENERATED_FOLDED_DIR}/model_registry.cpp
   DEPENDS gaitgen ${GAIT_MODEL_FILES}
   COMMENT "Emitting parameter-folded kernels into ${GAIT_GENERATED_FOLDED_DIR}")
 add_library(gait_generated_folded STATIC ${folded_sources})

@@ -78,9 +78,38 @@ class Printer {
       if (name.empty()) name = "t" + std::to_string(next++);
       temp_names_[id] = name;
     }
+    // Which nodes need a sine or cosine (post-order: children first), and the batched ones.
+    std::map<int, bool> needs_trig;
     for (int id : order_) {
-      auto it = temp_names_.find(id);
-      if (it != temp_names_.end()) block_.temporaries.emplace_back(it->second, print_node(id, 0));
+      const Node& n = nodes_[id];
+      bool needs = false;
+      for (const Ref& c : n.children) needs = needs || needs_trig[c.node];
+      if (!needs && n.kind == Node::function && n.children.size() == 1 && (n.text == "sin" || n.text == "cos")) {
+        const Ref& arg = n.children[0];
+        int slot = -1;
+        for (std::size_t i = 0; i < trig_args_.size(); ++i)
+          if (trig_args_[i].node == arg.node && trig_args_[i].neg == arg.neg) slot = static_cast<int>(i);
+        if (slot < 0) {
+          slot = static_cast<int>(trig_args_.size());
+          trig_args_.push_back(arg);
+        }
+        trig_slot_[id] = slot;
+        needs = true;
+      }
+      needs_trig[id] = needs;
+    }
+    // Temporaries the arguments may need, then the batch, then the rest (each part in post-order).
+    for (int pass = 0; pass < 2; ++pass) {
+      if (pass == 1) {
+        block_.trig_position = block_.temporaries.size();
+        for (const Ref& a : trig_args_) block_.trig_arguments.push_back(print(a, 0));
+        block_.ops.calls += static_cast<int>(trig_args_.size());
+      }
+      for (int id : order_) {
+        if (needs_trig[id] != (pass == 1)) continue;
+        auto it = temp_names_.find(id);
+        if (it != temp_names_.end()) block_.temporaries.emplace_back(it->second, print_node(id, 0));
+      }
     }
     for (std::size_t i = 0; i < outputs.size(); ++i) block_.outputs.emplace_back(outputs[i].target, print(roots[i], 0));
     block_.symbols_used.assign(symbols_.begin(), symbols_.end());
@@ -268,6 +297,9 @@ class Printer {
       case Node::power:
         return print_power(n.children[0], n, prec);
       case Node::function: {
+        const auto batched = trig_slot_.find(id);
+        if (batched != trig_slot_.end())  // counted once per argument, with the batch
+          return std::string(n.text == "sin" ? "sin_of[" : "cos_of[") + std::to_string(batched->second) + "]";
         std::string s = "std::" + n.text + "(";
         for (std::size_t i = 0; i < n.children.size(); ++i) s += (i ? ", " : "") + print(n.children[i], 0);
         ++block_.ops.calls;
@@ -365,6 +397,8 @@ class Printer {
   std::map<int, int> uses_;
   std::map<int, std::string> temp_names_;
   std::vector<int> order_;
+  std::vector<Ref> trig_args_;      // distinct arguments of the batched sines and cosines
+  std::map<int, int> trig_slot_;    // batched sin/cos node -> index into trig_args_
   std::set<std::string> symbols_;
   CodeBlock block_;
 };

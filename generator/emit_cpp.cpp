@@ -139,6 +139,10 @@ ModelReport emit_model(const Derived& d, const std::string& out_dir, const EmitO
       {"energies", "kinetic and potential energy", "T (1), V (1)", true,
        {{"T", fold({d.kinetic_energy})}, {"V", fold({d.potential_energy})}}},
       // Everything one right-hand-side evaluation needs, with subexpressions shared across them.
+      // The unconstrained equations of motion M qdd + h + N = Q in one call (what MuJoCo's
+      // crb + rne pipeline gives, bench/mujoco), sines, cosines and subexpressions shared.
+      {"equations_of_motion", "M, h = C qd and N together", "M (" + nn + " x " + nn + "), h (" + nn + "), N (" + nn + ")",
+       true, {{"M", fold(d.mass_matrix)}, {"h", fold(d.bias_forces)}, {"N", fold(d.gravity_forces)}}},
       // One call per RHS: the sines and cosines of each angle are computed once for all of them.
       {"dynamics_terms",
        "M, h, N, xi, Phi, dPhi/dt qd, point positions, velocities and Jacobians, force lengths and dl/dq, joint "
@@ -215,7 +219,7 @@ ModelReport emit_model(const Derived& d, const std::string& out_dir, const EmitO
       << ", n_points = " << points.size() << ", n_forces = " << forces.size() << ", n_joints = " << joints.size()
       << ";\n\n";
 
-  src << banner(desc.source) << "#include \"" << name << ".hpp\"\n\n#include <cmath>\n\n"
+  src << banner(desc.source) << "#include \"" << name << ".hpp\"\n\n#include <cmath>\n\n#include \"trig_batch.hpp\"\n\n"
       << "namespace gait_generated {\nnamespace " << name << " {\n";
 
   for (const KernelSpec& k : kernels) {
@@ -257,7 +261,18 @@ ModelReport emit_model(const Derived& d, const std::string& out_dir, const EmitO
         for (const ex& e : o.second) any = any || !e.is_zero();
         if (!any) src << "  (void)" << o.first << ";\n";
       }
-    for (const auto& t : block.temporaries) src << "  const double " << t.first << " = " << t.second << ";\n";
+    for (std::size_t i = 0; i <= block.temporaries.size(); ++i) {
+      if (i == block.trig_position && !block.trig_arguments.empty()) {
+        const std::string count = std::to_string(block.trig_arguments.size());
+        src << "  // The sines and cosines of " << count << " angles in one vectorisable call (trig_batch.hpp).\n"
+            << "  const double trig_argument[" << count << "] = {";
+        for (std::size_t a = 0; a < block.trig_arguments.size(); ++a) src << (a ? ", " : "") << block.trig_arguments[a];
+        src << "};\n  double sin_of[" << count << "], cos_of[" << count << "];\n"
+            << "  sincos_batch<" << count << ">(trig_argument, sin_of, cos_of);\n";
+      }
+      if (i < block.temporaries.size())
+        src << "  const double " << block.temporaries[i].first << " = " << block.temporaries[i].second << ";\n";
+    }
     for (const auto& o : block.outputs) src << "  " << o.first << " = " << o.second << ";\n";
     src << "}\n";
   }
@@ -293,7 +308,7 @@ ModelReport emit_model(const Derived& d, const std::string& out_dir, const EmitO
       << "    constraint_names, body_names, body_subsystems,\n"
       << "    mass_matrix, bias_forces, gravity_forces, constraint_residual, constraint_jacobian, constraint_bias,\n"
       << "    point_positions, point_velocities, point_jacobians, force_lengths, force_gradients, joint_angles,\n"
-      << "    joint_gradients, energies, dynamics_terms, jacobian_terms};\n\n"
+      << "    joint_gradients, energies, equations_of_motion, dynamics_terms, jacobian_terms};\n\n"
       << "}  // namespace " << name << "\n}  // namespace gait_generated\n";
 
   write_if_changed(out_dir + "/" + name + ".hpp", hdr.str());
@@ -339,6 +354,8 @@ struct ModelDescriptor {
   void (*joint_angles)(const double* q, const double* p, double* theta);                      // (nj)
   void (*joint_gradients)(const double* q, const double* p, double* G);                       // (nj x n)
   void (*energies)(const double* q, const double* qd, const double* p, double* T, double* V); // (1), (1)
+  // M, h and N in one call.
+  void (*equations_of_motion)(const double* q, const double* qd, const double* p, double* M, double* h, double* N);
   // Everything one right-hand side needs at once: M, h, N, xi, Phi, dPhi/dt qd, point positions,
   // velocities and Jacobians, force lengths and gradients, joint angles and gradients.
   void (*dynamics_terms)(const double* q, const double* qd, const double* p, double* M, double* h, double* N,
@@ -362,6 +379,71 @@ extern const int n_models;
 }  // namespace gait_generated
 )";
   write_if_changed(out_dir + "/model_descriptor.hpp", h.str());
+  std::ostringstream trig;
+  trig << banner("generator/emit_cpp.cpp (the same for every model)")
+       << R"(// sin and cos of N angles at once, for the generated kernels: one branch-free loop the compiler
+// vectorises (SSE2 at -O3): 4.5 ns per angle against 13.4 ns for libm's sincos in one
+// bench/bench_kernels run (BM_TrigBatch, BM_TrigLibm; 10 angles). Cody-Waite reduction by pi/2 in three parts (exact for
+// |k| < 2^20), fdlibm's minimax polynomials on [-pi/4, pi/4], the quadrant applied by arithmetic
+// selects. Within 2.3e-16 of libm over |x| <= 1000 (tests/test_generator_models.cpp, TrigBatch). Arguments
+// beyond 1e5 rad (never an angle of a walking model, but a diverging simulation can produce
+// them) take libm's exact reduction instead. Must not be compiled with -ffast-math: the
+// rounding constant 1.5 * 2^52 relies on IEEE round-to-nearest of every operation.
+#pragma once
+#include <cmath>
+
+#ifdef __FAST_MATH__
+#error "trig_batch.hpp needs IEEE arithmetic: compile the generated kernels without -ffast-math"
+#endif
+
+namespace gait_generated {
+
+template <int N>
+inline void sincos_batch(const double* x, double* s, double* c) {
+  bool large = false;
+  for (int i = 0; i < N; ++i) large = large || !(std::fabs(x[i]) <= 1e5);
+  if (large) {  // rare: libm, which reduces any argument exactly (and passes NaN through)
+    for (int i = 0; i < N; ++i) s[i] = std::sin(x[i]), c[i] = std::cos(x[i]);
+    return;
+  }
+  constexpr double two_over_pi = 0.63661977236758134308;
+  constexpr double pio2_1 = 1.57079632673412561417e+00;   // first 33 bits of pi/2
+  constexpr double pio2_2 = 6.07710050650619224932e-11;   // next 33 bits
+  constexpr double pio2_3 = 2.02226624879595063154e-21;   // the rest
+  constexpr double round_constant = 6755399441055744.0;   // 1.5 * 2^52: x + it - it rounds x to an integer
+  for (int i = 0; i < N; ++i) {
+    const double k = (x[i] * two_over_pi + round_constant) - round_constant;  // nearest multiple of pi/2
+    const double r = ((x[i] - k * pio2_1) - k * pio2_2) - k * pio2_3;        // |r| <= pi/4
+    const double z = r * r;
+    const double sin_r =
+        r + r * z * (-1.66666666666666324348e-01 +
+                     z * (8.33333333332248946124e-03 +
+                          z * (-1.98412698298579493134e-04 +
+                               z * (2.75573137070700676789e-06 +
+                                    z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
+    const double cos_r =
+        1.0 - 0.5 * z +
+        z * z * (4.16666666666666019037e-02 +
+                 z * (-1.38888888888741095749e-03 +
+                      z * (2.48015872894767294178e-05 +
+                           z * (-2.75573143513906633035e-07 +
+                                z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
+    const double k_div_4 = ((k * 0.25 - 0.375) + round_constant) - round_constant;  // floor(k / 4)
+    const double quadrant = k - 4.0 * k_div_4;                                      // k mod 4: 0..3
+    const double upper = ((quadrant * 0.5 - 0.25) + round_constant) - round_constant;  // quadrant 2 or 3
+    const double odd = quadrant - 2.0 * upper;                                      // quadrant 1 or 3
+    // Exact selects (one product is 0, the other 1 * value): quadrants 1, 3 swap sin and cos;
+    // sin is negative in 2, 3 and cos in 1, 2.
+    const double sin_value = odd * cos_r + (1.0 - odd) * sin_r;
+    const double cos_value = odd * sin_r + (1.0 - odd) * cos_r;
+    s[i] = (1.0 - 2.0 * upper) * sin_value;
+    c[i] = (1.0 - 2.0 * (upper + odd - 2.0 * upper * odd)) * cos_value;
+  }
+}
+
+}  // namespace gait_generated
+)";
+  write_if_changed(out_dir + "/trig_batch.hpp", trig.str());
   std::ostringstream r;
   r << banner("generator/emit_cpp.cpp (the list of models generated together)")
     << "#include <cstring>\n\n#include \"model_descriptor.hpp\"\n";

@@ -26,6 +26,7 @@
 #include "model_descriptor.hpp"
 #include "prosthesis.hpp"
 #include "prosthesis_folded.hpp"
+#include "trig_batch.hpp"
 
 namespace {
 
@@ -136,6 +137,47 @@ Vec fd_jacobian(F&& f, const Vec& q) {
 // ------------------------------------------------------------------------------------------------
 // (a) double pendulum against the closed form: uniform rods, centres at l/2, inertias I1, I2 about
 // the centres, angles from the downward vertical.
+// The kernels' batched sine and cosine (trig_batch.hpp) against libm: random angles in the
+// range of a gait and far beyond, the exact quadrant boundaries, and the arguments that must take
+// libm's path (huge, infinite, NaN).
+TEST(TrigBatch, AgreesWithLibmToTheLastBitsOverAnyAngle) {
+  std::mt19937 rng(11);
+  double worst = 0;
+  for (const double range : {4.0, 50.0, 1000.0, 9e4}) {
+    std::uniform_real_distribution<double> u(-range, range);
+    for (int trial = 0; trial < 20000; ++trial) {
+      double x[7], s[7], c[7];
+      for (double& v : x) v = u(rng);
+      gait_generated::sincos_batch<7>(x, s, c);
+      for (int i = 0; i < 7; ++i) {
+        // Cody-Waite with a 3-part pi/2 keeps the reduction error near ulp(k pi/2) * 2^-33.
+        const double tol = 2.3e-16 + 1e-20 * std::abs(x[i]);
+        worst = std::max({worst, std::abs(s[i] - std::sin(x[i])), std::abs(c[i] - std::cos(x[i]))});
+        ASSERT_NEAR(s[i], std::sin(x[i]), tol) << "sin " << x[i];
+        ASSERT_NEAR(c[i], std::cos(x[i]), tol) << "cos " << x[i];
+      }
+    }
+  }
+  std::printf("largest difference from libm: %.3g\n", worst);
+  // Multiples of pi/4 sit on the boundaries between the quadrant branches.
+  for (int k = -16; k <= 16; ++k) {
+    double x[1] = {k * M_PI / 4}, s[1], c[1];
+    gait_generated::sincos_batch<1>(x, s, c);
+    EXPECT_NEAR(s[0], std::sin(x[0]), 2.3e-16) << k;
+    EXPECT_NEAR(c[0], std::cos(x[0]), 2.3e-16) << k;
+  }
+  // One argument outside the polynomial's range sends the whole batch to libm, exactly.
+  double x[3] = {0.3, 1e7, -2.0}, s[3], c[3];
+  gait_generated::sincos_batch<3>(x, s, c);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(s[i], std::sin(x[i])) << x[i];
+    EXPECT_EQ(c[i], std::cos(x[i])) << x[i];
+  }
+  double bad[2] = {std::nan(""), INFINITY}, sb[2], cb[2];
+  gait_generated::sincos_batch<2>(bad, sb, cb);
+  for (int i = 0; i < 2; ++i) EXPECT_TRUE(std::isnan(sb[i]) && std::isnan(cb[i])) << i;
+}
+
 TEST(DoublePendulum, MatchesClosedFormMassMatrixBiasAndGravity) {
   namespace dp = gait_generated::double_pendulum;
   ASSERT_EQ(dp::n_coords, 2);
@@ -357,6 +399,24 @@ TEST_P(EveryModel, ForceAndJointGradientsMatchFiniteDifferences) {
       m.joint_gradients(q.data(), p.data(), G.data());
       ASSERT_TRUE(close(G, fd_jacobian(angles, q), 1e-6, 1.0)) << "joint gradients, trial " << trial;
     }
+  }
+}
+
+TEST_P(EveryModel, EquationsOfMotionKernelEqualsTheSeparateKernelsExactly) {
+  const ModelDescriptor& m = d();
+  const Vec p = defaults(m);
+  StateSampler s;
+  Vec q, qd;
+  const int n = m.n_coords;
+  for (int trial = 0; trial < 200; ++trial) {
+    s.sample(m, q, qd);
+    const Eval e = evaluate(m, q, qd, p);
+    Vec M = buffer(n * n), h = buffer(n), N = buffer(n);
+    m.equations_of_motion(q.data(), qd.data(), p.data(), M.data(), h.data(), N.data());
+    trim(M, n * n), trim(h, n), trim(N, n);
+    ASSERT_EQ(M, e.M) << "trial " << trial;
+    ASSERT_EQ(h, e.h) << "trial " << trial;
+    ASSERT_EQ(N, e.N) << "trial " << trial;
   }
 }
 

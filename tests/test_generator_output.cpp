@@ -397,7 +397,7 @@ TEST(BadInput, GaitgenExitsNonZeroAndWritesNothing) {
   const ProcessResult first = run_gaitgen({"-q", "--out", out.string(), (tmp / "good.yaml").string()}, tmp);
   ASSERT_EQ(first.status, 0) << first.err;
   const auto earlier = snapshot(out);
-  ASSERT_EQ(earlier.size(), 4u);  // pendulum2.hpp/.cpp, model_descriptor.hpp, model_registry.cpp
+  ASSERT_EQ(earlier.size(), 5u);  // pendulum2.hpp/.cpp, model_descriptor.hpp, trig_batch.hpp, model_registry.cpp
   // A changed good model: had anything been emitted, pendulum2.* would differ from `earlier`.
   write(tmp / "good.yaml", replace_line(kGood, 7, "  l1: {value: 1.25, unit: m, kind: length}"));
   for (const BadCase& c : bad_cases()) {

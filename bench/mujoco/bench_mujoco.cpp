@@ -31,7 +31,9 @@
 //   generated/M           gait_generated::coupled::mass_matrix
 //   generated/h+N         bias_forces + gravity_forces
 //   generated/M+h+N       mass_matrix + bias_forces + gravity_forces
-//   generated/dynamics_terms   the fused kernel (M, h, N and also Phi, dPhi/dt qd, points, forces)
+//   generated/equations_of_motion   the fused M, h, N kernel (what MuJoCo's pipeline computes)
+//   generated/dynamics_terms   the RHS kernel (M, h, N and also xi, Phi, dPhi/dt qd, points,
+//                              point Jacobians, forces, joints): more work than MuJoCo's pipeline
 // A table of the ratios (MuJoCo time / generated time) is printed after the benchmarks.
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
@@ -323,6 +325,16 @@ void BM_gen_MhN(benchmark::State& st) {
     if (++s == kStates) s = 0;
   }
 }
+void BM_gen_eom(benchmark::State& st) {
+  int s = 0;
+  for (auto _ : st) {
+    gc::equations_of_motion(&ctx.z[s * n], &ctx.zd[s * n], ctx.p.data(), ctx.M.data(), ctx.h.data(), ctx.N.data());
+    benchmark::DoNotOptimize(ctx.M.data());
+    benchmark::DoNotOptimize(ctx.h.data());
+    benchmark::ClobberMemory();
+    if (++s == kStates) s = 0;
+  }
+}
 void BM_gen_dynamics(benchmark::State& st) {
   int s = 0;
   for (auto _ : st) {
@@ -432,6 +444,7 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark("generated/M", BM_gen_M)->Unit(benchmark::kNanosecond);
     benchmark::RegisterBenchmark("generated/h+N", BM_gen_hN)->Unit(benchmark::kNanosecond);
     benchmark::RegisterBenchmark("generated/M+h+N", BM_gen_MhN)->Unit(benchmark::kNanosecond);
+    benchmark::RegisterBenchmark("generated/equations_of_motion", BM_gen_eom)->Unit(benchmark::kNanosecond);
     benchmark::RegisterBenchmark("generated/dynamics_terms", BM_gen_dynamics)->Unit(benchmark::kNanosecond);
     RatioReporter rep;
     benchmark::RunSpecifiedBenchmarks(&rep);
@@ -443,6 +456,7 @@ int main(int argc, char** argv) {
     row("M", "mujoco/M", "generated/M");
     row("bias (h + N)", "mujoco/bias", "generated/h+N");
     row("M + bias (separate kernels)", "mujoco/M+bias", "generated/M+h+N");
+    row("M + bias (equations_of_motion)", "mujoco/M+bias", "generated/equations_of_motion");
     row("M + bias (dynamics_terms)", "mujoco/M+bias", "generated/dynamics_terms");
     benchmark::Shutdown();
     mj_deleteData(ctx.db);
