@@ -82,6 +82,7 @@ inline void write_knee_comparison(const std::string& out, const std::string& ste
   fig.xlabel = "gait cycle [% from heel strike]";
   fig.ylabel = "knee angle [deg], flexion positive";
   fig.series = {measured, model};
+  fig.key = "top left";  // the swing-flexion peak (60-75 % of the cycle) is under the top right
   write_png(fig, out + "/" + stem + ".png");
 }
 

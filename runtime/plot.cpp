@@ -143,7 +143,7 @@ std::string figure_commands(const Figure& figure, const TempDir& dir, const std:
      << "set xlabel " << quoted(figure.xlabel) << "\n"
      << "set ylabel " << quoted(figure.ylabel) << "\n"
      << "set grid\n"
-     << "set key top right\n";
+     << "set key " << figure.key << "\n";
   if (figure.xrange)
     gp << "set xrange [" << number(figure.xrange->first) << ":" << number(figure.xrange->second)
        << "]\n";

@@ -31,6 +31,7 @@ struct Figure {
   std::optional<std::pair<double, double>> xrange, yrange;  // automatic when empty
   bool equal_aspect = false;      // one x unit as long as one y unit (stick figures)
   bool logy = false;              // logarithmic y axis (convergence histories; values must be > 0)
+  std::string key = "top right";  // legend position (gnuplot `set key` words), clear of the data
 };
 
 // True when a gnuplot executable is on PATH.
