@@ -134,14 +134,17 @@ DynamicsStatus ConstrainedDynamics::jacobian(double t, const double* y, double* 
     if (forces_[e]->state_size()) numeric.push_back(e);
   CoordVector Qp(n), Qm(n);
   std::vector<double> yp(y, y + size), sp(size), sm(size);
+  // A column of q_f or qd_f moves the kinematics, which are evaluated again on each side; an
+  // internal-state column does not, and reuses the workspace at y.
   auto differenced = [&](const std::vector<std::size_t>& elements, int col) {
     const double h = 1e-7 * std::max(1.0, std::abs(y[col]));
+    const bool moves_kinematics = col < 2 * nf;
     for (int side = 0; side < 2; ++side) {
       yp[col] = y[col] + (side ? -h : h);
       CoordVector& Q = side ? Qm : Qp;
       std::vector<double>& rate = side ? sm : sp;
       Q.setZero();
-      evaluate(t, yp.data());
+      if (moves_kinematics) evaluate(t, yp.data());
       ForceContext c{t, q_.data(), qd_.data(), &k_, nullptr};
       for (std::size_t e : elements) {
         c.state = forces_[e]->state_size() ? yp.data() + internal_offset_[e] : nullptr;
@@ -177,9 +180,9 @@ DynamicsStatus ConstrainedDynamics::jacobian(double t, const double* y, double* 
   const ConstraintMatrix Phi = k_.Phi, dPhib = dk_.dPhib, dcb_dq = dk_.dcb_dq, dcb_dqd = dk_.dcb_dqd;
   if (!numeric.empty()) {
     for (int col = 0; col < 2 * nf; ++col) differenced(numeric, col);
+    evaluate(t, y);  // back at y: the internal-state columns and the caller use it
     for (std::size_t e : numeric)
       for (int k = 0; k < forces_[e]->state_size(); ++k) differenced({e}, internal_offset_[e] + k);
-    evaluate(t, y);  // leave the workspace at y
   }
 
   Eigen::MatrixXd R1 = Eigen::MatrixXd::Zero(nf, size), R2 = Eigen::MatrixXd::Zero(nc, size);

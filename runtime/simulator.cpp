@@ -30,6 +30,7 @@ SolverOptions SolverOptions::from(const ParameterSet& s) {
   o.fall_hip_height = s.get("fall_hip_height", "m");
   if (s.has("analytic_jacobian")) o.analytic_jacobian = s.get("analytic_jacobian", "1") != 0;
   if (s.has("eigen_linear_solver")) o.eigen_linear_solver = s.get("eigen_linear_solver", "1") != 0;
+  if (s.has("jacobian_max_age")) o.jacobian_max_age = static_cast<long>(s.get_positive("jacobian_max_age", "1"));
   return o;
 }
 
@@ -259,6 +260,7 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
   if (opt_.analytic_jacobian) check(CVodeSetJacFn(mem, jacobian_callback), "CVodeSetJacFn");
   check(CVodeSetMaxStep(mem, opt_.max_step), "CVodeSetMaxStep");
   check(CVodeSetMaxNumSteps(mem, opt_.max_steps), "CVodeSetMaxNumSteps");
+  check(CVodeSetJacEvalFrequency(mem, opt_.jacobian_max_age), "CVodeSetJacEvalFrequency");
   if (opt_.project_constraints && dyn_.system().n_constraints() > 0) {
     check(CVodeSetProjFn(mem, projection_callback), "CVodeSetProjFn");
     check(CVodeSetProjErrEst(mem, SUNFALSE), "CVodeSetProjErrEst");
