@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -99,7 +100,22 @@ class KneeCost : public ceres::CostFunction {
     std::vector<char> ok(runs, 0);
     const long first = next_index_;
     next_index_ += 3;  // three numbers per evaluation, used or not: the numbering stays fixed
-    parallel_for(runs, o_.threads, [&](std::size_t i) {
+    // Ceres often asks twice for the same point (a candidate with its Jacobian, then the accepted
+    // point's residuals, then its Jacobian again): curves already simulated at this point are
+    // reused. The simulation is deterministic, so a reused curve is the one a rerun would give,
+    // to the bit; the index numbering above is unaffected (a reused run leaves its number unused).
+    Known& known = known_at(lk, lc);
+    std::vector<std::size_t> missing;
+    for (int i = 0; i < runs; ++i) {
+      if (known.curve[i]) {
+        knees[i] = *known.curve[i];
+        ok[i] = 1;
+      } else {
+        missing.push_back(static_cast<std::size_t>(i));
+      }
+    }
+    parallel_for(missing.size(), o_.threads, [&](std::size_t job) {
+      const std::size_t i = missing[job];
       const double k = std::exp(lk + (i == 1 ? o_.relative_step : 0));
       const double c = std::exp(lc + (i == 2 ? o_.relative_step : 0));
       if (auto knee = runs_.knee(first + static_cast<long>(i), k, c)) {
@@ -107,6 +123,8 @@ class KneeCost : public ceres::CostFunction {
         ok[i] = 1;
       }
     });
+    for (std::size_t i : missing)
+      if (ok[i]) known.curve[i] = knees[i];
     for (char f : ok)
       if (!f) return false;
     const std::size_t n = target_.size();
@@ -121,7 +139,21 @@ class KneeCost : public ceres::CostFunction {
 
  private:
   KneeRuns& runs_;
+  // The curves simulated at one point (log k, log c): base, +log k, +log c.
+  struct Known {
+    double lk, lc;
+    std::optional<std::vector<double>> curve[3];
+  };
+  Known& known_at(double lk, double lc) const {
+    for (Known& k : known_)
+      if (k.lk == lk && k.lc == lc) return k;
+    if (known_.size() == 8) known_.pop_front();  // Ceres returns to recent points only
+    known_.push_back(Known{lk, lc, {}});
+    return known_.back();
+  }
+
   mutable long next_index_;  // Ceres evaluates serially (num_threads 1)
+  mutable std::deque<Known> known_;
   const KneeFitOptions& o_;
   const std::vector<double>& target_;
 };
