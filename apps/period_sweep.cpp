@@ -138,7 +138,8 @@ void write_bifurcation(const gait::PeriodSweep& sweep, const std::vector<SweepPo
       for (double y : ser.y) ylo = std::min(ylo, y), yhi = std::max(yhi, y);
     if (!(ylo <= yhi)) ylo = 0, yhi = 1;
     const double ypad = yhi > ylo ? 0.05 * (yhi - ylo) : 0.5;
-    f.yrange = std::make_pair(ylo - ypad, yhi + ypad);
+    // Headroom above the samples for the legend (one line per period class, top right).
+    f.yrange = std::make_pair(ylo - ypad, yhi + ypad + 0.7 * (yhi - ylo + 2 * ypad));
     const gait::Series placeholder{"", {lo}, {yhi + 1e3 * (yhi - ylo + 1)}, "points"};
     for (int period = -1; period <= std::min(s.period.max_period, 5); ++period) {
       auto it = by_period.find(period);

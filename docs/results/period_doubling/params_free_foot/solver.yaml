@@ -9,3 +9,7 @@ project_constraints: {value: 1,      unit: "1", note: "1: CVodeSetProjFn project
 projection_tolerance: {value: 1.0e-12, unit: m, note: "Newton tolerance of the position projection"}
 fall_hip_height:     {value: 0.5,    unit: m,   note: "a fall is the hip below this height"}
 analytic_jacobian:   {value: 1,      unit: "1", note: "1: CVodeSetJacFn with the analytic Jacobian (ConstrainedDynamics::jacobian); 0: CVODE difference quotients"}
+eigen_linear_solver: {value: 1,      unit: "1", note: "1: CVODE's Newton systems solved by Eigen's partial-pivoting LU (runtime/eigen_linear_solver.hpp); 0: SUNLinSol_Dense (same algorithm, unblocked)"}
+jacobian_max_age:    {value: 10,     unit: "1", note: "CVodeSetJacEvalFrequency: a fresh Jacobian at least every 10 steps (CVODE's default 51). A staler Jacobian costs Newton failures and step cuts; measured in one session, 51 -> 10: coupled stride 7.85k -> 6.53k steps, 150 -> 143 ms; ten prosthesis cycles 22.2k -> 19.9k steps, 93.6 -> 84.9 ms (bench_walk, bench_runtime)"}
+fixed_point_relative_tolerance: {value: 1.0e-10, unit: "1", note: "reltol of the stride map in find_gait's refinement and Jacobian: with 1e-7 the map's own noise (~6e-7 in the scaled residual, measured) stops Ceres above the 1e-8 goal, and over a 1e-5 perturbation it is up to ~0.06 in a finite-difference Jacobian entry (estimate; measured largest modulus 0.61 vs 0.548 at 1e-10)"}
+fixed_point_absolute_tolerance: {value: 1.0e-12, unit: "1", note: "abstol to go with fixed_point_relative_tolerance"}
