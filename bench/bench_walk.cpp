@@ -62,9 +62,12 @@ void BM_CoupledStride(benchmark::State& state) {
   const bool stride = !first.gait.strides.empty();
   const double T = stride ? first.gait.strides[0].duration : period;
 
-  // Arg 0: CVODE's own dense LU (SUNLinSol_Dense); 1: Eigen's LU (the default), in one run.
+  // Args (linear solver, Jacobian), compared in one run: range(0) 0 = CVODE's own dense LU
+  // (SUNLinSol_Dense), 1 = Eigen's LU (the default); range(1) 0 = CVODE's difference-quotient
+  // Jacobian, 1 = the analytic one (the default).
   SolverOptions options = model.solver_options();
   options.eigen_linear_solver = state.range(0) != 0;
+  options.analytic_jacobian = state.range(1) != 0;
   Simulator sim(model.dynamics(), options);
   add_gait_events(sim);
   IntegratorStats total;
@@ -85,7 +88,8 @@ void BM_CoupledStride(benchmark::State& state) {
   state.counters["stride_time_s"] = T;
   state.counters["stride_completed"] = stride ? 1 : 0;
   state.counters["run_ok"] = ok ? 1 : 0;
-  state.SetLabel(std::string(options.eigen_linear_solver ? "Eigen LU, " : "SUNLinSol_Dense, ") + setup.source +
+  state.SetLabel(std::string(options.eigen_linear_solver ? "Eigen LU, " : "SUNLinSol_Dense, ") +
+                 (options.analytic_jacobian ? "analytic Jacobian, " : "difference-quotient Jacobian, ") + setup.source +
                  (stride ? ", first stride" : ", no stride completed: one CPG period"));
 }
 
@@ -149,6 +153,6 @@ BENCHMARK(BM_Swarm)->Args({10, 3, 1})->Args({10, 3, 2})->Args({30, 30, 2})->Unit
 
 }  // namespace
 
-BENCHMARK(BM_CoupledStride)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_CoupledStride)->Args({0, 1})->Args({1, 1})->Args({1, 0})->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 BENCHMARK_MAIN();
