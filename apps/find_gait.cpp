@@ -123,7 +123,8 @@ int main(int argc, char** argv) {
                                       " w=" + gait::format_field(pso.inertia) + " c1=" + gait::format_field(pso.c1) +
                                       " c2=" + gait::format_field(pso.c2) + " params=" + (params.empty() ? "default" : params) +
                                       " cpg=" + cpg_file + " phase=" + gait::format_field(map_options.model.walk_settings->cpg_phase) +
-                                      " k=" + gait::format_field(hydraulic_k) + " c=" + gait::format_field(hydraulic_c);
+                                      " k=" + gait::format_field(hydraulic_k) + " c=" + gait::format_field(hydraulic_c) +
+                                      " inputs=" + gait::inputs_fingerprint({params.empty() ? gait::default_params_dir() : params});
       gait::ResumableResults journal_file(out + "/swarm_journal.csv", fingerprint, gait::pso_journal_columns(10),
                                           false, static_cast<std::size_t>(pso.particles));
       const gait::PsoJournal journal = gait::pso_journal(journal_file);

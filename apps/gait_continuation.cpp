@@ -102,7 +102,8 @@ int main(int argc, char** argv) {
     for (const auto& n : F0.names()) columns.push_back("s_" + n);
     std::string fingerprint = "gait_continuation v2; k " + k_text + "; c/k " + format_field(c_over_k) + "; settle " +
                               std::to_string(settle_iterates) + "; strides " + std::to_string(walk_strides) +
-                              "; start " + start_state + "; params " + (params.empty() ? default_params_dir() : params);
+                              "; start " + start_state + "; params " + (params.empty() ? default_params_dir() : params) +
+                              "; inputs " + inputs_fingerprint({start_state, params.empty() ? default_params_dir() : params});
     ResumableResults results(out + "/continuation.csv", fingerprint, columns);
 
     for (std::size_t i = 0; i < ks.size(); ++i) {

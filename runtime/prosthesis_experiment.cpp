@@ -3,7 +3,6 @@
 #include "runtime/resumable_results.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 namespace gait {
@@ -195,29 +194,18 @@ ProsthesisRun ProsthesisExperiment::simulate(double k, double c, int cycles, int
   return run;
 }
 
-namespace {
-std::string file_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return "<missing " + path + ">";
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-}  // namespace
-
 std::string ProsthesisExperiment::fingerprint() const {
   const ProsthesisExperimentOptions& o = options_;
-  std::string inputs;
-  for (const std::string& path : {o.gait_csv, o.events_csv, o.subject_file, o.params_dir + "/prosthesis.yaml",
-                                  o.params_dir + "/contact.yaml", o.params_dir + "/solver.yaml"})
-    inputs += path + "\n" + file_text(path) + "\n";
+  const std::string inputs =
+      inputs_fingerprint({o.gait_csv, o.events_csv, o.subject_file, o.params_dir + "/prosthesis.yaml",
+                          o.params_dir + "/contact.yaml", o.params_dir + "/solver.yaml"});
   const SolverOptions so = SolverOptions::from(load_params(o.params_dir, "solver.yaml"));
   const std::string solver = "rtol " + format_field(so.relative_tolerance) + ", atol " + format_field(so.absolute_tolerance) +
                              ", max step " + format_field(so.max_step) + " s, max steps " + std::to_string(so.max_steps) +
                              ", projection " + (so.project_constraints ? "on " + format_field(so.projection_tolerance) : "off") +
                              ", Baumgarte " + format_field(so.stabilisation.alpha) + "/" + format_field(so.stabilisation.beta) +
                              ", Jacobian " + (so.analytic_jacobian ? "analytic" : "difference quotients");
-  return "experiment: " + describe() + "; solver: " + solver + "; inputs " + fingerprint_hash(inputs);
+  return "experiment: " + describe() + "; solver: " + solver + "; inputs " + inputs;
 }
 
 }  // namespace gait

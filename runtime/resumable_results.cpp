@@ -1,5 +1,6 @@
 #include "runtime/resumable_results.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cinttypes>
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <sstream>
 
 #include "runtime/atomic_file.hpp"
 #include "runtime/parallel_map.hpp"
@@ -48,6 +50,29 @@ std::string fingerprint_hash(std::string_view text) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016" PRIx64, h);
   return buf;
+}
+
+std::string inputs_fingerprint(const std::vector<std::string>& paths) {
+  std::string text;
+  auto add_file = [&](const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream content;
+    if (in) content << in.rdbuf();
+    text += file.string() + "\n" + (in ? content.str() : "<missing>") + "\n";
+  };
+  for (const std::string& path : paths) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+      std::vector<std::filesystem::path> files;
+      for (const auto& entry : std::filesystem::directory_iterator(path, ec))
+        if (entry.is_regular_file()) files.push_back(entry.path());
+      std::sort(files.begin(), files.end());
+      for (const auto& f : files) add_file(f);
+    } else {
+      add_file(path);
+    }
+  }
+  return fingerprint_hash(text);
 }
 
 std::string format_field(double value) {

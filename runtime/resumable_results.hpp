@@ -40,6 +40,12 @@ struct ResultsFileError : std::runtime_error {
 // 16 hex digits of its 64-bit FNV-1a hash. Deterministic across platforms and runs.
 std::string fingerprint_hash(std::string_view configuration_text);
 
+// The fingerprint of input files by their contents: each path that is a directory stands for
+// the regular files directly in it (sorted by name), each other path for itself; a missing file
+// counts as missing. A results file records this so that a changed parameter file, data file or
+// start state refuses a resume instead of mixing results of two configurations.
+std::string inputs_fingerprint(const std::vector<std::string>& paths);
+
 // Formats a double so that it reads back to the same bits ("%.17g"); non-finite values are
 // written as nan, inf, -inf.
 std::string format_field(double value);

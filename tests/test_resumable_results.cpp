@@ -374,3 +374,30 @@ TEST(ResumableResults, ExceptionKeepsFinishedPoints) {
 }
 
 }  // namespace
+
+namespace {
+
+// The fingerprint of input files follows their contents: a changed parameter file (or a new one
+// in a parameter folder) gives another fingerprint, so a resume from results of the old inputs
+// is refused; the same contents give the same fingerprint.
+TEST(InputsFingerprint, FollowsTheContentsOfFilesAndFolders) {
+  TempDir dir;
+  const std::string folder = dir.file("params"), start = dir.file("start.json");
+  fs::create_directories(folder);
+  std::ofstream(folder + "/solver.yaml") << "relative_tolerance: {value: 1.0e-7, unit: \"1\"}\n";
+  std::ofstream(start) << "{\"y\": [1, 2]}\n";
+  const std::string first = gait::inputs_fingerprint({start, folder});
+  EXPECT_EQ(first, gait::inputs_fingerprint({start, folder}));
+  std::ofstream(folder + "/solver.yaml") << "relative_tolerance: {value: 1.0e-8, unit: \"1\"}\n";
+  const std::string edited = gait::inputs_fingerprint({start, folder});
+  EXPECT_NE(edited, first);
+  std::ofstream(folder + "/contact.yaml") << "x: {value: 1, unit: m}\n";
+  const std::string added = gait::inputs_fingerprint({start, folder});
+  EXPECT_NE(added, edited);
+  std::ofstream(start) << "{\"y\": [1, 3]}\n";
+  EXPECT_NE(gait::inputs_fingerprint({start, folder}), added);
+  fs::remove(start);
+  EXPECT_NE(gait::inputs_fingerprint({start, folder}), added) << "a missing file is an input too";
+}
+
+}  // namespace
