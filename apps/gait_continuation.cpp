@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
                                         "backward_columns", "walk_stride_spread"};
     const int first_s = static_cast<int>(columns.size());
     for (const auto& n : F0.names()) columns.push_back("s_" + n);
-    std::string fingerprint = "gait_continuation v2; k " + k_text + "; c/k " + format_field(c_over_k) + "; settle " +
+    std::string fingerprint = "gait_continuation v3; k " + k_text + "; c/k " + format_field(c_over_k) + "; settle " +
                               std::to_string(settle_iterates) + "; strides " + std::to_string(walk_strides) +
                               "; start " + start_state + "; params " + (params.empty() ? default_params_dir() : params) +
                               "; inputs " + inputs_fingerprint({start_state, params.empty() ? default_params_dir() : params});
@@ -147,9 +147,13 @@ int main(int argc, char** argv) {
       WalkResult walk;
       const CoupledGaitModel model(o.model);
       if (F.state(g.fixed_point, y, &why)) walk = simulate_walk(model, y, walk_strides, model.walk_settings());
+      // The orbit's own stride: one map evaluation at the refined point (the settle iterates
+      // before it belong to the previous k's orbit).
+      const StateMapResult orbit = F(g.fixed_point);
+      const double stride_time = orbit.ok() ? orbit.stride_time : NAN, stride_length = orbit.ok() ? orbit.hip_advance : NAN;
       row.insert(row.end(), {g.converged() ? 1.0 : 0.0, g.fixed.scaled_residual_norm,
                              g.jacobian.ok ? g.eigen.largest_modulus : NAN, g.jacobian.ok && g.eigen.stable ? 1.0 : 0.0,
-                             settled.stride_times.back(), settled.stride_lengths.back(),
+                             stride_time, stride_length,
                              static_cast<double>(walk.gait.strides.size()), walk.gait.mean_speed,
                              g.jacobian.ok ? g.eigen.eigenvalues[0].real() : NAN, g.jacobian.ok ? g.eigen.eigenvalues[0].imag() : NAN,
                              static_cast<double>(g.jacobian.backward_components.size()), stride_spread(walk)});
@@ -157,7 +161,7 @@ int main(int argc, char** argv) {
       results.record(index, row);
       std::fprintf(stderr, "gait_continuation: k = %g N/m: %s, leading eigenvalue %.4f%+.4fi (|.| %.4f), stride %.4f s, %zu of %d strides walked\n",
                    ks[i], g.converged() ? "converged" : "not converged", g.jacobian.ok ? g.eigen.eigenvalues[0].real() : NAN,
-                   g.jacobian.ok ? g.eigen.eigenvalues[0].imag() : NAN, g.eigen.largest_modulus, settled.stride_times.back(),
+                   g.jacobian.ok ? g.eigen.eigenvalues[0].imag() : NAN, g.eigen.largest_modulus, stride_time,
                    walk.gait.strides.size(), walk_strides);
       if (g.converged()) s = g.fixed_point;
       previous_unstable = g.jacobian.ok && g.eigen.largest_modulus > 1;
@@ -190,6 +194,7 @@ int main(int argc, char** argv) {
     b.xlabel = "k [N/m]";
     b.ylabel = "s, m/s";
     b.series = {stride, speed};
+    b.key = "right center";  // between the stride times (about 1.2 s) and the speeds (about 1.05 m/s)
     b.height = 400;
     write_png({a, b}, out + "/continuation.png");
     std::printf("gait_continuation: %zu values of k; table %s/continuation.csv, figure %s/continuation.png\n", ks.size(),
