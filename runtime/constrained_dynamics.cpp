@@ -130,8 +130,6 @@ DynamicsStatus ConstrainedDynamics::jacobian(double t, const double* y, double* 
 
   // Elements without an analytic derivative: central differences of Q and of their state rates.
   std::vector<std::size_t> numeric;
-  for (std::size_t e = 0; e < forces_.size(); ++e)
-    if (forces_[e]->state_size()) numeric.push_back(e);
   CoordVector Qp(n), Qm(n);
   std::vector<double> yp(y, y + size), sp(size), sm(size);
   // A column of q_f or qd_f moves the kinematics, which are evaluated again on each side; an
@@ -170,8 +168,35 @@ DynamicsStatus ConstrainedDynamics::jacobian(double t, const double* y, double* 
   for (std::size_t b = 0; b < prescribed_.coords.size(); ++b) A[prescribed_.coords[b]] = pqdd_[b];
   B = A + 2 * stab_.alpha * qd_.head(n);
   system_.evaluate_derivatives(q_.data(), qd_.data(), A.data(), B.data(), mu_.data(), dk_);
-  for (std::size_t e = 0; e < forces_.size(); ++e)
-    if (!forces_[e]->state_size() && !forces_[e]->add_jacobian(c, dQq.data(), dQqd.data())) numeric.push_back(e);
+  for (std::size_t e = 0; e < forces_.size(); ++e) {
+    const int ns = forces_[e]->state_size();
+    if (ns == 0) {
+      if (!forces_[e]->add_jacobian(c, dQq.data(), dQqd.data())) numeric.push_back(e);
+      continue;
+    }
+    // An element with internal states: its dQ/ds columns and the rows of its state rates.
+    const int off = internal_offset_[e];
+    std::vector<double> dQs(static_cast<std::size_t>(n) * ns, 0.0), dRq(static_cast<std::size_t>(ns) * n, 0.0),
+        dRqd(static_cast<std::size_t>(ns) * n, 0.0), dRs(static_cast<std::size_t>(ns) * ns, 0.0);
+    c.state = y + off;
+    const bool analytic = forces_[e]->add_state_jacobian(c, dQq.data(), dQqd.data(), dQs.data(), dRq.data(),
+                                                         dRqd.data(), dRs.data());
+    c.state = nullptr;
+    if (!analytic) {
+      numeric.push_back(e);
+      continue;
+    }
+    for (int i = 0; i < n; ++i)
+      for (int l = 0; l < ns; ++l) dQ(i, off + l) += dQs[static_cast<std::size_t>(i) * ns + l];
+    for (int r = 0; r < ns; ++r) {
+      double* row = J + static_cast<std::size_t>(off + r) * size;
+      for (int a = 0; a < nf; ++a) {
+        row[a] = dRq[static_cast<std::size_t>(r) * n + free_[a]];
+        row[nf + a] = dRqd[static_cast<std::size_t>(r) * n + free_[a]];
+      }
+      for (int l = 0; l < ns; ++l) row[off + l] = dRs[static_cast<std::size_t>(r) * ns + l];
+    }
+  }
   for (int a = 0; a < nf; ++a)
     for (int i = 0; i < n; ++i) dQ(i, a) += dQq(i, free_[a]), dQ(i, nf + a) += dQqd(i, free_[a]);
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace gait {
 
@@ -120,6 +121,90 @@ void CpgJointDrive::apply(const ForceContext& c, double* Q, double* outputs) con
     outputs[3 * kCpgJoints] = fb.contact[0];
     outputs[3 * kCpgJoints + 1] = fb.contact[1];
   }
+}
+
+// Q = sum_j tau_j G_j with tau_j = -k_j (theta_j - ref_j) - c_j theta'_j, theta'_j = G_j qd:
+//   dtau_j/dq = -k_j G_j - c_j (dG_j/dq)' qd,  dtau_j/dqd = -c_j G_j,
+//   dtau_j/ds = -(dk_j/ds) (theta_j - ref_j) + k_j dref_j/ds,
+//   dQ/dq = sum_j G_j dtau_j/dq + tau_j dG_j/dq,  dQ/dqd, dQ/ds = sum_j G_j dtau_j/d(.).
+// The rates: ds'/ds from the network, ds'/dq through theta_hip (G) and the contact flags
+// tanh(load / F_ref), load = sum max(0, F_N) at heel and toe, F_N through the point's height
+// (dy/dq = J_y) and fall rate (dyd/dq = (dJ_y/dq)' qd, dyd/dqd = J_y).
+bool CpgJointDrive::add_state_jacobian(const ForceContext& c, double* dQ_dq, double* dQ_dqd, double* dQ_ds,
+                                       double* drate_dq, double* drate_dqd, double* drate_ds) const {
+  constexpr int N = MatsuokaCpg::kStateSize;
+  const Kinematics& k = *c.k;
+  const KinematicsDerivatives& dk = *c.dk;
+  const int n = n_;
+  double ref[kCpgJoints], stiff[kCpgJoints], dref[kCpgJoints * N], dstiff[kCpgJoints * N];
+  cpg_.outputs(c.state, ref, stiff);
+  cpg_.outputs_jacobian(c.state, dref, dstiff);
+  std::vector<double> dtheta_rate(n);
+  for (int j = 0; j < kCpgJoints; ++j) {
+    const int jj = joint_[j];
+    const double* G = &k.G[jj * n];
+    const double* HG = &dk.HG[static_cast<std::size_t>(jj) * n * n];
+    const double theta = k.theta[jj], rate = k.theta_rate[jj], damping = cpg_.damping(j);
+    const double tau = -stiff[j] * (theta - ref[j]) - damping * rate;
+    for (int m = 0; m < n; ++m) {
+      double d = 0;
+      for (int i = 0; i < n; ++i) d += HG[i * n + m] * c.qd[i];
+      dtheta_rate[m] = d;
+    }
+    for (int m = 0; m < n; ++m) {
+      const double dtau_dq = -stiff[j] * G[m] - damping * dtheta_rate[m], dtau_dqd = -damping * G[m];
+      for (int i = 0; i < n; ++i) {
+        dQ_dq[i * n + m] += G[i] * dtau_dq + tau * HG[i * n + m];
+        dQ_dqd[i * n + m] += G[i] * dtau_dqd;
+      }
+    }
+    for (int l = 0; l < N; ++l) {
+      const double dtau_ds = -dstiff[j * N + l] * (theta - ref[j]) + stiff[j] * dref[j * N + l];
+      if (dtau_ds != 0)
+        for (int i = 0; i < n; ++i) dQ_ds[i * N + l] += G[i] * dtau_ds;
+    }
+  }
+
+  double d_dtheta[N * kCpgJoints], d_dcontact[N * 2];
+  std::vector<double> d_ds(N * N);
+  cpg_.derivatives_jacobian(c.state, d_ds.data(), d_dtheta, d_dcontact);
+  for (int i = 0; i < N * N; ++i) drate_ds[i] += d_ds[i];
+  // d fb.contact[f] / dq and / dqd.
+  std::vector<double> dcontact_dq(2 * n, 0.0), dcontact_dqd(2 * n, 0.0);
+  for (int f = 0; f < 2; ++f) {
+    double load = 0;
+    for (int p : {heel_[f], toe_[f]}) {
+      double normal, friction;
+      GroundContact::contact_force(opt_.contact, k.r[2 * p + 1], k.v[2 * p], k.v[2 * p + 1], normal, friction);
+      load += std::max(0.0, normal);
+    }
+    const double flag = std::tanh(load / opt_.contact_force_scale);
+    const double dflag = (1 - flag * flag) / opt_.contact_force_scale;
+    for (int p : {heel_[f], toe_[f]}) {
+      const double y = k.r[2 * p + 1], yd = k.v[2 * p + 1];
+      double normal, friction, dN_dy, dN_dyd;
+      GroundContact::contact_force(opt_.contact, y, k.v[2 * p], yd, normal, friction);
+      if (!(normal > 0)) continue;  // max(0, F_N): no slope where it is 0
+      GroundContact::normal_force_derivatives(opt_.contact, y, yd, normal, dN_dy, dN_dyd);
+      const double* Jy = &k.J[(2 * p + 1) * n];
+      const double* Hy = &dk.Hr[static_cast<std::size_t>(2 * p + 1) * n * n];
+      for (int m = 0; m < n; ++m) {
+        double dyd = 0;
+        for (int i = 0; i < n; ++i) dyd += Hy[i * n + m] * c.qd[i];
+        dcontact_dq[f * n + m] += dflag * (dN_dy * Jy[m] + dN_dyd * dyd);
+        dcontact_dqd[f * n + m] += dflag * dN_dyd * Jy[m];
+      }
+    }
+  }
+  for (int r = 0; r < N; ++r)
+    for (int m = 0; m < n; ++m) {
+      double dq = 0, dqd = 0;
+      for (int j = 0; j < kCpgJoints; ++j) dq += d_dtheta[r * kCpgJoints + j] * k.G[joint_[j] * n + m];
+      for (int f = 0; f < 2; ++f) dq += d_dcontact[r * 2 + f] * dcontact_dq[f * n + m], dqd += d_dcontact[r * 2 + f] * dcontact_dqd[f * n + m];
+      drate_dq[r * n + m] += dq;
+      drate_dqd[r * n + m] += dqd;
+    }
+  return true;
 }
 
 void CpgJointDrive::state_derivatives(const ForceContext& c, double* ds) const {

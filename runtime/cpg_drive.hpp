@@ -56,6 +56,10 @@ class CpgJointDrive : public ForceElement {
   int state_size() const override { return MatsuokaCpg::kStateSize; }
   void initial_state(double* s) const override;
   void state_derivatives(const ForceContext& c, double* ds) const override;
+  // Analytic: the torques through the joint angles and rates (theta, G, d G/dq) and the CPG's
+  // outputs; the rates through the network and its feedback (hip angles, contact loads).
+  bool add_state_jacobian(const ForceContext& c, double* dQ_dq, double* dQ_dqd, double* dQ_ds, double* drate_dq,
+                          double* drate_dqd, double* drate_ds) const override;
 
   // The feedback the CPG sees at a state (angles, rates, contact flags).
   CpgFeedback feedback(const ForceContext& c) const;

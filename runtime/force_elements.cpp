@@ -41,6 +41,18 @@ void GroundContact::apply(const ForceContext& c, double* Q, double* outputs) con
 // Derivatives of the contact law, with s(y) = 1/2 - atan(C1 y)/pi, s'(y) = -C1 / (pi (1 + C1^2 y^2)):
 //   dF_N/dy  = -K_N s - (K_N y + chi_N yd) s',   dF_N/dyd = -chi_N s   (both 0 where F_N is clipped),
 //   dF_f/dxd = -(2/pi) mu F_N C2 / (1 + C2^2 xd^2),   dF_f/dF_N = -(2/pi) atan(C2 xd) mu.
+void GroundContact::normal_force_derivatives(const ContactParameters& p, double y, double yd, double normal,
+                                             double& dN_dy, double& dN_dyd) {
+  if (normal == 0) {  // clipped (or exactly at the switch)
+    dN_dy = dN_dyd = 0;
+    return;
+  }
+  const double sw = 0.5 - std::atan(p.smoothing_normal * y) / M_PI;
+  const double dsw = -p.smoothing_normal / (M_PI * (1 + p.smoothing_normal * p.smoothing_normal * y * y));
+  dN_dy = -p.stiffness * sw - (p.stiffness * y + p.damping * yd) * dsw;
+  dN_dyd = -p.damping * sw;
+}
+
 bool GroundContact::add_jacobian(const ForceContext& c, double* dQ_dq, double* dQ_dqd) const {
   const Kinematics& k = *c.k;
   const int n = n_;
@@ -48,10 +60,8 @@ bool GroundContact::add_jacobian(const ForceContext& c, double* dQ_dq, double* d
   double normal, friction;
   contact_force(p_, y, xd, yd, normal, friction);
   if (normal == 0) return true;  // clipped (or exactly at the switch): no force, no derivative
-  const double sw = 0.5 - std::atan(p_.smoothing_normal * y) / M_PI;
-  const double dsw = -p_.smoothing_normal / (M_PI * (1 + p_.smoothing_normal * p_.smoothing_normal * y * y));
-  const double dN_dy = -p_.stiffness * sw - (p_.stiffness * y + p_.damping * yd) * dsw;
-  const double dN_dyd = -p_.damping * sw;
+  double dN_dy, dN_dyd;
+  normal_force_derivatives(p_, y, yd, normal, dN_dy, dN_dyd);
   const double C2 = p_.smoothing_friction;
   const double dF_dxd = -(2.0 / M_PI) * p_.friction * normal * C2 / (1 + C2 * C2 * xd * xd);
   const double dF_dN = -(2.0 / M_PI) * std::atan(C2 * xd) * p_.friction;

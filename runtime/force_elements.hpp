@@ -37,6 +37,15 @@ class ForceElement {
   // ConstrainedDynamics::jacobian then differences its Q and its internal state rates
   // numerically. Elements with internal states always take that route.
   virtual bool add_jacobian(const ForceContext& /*c*/, double* /*dQ_dq*/, double* /*dQ_dqd*/) const { return false; }
+  // The same for an element with internal states s (ns = state_size(), c.state set): adds dQ/dq,
+  // dQ/dqd (n x n) and dQ/ds (n x ns), and adds the derivatives of its state rates ds/dt: by q and
+  // qd (ns x n each) and by s (ns x ns); all row-major, zero-filled by the caller. Returns false
+  // when the element has none (the default): its Q and rates are then differenced.
+  virtual bool add_state_jacobian(const ForceContext& /*c*/, double* /*dQ_dq*/, double* /*dQ_dqd*/,
+                                  double* /*dQ_ds*/, double* /*drate_dq*/, double* /*drate_dqd*/,
+                                  double* /*drate_ds*/) const {
+    return false;
+  }
 };
 
 using ForceList = std::vector<std::shared_ptr<const ForceElement>>;
@@ -59,6 +68,9 @@ class GroundContact : public ForceElement {
   // The contact law alone: (normal, friction) for height y, rates (xd, yd).
   static void contact_force(const ContactParameters& p, double y, double xd, double yd, double& normal,
                             double& friction);
+  // dF_N/dy and dF_N/dyd of the law at (y, yd) (both 0 where F_N is clipped to 0); `normal` is F_N.
+  static void normal_force_derivatives(const ContactParameters& p, double y, double yd, double normal,
+                                       double& dN_dy, double& dN_dyd);
   // Q = J' F: dQ/dq = (dJ/dq)' F + J' dF/dq, with F through the point height and velocity
   // (v = J qd, dv/dq = (dJ/dq) qd, dv/dqd = J); the derivatives of the law are in the .cpp.
   bool add_jacobian(const ForceContext& c, double* dQ_dq, double* dQ_dqd) const override;

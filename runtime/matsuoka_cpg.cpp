@@ -139,6 +139,74 @@ void MatsuokaCpg::derivatives(double /*t*/, const double* s, const CpgFeedback& 
   }
 }
 
+void MatsuokaCpg::derivatives_jacobian(const double* s, double* d_ds, double* d_dtheta, double* d_dcontact) const {
+  constexpr int N = kStateSize;
+  std::fill(d_ds, d_ds + N * N, 0.0);
+  std::fill(d_dtheta, d_dtheta + N * kCpgJoints, 0.0);
+  std::fill(d_dcontact, d_dcontact + N * 2, 0.0);
+  auto slope = [&](int idx) { return s[idx] > 0.0 ? 1.0 : 0.0; };  // d max(0, u) / du
+  // d x[net][j] / ds and d xv[net][j] / ds touch four entries each: add coefficient * those.
+  auto add_x = [&](double* g, int net, int j, double coef) {
+    g[index(net, j, 0)] += coef * slope(index(net, j, 0));
+    g[index(net, j, 1)] -= coef * slope(index(net, j, 1));
+  };
+  auto add_xv = [&](double* g, int net, int j, double coef) {
+    g[index(net, j, 2)] += coef;
+    g[index(net, j, 3)] -= coef;
+  };
+  for (int net = 0; net < 2; ++net) {
+    const Network& n = net == 0 ? traj_ : stiff_;
+    for (int i = 0; i < kCpgJoints; ++i) {
+      const int ie = index(net, i, 0), iff = index(net, i, 1), ve = index(net, i, 2), vf = index(net, i, 3);
+      double g[N] = {};  // d drive / ds, as in derivatives()
+      add_x(g, net, i, n.drive_point[i]);
+      for (int j = 0; j < kCpgJoints; ++j)
+        if (j != i) add_x(g, net, j, n.w[i][j]), add_xv(g, net, j, n.wv[i][j]);
+      if (net == 1) add_x(g, 0, i, drive_from_traj_[i]), add_xv(g, 0, i, drive_from_traj_v_[i]);
+      const double inv_tau = 1.0 / n.tau[i], inv_tau_adapt = 1.0 / n.tau_adapt[i];
+      for (int l = 0; l < N; ++l) d_ds[ie * N + l] = g[l] * inv_tau, d_ds[iff * N + l] = -g[l] * inv_tau;
+      d_ds[ie * N + ie] -= inv_tau;
+      d_ds[ie * N + ve] -= n.beta * inv_tau;
+      d_ds[ie * N + iff] -= n.inhibition * slope(iff) * inv_tau;
+      d_ds[iff * N + iff] -= inv_tau;
+      d_ds[iff * N + vf] -= n.beta * inv_tau;
+      d_ds[iff * N + ie] -= n.inhibition * slope(ie) * inv_tau;
+      d_ds[ve * N + ve] = -inv_tau_adapt;
+      d_ds[ve * N + ie] += slope(ie) * inv_tau_adapt;
+      d_ds[vf * N + vf] = -inv_tau_adapt;
+      d_ds[vf * N + iff] += slope(iff) * inv_tau_adapt;
+      // The feedback input f = fe[net][i] enters e with +1/tau and f with -1/tau (derivatives()).
+      auto feedback = [&](double dfe, double* row_e, double* row_f) {
+        *row_e += dfe * inv_tau;
+        *row_f -= dfe * inv_tau;
+      };
+      if (net == 0 && i < 2) {
+        feedback(-fb_hip_angle_, &d_dtheta[ie * kCpgJoints + i], &d_dtheta[iff * kCpgJoints + i]);
+        feedback(-fb_contact_hip_, &d_dcontact[ie * 2 + i], &d_dcontact[iff * 2 + i]);
+      }
+      if (net == 1) {
+        const int foot = i < 2 ? i : 0;  // hip k: foot k; knee, ankle: the healthy foot
+        feedback(fb_contact_stiffness_, &d_dcontact[ie * 2 + foot], &d_dcontact[iff * 2 + foot]);
+      }
+    }
+  }
+}
+
+void MatsuokaCpg::outputs_jacobian(const double* s, double* dref_ds, double* dstiffness_ds) const {
+  constexpr int N = kStateSize;
+  std::fill(dref_ds, dref_ds + kCpgJoints * N, 0.0);
+  std::fill(dstiffness_ds, dstiffness_ds + kCpgJoints * N, 0.0);
+  for (int j = 0; j < kCpgJoints; ++j) {
+    const int e = index(0, j, 0), f = index(0, j, 1), es = index(1, j, 0);
+    const double raw = offset_[j] + amplitude_[j] * (pos(s[e]) - pos(s[f]));
+    if (raw > -kPi / 2 && raw < kPi / 2) {  // not saturated
+      dref_ds[j * N + e] = s[e] > 0.0 ? amplitude_[j] : 0.0;
+      dref_ds[j * N + f] = s[f] > 0.0 ? -amplitude_[j] : 0.0;
+    }
+    dstiffness_ds[j * N + es] = s[es] > 0.0 ? k_gain_[j] : 0.0;
+  }
+}
+
 void MatsuokaCpg::outputs(const double* s, double theta_ref[kCpgJoints], double stiffness[kCpgJoints]) const {
   for (int j = 0; j < kCpgJoints; ++j) {
     const double x = pos(s[index(0, j, 0)]) - pos(s[index(0, j, 1)]);

@@ -75,6 +75,12 @@ class MatsuokaCpg {
   void derivatives(double t, const double* s, const CpgFeedback& fb, double* ds) const;
   // theta_ref in rad (saturated to [-pi/2, pi/2]); stiffness in N m/rad (>= 0).
   void outputs(const double* s, double theta_ref[kCpgJoints], double stiffness[kCpgJoints]) const;
+  // The derivatives of derivatives() (the network is piecewise linear: y = max(0, u) has slope 1
+  // for u > 0, 0 otherwise), row-major: d_ds[r * 32 + l] = d ds_r / d s_l, d_dtheta[r * 4 + j] =
+  // d ds_r / d fb.theta[j], d_dcontact[r * 2 + f] = d ds_r / d fb.contact[f]. Overwrites all three.
+  void derivatives_jacobian(const double* s, double* d_ds, double* d_dtheta, double* d_dcontact) const;
+  // d theta_ref_j / d s_l and d stiffness_j / d s_l, [j * 32 + l] (0 where theta_ref saturates).
+  void outputs_jacobian(const double* s, double* dref_ds, double* dstiffness_ds) const;
   // Eq. (12): tau_j = -k_j (theta_j - theta_ref_j) - c_j theta_rate_j, N m.
   void torques(const double* s, const double theta[kCpgJoints], const double theta_rate[kCpgJoints],
                double tau[kCpgJoints]) const;

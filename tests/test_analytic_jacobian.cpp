@@ -19,6 +19,8 @@
 #include <random>
 
 #include "runtime/constrained_dynamics.hpp"
+#include "runtime/coupled_gait.hpp"
+#include "runtime/matsuoka_cpg.hpp"
 #include "runtime/force_elements.hpp"
 #include "runtime/prosthesis_experiment.hpp"
 #include "runtime/simulator.hpp"
@@ -206,6 +208,48 @@ TEST(AnalyticJacobian, FreeCoupledModelWithContactsMatchesFiniteDifferences) {
               s.with_contact, s.worst);
   EXPECT_GE(s.states, 8);
   EXPECT_GE(s.with_contact, 5);
+}
+
+// The coupled walker as it walks: both limbs, four contacts, the cylinder and the CPG drive with
+// its 32 states and contact feedback, whose Jacobian (torques, network, feedback) is analytic too.
+// States every 50 ms along the first stride from the paper's optimal g, where no contact, joint
+// stop or neuron (u = 0, where y = max(0, u) kinks) is within a differencing step of a switch.
+TEST(AnalyticJacobian, CoupledWalkerWithCpgMatchesFiniteDifferences) {
+  const CoupledGaitModel model;
+  const ConstrainedDynamics& dyn = model.dynamics();
+  const Completion start = complete_eq18(model, kPaperOptimalEta, 1e-12);
+  ASSERT_TRUE(start.ok) << start.message;
+  Simulator sim(dyn, model.solver_options());
+  const char* contacts[] = {"heel1", "toe1", "heel2", "toe2"};
+  const int cpg = 2 * dyn.n_free();  // the CPG's states follow q_f, qd_f
+  ASSERT_EQ(dyn.n_internal(), MatsuokaCpg::kStateSize);
+  std::vector<double> y = start.y;
+  double t = 0;
+  Summary s;
+  for (int step = 0; step < 24; ++step) {
+    const SimulationResult r = sim.run(t, y, t + 0.05, 0.0);
+    ASSERT_TRUE(r.ok()) << r.message;
+    t = r.t_end, y = r.y_end;
+    bool clear = joints_clear(dyn, t, y), contact = false;
+    for (const char* c : contacts) {
+      const int st = contact_state(dyn, t, y, c);
+      clear = clear && st >= 0;
+      contact = contact || st > 0;
+    }
+    for (int net = 0; net < 2; ++net)
+      for (int j = 0; j < kCpgJoints; ++j)
+        for (int var = 0; var < 2; ++var) clear = clear && std::abs(y[cpg + MatsuokaCpg::index(net, j, var)]) > 1e-3;
+    if (!clear) continue;
+    const double err = worst_column_error(dyn, t, y);
+    EXPECT_LT(err, 1e-6) << "t = " << t;
+    s.worst = std::max(s.worst, err);
+    ++s.states;
+    s.with_contact += contact;
+  }
+  std::printf("coupled walker with CPG: %d states (%d with contact), worst column-relative error %.3g\n", s.states,
+              s.with_contact, s.worst);
+  EXPECT_GE(s.states, 5);
+  EXPECT_GE(s.with_contact, 3);
 }
 
 // An element with one internal state (a first-order lag of the knee angle driving a torque on
