@@ -169,17 +169,11 @@ bool CpgJointDrive::add_state_jacobian(const ForceContext& c, double* dQ_dq, dou
   std::vector<double> d_ds(N * N);
   cpg_.derivatives_jacobian(c.state, d_ds.data(), d_dtheta, d_dcontact);
   for (int i = 0; i < N * N; ++i) drate_ds[i] += d_ds[i];
-  // d fb.contact[f] / dq and / dqd.
+  // d fb.contact[f] / dq and / dqd, with d tanh(load / F_ref) / d load = (1 - flag^2) / F_ref.
+  const CpgFeedback fb = feedback(c);
   std::vector<double> dcontact_dq(2 * n, 0.0), dcontact_dqd(2 * n, 0.0);
   for (int f = 0; f < 2; ++f) {
-    double load = 0;
-    for (int p : {heel_[f], toe_[f]}) {
-      double normal, friction;
-      GroundContact::contact_force(opt_.contact, k.r[2 * p + 1], k.v[2 * p], k.v[2 * p + 1], normal, friction);
-      load += std::max(0.0, normal);
-    }
-    const double flag = std::tanh(load / opt_.contact_force_scale);
-    const double dflag = (1 - flag * flag) / opt_.contact_force_scale;
+    const double dflag = (1 - fb.contact[f] * fb.contact[f]) / opt_.contact_force_scale;
     for (int p : {heel_[f], toe_[f]}) {
       const double y = k.r[2 * p + 1], yd = k.v[2 * p + 1];
       double normal, friction, dN_dy, dN_dyd;

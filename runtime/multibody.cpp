@@ -142,11 +142,7 @@ void MultibodySystem::evaluate(const double* q, const double* qd, Kinematics& k)
     sub.model->dynamics_terms(q, qd, sub.params.data(), k.M.data(), k.h.data(), k.N.data(), k.xi.data(),
                               k.Phi.data(), k.cbias.data(), k.r.data(), k.v.data(), k.J.data(), k.l.data(),
                               k.dl.data(), k.theta.data(), k.G.data());
-    for (int j = 0; j < n_joints(); ++j) {
-      double rate = 0;
-      for (int i = 0; i < n; ++i) rate += k.G[j * n + i] * qd[i];
-      k.theta_rate[j] = rate;
-    }
+    joint_rates(qd, k);
     return;
   }
   k.M.setZero();
@@ -205,11 +201,16 @@ void MultibodySystem::evaluate(const double* q, const double* qd, Kinematics& k)
     const int ns = subsystems_[o.subsystem].model->n_coords;
     const int* z = subsystems_[o.subsystem].z_index.data();
     k.theta[j] = w.theta[o.index];
+    for (int i = 0; i < ns; ++i) k.G[j * n + z[i]] = w.G[o.index * ns + i];
+  }
+  joint_rates(qd, k);
+}
+
+void MultibodySystem::joint_rates(const double* qd, Kinematics& k) const {
+  const int n = n_coords();
+  for (int j = 0; j < n_joints(); ++j) {
     double rate = 0;
-    for (int i = 0; i < ns; ++i) {
-      k.G[j * n + z[i]] = w.G[o.index * ns + i];
-      rate += w.G[o.index * ns + i] * qd[z[i]];
-    }
+    for (int i = 0; i < n; ++i) rate += k.G[j * n + i] * qd[i];
     k.theta_rate[j] = rate;
   }
 }

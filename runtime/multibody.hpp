@@ -122,6 +122,8 @@ class MultibodySystem {
   std::vector<int> constraint_offset_;  // (subsystems) first row in Phi_z
   int n_constraints_ = 0;
   bool single_in_order_ = false;  // one subsystem whose coordinates are z in order (no scatter)
+  // k.theta_rate = G qd from the joint gradients already in k (z coordinates).
+  void joint_rates(const double* qd, Kinematics& k) const;
 };
 
 }  // namespace gait

@@ -96,6 +96,7 @@ struct CallbackData {
   const std::vector<EventSpec>* events;
   const SolverOptions* opt;
   bool events_need_points = false;  // some event watches a point height (set once per run)
+  bool events_need_coords = false;  // some event watches a coordinate (set once per run)
   DynamicsStatus last_failure = DynamicsStatus::ok;  // the latest failed evaluation (kept)
   int failures_in_a_row = 0;
   std::string error_message;
@@ -136,9 +137,11 @@ int root_callback(realtype t, N_Vector y, realtype* g, void* user) {
   auto* d = static_cast<CallbackData*>(user);
   const double* yy = N_VGetArrayPointer(y);
   const std::vector<double>* r = d->events_need_points ? &d->dyn->point_positions(t, yy) : nullptr;
-  const int n = d->dyn->system().n_coords();
-  d->qbuf.resize(2 * n);
-  d->dyn->full_state(t, yy, d->qbuf.data(), d->qbuf.data() + n);
+  if (d->events_need_coords) {
+    const int n = d->dyn->system().n_coords();
+    d->qbuf.resize(2 * n);
+    d->dyn->full_state(t, yy, d->qbuf.data(), d->qbuf.data() + n);
+  }
   for (std::size_t i = 0; i < d->events->size(); ++i) {
     const EventSpec& e = (*d->events)[i];
     g[i] = (e.kind == EventSpec::Kind::point_height ? (*r)[2 * e.index + 1] : d->qbuf[e.index]) - e.level;
@@ -207,7 +210,10 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
   if (static_cast<int>(y0.size()) != size) throw std::invalid_argument("initial state has the wrong size");
   SUNContext ctx = static_cast<SUNContext>(sun_context_);
   CallbackData data{&dyn_, &events_, &opt_};
-  for (const auto& e : events_) data.events_need_points = data.events_need_points || e.kind == EventSpec::Kind::point_height;
+  for (const auto& e : events_) {
+    data.events_need_points = data.events_need_points || e.kind == EventSpec::Kind::point_height;
+    data.events_need_coords = data.events_need_coords || e.kind == EventSpec::Kind::coordinate_value;
+  }
 
   const std::vector<std::string> out_names = dyn_.output_names();
   const int n = dyn_.system().n_coords();
