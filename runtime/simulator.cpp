@@ -1,6 +1,7 @@
 #include "runtime/simulator.hpp"
 
 #include "runtime/eigen_linear_solver.hpp"
+#include "runtime/fast_nvector.hpp"
 
 #include <cvode/cvode.h>
 #include <cvode/cvode_proj.h>
@@ -31,6 +32,8 @@ SolverOptions SolverOptions::from(const ParameterSet& s) {
   if (s.has("analytic_jacobian")) o.analytic_jacobian = s.get("analytic_jacobian", "1") != 0;
   if (s.has("eigen_linear_solver")) o.eigen_linear_solver = s.get("eigen_linear_solver", "1") != 0;
   if (s.has("jacobian_max_age")) o.jacobian_max_age = static_cast<long>(s.get_positive("jacobian_max_age", "1"));
+  if (s.has("newton_convergence_coefficient"))
+    o.newton_convergence_coefficient = s.get_positive("newton_convergence_coefficient", "1");
   return o;
 }
 
@@ -149,14 +152,20 @@ int root_callback(realtype t, N_Vector y, realtype* g, void* user) {
   return 0;
 }
 
-int projection_callback(realtype t, N_Vector ycur, N_Vector corr, realtype /*eps*/, N_Vector /*err*/, void* user) {
+// CVODE asks for a projection accurate to eps in its weighted RMS norm, whose tightest weight is
+// 1/absolute_tolerance: the closure is solved to eps * absolute_tolerance when that is below
+// projection_tolerance. A looser projection leaves noise in the positions that the order-5
+// predictor amplifies into the error estimate; at the fixed-point tolerances (atol 1e-12) with a
+// 1e-12 m closure the step size then collapsed to 1e-322 s (prosthesis at rtol 1e-10, t = 0.2 s).
+int projection_callback(realtype t, N_Vector ycur, N_Vector corr, realtype eps, N_Vector /*err*/, void* user) {
   auto* d = static_cast<CallbackData*>(user);
   const int size = d->dyn->state_size();
   const double* y = N_VGetArrayPointer(ycur);
   double* c = N_VGetArrayPointer(corr);
   std::vector<double>& projected = d->qbuf;
   projected.assign(y, y + size);
-  if (!d->dyn->project(t, projected.data(), d->opt->projection_tolerance)) return 1;  // recoverable
+  const double tolerance = std::min(d->opt->projection_tolerance, eps * d->opt->absolute_tolerance);
+  if (!d->dyn->project(t, projected.data(), tolerance)) return 1;  // recoverable
   for (int i = 0; i < size; ++i) c[i] = projected[i] - y[i];
   return 0;
 }
@@ -236,13 +245,17 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
     result.trajectory.rows.push_back(std::move(row));
   };
 
-  N_Vector y = N_VNew_Serial(size, ctx);
+  N_Vector y = make_state_vector(size, ctx);  // CVODE's own vectors are clones of it
+  if (y == nullptr) throw std::runtime_error("cannot allocate the CVODE state vector");
   for (int i = 0; i < size; ++i) NV_Ith_S(y, i) = y0[i];
   void* mem = CVodeCreate(CV_BDF, ctx);
-  SUNMatrix A = SUNDenseMatrix(size, size, ctx);
-  SUNLinearSolver LS = opt_.eigen_linear_solver ? make_eigen_dense_solver(size, ctx) : SUNLinSol_Dense(y, A, ctx);
+  SUNMatrix A = make_newton_matrix(size, ctx);
+  // The first n_free derivatives are q' = qd: the Eigen solver factors only the rest.
+  SUNLinearSolver LS = A == nullptr               ? nullptr
+                       : opt_.eigen_linear_solver ? make_eigen_dense_solver(size, ctx, dyn_.n_free())
+                                                  : SUNLinSol_Dense(y, A, ctx);
   if (LS == nullptr) {
-    SUNMatDestroy(A);
+    if (A != nullptr) SUNMatDestroy(A);
     N_VDestroy(y);
     throw std::runtime_error("cannot create the CVODE linear solver");
   }
@@ -267,6 +280,7 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
   check(CVodeSetMaxStep(mem, opt_.max_step), "CVodeSetMaxStep");
   check(CVodeSetMaxNumSteps(mem, opt_.max_steps), "CVodeSetMaxNumSteps");
   check(CVodeSetJacEvalFrequency(mem, opt_.jacobian_max_age), "CVodeSetJacEvalFrequency");
+  check(CVodeSetNonlinConvCoef(mem, opt_.newton_convergence_coefficient), "CVodeSetNonlinConvCoef");
   if (opt_.project_constraints && dyn_.system().n_constraints() > 0) {
     check(CVodeSetProjFn(mem, projection_callback), "CVodeSetProjFn");
     check(CVodeSetProjErrEst(mem, SUNFALSE), "CVodeSetProjErrEst");

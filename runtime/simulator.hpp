@@ -27,6 +27,7 @@ struct SolverOptions {
   double fall_hip_height = 0.5;
   bool analytic_jacobian = true;  // CVodeSetJacFn(ConstrainedDynamics::jacobian); false: CVODE's difference quotients
   long jacobian_max_age = 51;       // steps between Jacobian evaluations at most (CVodeSetJacEvalFrequency; CVODE's default 51)
+  double newton_convergence_coefficient = 0.1;  // CVodeSetNonlinConvCoef (CVODE's default 0.1)
   bool eigen_linear_solver = true;  // Newton systems by Eigen's LU (eigen_linear_solver.hpp); false: SUNLinSol_Dense
   static SolverOptions from(const ParameterSet& set);  // params/solver.yaml
 };

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <utility>
 #include <sstream>
 
 #include "runtime/eigen_linear_solver.hpp"
@@ -64,6 +65,95 @@ TEST(EigenLinearSolver, SolvesRandomSystemsLikeSunLinSolDense) {
     N_VDestroy(x2);
     N_VDestroy(b);
   }
+}
+
+// A Newton matrix I - gamma J of a mechanical state (q, qd, s): rows of q are [I, -gamma I, 0].
+void fill_newton_matrix(SUNMatrix A, int n, int k, double gamma, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      SM_ELEMENT_D(A, i, j) = i < k ? (i == j ? 1.0 : (j == k + i ? -gamma : 0.0)) : u(rng) + (i == j ? 3.0 : 0.0);
+}
+
+TEST(EigenLinearSolver, KinematicRowsAreEliminatedAndGiveTheFullSolution) {
+  Sundials s;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (auto [n, k] : {std::pair{8, 4}, std::pair{52, 10}, std::pair{20, 10}}) {
+    const double gamma = 3.7e-4;
+    SUNMatrix A = make_newton_matrix(n, s.ctx);
+    fill_newton_matrix(A, n, k, gamma, rng);
+    N_Vector x = N_VNew_Serial(n, s.ctx), b = N_VNew_Serial(n, s.ctx);
+    for (int i = 0; i < n; ++i) NV_Ith_S(b, i) = u(rng);
+    SUNLinearSolver reduced = make_eigen_dense_solver(n, s.ctx, k);
+    ASSERT_NE(reduced, nullptr);
+    SUNLinSolInitialize(reduced);
+    ASSERT_EQ(SUNLinSolSetup(reduced, A), SUNLS_SUCCESS);
+    EXPECT_TRUE(eigen_solver_used_reduction(reduced)) << "n " << n;
+    ASSERT_EQ(SUNLinSolSolve(reduced, A, x, b, 0.0), SUNLS_SUCCESS);
+    double worst = 0;
+    for (int i = 0; i < n; ++i) {
+      double r = -NV_Ith_S(b, i);
+      for (int j = 0; j < n; ++j) r += SM_ELEMENT_D(A, i, j) * NV_Ith_S(x, j);
+      worst = std::max(worst, std::abs(r));
+    }
+    EXPECT_LT(worst, 1e-13) << "residual of A x = b with the reduced factorization, n " << n;
+    // x and b may be the same vector (SUNDIALS allows it).
+    N_Vector xb = N_VClone(b);
+    N_VScale(1.0, b, xb);
+    ASSERT_EQ(SUNLinSolSolve(reduced, A, xb, xb, 0.0), SUNLS_SUCCESS);
+    for (int i = 0; i < n; ++i) EXPECT_EQ(NV_Ith_S(xb, i), NV_Ith_S(x, i)) << "aliased solve, row " << i;
+    N_VDestroy(xb);
+    SUNLinSolFree(reduced);
+    SUNMatDestroy(A);
+    N_VDestroy(x);
+    N_VDestroy(b);
+  }
+}
+
+TEST(EigenLinearSolver, WithoutTheKinematicStructureTheFullLuIsUsed) {
+  Sundials s;
+  std::mt19937 rng(5);
+  const int n = 12, k = 4;
+  SUNMatrix A = make_newton_matrix(n, s.ctx);
+  SUNLinearSolver solver = make_eigen_dense_solver(n, s.ctx, k);
+  SUNLinSolInitialize(solver);
+  // Difference-quotient Jacobians make the q rows only nearly [I, -gamma I, 0].
+  for (auto spoil : {std::pair{0, 1}, std::pair{2, k + 2}, std::pair{3, n - 1}}) {
+    fill_newton_matrix(A, n, k, 0.01, rng);
+    SM_ELEMENT_D(A, spoil.first, spoil.second) += 1e-15;
+    ASSERT_EQ(SUNLinSolSetup(solver, A), SUNLS_SUCCESS);
+    EXPECT_FALSE(eigen_solver_used_reduction(solver)) << "entry (" << spoil.first << ", " << spoil.second << ")";
+  }
+  fill_newton_matrix(A, n, k, 0.01, rng);
+  ASSERT_EQ(SUNLinSolSetup(solver, A), SUNLS_SUCCESS);
+  EXPECT_TRUE(eigen_solver_used_reduction(solver));
+  SUNLinSolFree(solver);
+  SUNMatDestroy(A);
+}
+
+TEST(EigenLinearSolver, NewtonMatrixOperationsAreTheDenseOnes) {
+  Sundials s;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int n = 7;
+  SUNMatrix fast = make_newton_matrix(n, s.ctx), dense = SUNDenseMatrix(n, n, s.ctx);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) SM_ELEMENT_D(fast, i, j) = SM_ELEMENT_D(dense, i, j) = u(rng);
+  SUNMatrix fast_copy = SUNMatClone(fast), dense_copy = SUNMatClone(dense);
+  EXPECT_EQ(fast_copy->ops->scaleaddi, fast->ops->scaleaddi) << "a clone keeps the fast operations";
+  ASSERT_EQ(SUNMatCopy(fast, fast_copy), SUNMAT_SUCCESS);
+  ASSERT_EQ(SUNMatCopy(dense, dense_copy), SUNMAT_SUCCESS);
+  ASSERT_EQ(SUNMatScaleAddI(-0.37, fast_copy), SUNMAT_SUCCESS);
+  ASSERT_EQ(SUNMatScaleAddI(-0.37, dense_copy), SUNMAT_SUCCESS);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) EXPECT_EQ(SM_ELEMENT_D(fast_copy, i, j), SM_ELEMENT_D(dense_copy, i, j));
+  ASSERT_EQ(SUNMatZero(fast_copy), SUNMAT_SUCCESS);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) EXPECT_EQ(SM_ELEMENT_D(fast_copy, i, j), 0.0);
+  SUNMatrix other = SUNDenseMatrix(n + 1, n + 1, s.ctx);
+  EXPECT_NE(SUNMatCopy(fast, other), SUNMAT_SUCCESS) << "shapes must agree";
+  for (SUNMatrix m : {fast, dense, fast_copy, dense_copy, other}) SUNMatDestroy(m);
 }
 
 TEST(EigenLinearSolver, ZeroPivotIsARecoverableSetupFailure) {
