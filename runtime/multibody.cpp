@@ -260,6 +260,16 @@ KinematicsDerivatives MultibodySystem::make_derivative_workspace() const {
 void MultibodySystem::evaluate_derivatives(const double* q, const double* qd, const double* a, const double* b,
                                            const double* mu, KinematicsDerivatives& d) const {
   const int n = n_coords();
+  if (single_in_order_) {
+    // The kernel is straight-line code that writes the same (structurally nonzero) entries at
+    // every call, in the workspace's layout: the others keep the zeros of
+    // make_derivative_workspace, so there is no zero-fill and no scatter.
+    const Subsystem& sub = subsystems_[0];
+    sub.model->jacobian_terms(q, qd, a, b, mu, sub.params.data(), d.dMa.data(), d.dh_dq.data(), d.dh_dqd.data(),
+                              d.dN.data(), d.dPhimu.data(), d.dPhib.data(), d.dcb_dq.data(), d.dcb_dqd.data(),
+                              d.Hr.data(), d.Hl.data(), d.HG.data());
+    return;
+  }
   for (CoordMatrix* m : {&d.dMa, &d.dh_dq, &d.dh_dqd, &d.dN, &d.dPhimu}) m->setZero();
   for (ConstraintMatrix* m : {&d.dPhib, &d.dcb_dq, &d.dcb_dqd}) m->setZero();
   std::fill(d.Hr.begin(), d.Hr.end(), 0.0);

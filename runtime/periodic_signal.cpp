@@ -1,7 +1,9 @@
 #include "runtime/periodic_signal.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <sstream>
 
 #include "runtime/parameters.hpp"
@@ -26,6 +28,9 @@ PeriodicSignal::PeriodicSignal(double period, double constant, std::vector<doubl
   if (cos_.size() != sin_.size())
     throw DataError("periodic signal: " + std::to_string(cos_.size()) + " cosine and " +
                     std::to_string(sin_.size()) + " sine coefficients");
+  if (cos_.size() > static_cast<std::size_t>(Harmonics::kMax))
+    throw DataError("periodic signal: " + std::to_string(cos_.size()) + " harmonics, at most " +
+                    std::to_string(Harmonics::kMax));
 }
 
 PeriodicSignal PeriodicSignal::fit(const std::vector<double>& t,
@@ -35,6 +40,8 @@ PeriodicSignal PeriodicSignal::fit(const std::vector<double>& t,
     throw DataError(what + ": " + std::to_string(t.size()) + " times but " +
                     std::to_string(values.size()) + " values");
   if (harmonics < 0) throw DataError(what + ": negative number of harmonics");
+  if (harmonics > Harmonics::kMax)
+    throw DataError(what + ": " + std::to_string(harmonics) + " harmonics, at most " + std::to_string(Harmonics::kMax));
   if (!(std::isfinite(period) && period > 0))
     throw DataError(what + ": period " + std::to_string(period) + " s must be > 0");
   const std::size_t unknowns = 2 * static_cast<std::size_t>(harmonics) + 1 + (with_trend ? 1 : 0);
@@ -80,24 +87,43 @@ PeriodicSignal PeriodicSignal::fit(const std::vector<double>& t,
   return PeriodicSignal(period, constant, std::move(a), std::move(s), trend);
 }
 
-void PeriodicSignal::evaluate(double t, double& value, double& rate, double& acceleration) const {
-  const double w = kTwoPi / period_;
+void PeriodicSignal::harmonics_at(double t, double period, int count, Harmonics& table) {
+  if (count > Harmonics::kMax)
+    throw std::invalid_argument("PeriodicSignal: " + std::to_string(count) + " harmonics, at most " +
+                                std::to_string(Harmonics::kMax));
+  const double w = kTwoPi / period;
   // Reduce the phase to one period so long simulations keep full trigonometric accuracy.
-  const double phase = w * (t - period_ * std::floor(t / period_));
+  const double phase = w * (t - period * std::floor(t / period));
   const double c1 = std::cos(phase), s1 = std::sin(phase);
   double ck = c1, sk = s1;  // cos(k phase), sin(k phase) by the angle-addition recurrence
-  value = constant_ + trend_ * t;
-  rate = trend_;
-  acceleration = 0;
-  for (std::size_t i = 0; i < cos_.size(); ++i) {
-    const double kw = static_cast<double>(i + 1) * w;
-    value += cos_[i] * ck + sin_[i] * sk;
-    rate += kw * (-cos_[i] * sk + sin_[i] * ck);
-    acceleration -= kw * kw * (cos_[i] * ck + sin_[i] * sk);
+  for (int i = 0; i < count; ++i) {
+    table.cos[i] = ck;
+    table.sin[i] = sk;
     const double next_c = ck * c1 - sk * s1;
     sk = sk * c1 + ck * s1;
     ck = next_c;
   }
+  table.count = count;
+}
+
+void PeriodicSignal::evaluate(double t, const Harmonics& table, double& value, double& rate,
+                              double& acceleration) const {
+  const double w = kTwoPi / period_;
+  value = constant_ + trend_ * t;
+  rate = trend_;
+  acceleration = 0;
+  for (std::size_t i = 0; i < cos_.size(); ++i) {
+    const double kw = static_cast<double>(i + 1) * w, ck = table.cos[i], sk = table.sin[i];
+    value += cos_[i] * ck + sin_[i] * sk;
+    rate += kw * (-cos_[i] * sk + sin_[i] * ck);
+    acceleration -= kw * kw * (cos_[i] * ck + sin_[i] * sk);
+  }
+}
+
+void PeriodicSignal::evaluate(double t, double& value, double& rate, double& acceleration) const {
+  Harmonics table;
+  harmonics_at(t, period_, harmonics(), table);
+  evaluate(t, table, value, rate, acceleration);
 }
 
 double PeriodicSignal::value(double t) const {
@@ -178,9 +204,15 @@ HipDrive::HipDrive(const GaitCycle& cycle, const HipDriveOptions& opts)
       thigh(fit_thigh(cycle, options)) {}
 
 void HipDrive::evaluate(double t, double pos[3], double vel[3], double acc[3]) const {
-  x.evaluate(t, pos[0], vel[0], acc[0]);
-  y.evaluate(t, pos[1], vel[1], acc[1]);
-  thigh.evaluate(t, pos[2], vel[2], acc[2]);
+  const PeriodicSignal* signals[3] = {&x, &y, &thigh};
+  const bool one_period = x.period() == y.period() && x.period() == thigh.period();
+  PeriodicSignal::Harmonics table;
+  if (one_period)  // the three are fitted to one cycle: one table for all
+    PeriodicSignal::harmonics_at(t, x.period(), std::max({x.harmonics(), y.harmonics(), thigh.harmonics()}), table);
+  for (int i = 0; i < 3; ++i) {
+    if (one_period) signals[i]->evaluate(t, table, pos[i], vel[i], acc[i]);
+    else signals[i]->evaluate(t, pos[i], vel[i], acc[i]);
+  }
 }
 
 }  // namespace gait

@@ -39,6 +39,18 @@ class PeriodicSignal {
   double acceleration(double t) const;
   void evaluate(double t, double& value, double& rate, double& acceleration) const;
 
+  // cos(k w t), sin(k w t) for k = 1..harmonics (w = 2 pi / period), the table every signal of
+  // that period uses: several signals of one period share it (HipDrive: one sine and cosine per
+  // t instead of three), with the same values evaluate() computes to the last bit.
+  struct Harmonics {
+    static constexpr int kMax = 32;
+    int count = 0;
+    double cos[kMax], sin[kMax];
+  };
+  static void harmonics_at(double t, double period, int count, Harmonics& table);
+  // evaluate() from a table of this signal's period with at least harmonics() entries.
+  void evaluate(double t, const Harmonics& table, double& value, double& rate, double& acceleration) const;
+
   // Multiplies the oscillating part (all harmonics) by `factor` >= 0 and keeps c0 and v, so the
   // mean over a period is unchanged and the peak-to-peak excursion scales by `factor`. Used for
   // the paper's 6 % amplification of the vertical hip excursion (FIGURE 6, --hip-y-scale 1.06)

@@ -3,6 +3,7 @@
 // over 20 s of driven gait.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "runtime/multibody.hpp"
@@ -44,6 +45,58 @@ TEST(Coupling, AssembledSubsystemsEqualTheGeneratedCoupledModel) {
     whole.energies(q, qd, Tw, Vw);
     EXPECT_NEAR(Ta, Tw, 1e-10 * (1 + Tw));
     EXPECT_NEAR(Va, Vw, 1e-10 * (1 + std::abs(Vw)));
+  }
+}
+
+// A single subsystem in its own coordinate order takes the fast paths of evaluate() and
+// evaluate_derivatives() (the kernel writes straight into the workspace, no zero-fill): the same
+// model with its coordinates in reverse order takes the general zero-fill-and-scatter path. They
+// must agree entry by entry over a sequence of states (a stale entry from an earlier call would
+// show here).
+TEST(Coupling, SingleSubsystemFastPathsEqualTheGeneralAssembly) {
+  const gait_generated::ModelDescriptor* model = find_model("prosthesis");
+  MultibodySystem fast({model});
+  std::vector<std::string> reversed = fast.coord_names();
+  std::reverse(reversed.begin(), reversed.end());
+  MultibodySystem general({model}, reversed);
+  const int n = fast.n_coords(), nc = fast.n_constraints();
+  std::vector<int> perm(n);  // fast index -> general index
+  for (int i = 0; i < n; ++i) perm[i] = general.coord(fast.coord_names()[i]);
+  Kinematics kf = fast.make_workspace(), kg = general.make_workspace();
+  KinematicsDerivatives df = fast.make_derivative_workspace(), dg = general.make_derivative_workspace();
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), rate(-5, 5);
+  for (int trial = 0; trial < 50; ++trial) {
+    std::vector<double> q(n), qd(n), a(n), b(n), mu(std::max(nc, 1)), qg(n), qdg(n), ag(n), bg(n);
+    for (int i = 0; i < n; ++i) q[i] = angle(rng), qd[i] = rate(rng), a[i] = rate(rng), b[i] = rate(rng);
+    for (auto& m : mu) m = rate(rng);
+    for (int i = 0; i < n; ++i) qg[perm[i]] = q[i], qdg[perm[i]] = qd[i], ag[perm[i]] = a[i], bg[perm[i]] = b[i];
+    fast.evaluate(q.data(), qd.data(), kf);
+    general.evaluate(qg.data(), qdg.data(), kg);
+    fast.evaluate_derivatives(q.data(), qd.data(), a.data(), b.data(), mu.data(), df);
+    general.evaluate_derivatives(qg.data(), qdg.data(), ag.data(), bg.data(), mu.data(), dg);
+    for (int i = 0; i < n; ++i) {
+      ASSERT_EQ(kf.h[i], kg.h[perm[i]]) << "trial " << trial;
+      for (int j = 0; j < n; ++j) {
+        const int gi = perm[i], gj = perm[j];
+        ASSERT_EQ(kf.M(i, j), kg.M(gi, gj));
+        ASSERT_EQ(df.dMa(i, j), dg.dMa(gi, gj)) << "trial " << trial << " (" << i << ", " << j << ")";
+        ASSERT_EQ(df.dh_dq(i, j), dg.dh_dq(gi, gj));
+        ASSERT_EQ(df.dh_dqd(i, j), dg.dh_dqd(gi, gj));
+        ASSERT_EQ(df.dN(i, j), dg.dN(gi, gj));
+        ASSERT_EQ(df.dPhimu(i, j), dg.dPhimu(gi, gj));
+        for (int p = 0; p < 2 * fast.n_points(); ++p)
+          ASSERT_EQ(df.Hr[(p * n + i) * n + j], dg.Hr[(p * n + gi) * n + gj]) << "trial " << trial << " point row " << p;
+        for (int f = 0; f < fast.n_forces(); ++f) ASSERT_EQ(df.Hl[(f * n + i) * n + j], dg.Hl[(f * n + gi) * n + gj]);
+        for (int k = 0; k < fast.n_joints(); ++k) ASSERT_EQ(df.HG[(k * n + i) * n + j], dg.HG[(k * n + gi) * n + gj]);
+      }
+      for (int r = 0; r < nc; ++r) {
+        ASSERT_EQ(kf.Phi(r, i), kg.Phi(r, perm[i]));
+        ASSERT_EQ(df.dPhib(r, i), dg.dPhib(r, perm[i]));
+        ASSERT_EQ(df.dcb_dq(r, i), dg.dcb_dq(r, perm[i]));
+        ASSERT_EQ(df.dcb_dqd(r, i), dg.dcb_dqd(r, perm[i]));
+      }
+    }
   }
 }
 
