@@ -299,9 +299,46 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
   double next_out = output_dt > 0 ? t0 + output_dt : t_end;
   std::vector<int> roots(events_.size());
   result.outcome = Outcome::completed;
+  // After a root return CVODE first checks that no root function is still zero just past the
+  // root (cvRcheck2). Two contact events within round-off of each other (a free foot tapping:
+  // heel and toe, or a touch-and-leave) fail that check with "Root found at and very near t"
+  // (CV_ILL_INPUT), although the state is fine. The integration then restarts from the root's
+  // state: CVodeReInit keeps every setting, and a root function that starts at zero is inactive
+  // until it moves away. Bounded, so a genuinely ill-posed run still ends.
+  auto add_counters = [&] {  // CVODE's counters since the last (re)initialisation
+    long v = 0;
+    IntegratorStats& s = result.stats;
+    CVodeGetNumSteps(mem, &v), s.steps += v;
+    CVodeGetNumRhsEvals(mem, &v), s.rhs_evals += v;
+    CVodeGetNumJacEvals(mem, &v), s.jac_evals += v;
+    CVodeGetNumLinRhsEvals(mem, &v), s.jac_rhs_evals += v;
+    CVodeGetNumNonlinSolvIters(mem, &v), s.newton_iters += v;
+    CVodeGetNumErrTestFails(mem, &v), s.error_test_fails += v;
+    CVodeGetNumNonlinSolvConvFails(mem, &v), s.newton_conv_fails += v;
+    CVodeGetNumGEvals(mem, &v), s.root_evals += v;
+  };
+  bool after_root = false;
+  int root_restarts = 0;
+  constexpr int kMaxRootRestarts = 20;
+  std::vector<double> root_state;
+  double root_time = t0;
   while (t < t_end) {
     const double target = std::min(next_out, t_end);
-    const int flag = CVode(mem, target, y, &t, CV_NORMAL);
+    int flag = CVode(mem, target, y, &t, CV_NORMAL);
+    if (flag == CV_ILL_INPUT && after_root && root_restarts < kMaxRootRestarts) {
+      ++root_restarts;
+      t = root_time;
+      std::copy(root_state.begin(), root_state.end(), N_VGetArrayPointer(y));
+      add_counters();
+      check(CVodeReInit(mem, t, y), "CVodeReInit");
+      after_root = false;
+      continue;
+    }
+    after_root = flag == CV_ROOT_RETURN;
+    if (after_root) {
+      root_time = t;
+      root_state.assign(N_VGetArrayPointer(y), N_VGetArrayPointer(y) + size);
+    }
     if (flag < 0) {
       if (data.last_failure == DynamicsStatus::singular_constraint) result.outcome = Outcome::singular_constraint;
       else if (data.last_failure == DynamicsStatus::non_finite) result.outcome = Outcome::non_finite;
@@ -340,14 +377,8 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
   }
   result.t_end = t;
   result.y_end.assign(N_VGetArrayPointer(y), N_VGetArrayPointer(y) + size);
-  CVodeGetNumSteps(mem, &result.stats.steps);
-  CVodeGetNumRhsEvals(mem, &result.stats.rhs_evals);
-  CVodeGetNumJacEvals(mem, &result.stats.jac_evals);
-  CVodeGetNumLinRhsEvals(mem, &result.stats.jac_rhs_evals);
-  CVodeGetNumNonlinSolvIters(mem, &result.stats.newton_iters);
-  CVodeGetNumErrTestFails(mem, &result.stats.error_test_fails);
-  CVodeGetNumNonlinSolvConvFails(mem, &result.stats.newton_conv_fails);
-  CVodeGetNumGEvals(mem, &result.stats.root_evals);
+  add_counters();
+  result.stats.root_restarts = root_restarts;
   cleanup();
   return result;
 }

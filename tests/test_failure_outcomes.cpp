@@ -22,6 +22,7 @@
 #include "apps/app_common.hpp"
 #include "runtime/constrained_dynamics.hpp"
 #include "runtime/force_elements.hpp"
+#include "runtime/prosthesis_experiment.hpp"
 #include "runtime/simulator.hpp"
 
 namespace fs = std::filesystem;
@@ -277,6 +278,23 @@ TEST(SolverOutcome, TooMuchWorkIsSolverFailureWithTimeAndState) {
   EXPECT_LT(r.t_end, 1.0);
   EXPECT_TRUE(all_finite(r.y_end));
   EXPECT_EQ(exit_code(r.outcome), exit_solver_failure);
+}
+
+// The paper's free foot taps the ground: at k = 8600 N/m (c = 0.05 k) two contact events fall
+// within round-off of each other at t = 1.31 s, and CVODE's post-root check stops with "Root
+// found at and very near t" (CV_ILL_INPUT). That is event bookkeeping, not a failure of the
+// dynamics: Simulator::run restarts from the root's state and the run completes. (Found in the
+// session-4 recomputation of docs/results/period_doubling, k_sweep_free_foot; six similar points.)
+TEST(SolverOutcome, CloseContactRootsRestartTheIntegrationInsteadOfFailing) {
+  ProsthesisExperimentOptions o;
+  o.params_dir = std::string(GAIT_SOURCE_DIR) + "/docs/results/period_doubling/params_free_foot";
+  const ProsthesisExperiment free_foot(o);
+  const ProsthesisRun run = free_foot.simulate(8600, 430, 2, 100);
+  EXPECT_EQ(run.sim.outcome, Outcome::completed) << run.sim.message;
+  // Without a restart this point no longer exercises the path (round-off moved the roots apart):
+  // the test then needs another case, not a wider condition.
+  EXPECT_GE(run.sim.stats.root_restarts, 1) << "no close roots at k = 8600 any more";
+  EXPECT_GT(run.sim.stats.steps, 1000) << "the counters add up across restarts";
 }
 
 TEST(SolverOutcome, NaNForceIsReportedNotPropagated) {
