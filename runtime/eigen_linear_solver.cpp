@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <new>
+#include <vector>
 
 namespace gait {
 namespace {
@@ -15,14 +16,24 @@ struct Content {
     coupling.resize(size - kinematic, kinematic);
     schur.resize(size - kinematic, size - kinematic);
     rhs.resize(size - kinematic);
+    in_closed.resize(size);
   }
   int n, k;
-  Eigen::PartialPivLU<Eigen::MatrixXd> full, reduced;  // preallocated once: no allocation per step
-  Eigen::MatrixXd coupling;                            // A[k:, :k], for the right-hand side
-  Eigen::MatrixXd schur;                               // the reduced block being factored
-  Eigen::VectorXd rhs;
+  // Preallocated once: no allocation per step (the split blocks only when their sizes change).
+  Eigen::PartialPivLU<Eigen::MatrixXd> full, reduced, closed_lu, rest_lu;
+  Eigen::MatrixXd coupling;  // A[k:, :k], for the right-hand side
+  Eigen::MatrixXd schur;     // the reduced block (rates qd, then internal states s)
+  // The split of the reduced block: rows [closed_begin, closed_end) are internal states that
+  // depend on no row outside the range; the rest are the other rows; rest_closed is the
+  // (rest, closed) block. Found once and re-verified at every set-up (cheap), searched again
+  // only when it no longer holds, or every kSplitRetry set-ups when there is none.
+  int closed_begin = 0, closed_end = 0;
+  int setups_since_search = 0;
+  std::vector<char> in_closed;
+  Eigen::MatrixXd closed_block, rest_block, rest_closed;
+  Eigen::VectorXd rhs, closed_x, rest_rhs;
   double gamma = 0;
-  bool use_reduced = false;
+  Factorization used = Factorization::full;
   sunindextype last_flag = 0;
 };
 
@@ -62,13 +73,63 @@ int check_pivots(Content* c, const Eigen::PartialPivLU<Eigen::MatrixXd>& lu, int
   return SUNLS_SUCCESS;
 }
 
+constexpr int kSplitRetry = 50;
+
+// Whether rows [b, e) of the reduced block have exact zeros outside columns [b, e).
+bool range_is_closed(const Content* c, int b, int e) {
+  const int m = c->n - c->k, len = e - b;
+  if (len <= 0) return false;
+  return (c->schur.block(b, 0, len, b).array() == 0.0).all() &&
+         (c->schur.block(b, e, len, m - e).array() == 0.0).all();
+}
+
+// Finds the largest set of internal rows whose nonzeros all lie in the set's columns (offenders
+// removed until none is left) and sets [closed_begin, closed_end) to its first contiguous run
+// (the CPG's rhythm network; isolated rows, such as a silent neuron's adaptation state, may join
+// the set elsewhere). The caller checks that the run is closed by itself.
+void search_closed_range(Content* c) {
+  const int k = c->k, m = c->n - c->k;
+  std::vector<char>& in = c->in_closed;
+  for (int i = 0; i < m; ++i) in[i] = i >= k;  // candidates: every internal state
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int i = k; i < m; ++i) {
+      if (!in[i]) continue;
+      for (int j = 0; j < m; ++j)
+        if (!in[j] && c->schur(i, j) != 0.0) {  // depends on a state outside the set
+          in[i] = 0;
+          changed = true;
+          break;
+        }
+    }
+  }
+  int b = k;
+  while (b < m && !in[b]) ++b;
+  int e = b;
+  while (e < m && in[e]) ++e;
+  c->closed_begin = b;
+  c->closed_end = e;
+  c->setups_since_search = 0;
+}
+
+// Keeps the split valid for the current reduced block; true when there is one.
+bool split_closed_states(Content* c) {
+  if (range_is_closed(c, c->closed_begin, c->closed_end)) return true;
+  const bool had_one = c->closed_end > c->closed_begin;
+  if (had_one || ++c->setups_since_search >= kSplitRetry || c->in_closed[0] == 0) {
+    search_closed_range(c);
+    c->in_closed[0] = 1;  // searched at least once (row 0 is a rate, never a candidate)
+  }
+  return c->closed_end > c->closed_begin && range_is_closed(c, c->closed_begin, c->closed_end);
+}
+
 int setup(SUNLinearSolver S, SUNMatrix A) {
   Content* c = content(S);
   const int n = c->n, k = c->k, m = n - k;
   const double* data = SUNDenseMatrix_Data(A);
   Eigen::Map<const Eigen::MatrixXd> a(data, n, n);  // SUNDenseMatrix stores column-major
-  c->use_reduced = has_kinematic_rows(data, n, k, &c->gamma);
-  if (!c->use_reduced) {
+  if (!has_kinematic_rows(data, n, k, &c->gamma)) {
+    c->used = Factorization::full;
     c->full.compute(a);
     return check_pivots(c, c->full, 0);
   }
@@ -76,6 +137,31 @@ int setup(SUNLinearSolver S, SUNMatrix A) {
   c->coupling = a.bottomLeftCorner(m, k);
   c->schur = a.bottomRightCorner(m, m);
   c->schur.leftCols(k) += c->gamma * c->coupling;
+  // Internal states that do not depend on the mechanics (the CPG's rhythm network without
+  // sensory feedback: its rows have exact zeros outside its own columns) decouple: with them
+  // first, the reduced block is block lower triangular, and the two diagonal blocks are factored
+  // apart (for the walker 16^3 + 26^3 instead of 42^3 flops). `closed` is the largest set of
+  // internal rows whose nonzeros all lie in the set's own columns (found by removing offenders
+  // until none is left), so the split is exact, never an approximation.
+  if (split_closed_states(c)) {
+    c->used = Factorization::block_triangular;
+    const int b = c->closed_begin, e = c->closed_end, nc = e - b, tail = m - e, nr = m - nc;
+    c->closed_block = c->schur.block(b, b, nc, nc);
+    c->rest_block.resize(nr, nr);  // rows and columns [0, b) and [e, m)
+    c->rest_block.topLeftCorner(b, b) = c->schur.topLeftCorner(b, b);
+    c->rest_block.topRightCorner(b, tail) = c->schur.topRightCorner(b, tail);
+    c->rest_block.bottomLeftCorner(tail, b) = c->schur.bottomLeftCorner(tail, b);
+    c->rest_block.bottomRightCorner(tail, tail) = c->schur.bottomRightCorner(tail, tail);
+    c->rest_closed.resize(nr, nc);
+    c->rest_closed.topRows(b) = c->schur.block(0, b, b, nc);
+    c->rest_closed.bottomRows(tail) = c->schur.block(e, b, tail, nc);
+    c->closed_lu.compute(c->closed_block);
+    int flag = check_pivots(c, c->closed_lu, k);
+    if (flag != SUNLS_SUCCESS) return flag;
+    c->rest_lu.compute(c->rest_block);
+    return check_pivots(c, c->rest_lu, k);
+  }
+  c->used = Factorization::reduced;
   c->reduced.compute(c->schur);
   return check_pivots(c, c->reduced, k);
 }
@@ -85,11 +171,24 @@ int solve(SUNLinearSolver S, SUNMatrix /*A*/, N_Vector x, N_Vector b, realtype /
   const int n = c->n, k = c->k, m = n - k;
   Eigen::Map<Eigen::VectorXd> xv(N_VGetArrayPointer(x), n);
   Eigen::Map<const Eigen::VectorXd> bv(N_VGetArrayPointer(b), n);
-  if (!c->use_reduced) {
+  if (c->used == Factorization::full) {
     xv = c->full.solve(bv);
   } else {
     c->rhs.noalias() = bv.tail(m) - c->coupling * bv.head(k);
-    xv.tail(m) = c->reduced.solve(c->rhs);  // x and b may alias: b_q is read below, before x_q
+    if (c->used == Factorization::reduced) {
+      xv.tail(m) = c->reduced.solve(c->rhs);  // x and b may alias: b_q is read below, before x_q
+    } else {  // block triangular: the closed internal states first, then the others
+      const int b = c->closed_begin, e = c->closed_end, nc = e - b, tail = m - e;
+      c->closed_x = c->closed_lu.solve(c->rhs.segment(b, nc));
+      c->rest_rhs.resize(m - nc);
+      c->rest_rhs.head(b) = c->rhs.head(b);
+      c->rest_rhs.tail(tail) = c->rhs.tail(tail);
+      c->rest_rhs.noalias() -= c->rest_closed * c->closed_x;
+      c->rest_rhs = c->rest_lu.solve(c->rest_rhs);
+      xv.segment(k, b) = c->rest_rhs.head(b);
+      xv.segment(k + b, nc) = c->closed_x;
+      xv.tail(tail) = c->rest_rhs.tail(tail);
+    }
     xv.head(k) = bv.head(k) + c->gamma * xv.segment(k, k);
   }
   c->last_flag = 0;
@@ -100,8 +199,8 @@ sunindextype last_flag(SUNLinearSolver S) { return content(S)->last_flag; }
 
 int space(SUNLinearSolver S, long* real_words, long* int_words) {
   const long n = content(S)->n, m = n - content(S)->k;
-  *real_words = n * n + 2 * m * m + m * n;
-  *int_words = n + m;
+  *real_words = n * n + 3 * m * m + m * n;
+  *int_words = 2 * n + m;
   return SUNLS_SUCCESS;
 }
 
@@ -180,7 +279,7 @@ SUNLinearSolver make_eigen_dense_solver(int size, SUNContext context, int kinema
   return S;
 }
 
-bool eigen_solver_used_reduction(SUNLinearSolver solver) { return content(solver)->use_reduced; }
+Factorization eigen_solver_factorization(SUNLinearSolver solver) { return content(solver)->used; }
 
 SUNMatrix make_newton_matrix(int size, SUNContext context) {
   SUNMatrix A = SUNDenseMatrix(size, size, context);

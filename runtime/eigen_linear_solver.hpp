@@ -10,7 +10,8 @@
 // Kinematic rows. In a mechanical state y = (q, qd, s) the first `kinematic_rows` derivatives are
 // q' = qd exactly, so those rows of A are [I, -gamma I, 0]. The solver then eliminates dq = b_q +
 // gamma dqd and factors only the remaining (n - k) x (n - k) block (for the coupled model 42
-// instead of 52: about half the LU flops). It checks that structure exactly at every set-up and
+// instead of 52: about half the LU flops), and that block in two parts when it is block upper
+// triangular (eigen_solver_factorization). It checks that structure exactly at every set-up and
 // falls back to the full LU when it does not hold (CVODE's difference-quotient Jacobian, say),
 // so the answer never depends on the assumption.
 //
@@ -30,9 +31,12 @@ namespace gait {
 // failure.
 SUNLinearSolver make_eigen_dense_solver(int size, SUNContext context, int kinematic_rows = 0);
 
-// Whether the last successful set-up of a solver from make_eigen_dense_solver used the reduced
-// (kinematic-row) factorization.
-bool eigen_solver_used_reduction(SUNLinearSolver solver);
+// What the last set-up of a solver from make_eigen_dense_solver factored: the whole matrix, the
+// reduced (n - k) block, or, when some internal states depend only on each other (exact zeros
+// elsewhere in their rows: the CPG's rhythm network, which has no sensory feedback by default),
+// the reduced block in two diagonal blocks, those states first.
+enum class Factorization { full, reduced, block_triangular };
+Factorization eigen_solver_factorization(SUNLinearSolver solver);
 
 // A SUNDenseMatrix (same layout, usable by any SUNDIALS dense code) whose copy, scale-add-identity,
 // zero and clone operations are contiguous loops; clones keep them. Free with SUNMatDestroy.

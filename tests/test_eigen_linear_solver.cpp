@@ -68,28 +68,42 @@ TEST(EigenLinearSolver, SolvesRandomSystemsLikeSunLinSolDense) {
 }
 
 // A Newton matrix I - gamma J of a mechanical state (q, qd, s): rows of q are [I, -gamma I, 0].
-void fill_newton_matrix(SUNMatrix A, int n, int k, double gamma, std::mt19937& rng) {
+// With `autonomous` > 0, the first `autonomous` internal states (rows 2k..2k+autonomous) depend
+// only on each other (a CPG rhythm network without feedback); the other rows are dense.
+void fill_newton_matrix(SUNMatrix A, int n, int k, double gamma, std::mt19937& rng, int autonomous = 0) {
   std::uniform_real_distribution<double> u(-1, 1);
   for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i)
-      SM_ELEMENT_D(A, i, j) = i < k ? (i == j ? 1.0 : (j == k + i ? -gamma : 0.0)) : u(rng) + (i == j ? 3.0 : 0.0);
+    for (int i = 0; i < n; ++i) {
+      double& a = SM_ELEMENT_D(A, i, j);
+      a = i < k ? (i == j ? 1.0 : (j == k + i ? -gamma : 0.0)) : u(rng) + (i == j ? 3.0 : 0.0);
+      const bool in_network = i >= 2 * k && i < 2 * k + autonomous, column_in = j >= 2 * k && j < 2 * k + autonomous;
+      if (in_network && !column_in) a = 0.0;
+    }
 }
 
-TEST(EigenLinearSolver, KinematicRowsAreEliminatedAndGiveTheFullSolution) {
+TEST(EigenLinearSolver, KinematicRowsAndAutonomousStatesAreEliminatedAndGiveTheFullSolution) {
   Sundials s;
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1, 1);
-  for (auto [n, k] : {std::pair{8, 4}, std::pair{52, 10}, std::pair{20, 10}}) {
+  struct Case {
+    int n, k, autonomous;
+    Factorization expected;
+  };
+  // The walker: 10 rates, 32 CPG states of which the rhythm network's 16 are autonomous.
+  for (const Case& c : {Case{8, 4, 0, Factorization::reduced}, Case{52, 10, 0, Factorization::reduced},
+                        Case{20, 10, 0, Factorization::reduced}, Case{52, 10, 16, Factorization::block_triangular},
+                        Case{52, 10, 32, Factorization::block_triangular}, Case{13, 4, 5, Factorization::block_triangular}}) {
+    const int n = c.n, k = c.k;
     const double gamma = 3.7e-4;
     SUNMatrix A = make_newton_matrix(n, s.ctx);
-    fill_newton_matrix(A, n, k, gamma, rng);
+    fill_newton_matrix(A, n, k, gamma, rng, c.autonomous);
     N_Vector x = N_VNew_Serial(n, s.ctx), b = N_VNew_Serial(n, s.ctx);
     for (int i = 0; i < n; ++i) NV_Ith_S(b, i) = u(rng);
     SUNLinearSolver reduced = make_eigen_dense_solver(n, s.ctx, k);
     ASSERT_NE(reduced, nullptr);
     SUNLinSolInitialize(reduced);
     ASSERT_EQ(SUNLinSolSetup(reduced, A), SUNLS_SUCCESS);
-    EXPECT_TRUE(eigen_solver_used_reduction(reduced)) << "n " << n;
+    EXPECT_EQ(eigen_solver_factorization(reduced), c.expected) << "n " << n;
     ASSERT_EQ(SUNLinSolSolve(reduced, A, x, b, 0.0), SUNLS_SUCCESS);
     double worst = 0;
     for (int i = 0; i < n; ++i) {
@@ -97,7 +111,7 @@ TEST(EigenLinearSolver, KinematicRowsAreEliminatedAndGiveTheFullSolution) {
       for (int j = 0; j < n; ++j) r += SM_ELEMENT_D(A, i, j) * NV_Ith_S(x, j);
       worst = std::max(worst, std::abs(r));
     }
-    EXPECT_LT(worst, 1e-13) << "residual of A x = b with the reduced factorization, n " << n;
+    EXPECT_LT(worst, 1e-13) << "residual of A x = b, n " << n << ", " << c.autonomous << " autonomous states";
     // x and b may be the same vector (SUNDIALS allows it).
     N_Vector xb = N_VClone(b);
     N_VScale(1.0, b, xb);
@@ -123,11 +137,14 @@ TEST(EigenLinearSolver, WithoutTheKinematicStructureTheFullLuIsUsed) {
     fill_newton_matrix(A, n, k, 0.01, rng);
     SM_ELEMENT_D(A, spoil.first, spoil.second) += 1e-15;
     ASSERT_EQ(SUNLinSolSetup(solver, A), SUNLS_SUCCESS);
-    EXPECT_FALSE(eigen_solver_used_reduction(solver)) << "entry (" << spoil.first << ", " << spoil.second << ")";
+    EXPECT_EQ(eigen_solver_factorization(solver), Factorization::full) << "entry (" << spoil.first << ", " << spoil.second << ")";
   }
-  fill_newton_matrix(A, n, k, 0.01, rng);
+  fill_newton_matrix(A, n, k, 0.01, rng, n - 2 * k);
   ASSERT_EQ(SUNLinSolSetup(solver, A), SUNLS_SUCCESS);
-  EXPECT_TRUE(eigen_solver_used_reduction(solver));
+  EXPECT_EQ(eigen_solver_factorization(solver), Factorization::block_triangular);
+  SM_ELEMENT_D(A, 2 * k, 1) = 1e-300;  // one internal state that feels q: the reduced block whole
+  ASSERT_EQ(SUNLinSolSetup(solver, A), SUNLS_SUCCESS);
+  EXPECT_EQ(eigen_solver_factorization(solver), Factorization::reduced);
   SUNLinSolFree(solver);
   SUNMatDestroy(A);
 }
