@@ -145,13 +145,12 @@ void MultibodySystem::evaluate(const double* q, const double* qd, Kinematics& k)
     joint_rates(qd, k);
     return;
   }
+  // M, h and N are sums over the subsystems. Phi, J, dl and G are not: each entry belongs to one
+  // subsystem and is overwritten at every call, and the entries of coordinates outside the owner
+  // keep the zeros of make_workspace, so they need no zero-fill.
   k.M.setZero();
   k.h.setZero();
   k.N.setZero();
-  k.Phi.setZero();
-  std::fill(k.J.begin(), k.J.end(), 0.0);
-  std::fill(k.dl.begin(), k.dl.end(), 0.0);
-  std::fill(k.G.begin(), k.G.end(), 0.0);
   for (std::size_t s = 0; s < subsystems_.size(); ++s) {
     const Subsystem& sub = subsystems_[s];
     const ModelDescriptor& m = *sub.model;
