@@ -2,6 +2,12 @@
 // motion; the coupled model with contacts and passive elements), ten driven prosthesis cycles
 // with CVODE statistics, and one full k/c fit. Run: build/bench/bench_runtime
 #include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
 
 #include "runtime/coupled_gait.hpp"
 #include "runtime/knee_fit.hpp"
@@ -13,6 +19,32 @@ namespace {
 
 const ProsthesisExperiment& experiment() {
   static const ProsthesisExperiment e{ProsthesisExperimentOptions{}};
+  return e;
+}
+
+// The same experiment with SUNDIALS' installed serial vector and dense matrix
+// (solver.yaml: own_vector_arithmetic 0 in a temporary copy of the parameter folder).
+const ProsthesisExperiment& experiment_with_installed_vectors() {
+  static const ProsthesisExperiment e = [] {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("gait_bench_params_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    for (const auto& f : fs::directory_iterator(default_params_dir()))
+      if (f.is_regular_file()) fs::copy_file(f.path(), dir / f.path().filename(), fs::copy_options::overwrite_existing);
+    std::stringstream text;
+    text << std::ifstream(dir / "solver.yaml").rdbuf();
+    std::string yaml = text.str();
+    const std::string on = "own_vector_arithmetic: {value: 1,";
+    const std::size_t at = yaml.find(on);
+    if (at == std::string::npos) throw std::runtime_error("params/solver.yaml has no '" + on + "'");
+    yaml.replace(at, on.size(), "own_vector_arithmetic: {value: 0,");
+    std::ofstream(dir / "solver.yaml") << yaml;
+    ProsthesisExperimentOptions o;
+    o.params_dir = dir.string();
+    ProsthesisExperiment experiment(o);
+    fs::remove_all(dir);
+    return experiment;
+  }();
   return e;
 }
 
@@ -52,8 +84,9 @@ void BM_CoupledRhs(benchmark::State& state) {
 }
 BENCHMARK(BM_CoupledRhs);
 
+// Arg 1: the project's vector arithmetic (the default), 0: SUNDIALS' installed one; same run.
 void BM_TenProsthesisCycles(benchmark::State& state) {
-  const ProsthesisExperiment& e = experiment();
+  const ProsthesisExperiment& e = state.range(0) ? experiment() : experiment_with_installed_vectors();
   ProsthesisRun run;
   for (auto _ : state) run = e.simulate(20400, 1020, 10, 100);
   state.counters["sim_s_per_wall_s"] = benchmark::Counter(10 * e.period() * state.iterations(), benchmark::Counter::kIsRate);
@@ -62,7 +95,7 @@ void BM_TenProsthesisCycles(benchmark::State& state) {
   state.counters["jac_evals"] = static_cast<double>(run.sim.stats.jac_evals);
   state.counters["steps_per_sim_s"] = run.sim.stats.steps / (10 * e.period());
 }
-BENCHMARK(BM_TenProsthesisCycles)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TenProsthesisCycles)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 
 void BM_KneeFit(benchmark::State& state) {
   KneeFitOptions o;

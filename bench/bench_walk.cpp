@@ -62,12 +62,14 @@ void BM_CoupledStride(benchmark::State& state) {
   const bool stride = !first.gait.strides.empty();
   const double T = stride ? first.gait.strides[0].duration : period;
 
-  // Args (linear solver, Jacobian), compared in one run: range(0) 0 = CVODE's own dense LU
-  // (SUNLinSol_Dense), 1 = Eigen's LU (the default); range(1) 0 = CVODE's difference-quotient
-  // Jacobian, 1 = the analytic one (the default).
+  // Args (linear solver, Jacobian, vectors), compared in one run: range(0) 0 = CVODE's own dense
+  // LU (SUNLinSol_Dense), 1 = Eigen's LU (the default); range(1) 0 = CVODE's difference-quotient
+  // Jacobian, 1 = the analytic one (the default); range(2) 1 = the project's vector arithmetic
+  // (the default), 0 = SUNDIALS' installed serial vector and dense matrix.
   SolverOptions options = model.solver_options();
   options.eigen_linear_solver = state.range(0) != 0;
   options.analytic_jacobian = state.range(1) != 0;
+  options.own_vector_arithmetic = state.range(2) != 0;
   Simulator sim(model.dynamics(), options);
   add_gait_events(sim);
   IntegratorStats total;
@@ -89,7 +91,8 @@ void BM_CoupledStride(benchmark::State& state) {
   state.counters["stride_completed"] = stride ? 1 : 0;
   state.counters["run_ok"] = ok ? 1 : 0;
   state.SetLabel(std::string(options.eigen_linear_solver ? "Eigen LU, " : "SUNLinSol_Dense, ") +
-                 (options.analytic_jacobian ? "analytic Jacobian, " : "difference-quotient Jacobian, ") + setup.source +
+                 (options.analytic_jacobian ? "analytic Jacobian, " : "difference-quotient Jacobian, ") +
+                 (options.own_vector_arithmetic ? "" : "installed SUNDIALS vectors, ") + setup.source +
                  (stride ? ", first stride" : ", no stride completed: one CPG period"));
 }
 
@@ -153,6 +156,6 @@ BENCHMARK(BM_Swarm)->Args({10, 3, 1})->Args({10, 3, 2})->Args({30, 30, 2})->Unit
 
 }  // namespace
 
-BENCHMARK(BM_CoupledStride)->Args({0, 1})->Args({1, 1})->Args({1, 0})->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_CoupledStride)->Args({0, 1, 1})->Args({1, 1, 1})->Args({1, 0, 1})->Args({1, 1, 0})->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 BENCHMARK_MAIN();

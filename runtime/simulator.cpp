@@ -31,6 +31,7 @@ SolverOptions SolverOptions::from(const ParameterSet& s) {
   o.fall_hip_height = s.get("fall_hip_height", "m");
   if (s.has("analytic_jacobian")) o.analytic_jacobian = s.get("analytic_jacobian", "1") != 0;
   if (s.has("eigen_linear_solver")) o.eigen_linear_solver = s.get("eigen_linear_solver", "1") != 0;
+  if (s.has("own_vector_arithmetic")) o.own_vector_arithmetic = s.get("own_vector_arithmetic", "1") != 0;
   if (s.has("jacobian_max_age")) o.jacobian_max_age = static_cast<long>(s.get_positive("jacobian_max_age", "1"));
   if (s.has("newton_convergence_coefficient"))
     o.newton_convergence_coefficient = s.get_positive("newton_convergence_coefficient", "1");
@@ -245,11 +246,12 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
     result.trajectory.rows.push_back(std::move(row));
   };
 
-  N_Vector y = make_state_vector(size, ctx);  // CVODE's own vectors are clones of it
+  // CVODE's own vectors are clones of y, and its saved Jacobian a clone of A.
+  N_Vector y = opt_.own_vector_arithmetic ? make_state_vector(size, ctx) : N_VNew_Serial(size, ctx);
   if (y == nullptr) throw std::runtime_error("cannot allocate the CVODE state vector");
   for (int i = 0; i < size; ++i) NV_Ith_S(y, i) = y0[i];
   void* mem = CVodeCreate(CV_BDF, ctx);
-  SUNMatrix A = make_newton_matrix(size, ctx);
+  SUNMatrix A = opt_.own_vector_arithmetic ? make_newton_matrix(size, ctx) : SUNDenseMatrix(size, size, ctx);
   // The first n_free derivatives are q' = qd: the Eigen solver factors only the rest.
   SUNLinearSolver LS = A == nullptr               ? nullptr
                        : opt_.eigen_linear_solver ? make_eigen_dense_solver(size, ctx, dyn_.n_free())
