@@ -29,7 +29,8 @@ struct Content {
   // only when it no longer holds, or every kSplitRetry set-ups when there is none.
   int closed_begin = 0, closed_end = 0;
   int setups_since_search = 0;
-  std::vector<char> in_closed;
+  bool searched = false;
+  std::vector<char> in_closed;  // search workspace
   Eigen::MatrixXd closed_block, rest_block, rest_closed;
   Eigen::VectorXd rhs, closed_x, rest_rhs;
   double gamma = 0;
@@ -116,9 +117,9 @@ void search_closed_range(Content* c) {
 bool split_closed_states(Content* c) {
   if (range_is_closed(c, c->closed_begin, c->closed_end)) return true;
   const bool had_one = c->closed_end > c->closed_begin;
-  if (had_one || ++c->setups_since_search >= kSplitRetry || c->in_closed[0] == 0) {
+  if (!c->searched || had_one || ++c->setups_since_search >= kSplitRetry) {
     search_closed_range(c);
-    c->in_closed[0] = 1;  // searched at least once (row 0 is a rate, never a candidate)
+    c->searched = true;
   }
   return c->closed_end > c->closed_begin && range_is_closed(c, c->closed_begin, c->closed_end);
 }
