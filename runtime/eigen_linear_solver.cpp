@@ -141,9 +141,8 @@ int setup(SUNLinearSolver S, SUNMatrix A) {
   // Internal states that do not depend on the mechanics (the CPG's rhythm network without
   // sensory feedback: its rows have exact zeros outside its own columns) decouple: with them
   // first, the reduced block is block lower triangular, and the two diagonal blocks are factored
-  // apart (for the walker 16^3 + 26^3 instead of 42^3 flops). `closed` is the largest set of
-  // internal rows whose nonzeros all lie in the set's own columns (found by removing offenders
-  // until none is left), so the split is exact, never an approximation.
+  // apart (for the walker 16^3 + 26^3 instead of 42^3 flops). The split is checked entry by entry
+  // (split_closed_states), so it is exact, never an approximation.
   if (split_closed_states(c)) {
     c->used = Factorization::block_triangular;
     const int b = c->closed_begin, e = c->closed_end, nc = e - b, tail = m - e, nr = m - nc;

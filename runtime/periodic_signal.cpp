@@ -103,7 +103,6 @@ void PeriodicSignal::harmonics_at(double t, double period, int count, Harmonics&
     sk = sk * c1 + ck * s1;
     ck = next_c;
   }
-  table.count = count;
 }
 
 void PeriodicSignal::evaluate(double t, const Harmonics& table, double& value, double& rate,
@@ -205,14 +204,13 @@ HipDrive::HipDrive(const GaitCycle& cycle, const HipDriveOptions& opts)
 
 void HipDrive::evaluate(double t, double pos[3], double vel[3], double acc[3]) const {
   const PeriodicSignal* signals[3] = {&x, &y, &thigh};
-  const bool one_period = x.period() == y.period() && x.period() == thigh.period();
-  PeriodicSignal::Harmonics table;
-  if (one_period)  // the three are fitted to one cycle: one table for all
-    PeriodicSignal::harmonics_at(t, x.period(), std::max({x.harmonics(), y.harmonics(), thigh.harmonics()}), table);
-  for (int i = 0; i < 3; ++i) {
-    if (one_period) signals[i]->evaluate(t, table, pos[i], vel[i], acc[i]);
-    else signals[i]->evaluate(t, pos[i], vel[i], acc[i]);
+  if (!(x.period() == y.period() && x.period() == thigh.period())) {
+    for (int i = 0; i < 3; ++i) signals[i]->evaluate(t, pos[i], vel[i], acc[i]);
+    return;
   }
+  PeriodicSignal::Harmonics table;  // the three are fitted to one cycle: one table for all
+  PeriodicSignal::harmonics_at(t, x.period(), std::max({x.harmonics(), y.harmonics(), thigh.harmonics()}), table);
+  for (int i = 0; i < 3; ++i) signals[i]->evaluate(t, table, pos[i], vel[i], acc[i]);
 }
 
 }  // namespace gait

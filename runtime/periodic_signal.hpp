@@ -44,7 +44,6 @@ class PeriodicSignal {
   // t instead of three), with the same values evaluate() computes to the last bit.
   struct Harmonics {
     static constexpr int kMax = 32;
-    int count = 0;
     double cos[kMax], sin[kMax];
   };
   static void harmonics_at(double t, double period, int count, Harmonics& table);

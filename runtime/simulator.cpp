@@ -326,7 +326,7 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
   double root_time = t0;
   while (t < t_end) {
     const double target = std::min(next_out, t_end);
-    int flag = CVode(mem, target, y, &t, CV_NORMAL);
+    const int flag = CVode(mem, target, y, &t, CV_NORMAL);
     if (flag == CV_ILL_INPUT && after_root && root_restarts < kMaxRootRestarts) {
       ++root_restarts;
       t = root_time;
