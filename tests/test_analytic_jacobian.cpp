@@ -99,6 +99,22 @@ bool joints_clear(const ConstrainedDynamics& dyn, double t, const std::vector<do
   return std::abs(knee - lower) > 1e-3 && std::abs(ankle - a_lo) > 1e-3 && std::abs(ankle - a_hi) > 1e-3;
 }
 
+// The four contacts of the coupled model.
+const char* const kCoupledContacts[] = {"heel1", "toe1", "heel2", "toe2"};
+
+// No contact and no joint stop of the coupled model near a switch (contact_state, joints_clear);
+// `in_contact`: some foot point presses on the ground.
+bool coupled_state_clear(const ConstrainedDynamics& dyn, double t, const std::vector<double>& y, bool& in_contact) {
+  bool clear = joints_clear(dyn, t, y);
+  in_contact = false;
+  for (const char* c : kCoupledContacts) {
+    const int st = contact_state(dyn, t, y, c);
+    clear = clear && st >= 0;
+    in_contact = in_contact || st > 0;
+  }
+  return clear;
+}
+
 int slot(const ConstrainedDynamics& dyn, const std::string& name) {
   const int z = dyn.system().coord(name);
   for (int a = 0; a < dyn.n_free(); ++a)
@@ -163,7 +179,6 @@ TEST(AnalyticJacobian, FreeCoupledModelWithContactsMatchesFiniteDifferences) {
   const ConstrainedDynamics dyn(sys, forces);
   ASSERT_EQ(dyn.n_free(), 10);
   const int nf = dyn.n_free();
-  const char* contacts[] = {"heel1", "toe1", "heel2", "toe2"};
 
   std::mt19937 rng(88);
   std::uniform_real_distribution<double> u(-1, 1), depth(3e-4, 6e-3);
@@ -188,16 +203,10 @@ TEST(AnalyticJacobian, FreeCoupledModelWithContactsMatchesFiniteDifferences) {
     // the closure); the others are wherever the posture puts them.
     const Kinematics& k = dyn.evaluate(0, y.data());
     double lowest = 1e9;
-    for (const char* c : contacts) lowest = std::min(lowest, k.r[2 * sys.point(c) + 1]);
+    for (const char* c : kCoupledContacts) lowest = std::min(lowest, k.r[2 * sys.point(c) + 1]);
     y[slot(dyn, "y")] -= lowest + (attempt % 4 == 0 ? -0.05 : depth(rng));  // every 4th in the air
-    bool clear = joints_clear(dyn, 0, y);
     bool contact = false;
-    for (const char* c : contacts) {
-      const int st = contact_state(dyn, 0, y, c);
-      clear = clear && st >= 0;
-      contact = contact || st > 0;
-    }
-    if (!clear) continue;
+    if (!coupled_state_clear(dyn, 0, y, contact)) continue;
     const double err = worst_column_error(dyn, 0, y);
     EXPECT_LT(err, 1e-6) << "attempt " << attempt;
     s.worst = std::max(s.worst, err);
@@ -220,7 +229,6 @@ TEST(AnalyticJacobian, CoupledWalkerWithCpgMatchesFiniteDifferences) {
   const Completion start = complete_eq18(model, kPaperOptimalEta, 1e-12);
   ASSERT_TRUE(start.ok) << start.message;
   Simulator sim(dyn, model.solver_options());
-  const char* contacts[] = {"heel1", "toe1", "heel2", "toe2"};
   const int cpg = 2 * dyn.n_free();  // the CPG's states follow q_f, qd_f
   ASSERT_EQ(dyn.n_internal(), MatsuokaCpg::kStateSize);
   std::vector<double> y = start.y;
@@ -230,12 +238,8 @@ TEST(AnalyticJacobian, CoupledWalkerWithCpgMatchesFiniteDifferences) {
     const SimulationResult r = sim.run(t, y, t + 0.05, 0.0);
     ASSERT_TRUE(r.ok()) << r.message;
     t = r.t_end, y = r.y_end;
-    bool clear = joints_clear(dyn, t, y), contact = false;
-    for (const char* c : contacts) {
-      const int st = contact_state(dyn, t, y, c);
-      clear = clear && st >= 0;
-      contact = contact || st > 0;
-    }
+    bool contact = false;
+    bool clear = coupled_state_clear(dyn, t, y, contact);
     for (int net = 0; net < 2; ++net)
       for (int j = 0; j < kCpgJoints; ++j)
         for (int var = 0; var < 2; ++var) clear = clear && std::abs(y[cpg + MatsuokaCpg::index(net, j, var)]) > 1e-3;

@@ -7,6 +7,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -16,17 +17,25 @@
 
 #include "runtime/eigen_linear_solver.hpp"
 #include "runtime/prosthesis_experiment.hpp"
+#include "sundials_context.hpp"
 #include "temp_dir.hpp"
 
 using namespace gait;
 
 namespace {
 
-struct Sundials {
-  SUNContext ctx = nullptr;
-  Sundials() { SUNContext_Create(nullptr, &ctx); }
-  ~Sundials() { SUNContext_Free(&ctx); }
-};
+using Sundials = gait_test::SundialsContext;
+
+// max_i |(A x - b)_i| with the dense A.
+double largest_residual(SUNMatrix A, N_Vector x, N_Vector b, int n) {
+  double worst = 0;
+  for (int i = 0; i < n; ++i) {
+    double r = -NV_Ith_S(b, i);
+    for (int j = 0; j < n; ++j) r += SM_ELEMENT_D(A, i, j) * NV_Ith_S(x, j);
+    worst = std::max(worst, std::abs(r));
+  }
+  return worst;
+}
 
 TEST(EigenLinearSolver, SolvesRandomSystemsLikeSunLinSolDense) {
   Sundials s;
@@ -49,14 +58,9 @@ TEST(EigenLinearSolver, SolvesRandomSystemsLikeSunLinSolDense) {
     ASSERT_EQ(SUNLinSolSetup(dense, A2), SUNLS_SUCCESS);
     ASSERT_EQ(SUNLinSolSolve(dense, A2, x2, b, 0.0), SUNLS_SUCCESS);
     // The residual of A x = b with the original A (the Eigen solver leaves A untouched).
-    double worst = 0;
-    for (int i = 0; i < n; ++i) {
-      double r = -NV_Ith_S(b, i);
-      for (int j = 0; j < n; ++j) r += SM_ELEMENT_D(A, i, j) * NV_Ith_S(x, j);
-      worst = std::max(worst, std::abs(r));
+    for (int i = 0; i < n; ++i)
       EXPECT_NEAR(NV_Ith_S(x, i), NV_Ith_S(x2, i), 1e-12 * (1 + std::abs(NV_Ith_S(x2, i)))) << "n " << n << ", row " << i;
-    }
-    EXPECT_LT(worst, 1e-12) << "n " << n;
+    EXPECT_LT(largest_residual(A, x, b, n), 1e-12) << "n " << n;
     SUNLinSolFree(eigen);
     SUNLinSolFree(dense);
     SUNMatDestroy(A);
@@ -105,13 +109,7 @@ TEST(EigenLinearSolver, KinematicRowsAndAutonomousStatesAreEliminatedAndGiveTheF
     ASSERT_EQ(SUNLinSolSetup(reduced, A), SUNLS_SUCCESS);
     EXPECT_EQ(eigen_solver_factorization(reduced), c.expected) << "n " << n;
     ASSERT_EQ(SUNLinSolSolve(reduced, A, x, b, 0.0), SUNLS_SUCCESS);
-    double worst = 0;
-    for (int i = 0; i < n; ++i) {
-      double r = -NV_Ith_S(b, i);
-      for (int j = 0; j < n; ++j) r += SM_ELEMENT_D(A, i, j) * NV_Ith_S(x, j);
-      worst = std::max(worst, std::abs(r));
-    }
-    EXPECT_LT(worst, 1e-13) << "residual of A x = b, n " << n << ", " << c.autonomous << " autonomous states";
+    EXPECT_LT(largest_residual(A, x, b, n), 1e-13) << "residual of A x = b, n " << n << ", " << c.autonomous << " autonomous states";
     // x and b may be the same vector (SUNDIALS allows it).
     N_Vector xb = N_VClone(b);
     N_VScale(1.0, b, xb);

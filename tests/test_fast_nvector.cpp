@@ -14,16 +14,13 @@
 #include <vector>
 
 #include "runtime/fast_nvector.hpp"
+#include "sundials_context.hpp"
 
 using namespace gait;
 
 namespace {
 
-struct Sundials {
-  SUNContext ctx = nullptr;
-  Sundials() { SUNContext_Create(nullptr, &ctx); }
-  ~Sundials() { SUNContext_Free(&ctx); }
-};
+using Sundials = gait_test::SundialsContext;
 
 constexpr int kLength = 13;  // odd: vectorised loops have a remainder
 
