@@ -14,7 +14,9 @@
 // --particles 0 skips the swarm (then --start is required).
 //
 // Writes <out>/report.json, convergence.csv/png (swarm), settle.csv/png (the iterates from
-// --start), eigenvalues.png, fixed_point_state.json (for walk --state-file) and swarm_journal.csv (every evaluation, for resuming after Ctrl-C). Progress on stderr.
+// --start), eigenvalues.png, fixed_point_state.json (for walk --state-file), gait_quality.json and
+// its figures (the long run's last cycle against the measured one) and swarm_journal.csv (every
+// evaluation, for resuming after Ctrl-C). Progress on stderr.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -24,6 +26,7 @@
 #include "apps/app_common.hpp"
 #include "apps/eta_file.hpp"
 #include "runtime/fixed_point.hpp"
+#include "runtime/gait_quality.hpp"
 #include "runtime/gait_stability.hpp"
 #include "runtime/interrupt.hpp"
 #include "runtime/poincare_map.hpp"
@@ -59,7 +62,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Find and judge a periodic gait of the coupled model (PSO + Ceres + eigenvalues)"};
   gait::PsoOptions pso;
   pso.threads = 0;
-  std::string out = "out/gait", params, cpg_file = "cpg_walk.yaml", start_file, start_state_file;
+  std::string out = "out/gait", params, cpg_file = "cpg_human.yaml", start_file, start_state_file;
   int max_strides = 200, settle = 8, refine_iterations = 30;
   double cpg_phase = -1, hydraulic_k = 0, hydraulic_c = -1;
   bool central = false;
@@ -74,7 +77,7 @@ int main(int argc, char** argv) {
   app.add_flag("--central", central, "central differences for the Jacobian of P");
   app.add_option("--params", params, "parameter folder");
   app.add_option("--out", out, "output folder");
-  app.add_option("--cpg", cpg_file, "CPG parameter file in the parameter folder (default cpg_walk.yaml)");
+  app.add_option("--cpg", cpg_file, "CPG parameter file in the parameter folder (default cpg_human.yaml; cpg_walk.yaml: the earlier walking network)");
   app.add_option("--cpg-phase", cpg_phase,
                  "CPG phase the map resets to at heel strike, in [0, 1) (default: the --start file's, else params/walk.yaml)");
   app.add_option("--start", start_file, "Eq. (18) JSON file ({\"eta\": [...], \"cpg_phase\": p}) iterated --settle times as a second candidate");
@@ -216,6 +219,8 @@ int main(int argc, char** argv) {
         });
     const int strides = static_cast<int>(walk.gait.strides.size());
     const std::string long_run_end = walk.outcome + (walk.message.empty() ? "" : ": " + walk.message);
+    // How human-like the gait is: the long run's last complete cycle against the bundled record.
+    const gait::GaitQuality quality = gait::report_gait_quality(model, walk, {}, out);
     {
       nlohmann::json st;
       st["note"] = "Full state of the coupled model at the prosthetic heel strike of the fixed point (x = 0); "
@@ -259,7 +264,9 @@ int main(int argc, char** argv) {
                       {"wall_seconds", g.jacobian_seconds}};
     j["long_run"] = {{"model", "continuous, no resets"}, {"strides", strides}, {"cap", max_strides},
                      {"ended", long_run_end}, {"mean_speed_m_s", walk.gait.mean_speed},
-                     {"mean_stride_time_s", walk.gait.mean_stride_time}, {"wall_seconds", walk.wall_seconds}};
+                     {"mean_stride_time_s", walk.gait.mean_stride_time}, {"wall_seconds", walk.wall_seconds},
+                     {"gait_quality", "gait_quality.json (last cycle of the long run)"},
+                     {"all_quality_targets_met", quality.all_targets_met()}};
     j["paper"] = {{"f_min", 1.448}, {"largest_modulus", 5.94}, {"strides_before_fall", 5}};
     j["cost_definition"] = "swarm: f = |S (P(eta) - eta)| over Eq. (18)'s 10 numbers, S = 1 on angles [rad], 0.1 s on rates "
                            "[rad/s], CPG reset at heel strike; refinement: |S (F(s) - s)| over the 46 section coordinates, "

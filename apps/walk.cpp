@@ -1,8 +1,10 @@
 // walk: the coupled heterogeneous model (healthy limb driven by the Matsuoka CPG + passive
 // four-bar prosthesis, seed paper section 3.3, FIGURE 7) walking from an Eq. (18) initial state.
 //
-//   walk --eta-file params/walk_best_eta.json --strides 20 --out out/walk   # best state found
-//   walk --strides 5 --out out/walk                          # the paper's optimal particle g
+//   walk --strides 20 --out out/walk      # the human-like periodic gait (params/human_gait_state.json)
+//   walk --eta-file params/human_gait_start.json --strides 20   # the search's start for it
+//   walk --cpg cpg_walk.yaml --eta-file params/walk_best_eta.json --no-healthy-joint-limits   # the earlier gait
+//   walk --paper-g --strides 5 --out out/walk                # the paper's optimal particle g
 //   walk --eta -0.22,0.38,0.02,0.04,-0.01,-0.13,-1.9,0.63,0.62,0.14 --out out/walk
 //   walk --eta-file eta.json --out out/walk   # {"eta": [10 numbers], "cpg_phase": p} or [10 numbers]
 //   walk --state-file out/gait/fixed_point_state.json --strides 100   # a full state (find_gait's fixed point)
@@ -31,6 +33,7 @@
 #include "runtime/atomic_file.hpp"
 #include "runtime/coupled_gait.hpp"
 #include "runtime/gait_data.hpp"
+#include "runtime/gait_quality.hpp"
 #include "runtime/plot.hpp"
 
 using namespace gait;
@@ -79,7 +82,8 @@ void write_snapshots(const CoupledGaitModel& model, const WalkResult& w, const s
   const auto [t0, t1] = shown_cycle(w);
   const int shots = 10;
   Series trunk{"trunk (vertical, point mass at H)", {}, {}, "lines"}, healthy{"healthy leg", {}, {}, "lines"},
-      prosthesis{"prosthesis (socket, four-bar, pylon, foot)", {}, {}, "lines"}, hip{"hip path", {}, {}, "lines"},
+      prosthesis{"prosthesis (socket, four-bar, pylon, foot)", {}, {}, "lines"},
+      hip{"hip path over the stride (from the first figure's hip)", {}, {}, "lines"},
       mass{"", {}, {}, "points"};
   Kinematics k = sys.make_workspace();
   auto seg = [&](Series& s, int a, int b) {
@@ -90,38 +94,55 @@ void write_snapshots(const CoupledGaitModel& model, const WalkResult& w, const s
   const int H = sys.point("H"), K1 = sys.point("knee1"), A1 = sys.point("ankle1"), He1 = sys.point("heel1"),
             T1 = sys.point("toe1"), A = sys.point("A"), B = sys.point("B"), C = sys.point("C_via_B"), D = sys.point("D"),
             A2 = sys.point("ankle2"), He2 = sys.point("heel2"), T2 = sys.point("toe2");
+  // One figure per phase, left to right, each drawn about its own hip and spaced `spacing` apart
+  // on a common scale (equal aspect), so the stride reads like a film strip; the hip path of the
+  // stride is drawn relative to the first figure.
+  const double spacing = 0.9;  // m between the figures' hips
   double xmin = 1e9, xmax = -1e9;
   std::size_t next = 0;
+  Series ground{"ground", {}, {}, "lines"};
+  auto shifted = [&](Series& s, std::size_t from, double dx) {
+    for (std::size_t i = from; i < s.x.size(); ++i) s.x[i] += dx;
+  };
   for (int s = 0; s < shots; ++s) {
     const double ts = t0 + (t1 - t0) * s / (shots - 1);
     while (next + 1 < tr.rows.size() && tr.rows[next][0] < ts - 1e-12) ++next;
     const auto& row = tr.rows[next];
     sys.evaluate(&row[1], &row[1 + n], k);
     const double hx = k.r[2 * H], hy = k.r[2 * H + 1];
+    const double dx = s * spacing - hx;
+    const std::size_t h0 = healthy.x.size(), p0 = prosthesis.x.size(), r0 = trunk.x.size(), m0 = mass.x.size();
     trunk.x.insert(trunk.x.end(), {hx, hx, kNaN});
     trunk.y.insert(trunk.y.end(), {hy, hy + 0.45, kNaN});
     mass.x.push_back(hx), mass.y.push_back(hy);
     seg(healthy, H, K1), seg(healthy, K1, A1), seg(healthy, He1, T1);
     seg(prosthesis, H, A), seg(prosthesis, A, B), seg(prosthesis, A, D), seg(prosthesis, B, C), seg(prosthesis, C, D),
         seg(prosthesis, D, A2), seg(prosthesis, He2, T2);
-    for (int p : {H, He1, T1, He2, T2}) xmin = std::min(xmin, k.r[2 * p]), xmax = std::max(xmax, k.r[2 * p]);
+    shifted(healthy, h0, dx), shifted(prosthesis, p0, dx), shifted(trunk, r0, dx), shifted(mass, m0, dx);
+    ground.x.insert(ground.x.end(), {s * spacing - 0.4, s * spacing + 0.4, kNaN});
+    ground.y.insert(ground.y.end(), {0.0, 0.0, kNaN});
+    for (int p : {H, He1, T1, He2, T2}) xmin = std::min(xmin, k.r[2 * p] + dx), xmax = std::max(xmax, k.r[2 * p] + dx);
   }
+  double hip_x0 = kNaN;
   for (const auto& row : tr.rows)
     if (row[0] >= t0 && row[0] <= t1) {
       sys.evaluate(&row[1], &row[1 + n], k);
-      hip.x.push_back(k.r[2 * H]), hip.y.push_back(k.r[2 * H + 1]);
+      if (!std::isfinite(hip_x0)) hip_x0 = k.r[2 * H];
+      hip.x.push_back(k.r[2 * H] - hip_x0), hip.y.push_back(k.r[2 * H + 1]);
     }
-  Series ground{"ground", {xmin - 0.2, xmax + 0.2}, {0, 0}, "lines"};
   Figure f;
   char title[512];
-  std::snprintf(title, sizeof title, "Coupled model, %d snapshots over t = %.3f-%.3f s (%s)", shots, t0, t1, note.c_str());
+  std::snprintf(title, sizeof title,
+                "Coupled model over one stride, t = %.3f-%.3f s, %d figures at equal steps of the stride left to right, "
+                "%.1f m apart (%s)", t0, t1, shots, spacing, note.c_str());
   f.title = title;
   f.xlabel = "x [m]";
   f.ylabel = "y [m]";
   f.series = {healthy, prosthesis, trunk, ground, hip, mass};  // gnuplot's default colours in this order: purple, green, blue, orange, yellow
   f.equal_aspect = true;
-  f.width = 1400;
-  f.height = 700;
+  f.width = 1800;
+  f.height = 600;
+  f.xrange = std::make_pair(xmin - 0.3, xmax + 0.3);
   f.yrange = std::make_pair(-0.1, 1.45);
   write_png(f, path);
 }
@@ -210,25 +231,38 @@ void write_steps_csv(const WalkResult& w, const std::string& path) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Simulate the coupled healthy-limb + prosthesis model walking from an Eq. (18) initial state"};
-  std::string eta_text, eta_file, state_file, out = "out/walk", params_dir, cpg_file = "cpg_walk.yaml";
+  std::string eta_text, eta_file, state_file, out = "out/walk", params_dir, cpg_file = "cpg_human.yaml";
+  bool paper_g = false, no_healthy_limits = false;
   int strides = 5;
   double cpg_phase = -1, hydraulic_k = 0, hydraulic_c = -1;
   bool quiet = false;
-  app.add_option("--eta", eta_text, "Eq. (18) vector: a1,a2,a1-a11,a2-a22,b1 and their rates (10 numbers; default: paper's g)");
+  MeasuredGaitSources reference;
+  app.add_option("--data", reference.kinematics, "measured gait record the gait-quality report compares with (default: the bundled one)");
+  app.add_option("--events", reference.events, "its gait events file");
+  app.add_option("--forces", reference.forces, "its force-plate file with grf_y [N] (empty: no force comparison)");
+  app.add_option("--subject", reference.subject, "its subject file (body_mass, belt_speed; default <data stem>.subject.yaml)");
+  app.add_option("--event-method", reference.event_method, "events method that delimits the measured cycle");
+  app.add_option("--cycle", reference.cycle, "measured cycle number (1-based)");
+  app.add_option("--eta", eta_text, "Eq. (18) vector: a1,a2,a1-a11,a2-a22,b1 and their rates (10 numbers)");
+  app.add_flag("--paper-g", paper_g, "start from the paper's optimal particle g (section 3.3) instead of the default gait");
+  app.add_flag("--no-healthy-joint-limits", no_healthy_limits,
+               "without the healthy knee and ankle stops of params/healthy_joints.yaml (the model before MODEL.md added them)");
   app.add_option("--eta-file", eta_file, "JSON file with the Eq. (18) vector ([10 numbers] or {\"eta\": [...], \"cpg_phase\": p})");
-  app.add_option("--state-file", state_file, "JSON file with a full state {\"names\": [...], \"y\": [...]} (find_gait's fixed_point_state.json); CPG state included");
+  app.add_option("--state-file", state_file, "JSON file with a full state {\"names\": [...], \"y\": [...]} (find_gait's fixed_point_state.json); CPG state included (default, without --eta, --eta-file or --paper-g: params/human_gait_state.json with cpg_human.yaml)");
   app.add_option("--strides", strides, "strides to walk (prosthetic heel strike to prosthetic heel strike)");
   app.add_option("--out", out, "output folder");
   app.add_option("--params", params_dir, "parameter folder (default: the project's params/)");
   app.add_option("--cpg-phase", cpg_phase, "initial CPG phase in [0, 1) (default: the eta file's cpg_phase, else params/walk.yaml cpg_initial_phase)");
-  app.add_option("--cpg", cpg_file, "CPG parameter file in the parameter folder (default cpg_walk.yaml, tuned for walking; cpg.yaml: fitted to the measured gait)");
+  app.add_option("--cpg", cpg_file, "CPG parameter file in the parameter folder (default cpg_human.yaml, the human-like gait search's; cpg_walk.yaml: the earlier walking network; cpg.yaml: fitted to the measured gait)");
   app.add_option("--k", hydraulic_k, "hydraulic stiffness [N/m] (default: params/prosthesis.yaml)");
   app.add_option("--c", hydraulic_c, "hydraulic damping [N s/m] (default: params/prosthesis.yaml)");
   app.add_flag("--quiet", quiet, "no progress on stderr");
   CLI11_PARSE(app, argc, argv);
   return run_app([&]() -> int {
-    if (!eta_text.empty() + !eta_file.empty() + !state_file.empty() > 1)
-      throw ParameterError("give one of --eta, --eta-file and --state-file");
+    if (!eta_text.empty() + !eta_file.empty() + !state_file.empty() + paper_g > 1)
+      throw ParameterError("give one of --eta, --eta-file, --state-file and --paper-g");
+    if (eta_text.empty() && eta_file.empty() && state_file.empty() && !paper_g)
+      state_file = (params_dir.empty() ? default_params_dir() : params_dir) + "/human_gait_state.json";
     if (strides < 1) throw ParameterError("--strides must be at least 1");
     Eq18Vector eta = kPaperOptimalEta;
     std::string eta_source = "paper's optimal particle g (section 3.3)";
@@ -241,6 +275,7 @@ int main(int argc, char** argv) {
     mo.hydraulic_stiffness = hydraulic_k;
     mo.hydraulic_damping = hydraulic_c;
     mo.cpg_file = cpg_file;
+    mo.healthy_joint_limits = !no_healthy_limits;
     CoupledGaitModel model(mo);
     WalkSettings settings = model.walk_settings();
     if (cpg_phase >= 0) settings.cpg_phase = check_range("--cpg-phase", cpg_phase, 0, 0.999999);
@@ -264,6 +299,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "walk: eta from %s, CPG phase %.4f (CPG period %.4f s), %d strides; completion residual %.1e m\n",
                      eta_source.c_str(), settings.cpg_phase, cpg_period, strides, c.position_residual);
     }
+    load_measured_gait(reference);  // a bad reference is refused before the simulation
     ensure_directory(out);
 
     WalkResult w = simulate_walk(model, y0, strides, settings, [&](const WalkProgress& p) {
@@ -318,6 +354,9 @@ int main(int argc, char** argv) {
     // JSON has no NaN: nlohmann writes null.
     write_file_atomic(out + "/summary.json", j.dump(2) + "\n");
 
+    // The gait-quality report: the last complete cycle against the measured one.
+    const GaitQuality quality = report_gait_quality(model, w, reference, out);
+
     if (gnuplot_available()) {
       char label[128];
       std::snprintf(label, sizeof label, "%d of %d strides, %s", walked, strides, w.outcome.c_str());
@@ -332,6 +371,16 @@ int main(int argc, char** argv) {
     if (walked)
       std::printf("walk: walking speed %.4f m/s, mean stride time %.4f s, mean stride length %.4f m\n", w.gait.mean_speed,
                   w.gait.mean_stride_time, w.gait.mean_speed * w.gait.mean_stride_time);
+    if (quality.ok)
+      std::printf("walk: last cycle vs measured: thigh %.1f, knee %.1f, ankle %.1f deg RMS; healthy knee min %.1f deg, "
+                  "prosthetic knee peak %.1f deg; GRF peaks %.2f / %.2f BW (healthy vs plate %.2f BW RMS); contact phases "
+                  "%d / %d; speed %.3f m/s; %s\n",
+                  quality.thigh_rms, quality.knee_rms, quality.ankle_rms, quality.healthy_knee_min,
+                  quality.prosthetic_knee_peak, quality.force_peak_healthy, quality.force_peak_prosthetic, quality.force_rms,
+                  quality.contact_phases_healthy, quality.contact_phases_prosthetic, quality.speed,
+                  quality.all_targets_met() ? "all targets met" : "targets missed (gait_quality.json)");
+    else
+      std::printf("walk: no gait-quality report: %s\n", quality.message.c_str());
     if (!w.message.empty()) std::fprintf(stderr, "walk: %s\n", w.message.c_str());
     if (done) return static_cast<int>(exit_ok);
     if (w.outcome == "fall" || w.outcome == "stalled") return static_cast<int>(exit_fall);

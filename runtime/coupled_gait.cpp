@@ -55,6 +55,8 @@ CoupledGaitModel::CoupledGaitModel(const CoupledGaitOptions& o) {
   for (auto& f : prosthesis_passive_elements(*system_, load_params(params_dir_, "prosthesis.yaml"),
                                              o.hydraulic_stiffness, o.hydraulic_damping))
     forces.push_back(f);
+  if (o.healthy_joint_limits)
+    for (auto& f : healthy_joint_limits(*system_, load_params(params_dir_, "healthy_joints.yaml"))) forces.push_back(f);
   if (o.cpg_drive) {
     CpgDriveOptions d;
     d.contact = contact_;
@@ -446,12 +448,12 @@ WalkResult simulate_walk(const CoupledGaitModel& model, const std::vector<double
       w.message = r.message;
       break;
     }
-    double last_stride = 0;
-    for (const auto& s : w.gait.steps)
-      if (s.foot == 1) last_stride = s.t;
+    // Stalled: no complete stride for max_stride_time (standing, shuffling, or one foot never
+    // leaving the ground while the other steps).
+    const double last_stride = w.gait.strides.empty() ? 0.0 : w.gait.strides.back().t_end;
     if (r.t_end - last_stride > settings.max_stride_time) {
       std::ostringstream os;
-      os << "stalled: no prosthetic step for " << settings.max_stride_time << " s (last at t = " << last_stride
+      os << "stalled: no complete stride for " << settings.max_stride_time << " s (last ended at t = " << last_stride
          << " s, now " << r.t_end << " s, hip at x = " << r.y_end[model.y_index("x")]
          << " m, y = " << r.y_end[model.y_index("y")] << " m)";
       w.outcome = "stalled";

@@ -3,9 +3,10 @@
 //   * MultibodySystem of the generated subsystems healthy (x, y, a1, a2, a11, b1) and prosthesis
 //     (x, y, a2, a22, thA, thB, b2) over z = (x, y, a1, a2, a11, b1, a22, thA, thB, b2), Eq. (15);
 //   * forces: ground contact at heel1, toe1, heel2, toe2 (params/contact.yaml), the prosthesis'
-//     passive elements (hydraulic cylinder, knee extension stop, ankle spring; params/prosthesis.yaml)
-//     and the CPG drive of the healthy limb (CpgJointDrive, params/cpg_walk.yaml: params/cpg.yaml
-//     with 22 values retuned for walking, docs/cpg.md section 10), unless replaced;
+//     passive elements (hydraulic cylinder, knee extension stop, ankle spring; params/prosthesis.yaml),
+//     the healthy knee's extension stop and ankle range (params/healthy_joints.yaml)
+//     and the CPG drive of the healthy limb (CpgJointDrive, params/cpg_human.yaml: the network of
+//     the human-like gait search, apps/search_gait), unless replaced;
 //   * initial states from the paper's 10-number vector eta of Eq. (18) completed by the ground
 //     constraints (complete_eq18);
 //   * steps and strides from the contact events (detect_steps), and a chunked walk driver
@@ -52,12 +53,14 @@ struct WalkSettings {
 struct CoupledGaitOptions {
   std::string params_dir;           // empty: default_params_dir()
   bool cpg_drive = true;            // false: no CPG (e.g. replaced by joint springs in `extra_forces`)
+  bool healthy_joint_limits = true; // the healthy knee and ankle stops of params/healthy_joints.yaml
   double hydraulic_stiffness = 0;   // N/m, <= 0: params/prosthesis.yaml
   double hydraulic_damping = -1;    // N s/m, < 0: params/prosthesis.yaml
-  // The CPG constants: <params_dir>/<cpg_file>. The default is the network tuned for the coupled
-  // model (params/cpg_walk.yaml, docs/cpg.md section 10); "cpg.yaml" is the one fitted to the
-  // measured gait, which does not walk (docs/cpg.md section 10).
-  std::string cpg_file = "cpg_walk.yaml";
+  // The CPG constants: <params_dir>/<cpg_file>. The default is the network of the human-like gait
+  // search (params/cpg_human.yaml, apps/search_gait, docs/results/human_gait); "cpg_walk.yaml" is
+  // the earlier walking network (docs/cpg.md section 10), "cpg.yaml" the one fitted to the measured
+  // gait, which does not walk.
+  std::string cpg_file = "cpg_human.yaml";
   // CPG constants instead of the file (tuning, sensitivity studies).
   std::shared_ptr<const ParameterSet> cpg_parameters;
   // Walking settings instead of <params_dir>/walk.yaml.

@@ -128,24 +128,46 @@ bool HydraulicCylinder::add_jacobian(const ForceContext& c, double* dQ_dq, doubl
 JointSpring::JointSpring(const MultibodySystem& system, const std::string& joint, JointSpringParameters params)
     : name_(joint), joint_(system.joint(joint)), n_(system.n_coords()), p_(params) {
   if (!(p_.lower < p_.upper)) throw ParameterError("joint '" + joint + "': range lower limit must be below the upper");
+  if (!(p_.stop_damping_depth >= 0)) throw ParameterError("joint '" + joint + "': stop damping depth must be >= 0");
+}
+
+// One-sided stop (MODEL.md "Hydraulic cylinder", the law every joint stop uses): with the
+// penetration d >= 0 past the limit, tau = max(0, k_s d + c_s min(d / d_s, 1) dd/dt). The damping
+// ramps in over the first d_s of penetration, so the torque is continuous when the stop engages
+// (a damping switched on at d = 0 is a jump of c_s dd/dt); max(0, .) keeps the stop from pulling
+// the joint back while it leaves. Returns the torque magnitude and, when asked, its derivatives
+// by d and by dd/dt (0 where the max clips).
+double JointSpring::stop_torque(double d, double d_rate, double* by_d, double* by_rate) const {
+  if (by_d) *by_d = 0, *by_rate = 0;
+  if (!(d > 0)) return 0;
+  const bool ramping = p_.stop_damping_depth > 0 && d < p_.stop_damping_depth;
+  const double share = ramping ? d / p_.stop_damping_depth : 1.0;
+  const double tau = p_.stop_stiffness * d + p_.stop_damping * share * d_rate;
+  if (tau <= 0) return 0;
+  if (by_d) {
+    *by_d = p_.stop_stiffness + (ramping ? p_.stop_damping * d_rate / p_.stop_damping_depth : 0.0);
+    *by_rate = p_.stop_damping * share;
+  }
+  return tau;
 }
 
 double JointSpring::torque(double theta, double rate) const {
   double tau = -p_.stiffness * (theta - p_.neutral) - p_.damping * rate;
-  // One-sided stops: push back in proportion to the penetration, damp only while penetrating,
-  // and never pull (a stop cannot hold the joint against leaving it).
-  if (theta < p_.lower) tau += std::max(0.0, p_.stop_stiffness * (p_.lower - theta) - p_.stop_damping * rate);
-  if (theta > p_.upper) tau -= std::max(0.0, p_.stop_stiffness * (theta - p_.upper) + p_.stop_damping * rate);
+  tau += stop_torque(p_.lower - theta, -rate, nullptr, nullptr);  // lower stop pushes theta up
+  tau -= stop_torque(theta - p_.upper, rate, nullptr, nullptr);   // upper stop pushes it down
   return tau;
 }
 
 void JointSpring::torque_derivatives(double theta, double rate, double& d_theta, double& d_rate) const {
   d_theta = -p_.stiffness;
   d_rate = -p_.damping;
-  if (theta < p_.lower && p_.stop_stiffness * (p_.lower - theta) - p_.stop_damping * rate > 0)
-    d_theta -= p_.stop_stiffness, d_rate -= p_.stop_damping;
-  if (theta > p_.upper && p_.stop_stiffness * (theta - p_.upper) + p_.stop_damping * rate > 0)
-    d_theta -= p_.stop_stiffness, d_rate -= p_.stop_damping;
+  double by_d, by_rate;
+  // Lower: tau += s(d, dd) with d = lower - theta, dd = -rate: dtau/dtheta = -s_d, dtau/drate = -s_dd.
+  stop_torque(p_.lower - theta, -rate, &by_d, &by_rate);
+  d_theta -= by_d, d_rate -= by_rate;
+  // Upper: tau -= s(d, dd) with d = theta - upper, dd = rate.
+  stop_torque(theta - p_.upper, rate, &by_d, &by_rate);
+  d_theta -= by_d, d_rate -= by_rate;
 }
 
 // Q = tau G: dQ_i/dq_j = (tau_theta G_j + tau_rate sum_m d^2theta/dq_m dq_j qd_m) G_i + tau d^2theta/dq_i dq_j,
@@ -179,6 +201,16 @@ void JointSpring::apply(const ForceContext& c, double* Q, double* outputs) const
   if (outputs) outputs[0] = tau;
 }
 
+namespace {
+// The stop constants <prefix>_stop_stiffness, <prefix>_stop_damping and the shared
+// stop_damping_depth of a parameter file.
+void read_stops(const ParameterSet& p, const std::string& prefix, JointSpringParameters& j) {
+  j.stop_stiffness = p.get_positive(prefix + "_stop_stiffness", "N m/rad");
+  j.stop_damping = p.get_nonnegative(prefix + "_stop_damping", "N m s/rad");
+  j.stop_damping_depth = p.get_positive("stop_damping_depth", "rad");
+}
+}  // namespace
+
 ForceList prosthesis_passive_elements(const MultibodySystem& system, const ParameterSet& p, double k, double c) {
   ForceList out;
   const double stiffness = k > 0 ? k : p.get_positive("hydraulic_stiffness", "N/m");
@@ -187,8 +219,7 @@ ForceList prosthesis_passive_elements(const MultibodySystem& system, const Param
                                                     p.get_positive("hydraulic_rest_length", "m")));
   JointSpringParameters knee;  // the extension stop only: flexion is free (the cylinder acts there)
   knee.lower = p.get("knee_stop_angle", "rad");
-  knee.stop_stiffness = p.get_positive("knee_stop_stiffness", "N m/rad");
-  knee.stop_damping = p.get_nonnegative("knee_stop_damping", "N m s/rad");
+  read_stops(p, "knee", knee);
   out.push_back(std::make_shared<JointSpring>(system, "knee2", knee));
   JointSpringParameters ankle;
   ankle.stiffness = p.get_nonnegative("ankle_stiffness", "N m/rad");
@@ -196,10 +227,19 @@ ForceList prosthesis_passive_elements(const MultibodySystem& system, const Param
   ankle.neutral = p.get("ankle_neutral", "rad");
   ankle.lower = p.get("ankle_range_lower", "rad");
   ankle.upper = p.get("ankle_range_upper", "rad");
-  ankle.stop_stiffness = p.get_nonnegative("ankle_stop_stiffness", "N m/rad");
-  ankle.stop_damping = p.get_nonnegative("ankle_stop_damping", "N m s/rad");
+  read_stops(p, "ankle", ankle);
   out.push_back(std::make_shared<JointSpring>(system, "ankle2", ankle));
   return out;
+}
+
+ForceList healthy_joint_limits(const MultibodySystem& system, const ParameterSet& p) {
+  JointSpringParameters knee, ankle;  // stops only: the CPG drives the joints between them
+  knee.lower = p.get("knee_stop_angle", "rad");
+  read_stops(p, "knee", knee);
+  ankle.lower = p.get("ankle_range_lower", "rad");
+  ankle.upper = p.get("ankle_range_upper", "rad");
+  read_stops(p, "ankle", ankle);
+  return {std::make_shared<JointSpring>(system, "knee1", knee), std::make_shared<JointSpring>(system, "ankle1", ankle)};
 }
 
 ForceList ground_contacts(const MultibodySystem& system, const std::vector<std::string>& points,

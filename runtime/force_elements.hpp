@@ -96,13 +96,15 @@ class HydraulicCylinder : public ForceElement {
 };
 
 // A passive rotational spring-damper on a joint angle about a neutral angle, with one-sided stiff
-// stops at the ends of its range: tau = -k (theta - theta0) - c dtheta/dt + stop torques. With
+// stops at the ends of its range: tau = -k (theta - theta0) - c dtheta/dt + stop torques, each
+// stop tau_s = max(0, k_s d + c_s min(d / d_s, 1) dd/dt) in its penetration d (MODEL.md). With
 // k = c = 0 and an infinite range it is absent; with only a lower stop it is the prosthetic knee's
 // extension stop (MODEL.md "Hydraulic cylinder": no hyperextension).
 struct JointSpringParameters {
   double stiffness = 0, damping = 0, neutral = 0;
   double lower = -1e9, upper = 1e9;  // range [rad]
   double stop_stiffness = 0, stop_damping = 0;
+  double stop_damping_depth = 0;  // rad, d_s: the stop damping ramps in over this penetration (0: at once)
 };
 
 class JointSpring : public ForceElement {
@@ -116,6 +118,7 @@ class JointSpring : public ForceElement {
   bool add_jacobian(const ForceContext& c, double* dQ_dq, double* dQ_dqd) const override;
 
  private:
+  double stop_torque(double penetration, double penetration_rate, double* by_d, double* by_rate) const;
   std::string name_;
   int joint_, n_;
   JointSpringParameters p_;
@@ -125,6 +128,9 @@ class JointSpring : public ForceElement {
 // knee extension stop and the ankle spring-damper. `k`/`c` override the file when positive.
 ForceList prosthesis_passive_elements(const MultibodySystem& system, const ParameterSet& prosthesis,
                                       double hydraulic_stiffness, double hydraulic_damping);
+// The passive limits of the healthy knee (extension stop) and ankle (range) from
+// params/healthy_joints.yaml (MODEL.md "Healthy-limb drive: CPG"), on joints knee1 and ankle1.
+ForceList healthy_joint_limits(const MultibodySystem& system, const ParameterSet& healthy_joints);
 // Ground contact at each named point.
 ForceList ground_contacts(const MultibodySystem& system, const std::vector<std::string>& points,
                           const ContactParameters& params);

@@ -134,9 +134,12 @@ const std::vector<double>& GaitRecord::column(const std::string& name) const {
   return it->second;
 }
 
-GaitRecord load_gait_csv(const std::string& path) {
+GaitRecord load_gait_csv(const std::string& path) { return load_record_csv(path, kRequiredGaitColumns); }
+
+GaitRecord load_record_csv(const std::string& path, const std::vector<std::string>& required) {
   const CsvTable table = read_csv_table(path);
-  for (const auto& name : kRequiredGaitColumns) column_index(table, path, name);
+  for (const auto& name : required) column_index(table, path, name);
+  column_index(table, path, "t");
 
   GaitRecord record;
   record.source = path;
@@ -196,6 +199,8 @@ GaitEvents load_gait_events(const std::string& path, const std::string& method) 
 }
 
 std::string default_gait_csv_path() { return std::string(GAIT_SOURCE_DIR) + "/data/gait_primary.csv"; }
+
+std::string default_gait_forces_path() { return std::string(GAIT_SOURCE_DIR) + "/data/gait_primary_extra.csv"; }
 
 std::string default_gait_events_path() {
   return std::string(GAIT_SOURCE_DIR) + "/data/gait_primary_events.csv";

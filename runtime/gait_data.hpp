@@ -41,6 +41,9 @@ extern const std::vector<std::string> kRequiredGaitColumns;
 // per sample. Throws DataError for: unreadable or empty file, no data rows, duplicate or missing
 // required column, wrong number of fields, non-numeric field, NaN/inf, non-increasing t.
 GaitRecord load_gait_csv(const std::string& path);
+// The same reader for any record with a t column and the `required` ones (for example the force
+// plate file gait_primary_extra.csv: t, grf_x, grf_y [N], grf_mz [N m]).
+GaitRecord load_record_csv(const std::string& path, const std::vector<std::string>& required);
 
 // Heel strikes and toe-offs [s, record time] of one detection method, each sorted ascending.
 struct GaitEvents {
@@ -58,6 +61,7 @@ GaitEvents load_gait_events(const std::string& path, const std::string& method =
 // Paths of the bundled copies under <repo>/data (compiled-in source path).
 std::string default_gait_csv_path();
 std::string default_gait_events_path();
+std::string default_gait_forces_path();  // data/gait_primary_extra.csv (force plate FP2, right foot)
 
 // Limits on how far one cycle may be from periodic, and the frame conversion of x.
 struct CycleOptions {

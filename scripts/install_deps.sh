@@ -7,6 +7,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  libpagmo-dev  # CMA-ES for the human-like gait search (apps/search_gait)
   clang libclang-rt-14-dev  # libFuzzer targets (scripts/fuzz.sh; .ci/run runs them briefly)
 )
 missing=()

@@ -1,0 +1,176 @@
+// search_gait: a human-like gait of the coupled model. CMA-ES (pagmo2) over the CPG constants,
+// the Eq. (18) start angles and the CPG's initial phase (params/gait_search_space.yaml), with the
+// cost of runtime/gait_search.hpp: joint-angle tracking of the measured cycle plus penalties for
+// ground-reaction peaks, extra contact phases, healthy-knee hyperextension, a short prosthetic
+// swing, a speed off the data's and a walk that is not period 1 (params/gait_search.yaml).
+//
+//   search_gait --generations 60 --out docs/results/human_gait/search
+//   find_gait --particles 0 --cpg-file <out>/cpg_human.yaml --start <out>/best_start.json ...
+//
+// Writes into --out: search_journal.csv (every evaluation: an interrupted search resumes from it
+// with the same command), convergence.csv/png (best cost per generation of each run),
+// cpg_human.yaml (the CPG file with the best constants), best_start.json (its Eq. 18 start and
+// phase), report.json (search settings, cost, evaluations, wall time) and, from a walk of the best
+// decision vector, gait_quality.json and its figures. Progress (generation, best cost, ETA) on
+// stderr. Exit status: 0 done, 2 bad input, 130 interrupted (rerun to resume).
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+
+#include "apps/app_common.hpp"
+#include "apps/eta_file.hpp"
+#include "runtime/atomic_file.hpp"
+#include "runtime/cmaes_search.hpp"
+#include "runtime/gait_search.hpp"
+#include "runtime/plot.hpp"
+
+using namespace gait;
+
+namespace {
+
+const std::vector<std::string> kJournalExtra = {"strides", "periodicity", "thigh_rms_deg", "knee_rms_deg",
+                                                "ankle_rms_deg", "force_rms_bw", "force_peak_healthy_bw",
+                                                "force_peak_prosthetic_bw", "contact_phases_healthy",
+                                                "contact_phases_prosthetic", "healthy_knee_min_deg",
+                                                "prosthetic_knee_peak_deg", "speed_m_s"};
+
+void write_convergence(const CmaesResult& r, int population, const std::string& stem) {
+  AtomicFile csv(stem + ".csv");
+  csv.stream() << "run,generation,evaluations,best_cost\n";
+  Figure f;
+  f.title = "Human-like gait search: best cost per generation (CMA-ES, each run from the same start)";
+  f.xlabel = "evaluations of the run";
+  f.ylabel = "best cost so far (runtime/gait_search.hpp)";
+  f.logy = true;
+  for (std::size_t i = 0; i < r.history.size(); ++i) {
+    Series s{"run " + std::to_string(i), {}, {}, "lines"};
+    for (std::size_t g = 0; g < r.history[i].size(); ++g) {
+      const double evals = static_cast<double>((g + 1) * population);
+      csv.stream() << i << "," << g << "," << evals << "," << format_field(r.history[i][g]) << "\n";
+      s.x.push_back(evals), s.y.push_back(r.history[i][g]);
+    }
+    f.series.push_back(s);
+  }
+  csv.commit();
+  if (gnuplot_available()) write_png(f, stem + ".png");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Search the CPG constants and the start for a human-like periodic gait (CMA-ES)"};
+  CmaesOptions cmaes;
+  std::string out = "out/human_gait", params, cpg_file = "cpg_walk.yaml", start_file;
+  bool fresh = false;
+  MeasuredGaitSources reference;
+  app.add_option("--generations", cmaes.generations, "CMA-ES generations per run");
+  app.add_option("--population", cmaes.population, "CMA-ES population (lambda) per run");
+  app.add_option("--runs", cmaes.islands, "independent CMA-ES runs (one per thread)");
+  app.add_option("--sigma", cmaes.sigma0, "initial step as a fraction of each parameter's range");
+  app.add_option("--seed", cmaes.seed, "seed of the first run (run i: seed + i)");
+  app.add_option("--threads", cmaes.threads, "threads (0: all cores; the result does not depend on it)");
+  app.add_option("--params", params, "parameter folder (gait_search.yaml, gait_search_space.yaml, gait_quality.yaml, ...)");
+  app.add_option("--cpg", cpg_file, "base CPG file: a name in the parameter folder or a path (the constants not searched over, and the start's)");
+  app.add_option("--start", start_file, "Eq. (18) start {\"eta\": [...], \"cpg_phase\": p} (default params/walk_best_eta.json)");
+  app.add_option("--out", out, "output folder");
+  app.add_flag("--fresh", fresh, "discard an existing journal of another configuration");
+  app.add_option("--data", reference.kinematics, "measured gait record (default: the bundled one)");
+  app.add_option("--events", reference.events, "its gait events file");
+  app.add_option("--forces", reference.forces, "its force-plate file (empty: no force term)");
+  app.add_option("--cycle", reference.cycle, "measured cycle number (1-based)");
+  CLI11_PARSE(app, argc, argv);
+  return run_app([&] {
+    InterruptGuard guard;
+    const std::string dir = params.empty() ? default_params_dir() : params;
+    if (start_file.empty()) start_file = dir + "/walk_best_eta.json";
+    GaitSearchSettings settings = GaitSearchSettings::from_files(dir);
+    settings.cpg_file = cpg_file;
+    double phase = -1;
+    settings.start_eta = read_eta_file(start_file, &phase);
+    if (phase != -1) settings.start_phase = check_range(start_file + ": cpg_phase", phase, 0, 0.999999);
+    reference.phases = GaitQualitySettings::from(load_params(dir, "gait_quality.yaml")).phases;
+    const GaitSearchProblem problem(settings, load_measured_gait(reference));
+    ensure_directory(out);
+
+    const std::string fingerprint =
+        "search_gait v1 runs=" + std::to_string(cmaes.islands) + " population=" + std::to_string(cmaes.population) +
+        " generations=" + std::to_string(cmaes.generations) + " sigma=" + format_field(cmaes.sigma0) +
+        " seed=" + std::to_string(cmaes.seed) + " cpg=" + cpg_file + " cycle=" + std::to_string(reference.cycle) +
+        " inputs=" + inputs_fingerprint({dir, problem.cpg_path(), start_file, reference.kinematics, reference.events, reference.forces});
+    ResumableResults journal(out + "/search_journal.csv", fingerprint,
+                             cmaes_journal_columns(problem.dimension(), kJournalExtra), fresh,
+                             static_cast<std::size_t>(cmaes.population));
+    if (journal.resumed())
+      std::fprintf(stderr, "search_gait: resuming: %zu evaluations in %s\n", journal.resumed(), journal.path().c_str());
+    std::fprintf(stderr, "search_gait: %d free parameters, %d run(s) x %d generations x %d, %d strides per evaluation\n",
+                 problem.dimension(), cmaes.islands, cmaes.generations, cmaes.population, settings.strides);
+    const auto t0 = std::chrono::steady_clock::now();
+    const CmaesResult r = minimize_cmaes(
+        [&](const std::vector<double>& x, std::vector<double>& extra) {
+          const GaitEvaluation e = problem.evaluate(x);
+          const GaitQuality& q = e.quality;
+          extra = {double(e.strides), e.periodicity, q.thigh_rms, q.knee_rms, q.ankle_rms, q.force_rms,
+                   q.force_peak_healthy, q.force_peak_prosthetic, double(q.contact_phases_healthy),
+                   double(q.contact_phases_prosthetic), q.healthy_knee_min, q.prosthetic_knee_peak, q.speed};
+          if (!q.ok)
+            for (std::size_t i = 2; i < extra.size(); ++i) extra[i] = NAN;
+          return e.cost;
+        },
+        problem.lower(), problem.upper(), problem.start(), cmaes, journal, static_cast<int>(kJournalExtra.size()),
+        [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (r.status == RunStatus::interrupted) {
+      std::fprintf(stderr, "search_gait: interrupted; rerun the same command to resume from %s\n", journal.path().c_str());
+      return static_cast<int>(exit_interrupted);
+    }
+    write_convergence(r, cmaes.population, out + "/convergence");
+
+    // The best decision vector: its CPG file, its start, and its walk judged.
+    const std::vector<double>& x = r.best_x;
+    write_file_atomic(out + "/cpg_human.yaml",
+                      problem.cpg_file_text(x, "# The CPG found by the human-like gait search (apps/search_gait, " + out +
+                                                   "/report.json); the constants it searched over are marked in their notes.\n"));
+    nlohmann::json start;
+    const Eq18Vector eta = problem.eta(x);
+    start["note"] = "Eq. (18) start and CPG phase of the human-like gait search's best decision vector (with cpg_human.yaml)";
+    start["eta"] = std::vector<double>(eta.begin(), eta.end());
+    start["cpg_phase"] = problem.phase(x);
+    write_file_atomic(out + "/best_start.json", start.dump(2) + "\n");
+    const GaitEvaluation best = problem.evaluate(x);
+    write_file_atomic(out + "/gait_quality.json", gait_quality_json(best.quality, problem.measured()).dump(2) + "\n");
+    if (gnuplot_available()) write_gait_quality_figures(best.quality, problem.measured(), out + "/gait_quality");
+
+    nlohmann::json j;
+    j["optimiser"] = {{"algorithm", "CMA-ES (pagmo2 cmaes, memory, force_bounds), unit-cube scaling"},
+                      {"runs", cmaes.islands}, {"population", cmaes.population}, {"generations", cmaes.generations},
+                      {"sigma0", cmaes.sigma0}, {"seed", cmaes.seed}};
+    j["free"] = nlohmann::json::array();
+    for (std::size_t i = 0; i < settings.free.size(); ++i)
+      j["free"].push_back({{"name", settings.free[i].name}, {"unit", settings.free[i].unit},
+                           {"lower", settings.free[i].lower}, {"upper", settings.free[i].upper},
+                           {"start", problem.start()[i]}, {"best", x[i]}});
+    j["best_cost"] = r.best_cost;
+    j["best_run"] = r.best_island;
+    j["best_walk"] = {{"outcome", best.outcome}, {"strides", best.strides}, {"periodicity", best.periodicity},
+                      {"all_targets_met", best.quality.all_targets_met()}};
+    j["start_cost"] = problem.evaluate(problem.start()).cost;
+    j["evaluations"] = r.evaluations;
+    j["evaluations_from_journal"] = r.resumed;
+    j["wall_seconds"] = wall;
+    std::string cmd;
+    for (int i = 0; i < argc; ++i) cmd += (i ? " " : "") + std::string(argv[i]);
+    j["command"] = cmd;
+    write_file_atomic(out + "/report.json", j.dump(2) + "\n");
+    std::printf("search_gait: best cost %.4g (start %.4g) after %ld evaluations in %.0f s (%ld from the journal); "
+                "thigh %.1f, knee %.1f, ankle %.1f deg RMS; GRF peaks %.2f / %.2f BW; contact phases %d / %d; "
+                "speed %.3f m/s; %s\n",
+                r.best_cost, j["start_cost"].get<double>(), r.evaluations, wall, r.resumed, best.quality.thigh_rms,
+                best.quality.knee_rms, best.quality.ankle_rms, best.quality.force_peak_healthy,
+                best.quality.force_peak_prosthetic, best.quality.contact_phases_healthy,
+                best.quality.contact_phases_prosthetic, best.quality.speed,
+                best.quality.all_targets_met() ? "all targets met" : "targets missed");
+    return 0;
+  });
+}

@@ -1,0 +1,81 @@
+// The journaled CMA-ES driver (runtime/cmaes_search.hpp): it minimises, its result does not depend
+// on the thread count, and an interrupted search resumes from its journal to the same result.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "runtime/cmaes_search.hpp"
+#include "temp_dir.hpp"
+
+using namespace gait;
+
+namespace {
+
+// A shifted, badly scaled ellipsoid with its minimum 0 at x* (inside the box).
+double ellipsoid(const std::vector<double>& x, std::vector<double>& extra) {
+  double f = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) f += std::pow(10.0, double(i)) * std::pow(x[i] - 0.3 * (i + 1), 2);
+  extra = {double(x.size())};
+  return f;
+}
+
+const std::vector<double> kLower = {-1, -1, -1, -1}, kUpper = {2, 2, 2, 2}, kStart = {0, 0, 0, 0};
+
+CmaesResult run(const std::string& journal_path, unsigned threads, int generations) {
+  CmaesOptions o;
+  o.islands = 2, o.population = 8, o.generations = generations, o.threads = threads, o.seed = 7;
+  ResumableResults journal(journal_path, "test", cmaes_journal_columns(4, {"n"}), false, 8);
+  return minimize_cmaes(ellipsoid, kLower, kUpper, kStart, o, journal, 1);
+}
+
+}  // namespace
+
+TEST(CmaesSearch, MinimisesAnIllConditionedEllipsoid) {
+  gait_test::TempDir dir("cmaes");
+  const CmaesResult r = run(dir.path().string() + "/j.csv", 2, 120);
+  EXPECT_EQ(r.status, RunStatus::completed);
+  EXPECT_LT(r.best_cost, 1e-6);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(r.best_x[i], 0.3 * (i + 1), 1e-3);
+  EXPECT_EQ(r.evaluations, 2 * 8 * 121);  // the initial population and 120 generations, two runs
+  ASSERT_EQ(r.history.size(), 2u);
+  for (const auto& h : r.history)
+    for (std::size_t g = 1; g < h.size(); ++g) EXPECT_LE(h[g], h[g - 1]);  // best so far never rises
+}
+
+TEST(CmaesSearch, ResultDoesNotDependOnTheThreadCount) {
+  gait_test::TempDir dir("cmaes");
+  const CmaesResult one = run(dir.path().string() + "/one.csv", 1, 30), two = run(dir.path().string() + "/two.csv", 2, 30);
+  EXPECT_EQ(one.best_cost, two.best_cost);
+  EXPECT_EQ(one.best_x, two.best_x);
+  std::ifstream a(dir.path().string() + "/one.csv"), b(dir.path().string() + "/two.csv");
+  std::stringstream sa, sb;
+  sa << a.rdbuf(), sb << b.rdbuf();
+  EXPECT_EQ(sa.str(), sb.str());  // the journals are byte-identical
+}
+
+TEST(CmaesSearch, AnInterruptedSearchResumesFromItsJournalToTheSameResult) {
+  gait_test::TempDir dir("cmaes");
+  const CmaesResult whole = run(dir.path().string() + "/whole.csv", 2, 30);
+  // The first 10 generations' journal stands for a search stopped there.
+  run(dir.path().string() + "/part.csv", 2, 10);
+  const CmaesResult resumed = run(dir.path().string() + "/part.csv", 2, 30);
+  EXPECT_EQ(resumed.resumed, 2 * 8 * 11);
+  EXPECT_EQ(resumed.best_x, whole.best_x);
+  EXPECT_EQ(resumed.best_cost, whole.best_cost);
+}
+
+TEST(CmaesSearch, AJournalOfAnotherSearchIsRefusedByName) {
+  gait_test::TempDir dir("cmaes");
+  run(dir.path().string() + "/j.csv", 1, 2);
+  CmaesOptions o;
+  o.islands = 2, o.population = 8, o.generations = 2, o.seed = 8;  // another seed: other points
+  ResumableResults journal(dir.path().string() + "/j.csv", "test", cmaes_journal_columns(4, {"n"}), false, 8);
+  try {
+    minimize_cmaes(ellipsoid, kLower, kUpper, {0.5, 0, 0, 0}, o, journal, 1);
+    FAIL() << "no error";
+  } catch (const ResultsFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("j.csv"), std::string::npos) << e.what();
+  }
+}
