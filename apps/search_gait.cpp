@@ -21,6 +21,7 @@
 
 #include "apps/app_common.hpp"
 #include "apps/eta_file.hpp"
+#include "apps/reference_options.hpp"
 #include "runtime/atomic_file.hpp"
 #include "runtime/cmaes_search.hpp"
 #include "runtime/gait_search.hpp"
@@ -76,10 +77,7 @@ int main(int argc, char** argv) {
   app.add_option("--start", start_file, "Eq. (18) start {\"eta\": [...], \"cpg_phase\": p} (default params/walk_best_eta.json)");
   app.add_option("--out", out, "output folder");
   app.add_flag("--fresh", fresh, "discard an existing journal of another configuration");
-  app.add_option("--data", reference.kinematics, "measured gait record (default: the bundled one)");
-  app.add_option("--events", reference.events, "its gait events file");
-  app.add_option("--forces", reference.forces, "its force-plate file (empty: no force term)");
-  app.add_option("--cycle", reference.cycle, "measured cycle number (1-based)");
+  add_reference_options(app, reference);
   CLI11_PARSE(app, argc, argv);
   return run_app([&] {
     InterruptGuard guard;
@@ -98,7 +96,8 @@ int main(int argc, char** argv) {
         "search_gait v1 runs=" + std::to_string(cmaes.islands) + " population=" + std::to_string(cmaes.population) +
         " generations=" + std::to_string(cmaes.generations) + " sigma=" + format_field(cmaes.sigma0) +
         " seed=" + std::to_string(cmaes.seed) + " cpg=" + cpg_file + " cycle=" + std::to_string(reference.cycle) +
-        " inputs=" + inputs_fingerprint({dir, problem.cpg_path(), start_file, reference.kinematics, reference.events, reference.forces});
+        " events=" + reference.event_method +
+        " inputs=" + inputs_fingerprint({dir, problem.cpg_path(), start_file, reference.kinematics, reference.events, reference.forces, reference.subject});
     ResumableResults journal(out + "/search_journal.csv", fingerprint,
                              cmaes_journal_columns(problem.dimension(), kJournalExtra), fresh,
                              static_cast<std::size_t>(cmaes.population));

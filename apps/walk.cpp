@@ -30,6 +30,7 @@
 
 #include "apps/app_common.hpp"
 #include "apps/eta_file.hpp"
+#include "apps/reference_options.hpp"
 #include "runtime/atomic_file.hpp"
 #include "runtime/coupled_gait.hpp"
 #include "runtime/gait_data.hpp"
@@ -143,6 +144,7 @@ void write_snapshots(const CoupledGaitModel& model, const WalkResult& w, const s
   f.width = 1800;
   f.height = 600;
   f.xrange = std::make_pair(xmin - 0.3, xmax + 0.3);
+  f.key = "below";
   f.yrange = std::make_pair(-0.1, 1.45);
   write_png(f, path);
 }
@@ -237,12 +239,7 @@ int main(int argc, char** argv) {
   double cpg_phase = -1, hydraulic_k = 0, hydraulic_c = -1;
   bool quiet = false;
   MeasuredGaitSources reference;
-  app.add_option("--data", reference.kinematics, "measured gait record the gait-quality report compares with (default: the bundled one)");
-  app.add_option("--events", reference.events, "its gait events file");
-  app.add_option("--forces", reference.forces, "its force-plate file with grf_y [N] (empty: no force comparison)");
-  app.add_option("--subject", reference.subject, "its subject file (body_mass, belt_speed; default <data stem>.subject.yaml)");
-  app.add_option("--event-method", reference.event_method, "events method that delimits the measured cycle");
-  app.add_option("--cycle", reference.cycle, "measured cycle number (1-based)");
+  add_reference_options(app, reference);
   app.add_option("--eta", eta_text, "Eq. (18) vector: a1,a2,a1-a11,a2-a22,b1 and their rates (10 numbers)");
   app.add_flag("--paper-g", paper_g, "start from the paper's optimal particle g (section 3.3) instead of the default gait");
   app.add_flag("--no-healthy-joint-limits", no_healthy_limits,

@@ -6,7 +6,7 @@
 //   bench_walk --benchmark_filter=Swarm/10            # 10 particles x 3 iterations, 1 and 2 threads
 //   bench_walk --benchmark_filter=Swarm/30            # the full 30 x 30 swarm (minutes)
 //
-// The initial state is the best one found so far (params/walk_best_eta.json, Eq. 18 + CPG phase;
+// The initial state is the human-like gait's start (params/human_gait_start.json, Eq. 18 + CPG phase;
 // the paper's optimal particle g when the file is missing), completed by the ground constraints.
 // Each iteration integrates one stride time with the walking events (contact strikes/lifts of the
 // four heel/toe points, fall) and no trajectory output, exactly as a Poincare-map evaluation
@@ -35,13 +35,13 @@ struct Setup {
 
 Setup best_known() {
   Setup s;
-  std::ifstream in(default_params_dir() + "/walk_best_eta.json");
+  std::ifstream in(default_params_dir() + "/human_gait_start.json");
   if (!in) return s;
   nlohmann::json j;
   in >> j;
   for (int i = 0; i < 10; ++i) s.eta[i] = j["eta"][i].get<double>();
   if (j.contains("cpg_phase")) s.phase = j["cpg_phase"].get<double>();
-  s.source = "params/walk_best_eta.json";
+  s.source = "params/human_gait_start.json";
   return s;
 }
 

@@ -1,3 +1,4 @@
+# The CPG found by the human-like gait search (apps/search_gait, docs/results/human_gait/search_stage2/report.json); the constants it searched over are marked in their notes.
 # The CPG found by the human-like gait search (apps/search_gait, docs/results/human_gait/search/report.json); the constants it searched over are marked in their notes.
 # The CPG for the COUPLED WALKING MODEL (runtime/coupled_gait.hpp, apps/walk.cpp): params/cpg.yaml
 # with the values of 22 entries changed (and the claims re-measured) so that the coupled model
@@ -45,34 +46,34 @@ w_hip1_knee: {value: 0.0, unit: "1", note: "no feedback from the leg joints into
 w_hip1_ankle: {value: 0.0, unit: "1", note: "as w_hip1_knee"}
 w_hip2_knee: {value: 0.0, unit: "1", note: "unused link"}
 w_hip2_ankle: {value: 0.0, unit: "1", note: "unused link"}
-w_knee_hip1: {value: 0.3570833701138203, unit: "1", note: "human-like gait search (cpg_walk.yaml: 0.39400000000000002). coupled-model tuning (cpg.yaml: 0.252): hip1 -> knee drive rotated from angle 5.033 to 5.228 rad (magnitude 0.8): the knee flexes about 0.08 of a cycle later relative to the hip, so the swing knee is still flexed while the thigh comes forward (toe clearance)"}
+w_knee_hip1: {value: 0.22018293674120515, unit: "1", note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: 0.3570833701138203). human-like gait search (cpg_walk.yaml: 0.39400000000000002). coupled-model tuning (cpg.yaml: 0.252): hip1 -> knee drive rotated from angle 5.033 to 5.228 rad (magnitude 0.8): the knee flexes about 0.08 of a cycle later relative to the hip, so the swing knee is still flexed while the thigh comes forward (toe clearance)"}
 w_knee_hip2: {value: 0.0, unit: "1", note: "unused link (hip2 is -hip1; driving from hip1 alone suffices)"}
 w_knee_ankle: {value: 0.0, unit: "1", note: "unused link (one-way chain)"}
 w_ankle_hip1: {value: 0.0, unit: "1", note: "unused link: the ankle is driven through the knee, whose lag relative to the ankle (-2.37 rad) lies where the lag depends weakly on the weights; a direct hip1 -> ankle link would need the steep part (docs/cpg.md)"}
 w_ankle_hip2: {value: 0.0, unit: "1", note: "unused link"}
-w_ankle_knee: {value: -0.34653767288234311, unit: "1", note: "human-like gait search (cpg_walk.yaml: -0.47799999999999998). knee -> ankle; with wv_ankle_knee a drive of magnitude 0.8 at angle 4.073 rad, tuned for an ankle lag of 2.284 rad behind hip1"}
+w_ankle_knee: {value: -0.33263373643166427, unit: "1", note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: -0.34653767288234311). human-like gait search (cpg_walk.yaml: -0.47799999999999998). knee -> ankle; with wv_ankle_knee a drive of magnitude 0.8 at angle 4.073 rad, tuned for an ankle lag of 2.284 rad behind hip1"}
 wv_hip1_hip2: {value: 0.0, unit: "1", note: "unused"}
 wv_hip2_hip1: {value: 0.0, unit: "1", note: "unused"}
 wv_hip1_knee: {value: 0.0, unit: "1", note: "unused"}
 wv_hip1_ankle: {value: 0.0, unit: "1", note: "unused"}
 wv_hip2_knee: {value: 0.0, unit: "1", note: "unused"}
 wv_hip2_ankle: {value: 0.0, unit: "1", note: "unused"}
-wv_knee_hip1: {value: -0.54936073520737394, unit: "1", note: "human-like gait search (cpg_walk.yaml: -0.69599999999999995). coupled-model tuning (cpg.yaml: -0.759): quadrature part of the rotated hip1 -> knee drive (see w_knee_hip1)"}
+wv_knee_hip1: {value: -0.80000000000000004, unit: "1", note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: -0.54936073520737394). human-like gait search (cpg_walk.yaml: -0.69599999999999995). coupled-model tuning (cpg.yaml: -0.759): quadrature part of the rotated hip1 -> knee drive (see w_knee_hip1)"}
 wv_knee_hip2: {value: 0.0, unit: "1", note: "unused"}
 wv_knee_ankle: {value: 0.0, unit: "1", note: "unused"}
 wv_ankle_hip1: {value: 0.0, unit: "1", note: "unused"}
 wv_ankle_hip2: {value: 0.0, unit: "1", note: "unused"}
-wv_ankle_knee: {value: -0.62685763900878821, unit: "1", note: "human-like gait search (cpg_walk.yaml: -0.64200000000000002). quadrature part of the knee -> ankle drive (see w_ankle_knee)"}
+wv_ankle_knee: {value: -0.5894188311577121, unit: "1", note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: -0.62685763900878821). human-like gait search (cpg_walk.yaml: -0.64200000000000002). quadrature part of the knee -> ankle drive (see w_ankle_knee)"}
 # Output theta_ref_j = clamp(offset_j + amplitude_j * x_j, -pi/2, pi/2). Targets: the measured
 # range of each joint over the two strides of data/gait_primary.csv (ankle: +-15 deg, see note).
-offset_hip1: {value: 0.23558592510134452, unit: rad, note: "human-like gait search (cpg_walk.yaml: 0.24099999999999999). coupled-model tuning (cpg.yaml: 0.127): healthy thigh reference centred 0.114 rad further forward: the healthy leg lands well ahead and the body vaults over it"}
-offset_hip2: {value: 0.17719296626530895, unit: rad, note: "human-like gait search (cpg_walk.yaml: 0.183). coupled-model tuning (cpg.yaml: 0.127): stump reference centred 0.056 rad further forward"}
-offset_knee: {value: 0.39381599599609141, unit: rad, note: "human-like gait search (cpg_walk.yaml: 0.38200000000000001). coupled-model tuning (cpg.yaml: 0.614): healthy knee reference range -0.22 to 0.98 rad: it reaches 12.4 deg of hyperextension in stance (there is no anatomical stop in the model), which locks the stance knee"}
-offset_ankle: {value: 0.086305939611410809, unit: rad, note: "human-like gait search (cpg_walk.yaml: 0.125). coupled-model tuning (cpg.yaml: 0.025): ankle reference centred 7 deg dorsiflexed: toe clearance of the rod foot (the model's ankle is at sole height)"}
-amplitude_hip1: {value: 0.69280455533381746, unit: rad, note: "human-like gait search (cpg_walk.yaml: 0.71199999999999997). coupled-model tuning (cpg.yaml: 0.651): healthy thigh reference +-0.31 rad"}
-amplitude_hip2: {value: 0.84521440208974563, unit: rad, note: "human-like gait search (cpg_walk.yaml: 1.028). coupled-model tuning (cpg.yaml: 0.651): stump reference +-0.45 rad: a large prosthetic-side swing, so the passive shank is thrown forward and reaches the knee stop before heel strike"}
-amplitude_knee: {value: 0.82655271306490397, unit: rad, note: "human-like gait search (cpg_walk.yaml: 1.282). coupled-model tuning (cpg.yaml: 1.061): see offset_knee"}
-amplitude_ankle: {value: 0.23145749479441768, unit: rad, note: "human-like gait search (cpg_walk.yaml: 0.28000000000000003). coupled-model tuning (cpg.yaml: 0.428): ankle reference +-9.7 deg"}
+offset_hip1: {value: 0.24901122965721989, unit: rad, note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: 0.23558592510134452). human-like gait search (cpg_walk.yaml: 0.24099999999999999). coupled-model tuning (cpg.yaml: 0.127): healthy thigh reference centred 0.114 rad further forward: the healthy leg lands well ahead and the body vaults over it"}
+offset_hip2: {value: 0.12710613637697149, unit: rad, note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: 0.17719296626530895). human-like gait search (cpg_walk.yaml: 0.183). coupled-model tuning (cpg.yaml: 0.127): stump reference centred 0.056 rad further forward"}
+offset_knee: {value: 0.54916412487158706, unit: rad, note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: 0.39381599599609141). human-like gait search (cpg_walk.yaml: 0.38200000000000001). coupled-model tuning (cpg.yaml: 0.614): healthy knee reference range -0.22 to 0.98 rad: it reaches 12.4 deg of hyperextension in stance (there is no anatomical stop in the model), which locks the stance knee"}
+offset_ankle: {value: 0.17010296981684409, unit: rad, note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: 0.086305939611410809). human-like gait search (cpg_walk.yaml: 0.125). coupled-model tuning (cpg.yaml: 0.025): ankle reference centred 7 deg dorsiflexed: toe clearance of the rod foot (the model's ankle is at sole height)"}
+amplitude_hip1: {value: 0.70766002300147568, unit: rad, note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: 0.69280455533381746). human-like gait search (cpg_walk.yaml: 0.71199999999999997). coupled-model tuning (cpg.yaml: 0.651): healthy thigh reference +-0.31 rad"}
+amplitude_hip2: {value: 0.72285414809061055, unit: rad, note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: 0.84521440208974563). human-like gait search (cpg_walk.yaml: 1.028). coupled-model tuning (cpg.yaml: 0.651): stump reference +-0.45 rad: a large prosthetic-side swing, so the passive shank is thrown forward and reaches the knee stop before heel strike"}
+amplitude_knee: {value: 0.98988577272243206, unit: rad, note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: 0.82655271306490397). human-like gait search (cpg_walk.yaml: 1.282). coupled-model tuning (cpg.yaml: 1.061): see offset_knee"}
+amplitude_ankle: {value: 0.17403525032668921, unit: rad, note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: 0.23145749479441768). human-like gait search (cpg_walk.yaml: 0.28000000000000003). coupled-model tuning (cpg.yaml: 0.428): ankle reference +-9.7 deg"}
 # ---- stiffness network (Eq. 13) -----------------------------------------------------------
 beta_s: {value: 2.5, unit: "1", note: "as beta"}
 mutual_inhibition_s: {value: 2.2, unit: "1", note: "as mutual_inhibition"}
@@ -109,29 +110,29 @@ w_s_from_trajectory_hip1: {value: -0.405, unit: "1", note: "x_hip1 into stiffnes
 wv_s_from_trajectory_hip1: {value: 0.690, unit: "1", note: "xv_hip1 into stiffness pair hip1"}
 w_s_from_trajectory_hip2: {value: -0.405, unit: "1", note: "= hip1 (mirror image)"}
 wv_s_from_trajectory_hip2: {value: 0.690, unit: "1", note: "= hip1"}
-w_s_from_trajectory_knee: {value: -0.84141306940729976, unit: "1", note: "human-like gait search (cpg_walk.yaml: -0.746). x_knee into stiffness pair knee (angle 2.772 rad)"}
-wv_s_from_trajectory_knee: {value: 0.6623943964627379, unit: "1", note: "human-like gait search (cpg_walk.yaml: 0.28899999999999998). xv_knee into stiffness pair knee"}
-w_s_from_trajectory_ankle: {value: 1, unit: "1", note: "human-like gait search (cpg_walk.yaml: 0.78200000000000003). x_ankle into stiffness pair ankle (angle -0.2104 rad)"}
-wv_s_from_trajectory_ankle: {value: 0.017241304915359246, unit: "1", note: "human-like gait search (cpg_walk.yaml: -0.16700000000000001). xv_ankle into stiffness pair ankle"}
+w_s_from_trajectory_knee: {value: -0.59012657129171409, unit: "1", note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: -0.84141306940729976). human-like gait search (cpg_walk.yaml: -0.746). x_knee into stiffness pair knee (angle 2.772 rad)"}
+wv_s_from_trajectory_knee: {value: 0.88210116030104868, unit: "1", note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: 0.6623943964627379). human-like gait search (cpg_walk.yaml: 0.28899999999999998). xv_knee into stiffness pair knee"}
+w_s_from_trajectory_ankle: {value: 0.83917776126062327, unit: "1", note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: 1). human-like gait search (cpg_walk.yaml: 0.78200000000000003). x_ankle into stiffness pair ankle (angle -0.2104 rad)"}
+wv_s_from_trajectory_ankle: {value: 0.12735876259504808, unit: "1", note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: 0.017241304915359246). human-like gait search (cpg_walk.yaml: -0.16700000000000001). xv_ankle into stiffness pair ankle"}
 # k_j = k_min_j + k_gain_j * max(0, u^s_e,j). Order of magnitude of human quasi-stiffness in
 # level walking, 70 kg subject (docs/cpg.md): hip ~1-3, knee ~2-4, ankle ~4-6 N m/rad/kg.
-k_min_hip1: {value: 1317.209754525702, unit: N*m/rad, note: "human-like gait search (cpg_walk.yaml: 1640). coupled-model tuning (cpg.yaml: 60.0): hip servo stiffness, constant (k_gain 0): with the trunk held vertical the hip torques act on the world, and a stiff hip makes each thigh follow its reference"}
-k_min_hip2: {value: 1929.9446861460099, unit: N*m/rad, note: "human-like gait search (cpg_walk.yaml: 1640). coupled-model tuning (cpg.yaml: 60.0): = k_min_hip1"}
-k_min_knee: {value: 215.78605756609997, unit: N*m/rad, note: "human-like gait search (cpg_walk.yaml: 390). coupled-model tuning (cpg.yaml: 20.0): swing knee stiffness"}
-k_min_ankle: {value: 187.44353012754311, unit: N*m/rad, note: "human-like gait search (cpg_walk.yaml: 200). coupled-model tuning (cpg.yaml: 30.0): swing ankle holds the foot near its reference (clearance)"}
+k_min_hip1: {value: 1426.6738078406493, unit: N*m/rad, note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: 1317.209754525702). human-like gait search (cpg_walk.yaml: 1640). coupled-model tuning (cpg.yaml: 60.0): hip servo stiffness, constant (k_gain 0): with the trunk held vertical the hip torques act on the world, and a stiff hip makes each thigh follow its reference"}
+k_min_hip2: {value: 1777.4965270667108, unit: N*m/rad, note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: 1929.9446861460099). human-like gait search (cpg_walk.yaml: 1640). coupled-model tuning (cpg.yaml: 60.0): = k_min_hip1"}
+k_min_knee: {value: 62.775162997498178, unit: N*m/rad, note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: 215.78605756609997). human-like gait search (cpg_walk.yaml: 390). coupled-model tuning (cpg.yaml: 20.0): swing knee stiffness"}
+k_min_ankle: {value: 119.19278562946086, unit: N*m/rad, note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: 187.44353012754311). human-like gait search (cpg_walk.yaml: 200). coupled-model tuning (cpg.yaml: 30.0): swing ankle holds the foot near its reference (clearance)"}
 k_gain_hip1: {value: 0.0, unit: N*m/rad, note: "coupled-model tuning (cpg.yaml: 300.0): no modulation of the hip stiffness"}
 k_gain_hip2: {value: 0.0, unit: N*m/rad, note: "coupled-model tuning (cpg.yaml: 300.0): = k_gain_hip1"}
-k_gain_knee: {value: 3061.2561280098075, unit: N*m/rad, note: "human-like gait search (cpg_walk.yaml: 3890). coupled-model tuning (cpg.yaml: 398.0): stance knee peaks near 2600 N m/rad: the stance knee carries the body"}
-k_gain_ankle: {value: 1225.7927551562202, unit: N*m/rad, note: "human-like gait search (cpg_walk.yaml: 1500). coupled-model tuning (cpg.yaml: 503.0): stance ankle peaks near 1150 N m/rad"}
+k_gain_knee: {value: 2384.2658014255553, unit: N*m/rad, note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: 3061.2561280098075). human-like gait search (cpg_walk.yaml: 3890). coupled-model tuning (cpg.yaml: 398.0): stance knee peaks near 2600 N m/rad: the stance knee carries the body"}
+k_gain_ankle: {value: 1002.8705560213741, unit: N*m/rad, note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: 1225.7927551562202). human-like gait search (cpg_walk.yaml: 1500). coupled-model tuning (cpg.yaml: 503.0): stance ankle peaks near 1150 N m/rad"}
 # Eq. (12) damping c_j: about 0.2-0.5 of critical at k_min with the limb inertia about the joint.
-damping_hip1: {value: 136.31485405568003, unit: N*m*s/rad, note: "human-like gait search (cpg_walk.yaml: 148). coupled-model tuning (cpg.yaml: 10.0): zeta ~ 1.2 with the leg inertia ~2.4 kg m^2 at 1640 N m/rad"}
-damping_hip2: {value: 168.20952342442996, unit: N*m*s/rad, note: "human-like gait search (cpg_walk.yaml: 148). coupled-model tuning (cpg.yaml: 10.0): = damping_hip1"}
-damping_knee: {value: 28.75558289108503, unit: N*m*s/rad, note: "human-like gait search (cpg_walk.yaml: 19.699999999999999). coupled-model tuning (cpg.yaml: 3.0): about 0.8 of critical at k_min_knee"}
-damping_ankle: {value: 18.793927444522293, unit: N*m*s/rad, note: "human-like gait search (cpg_walk.yaml: 9.9000000000000004). coupled-model tuning (cpg.yaml: 1.5): about 2 x critical at k_min_ankle (foot inertia ~0.026 kg m^2)"}
+damping_hip1: {value: 135.47318108635847, unit: N*m*s/rad, note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: 136.31485405568003). human-like gait search (cpg_walk.yaml: 148). coupled-model tuning (cpg.yaml: 10.0): zeta ~ 1.2 with the leg inertia ~2.4 kg m^2 at 1640 N m/rad"}
+damping_hip2: {value: 140.10557481176136, unit: N*m*s/rad, note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: 168.20952342442996). human-like gait search (cpg_walk.yaml: 148). coupled-model tuning (cpg.yaml: 10.0): = damping_hip1"}
+damping_knee: {value: 30.229345341302544, unit: N*m*s/rad, note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: 28.75558289108503). human-like gait search (cpg_walk.yaml: 19.699999999999999). coupled-model tuning (cpg.yaml: 3.0): about 0.8 of critical at k_min_knee"}
+damping_ankle: {value: 20.306103023911827, unit: N*m*s/rad, note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: 18.793927444522293). human-like gait search (cpg_walk.yaml: 9.9000000000000004). coupled-model tuning (cpg.yaml: 1.5): about 2 x critical at k_min_ankle (foot inertia ~0.026 kg m^2)"}
 # ---- sensory feedback F_eed (the paper leaves it undefined; docs/cpg.md "Feedback") ---------
 fb_hip_angle: {value: 0.0, unit: 1/rad, note: "Taga-style hip-angle feedback, -g theta_hip on e (flexor), +g on f, for both hips. Off by default: with ideal tracking g = 0.25/rad already shortens the period by 14 % (it lowers the effective a), so the claimed 1.196 s would not hold; set it when the CPG is tuned together with the mechanics"}
 fb_contact_hip: {value: 0.0, unit: "1", note: "ipsilateral foot contact (0..1) excites the hip extensor f and inhibits e (stance extension). Off by default for the same reason: 0.1 shortens the period by 11 % with ideal tracking"}
-fb_contact_stiffness: {value: 0.078997958006838662, unit: "1", note: "human-like gait search (cpg_walk.yaml: 0.20000000000000001). foot contact excites the e (high-stiffness) neuron of the stiffness pairs: hip_k from foot k, knee and ankle from the healthy foot (load-driven stance stiffening). Acts only on the stiffness network, so the rhythm is unchanged; with ideal tracking 0.2 moves the onsets by at most 0.3 rad"}
+fb_contact_stiffness: {value: 0.051473714048649123, unit: "1", note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: 0.078997958006838662). human-like gait search (cpg_walk.yaml: 0.20000000000000001). foot contact excites the e (high-stiffness) neuron of the stiffness pairs: hip_k from foot k, knee and ankle from the healthy foot (load-driven stance stiffening). Acts only on the stiffness network, so the rhythm is unchanged; with ideal tracking 0.2 moves the onsets by at most 0.3 rad"}
 
 # ---- what this network produces with zero feedback (checked by tests/test_matsuoka_cpg.cpp) --
 # Phases: lags behind hip1 in (-pi, pi], between upward crossings of each theta_ref's cycle mean.

@@ -11,6 +11,6 @@ target_prosthetic_knee_peak_min: {value: 45, unit: deg, note: "the prosthetic kn
 target_grf_peak:   {value: 1.5, unit: body weights, note: "vertical force peak of each foot (force plate: 1.03-1.06)"}
 target_grf_rms:    {value: 0.2, unit: body weights, note: "healthy foot's vertical force vs the force plate, RMS over the cycle"}
 target_contact_phases: {value: 1, unit: "1", note: "contact phases per foot per cycle (no bouncing)"}
-target_stance_share_tolerance: {value: 5, unit: "%", note: "each foot's stance share of its cycle (force above contact_threshold) within this many percentage points of the force plate's (62 %): a foot that drags through swing is not one contact phase of a person"}
+target_stance_share_tolerance: {value: 5, unit: "%", note: "each foot's stance share of its cycle (force above contact_threshold) within this many percentage points of the force plate's (65 % for the bundled cycle): a foot that drags through swing is not one contact phase of a person"}
 target_speed_min:  {value: 0.87, unit: m/s, note: "the data's 0.97 m/s - 0.1"}
 target_speed_max:  {value: 1.07, unit: m/s, note: "the data's 0.97 m/s + 0.1"}

@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <random>
 
+#include "apps/eta_file.hpp"
 #include "runtime/constrained_dynamics.hpp"
 #include "runtime/coupled_gait.hpp"
 #include "runtime/matsuoka_cpg.hpp"
@@ -221,12 +222,23 @@ TEST(AnalyticJacobian, FreeCoupledModelWithContactsMatchesFiniteDifferences) {
 
 // The coupled walker as it walks: both limbs, four contacts, the cylinder and the CPG drive with
 // its 32 states and contact feedback, whose Jacobian (torques, network, feedback) is analytic too.
-// States every 50 ms along the first stride from the paper's optimal g, where no contact, joint
-// stop or neuron (u = 0, where y = max(0, u) kinks) is within a differencing step of a switch.
+// States every 50 ms along the first stride of the earlier walking network (params/cpg_walk.yaml
+// from params/walk_best_eta.json, without the healthy joint limits), where no contact, joint stop
+// or neuron (u = 0, where y = max(0, u) kinks) is within a differencing step of a switch. (The
+// default gait always has a stance foot at rest, inside the friction law's arctan zone, where
+// differences of C2 = 1e4 s/m cannot be compared; the stops' derivatives are in test_joint_stops.)
 TEST(AnalyticJacobian, CoupledWalkerWithCpgMatchesFiniteDifferences) {
-  const CoupledGaitModel model;
+  double phase = -1;
+  const Eq18Vector eta = read_eta_file(default_params_dir() + "/walk_best_eta.json", &phase);
+  CoupledGaitOptions o;
+  o.cpg_file = "cpg_walk.yaml";
+  o.healthy_joint_limits = false;
+  WalkSettings ws = WalkSettings::from(load_params(default_params_dir(), "walk.yaml"));
+  ws.cpg_phase = phase;
+  o.walk_settings = std::make_shared<const WalkSettings>(ws);
+  const CoupledGaitModel model(o);
   const ConstrainedDynamics& dyn = model.dynamics();
-  const Completion start = complete_eq18(model, kPaperOptimalEta, 1e-12);
+  const Completion start = complete_eq18(model, eta, 1e-12);
   ASSERT_TRUE(start.ok) << start.message;
   Simulator sim(dyn, model.solver_options());
   const int cpg = 2 * dyn.n_free();  // the CPG's states follow q_f, qd_f

@@ -1,12 +1,15 @@
 // The journaled CMA-ES driver (runtime/cmaes_search.hpp): it minimises, its result does not depend
-// on the thread count, and an interrupted search resumes from its journal to the same result.
+// on the thread count, and an interrupted search resumes from its journal to the same result; the
+// same for the human-like gait search on a small budget.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
+#include "apps/eta_file.hpp"
 #include "runtime/cmaes_search.hpp"
+#include "runtime/gait_search.hpp"
 #include "temp_dir.hpp"
 
 using namespace gait;
@@ -78,4 +81,42 @@ TEST(CmaesSearch, AJournalOfAnotherSearchIsRefusedByName) {
   } catch (const ResultsFileError& e) {
     EXPECT_NE(std::string(e.what()).find("j.csv"), std::string::npos) << e.what();
   }
+}
+
+// The real search on a small budget (apps/search_gait's problem: CPG constants, start and phase
+// of params/gait_search_space.yaml, each evaluation a walk): the same journal for 1 and 2 threads,
+// and a resumed search takes the journaled walks instead of simulating them again.
+TEST(GaitSearch, SmallSearchIsDeterministicAndResumes) {
+  GaitSearchSettings settings = GaitSearchSettings::from_files(default_params_dir());
+  settings.strides = 3;
+  double phase = -1;
+  settings.start_eta = read_eta_file(default_params_dir() + "/human_gait_start.json", &phase);
+  settings.start_phase = phase;
+  settings.cpg_file = "cpg_human.yaml";
+  const GaitSearchProblem problem(settings, load_measured_gait());
+  auto cost = [&](const std::vector<double>& x, std::vector<double>& extra) {
+    extra = {0.0};
+    return problem.evaluate(x).cost;
+  };
+  CmaesOptions o;
+  o.islands = 2, o.population = 5, o.generations = 1, o.sigma0 = 0.05, o.seed = 3;
+  gait_test::TempDir dir("gait_search");
+  auto search = [&](const std::string& name, unsigned threads, int generations) {
+    o.threads = threads, o.generations = generations;
+    ResumableResults journal(dir.path().string() + "/" + name, "small", cmaes_journal_columns(problem.dimension(), {"n"}), false, 5);
+    return minimize_cmaes(cost, problem.lower(), problem.upper(), problem.start(), o, journal, 1);
+  };
+  const CmaesResult one = search("one.csv", 1, 1), two = search("two.csv", 2, 1);
+  EXPECT_EQ(one.best_x, two.best_x);
+  EXPECT_EQ(one.best_cost, two.best_cost);
+  std::ifstream a(dir.path().string() + "/one.csv"), b(dir.path().string() + "/two.csv");
+  std::stringstream sa, sb;
+  sa << a.rdbuf(), sb << b.rdbuf();
+  EXPECT_EQ(sa.str(), sb.str());
+  // The start itself walks (the committed gait's start): its cost is that of a walk, not a fall.
+  EXPECT_LT(problem.evaluate(problem.start()).cost, settings.fall_cost);
+  const CmaesResult resumed = search("one.csv", 2, 2);
+  EXPECT_EQ(resumed.resumed, 2 * 5 * 2);  // the initial populations and generation 1 from the journal
+  EXPECT_EQ(resumed.evaluations, 2 * 5 * 3);
+  EXPECT_LE(resumed.best_cost, one.best_cost);
 }

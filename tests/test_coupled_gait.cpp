@@ -3,6 +3,8 @@
 // the CPG drive's torques against Eq. (12) computed by hand.
 #include <gtest/gtest.h>
 
+#include "apps/eta_file.hpp"
+
 #include <cmath>
 #include <cstdio>
 
@@ -140,14 +142,16 @@ TEST(CoupledGait, SimulatedStrideIsDeterministic) {
   auto once = [] {
     CoupledGaitModel model;
     WalkSettings ws = model.walk_settings();
-    const Completion c = complete_eq18(model, kPaperOptimalEta, 1e-12, model.drive()->limit_cycle_state(ws.cpg_phase));
+    double phase = -1;
+    const Eq18Vector start = read_eta_file(default_params_dir() + "/human_gait_start.json", &phase);
+    const Completion c = complete_eq18(model, start, 1e-12, model.drive()->limit_cycle_state(ws.cpg_phase));
     EXPECT_TRUE(c.ok) << c.message;
     ws.chunk = 0.5;
     ws.max_stride_time = 1.3;
     return simulate_walk(model, c.y, 1, ws);
   };
   const WalkResult a = once(), b = once();
-  // With params/cpg_walk.yaml the paper's g walks: one full stride (prosthetic heel strike to the
+  // With params/cpg_human.yaml its start walks: one full stride (prosthetic heel strike to the
   // next, a healthy step between), cut at its end.
   EXPECT_EQ(a.outcome, "completed") << a.message;
   ASSERT_EQ(a.gait.strides.size(), 1u);

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
+#include "apps/eta_file.hpp"
 #include "runtime/poincare_map.hpp"
 
 using namespace gait;
@@ -48,7 +50,10 @@ TEST(PoincareMap, InvalidStartIsAnOutcomeNotAnException) {
 TEST(StrideStateMap, SectionCoordinatesRoundTripOnTheSection) {
   const StrideStateMap F;
   EXPECT_EQ(F.size(), 6 + 8 + 32);
-  const StateMapResult first = F.from_eq18(kPaperOptimalEta);
+  // From the default gait's start (the paper's g reaches its first heel strike with the four-bar on
+  // an assembly that the section's closure from the working-branch guess does not find again).
+  double phase = -1;
+  const StateMapResult first = F.from_eq18(read_eta_file(default_params_dir() + "/human_gait_start.json", &phase));
   ASSERT_TRUE(first.ok()) << map_outcome_name(first.outcome) << ": " << first.message;
   EXPECT_LT(std::abs(first.heel_height), 1e-9);
 
@@ -81,14 +86,15 @@ TEST(StrideStateMap, SectionCoordinatesRoundTripOnTheSection) {
   EXPECT_EQ(F.cost(bad), F.options().failure_cost);
 }
 
-// The walking network (params/cpg_walk.yaml) has an attracting periodic gait: iterating the
-// full-state map from the walker's start contracts the stride-to-stride change by more than an
-// order of magnitude in eight strides (find_gait then refines it to 1e-8; docs/results/gait_search).
+// The default walking network (params/cpg_human.yaml) has an attracting periodic gait: iterating
+// the full-state map from its start contracts the stride-to-stride change by more than an order of
+// magnitude in eight strides (find_gait then refines it to 1e-8; docs/results/human_gait).
 TEST(StrideStateMap, TheWalkingGaitAttractsItsIterates) {
   const StrideStateMap F;
-  // params/walk_best_eta.json (and its CPG phase, which params/walk.yaml now holds).
-  const Eq18Vector start = {-0.234553, 0.337769, 0.117795, 0.052429, -0.152307,
-                            -0.797845, -1.045345, 1.070118, 0.640250, -1.022823};
+  // params/human_gait_start.json (its CPG phase is params/walk.yaml's cpg_initial_phase).
+  double phase = -1;
+  const Eq18Vector start = read_eta_file(default_params_dir() + "/human_gait_start.json", &phase);
+  ASSERT_NEAR(phase, WalkSettings::from(load_params(default_params_dir(), "walk.yaml")).cpg_phase, 1e-6);
   StateMapResult r = F.from_eq18(start);
   ASSERT_TRUE(r.ok()) << r.message;
   std::vector<double> change;
@@ -96,7 +102,8 @@ TEST(StrideStateMap, TheWalkingGaitAttractsItsIterates) {
     const StateMapResult next = F(r.s_next);
     ASSERT_TRUE(next.ok()) << "iterate " << i << ": " << next.message;
     change.push_back((next.s_next - r.s_next).cwiseProduct(F.scales()).norm());
-    EXPECT_NEAR(next.stride_time, 1.195, 0.02) << "iterate " << i;
+    std::printf("iterate %d: stride %.4f s, change %.3g\n", i, next.stride_time, change.back());
+    if (i >= 4) EXPECT_NEAR(next.stride_time, 1.195, 0.02) << "iterate " << i;  // entrained once settled
     r = next;
   }
   EXPECT_LT(change.back(), change.front() / 10);
