@@ -134,25 +134,25 @@ fb_hip_angle: {value: 0.0, unit: 1/rad, note: "Taga-style hip-angle feedback, -g
 fb_contact_hip: {value: 0.0, unit: "1", note: "ipsilateral foot contact (0..1) excites the hip extensor f and inhibits e (stance extension). Off by default for the same reason: 0.1 shortens the period by 11 % with ideal tracking"}
 fb_contact_stiffness: {value: 0.051473714048649123, unit: "1", note: "human-like gait search (docs/results/human_gait/search/cpg_human.yaml: 0.078997958006838662). human-like gait search (cpg_walk.yaml: 0.20000000000000001). foot contact excites the e (high-stiffness) neuron of the stiffness pairs: hip_k from foot k, knee and ankle from the healthy foot (load-driven stance stiffening). Acts only on the stiffness network, so the rhythm is unchanged; with ideal tracking 0.2 moves the onsets by at most 0.3 rad"}
 
-# ---- what this network produces with zero feedback (checked by tests/test_matsuoka_cpg.cpp) --
+# ---- what this network produces with zero feedback (checked by tests/test_matsuoka_cpg.cpp, WalkingNetworkClaims) --
 # Phases: lags behind hip1 in (-pi, pi], between upward crossings of each theta_ref's cycle mean.
-claimed_period: {value: 1.1955, unit: s, note: "target: mean measured stride 1.196 s (1.203, 1.188 s); natural_period() predicts 1.1935 s (-0.2 %)"}
-claimed_phase_hip2: {value: 3.1416, unit: rad, note: "antiphase"}
-claimed_phase_knee: {value: -1.273, unit: rad, note: "target: fundamental of the measured knee angle leads that of the thigh angle by 26.0 % of the stride"}
-claimed_phase_ankle: {value: 2.661, unit: rad, note: "target: fundamental of the measured ankle angle lags the thigh's by 36.4 % of the stride"}
-claimed_amplitude_hip1: {value: 0.3117, unit: rad, note: "half peak-to-peak of theta_ref"}
-claimed_amplitude_hip2: {value: 0.4500, unit: rad, note: ""}
-claimed_amplitude_knee: {value: 0.5990, unit: rad, note: ""}
-claimed_amplitude_ankle: {value: 0.1699, unit: rad, note: ""}
-claimed_midrange_hip1: {value: 0.241, unit: rad, note: "(max + min)/2 of theta_ref"}
-claimed_midrange_hip2: {value: 0.183, unit: rad, note: ""}
-claimed_midrange_knee: {value: 0.382, unit: rad, note: ""}
-claimed_midrange_ankle: {value: 0.125, unit: rad, note: ""}
-claimed_stiffness_phase_hip1: {value: 1.50, unit: rad, note: "k_hip1 rises above k_min just before heel strike of the healthy leg (heel strike is 1.80 rad after the thigh fundamental's upward crossing): hip extensors active from terminal swing"}
-claimed_stiffness_phase_hip2: {value: -1.641, unit: rad, note: "hip1 + pi: heel strike of the prosthetic leg"}
-claimed_stiffness_phase_knee: {value: 1.846, unit: rad, note: "5 % of the stride before heel strike (pre-activation), high through early and mid stance"}
-claimed_stiffness_phase_ankle: {value: 2.806, unit: rad, note: "10 % of the stride after heel strike, high through mid and late stance (plantarflexor loading)"}
-claimed_stiffness_peak_hip1: {value: 1640.0, unit: N*m/rad, note: ""}
-claimed_stiffness_peak_hip2: {value: 1640.0, unit: N*m/rad, note: ""}
-claimed_stiffness_peak_knee: {value: 2614.0, unit: N*m/rad, note: ""}
-claimed_stiffness_peak_ankle: {value: 1151.0, unit: N*m/rad, note: ""}
+claimed_period: {value: 1.1955, unit: s, note: "measured for this network with zero feedback (tests/test_matsuoka_cpg.cpp, WalkingNetworkClaims)"}
+claimed_phase_hip2: {value: 3.1416, unit: rad, note: "measured for this network with zero feedback (tests/test_matsuoka_cpg.cpp, WalkingNetworkClaims)"}
+claimed_phase_knee: {value: -1.702, unit: rad, note: "measured for this network with zero feedback (tests/test_matsuoka_cpg.cpp, WalkingNetworkClaims)"}
+claimed_phase_ankle: {value: 2.250, unit: rad, note: "measured for this network with zero feedback (tests/test_matsuoka_cpg.cpp, WalkingNetworkClaims)"}
+claimed_amplitude_hip1: {value: 0.3098, unit: rad, note: "measured for this network with zero feedback (tests/test_matsuoka_cpg.cpp, WalkingNetworkClaims)"}
+claimed_amplitude_hip2: {value: 0.3164, unit: rad, note: "measured for this network with zero feedback (tests/test_matsuoka_cpg.cpp, WalkingNetworkClaims)"}
+claimed_amplitude_knee: {value: 0.4938, unit: rad, note: "measured for this network with zero feedback (tests/test_matsuoka_cpg.cpp, WalkingNetworkClaims)"}
+claimed_amplitude_ankle: {value: 0.1004, unit: rad, note: "measured for this network with zero feedback (tests/test_matsuoka_cpg.cpp, WalkingNetworkClaims)"}
+claimed_midrange_hip1: {value: 0.249, unit: rad, note: "measured for this network with zero feedback (tests/test_matsuoka_cpg.cpp, WalkingNetworkClaims)"}
+claimed_midrange_hip2: {value: 0.127, unit: rad, note: "measured for this network with zero feedback (tests/test_matsuoka_cpg.cpp, WalkingNetworkClaims)"}
+claimed_midrange_knee: {value: 0.549, unit: rad, note: "measured for this network with zero feedback (tests/test_matsuoka_cpg.cpp, WalkingNetworkClaims)"}
+claimed_midrange_ankle: {value: 0.170, unit: rad, note: "measured for this network with zero feedback (tests/test_matsuoka_cpg.cpp, WalkingNetworkClaims)"}
+claimed_stiffness_phase_hip1: {value: 1.500, unit: rad, note: "measured for this network with zero feedback (tests/test_matsuoka_cpg.cpp, WalkingNetworkClaims)"}
+claimed_stiffness_phase_hip2: {value: -1.641, unit: rad, note: "measured for this network with zero feedback (tests/test_matsuoka_cpg.cpp, WalkingNetworkClaims)"}
+claimed_stiffness_phase_knee: {value: 0.086, unit: rad, note: "measured for this network with zero feedback (tests/test_matsuoka_cpg.cpp, WalkingNetworkClaims)"}
+claimed_stiffness_phase_ankle: {value: 2.629, unit: rad, note: "measured for this network with zero feedback (tests/test_matsuoka_cpg.cpp, WalkingNetworkClaims)"}
+claimed_stiffness_peak_hip1: {value: 1426.7, unit: N*m/rad, note: "measured for this network with zero feedback (tests/test_matsuoka_cpg.cpp, WalkingNetworkClaims)"}
+claimed_stiffness_peak_hip2: {value: 1777.5, unit: N*m/rad, note: "measured for this network with zero feedback (tests/test_matsuoka_cpg.cpp, WalkingNetworkClaims)"}
+claimed_stiffness_peak_knee: {value: 1241.7, unit: N*m/rad, note: "measured for this network with zero feedback (tests/test_matsuoka_cpg.cpp, WalkingNetworkClaims)"}
+claimed_stiffness_peak_ankle: {value: 787.7, unit: N*m/rad, note: "measured for this network with zero feedback (tests/test_matsuoka_cpg.cpp, WalkingNetworkClaims)"}

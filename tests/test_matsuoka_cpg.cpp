@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -555,6 +556,36 @@ TEST_F(CpgParameterErrors, MalformedParameterIsNamed) {
 TEST_F(CpgParameterErrors, MissingFile) {
   EXPECT_THROW(MatsuokaCpg::from_file((dir_ / "nonexistent.yaml").string()), ParameterError);
 }
+
+// The networks tuned for the coupled walker state their own cycle at the end of their files
+// (claimed_*): the same measurement as for cpg.yaml, so the claims stay true when constants change.
+class WalkingNetworkClaims : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(WalkingNetworkClaims, SettleOnTheCycleTheirFilesClaim) {
+  const MatsuokaCpg cpg = MatsuokaCpg::from_file(default_params_dir() + "/" + GetParam());
+  double s[N];
+  cpg.initial_state(s);
+  const CycleStats c = analyse(simulate(cpg, s, 40.0), 28.0);
+  const CpgClaims& claim = cpg.claims();
+  ASSERT_GE(c.periods.size(), 8u) << "no sustained oscillation";
+  std::printf("%s: period %.4f; lags %.3f %.3f %.3f; amplitudes %.4f %.4f %.4f %.4f; midranges %.3f %.3f %.3f %.3f; "
+              "stiffness phases %.3f %.3f %.3f %.3f; stiffness peaks %.1f %.1f %.1f %.1f\n",
+              GetParam(), c.period, c.phase[1], c.phase[2], c.phase[3], c.amplitude[0], c.amplitude[1], c.amplitude[2],
+              c.amplitude[3], c.midrange[0], c.midrange[1], c.midrange[2], c.midrange[3], c.stiffness_phase[0],
+              c.stiffness_phase[1], c.stiffness_phase[2], c.stiffness_phase[3], c.k_max[0], c.k_max[1], c.k_max[2],
+              c.k_max[3]);
+  EXPECT_NEAR(c.period, claim.period, 0.02 * claim.period);
+  for (int j = 1; j < 4; ++j)
+    EXPECT_LT(std::fabs(wrap(c.phase[j] - claim.phase[j])), 0.05) << cpg_joint_name(j);
+  for (int j = 0; j < 4; ++j) {
+    EXPECT_NEAR(c.amplitude[j], claim.amplitude[j], 0.02 * claim.amplitude[j]) << cpg_joint_name(j);
+    EXPECT_NEAR(c.midrange[j], claim.midrange[j], 0.01) << cpg_joint_name(j);
+    EXPECT_LT(std::fabs(wrap(c.stiffness_phase[j] - claim.stiffness_phase[j])), 0.05) << cpg_joint_name(j);
+    EXPECT_NEAR(c.k_max[j], claim.stiffness_peak[j], 0.02 * claim.stiffness_peak[j]) << cpg_joint_name(j);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(CoupledModel, WalkingNetworkClaims, ::testing::Values("cpg_walk.yaml", "cpg_human.yaml"));
 
 }  // namespace
 }  // namespace gait
