@@ -9,7 +9,8 @@
 //
 // Writes into --out: search_journal.csv (every evaluation: an interrupted search resumes from it
 // with the same command), convergence.csv/png (best cost per generation of each run),
-// cpg_human.yaml (the CPG file with the best constants), best_start.json (its Eq. 18 start and
+// cpg_human.yaml (the CPG file with the best constants), contact_walk.yaml (when contact constants
+// are free, --space), best_start.json (its Eq. 18 start and
 // phase), report.json (search settings, cost, evaluations, wall time) and, from a walk of the best
 // decision vector, gait_quality.json and its figures. Progress (generation, best cost, ETA) on
 // stderr. Exit status: 0 done, 2 bad input, 130 interrupted (rerun to resume).
@@ -63,7 +64,7 @@ void write_convergence(const CmaesResult& r, int population, const std::string& 
 int main(int argc, char** argv) {
   CLI::App app{"Search the CPG constants and the start for a human-like periodic gait (CMA-ES)"};
   CmaesOptions cmaes;
-  std::string out = "out/human_gait", params, cpg_file = "cpg_walk.yaml", start_file;
+  std::string out = "out/human_gait", params, cpg_file = "cpg_walk.yaml", start_file, space_file = "gait_search_space.yaml";
   bool fresh = false;
   MeasuredGaitSources reference;
   app.add_option("--generations", cmaes.generations, "CMA-ES generations per run");
@@ -75,6 +76,7 @@ int main(int argc, char** argv) {
   app.add_option("--params", params, "parameter folder (gait_search.yaml, gait_search_space.yaml, gait_quality.yaml, ...)");
   app.add_option("--cpg", cpg_file, "base CPG file: a name in the parameter folder or a path (the constants not searched over, and the start's)");
   app.add_option("--start", start_file, "Eq. (18) start {\"eta\": [...], \"cpg_phase\": p} (default params/walk_best_eta.json)");
+  app.add_option("--space", space_file, "the decision vector with its bounds: a file of the parameter folder or a path (default gait_search_space.yaml)");
   app.add_option("--out", out, "output folder");
   app.add_flag("--fresh", fresh, "discard an existing journal of another configuration");
   add_reference_options(app, reference);
@@ -83,7 +85,7 @@ int main(int argc, char** argv) {
     InterruptGuard guard;
     const std::string dir = params.empty() ? default_params_dir() : params;
     if (start_file.empty()) start_file = dir + "/walk_best_eta.json";
-    GaitSearchSettings settings = GaitSearchSettings::from_files(dir);
+    GaitSearchSettings settings = GaitSearchSettings::from_files(dir, space_file);
     settings.cpg_file = cpg_file;
     double phase = -1;
     settings.start_eta = read_eta_file(start_file, &phase);
@@ -97,7 +99,7 @@ int main(int argc, char** argv) {
         " generations=" + std::to_string(cmaes.generations) + " sigma=" + format_field(cmaes.sigma0) +
         " seed=" + std::to_string(cmaes.seed) + " cpg=" + cpg_file + " cycle=" + std::to_string(reference.cycle) +
         " events=" + reference.event_method +
-        " inputs=" + inputs_fingerprint({dir, problem.cpg_path(), start_file, reference.kinematics, reference.events, reference.forces, reference.subject});
+        " inputs=" + inputs_fingerprint({dir, problem.cpg_path(), space_file, start_file, reference.kinematics, reference.events, reference.forces, reference.subject});
     ResumableResults journal(out + "/search_journal.csv", fingerprint,
                              cmaes_journal_columns(problem.dimension(), kJournalExtra), fresh,
                              static_cast<std::size_t>(cmaes.population));
@@ -131,6 +133,10 @@ int main(int argc, char** argv) {
     write_file_atomic(out + "/cpg_human.yaml",
                       problem.cpg_file_text(x, "# The CPG found by the human-like gait search (apps/search_gait, " + out +
                                                    "/report.json); the constants it searched over are marked in their notes.\n"));
+    const std::string contact = problem.contact_file_text(
+        x, "# Contact constants found by the human-like gait search together with the CPG (apps/search_gait, " + out +
+               "/report.json): fitted through the walker to the measured vertical force.\n");
+    if (!contact.empty()) write_file_atomic(out + "/contact_walk.yaml", contact);
     nlohmann::json start;
     const Eq18Vector eta = problem.eta(x);
     start["note"] = "Eq. (18) start and CPG phase of the human-like gait search's best decision vector (with cpg_human.yaml)";

@@ -47,7 +47,7 @@ CoupledGaitModel::CoupledGaitModel(const CoupledGaitOptions& o) {
   params_dir_ = o.params_dir.empty() ? default_params_dir() : o.params_dir;
   system_ = std::make_unique<MultibodySystem>(
       std::vector<const ModelDescriptor*>{find_model("healthy"), find_model("prosthesis")}, coupled_coordinate_order());
-  contact_ = ContactParameters::from(load_params(params_dir_, "contact.yaml"));
+  contact_ = ContactParameters::from(o.contact_parameters ? *o.contact_parameters : load_params(params_dir_, "contact.yaml"));
   walk_ = o.walk_settings ? *o.walk_settings : WalkSettings::from(load_params(params_dir_, "walk.yaml"));
   solver_ = o.solver_options ? *o.solver_options : SolverOptions::from(load_params(params_dir_, "solver.yaml"));
 

@@ -63,6 +63,8 @@ struct CoupledGaitOptions {
   std::string cpg_file = "cpg_human.yaml";
   // CPG constants instead of the file (tuning, sensitivity studies).
   std::shared_ptr<const ParameterSet> cpg_parameters;
+  // Contact constants instead of <params_dir>/contact.yaml (the walker contact-set search).
+  std::shared_ptr<const ParameterSet> contact_parameters;
   // Walking settings instead of <params_dir>/walk.yaml.
   std::shared_ptr<const WalkSettings> walk_settings;
   // Integrator settings instead of <params_dir>/solver.yaml (e.g. the fixed-point tolerances).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "runtime/atomic_file.hpp"
@@ -120,7 +121,9 @@ MeasuredGait load_measured_gait(const MeasuredGaitSources& s) {
     for (std::size_t i = 0; i < m.phase.size(); ++i)
       m.vertical_force[i] = interpolate_at(plate.t(), plate.column("grf_y"), cycle.t_start + m.phase[i] / 100.0 * cycle.period()) / weight;
     m.stance_share = stance_share(m.vertical_force, kPlateContactThreshold / weight);
-    m.description += "; vertical force " + s.forces + " (grf_y / " + std::to_string(m.body_mass).substr(0, 4) + " kg g)";
+    char mass[32];
+    std::snprintf(mass, sizeof mass, "%.1f", m.body_mass);
+    m.description += "; vertical force " + s.forces + " (grf_y / " + mass + " kg g)";
   }
   return m;
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -16,6 +17,10 @@ namespace {
 
 constexpr char kEtaPrefix[] = "eta:";
 constexpr char kPhaseName[] = "cpg_phase";
+constexpr char kContactPrefix[] = "contact:";
+
+bool is_contact(const std::string& name) { return name.rfind(kContactPrefix, 0) == 0; }
+std::string contact_name(const std::string& name) { return name.substr(sizeof kContactPrefix - 1); }
 
 int eta_index(const std::string& name) {
   if (name.rfind(kEtaPrefix, 0) != 0) return -1;
@@ -53,7 +58,7 @@ bool state_at(const CoupledGaitModel& model, const Trajectory& tr, double t, std
 
 }  // namespace
 
-GaitSearchSettings GaitSearchSettings::from_files(const std::string& params_dir) {
+GaitSearchSettings GaitSearchSettings::from_files(const std::string& params_dir, const std::string& space_file) {
   GaitSearchSettings s;
   s.params_dir = params_dir;
   const ParameterSet p = load_params(params_dir, "gait_search.yaml");
@@ -71,7 +76,7 @@ GaitSearchSettings GaitSearchSettings::from_files(const std::string& params_dir)
   s.fall_cost_per_stride = p.get_nonnegative("fall_cost_per_stride", "1");
   if (s.strides < 3) throw ParameterError(p.source() + ": strides_per_evaluation must be at least 3 (a cycle and its predecessor after a transient)");
 
-  const std::string space = params_dir + "/gait_search_space.yaml";
+  const std::string space = space_file.find('/') != std::string::npos ? space_file : params_dir + "/" + space_file;
   YAML::Node root;
   try {
     root = YAML::LoadFile(space);
@@ -104,11 +109,14 @@ GaitSearchProblem::GaitSearchProblem(GaitSearchSettings settings, MeasuredGait m
     : settings_(std::move(settings)), measured_(std::move(measured)) {
   params_dir_ = settings_.params_dir.empty() ? default_params_dir() : settings_.params_dir;
   base_cpg_ = ParameterSet::load(cpg_path());
+  base_contact_ = load_params(params_dir_, "contact.yaml");
   quality_ = GaitQualitySettings::from(load_params(params_dir_, "gait_quality.yaml"));
   const CoupledGaitModel model(model_options(start()));
   quality_.body_weight = model.total_mass() * model.gravity();
-  for (const auto& f : settings_.free)
-    if (eta_index(f.name) < 0 && f.name != kPhaseName) base_cpg_.get(f.name, f.unit);  // names and units exist
+  for (const auto& f : settings_.free) {  // names and units exist
+    if (is_contact(f.name)) base_contact_.get(contact_name(f.name), f.unit);
+    else if (eta_index(f.name) < 0 && f.name != kPhaseName) base_cpg_.get(f.name, f.unit);
+  }
 }
 
 std::string GaitSearchProblem::cpg_path() const {
@@ -130,7 +138,10 @@ std::vector<double> GaitSearchProblem::start() const {
   std::vector<double> x;
   for (const auto& f : settings_.free) {
     const int e = eta_index(f.name);
-    const double v = e >= 0 ? settings_.start_eta[e] : f.name == kPhaseName ? settings_.start_phase : base_cpg_.get(f.name, f.unit);
+    const double v = e >= 0                   ? settings_.start_eta[e]
+                     : f.name == kPhaseName   ? settings_.start_phase
+                     : is_contact(f.name)     ? base_contact_.get(contact_name(f.name), f.unit)
+                                              : base_cpg_.get(f.name, f.unit);
     x.push_back(std::clamp(v, f.lower, f.upper));
   }
   return x;
@@ -151,13 +162,16 @@ double GaitSearchProblem::phase(const std::vector<double>& x) const {
 
 CoupledGaitOptions GaitSearchProblem::model_options(const std::vector<double>& x) const {
   auto cpg = std::make_shared<ParameterSet>(base_cpg_);
+  auto contact = std::make_shared<ParameterSet>(base_contact_);
   for (std::size_t i = 0; i < settings_.free.size(); ++i) {
     const auto& f = settings_.free[i];
-    if (eta_index(f.name) < 0 && f.name != kPhaseName) cpg->set(f.name, x[i], f.unit);
+    if (is_contact(f.name)) contact->set(contact_name(f.name), x[i], f.unit);
+    else if (eta_index(f.name) < 0 && f.name != kPhaseName) cpg->set(f.name, x[i], f.unit);
   }
   CoupledGaitOptions o;
   o.params_dir = params_dir_;
   o.cpg_parameters = cpg;
+  o.contact_parameters = contact;
   WalkSettings w = WalkSettings::from(load_params(params_dir_, "walk.yaml"));
   w.cpg_phase = std::clamp(phase(x), 0.0, 0.999999);
   o.walk_settings = std::make_shared<const WalkSettings>(w);
@@ -220,22 +234,40 @@ GaitEvaluation GaitSearchProblem::evaluate(const std::vector<double>& x) const {
 }
 
 std::string GaitSearchProblem::cpg_file_text(const std::vector<double>& x, const std::string& header) const {
-  const std::string path = cpg_path();
+  return rewritten(cpg_path(), "", base_cpg_, x, header);
+}
+
+std::string GaitSearchProblem::contact_file_text(const std::vector<double>& x, const std::string& header) const {
+  for (const auto& f : settings_.free)
+    if (is_contact(f.name)) return rewritten(params_dir_ + "/contact.yaml", kContactPrefix, base_contact_, x, header);
+  return "";
+}
+
+// `path` with the value of every free entry named <prefix><name> replaced by x (comments, order
+// and units kept; the note says where the value came from).
+std::string GaitSearchProblem::rewritten(const std::string& path, const std::string& prefix, const ParameterSet& base,
+                                         const std::vector<double>& x, const std::string& header) const {
   std::ifstream in(path);
   if (!in) throw ParameterError("cannot read '" + path + "'");
+  const std::string base_name = path.substr(path.find_last_of('/') + 1);
   std::ostringstream out;
   out << header;
   std::string line;
   while (std::getline(in, line)) {
     for (std::size_t i = 0; i < settings_.free.size(); ++i) {
       const auto& f = settings_.free[i];
-      if (eta_index(f.name) >= 0 || f.name == kPhaseName || line.rfind(f.name + ":", 0) != 0) continue;
+      if (eta_index(f.name) >= 0 || f.name == kPhaseName) continue;
+      if (prefix.empty() ? is_contact(f.name) : f.name.rfind(prefix, 0) != 0) continue;
+      const std::string name = f.name.substr(prefix.size());
+      if (line.rfind(name + ":", 0) != 0) continue;
       const std::size_t v = line.find("value:");
       const std::size_t end = line.find(',', v);
-      if (v == std::string::npos || end == std::string::npos) throw ParameterError(path + ": cannot rewrite the entry '" + f.name + "'");
+      if (v == std::string::npos || end == std::string::npos) throw ParameterError(path + ": cannot rewrite the entry '" + name + "'");
       line = line.substr(0, v) + "value: " + format_field(x[i]) + line.substr(end);
       const std::size_t note = line.find("note: \"");
-      if (note != std::string::npos) line.insert(note + 7, "human-like gait search (" + settings_.cpg_file + ": " + format_field(base_cpg_.get(f.name, f.unit)) + "). ");
+      char was[64];
+      std::snprintf(was, sizeof was, "%.6g", base.get(name, f.unit));
+      if (note != std::string::npos) line.insert(note + 7, "human-like gait search (" + base_name + ": " + was + "). ");
     }
     out << line << "\n";
   }

@@ -29,8 +29,9 @@
 
 namespace gait {
 
-// One free entry of the decision vector: a CPG constant by its name in the CPG file, an Eq. (18)
-// entry ("eta:a1", ..., "eta:db1") or the CPG's initial phase ("cpg_phase").
+// One free entry of the decision vector: a CPG constant by its name in the CPG file, a contact
+// constant of contact.yaml ("contact:contact_damping"), an Eq. (18) entry ("eta:a1", ...,
+// "eta:db1") or the CPG's initial phase ("cpg_phase").
 struct SearchParameter {
   std::string name;
   std::string unit;  // as in the CPG file (rad for eta angles, rad/s for eta rates, 1 for the phase)
@@ -52,7 +53,7 @@ struct GaitSearchSettings {
   double fall_cost = 50, fall_cost_per_stride = 10;
   // <params_dir>/gait_search.yaml (weights, evaluation settings) and gait_search_space.yaml (the
   // free parameters: a list `free` of {name, unit, lower, upper}); the start is the caller's.
-  static GaitSearchSettings from_files(const std::string& params_dir);
+  static GaitSearchSettings from_files(const std::string& params_dir, const std::string& space_file = "gait_search_space.yaml");
 };
 
 struct GaitEvaluation {
@@ -79,6 +80,8 @@ class GaitSearchProblem {
   double phase(const std::vector<double>& x) const;
   // The base CPG file with the free constants replaced by x (comments and order kept).
   std::string cpg_file_text(const std::vector<double>& x, const std::string& header) const;
+  // The same for contact.yaml when contact constants are free (empty when none is).
+  std::string contact_file_text(const std::vector<double>& x, const std::string& header) const;
   const GaitSearchSettings& settings() const { return settings_; }
   std::string cpg_path() const;  // the base CPG file
   const MeasuredGait& measured() const { return measured_; }
@@ -89,7 +92,9 @@ class GaitSearchProblem {
   GaitSearchSettings settings_;
   MeasuredGait measured_;
   std::string params_dir_;
-  ParameterSet base_cpg_;
+  ParameterSet base_cpg_, base_contact_;
+  std::string rewritten(const std::string& path, const std::string& prefix, const ParameterSet& base,
+                        const std::vector<double>& x, const std::string& header) const;
   GaitQualitySettings quality_;
 };
 

@@ -120,3 +120,30 @@ TEST(GaitSearch, SmallSearchIsDeterministicAndResumes) {
   EXPECT_EQ(resumed.evaluations, 2 * 5 * 3);
   EXPECT_LE(resumed.best_cost, one.best_cost);
 }
+
+// Contact constants in the decision vector ("contact:<name>") reach the model's contact law, and
+// the rewritten contact file carries them (the walker contact-set search).
+TEST(GaitSearch, ContactEntriesSetTheModelsContactLaw) {
+  gait_test::TempDir dir("gait_search_space");
+  const std::string space = dir.path().string() + "/space.yaml";
+  std::ofstream(space) << "free:\n  - {name: \"contact:contact_damping\", unit: N s/m, lower: 20, upper: 3000}\n"
+                          "  - {name: offset_knee, unit: rad, lower: 0.2, upper: 0.9}\n";
+  GaitSearchSettings settings = GaitSearchSettings::from_files(default_params_dir(), space);
+  settings.cpg_file = "cpg_human.yaml";
+  const GaitSearchProblem problem(settings, load_measured_gait());
+  EXPECT_EQ(problem.start()[0], ContactParameters::from(load_params(default_params_dir(), "contact.yaml")).damping);
+  const CoupledGaitModel model(problem.model_options({750.0, 0.5}));
+  EXPECT_EQ(model.contact().damping, 750.0);
+  EXPECT_EQ(problem.model_options({750.0, 0.5}).cpg_parameters->get("offset_knee", "rad"), 0.5);
+  const std::string text = problem.contact_file_text({750.0, 0.5}, "# test\n");
+  EXPECT_NE(text.find("contact_damping:      {value: 750,"), std::string::npos) << text;
+  EXPECT_EQ(problem.cpg_file_text({750.0, 0.5}, "").find("contact_damping"), std::string::npos);
+  // An unknown contact constant is refused by name.
+  std::ofstream(space) << "free:\n  - {name: \"contact:contact_hardness\", unit: N/m, lower: 1, upper: 2}\n";
+  try {
+    const GaitSearchProblem bad(GaitSearchSettings::from_files(default_params_dir(), space), load_measured_gait());
+    FAIL() << "no error";
+  } catch (const ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("contact_hardness"), std::string::npos) << e.what();
+  }
+}
