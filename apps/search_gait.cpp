@@ -4,14 +4,15 @@
 // ground-reaction peaks, extra contact phases, healthy-knee hyperextension, a short prosthetic
 // swing, a speed off the data's and a walk that is not period 1 (params/gait_search.yaml).
 //
-//   search_gait --generations 60 --out docs/results/human_gait/search
-//   find_gait --particles 0 --cpg-file <out>/cpg_human.yaml --start <out>/best_start.json ...
+//   search_gait --generations 150 --out docs/results/human_gait/search
+//   search_gait --cpg <earlier out>/cpg_human.yaml --start <earlier out>/best_start.json --sigma 0.06 ...
+//   (then copy cpg_human.yaml into a parameter folder: find_gait --cpg cpg_human.yaml --start
+//   <out>/best_start.json refines the periodic gait; README "A human-like gait")
 //
 // Writes into --out: search_journal.csv (every evaluation: an interrupted search resumes from it
 // with the same command), convergence.csv/png (best cost per generation of each run),
 // cpg_human.yaml (the CPG file with the best constants), contact_walk.yaml (when contact constants
-// are free, --space), best_start.json (its Eq. 18 start and
-// phase), report.json (search settings, cost, evaluations, wall time) and, from a walk of the best
+// are free, --space), best_start.json (its Eq. 18 start and phase), report.json (search settings, cost, evaluations, wall time) and, from a walk of the best
 // decision vector, gait_quality.json and its figures. Progress (generation, best cost, ETA) on
 // stderr. Exit status: 0 done, 2 bad input, 130 interrupted (rerun to resume).
 #include <CLI/CLI.hpp>
