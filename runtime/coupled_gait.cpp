@@ -389,6 +389,19 @@ GaitSteps detect_steps(const CoupledGaitModel& model, const SimulationResult& ru
 
 // ---- walk driver ---------------------------------------------------------------------------------
 
+std::vector<double> state_of_row(const CoupledGaitModel& model, const std::vector<double>& row) {
+  const ConstrainedDynamics& dyn = model.dynamics();
+  const int n = model.system().n_coords(), nf = dyn.n_free();
+  std::vector<double> y(dyn.state_size());
+  for (int a = 0; a < nf; ++a) {
+    y[a] = row[1 + dyn.free_coords()[a]];
+    y[nf + a] = row[1 + n + dyn.free_coords()[a]];
+  }
+  const int off = static_cast<int>(row.size()) - dyn.n_internal();
+  for (int i = 0; i < dyn.n_internal(); ++i) y[2 * nf + i] = row[off + i];
+  return y;
+}
+
 WalkResult simulate_walk(const CoupledGaitModel& model, const std::vector<double>& y0, int strides,
                          const WalkSettings& settings, const std::function<void(const WalkProgress&)>& progress) {
   const auto wall0 = std::chrono::steady_clock::now();
@@ -399,7 +412,6 @@ WalkResult simulate_walk(const CoupledGaitModel& model, const std::vector<double
   SimulationResult& m = w.run;
   double t = 0;
   std::vector<double> y = y0;
-  const int n = model.system().n_coords(), nf = dyn.n_free();
   while (true) {
     double t_stop = std::floor(t / settings.chunk + 1e-9) * settings.chunk + settings.chunk;
     if (settings.max_time > 0) t_stop = std::min(t_stop, settings.max_time);
@@ -430,13 +442,7 @@ WalkResult simulate_walk(const CoupledGaitModel& model, const std::vector<double
       while (!m.events.empty() && m.events.back().t > t_cut) m.events.pop_back();
       while (!w.gait.steps.empty() && w.gait.steps.back().t > t_cut) w.gait.steps.pop_back();
       if (!m.trajectory.rows.empty() && m.trajectory.rows.back()[0] == t_cut) {
-        const auto& row = m.trajectory.rows.back();
-        for (int a = 0; a < nf; ++a) {
-          m.y_end[a] = row[1 + dyn.free_coords()[a]];
-          m.y_end[nf + a] = row[1 + n + dyn.free_coords()[a]];
-        }
-        const int off = static_cast<int>(row.size()) - dyn.n_internal();
-        for (int i = 0; i < dyn.n_internal(); ++i) m.y_end[2 * nf + i] = row[off + i];
+        m.y_end = state_of_row(model, m.trajectory.rows.back());
         m.t_end = t_cut;
       }
       w.outcome = "completed";

@@ -190,6 +190,9 @@ struct WalkResult {
   std::string message;
   double wall_seconds = 0;
 };
+// The state y of a row of a walk's trajectory (t, coordinates, rates, outputs, internal states
+// last), e.g. the row recorded at a strike event.
+std::vector<double> state_of_row(const CoupledGaitModel& model, const std::vector<double>& row);
 // Simulates from y0 at t = 0 until `strides` strides are complete (the trajectory is cut at the
 // end of the last one), a fall, no new stride within settings.max_stride_time, settings.max_time
 // (when set), or a failure.

@@ -40,19 +40,11 @@ Eigen::Matrix<double, 10, 1> scaled_eq18(const CoupledGaitModel& model, const st
 
 // The state of the walk at the row recorded at time t (an event row of a prosthetic strike).
 bool state_at(const CoupledGaitModel& model, const Trajectory& tr, double t, std::vector<double>& y) {
-  const ConstrainedDynamics& dyn = model.dynamics();
-  const int n = model.system().n_coords(), nf = dyn.n_free();
-  for (const auto& row : tr.rows) {
-    if (row[0] != t) continue;
-    y.assign(dyn.state_size(), 0.0);
-    for (int a = 0; a < nf; ++a) {
-      y[a] = row[1 + dyn.free_coords()[a]];
-      y[nf + a] = row[1 + n + dyn.free_coords()[a]];
+  for (const auto& row : tr.rows)
+    if (row[0] == t) {
+      y = state_of_row(model, row);
+      return true;
     }
-    const int off = static_cast<int>(row.size()) - dyn.n_internal();
-    for (int i = 0; i < dyn.n_internal(); ++i) y[2 * nf + i] = row[off + i];
-    return true;
-  }
   return false;
 }
 
