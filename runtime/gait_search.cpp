@@ -102,6 +102,7 @@ GaitSearchProblem::GaitSearchProblem(GaitSearchSettings settings, MeasuredGait m
   params_dir_ = settings_.params_dir.empty() ? default_params_dir() : settings_.params_dir;
   base_cpg_ = ParameterSet::load(cpg_path());
   base_contact_ = load_params(params_dir_, "contact.yaml");
+  walk_ = WalkSettings::from(load_params(params_dir_, "walk.yaml"));
   quality_ = GaitQualitySettings::from(load_params(params_dir_, "gait_quality.yaml"));
   const CoupledGaitModel model(model_options(start()));
   quality_.body_weight = model.total_mass() * model.gravity();
@@ -164,7 +165,7 @@ CoupledGaitOptions GaitSearchProblem::model_options(const std::vector<double>& x
   o.params_dir = params_dir_;
   o.cpg_parameters = cpg;
   o.contact_parameters = contact;
-  WalkSettings w = WalkSettings::from(load_params(params_dir_, "walk.yaml"));
+  WalkSettings w = walk_;
   w.cpg_phase = std::clamp(phase(x), 0.0, 0.999999);
   o.walk_settings = std::make_shared<const WalkSettings>(w);
   return o;

@@ -93,6 +93,7 @@ class GaitSearchProblem {
   MeasuredGait measured_;
   std::string params_dir_;
   ParameterSet base_cpg_, base_contact_;
+  WalkSettings walk_;  // params/walk.yaml, read once (each evaluation sets its CPG phase)
   std::string rewritten(const std::string& path, const std::string& prefix, const ParameterSet& base,
                         const std::vector<double>& x, const std::string& header) const;
   GaitQualitySettings quality_;
