@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
@@ -83,6 +84,63 @@ void BM_CoupledRhs(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(dyn.derivatives(0, y.data(), ydot.data()));
 }
 BENCHMARK(BM_CoupledRhs);
+
+// The walker's right-hand side (CoupledGaitModel: both subsystems assembled, four contacts, the
+// prosthesis' passive elements, the healthy joint limits and the CPG drive with its 32 states) at
+// the human-like gait's start (params/human_gait_start.json completed by Eq. 18), and, in the same
+// run, the generated kernels that right-hand side calls (healthy and prosthesis dynamics_terms at
+// the same state): the ratio of the two is the runtime's overhead over its kernels.
+struct WalkerState {
+  CoupledGaitModel model;
+  std::vector<double> y;
+  WalkerState() {
+    std::ifstream in(default_params_dir() + "/human_gait_start.json");
+    nlohmann::json j;
+    in >> j;
+    Eq18Vector eta{};
+    for (int i = 0; i < 10; ++i) eta[i] = j.at("eta")[i].get<double>();
+    const std::vector<double> cpg = model.drive()->limit_cycle_state(j.at("cpg_phase").get<double>());
+    const Completion c = complete_eq18(model, eta, 1e-12, cpg);
+    if (!c.ok) throw std::runtime_error("walker start: " + c.message);
+    y = c.y;
+  }
+};
+
+const WalkerState& walker() {
+  static const WalkerState w;
+  return w;
+}
+
+void BM_WalkerRhs(benchmark::State& state) {
+  const WalkerState& w = walker();
+  std::vector<double> ydot(w.y.size());
+  for (auto _ : state) benchmark::DoNotOptimize(w.model.dynamics().derivatives(0, w.y.data(), ydot.data()));
+}
+BENCHMARK(BM_WalkerRhs);
+
+void BM_WalkerKernels(benchmark::State& state) {
+  const WalkerState& w = walker();
+  const MultibodySystem& sys = w.model.system();
+  const int n = sys.n_coords();
+  std::vector<double> q(n), qd(n);
+  w.model.dynamics().full_state(0, w.y.data(), q.data(), qd.data());
+  Kinematics k = sys.make_workspace();  // its per-subsystem scratch holds each kernel's outputs
+  std::vector<std::vector<double>> local_q, local_qd;
+  for (const Subsystem& sub : sys.subsystems()) {
+    local_q.emplace_back(), local_qd.emplace_back();
+    for (int z : sub.z_index) local_q.back().push_back(q[z]), local_qd.back().push_back(qd[z]);
+  }
+  for (auto _ : state)
+    for (std::size_t s = 0; s < sys.subsystems().size(); ++s) {
+      const Subsystem& sub = sys.subsystems()[s];
+      Kinematics::Scratch& o = k.scratch[s];
+      sub.model->dynamics_terms(local_q[s].data(), local_qd[s].data(), sub.params.data(), o.M.data(), o.h.data(),
+                                o.N.data(), o.xi.data(), o.Phi.data(), o.cbias.data(), o.r.data(), o.v.data(),
+                                o.J.data(), o.l.data(), o.dl.data(), o.theta.data(), o.G.data());
+      benchmark::DoNotOptimize(o.M.data());
+    }
+}
+BENCHMARK(BM_WalkerKernels);
 
 // Arg 1: the project's vector arithmetic (the default), 0: SUNDIALS' installed one; same run.
 void BM_TenProsthesisCycles(benchmark::State& state) {

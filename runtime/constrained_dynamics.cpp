@@ -17,7 +17,12 @@ ConstrainedDynamics::ConstrainedDynamics(const MultibodySystem& system, ForceLis
     internal_offset_.push_back(2 * n_free() + n_internal_);
     n_internal_ += f->state_size();
   }
-  k_ = system_.make_workspace();
+  std::vector<int> jacobian_points;  // the point Jacobians the elements read, each once
+  for (const auto& f : forces_)
+    for (int p : f->jacobian_points())
+      if (std::find(jacobian_points.begin(), jacobian_points.end(), p) == jacobian_points.end())
+        jacobian_points.push_back(p);
+  k_ = system_.make_workspace(jacobian_points);
   dk_ = system_.make_derivative_workspace();
   q_.setZero(n);
   qd_.setZero(n);
@@ -73,47 +78,64 @@ DynamicsStatus ConstrainedDynamics::derivatives(double t, const double* y, doubl
   }
 
   // Right-hand side of the free equations and of the closure, prescribed accelerations moved over.
-  CoordVector rhs(nf);
-  CoordMatrix Mff(nf, nf);
+  CoordVector& qdd = qdd_;
+  qdd.resize(nf);
   for (int a = 0; a < nf; ++a) {
     const int i = free_[a];
     double r = Q_[i] - k_.h[i] - k_.N[i];
     for (int b = 0; b < np; ++b) r -= k_.M(i, prescribed_.coords[b]) * pqdd_[b];
-    rhs[a] = r;
-    for (int b = 0; b < nf; ++b) Mff(a, b) = k_.M(i, free_[b]);
+    qdd[a] = r;
   }
-  Eigen::LLT<CoordMatrix>& chol = chol_;
-  chol.compute(Mff);
-  if (chol.info() != Eigen::Success) return DynamicsStatus::singular_constraint;
-  CoordVector& qdd = qdd_;
-  qdd = chol.solve(rhs);
+  // M_ff: M itself when nothing is prescribed (free_ is then 0..n-1), else its free block.
+  const double* Mff = k_.M.data();
+  if (np > 0) {
+    for (int a = 0; a < nf; ++a)
+      for (int b = 0; b < nf; ++b) Mff_[a * nf + b] = k_.M(free_[a], free_[b]);
+    Mff = Mff_;
+  }
+  if (!chol_.factor(nf, Mff, nf)) return DynamicsStatus::singular_constraint;
+  // With M_ff = L L', z = L^-1 rhs and W = L^-1 Phi_f': Phi_f M_ff^-1 Phi_f' = W' W and
+  // Phi_f M_ff^-1 rhs = W' z, so the closure costs forward substitutions only, and one back
+  // substitution gives qdd = L'^-1 (z - W mu).
+  chol_.forward_solve(qdd.data());
   mu_.setZero(nc);
   if (nc > 0) {
     ConstraintMatrix& Phif = Phif_;
     Phif.resize(nc, nf);
-    ConstraintVector crhs(nc);
+    double crhs[kMaxConstraints];
     for (int r = 0; r < nc; ++r) {
       double phi_qd = 0, v = -k_.cbias[r];
       for (int b = 0; b < n; ++b) phi_qd += k_.Phi(r, b) * qd_[b];
       for (int b = 0; b < np; ++b) v -= k_.Phi(r, prescribed_.coords[b]) * pqdd_[b];
       v -= 2 * stab_.alpha * phi_qd + stab_.beta * stab_.beta * k_.xi[r];
       crhs[r] = v;
-      for (int a = 0; a < nf; ++a) Phif(r, a) = k_.Phi(r, free_[a]);
+      for (int a = 0; a < nf; ++a) W_[r][a] = Phif(r, a) = k_.Phi(r, free_[a]);
+      chol_.forward_solve(W_[r]);
     }
-    // Schur complement: S mu = Phi_f M^-1 rhs - crhs, qdd = M^-1 (rhs - Phi_f' mu).
-    PhiTMatrix& MinvPhiT = MinvPhiT_;
-    MinvPhiT = chol.solve(Phif.transpose());
-    SchurMatrix S = Phif * MinvPhiT;
-    Eigen::LLT<SchurMatrix>& schur = schur_;
-    schur.compute(S);
+    // Schur complement S = W' W; S mu = W' z - crhs.
+    double S[kMaxConstraints * kMaxConstraints];
+    for (int r = 0; r < nc; ++r)
+      for (int c = 0; c < nc; ++c) {
+        double sum = 0;
+        for (int a = 0; a < nf; ++a) sum += W_[r][a] * W_[c][a];
+        S[r * nc + c] = sum;
+      }
     // A locked linkage makes Phi_f rank-deficient: S loses positive definiteness or its smallest
     // pivot collapses relative to the largest.
-    const auto diag = schur.matrixLLT().diagonal();
-    if (schur.info() != Eigen::Success || diag.minCoeff() < 1e-7 * diag.maxCoeff())
-      return DynamicsStatus::singular_constraint;
-    mu_ = schur.solve(Phif * qdd - crhs);
-    qdd -= MinvPhiT * mu_;
+    if (!schur_.factor(nc, S, nc)) return DynamicsStatus::singular_constraint;
+    double smallest = schur_.diagonal(0), largest = smallest;
+    for (int r = 1; r < nc; ++r) smallest = std::min(smallest, schur_.diagonal(r)), largest = std::max(largest, schur_.diagonal(r));
+    if (smallest < 1e-7 * largest) return DynamicsStatus::singular_constraint;
+    for (int r = 0; r < nc; ++r) {
+      double v = -crhs[r];
+      for (int a = 0; a < nf; ++a) v += W_[r][a] * qdd[a];
+      mu_[r] = v;
+    }
+    schur_.solve(mu_.data());
+    for (int r = 0; r < nc; ++r)
+      for (int a = 0; a < nf; ++a) qdd[a] -= W_[r][a] * mu_[r];
   }
+  chol_.back_solve(qdd.data());
   for (int a = 0; a < nf; ++a) {
     ydot[a] = y[nf + a];
     ydot[nf + a] = qdd[a];
@@ -226,10 +248,17 @@ DynamicsStatus ConstrainedDynamics::jacobian(double t, const double* y, double* 
       R2(r, nf + j) = -dcb_dqd(r, z) - 2 * stab_.alpha * Phi(r, z);
     }
   }
-  Eigen::MatrixXd dA = chol_.solve(R1);
+  Eigen::MatrixXd dA = R1;  // column-major: each column is one solve
+  for (int col = 0; col < size; ++col) chol_.solve(dA.col(col).data());
   if (nc > 0) {
-    const Eigen::MatrixXd dmu = schur_.solve(Phif_ * dA - R2);
-    dA -= MinvPhiT_ * dmu;
+    Eigen::MatrixXd MinvPhiT(nf, nc);  // M_ff^-1 Phi_f' = L'^-1 W
+    for (int r = 0; r < nc; ++r) {
+      for (int a = 0; a < nf; ++a) MinvPhiT(a, r) = W_[r][a];
+      chol_.back_solve(MinvPhiT.col(r).data());
+    }
+    Eigen::MatrixXd dmu = Phif_ * dA - R2;
+    for (int col = 0; col < size; ++col) schur_.solve(dmu.col(col).data());
+    dA -= MinvPhiT * dmu;
   }
   for (int a = 0; a < nf; ++a) {
     J[a * size + nf + a] = 1;

@@ -45,6 +45,7 @@
 
 #include "runtime/force_elements.hpp"
 #include "runtime/multibody.hpp"
+#include "runtime/small_cholesky.hpp"
 
 namespace gait {
 
@@ -111,11 +112,10 @@ class ConstrainedDynamics {
   mutable double drive_t_ = std::numeric_limits<double>::quiet_NaN();
   mutable double drive_q_[kMaxCoords], drive_qd_[kMaxCoords], drive_qdd_[kMaxCoords];
   // The last derivatives() solve, reused by jacobian().
-  using PhiTMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCoords, kMaxConstraints>;
-  using SchurMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxConstraints, kMaxConstraints>;
-  mutable Eigen::LLT<CoordMatrix> chol_;
-  mutable Eigen::LLT<SchurMatrix> schur_;
-  mutable PhiTMatrix MinvPhiT_;
+  mutable SmallCholesky<kMaxCoords> chol_;         // of M_ff
+  mutable SmallCholesky<kMaxConstraints> schur_;   // of S = Phi_f M_ff^-1 Phi_f'
+  mutable double Mff_[kMaxCoords * kMaxCoords];    // M_ff (row stride n_free) when coordinates are prescribed
+  mutable double W_[kMaxConstraints][kMaxCoords];  // L^-1 Phi_f' by columns (M_ff = L L')
   mutable ConstraintMatrix Phif_;
   mutable CoordVector qdd_;
   mutable ConstraintVector mu_;

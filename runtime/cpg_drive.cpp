@@ -84,11 +84,8 @@ CpgFeedback CpgJointDrive::feedback(const ForceContext& c) const {
   }
   for (int f = 0; f < 2; ++f) {
     double load = 0;
-    for (int p : {heel_[f], toe_[f]}) {
-      double normal, friction;
-      GroundContact::contact_force(opt_.contact, k.r[2 * p + 1], k.v[2 * p], k.v[2 * p + 1], normal, friction);
-      load += std::max(0.0, normal);
-    }
+    for (int p : {heel_[f], toe_[f]})
+      load += std::max(0.0, GroundContact::normal_force(opt_.contact, k.r[2 * p + 1], k.v[2 * p + 1]));
     fb.contact[f] = std::tanh(load / opt_.contact_force_scale);
   }
   return fb;

@@ -53,6 +53,8 @@ class CpgJointDrive : public ForceElement {
   void apply(const ForceContext& c, double* Q, double* outputs) const override;
   // theta_ref_<j>, k_<j>, tau_<j> for j = hip1, hip2, knee, ankle; contact_healthy, contact_prosthetic.
   std::vector<std::string> output_names() const override;
+  // The heels and toes: the contact flags' derivatives (add_state_jacobian) go through them.
+  std::vector<int> jacobian_points() const override { return {heel_[0], toe_[0], heel_[1], toe_[1]}; }
   int state_size() const override { return MatsuokaCpg::kStateSize; }
   void initial_state(double* s) const override;
   void state_derivatives(const ForceContext& c, double* ds) const override;

@@ -17,10 +17,13 @@ struct Content {
     schur.resize(size - kinematic, size - kinematic);
     rhs.resize(size - kinematic);
     in_closed.resize(size);
+    work.resize(size);
   }
   int n, k;
   // Preallocated once: no allocation per step (the split blocks only when their sizes change).
   Eigen::PartialPivLU<Eigen::MatrixXd> full, reduced, closed_lu, rest_lu;
+  // 1 / U_ii of each factorization, for the back substitution (check_pivots fills them).
+  Eigen::VectorXd full_inverse_pivots, reduced_inverse_pivots, closed_inverse_pivots, rest_inverse_pivots;
   Eigen::MatrixXd coupling;  // A[k:, :k], for the right-hand side
   Eigen::MatrixXd schur;     // the reduced block (rates qd, then internal states s)
   // The split of the reduced block: rows [closed_begin, closed_end) are internal states that
@@ -32,13 +35,38 @@ struct Content {
   bool searched = false;
   std::vector<char> in_closed;  // search workspace
   Eigen::MatrixXd closed_block, rest_block, rest_closed;
-  Eigen::VectorXd rhs, closed_x, rest_rhs;
+  Eigen::VectorXd rhs, closed_x, rest_rhs, work;
   double gamma = 0;
   Factorization used = Factorization::full;
   sunindextype last_flag = 0;
 };
 
 Content* content(SUNLinearSolver S) { return static_cast<Content*>(S->content); }
+
+// x <- A^-1 x from Eigen's factors A = P^-1 L U: PartialPivLU::solve's permutation and
+// substitutions as plain column loops (axpy on the contiguous columns of the column-major
+// factors), multiplying by the pivots' reciprocals. Eigen's triangular solves are panel-blocked
+// and size-generic, and at the walker's 16 and 26 unknowns, called once per Newton iteration,
+// they were about 10 % of a stride (perf); a division per row, each waiting for the last, then
+// set the pace of the back substitution.
+void lu_solve(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu, const Eigen::VectorXd& inverse_pivots, double* x,
+              double* __restrict work) {
+  const int n = static_cast<int>(lu.rows());
+  const auto& to = lu.permutationP().indices();  // (P b)[to[i]] = b[i]
+  for (int i = 0; i < n; ++i) work[to[i]] = x[i];
+  const double* __restrict LU = lu.matrixLU().data();
+  for (int j = 0; j < n; ++j) {  // L unit lower triangular
+    const double wj = work[j];
+    const double* __restrict column = LU + static_cast<std::size_t>(j) * n;
+    for (int i = j + 1; i < n; ++i) work[i] -= column[i] * wj;
+  }
+  for (int j = n - 1; j >= 0; --j) {  // U upper triangular
+    const double* __restrict column = LU + static_cast<std::size_t>(j) * n;
+    const double wj = work[j] *= inverse_pivots[j];
+    for (int i = 0; i < j; ++i) work[i] -= column[i] * wj;
+  }
+  for (int i = 0; i < n; ++i) x[i] = work[i];
+}
 
 SUNLinearSolver_Type get_type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
 SUNLinearSolver_ID get_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
@@ -63,13 +91,15 @@ bool has_kinematic_rows(const double* A, int n, int k, double* gamma) {
 }
 
 // Pivot check shared by both factorizations: `offset` maps the reduced block's columns back.
-int check_pivots(Content* c, const Eigen::PartialPivLU<Eigen::MatrixXd>& lu, int offset) {
+// Also stores the pivots' reciprocals.
+int check_pivots(Content* c, const Eigen::PartialPivLU<Eigen::MatrixXd>& lu, int offset, Eigen::VectorXd& inverse_pivots) {
   const auto diag = lu.matrixLU().diagonal();
   for (Eigen::Index i = 0; i < diag.size(); ++i)
     if (diag[i] == 0.0 || !std::isfinite(diag[i])) {
       c->last_flag = offset + i + 1;  // as SUNLinSol_Dense: the 1-based column of the zero pivot
       return SUNLS_LUFACT_FAIL;
     }
+  inverse_pivots = diag.cwiseInverse();
   c->last_flag = 0;
   return SUNLS_SUCCESS;
 }
@@ -132,7 +162,7 @@ int setup(SUNLinearSolver S, SUNMatrix A) {
   if (!has_kinematic_rows(data, n, k, &c->gamma)) {
     c->used = Factorization::full;
     c->full.compute(a);
-    return check_pivots(c, c->full, 0);
+    return check_pivots(c, c->full, 0, c->full_inverse_pivots);
   }
   // dq = b_q + gamma dqd: the lower rows become [A_v + gamma A_q, A_s] (dqd, ds) = b - A_q b_q.
   c->coupling = a.bottomLeftCorner(m, k);
@@ -156,14 +186,14 @@ int setup(SUNLinearSolver S, SUNMatrix A) {
     c->rest_closed.topRows(b) = c->schur.block(0, b, b, nc);
     c->rest_closed.bottomRows(tail) = c->schur.block(e, b, tail, nc);
     c->closed_lu.compute(c->closed_block);
-    int flag = check_pivots(c, c->closed_lu, k);
+    int flag = check_pivots(c, c->closed_lu, k, c->closed_inverse_pivots);
     if (flag != SUNLS_SUCCESS) return flag;
     c->rest_lu.compute(c->rest_block);
-    return check_pivots(c, c->rest_lu, k);
+    return check_pivots(c, c->rest_lu, k, c->rest_inverse_pivots);
   }
   c->used = Factorization::reduced;
   c->reduced.compute(c->schur);
-  return check_pivots(c, c->reduced, k);
+  return check_pivots(c, c->reduced, k, c->reduced_inverse_pivots);
 }
 
 int solve(SUNLinearSolver S, SUNMatrix /*A*/, N_Vector x, N_Vector b, realtype /*tol*/) {
@@ -171,20 +201,24 @@ int solve(SUNLinearSolver S, SUNMatrix /*A*/, N_Vector x, N_Vector b, realtype /
   const int n = c->n, k = c->k, m = n - k;
   Eigen::Map<Eigen::VectorXd> xv(N_VGetArrayPointer(x), n);
   Eigen::Map<const Eigen::VectorXd> bv(N_VGetArrayPointer(b), n);
+  double* work = c->work.data();
   if (c->used == Factorization::full) {
-    xv = c->full.solve(bv);
+    xv = bv;  // x and b may alias
+    lu_solve(c->full, c->full_inverse_pivots, xv.data(), work);
   } else {
     c->rhs.noalias() = bv.tail(m) - c->coupling * bv.head(k);
     if (c->used == Factorization::reduced) {
-      xv.tail(m) = c->reduced.solve(c->rhs);  // x and b may alias: b_q is read below, before x_q
+      lu_solve(c->reduced, c->reduced_inverse_pivots, c->rhs.data(), work);
+      xv.tail(m) = c->rhs;  // x and b may alias: b_q is read below, before x_q
     } else {  // block triangular: the closed internal states first, then the others
       const int b = c->closed_begin, e = c->closed_end, nc = e - b, tail = m - e;
-      c->closed_x = c->closed_lu.solve(c->rhs.segment(b, nc));
+      c->closed_x = c->rhs.segment(b, nc);
+      lu_solve(c->closed_lu, c->closed_inverse_pivots, c->closed_x.data(), work);
       c->rest_rhs.resize(m - nc);
       c->rest_rhs.head(b) = c->rhs.head(b);
       c->rest_rhs.tail(tail) = c->rhs.tail(tail);
       c->rest_rhs.noalias() -= c->rest_closed * c->closed_x;
-      c->rest_rhs = c->rest_lu.solve(c->rest_rhs);
+      lu_solve(c->rest_lu, c->rest_inverse_pivots, c->rest_rhs.data(), work);
       xv.segment(k, b) = c->rest_rhs.head(b);
       xv.segment(k + b, nc) = c->closed_x;
       xv.tail(tail) = c->rest_rhs.tail(tail);

@@ -18,13 +18,21 @@ ContactParameters ContactParameters::from(const ParameterSet& set) {
 GroundContact::GroundContact(const MultibodySystem& system, const std::string& point, ContactParameters params)
     : name_(point), point_(system.point(point)), n_(system.n_coords()), p_(params) {}
 
-void GroundContact::contact_force(const ContactParameters& p, double y, double xd, double yd, double& normal,
-                                  double& friction) {
+double GroundContact::normal_force(const ContactParameters& p, double y, double yd) {
   // Eq. (3) corrected: the smoothed step (1/2 - atan(C1 y)/pi) switches the Kelvin-Voigt force on
   // below the ground; the leading minus makes it push up (y < 0 gives a positive force).
-  normal = -(p.stiffness * y + p.damping * yd) * (0.5 - std::atan(p.smoothing_normal * y) / M_PI);
-  if (!p.allow_adhesion && normal < 0) normal = 0;  // no pulling at lift-off
-  friction = -(2.0 / M_PI) * std::atan(p.smoothing_friction * xd) * p.friction * normal;  // Eq. (4)
+  const double spring_damper = p.stiffness * y + p.damping * yd;
+  // The step is in [0, 1), so a non-negative K_N y + chi_N y' gives F_N <= 0, clipped to 0: a
+  // foot in the air, or leaving the ground faster than its spring returns, costs no atan.
+  if (!p.allow_adhesion && spring_damper >= 0) return 0;
+  const double normal = -spring_damper * (0.5 - std::atan(p.smoothing_normal * y) / M_PI);
+  return !p.allow_adhesion && normal < 0 ? 0 : normal;  // no pulling at lift-off
+}
+
+void GroundContact::contact_force(const ContactParameters& p, double y, double xd, double yd, double& normal,
+                                  double& friction) {
+  normal = normal_force(p, y, yd);
+  friction = normal == 0 ? 0 : -(2.0 / M_PI) * std::atan(p.smoothing_friction * xd) * p.friction * normal;  // Eq. (4)
 }
 
 void GroundContact::apply(const ForceContext& c, double* Q, double* outputs) const {

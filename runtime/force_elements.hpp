@@ -28,6 +28,9 @@ class ForceElement {
   // reported values there.
   virtual void apply(const ForceContext& c, double* Q, double* outputs) const = 0;
   virtual std::vector<std::string> output_names() const { return {}; }
+  // The points whose Jacobian rows (Kinematics::J) this element reads, in apply() or in its
+  // Jacobian methods: the dynamics' workspace assembles only the rows its elements declare.
+  virtual std::vector<int> jacobian_points() const { return {}; }
   virtual int state_size() const { return 0; }
   virtual void initial_state(double* /*s*/) const {}
   virtual void state_derivatives(const ForceContext& /*c*/, double* /*ds*/) const {}
@@ -65,6 +68,9 @@ class GroundContact : public ForceElement {
   GroundContact(const MultibodySystem& system, const std::string& point, ContactParameters params);
   void apply(const ForceContext& c, double* Q, double* outputs) const override;
   std::vector<std::string> output_names() const override;
+  std::vector<int> jacobian_points() const override { return {point_}; }
+  // The normal force alone (Eq. 3), for height y and rate yd.
+  static double normal_force(const ContactParameters& p, double y, double yd);
   // The contact law alone: (normal, friction) for height y, rates (xd, yd).
   static void contact_force(const ContactParameters& p, double y, double xd, double yd, double& normal,
                             double& friction);

@@ -95,8 +95,17 @@ void MultibodySystem::apply_parameters(const ParameterSet& set) {
 }
 
 Kinematics MultibodySystem::make_workspace() const {
+  std::vector<int> all(n_points());
+  for (int p = 0; p < n_points(); ++p) all[p] = p;
+  return make_workspace(all);
+}
+
+Kinematics MultibodySystem::make_workspace(const std::vector<int>& jacobian_points) const {
   const int n = n_coords(), nc = n_constraints_;
   Kinematics k;
+  for (int p : jacobian_points)
+    if (p < 0 || p >= n_points()) throw ParameterError("point index " + std::to_string(p) + " out of range");
+  k.jacobian_points = jacobian_points;
   k.M.setZero(n, n);
   k.h.setZero(n);
   k.N.setZero(n);
@@ -178,13 +187,18 @@ void MultibodySystem::evaluate(const double* q, const double* qd, Kinematics& k)
   for (int p = 0; p < n_points(); ++p) {
     const Owned& o = points_[p];
     const Kinematics::Scratch& w = k.scratch[o.subsystem];
-    const int ns = subsystems_[o.subsystem].model->n_coords;
-    const int* z = subsystems_[o.subsystem].z_index.data();
     for (int d = 0; d < 2; ++d) {
       k.r[2 * p + d] = w.r[2 * o.index + d];
       k.v[2 * p + d] = w.v[2 * o.index + d];
-      for (int i = 0; i < ns; ++i) k.J[(2 * p + d) * n + z[i]] = w.J[(2 * o.index + d) * ns + i];
     }
+  }
+  for (int p : k.jacobian_points) {
+    const Owned& o = points_[p];
+    const Kinematics::Scratch& w = k.scratch[o.subsystem];
+    const int ns = subsystems_[o.subsystem].model->n_coords;
+    const int* z = subsystems_[o.subsystem].z_index.data();
+    for (int d = 0; d < 2; ++d)
+      for (int i = 0; i < ns; ++i) k.J[(2 * p + d) * n + z[i]] = w.J[(2 * o.index + d) * ns + i];
   }
   for (int f = 0; f < n_forces(); ++f) {
     const Owned& o = forces_[f];

@@ -43,9 +43,12 @@ struct Kinematics {
   ConstraintMatrix Phi;       // (nc x n)
   ConstraintVector xi, cbias; // (nc): residual, dPhi/dt qd
   std::vector<double> r, v;   // (npt x 2) point positions and velocities
-  std::vector<double> J;      // (npt x 2 x n) point Jacobians
+  std::vector<double> J;      // (npt x 2 x n) point Jacobians (rows of jacobian_points only; others 0)
   std::vector<double> l, dl;  // (nf), (nf x n) force-element lengths and gradients
   std::vector<double> theta, theta_rate, G;  // (nj), (nj), (nj x n) joint angles, rates, gradients
+  // The points whose Jacobian rows evaluate() assembles onto z (make_workspace: all, or the ones
+  // the right-hand side's force elements read). A single subsystem's kernel writes them all.
+  std::vector<int> jacobian_points;
   // Per-subsystem scratch in subsystem coordinates (sized by make_workspace).
   struct Scratch {
     std::vector<double> q, qd, M, h, N, xi, Phi, cbias, r, v, J, l, dl, theta, G;
@@ -98,7 +101,11 @@ class MultibodySystem {
   // Applies every entry of a parameter file whose name is a model parameter.
   void apply_parameters(const ParameterSet& set);
 
+  // A workspace whose J holds every point's Jacobian, or only those of `jacobian_points`: the
+  // assembly of two subsystems' 24 point Jacobians onto z cost more than the kernels that compute
+  // them, and a walker's right-hand side reads four (the contacts).
   Kinematics make_workspace() const;
+  Kinematics make_workspace(const std::vector<int>& jacobian_points) const;
   // Fills k at (q, qd) (both n): one fused generated kernel per subsystem.
   void evaluate(const double* q, const double* qd, Kinematics& k) const;
   // Fills only k.r, the point positions at q (event functions need nothing else).

@@ -44,9 +44,14 @@ const PoincareOptions& checked(const PoincareOptions& o) {
   check_range("Poincare velocity_scale [s]", o.velocity_scale, 1e-6, 10.0);
   return o;
 }
+
+std::shared_ptr<const ModelPool<CoupledGaitModel>> model_pool(const CoupledGaitOptions& options) {
+  return std::make_shared<const ModelPool<CoupledGaitModel>>(
+      [options] { return std::make_unique<CoupledGaitModel>(options); });
+}
 }  // namespace
 
-PoincareMap::PoincareMap(PoincareOptions options) : options_(checked(options)) {}
+PoincareMap::PoincareMap(PoincareOptions options) : options_(checked(options)), models_(model_pool(options_.model)) {}
 
 Eigen::VectorXd PoincareMap::scales() const {
   Eigen::VectorXd s(10);
@@ -129,7 +134,8 @@ MapResult PoincareMap::operator()(const Eq18Vector& eta) const {
       r.message = "non-finite eta";
       return r;
     }
-  const CoupledGaitModel model(options_.model);
+  const auto lease = models_->lease();
+  const CoupledGaitModel& model = *lease;
   const Completion start = complete_eq18(model, eta);
   if (!start.ok) {
     r.message = "completion failed: " + start.message;
@@ -161,8 +167,10 @@ const std::vector<std::string> kSectionPositions = {"a1", "a2", "a11", "b1", "a2
 const std::vector<std::string> kSectionRates = {"x", "y", "a1", "a2", "a11", "b1", "a22", "b2"};
 }  // namespace
 
-StrideStateMap::StrideStateMap(PoincareOptions options) : options_(checked(options)) {
-  const CoupledGaitModel model(options_.model);
+StrideStateMap::StrideStateMap(PoincareOptions options)
+    : options_(checked(options)), models_(model_pool(options_.model)) {
+  const auto lease = models_->lease();  // the first model, built here: bad options fail at construction
+  const CoupledGaitModel& model = *lease;
   const int nf = model.dynamics().n_free();
   for (const auto& c : kSectionPositions) names_.push_back(c), y_of_s_.push_back(model.y_index(c));
   for (const auto& c : kSectionRates) names_.push_back("d" + c), y_of_s_.push_back(nf + model.y_index(c));
@@ -191,7 +199,7 @@ Eigen::VectorXd StrideStateMap::coordinates(const std::vector<double>& y) const 
 }
 
 bool StrideStateMap::state(const Eigen::VectorXd& s, std::vector<double>& y, std::string* why) const {
-  return state(CoupledGaitModel(options_.model), s, y, why);
+  return state(*models_->lease(), s, y, why);
 }
 
 bool StrideStateMap::state(const CoupledGaitModel& model, const Eigen::VectorXd& s, std::vector<double>& y,
@@ -238,7 +246,8 @@ StateMapResult StrideStateMap::simulate(const CoupledGaitModel& model, const std
 
 StateMapResult StrideStateMap::operator()(const Eigen::VectorXd& s) const {
   StateMapResult r;
-  const CoupledGaitModel model(options_.model);
+  const auto lease = models_->lease();
+  const CoupledGaitModel& model = *lease;
   std::vector<double> y0;
   if (!state(model, s, y0, &r.message)) return r;
   return simulate(model, y0);
@@ -246,7 +255,8 @@ StateMapResult StrideStateMap::operator()(const Eigen::VectorXd& s) const {
 
 StateMapResult StrideStateMap::from_eq18(const Eq18Vector& eta) const {
   StateMapResult r;
-  const CoupledGaitModel model(options_.model);
+  const auto lease = models_->lease();
+  const CoupledGaitModel& model = *lease;
   const Completion start = complete_eq18(model, eta);
   if (!start.ok) {
     r.message = "completion failed: " + start.message;

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "runtime/coupled_gait.hpp"
+#include "runtime/model_pool.hpp"
 
 namespace gait {
 
@@ -51,7 +52,7 @@ struct MapResult {
 class PoincareMap {
  public:
   explicit PoincareMap(PoincareOptions options = {});
-  // Thread-safe: every evaluation builds its own model workspace.
+  // Thread-safe: every evaluation leases a model of its own from the map's pool.
   MapResult operator()(const Eq18Vector& eta) const;
   double cost(const Eq18Vector& eta) const;  // f of Eq. (17), scaled; failure_cost on failure
   Eigen::VectorXd scales() const;             // S's diagonal (10)
@@ -59,6 +60,8 @@ class PoincareMap {
 
  private:
   PoincareOptions options_;
+  // The models the evaluations lease (shared by copies of the map: all are built from options_.model).
+  std::shared_ptr<const ModelPool<CoupledGaitModel>> models_;
 };
 
 // ---- the full-state stride map ---------------------------------------------------------------
@@ -115,6 +118,7 @@ class StrideStateMap {
   // state() with a model the caller already built (one model per map evaluation).
   bool state(const CoupledGaitModel& model, const Eigen::VectorXd& s, std::vector<double>& y, std::string* why) const;
   PoincareOptions options_;
+  std::shared_ptr<const ModelPool<CoupledGaitModel>> models_;  // as PoincareMap's
   std::vector<std::string> names_;
   std::vector<int> y_of_s_;   // y index of each section coordinate
   int n_positions_ = 0, n_rates_ = 0;

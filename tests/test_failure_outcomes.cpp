@@ -280,21 +280,22 @@ TEST(SolverOutcome, TooMuchWorkIsSolverFailureWithTimeAndState) {
   EXPECT_EQ(exit_code(r.outcome), exit_solver_failure);
 }
 
-// The paper's free foot taps the ground: at k = 10100 N/m (c = 0.05 k) two contact events fall
+// The paper's free foot taps the ground: at k = 14600 N/m (c = 0.05 k) two contact events fall
 // within round-off of each other in the first ten cycles, and CVODE's post-root check stops with
 // "Root found at and very near t" (CV_ILL_INPUT). That is event bookkeeping, not a failure of the
 // dynamics: Simulator::run restarts from the root's state and the run completes. (Which k has
-// such a coincidence depends on round-off: under the continuous stop law 10100, 10300 and 14500
-// of the 100 N/m grid from 8000 to 20400 do, over ten cycles.)
+// such a coincidence depends on round-off: with the right-hand side's own Cholesky solve
+// (runtime/small_cholesky.hpp) 12900, 14600 and 15100 of the 100 N/m grid from 8000 to 20400 do,
+// over ten cycles.)
 TEST(SolverOutcome, CloseContactRootsRestartTheIntegrationInsteadOfFailing) {
   ProsthesisExperimentOptions o;
   o.params_dir = std::string(GAIT_SOURCE_DIR) + "/docs/results/period_doubling/params_free_foot";
   const ProsthesisExperiment free_foot(o);
-  const ProsthesisRun run = free_foot.simulate(10100, 505, 10, 100);
+  const ProsthesisRun run = free_foot.simulate(14600, 730, 10, 100);
   EXPECT_EQ(run.sim.outcome, Outcome::completed) << run.sim.message;
   // Without a restart this point no longer exercises the path (round-off moved the roots apart):
   // the test then needs another case, not a wider condition.
-  EXPECT_GE(run.sim.stats.root_restarts, 1) << "no close roots at k = 10100 any more";
+  EXPECT_GE(run.sim.stats.root_restarts, 1) << "no close roots at k = 14600 any more";
   EXPECT_GT(run.sim.stats.steps, 1000) << "the counters add up across restarts";
 }
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <thread>
 
 #include "apps/eta_file.hpp"
 #include "runtime/poincare_map.hpp"
@@ -40,6 +41,42 @@ TEST(PoincareMap, InvalidStartIsAnOutcomeNotAnException) {
   eta[0] = std::nan("");
   EXPECT_EQ(P(eta).outcome, MapOutcome::invalid_start);
   EXPECT_EQ(P.cost(eta), P.options().failure_cost);
+}
+
+// The map leases its models from a pool (runtime/model_pool.hpp): an evaluation on a model that
+// served an earlier one, and evaluations running at once on two threads (two models), give the
+// result of the first evaluation to the last bit, and the pool builds no more models than ran
+// at once.
+TEST(PoincareMap, PooledModelsGiveTheSameResultOnAnyThread) {
+  const PoincareMap P;
+  const MapResult first = P(kPaperOptimalEta);
+  ASSERT_TRUE(first.ok()) << first.message;
+  const MapResult again = P(kPaperOptimalEta);  // the same model, reused
+  EXPECT_EQ(again.eta_next, first.eta_next);
+  EXPECT_EQ(again.stride_time, first.stride_time);
+  MapResult a, b;
+  std::thread ta([&] { a = P(kPaperOptimalEta); }), tb([&] { b = P(kPaperOptimalEta); });
+  ta.join();
+  tb.join();
+  EXPECT_EQ(a.eta_next, first.eta_next);
+  EXPECT_EQ(b.eta_next, first.eta_next);
+  EXPECT_EQ(a.stride_time, first.stride_time);
+  EXPECT_EQ(b.stride_time, first.stride_time);
+}
+
+TEST(ModelPool, BuildsOnlyWhenEveryModelIsLeased) {
+  int built = 0;
+  const ModelPool<int> pool([&] { return std::make_unique<int>(++built); });
+  {
+    const auto first = pool.lease();
+    EXPECT_EQ(*first, 1);
+    const auto second = pool.lease();  // the first is in use: a second is built
+    EXPECT_EQ(*second, 2);
+  }
+  EXPECT_EQ(pool.idle(), 2u);
+  const auto again = pool.lease();  // an idle one, not a new one
+  EXPECT_EQ(built, 2);
+  EXPECT_EQ(pool.idle(), 1u);
 }
 
 // ---- the full-state stride map ----------------------------------------------------------------

@@ -1,0 +1,75 @@
+// Cholesky factorisation A = L L' of a small symmetric positive definite matrix, in fixed storage.
+//
+// The right-hand side factors the free mass matrix M_ff (10 x 10 for the walker, 4 x 4 for the
+// driven prosthesis) and the Schur complement S (2 x 2) at every call. Eigen's LLT on
+// dynamic-size matrices goes through its blocked, size-generic kernels (gemv on one-row blocks,
+// triangular solves in panels), which at these sizes cost more than the arithmetic: perf put
+// llt_inplace, gemv and the triangular solves at about 30 % of a walker right-hand side. This is
+// the textbook column-by-column algorithm (Golub & Van Loan, alg. 4.2.1) on a row-major array,
+// with the forward and back substitutions; no allocation, no branches but the loops.
+// The substitutions multiply by the pivots' reciprocals, computed once per factorisation.
+#pragma once
+#include <cmath>
+
+namespace gait {
+
+template <int Capacity>
+class SmallCholesky {
+ public:
+  // Factors the n x n matrix a (row-major, row stride lda; only the lower triangle is read).
+  // False when a pivot is not positive (A not positive definite) or not finite.
+  bool factor(int n, const double* a, int lda) {
+    n_ = n;
+    for (int j = 0; j < n; ++j) {
+      double d = a[j * lda + j];
+      const double* Lj = L_[j];
+      for (int k = 0; k < j; ++k) d -= Lj[k] * Lj[k];
+      if (!(d > 0) || !std::isfinite(d)) return false;
+      const double pivot = std::sqrt(d);
+      L_[j][j] = pivot;
+      const double inverse = 1 / pivot;
+      inverse_diagonal_[j] = inverse;
+      for (int i = j + 1; i < n; ++i) {
+        double s = a[i * lda + j];
+        const double* Li = L_[i];
+        for (int k = 0; k < j; ++k) s -= Li[k] * Lj[k];
+        L_[i][j] = s * inverse;
+      }
+    }
+    return true;
+  }
+  int size() const { return n_; }
+  // L's diagonal entry i (the square root of the i-th pivot).
+  double diagonal(int i) const { return L_[i][i]; }
+  // x <- L^-1 x (forward substitution). Column by column: once x_k is final it is subtracted
+  // from every later row at once, so the dependent chain is one multiply-subtract per row
+  // (the row-by-row dot products chain all of theirs, and at these sizes latency is the cost).
+  void forward_solve(double* x) const {
+    for (int k = 0; k < n_; ++k) {
+      const double xk = x[k] *= inverse_diagonal_[k];
+      for (int i = k + 1; i < n_; ++i) x[i] -= L_[i][k] * xk;
+    }
+  }
+  // x <- L'^-1 x (back substitution), column by column of L' = row by row of L (contiguous).
+  void back_solve(double* x) const {
+    for (int i = n_ - 1; i >= 0; --i) {
+      const double xi = x[i] *= inverse_diagonal_[i];
+      const double* Li = L_[i];
+      for (int k = 0; k < i; ++k) x[k] -= Li[k] * xi;
+    }
+  }
+  // x <- A^-1 x for one vector of size().
+  void solve(double* x) const {
+    forward_solve(x);
+    back_solve(x);
+  }
+
+ private:
+  int n_ = 0;
+  double L_[Capacity][Capacity];
+  // 1 / L_ii: the substitutions multiply (a division's latency, in the chain of dependent rows,
+  // was most of a solve's time).
+  double inverse_diagonal_[Capacity];
+};
+
+}  // namespace gait
