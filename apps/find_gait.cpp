@@ -112,6 +112,8 @@ int main(int argc, char** argv) {
       map_options.model.walk_settings = std::make_shared<const gait::WalkSettings>(ws);
     }
     const gait::PoincareMap P(map_options);
+    // The swarm ranks particles at its own, looser tolerances (solver.yaml swarm_*_tolerance).
+    const gait::PoincareMap swarm_map(gait::swarm_map_options(map_options));
     Eigen::VectorXd lo, hi;
     gait::paper_search_box(lo, hi);
 
@@ -133,7 +135,7 @@ int main(int argc, char** argv) {
       const gait::PsoJournal journal = gait::pso_journal(journal_file);
       const auto t0 = clock::now();
       swarm = gait::minimize_pso(
-          [&](const Eigen::VectorXd& x) { return P.cost(gait::to_eta(x)); }, lo, hi, pso,
+          [&](const Eigen::VectorXd& x) { return swarm_map.cost(gait::to_eta(x)); }, lo, hi, pso,
           [&](const gait::PsoIteration& it) {
             std::fprintf(stderr, "swarm: iteration %d, best cost %.6g\n", it.iteration, it.best_cost);
             return true;

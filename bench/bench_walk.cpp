@@ -15,7 +15,9 @@
 // difference-quotient Jacobian's), Jacobian evaluations and the simulated time, per stride.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "runtime/coupled_gait.hpp"
@@ -134,25 +136,37 @@ BENCHMARK(BM_StrideStateMap)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Min
 
 // The particle swarm of find_gait (Eq. 19, the paper's box, seed 1): Args particles, iterations,
 // threads. Wall time is what counts (UseRealTime).
+// Args particles, iterations, threads, and the tolerances: 0 those of params/solver.yaml,
+// 1 the swarm's looser ones (swarm_map_options, as find_gait); the label prints the best particle
+// so that the two can be compared.
 void BM_Swarm(benchmark::State& state) {
-  const PoincareMap P;
+  const PoincareOptions map_options = state.range(3) ? swarm_map_options(PoincareOptions{}) : PoincareOptions{};
+  const PoincareMap P(map_options);
   Eigen::VectorXd lo, hi;
   paper_search_box(lo, hi);
   PsoOptions o;
   o.particles = static_cast<int>(state.range(0));
   o.iterations = static_cast<int>(state.range(1));
   o.threads = static_cast<unsigned>(state.range(2));
-  double best = 0;
-  long evaluations = 0;
-  for (auto _ : state) {
-    const PsoResult r = minimize_pso([&](const Eigen::VectorXd& x) { return P.cost(to_eta(x)); }, lo, hi, o);
-    best = r.best_cost;
-    evaluations = r.evaluations;
-  }
-  state.counters["best_cost"] = best;
-  state.counters["map_evaluations"] = static_cast<double>(evaluations);
+  PsoResult r;
+  for (auto _ : state) r = minimize_pso([&](const Eigen::VectorXd& x) { return P.cost(to_eta(x)); }, lo, hi, o);
+  state.counters["best_cost"] = r.best_cost;
+  state.counters["map_evaluations"] = static_cast<double>(r.evaluations);
+  std::ostringstream best;
+  best.precision(5);
+  best << (state.range(3) ? "swarm tolerances" : "default tolerances") << ", best eta:";
+  for (int i = 0; i < r.best_x.size(); ++i) best << " " << r.best_x[i];
+  state.SetLabel(best.str());
 }
-BENCHMARK(BM_Swarm)->Args({10, 3, 1})->Args({10, 3, 2})->Args({30, 30, 2})->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_Swarm)
+    ->Args({10, 3, 1, 0})
+    ->Args({10, 3, 2, 0})
+    ->Args({10, 3, 2, 1})
+    ->Args({30, 30, 2, 0})
+    ->Args({30, 30, 2, 1})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 }  // namespace
 

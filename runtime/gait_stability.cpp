@@ -13,15 +13,22 @@
 
 namespace gait {
 
-PoincareOptions fixed_point_map_options(PoincareOptions options) {
+namespace {
+// The options with <prefix>_relative_tolerance and <prefix>_absolute_tolerance of solver.yaml.
+PoincareOptions with_tolerances(PoincareOptions options, const std::string& prefix) {
   const std::string dir = options.model.params_dir.empty() ? default_params_dir() : options.model.params_dir;
   const ParameterSet solver_file = load_params(dir, "solver.yaml");
-  SolverOptions tight = options.model.solver_options ? *options.model.solver_options : SolverOptions::from(solver_file);
-  tight.relative_tolerance = solver_file.get_positive("fixed_point_relative_tolerance", "1");
-  tight.absolute_tolerance = solver_file.get_positive("fixed_point_absolute_tolerance", "1");
-  options.model.solver_options = std::make_shared<const SolverOptions>(tight);
+  SolverOptions o = options.model.solver_options ? *options.model.solver_options : SolverOptions::from(solver_file);
+  o.relative_tolerance = solver_file.get_positive(prefix + "_relative_tolerance", "1");
+  o.absolute_tolerance = solver_file.get_positive(prefix + "_absolute_tolerance", "1");
+  options.model.solver_options = std::make_shared<const SolverOptions>(o);
   return options;
 }
+}  // namespace
+
+PoincareOptions fixed_point_map_options(PoincareOptions options) { return with_tolerances(options, "fixed_point"); }
+
+PoincareOptions swarm_map_options(PoincareOptions options) { return with_tolerances(options, "swarm"); }
 
 SettleResult settle(const StrideStateMap& F, const StateMapResult& start, int iterates, const std::string& label) {
   if (start.ok()) return settle(F, start.s_next, iterates, label);

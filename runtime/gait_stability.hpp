@@ -22,6 +22,10 @@ namespace gait {
 // (fixed_point_relative_tolerance, fixed_point_absolute_tolerance): at the default tolerances
 // the map's own noise stops the refinement above 1e-8 and blurs the Jacobian.
 PoincareOptions fixed_point_map_options(PoincareOptions options);
+// The map options with the swarm's looser tolerances (swarm_relative_tolerance,
+// swarm_absolute_tolerance of solver.yaml): the swarm ranks particles, it does not resolve a
+// fixed point (bench_walk --benchmark_filter=Swarm compares its best particle with the default's).
+PoincareOptions swarm_map_options(PoincareOptions options);
 
 struct SettleResult {
   Eigen::VectorXd s;             // the last point of G reached (empty if none)
