@@ -41,6 +41,27 @@ MultibodySystem::MultibodySystem(std::vector<const ModelDescriptor*> models, std
     claim(m->n_joints, m->joint_names, joint_names_, joints_);
   }
   if (n_constraints_ > kMaxConstraints) throw ParameterError("too many constraint rows for the runtime");
+  // First writer assigns, later writers add (Eq. 15 sums; see Scatter).
+  const int n = n_coords();
+  std::vector<char> mass_written(static_cast<std::size_t>(n) * n, 0), vector_written(n, 0);
+  for (const Subsystem& sub : subsystems_) {
+    const int ns = sub.model->n_coords;
+    Scatter mass, vector;
+    for (int i = 0; i < ns; ++i) {
+      const int zi = sub.z_index[i];
+      (vector_written[zi] ? vector.add_from : vector.assign_from).push_back(i);
+      (vector_written[zi] ? vector.add_to : vector.assign_to).push_back(zi);
+      vector_written[zi] = 1;
+      for (int j = 0; j < ns; ++j) {
+        const int to = zi * n + sub.z_index[j];
+        (mass_written[to] ? mass.add_from : mass.assign_from).push_back(i * ns + j);
+        (mass_written[to] ? mass.add_to : mass.assign_to).push_back(to);
+        mass_written[to] = 1;
+      }
+    }
+    mass_scatter_.push_back(std::move(mass));
+    vector_scatter_.push_back(std::move(vector));
+  }
   // One subsystem in its own coordinate order: z is its coordinate vector, and the kernel's
   // row-major arrays are already laid out as the Kinematics workspace's.
   single_in_order_ = subsystems_.size() == 1;
@@ -154,12 +175,9 @@ void MultibodySystem::evaluate(const double* q, const double* qd, Kinematics& k)
     joint_rates(qd, k);
     return;
   }
-  // M, h and N are sums over the subsystems. Phi, J, dl and G are not: each entry belongs to one
-  // subsystem and is overwritten at every call, and the entries of coordinates outside the owner
-  // keep the zeros of make_workspace, so they need no zero-fill.
-  k.M.setZero();
-  k.h.setZero();
-  k.N.setZero();
+  // M, h and N are sums over the subsystems (mass_scatter_, vector_scatter_). Phi, J, dl and G are
+  // not: each entry belongs to one subsystem and is overwritten at every call. The entries no
+  // subsystem has keep the zeros of make_workspace, so nothing needs a zero-fill.
   for (std::size_t s = 0; s < subsystems_.size(); ++s) {
     const Subsystem& sub = subsystems_[s];
     const ModelDescriptor& m = *sub.model;
@@ -172,10 +190,18 @@ void MultibodySystem::evaluate(const double* q, const double* qd, Kinematics& k)
                      w.Phi.data(), w.cbias.data(), w.r.data(), w.v.data(), w.J.data(), w.l.data(), w.dl.data(),
                      w.theta.data(), w.G.data());
     // Eq. (15): scatter M_s, h_s, N_s onto z (M_z = sum P_s' M_s P_s).
-    for (int i = 0; i < ns; ++i) {
-      k.h[z[i]] += w.h[i];
-      k.N[z[i]] += w.N[i];
-      for (int j = 0; j < ns; ++j) k.M(z[i], z[j]) += w.M[i * ns + j];
+    const Scatter& mass = mass_scatter_[s];
+    const Scatter& vec = vector_scatter_[s];
+    double* M = k.M.data();
+    for (std::size_t e = 0; e < mass.assign_to.size(); ++e) M[mass.assign_to[e]] = w.M[mass.assign_from[e]];
+    for (std::size_t e = 0; e < mass.add_to.size(); ++e) M[mass.add_to[e]] += w.M[mass.add_from[e]];
+    for (std::size_t e = 0; e < vec.assign_to.size(); ++e) {
+      k.h[vec.assign_to[e]] = w.h[vec.assign_from[e]];
+      k.N[vec.assign_to[e]] = w.N[vec.assign_from[e]];
+    }
+    for (std::size_t e = 0; e < vec.add_to.size(); ++e) {
+      k.h[vec.add_to[e]] += w.h[vec.add_from[e]];
+      k.N[vec.add_to[e]] += w.N[vec.add_from[e]];
     }
     const int row0 = constraint_offset_[s];
     for (int c = 0; c < m.n_constraints; ++c) {

@@ -127,6 +127,14 @@ class MultibodySystem {
   std::vector<std::string> coord_names_, point_names_, force_names_, joint_names_;
   std::vector<Owned> points_, forces_, joints_;
   std::vector<int> constraint_offset_;  // (subsystems) first row in Phi_z
+  // Eq. (15)'s sums M_z = sum_s P_s' M_s P_s (and h, N) as index lists per subsystem: an entry of z
+  // that no earlier subsystem wrote is assigned, one that an earlier subsystem wrote is added to
+  // (the hip coordinates x, y, a2 shared by both legs), and one that no subsystem has stays the
+  // workspace's zero. So evaluate() needs no zero-fill, and each list is one branch-free loop.
+  struct Scatter {
+    std::vector<int> assign_from, assign_to, add_from, add_to;
+  };
+  std::vector<Scatter> mass_scatter_, vector_scatter_;
   int n_constraints_ = 0;
   bool single_in_order_ = false;  // one subsystem whose coordinates are z in order (no scatter)
   // k.theta_rate = G qd from the joint gradients already in k (z coordinates).
