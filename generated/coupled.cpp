@@ -14,7 +14,7 @@ namespace coupled {
 
 // M(q), symmetric positive definite.
 // Writes M (10 x 10). Operations: 118 add, 312 mul, 0 div, 10 calls (440 total).
-void mass_matrix(const double* q, const double* p, double* M) {
+GAIT_KERNEL void mass_matrix(const double* q, const double* p, double* M) {
   const double a1 = q[coord::a1];
   const double a2 = q[coord::a2];
   const double a11 = q[coord::a11];
@@ -256,7 +256,7 @@ void mass_matrix(const double* q, const double* p, double* M) {
 
 // h(q, qd) = C(q, qd) qd, Coriolis and centrifugal forces.
 // Writes h (10). Operations: 86 add, 249 mul, 0 div, 10 calls (345 total).
-void bias_forces(const double* q, const double* qd, const double* p, double* h) {
+GAIT_KERNEL void bias_forces(const double* q, const double* qd, const double* p, double* h) {
   const double a1 = q[coord::a1];
   const double a2 = q[coord::a2];
   const double a11 = q[coord::a11];
@@ -379,7 +379,7 @@ void bias_forces(const double* q, const double* qd, const double* p, double* h) 
 
 // N(q) = dV/dq.
 // Writes N (10). Operations: 34 add, 95 mul, 0 div, 10 calls (139 total).
-void gravity_forces(const double* q, const double* p, double* N) {
+GAIT_KERNEL void gravity_forces(const double* q, const double* p, double* N) {
   const double a1 = q[coord::a1];
   const double a2 = q[coord::a2];
   const double a11 = q[coord::a11];
@@ -446,7 +446,7 @@ void gravity_forces(const double* q, const double* p, double* N) {
 
 // xi(q), loop closure (0 when closed).
 // Writes xi (2). Operations: 8 add, 8 mul, 0 div, 4 calls (20 total).
-void constraint_residual(const double* q, const double* p, double* xi) {
+GAIT_KERNEL void constraint_residual(const double* q, const double* p, double* xi) {
   const double a2 = q[coord::a2];
   const double a22 = q[coord::a22];
   const double thA = q[coord::thA];
@@ -469,7 +469,7 @@ void constraint_residual(const double* q, const double* p, double* xi) {
 
 // Phi(q) = d xi / d q.
 // Writes Phi (2 x 10). Operations: 2 add, 8 mul, 0 div, 4 calls (14 total).
-void constraint_jacobian(const double* q, const double* p, double* Phi) {
+GAIT_KERNEL void constraint_jacobian(const double* q, const double* p, double* Phi) {
   const double a2 = q[coord::a2];
   const double a22 = q[coord::a22];
   const double thA = q[coord::thA];
@@ -510,7 +510,7 @@ void constraint_jacobian(const double* q, const double* p, double* Phi) {
 
 // dPhi/dt qd, the velocity part of the constraint acceleration.
 // Writes out (2). Operations: 8 add, 20 mul, 0 div, 4 calls (32 total).
-void constraint_bias(const double* q, const double* qd, const double* p, double* out) {
+GAIT_KERNEL void constraint_bias(const double* q, const double* qd, const double* p, double* out) {
   const double a2 = q[coord::a2];
   const double a22 = q[coord::a22];
   const double thA = q[coord::thA];
@@ -541,7 +541,7 @@ void constraint_bias(const double* q, const double* qd, const double* p, double*
 
 // positions of the named points.
 // Writes r (24 x 2). Operations: 120 add, 82 mul, 0 div, 10 calls (212 total).
-void point_positions(const double* q, const double* p, double* r) {
+GAIT_KERNEL void point_positions(const double* q, const double* p, double* r) {
   const double x = q[coord::x];
   const double y = q[coord::y];
   const double a1 = q[coord::a1];
@@ -663,7 +663,7 @@ void point_positions(const double* q, const double* p, double* r) {
 
 // velocities of the named points.
 // Writes v (24 x 2). Operations: 116 add, 128 mul, 0 div, 10 calls (254 total).
-void point_velocities(const double* q, const double* qd, const double* p, double* v) {
+GAIT_KERNEL void point_velocities(const double* q, const double* qd, const double* p, double* v) {
   const double a1 = q[coord::a1];
   const double a2 = q[coord::a2];
   const double a11 = q[coord::a11];
@@ -793,7 +793,7 @@ void point_velocities(const double* q, const double* qd, const double* p, double
 
 // d r / d q of the named points.
 // Writes J (24 x 2 x 10). Operations: 12 add, 82 mul, 0 div, 10 calls (104 total).
-void point_jacobians(const double* q, const double* p, double* J) {
+GAIT_KERNEL void point_jacobians(const double* q, const double* p, double* J) {
   const double a1 = q[coord::a1];
   const double a2 = q[coord::a2];
   const double a11 = q[coord::a11];
@@ -1345,7 +1345,7 @@ void point_jacobians(const double* q, const double* p, double* J) {
 
 // lengths of the force elements.
 // Writes l (1). Operations: 5 add, 8 mul, 0 div, 3 calls (16 total).
-void force_lengths(const double* q, const double* p, double* l) {
+GAIT_KERNEL void force_lengths(const double* q, const double* p, double* l) {
   const double a2 = q[coord::a2];
   const double thA = q[coord::thA];
   const double l_AB = p[param::l_AB];
@@ -1363,7 +1363,7 @@ void force_lengths(const double* q, const double* p, double* l) {
 
 // dl/dq of the force elements.
 // Writes dl (1 x 10). Operations: 7 add, 18 mul, 1 div, 3 calls (29 total).
-void force_gradients(const double* q, const double* p, double* dl) {
+GAIT_KERNEL void force_gradients(const double* q, const double* p, double* dl) {
   const double a2 = q[coord::a2];
   const double thA = q[coord::thA];
   const double l_AB = p[param::l_AB];
@@ -1395,7 +1395,7 @@ void force_gradients(const double* q, const double* p, double* dl) {
 
 // joint angles (MODEL.md: flexion positive).
 // Writes theta (6). Operations: 4 add, 0 mul, 0 div, 0 calls (4 total).
-void joint_angles(const double* q, const double* p, double* theta) {
+GAIT_KERNEL void joint_angles(const double* q, const double* p, double* theta) {
   const double a1 = q[coord::a1];
   const double a2 = q[coord::a2];
   const double a11 = q[coord::a11];
@@ -1413,7 +1413,7 @@ void joint_angles(const double* q, const double* p, double* theta) {
 
 // d theta / d q.
 // Writes G (6 x 10). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
-void joint_gradients(const double* q, const double* p, double* G) {
+GAIT_KERNEL void joint_gradients(const double* q, const double* p, double* G) {
   (void)q;
   (void)p;
   G[0] = 0.0;
@@ -1480,7 +1480,7 @@ void joint_gradients(const double* q, const double* p, double* G) {
 
 // kinetic and potential energy.
 // Writes T (1), V (1). Operations: 130 add, 234 mul, 0 div, 10 calls (374 total).
-void energies(const double* q, const double* qd, const double* p, double* T, double* V) {
+GAIT_KERNEL void energies(const double* q, const double* qd, const double* p, double* T, double* V) {
   const double y = q[coord::y];
   const double a1 = q[coord::a1];
   const double a2 = q[coord::a2];
@@ -1617,7 +1617,7 @@ void energies(const double* q, const double* qd, const double* p, double* T, dou
 
 // M, h = C qd and N together.
 // Writes M (10 x 10), h (10), N (10). Operations: 218 add, 620 mul, 0 div, 10 calls (848 total).
-void equations_of_motion(const double* q, const double* qd, const double* p, double* M, double* h, double* N) {
+GAIT_KERNEL void equations_of_motion(const double* q, const double* qd, const double* p, double* M, double* h, double* N) {
   const double a1 = q[coord::a1];
   const double a2 = q[coord::a2];
   const double a11 = q[coord::a11];
@@ -1916,7 +1916,7 @@ void equations_of_motion(const double* q, const double* qd, const double* p, dou
 
 // M, h, N, xi, Phi, dPhi/dt qd, point positions, velocities and Jacobians, force lengths and dl/dq, joint angles and d theta/dq.
 // Writes as in the separate kernels. Operations: 465 add, 802 mul, 1 div, 12 calls (1280 total).
-void dynamics_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl, double* theta, double* G) {
+GAIT_KERNEL void dynamics_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl, double* theta, double* G) {
   const double x = q[coord::x];
   const double y = q[coord::y];
   const double a1 = q[coord::a1];
@@ -2966,7 +2966,7 @@ void dynamics_terms(const double* q, const double* qd, const double* p, double* 
 
 // derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills).
 // Writes dMa, dh_dq, dh_dqd, dN (10 x 10), dPhimu (10 x 10), dPhib, dcb_dq, dcb_dqd (2 x 10), Hr (24 x 2 x 10 x 10), Hl (1 x 10 x 10), HG (6 x 10 x 10). Operations: 377 add, 1694 mul, 1 div, 12 calls (2084 total).
-void jacobian_terms(const double* q, const double* qd, const double* a, const double* b, const double* mu, const double* p, double* dMa, double* dh_dq, double* dh_dqd, double* dN, double* dPhimu, double* dPhib, double* dcb_dq, double* dcb_dqd, double* Hr, double* Hl, double* HG) {
+GAIT_KERNEL void jacobian_terms(const double* q, const double* qd, const double* a, const double* b, const double* mu, const double* p, double* dMa, double* dh_dq, double* dh_dqd, double* dN, double* dPhimu, double* dPhib, double* dcb_dq, double* dcb_dqd, double* Hr, double* Hl, double* HG) {
   const double a1 = q[coord::a1];
   const double a2 = q[coord::a2];
   const double a11 = q[coord::a11];

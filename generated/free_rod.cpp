@@ -14,7 +14,7 @@ namespace free_rod {
 
 // M(q), symmetric positive definite.
 // Writes M (3 x 3). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
-void mass_matrix(const double* q, const double* p, double* M) {
+GAIT_KERNEL void mass_matrix(const double* q, const double* p, double* M) {
   const double m_rod = p[param::m_rod];
   const double I_rod = p[param::I_rod];
   (void)q;
@@ -31,7 +31,7 @@ void mass_matrix(const double* q, const double* p, double* M) {
 
 // h(q, qd) = C(q, qd) qd, Coriolis and centrifugal forces.
 // Writes h (3). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
-void bias_forces(const double* q, const double* qd, const double* p, double* h) {
+GAIT_KERNEL void bias_forces(const double* q, const double* qd, const double* p, double* h) {
   (void)q;
   (void)qd;
   (void)p;
@@ -42,7 +42,7 @@ void bias_forces(const double* q, const double* qd, const double* p, double* h) 
 
 // N(q) = dV/dq.
 // Writes N (3). Operations: 0 add, 1 mul, 0 div, 0 calls (1 total).
-void gravity_forces(const double* q, const double* p, double* N) {
+GAIT_KERNEL void gravity_forces(const double* q, const double* p, double* N) {
   const double g = p[param::g];
   const double m_rod = p[param::m_rod];
   (void)q;
@@ -53,21 +53,21 @@ void gravity_forces(const double* q, const double* p, double* N) {
 
 // xi(q), loop closure (0 when closed).
 // Writes xi (0). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
-void constraint_residual(const double* q, const double* p, double* xi) {
+GAIT_KERNEL void constraint_residual(const double* q, const double* p, double* xi) {
   (void)q;
   (void)p;
 }
 
 // Phi(q) = d xi / d q.
 // Writes Phi (0 x 3). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
-void constraint_jacobian(const double* q, const double* p, double* Phi) {
+GAIT_KERNEL void constraint_jacobian(const double* q, const double* p, double* Phi) {
   (void)q;
   (void)p;
 }
 
 // dPhi/dt qd, the velocity part of the constraint acceleration.
 // Writes out (0). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
-void constraint_bias(const double* q, const double* qd, const double* p, double* out) {
+GAIT_KERNEL void constraint_bias(const double* q, const double* qd, const double* p, double* out) {
   (void)q;
   (void)qd;
   (void)p;
@@ -75,7 +75,7 @@ void constraint_bias(const double* q, const double* qd, const double* p, double*
 
 // positions of the named points.
 // Writes r (3 x 2). Operations: 4 add, 4 mul, 0 div, 1 calls (9 total).
-void point_positions(const double* q, const double* p, double* r) {
+GAIT_KERNEL void point_positions(const double* q, const double* p, double* r) {
   const double x = q[coord::x];
   const double y = q[coord::y];
   const double th = q[coord::th];
@@ -96,7 +96,7 @@ void point_positions(const double* q, const double* p, double* r) {
 
 // velocities of the named points.
 // Writes v (3 x 2). Operations: 4 add, 6 mul, 0 div, 1 calls (11 total).
-void point_velocities(const double* q, const double* qd, const double* p, double* v) {
+GAIT_KERNEL void point_velocities(const double* q, const double* qd, const double* p, double* v) {
   const double th = q[coord::th];
   const double qd_x = qd[coord::x];
   const double qd_y = qd[coord::y];
@@ -118,7 +118,7 @@ void point_velocities(const double* q, const double* qd, const double* p, double
 
 // d r / d q of the named points.
 // Writes J (3 x 2 x 3). Operations: 0 add, 4 mul, 0 div, 1 calls (5 total).
-void point_jacobians(const double* q, const double* p, double* J) {
+GAIT_KERNEL void point_jacobians(const double* q, const double* p, double* J) {
   const double th = q[coord::th];
   const double l_rod = p[param::l_rod];
   // The sines and cosines of 1 angles in one vectorisable call (trig_batch.hpp).
@@ -149,21 +149,21 @@ void point_jacobians(const double* q, const double* p, double* J) {
 
 // lengths of the force elements.
 // Writes l (0). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
-void force_lengths(const double* q, const double* p, double* l) {
+GAIT_KERNEL void force_lengths(const double* q, const double* p, double* l) {
   (void)q;
   (void)p;
 }
 
 // dl/dq of the force elements.
 // Writes dl (0 x 3). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
-void force_gradients(const double* q, const double* p, double* dl) {
+GAIT_KERNEL void force_gradients(const double* q, const double* p, double* dl) {
   (void)q;
   (void)p;
 }
 
 // joint angles (MODEL.md: flexion positive).
 // Writes theta (1). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
-void joint_angles(const double* q, const double* p, double* theta) {
+GAIT_KERNEL void joint_angles(const double* q, const double* p, double* theta) {
   const double th = q[coord::th];
   (void)p;
   theta[0] = th;
@@ -171,7 +171,7 @@ void joint_angles(const double* q, const double* p, double* theta) {
 
 // d theta / d q.
 // Writes G (1 x 3). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
-void joint_gradients(const double* q, const double* p, double* G) {
+GAIT_KERNEL void joint_gradients(const double* q, const double* p, double* G) {
   (void)q;
   (void)p;
   G[0] = 0.0;
@@ -181,7 +181,7 @@ void joint_gradients(const double* q, const double* p, double* G) {
 
 // kinetic and potential energy.
 // Writes T (1), V (1). Operations: 2 add, 9 mul, 0 div, 0 calls (11 total).
-void energies(const double* q, const double* qd, const double* p, double* T, double* V) {
+GAIT_KERNEL void energies(const double* q, const double* qd, const double* p, double* T, double* V) {
   const double y = q[coord::y];
   const double qd_x = qd[coord::x];
   const double qd_y = qd[coord::y];
@@ -195,7 +195,7 @@ void energies(const double* q, const double* qd, const double* p, double* T, dou
 
 // M, h = C qd and N together.
 // Writes M (3 x 3), h (3), N (3). Operations: 0 add, 1 mul, 0 div, 0 calls (1 total).
-void equations_of_motion(const double* q, const double* qd, const double* p, double* M, double* h, double* N) {
+GAIT_KERNEL void equations_of_motion(const double* q, const double* qd, const double* p, double* M, double* h, double* N) {
   const double g = p[param::g];
   const double m_rod = p[param::m_rod];
   const double I_rod = p[param::I_rod];
@@ -220,7 +220,7 @@ void equations_of_motion(const double* q, const double* qd, const double* p, dou
 
 // M, h, N, xi, Phi, dPhi/dt qd, point positions, velocities and Jacobians, force lengths and dl/dq, joint angles and d theta/dq.
 // Writes as in the separate kernels. Operations: 8 add, 11 mul, 0 div, 1 calls (20 total).
-void dynamics_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl, double* theta, double* G) {
+GAIT_KERNEL void dynamics_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl, double* theta, double* G) {
   const double x = q[coord::x];
   const double y = q[coord::y];
   const double th = q[coord::th];
@@ -294,7 +294,7 @@ void dynamics_terms(const double* q, const double* qd, const double* p, double* 
 
 // derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills).
 // Writes dMa, dh_dq, dh_dqd, dN (3 x 3), dPhimu (3 x 3), dPhib, dcb_dq, dcb_dqd (0 x 3), Hr (3 x 2 x 3 x 3), Hl (0 x 3 x 3), HG (1 x 3 x 3). Operations: 0 add, 4 mul, 0 div, 1 calls (5 total).
-void jacobian_terms(const double* q, const double* qd, const double* a, const double* b, const double* mu, const double* p, double* dMa, double* dh_dq, double* dh_dqd, double* dN, double* dPhimu, double* dPhib, double* dcb_dq, double* dcb_dqd, double* Hr, double* Hl, double* HG) {
+GAIT_KERNEL void jacobian_terms(const double* q, const double* qd, const double* a, const double* b, const double* mu, const double* p, double* dMa, double* dh_dq, double* dh_dqd, double* dN, double* dPhimu, double* dPhib, double* dcb_dq, double* dcb_dqd, double* Hr, double* Hl, double* HG) {
   const double th = q[coord::th];
   const double l_rod = p[param::l_rod];
   (void)qd;

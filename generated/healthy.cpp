@@ -14,7 +14,7 @@ namespace healthy {
 
 // M(q), symmetric positive definite.
 // Writes M (6 x 6). Operations: 31 add, 93 mul, 0 div, 4 calls (128 total).
-void mass_matrix(const double* q, const double* p, double* M) {
+GAIT_KERNEL void mass_matrix(const double* q, const double* p, double* M) {
   const double a1 = q[coord::a1];
   const double a2 = q[coord::a2];
   const double a11 = q[coord::a11];
@@ -112,7 +112,7 @@ void mass_matrix(const double* q, const double* p, double* M) {
 
 // h(q, qd) = C(q, qd) qd, Coriolis and centrifugal forces.
 // Writes h (6). Operations: 22 add, 78 mul, 0 div, 4 calls (104 total).
-void bias_forces(const double* q, const double* qd, const double* p, double* h) {
+GAIT_KERNEL void bias_forces(const double* q, const double* qd, const double* p, double* h) {
   const double a1 = q[coord::a1];
   const double a2 = q[coord::a2];
   const double a11 = q[coord::a11];
@@ -163,7 +163,7 @@ void bias_forces(const double* q, const double* qd, const double* p, double* h) 
 
 // N(q) = dV/dq.
 // Writes N (6). Operations: 9 add, 30 mul, 0 div, 4 calls (43 total).
-void gravity_forces(const double* q, const double* p, double* N) {
+GAIT_KERNEL void gravity_forces(const double* q, const double* p, double* N) {
   const double a1 = q[coord::a1];
   const double a2 = q[coord::a2];
   const double a11 = q[coord::a11];
@@ -198,21 +198,21 @@ void gravity_forces(const double* q, const double* p, double* N) {
 
 // xi(q), loop closure (0 when closed).
 // Writes xi (0). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
-void constraint_residual(const double* q, const double* p, double* xi) {
+GAIT_KERNEL void constraint_residual(const double* q, const double* p, double* xi) {
   (void)q;
   (void)p;
 }
 
 // Phi(q) = d xi / d q.
 // Writes Phi (0 x 6). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
-void constraint_jacobian(const double* q, const double* p, double* Phi) {
+GAIT_KERNEL void constraint_jacobian(const double* q, const double* p, double* Phi) {
   (void)q;
   (void)p;
 }
 
 // dPhi/dt qd, the velocity part of the constraint acceleration.
 // Writes out (0). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
-void constraint_bias(const double* q, const double* qd, const double* p, double* out) {
+GAIT_KERNEL void constraint_bias(const double* q, const double* qd, const double* p, double* out) {
   (void)q;
   (void)qd;
   (void)p;
@@ -220,7 +220,7 @@ void constraint_bias(const double* q, const double* qd, const double* p, double*
 
 // positions of the named points.
 // Writes r (9 x 2). Operations: 35 add, 30 mul, 0 div, 4 calls (69 total).
-void point_positions(const double* q, const double* p, double* r) {
+GAIT_KERNEL void point_positions(const double* q, const double* p, double* r) {
   const double x = q[coord::x];
   const double y = q[coord::y];
   const double a1 = q[coord::a1];
@@ -271,7 +271,7 @@ void point_positions(const double* q, const double* p, double* r) {
 
 // velocities of the named points.
 // Writes v (9 x 2). Operations: 35 add, 44 mul, 0 div, 4 calls (83 total).
-void point_velocities(const double* q, const double* qd, const double* p, double* v) {
+GAIT_KERNEL void point_velocities(const double* q, const double* qd, const double* p, double* v) {
   const double a1 = q[coord::a1];
   const double a2 = q[coord::a2];
   const double a11 = q[coord::a11];
@@ -326,7 +326,7 @@ void point_velocities(const double* q, const double* qd, const double* p, double
 
 // d r / d q of the named points.
 // Writes J (9 x 2 x 6). Operations: 3 add, 30 mul, 0 div, 4 calls (37 total).
-void point_jacobians(const double* q, const double* p, double* J) {
+GAIT_KERNEL void point_jacobians(const double* q, const double* p, double* J) {
   const double a1 = q[coord::a1];
   const double a2 = q[coord::a2];
   const double a11 = q[coord::a11];
@@ -465,21 +465,21 @@ void point_jacobians(const double* q, const double* p, double* J) {
 
 // lengths of the force elements.
 // Writes l (0). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
-void force_lengths(const double* q, const double* p, double* l) {
+GAIT_KERNEL void force_lengths(const double* q, const double* p, double* l) {
   (void)q;
   (void)p;
 }
 
 // dl/dq of the force elements.
 // Writes dl (0 x 6). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
-void force_gradients(const double* q, const double* p, double* dl) {
+GAIT_KERNEL void force_gradients(const double* q, const double* p, double* dl) {
   (void)q;
   (void)p;
 }
 
 // joint angles (MODEL.md: flexion positive).
 // Writes theta (4). Operations: 2 add, 0 mul, 0 div, 0 calls (2 total).
-void joint_angles(const double* q, const double* p, double* theta) {
+GAIT_KERNEL void joint_angles(const double* q, const double* p, double* theta) {
   const double a1 = q[coord::a1];
   const double a2 = q[coord::a2];
   const double a11 = q[coord::a11];
@@ -493,7 +493,7 @@ void joint_angles(const double* q, const double* p, double* theta) {
 
 // d theta / d q.
 // Writes G (4 x 6). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
-void joint_gradients(const double* q, const double* p, double* G) {
+GAIT_KERNEL void joint_gradients(const double* q, const double* p, double* G) {
   (void)q;
   (void)p;
   G[0] = 0.0;
@@ -524,7 +524,7 @@ void joint_gradients(const double* q, const double* p, double* G) {
 
 // kinetic and potential energy.
 // Writes T (1), V (1). Operations: 42 add, 92 mul, 0 div, 4 calls (138 total).
-void energies(const double* q, const double* qd, const double* p, double* T, double* V) {
+GAIT_KERNEL void energies(const double* q, const double* qd, const double* p, double* T, double* V) {
   const double y = q[coord::y];
   const double a1 = q[coord::a1];
   const double a2 = q[coord::a2];
@@ -581,7 +581,7 @@ void energies(const double* q, const double* qd, const double* p, double* T, dou
 
 // M, h = C qd and N together.
 // Writes M (6 x 6), h (6), N (6). Operations: 57 add, 189 mul, 0 div, 4 calls (250 total).
-void equations_of_motion(const double* q, const double* qd, const double* p, double* M, double* h, double* N) {
+GAIT_KERNEL void equations_of_motion(const double* q, const double* qd, const double* p, double* M, double* h, double* N) {
   const double a1 = q[coord::a1];
   const double a2 = q[coord::a2];
   const double a11 = q[coord::a11];
@@ -704,7 +704,7 @@ void equations_of_motion(const double* q, const double* qd, const double* p, dou
 
 // M, h, N, xi, Phi, dPhi/dt qd, point positions, velocities and Jacobians, force lengths and dl/dq, joint angles and d theta/dq.
 // Writes as in the separate kernels. Operations: 127 add, 247 mul, 0 div, 4 calls (378 total).
-void dynamics_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl, double* theta, double* G) {
+GAIT_KERNEL void dynamics_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl, double* theta, double* G) {
   const double x = q[coord::x];
   const double y = q[coord::y];
   const double a1 = q[coord::a1];
@@ -1025,7 +1025,7 @@ void dynamics_terms(const double* q, const double* qd, const double* p, double* 
 
 // derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills).
 // Writes dMa, dh_dq, dh_dqd, dN (6 x 6), dPhimu (6 x 6), dPhib, dcb_dq, dcb_dqd (0 x 6), Hr (9 x 2 x 6 x 6), Hl (0 x 6 x 6), HG (4 x 6 x 6). Operations: 84 add, 452 mul, 0 div, 4 calls (540 total).
-void jacobian_terms(const double* q, const double* qd, const double* a, const double* b, const double* mu, const double* p, double* dMa, double* dh_dq, double* dh_dqd, double* dN, double* dPhimu, double* dPhib, double* dcb_dq, double* dcb_dqd, double* Hr, double* Hl, double* HG) {
+GAIT_KERNEL void jacobian_terms(const double* q, const double* qd, const double* a, const double* b, const double* mu, const double* p, double* dMa, double* dh_dq, double* dh_dqd, double* dN, double* dPhimu, double* dPhib, double* dcb_dq, double* dcb_dqd, double* Hr, double* Hl, double* HG) {
   const double a1 = q[coord::a1];
   const double a2 = q[coord::a2];
   const double a11 = q[coord::a11];

@@ -14,7 +14,7 @@ namespace prosthesis {
 
 // M(q), symmetric positive definite.
 // Writes M (7 x 7). Operations: 83 add, 221 mul, 0 div, 7 calls (311 total).
-void mass_matrix(const double* q, const double* p, double* M) {
+GAIT_KERNEL void mass_matrix(const double* q, const double* p, double* M) {
   const double a2 = q[coord::a2];
   const double a22 = q[coord::a22];
   const double thA = q[coord::thA];
@@ -158,7 +158,7 @@ void mass_matrix(const double* q, const double* p, double* M) {
 
 // h(q, qd) = C(q, qd) qd, Coriolis and centrifugal forces.
 // Writes h (7). Operations: 62 add, 172 mul, 0 div, 7 calls (241 total).
-void bias_forces(const double* q, const double* qd, const double* p, double* h) {
+GAIT_KERNEL void bias_forces(const double* q, const double* qd, const double* p, double* h) {
   const double a2 = q[coord::a2];
   const double a22 = q[coord::a22];
   const double thA = q[coord::thA];
@@ -245,7 +245,7 @@ void bias_forces(const double* q, const double* qd, const double* p, double* h) 
 
 // N(q) = dV/dq.
 // Writes N (7). Operations: 23 add, 65 mul, 0 div, 7 calls (95 total).
-void gravity_forces(const double* q, const double* p, double* N) {
+GAIT_KERNEL void gravity_forces(const double* q, const double* p, double* N) {
   const double a2 = q[coord::a2];
   const double a22 = q[coord::a22];
   const double thA = q[coord::thA];
@@ -291,7 +291,7 @@ void gravity_forces(const double* q, const double* p, double* N) {
 
 // xi(q), loop closure (0 when closed).
 // Writes xi (2). Operations: 8 add, 8 mul, 0 div, 4 calls (20 total).
-void constraint_residual(const double* q, const double* p, double* xi) {
+GAIT_KERNEL void constraint_residual(const double* q, const double* p, double* xi) {
   const double a2 = q[coord::a2];
   const double a22 = q[coord::a22];
   const double thA = q[coord::thA];
@@ -314,7 +314,7 @@ void constraint_residual(const double* q, const double* p, double* xi) {
 
 // Phi(q) = d xi / d q.
 // Writes Phi (2 x 7). Operations: 2 add, 8 mul, 0 div, 4 calls (14 total).
-void constraint_jacobian(const double* q, const double* p, double* Phi) {
+GAIT_KERNEL void constraint_jacobian(const double* q, const double* p, double* Phi) {
   const double a2 = q[coord::a2];
   const double a22 = q[coord::a22];
   const double thA = q[coord::thA];
@@ -349,7 +349,7 @@ void constraint_jacobian(const double* q, const double* p, double* Phi) {
 
 // dPhi/dt qd, the velocity part of the constraint acceleration.
 // Writes out (2). Operations: 8 add, 20 mul, 0 div, 4 calls (32 total).
-void constraint_bias(const double* q, const double* qd, const double* p, double* out) {
+GAIT_KERNEL void constraint_bias(const double* q, const double* qd, const double* p, double* out) {
   const double a2 = q[coord::a2];
   const double a22 = q[coord::a22];
   const double thA = q[coord::thA];
@@ -380,7 +380,7 @@ void constraint_bias(const double* q, const double* qd, const double* p, double*
 
 // positions of the named points.
 // Writes r (16 x 2). Operations: 85 add, 52 mul, 0 div, 7 calls (144 total).
-void point_positions(const double* q, const double* p, double* r) {
+GAIT_KERNEL void point_positions(const double* q, const double* p, double* r) {
   const double x = q[coord::x];
   const double y = q[coord::y];
   const double a2 = q[coord::a2];
@@ -465,7 +465,7 @@ void point_positions(const double* q, const double* p, double* r) {
 
 // velocities of the named points.
 // Writes v (16 x 2). Operations: 81 add, 84 mul, 0 div, 7 calls (172 total).
-void point_velocities(const double* q, const double* qd, const double* p, double* v) {
+GAIT_KERNEL void point_velocities(const double* q, const double* qd, const double* p, double* v) {
   const double a2 = q[coord::a2];
   const double a22 = q[coord::a22];
   const double thA = q[coord::thA];
@@ -555,7 +555,7 @@ void point_velocities(const double* q, const double* qd, const double* p, double
 
 // d r / d q of the named points.
 // Writes J (16 x 2 x 7). Operations: 9 add, 52 mul, 0 div, 7 calls (68 total).
-void point_jacobians(const double* q, const double* p, double* J) {
+GAIT_KERNEL void point_jacobians(const double* q, const double* p, double* J) {
   const double a2 = q[coord::a2];
   const double a22 = q[coord::a22];
   const double thA = q[coord::thA];
@@ -830,7 +830,7 @@ void point_jacobians(const double* q, const double* p, double* J) {
 
 // lengths of the force elements.
 // Writes l (1). Operations: 5 add, 8 mul, 0 div, 3 calls (16 total).
-void force_lengths(const double* q, const double* p, double* l) {
+GAIT_KERNEL void force_lengths(const double* q, const double* p, double* l) {
   const double a2 = q[coord::a2];
   const double thA = q[coord::thA];
   const double l_AB = p[param::l_AB];
@@ -848,7 +848,7 @@ void force_lengths(const double* q, const double* p, double* l) {
 
 // dl/dq of the force elements.
 // Writes dl (1 x 7). Operations: 7 add, 18 mul, 1 div, 3 calls (29 total).
-void force_gradients(const double* q, const double* p, double* dl) {
+GAIT_KERNEL void force_gradients(const double* q, const double* p, double* dl) {
   const double a2 = q[coord::a2];
   const double thA = q[coord::thA];
   const double l_AB = p[param::l_AB];
@@ -877,7 +877,7 @@ void force_gradients(const double* q, const double* p, double* dl) {
 
 // joint angles (MODEL.md: flexion positive).
 // Writes theta (2). Operations: 2 add, 0 mul, 0 div, 0 calls (2 total).
-void joint_angles(const double* q, const double* p, double* theta) {
+GAIT_KERNEL void joint_angles(const double* q, const double* p, double* theta) {
   const double a2 = q[coord::a2];
   const double a22 = q[coord::a22];
   const double b2 = q[coord::b2];
@@ -888,7 +888,7 @@ void joint_angles(const double* q, const double* p, double* theta) {
 
 // d theta / d q.
 // Writes G (2 x 7). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
-void joint_gradients(const double* q, const double* p, double* G) {
+GAIT_KERNEL void joint_gradients(const double* q, const double* p, double* G) {
   (void)q;
   (void)p;
   G[0] = 0.0;
@@ -909,7 +909,7 @@ void joint_gradients(const double* q, const double* p, double* G) {
 
 // kinetic and potential energy.
 // Writes T (1), V (1). Operations: 86 add, 146 mul, 0 div, 7 calls (239 total).
-void energies(const double* q, const double* qd, const double* p, double* T, double* V) {
+GAIT_KERNEL void energies(const double* q, const double* qd, const double* p, double* T, double* V) {
   const double y = q[coord::y];
   const double a2 = q[coord::a2];
   const double a22 = q[coord::a22];
@@ -1007,7 +1007,7 @@ void energies(const double* q, const double* qd, const double* p, double* T, dou
 
 // M, h = C qd and N together.
 // Writes M (7 x 7), h (7), N (7). Operations: 153 add, 434 mul, 0 div, 7 calls (594 total).
-void equations_of_motion(const double* q, const double* qd, const double* p, double* M, double* h, double* N) {
+GAIT_KERNEL void equations_of_motion(const double* q, const double* qd, const double* p, double* M, double* h, double* N) {
   const double a2 = q[coord::a2];
   const double a22 = q[coord::a22];
   const double thA = q[coord::thA];
@@ -1192,7 +1192,7 @@ void equations_of_motion(const double* q, const double* qd, const double* p, dou
 
 // M, h, N, xi, Phi, dPhi/dt qd, point positions, velocities and Jacobians, force lengths and dl/dq, joint angles and d theta/dq.
 // Writes as in the separate kernels. Operations: 330 add, 558 mul, 1 div, 9 calls (898 total).
-void dynamics_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl, double* theta, double* G) {
+GAIT_KERNEL void dynamics_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl, double* theta, double* G) {
   const double x = q[coord::x];
   const double y = q[coord::y];
   const double a2 = q[coord::a2];
@@ -1759,7 +1759,7 @@ void dynamics_terms(const double* q, const double* qd, const double* p, double* 
 
 // derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills).
 // Writes dMa, dh_dq, dh_dqd, dN (7 x 7), dPhimu (7 x 7), dPhib, dcb_dq, dcb_dqd (2 x 7), Hr (16 x 2 x 7 x 7), Hl (1 x 7 x 7), HG (2 x 7 x 7). Operations: 287 add, 1249 mul, 1 div, 9 calls (1546 total).
-void jacobian_terms(const double* q, const double* qd, const double* a, const double* b, const double* mu, const double* p, double* dMa, double* dh_dq, double* dh_dqd, double* dN, double* dPhimu, double* dPhib, double* dcb_dq, double* dcb_dqd, double* Hr, double* Hl, double* HG) {
+GAIT_KERNEL void jacobian_terms(const double* q, const double* qd, const double* a, const double* b, const double* mu, const double* p, double* dMa, double* dh_dq, double* dh_dqd, double* dN, double* dPhimu, double* dPhib, double* dcb_dq, double* dcb_dqd, double* Hr, double* Hl, double* HG) {
   const double a2 = q[coord::a2];
   const double a22 = q[coord::a22];
   const double thA = q[coord::thA];

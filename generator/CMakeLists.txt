@@ -32,6 +32,9 @@ target_include_directories(gait_generated PUBLIC ${GAIT_GENERATED_DIR})
 # Compiler flags of the generated kernels (README "Performance": the measured effect of -march).
 set(GAIT_KERNEL_FLAGS "-O3" CACHE STRING "compile options of the generated kernels, e.g. -O3;-march=native")
 target_compile_options(gait_generated PRIVATE ${GAIT_KERNEL_FLAGS})
+# No fused multiply-adds in the kernels: their x86-64-v3 and baseline clones (trig_batch.hpp,
+# GAIT_KERNEL) then compute the same bits, and so does every machine.
+target_compile_options(gait_generated PRIVATE -ffp-contract=off)
 
 # Refresh the checked-in copies in the source tree.
 add_custom_target(regen
@@ -64,4 +67,4 @@ add_custom_command(
 add_library(gait_generated_folded STATIC ${folded_sources})
 target_include_directories(gait_generated_folded PUBLIC ${GAIT_GENERATED_FOLDED_DIR})
 target_link_libraries(gait_generated_folded PUBLIC gait_generated)
-target_compile_options(gait_generated_folded PRIVATE ${GAIT_KERNEL_FLAGS})
+target_compile_options(gait_generated_folded PRIVATE ${GAIT_KERNEL_FLAGS} -ffp-contract=off)

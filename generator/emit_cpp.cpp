@@ -232,7 +232,7 @@ ModelReport emit_model(const Derived& d, const std::string& out_dir, const EmitO
     hdr << "// " << k.doc << ". Writes " << k.size_doc << ". Operations: " << block.ops.str() << ".\n"
         << signature(k) << ";\n";
     src << "\n// " << k.doc << ".\n// Writes " << k.size_doc << ". Operations: " << block.ops.str() << ".\n"
-        << signature(k) << " {\n";
+        << "GAIT_KERNEL " << signature(k) << " {\n";
     const std::set<std::string> used(block.symbols_used.begin(), block.symbols_used.end());
     for (int i = 0; i < n; ++i)
       if (used.count(coords[i])) src << "  const double " << coords[i] << " = q[coord::" << coords[i] << "];\n";
@@ -394,6 +394,18 @@ extern const int n_models;
 
 #ifdef __FAST_MATH__
 #error "trig_batch.hpp needs IEEE arithmetic: compile the generated kernels without -ffast-math"
+#endif
+
+// Every kernel is compiled twice, for x86-64-v3 (AVX2: the batched sines and cosines four angles
+// at a time) and for the baseline x86-64, and the dynamic loader picks the clone the CPU can run
+// (GCC's target_clones, an ifunc): the portable build gets the wider vectors where they exist. The
+// kernels are compiled with -ffp-contract=off (generator/CMakeLists.txt), so neither clone fuses
+// a multiply and an add and both give the same bits on every machine. GAIT_NO_KERNEL_CLONES, or
+// a compiler without the attribute, compiles the baseline alone.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(GAIT_NO_KERNEL_CLONES)
+#define GAIT_KERNEL __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define GAIT_KERNEL
 #endif
 
 namespace gait_generated {
