@@ -18,14 +18,15 @@
 #error "trig_batch.hpp needs IEEE arithmetic: compile the generated kernels without -ffast-math"
 #endif
 
-// Every kernel is compiled twice, for x86-64-v3 (AVX2: the batched sines and cosines four angles
-// at a time) and for the baseline x86-64, and the dynamic loader picks the clone the CPU can run
-// (GCC's target_clones, an ifunc): the portable build gets the wider vectors where they exist. The
+// Every kernel is compiled three times, for x86-64-v4 (AVX-512: the batched sines and cosines
+// eight angles at a time), x86-64-v3 (AVX2: four) and the baseline x86-64 (SSE2: two), and the
+// dynamic loader picks the best clone the CPU can run (GCC's target_clones, an ifunc): the
+// portable build gets the wider vectors where they exist. The
 // kernels are compiled with -ffp-contract=off (generator/CMakeLists.txt), so neither clone fuses
 // a multiply and an add and both give the same bits on every machine. GAIT_NO_KERNEL_CLONES, or
 // a compiler without the attribute, compiles the baseline alone.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(GAIT_NO_KERNEL_CLONES)
-#define GAIT_KERNEL __attribute__((target_clones("arch=x86-64-v3", "default")))
+#define GAIT_KERNEL __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define GAIT_KERNEL
 #endif

@@ -3,9 +3,10 @@
 // and a dense matrix whose copy / scale-add-identity / zero operations are flat loops.
 //
 // Why: at the coupled model's 52 states, SUNLinSol_Dense's unblocked LU and triangular solves
-// were 47 % of a stride (perf, session 3), and after that CVODE's own SUNMatCopy_Dense and
+// were 47 % of a stride (perf), and after that CVODE's own SUNMatCopy_Dense and
 // SUNMatScaleAddI_Dense (element-by-element through column pointers, once per linear set-up)
-// were 14 % (perf, session 4).
+// were 14 % (perf). The solves themselves are plain substitutions on Eigen's factors (lu_solve in
+// the .cpp).
 //
 // Kinematic rows. In a mechanical state y = (q, qd, s) the first `kinematic_rows` derivatives are
 // q' = qd exactly, so those rows of A are [I, -gamma I, 0]. The solver then eliminates dq = b_q +
