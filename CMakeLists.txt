@@ -14,6 +14,9 @@ option(GAIT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" 
 if(GAIT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  # The sanitizer build compiles the kernels once (baseline only; the clones compute the same
+  # bits): instrumenting three clones of the coupled kernels took 130 s instead of 37 s per file.
+  add_compile_definitions(GAIT_NO_KERNEL_CLONES)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -343,7 +343,7 @@ int main(int argc, char** argv) {
     j["completion_residual_m"] = completion_residual;
     j["cvode"] = {{"steps", w.run.stats.steps}, {"rhs_evals", w.run.stats.rhs_evals}, {"jac_evals", w.run.stats.jac_evals},
                   {"newton_iters", w.run.stats.newton_iters}, {"error_test_fails", w.run.stats.error_test_fails},
-                  {"newton_convergence_fails", w.run.stats.newton_conv_fails}};
+                  {"newton_convergence_fails", w.run.stats.newton_conv_fails}, {"root_evals", w.run.stats.root_evals}};
     j["wall_time_s"] = w.wall_seconds;
     std::string cmd;
     for (int i = 0; i < argc; ++i) cmd += (i ? " " : "") + std::string(argv[i]);

@@ -142,6 +142,14 @@ void BM_WalkerKernels(benchmark::State& state) {
 }
 BENCHMARK(BM_WalkerKernels);
 
+// What one evaluation of the walker's root functions (contact and fall events) costs: the point
+// positions of both subsystems at the state (Simulator's root callback).
+void BM_WalkerPointPositions(benchmark::State& state) {
+  const WalkerState& w = walker();
+  for (auto _ : state) benchmark::DoNotOptimize(w.model.dynamics().point_positions(0, w.y.data()).data());
+}
+BENCHMARK(BM_WalkerPointPositions);
+
 // Arg 1: the project's vector arithmetic (the default), 0: SUNDIALS' installed one; same run.
 void BM_TenProsthesisCycles(benchmark::State& state) {
   const ProsthesisExperiment& e = state.range(0) ? experiment() : experiment_with_installed_vectors();

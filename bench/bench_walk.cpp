@@ -12,7 +12,8 @@
 // four heel/toe points, fall) and no trajectory output, exactly as a Poincare-map evaluation
 // would. The stride time is the first stride of a set-up run (the CPG period if that run does
 // not complete a stride). Counters: CVODE steps, RHS evaluations (CVODE's own, not counting the
-// difference-quotient Jacobian's), Jacobian evaluations and the simulated time, per stride.
+// difference-quotient Jacobian's), Jacobian evaluations, root-function evaluations (the contact and
+// fall events) and the simulated time, per stride.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -84,11 +85,13 @@ void BM_CoupledStride(benchmark::State& state) {
     total.steps += r.stats.steps;
     total.rhs_evals += r.stats.rhs_evals;
     total.jac_evals += r.stats.jac_evals;
+    total.root_evals += r.stats.root_evals;
     ++runs;
   }
   state.counters["cvode_steps_per_stride"] = static_cast<double>(total.steps) / runs;
   state.counters["rhs_evals_per_stride"] = static_cast<double>(total.rhs_evals) / runs;
   state.counters["jac_evals_per_stride"] = static_cast<double>(total.jac_evals) / runs;
+  state.counters["root_evals_per_stride"] = static_cast<double>(total.root_evals) / runs;
   state.counters["stride_time_s"] = T;
   state.counters["stride_completed"] = stride ? 1 : 0;
   state.counters["run_ok"] = ok ? 1 : 0;
