@@ -6,10 +6,10 @@
 
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
+#include "apps/eta_file.hpp"
 #include "runtime/coupled_gait.hpp"
 #include "runtime/knee_fit.hpp"
 #include "runtime/prosthesis_experiment.hpp"
@@ -94,12 +94,9 @@ struct WalkerState {
   CoupledGaitModel model;
   std::vector<double> y;
   WalkerState() {
-    std::ifstream in(default_params_dir() + "/human_gait_start.json");
-    nlohmann::json j;
-    in >> j;
-    Eq18Vector eta{};
-    for (int i = 0; i < 10; ++i) eta[i] = j.at("eta")[i].get<double>();
-    const std::vector<double> cpg = model.drive()->limit_cycle_state(j.at("cpg_phase").get<double>());
+    double phase = model.walk_settings().cpg_phase;
+    const Eq18Vector eta = read_eta_file(default_params_dir() + "/human_gait_start.json", &phase);
+    const std::vector<double> cpg = model.drive()->limit_cycle_state(phase);
     const Completion c = complete_eq18(model, eta, 1e-12, cpg);
     if (!c.ok) throw std::runtime_error("walker start: " + c.message);
     y = c.y;

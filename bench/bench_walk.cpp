@@ -19,8 +19,8 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
-#include <nlohmann/json.hpp>
 
+#include "apps/eta_file.hpp"
 #include "runtime/coupled_gait.hpp"
 #include "runtime/gait_stability.hpp"
 #include "runtime/poincare_map.hpp"
@@ -38,12 +38,9 @@ struct Setup {
 
 Setup best_known() {
   Setup s;
-  std::ifstream in(default_params_dir() + "/human_gait_start.json");
-  if (!in) return s;
-  nlohmann::json j;
-  in >> j;
-  for (int i = 0; i < 10; ++i) s.eta[i] = j["eta"][i].get<double>();
-  if (j.contains("cpg_phase")) s.phase = j["cpg_phase"].get<double>();
+  const std::string path = default_params_dir() + "/human_gait_start.json";
+  if (!std::ifstream(path)) return s;
+  s.eta = read_eta_file(path, &s.phase);
   s.source = "params/human_gait_start.json";
   return s;
 }

@@ -22,11 +22,11 @@ double GroundContact::normal_force(const ContactParameters& p, double y, double 
   // Eq. (3) corrected: the smoothed step (1/2 - atan(C1 y)/pi) switches the Kelvin-Voigt force on
   // below the ground; the leading minus makes it push up (y < 0 gives a positive force).
   const double spring_damper = p.stiffness * y + p.damping * yd;
-  // The step is in [0, 1), so a non-negative K_N y + chi_N y' gives F_N <= 0, clipped to 0: a
-  // foot in the air, or leaving the ground faster than its spring returns, costs no atan.
+  // The step is in [0, 1], so F_N has the sign of -(K_N y + chi_N y'): without adhesion a
+  // non-negative spring-damper force is clipped to 0 (no pulling at lift-off), and a foot in the
+  // air, or leaving the ground faster than its spring returns, costs no atan.
   if (!p.allow_adhesion && spring_damper >= 0) return 0;
-  const double normal = -spring_damper * (0.5 - std::atan(p.smoothing_normal * y) / M_PI);
-  return !p.allow_adhesion && normal < 0 ? 0 : normal;  // no pulling at lift-off
+  return -spring_damper * (0.5 - std::atan(p.smoothing_normal * y) / M_PI);
 }
 
 void GroundContact::contact_force(const ContactParameters& p, double y, double xd, double yd, double& normal,

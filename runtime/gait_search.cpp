@@ -30,6 +30,9 @@ int eta_index(const std::string& name) {
   throw ParameterError("search parameter '" + name + "': no Eq. (18) entry '" + entry + "'");
 }
 
+// A constant of the CPG file (not an Eq. 18 entry, the phase or a contact constant).
+bool is_cpg_constant(const std::string& name) { return eta_index(name) < 0 && name != kPhaseName && !is_contact(name); }
+
 // The Eq. (18) numbers of a state scaled like the Poincare map's cost: 1 on angles, 0.1 s on rates.
 Eigen::Matrix<double, 10, 1> scaled_eq18(const CoupledGaitModel& model, const std::vector<double>& y) {
   const Eq18Vector e = eq18_of_state(model, y);
@@ -108,7 +111,7 @@ GaitSearchProblem::GaitSearchProblem(GaitSearchSettings settings, MeasuredGait m
   quality_.body_weight = model.total_mass() * model.gravity();
   for (const auto& f : settings_.free) {  // names and units exist
     if (is_contact(f.name)) base_contact_.get(contact_name(f.name), f.unit);
-    else if (eta_index(f.name) < 0 && f.name != kPhaseName) base_cpg_.get(f.name, f.unit);
+    else if (is_cpg_constant(f.name)) base_cpg_.get(f.name, f.unit);
   }
 }
 
@@ -159,7 +162,7 @@ CoupledGaitOptions GaitSearchProblem::model_options(const std::vector<double>& x
   for (std::size_t i = 0; i < settings_.free.size(); ++i) {
     const auto& f = settings_.free[i];
     if (is_contact(f.name)) contact->set(contact_name(f.name), x[i], f.unit);
-    else if (eta_index(f.name) < 0 && f.name != kPhaseName) cpg->set(f.name, x[i], f.unit);
+    else if (is_cpg_constant(f.name)) cpg->set(f.name, x[i], f.unit);
   }
   CoupledGaitOptions o;
   o.params_dir = params_dir_;
@@ -249,8 +252,7 @@ std::string GaitSearchProblem::rewritten(const std::string& path, const std::str
   while (std::getline(in, line)) {
     for (std::size_t i = 0; i < settings_.free.size(); ++i) {
       const auto& f = settings_.free[i];
-      if (eta_index(f.name) >= 0 || f.name == kPhaseName) continue;
-      if (prefix.empty() ? is_contact(f.name) : f.name.rfind(prefix, 0) != 0) continue;
+      if (!(prefix.empty() ? is_cpg_constant(f.name) : f.name.rfind(prefix, 0) == 0)) continue;
       const std::string name = f.name.substr(prefix.size());
       if (line.rfind(name + ":", 0) != 0) continue;
       const std::size_t v = line.find("value:");
