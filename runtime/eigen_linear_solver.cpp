@@ -11,6 +11,13 @@
 namespace gait {
 namespace {
 
+// One LU factorization and its pivots' reciprocals (for the back substitution of lu_solve).
+struct LuFactors {
+  explicit LuFactors(int size = 0) : lu(size) {}
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  Eigen::VectorXd inverse_pivots;
+};
+
 struct Content {
   Content(int size, int kinematic) : n(size), k(kinematic), full(size), reduced(size - kinematic) {
     coupling.resize(size - kinematic, kinematic);
@@ -21,9 +28,7 @@ struct Content {
   }
   int n, k;
   // Preallocated once: no allocation per step (the split blocks only when their sizes change).
-  Eigen::PartialPivLU<Eigen::MatrixXd> full, reduced, closed_lu, rest_lu;
-  // 1 / U_ii of each factorization, for the back substitution (check_pivots fills them).
-  Eigen::VectorXd full_inverse_pivots, reduced_inverse_pivots, closed_inverse_pivots, rest_inverse_pivots;
+  LuFactors full, reduced, closed_lu, rest_lu;
   Eigen::MatrixXd coupling;  // A[k:, :k], for the right-hand side
   Eigen::MatrixXd schur;     // the reduced block (rates qd, then internal states s)
   // The split of the reduced block: rows [closed_begin, closed_end) are internal states that
@@ -49,8 +54,9 @@ Content* content(SUNLinearSolver S) { return static_cast<Content*>(S->content); 
 // and size-generic, and at the walker's 16 and 26 unknowns, called once per Newton iteration,
 // they were about 10 % of a stride (perf); a division per row, each waiting for the last, then
 // set the pace of the back substitution.
-void lu_solve(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu, const Eigen::VectorXd& inverse_pivots, double* x,
-              double* __restrict work) {
+void lu_solve(const LuFactors& f, double* x, double* __restrict work) {
+  const Eigen::PartialPivLU<Eigen::MatrixXd>& lu = f.lu;
+  const Eigen::VectorXd& inverse_pivots = f.inverse_pivots;
   const int n = static_cast<int>(lu.rows());
   const auto& to = lu.permutationP().indices();  // (P b)[to[i]] = b[i]
   for (int i = 0; i < n; ++i) work[to[i]] = x[i];
@@ -90,16 +96,17 @@ bool has_kinematic_rows(const double* A, int n, int k, double* gamma) {
   return true;
 }
 
-// Pivot check shared by both factorizations: `offset` maps the reduced block's columns back.
-// Also stores the pivots' reciprocals.
-int check_pivots(Content* c, const Eigen::PartialPivLU<Eigen::MatrixXd>& lu, int offset, Eigen::VectorXd& inverse_pivots) {
-  const auto diag = lu.matrixLU().diagonal();
+// Factors `a` into f and checks its pivots (every factorization of the set-up): `offset` maps a
+// reduced block's columns back. Also stores the pivots' reciprocals.
+int factor(Content* c, LuFactors& f, const Eigen::Ref<const Eigen::MatrixXd>& a, int offset) {
+  f.lu.compute(a);
+  const auto diag = f.lu.matrixLU().diagonal();
   for (Eigen::Index i = 0; i < diag.size(); ++i)
     if (diag[i] == 0.0 || !std::isfinite(diag[i])) {
       c->last_flag = offset + i + 1;  // as SUNLinSol_Dense: the 1-based column of the zero pivot
       return SUNLS_LUFACT_FAIL;
     }
-  inverse_pivots = diag.cwiseInverse();
+  f.inverse_pivots = diag.cwiseInverse();
   c->last_flag = 0;
   return SUNLS_SUCCESS;
 }
@@ -161,8 +168,7 @@ int setup(SUNLinearSolver S, SUNMatrix A) {
   Eigen::Map<const Eigen::MatrixXd> a(data, n, n);  // SUNDenseMatrix stores column-major
   if (!has_kinematic_rows(data, n, k, &c->gamma)) {
     c->used = Factorization::full;
-    c->full.compute(a);
-    return check_pivots(c, c->full, 0, c->full_inverse_pivots);
+    return factor(c, c->full, a, 0);
   }
   // dq = b_q + gamma dqd: the lower rows become [A_v + gamma A_q, A_s] (dqd, ds) = b - A_q b_q.
   c->coupling = a.bottomLeftCorner(m, k);
@@ -185,15 +191,12 @@ int setup(SUNLinearSolver S, SUNMatrix A) {
     c->rest_closed.resize(nr, nc);
     c->rest_closed.topRows(b) = c->schur.block(0, b, b, nc);
     c->rest_closed.bottomRows(tail) = c->schur.block(e, b, tail, nc);
-    c->closed_lu.compute(c->closed_block);
-    int flag = check_pivots(c, c->closed_lu, k, c->closed_inverse_pivots);
+    const int flag = factor(c, c->closed_lu, c->closed_block, k);
     if (flag != SUNLS_SUCCESS) return flag;
-    c->rest_lu.compute(c->rest_block);
-    return check_pivots(c, c->rest_lu, k, c->rest_inverse_pivots);
+    return factor(c, c->rest_lu, c->rest_block, k);
   }
   c->used = Factorization::reduced;
-  c->reduced.compute(c->schur);
-  return check_pivots(c, c->reduced, k, c->reduced_inverse_pivots);
+  return factor(c, c->reduced, c->schur, k);
 }
 
 int solve(SUNLinearSolver S, SUNMatrix /*A*/, N_Vector x, N_Vector b, realtype /*tol*/) {
@@ -204,21 +207,21 @@ int solve(SUNLinearSolver S, SUNMatrix /*A*/, N_Vector x, N_Vector b, realtype /
   double* work = c->work.data();
   if (c->used == Factorization::full) {
     xv = bv;  // x and b may alias
-    lu_solve(c->full, c->full_inverse_pivots, xv.data(), work);
+    lu_solve(c->full, xv.data(), work);
   } else {
     c->rhs.noalias() = bv.tail(m) - c->coupling * bv.head(k);
     if (c->used == Factorization::reduced) {
-      lu_solve(c->reduced, c->reduced_inverse_pivots, c->rhs.data(), work);
+      lu_solve(c->reduced, c->rhs.data(), work);
       xv.tail(m) = c->rhs;  // x and b may alias: b_q is read below, before x_q
     } else {  // block triangular: the closed internal states first, then the others
       const int b = c->closed_begin, e = c->closed_end, nc = e - b, tail = m - e;
       c->closed_x = c->rhs.segment(b, nc);
-      lu_solve(c->closed_lu, c->closed_inverse_pivots, c->closed_x.data(), work);
+      lu_solve(c->closed_lu, c->closed_x.data(), work);
       c->rest_rhs.resize(m - nc);
       c->rest_rhs.head(b) = c->rhs.head(b);
       c->rest_rhs.tail(tail) = c->rhs.tail(tail);
       c->rest_rhs.noalias() -= c->rest_closed * c->closed_x;
-      lu_solve(c->rest_lu, c->rest_inverse_pivots, c->rest_rhs.data(), work);
+      lu_solve(c->rest_lu, c->rest_rhs.data(), work);
       xv.segment(k, b) = c->rest_rhs.head(b);
       xv.segment(k + b, nc) = c->closed_x;
       xv.tail(tail) = c->rest_rhs.tail(tail);
