@@ -53,9 +53,17 @@ if(GAIT_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
-# The MuJoCo comparison (issue 8) is built only when Debian's libmujoco-dev is installed.
+# The MuJoCo comparison is built only when Debian's libmujoco-dev is installed (scripts/
+# install_deps.sh installs it). Its agreement check (M, h + N and the points against MuJoCo on
+# 1000 random states, read from the committed models/coupled.mjcf.xml) is a ctest test; without
+# MuJoCo, or without the benchmarks (the sanitizer build), the test reports itself skipped.
 find_library(MUJOCO_LIB mujoco)
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
 if(GAIT_BENCH AND MUJOCO_LIB AND MUJOCO_INCLUDE_DIR)
   add_subdirectory(bench/mujoco)
+  add_test(NAME MuJoCo.AgreesWithTheGeneratedKernels COMMAND bench_mujoco --check)
+else()
+  add_test(NAME MuJoCo.AgreesWithTheGeneratedKernels
+           COMMAND sh -c "echo 'skipped: bench_mujoco is not built (needs libmujoco-dev and GAIT_BENCH=ON)'; exit 77")
+  set_tests_properties(MuJoCo.AgreesWithTheGeneratedKernels PROPERTIES SKIP_RETURN_CODE 77)
 endif()

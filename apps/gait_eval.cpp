@@ -15,7 +15,9 @@
 //   points {name: {position [x, y], velocity [vx, vy], jacobian [[dx/dq], [dy/dq]]}},
 //   force_elements {name: {length, gradient (dl/dq), rate (dl/dt)}},
 //   joints {name: {angle, gradient, rate}};
-// vectors over coordinates are in the order of "coordinates". Errors: message on stderr, exit 1.
+// vectors over coordinates are in the order of "coordinates". Bad input (an unknown model, name or
+// field, malformed JSON, a missing file, a non-finite number) is a message on stderr and exit 2, as in
+// every app; other failures exit 1.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -29,6 +31,7 @@
 #include <vector>
 
 #include "model_descriptor.hpp"
+#include "apps/app_common.hpp"
 #include "runtime/atomic_file.hpp"
 
 namespace {
@@ -55,21 +58,21 @@ int index_of(const char* const* names, int n, const std::string& name) {
 // Fills `values` from a JSON object of name: number; `what` names the field in messages.
 void read_named(const json& obj, const std::string& where, const char* what, const char* const* names, int n,
                 std::vector<double>& values) {
-  if (!obj.is_object()) throw std::runtime_error(where + ": '" + what + "' must be an object of name: number");
+  if (!obj.is_object()) throw gait::DataError(where + ": '" + what + "' must be an object of name: number");
   for (const auto& [name, value] : obj.items()) {
     const int i = index_of(names, n, name);
     if (i < 0)
-      throw std::runtime_error(where + ": unknown " + (std::string(what) == "params" ? "parameter" : "coordinate") +
+      throw gait::DataError(where + ": unknown " + (std::string(what) == "params" ? "parameter" : "coordinate") +
                                " '" + name + "' in '" + what + "' (the model has: " + join(names, n) + ")");
-    if (!value.is_number()) throw std::runtime_error(where + ": " + what + "." + name + " must be a number");
+    if (!value.is_number()) throw gait::DataError(where + ": " + what + "." + name + " must be a number");
     const double v = value.get<double>();
-    if (!std::isfinite(v)) throw std::runtime_error(where + ": " + what + "." + name + " is not finite");
+    if (!std::isfinite(v)) throw gait::DataError(where + ": " + what + "." + name + " is not finite");
     values[i] = v;
   }
 }
 
 State read_state(const json& s, const std::string& where, const ModelDescriptor& m) {
-  if (!s.is_object()) throw std::runtime_error(where + ": a state must be an object with 'q', 'qd', 'params'");
+  if (!s.is_object()) throw gait::DataError(where + ": a state must be an object with 'q', 'qd', 'params'");
   State st;
   st.q.assign(m.n_coords, 0.0);
   st.qd.assign(m.n_coords, 0.0);
@@ -78,7 +81,7 @@ State read_state(const json& s, const std::string& where, const ModelDescriptor&
     if (key == "q") read_named(value, where, "q", m.coord_names, m.n_coords, st.q);
     else if (key == "qd") read_named(value, where, "qd", m.coord_names, m.n_coords, st.qd);
     else if (key == "params") read_named(value, where, "params", m.param_names, m.n_params, st.p);
-    else throw std::runtime_error(where + ": unknown field '" + key + "' (expected 'q', 'qd', 'params')");
+    else throw gait::DataError(where + ": unknown field '" + key + "' (expected 'q', 'qd', 'params')");
   }
   return st;
 }
@@ -170,19 +173,19 @@ int run(const std::string& model_name, const std::string& states_path, const std
   if (!m) {
     std::string known;
     for (int i = 0; i < gait_generated::n_models; ++i) known += (i ? ", " : "") + std::string(gait_generated::all_models[i]->name);
-    throw std::runtime_error("unknown model '" + model_name + "' (known: " + known + ")");
+    throw gait::DataError("unknown model '" + model_name + "' (known: " + known + ")");
   }
   std::ifstream in(states_path);
-  if (!in) throw std::runtime_error("cannot open states file '" + states_path + "'");
+  if (!in) throw gait::DataError("cannot open states file '" + states_path + "'");
   json input;
   try {
     input = json::parse(in);
   } catch (const json::parse_error& e) {
-    throw std::runtime_error(states_path + ": malformed JSON: " + e.what());
+    throw gait::DataError(states_path + ": malformed JSON: " + e.what());
   }
   std::vector<State> states;
   if (input.is_array()) {
-    if (input.empty()) throw std::runtime_error(states_path + ": the list of states is empty");
+    if (input.empty()) throw gait::DataError(states_path + ": the list of states is empty");
     for (std::size_t i = 0; i < input.size(); ++i)
       states.push_back(read_state(input[i], states_path + ": state " + std::to_string(i), *m));
   } else {
@@ -227,12 +230,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    return code == 0 ? 0 : 1;
+    return code == 0 ? gait::exit_ok : gait::exit_bad_input;
   }
-  try {
-    return run(model, states, out);
-  } catch (const std::exception& e) {
-    std::cerr << "gait_eval: error: " << e.what() << "\n";
-    return 1;
-  }
+  return gait::run_app([&] { return run(model, states, out); });
 }

@@ -381,6 +381,8 @@ int main(int argc, char** argv) {
     if (!w.message.empty()) std::fprintf(stderr, "walk: %s\n", w.message.c_str());
     if (done) return static_cast<int>(exit_ok);
     if (w.outcome == "fall" || w.outcome == "stalled") return static_cast<int>(exit_fall);
+    if (w.outcome == "singular_constraint") return static_cast<int>(exit_singular);
+    if (w.outcome == "non_finite") return static_cast<int>(exit_non_finite);
     return static_cast<int>(exit_solver_failure);
   });
 }

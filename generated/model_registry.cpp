@@ -8,14 +8,16 @@
 #include "model_descriptor.hpp"
 #include "double_pendulum.hpp"
 #include "free_rod.hpp"
+#include "moving_pivot_pendulum.hpp"
+#include "moving_pivot_rod.hpp"
 #include "healthy.hpp"
 #include "prosthesis.hpp"
 #include "coupled.hpp"
 
 namespace gait_generated {
 
-const ModelDescriptor* const all_models[] = {&double_pendulum::descriptor, &free_rod::descriptor, &healthy::descriptor, &prosthesis::descriptor, &coupled::descriptor};
-const int n_models = 5;
+const ModelDescriptor* const all_models[] = {&double_pendulum::descriptor, &free_rod::descriptor, &moving_pivot_pendulum::descriptor, &moving_pivot_rod::descriptor, &healthy::descriptor, &prosthesis::descriptor, &coupled::descriptor};
+const int n_models = 7;
 
 const ModelDescriptor* find_model(const char* name) {
   for (const ModelDescriptor* m : all_models)

@@ -429,6 +429,9 @@ WalkResult simulate_walk(const CoupledGaitModel& model, const std::vector<double
     m.stats.error_test_fails += r.stats.error_test_fails;
     m.stats.newton_conv_fails += r.stats.newton_conv_fails;
     m.stats.root_evals += r.stats.root_evals;
+    m.stats.jac_rhs_evals += r.stats.jac_rhs_evals;
+    m.stats.root_restarts += r.stats.root_restarts;
+    m.stats.linear_solver = r.stats.linear_solver;
     m.t_end = r.t_end;
     m.y_end = r.y_end;
     m.outcome = r.outcome;

@@ -30,6 +30,18 @@ PoincareOptions fixed_point_map_options(PoincareOptions options) { return with_t
 
 PoincareOptions swarm_map_options(PoincareOptions options) { return with_tolerances(options, "swarm"); }
 
+SectionMap section_map(const StrideStateMap& F) {
+  return {[&F](const Eigen::VectorXd& s) { return F(s); }, F.scales(), F.perturbations()};
+}
+
+SettleResult settle(const StrideStateMap& F, const Eigen::VectorXd& start, int iterates, const std::string& label) {
+  return settle(section_map(F), start, iterates, label);
+}
+
+GaitStability refine_and_judge(const StrideStateMap& F, const Eigen::VectorXd& start, const GaitStabilityOptions& o) {
+  return refine_and_judge(section_map(F), start, o);
+}
+
 SettleResult settle(const StrideStateMap& F, const StateMapResult& start, int iterates, const std::string& label) {
   if (start.ok()) return settle(F, start.s_next, iterates, label);
   SettleResult out;
@@ -37,16 +49,16 @@ SettleResult settle(const StrideStateMap& F, const StateMapResult& start, int it
   return out;
 }
 
-SettleResult settle(const StrideStateMap& F, const Eigen::VectorXd& start, int iterates, const std::string& label) {
+SettleResult settle(const SectionMap& F, const Eigen::VectorXd& start, int iterates, const std::string& label) {
   SettleResult out;
-  const Eigen::VectorXd S = F.scales();
+  const Eigen::VectorXd& S = F.scales;
   Eigen::VectorXd s = start;
   for (int i = 0; i <= iterates; ++i) {
     if (interrupted()) {
       out.message = "interrupted";
       break;
     }
-    const StateMapResult next = F(s);
+    const StateMapResult next = F.map(s);
     if (!next.ok()) {
       out.message = std::string(map_outcome_name(next.outcome)) + " at iterate " + std::to_string(i) + ": " + next.message;
       break;
@@ -64,11 +76,11 @@ SettleResult settle(const StrideStateMap& F, const Eigen::VectorXd& start, int i
   return out;
 }
 
-GaitStability refine_and_judge(const StrideStateMap& F, const Eigen::VectorXd& start, const GaitStabilityOptions& o) {
+GaitStability refine_and_judge(const SectionMap& F, const Eigen::VectorXd& start, const GaitStabilityOptions& o) {
   GaitStability g;
   std::mutex log_mutex;
   const PointMap map = [&](const Eigen::VectorXd& x, Eigen::VectorXd& px) {
-    const StateMapResult r = F(x);
+    const StateMapResult r = F.map(x);
     if (!r.ok()) {
       if (o.progress) {
         std::lock_guard<std::mutex> lock(log_mutex);
@@ -80,9 +92,9 @@ GaitStability refine_and_judge(const StrideStateMap& F, const Eigen::VectorXd& s
     return true;
   };
   FixedPointOptions fp;
-  fp.scales = F.scales().cwiseInverse();  // r = S (F - s): angles in rad, rates in units of 10 rad/s
+  fp.scales = F.scales.cwiseInverse();  // r = S (F - s): angles in rad, rates in units of 10 rad/s
   fp.scheme = DifferenceScheme::forward;
-  fp.steps = F.perturbations();           // Eq. (20)
+  fp.steps = F.perturbations;           // Eq. (20)
   fp.threads = o.threads;
   fp.residual_tolerance = o.residual_tolerance;
   fp.max_iterations = o.refine_iterations;
@@ -97,7 +109,7 @@ GaitStability refine_and_judge(const StrideStateMap& F, const Eigen::VectorXd& s
   // A perturbed stride that CVODE gives up on (seen a few times: "too much work" while the healthy
   // heel alone carries the body late in the prosthetic swing) costs a backward difference for
   // that column instead of the whole analysis; the columns are reported (backward_components).
-  g.jacobian = map_jacobian(map, g.fixed_point, F.perturbations(),
+  g.jacobian = map_jacobian(map, g.fixed_point, F.perturbations,
                             o.central ? DifferenceScheme::central : DifferenceScheme::forward, o.threads,
                             /*backward_on_failure=*/true);
   g.jacobian_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

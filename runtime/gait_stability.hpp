@@ -10,6 +10,7 @@
 // Shared by apps/find_gait (one gait) and apps/gait_continuation (a gait followed in a parameter).
 #pragma once
 #include <Eigen/Dense>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,16 @@ PoincareOptions fixed_point_map_options(PoincareOptions options);
 // fixed point (bench_walk --benchmark_filter=Swarm compares its best particle with the default's).
 PoincareOptions swarm_map_options(PoincareOptions options);
 
+// What settle and refine_and_judge need of a section map: the map (thread-safe), the cost weights
+// S of Eq. 17 and the finite-difference perturbations of Eq. 20. section_map(F) gives the walker's;
+// tests give a map whose fixed point and multipliers are known.
+struct SectionMap {
+  std::function<StateMapResult(const Eigen::VectorXd&)> map;
+  Eigen::VectorXd scales;
+  Eigen::VectorXd perturbations;
+};
+SectionMap section_map(const StrideStateMap& F);
+
 struct SettleResult {
   Eigen::VectorXd s;             // the last point of G reached (empty if none)
   std::vector<double> costs;     // |S (F(s_j) - s_j)| per iterate
@@ -35,6 +46,7 @@ struct SettleResult {
 };
 // From the point of G with section coordinates `start`, `iterates` + 1 evaluations of F.
 // `label` prefixes the progress lines on stderr (empty: quiet).
+SettleResult settle(const SectionMap& F, const Eigen::VectorXd& start, int iterates, const std::string& label = "");
 SettleResult settle(const StrideStateMap& F, const Eigen::VectorXd& start, int iterates, const std::string& label = "");
 // The same from F's result on the way to G (e.g. F.from_eq18); its failure is the message.
 SettleResult settle(const StrideStateMap& F, const StateMapResult& start, int iterates, const std::string& label = "");
@@ -54,6 +66,7 @@ struct GaitStability {
   double jacobian_seconds = 0;
   bool converged() const { return fixed.status == FixedPointStatus::converged; }
 };
+GaitStability refine_and_judge(const SectionMap& F, const Eigen::VectorXd& start, const GaitStabilityOptions& options);
 GaitStability refine_and_judge(const StrideStateMap& F, const Eigen::VectorXd& start, const GaitStabilityOptions& options);
 
 // eigenvalues.png: the multipliers in the complex plane against the unit circle.

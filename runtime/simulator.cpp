@@ -256,6 +256,7 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
   SUNLinearSolver LS = A == nullptr               ? nullptr
                        : opt_.eigen_linear_solver ? make_eigen_dense_solver(size, ctx, dyn_.n_free())
                                                   : SUNLinSol_Dense(y, A, ctx);
+  result.stats.linear_solver = opt_.eigen_linear_solver ? "eigen_lu" : "sundials_dense";
   if (LS == nullptr) {
     if (A != nullptr) SUNMatDestroy(A);
     N_VDestroy(y);
@@ -325,6 +326,14 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
   std::vector<double> root_state;
   double root_time = t0;
   while (t < t_end) {
+    // An output time the integration already stands on (a root exactly at it, then a restart
+    // there): recorded without calling CVode, which refuses tout == t0 after a (re)initialisation
+    // ("tout too close to t0", flag -27).
+    if (output_dt > 0 && next_out <= t) {
+      record(t, N_VGetArrayPointer(y));
+      next_out = t0 + static_cast<double>(++n_out) * output_dt;
+      continue;
+    }
     const double target = std::min(next_out, t_end);
     const int flag = CVode(mem, target, y, &t, CV_NORMAL);
     if (flag == CV_ILL_INPUT && after_root && root_restarts < kMaxRootRestarts) {

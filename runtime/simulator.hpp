@@ -60,6 +60,7 @@ struct IntegratorStats {
   long jac_rhs_evals = 0;  // right-hand sides spent on difference-quotient Jacobians (0 when analytic)
   long newton_conv_fails = 0;  // nonlinear (Newton) convergence failures, each one shrinks the step
   long root_restarts = 0;      // restarts after "root found at and very near t" (Simulator::run)
+  const char* linear_solver = "";  // the Newton systems' solver: "eigen_lu" or "sundials_dense"
 };
 
 // The recorded trajectory: one row per output time (and per event), columns `names`.
@@ -94,13 +95,12 @@ class Simulator {
 
   void add_event(const EventSpec& e) { events_.push_back(e); }
   const std::vector<EventSpec>& events() const { return events_; }
-  // Heel-strike (falling) and toe-off (rising) events of named points; `terminal_heel` stops at
-  // the first crossing of that point.
+  // Heel-strike (falling) and toe-off (rising) events of named points.
   void add_contact_events(const std::vector<std::string>& heels, const std::vector<std::string>& toes);
   void add_fall_event();  // hip height y below options.fall_hip_height
 
   // Integrates from (t0, y0) to t_end. Records a trajectory row every `output_dt` (0: none) and
-  // at every event. With `stop_after_terminal` the first terminal event ends the run.
+  // at every event. The first event whose spec is terminal ends the run (Outcome::terminal_event).
   SimulationResult run(double t0, const std::vector<double>& y0, double t_end, double output_dt) const;
 
   const ConstrainedDynamics& dynamics() const { return dyn_; }

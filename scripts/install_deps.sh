@@ -9,6 +9,7 @@ packages=(
   gnuplot-nox
   libpagmo-dev  # CMA-ES for the human-like gait search (apps/search_gait)
   clang libclang-rt-14-dev  # libFuzzer targets (scripts/fuzz.sh; .ci/run runs them briefly)
+  libmujoco-dev  # the independent check of M, h, N against MuJoCo (bench/mujoco; a ctest test)
 )
 missing=()
 for p in "${packages[@]}"; do

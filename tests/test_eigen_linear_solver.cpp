@@ -18,7 +18,7 @@
 #include "runtime/eigen_linear_solver.hpp"
 #include "runtime/prosthesis_experiment.hpp"
 #include "sundials_context.hpp"
-#include "temp_dir.hpp"
+#include "tests/params_copy.hpp"
 
 using namespace gait;
 
@@ -196,25 +196,13 @@ TEST(EigenLinearSolver, DrivenProsthesisFollowsTheSameKneeAngleAsSunLinSolDense)
   ASSERT_TRUE(eigen.ok()) << eigen.sim.message;
   ProsthesisExperimentOptions o;
   const gait_test::TempDir dir("eigen_lu");
-  for (const auto& f : std::filesystem::directory_iterator(default_params_dir()))
-    std::filesystem::copy_file(f.path(), dir / f.path().filename().string());
-  {
-    std::ifstream in(dir.file("solver.yaml"));
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string yaml = text.str();
-    const std::string on = "eigen_linear_solver: {value: 1,";
-    const std::size_t at = yaml.find(on);
-    ASSERT_NE(at, std::string::npos) << "params/solver.yaml has no '" << on << "'";
-    yaml.replace(at, on.size(), "eigen_linear_solver: {value: 0,");
-    std::ofstream(dir.file("solver.yaml")) << yaml;
-  }
+  gait_test::copy_params(default_params_dir(), dir, {{"solver.yaml", {{"eigen_linear_solver", "0"}}}});
   o.params_dir = dir.str();
   const ProsthesisExperiment dense_experiment{o};
   const ProsthesisRun dense = dense_experiment.simulate(20400, 1020, 3, 100);
   ASSERT_TRUE(dense.ok()) << dense.sim.message;
-  // Different LU round-off moves the step sequence: proof that the second run used the other solver.
-  EXPECT_NE(eigen.sim.stats.steps, dense.sim.stats.steps);
+  EXPECT_STREQ(eigen.sim.stats.linear_solver, "eigen_lu");
+  EXPECT_STREQ(dense.sim.stats.linear_solver, "sundials_dense") << "the parameter file's switch did not reach the simulator";
   ASSERT_EQ(eigen.knee_model.size(), dense.knee_model.size());
   double worst = 0;
   for (std::size_t i = 0; i < eigen.knee_model.size(); ++i)

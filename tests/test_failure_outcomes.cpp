@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/temp_dir.hpp"
+#include "tests/params_copy.hpp"
 #include "apps/app_common.hpp"
 #include "runtime/constrained_dynamics.hpp"
 #include "runtime/force_elements.hpp"
@@ -195,6 +195,72 @@ TEST(BadInput, GaitSearchOptions) {
 
 // fit_knee's journal: the same command again reuses every simulation; another configuration
 // replaces the journal, says so, and still fits.
+// ---- how a simulation ended, as the apps' exit status (README "Exit status") ----
+// Each documented status from the binaries themselves, with settings in a parameter folder that
+// lead there; the trajectory written up to the failure starts with the # PARTIAL line.
+
+namespace {
+void expect_partial_trajectory(const std::string& path, const std::string& outcome) {
+  const std::vector<std::string> lines = read_lines(path);
+  ASSERT_GE(lines.size(), 3u) << path << ": no partial trajectory";
+  EXPECT_EQ(lines[0].rfind("# PARTIAL (" + outcome, 0), 0u) << path << " starts with: " << lines[0];
+  EXPECT_EQ(lines[1].rfind("t,", 0), 0u) << "the header follows the marker: " << lines[1];
+}
+}  // namespace
+
+TEST(ExitStatus, CvodeGivingUpIs4WithAPartialTrajectory) {
+  TempDir dir;
+  const gait_test::TempDir params("params_max_steps");
+  gait_test::copy_params(default_params_dir(), params, {{"solver.yaml", {{"max_steps", "20"}}}});
+  const AppRun r = run_app_cmd("prosthesis_sim", "--params " + quote(params.str()) + " --cycles 1 --out out", dir);
+  EXPECT_EQ(r.status, exit_solver_failure) << r.err;
+  EXPECT_NE(r.err.find("mxstep steps taken"), std::string::npos) << r.err;
+  expect_partial_trajectory(dir.file("out/trajectory.csv"), "solver_failure at t = ");
+}
+
+TEST(ExitStatus, NonFiniteStateIs6WithAPartialTrajectory) {
+  // A contact stiffness of 1e306 N/m overflows the contact force's derivative at the first touch.
+  TempDir dir;
+  const gait_test::TempDir params("params_overflow");
+  gait_test::copy_params(default_params_dir(), params, {{"contact.yaml", {{"contact_stiffness", "1.0e306"}}}});
+  const AppRun r = run_app_cmd("prosthesis_sim", "--params " + quote(params.str()) + " --cycles 1 --out out", dir);
+  EXPECT_EQ(r.status, exit_non_finite) << r.err;
+  expect_partial_trajectory(dir.file("out/trajectory.csv"), "non_finite at t = ");
+}
+
+TEST(ExitStatus, FallIs3WithAPartialTrajectory) {
+  // The walker's hip starts at about 0.85 m: with the fall threshold at 0.84 m the first dip of
+  // the stance is a fall.
+  TempDir dir;
+  const gait_test::TempDir params("params_fall");
+  gait_test::copy_params(default_params_dir(), params, {{"solver.yaml", {{"fall_hip_height", "0.84"}}}});
+  const AppRun r = run_app_cmd("walk", "--params " + quote(params.str()) + " --strides 2 --quiet --out out", dir);
+  EXPECT_EQ(r.status, exit_fall) << r.err;
+  EXPECT_NE(r.err.find("fall"), std::string::npos) << r.err;
+  expect_partial_trajectory(dir.file("out/trajectory.csv"), "fall");
+}
+
+TEST(ExitStatus, BadInputIs2AndWritesNothing) {
+  TempDir dir;
+  const AppRun r = run_app_cmd("walk", "--strides 0 --out out", dir);
+  EXPECT_EQ(r.status, exit_bad_input) << r.err;
+  EXPECT_EQ(files_in(dir / "out"), 0u);
+}
+
+// Exit status 5 (singular four-bar) has no path from the apps' inputs: with the knee free, the
+// linkage driven into its lock meets a turning point of a22, not a rank loss (KneeTorquedIntoLock
+// above); only a prescribed knee reaches it (KneeForcedPastLockIsSingularConstraint), whose
+// outcome maps to 5 through the same exit_code() every app uses.
+TEST(ExitStatus, EveryOutcomeHasItsDocumentedStatus) {
+  EXPECT_EQ(exit_code(Outcome::completed), 0);
+  EXPECT_EQ(exit_code(Outcome::terminal_event), 0);
+  EXPECT_EQ(exit_code(Outcome::fall), 3);
+  EXPECT_EQ(exit_code(Outcome::solver_failure), 4);
+  EXPECT_EQ(exit_code(Outcome::singular_constraint), 5);
+  EXPECT_EQ(exit_code(Outcome::non_finite), 6);
+  EXPECT_EQ(exit_code(Outcome::interrupted), 130);
+}
+
 TEST(Resume, FitKneeRerunReusesItsJournal) {
   TempDir dir;
   const auto fit_json = [&] {
@@ -280,23 +346,34 @@ TEST(SolverOutcome, TooMuchWorkIsSolverFailureWithTimeAndState) {
   EXPECT_EQ(exit_code(r.outcome), exit_solver_failure);
 }
 
-// The paper's free foot taps the ground: at k = 14600 N/m (c = 0.05 k) two contact events fall
-// within round-off of each other in the first ten cycles, and CVODE's post-root check stops with
-// "Root found at and very near t" (CV_ILL_INPUT). That is event bookkeeping, not a failure of the
-// dynamics: Simulator::run restarts from the root's state and the run completes. (Which k has
-// such a coincidence depends on round-off: with the right-hand side's own Cholesky solve
-// (runtime/small_cholesky.hpp) 12900, 14600 and 15100 of the 100 N/m grid from 8000 to 20400 do,
-// over ten cycles.)
-TEST(SolverOutcome, CloseContactRootsRestartTheIntegrationInsteadOfFailing) {
-  ProsthesisExperimentOptions o;
-  o.params_dir = std::string(GAIT_SOURCE_DIR) + "/docs/results/period_doubling/params_free_foot";
-  const ProsthesisExperiment free_foot(o);
-  const ProsthesisRun run = free_foot.simulate(14600, 730, 10, 100);
-  EXPECT_EQ(run.sim.outcome, Outcome::completed) << run.sim.message;
-  // Without a restart this point no longer exercises the path (round-off moved the roots apart):
-  // the test then needs another case, not a wider condition.
-  EXPECT_GE(run.sim.stats.root_restarts, 1) << "no close roots at k = 14600 any more";
-  EXPECT_GT(run.sim.stats.steps, 1000) << "the counters add up across restarts";
+// A root function that reaches zero and stays there (two contact events within round-off of each
+// other, as a free foot tapping the ground gives, end the same way) fails CVODE's post-root check
+// with "Root found at and very near t" (CV_ILL_INPUT). That is event bookkeeping, not a failure of
+// the dynamics: Simulator::run restarts from the root's state, where the root function starts at
+// zero and is inactive until it moves away, and the run completes. Built here by construction: a
+// falling rod whose x is prescribed to slide to 0 at t = 0.5 s and rest there, with an event on x.
+TEST(SolverOutcome, RootFunctionStuckAtZeroRestartsTheIntegrationInsteadOfFailing) {
+  MultibodySystem sys({find_model("free_rod")});
+  PrescribedMotion slide;
+  slide.coords = {sys.coord("x")};
+  slide.motion = [](double t, double* q, double* qd, double* qdd) {
+    q[0] = t < 0.5 ? 0.5 - t : 0.0, qd[0] = t < 0.5 ? -1.0 : 0.0, qdd[0] = 0;
+  };
+  ConstrainedDynamics dyn(sys, {}, slide);
+  Simulator sim(dyn, default_solver());
+  sim.add_event({"x_reaches_0", EventSpec::Kind::coordinate_value, sys.coord("x"), 0.0, -1, false});
+  std::vector<double> y0(dyn.state_size(), 0.0);  // free: y, th
+  y0[0] = 10.0;
+  const SimulationResult r = sim.run(0, y0, 1.0, 0.01);
+  EXPECT_EQ(r.outcome, Outcome::completed) << r.message;
+  EXPECT_DOUBLE_EQ(r.t_end, 1.0);
+  EXPECT_EQ(r.stats.root_restarts, 1);
+  ASSERT_EQ(r.events.size(), 1u);
+  EXPECT_EQ(r.events[0].name, "x_reaches_0");
+  EXPECT_NEAR(r.events[0].t, 0.5, 1e-6);
+  // Free fall continued across the restart, to the default tolerances (rtol 1e-7 of ~10 m, summed over the steps).
+  EXPECT_NEAR(r.y_end[0], 10.0 - 9.81 / 2, 1e-5) << "free fall continued across the restart";
+  EXPECT_GT(r.stats.steps, 10) << "the counters add up across restarts";
 }
 
 TEST(SolverOutcome, NaNForceIsReportedNotPropagated) {
@@ -343,7 +420,7 @@ TEST(SolverOutcome, FallIsReported) {
 // not a rank loss of the closure Jacobian (thA, thB, a22 together keep rank 2), and keeps moving:
 // the run completes, the knee never passes the lock and the closure holds. Forcing a22 past the
 // lock (prescribed) leaves no closed configuration: the closure Jacobian in (thA, thB) loses rank,
-// which must be reported as singular_constraint (or a solver failure), with the time and state.
+// which must be reported as singular_constraint, with the time and state.
 namespace {
 
 PrescribedMotion hold_hip(const MultibodySystem& sys, bool drive_knee) {
@@ -386,19 +463,14 @@ TEST(SolverOutcome, KneeTorquedIntoLockTurnsBackWithoutPassingIt) {
   EXPECT_LT(k.xi.norm(), 1e-8) << "closure lost";
 }
 
-TEST(SolverOutcome, KneeForcedPastLockIsSingularOrSolverFailure) {
+TEST(SolverOutcome, KneeForcedPastLockIsSingularConstraint) {
   MultibodySystem sys({find_model("prosthesis")});
   ConstrainedDynamics dyn(sys, {}, hold_hip(sys, true));
   Simulator sim(dyn, default_solver());
   const SimulationResult r = sim.run(0, closed_state(dyn), 1.0, 0.001);
-  ASSERT_TRUE(r.outcome == Outcome::singular_constraint || r.outcome == Outcome::solver_failure)
-      << outcome_name(r.outcome) << " at t_end " << r.t_end << ": " << r.message;
-  if (r.outcome == Outcome::singular_constraint) {
-    EXPECT_NE(r.message.find("singular"), std::string::npos) << r.message;
-    EXPECT_EQ(exit_code(r.outcome), exit_singular);
-  } else {
-    EXPECT_EQ(exit_code(r.outcome), exit_solver_failure);
-  }
+  ASSERT_EQ(r.outcome, Outcome::singular_constraint) << outcome_name(r.outcome) << " at t_end " << r.t_end << ": " << r.message;
+  EXPECT_NE(r.message.find("singular"), std::string::npos) << r.message;
+  EXPECT_EQ(exit_code(r.outcome), exit_singular);
   expect_time_and_state(r);
   // It ends at the lock (a22 = 0.3 t = 0.1556 at t = 0.519 s), not before and not long after.
   EXPECT_GT(r.t_end, 0.45) << r.message;

@@ -70,7 +70,7 @@ TEST_F(GaitEval, ListOfStatesMatchesTheKernels) {
   ])");
   // The second state names an unknown parameter: first check that this is refused...
   ProcessResult r = gait_eval({"--model", "prosthesis", "--states", (tmp / "states.json").string()}, tmp);
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("unknown parameter 'k_unused_check'"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("state 1"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
@@ -167,7 +167,7 @@ TEST_F(GaitEval, UnknownCoordinateIsAnErrorNamingIt) {
   const ProcessResult r = gait_eval({"--model", "prosthesis", "--states", (tmp / "bad.json").string(), "--out",
                                      (tmp / "result.json").string()},
                                     tmp);
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("unknown coordinate 'knee'"), std::string::npos) << r.err;
   EXPECT_EQ(read(tmp / "result.json"), "earlier result\n");  // untouched
   for (const auto& e : fs::directory_iterator(tmp.path()))
@@ -175,14 +175,14 @@ TEST_F(GaitEval, UnknownCoordinateIsAnErrorNamingIt) {
   // A rate of an unknown coordinate too.
   write(tmp / "bad2.json", R"([{"qd": {"a5": 1}}])");
   const ProcessResult r2 = gait_eval({"--model", "healthy", "--states", (tmp / "bad2.json").string()}, tmp);
-  EXPECT_EQ(r2.status, 1);
+  EXPECT_EQ(r2.status, 2);
   EXPECT_NE(r2.err.find("'a5'"), std::string::npos) << r2.err;
 }
 
 TEST_F(GaitEval, MalformedJsonIsAnError) {
   write(tmp / "broken.json", "{\"q\": {\"x\": 0.1,, }\n");
   const ProcessResult r = gait_eval({"--model", "prosthesis", "--states", (tmp / "broken.json").string()}, tmp);
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("broken.json"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("malformed JSON"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty());
@@ -191,21 +191,21 @@ TEST_F(GaitEval, MalformedJsonIsAnError) {
 TEST_F(GaitEval, OtherInputErrors) {
   write(tmp / "ok.json", R"({"q": {"x": 0.1}})");
   ProcessResult r = gait_eval({"--model", "no_such_model", "--states", (tmp / "ok.json").string()}, tmp);
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("unknown model 'no_such_model'"), std::string::npos) << r.err;
   r = gait_eval({"--model", "prosthesis", "--states", (tmp / "missing.json").string()}, tmp);
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("missing.json"), std::string::npos) << r.err;
   write(tmp / "notnum.json", R"({"q": {"x": "zero"}})");
   r = gait_eval({"--model", "prosthesis", "--states", (tmp / "notnum.json").string()}, tmp);
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("q.x must be a number"), std::string::npos) << r.err;
   write(tmp / "field.json", R"({"q": {"x": 0}, "qdd": {}})");
   r = gait_eval({"--model", "prosthesis", "--states", (tmp / "field.json").string()}, tmp);
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("unknown field 'qdd'"), std::string::npos) << r.err;
   r = gait_eval({"--states", (tmp / "ok.json").string()}, tmp);  // --model missing
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
 }
 
 }  // namespace

@@ -153,6 +153,18 @@ TEST(GeneratedSources, BuildCopyMatchesCheckedInCopy) {
   }
 }
 
+// bench_mujoco's independent check (ctest MuJoCo.AgreesWithTheGeneratedKernels) reads the
+// committed MJCF, so it must be what write_mjcf writes from today's descriptions.
+TEST(GeneratedSources, CommittedMjcfIsWhatWriteMjcfWrites) {
+  TempDir scratch;
+  const fs::path fresh = scratch / "coupled.mjcf.xml";
+  const std::string cmd = quote(std::string(GAIT_BINARY_DIR) + "/apps/write_mjcf") + " --out " + quote(fresh.string()) +
+                          " > /dev/null 2> " + quote((scratch / "stderr.txt").string());
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << read(scratch / "stderr.txt");
+  EXPECT_TRUE(read(fresh) == read(kSource + "/models/coupled.mjcf.xml"))
+      << "models/coupled.mjcf.xml is stale: run build/apps/write_mjcf (then bench_mujoco --check)";
+}
+
 TEST(GeneratedSources, EveryFileCarriesTheGeneratedBanner) {
   for (const auto& [name, text] : snapshot(kSource + "/generated")) {
     EXPECT_EQ(text.rfind("// ====", 0), 0u) << name;

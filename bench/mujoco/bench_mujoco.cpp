@@ -17,7 +17,7 @@
 // parameters) and requires the worst relative error max|diff| / max|reference| of M, h, N and
 // h + N to be below 1e-10, the site positions to match point_positions to 1e-12 m, and the four-bar
 // to be closed at MuJoCo's qpos0 both by the generated residual and by MuJoCo's connect rows.
-// `bench_mujoco --check` is the MuJoCo agreement test (not in ctest: ctest must not need MuJoCo).
+// `bench_mujoco --check` is the ctest test MuJoCo.AgreesWithTheGeneratedKernels (skipped without MuJoCo).
 //
 // MuJoCo is timed on the MJCF with its <site> and <geom> lines stripped (they are visual only;
 // mj_kinematics would otherwise also place 24 sites and 11 geoms); --with-visuals times the file

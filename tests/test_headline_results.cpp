@@ -1,0 +1,94 @@
+// Regression guards on the results the README states, recomputed from the bundled data and the
+// project's parameter files. Each names the command that produces the committed result and the
+// tolerance it is held to; a change of the physics that moves a headline figure fails here,
+// and the README, docs/results and this file then change together.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "apps/eta_file.hpp"
+#include "runtime/gait_stability.hpp"
+#include "runtime/knee_fit.hpp"
+#include "runtime/period_sweep.hpp"
+#include "runtime/prosthesis_experiment.hpp"
+
+using namespace gait;
+
+// README "The prosthesis driven by measured hip motion": `prosthesis_sim --k 20400 --c 1020
+// --cycles 10` differs from the measured knee by 13.7 deg RMS over the last cycle.
+TEST(Headline, KneeRmsAtThePapersStiffnessAndDamping) {
+  const ProsthesisExperiment experiment{ProsthesisExperimentOptions{}};
+  const ProsthesisRun run = experiment.simulate(20400, 1020, 10, 100);
+  ASSERT_TRUE(run.ok()) << run.sim.message;
+  EXPECT_NEAR(run.rms_deg, 13.7, 0.05);
+}
+
+// README "Fitting k and c": `fit_knee --k-start 10200 --c-start 510` on the bundled record gives
+// k = 10870 +- 430 N/m, c at the low end of its range (not identified: below 100 N s/m), RMS
+// 8.64 deg. The README states that round-off moves k by about one standard error and c between 1
+// and ~30 N s/m; the RMS moves in the third digit.
+TEST(Headline, KneeFitOnTheBundledRecord) {
+  const ProsthesisExperiment experiment{ProsthesisExperimentOptions{}};
+  KneeFitOptions options;  // the app's defaults: start 10200, 510, 5 x 5 grid
+  options.progress = false;
+  const KneeFitResult fit = fit_knee(experiment, options);
+  ASSERT_TRUE(fit.converged) << fit.report;
+  EXPECT_NEAR(fit.rms_deg, 8.64, 0.05);
+  EXPECT_NEAR(fit.k, 10870, 430);
+  EXPECT_LT(fit.c, 100);
+}
+
+namespace {
+SweepPoint driven_prosthesis_point(double k, double hip_y_offset) {
+  PeriodSweepSettings s;  // the README's sweep: 60 cycles, 30 transient, c = 0.05 k, scales 1 deg, 10 deg/s, 1 deg
+  s.axis = {SweepParameter::hip_y_offset, hip_y_offset, hip_y_offset, 1};
+  s.k = k;
+  const PeriodSweep sweep(ProsthesisExperimentOptions{}, s);
+  return sweep.evaluate(0);
+}
+}  // namespace
+
+// Period detection on the real driven prosthesis (docs/results/period_doubling, section 1:
+// `period_sweep --param hip_y_offset --from 0.040 --to 0.085 --points 10 --k 14000`). With the
+// project's foot, k = 14000 N/m at a 70 mm hip offset is period 1; at 85 mm it is period 2, with
+// two section states far apart (spread 17.9 at n = 1, 0.0016 at n = 2, in units of 1 deg,
+// 10 deg/s, 1 deg). (The paper's free foot at k = 20400 has no period in this model, and its
+// periodic windows are single grid points that round-off can move; the project's foot is the
+// robust case.)
+TEST(Headline, DrivenProsthesisPeriodOneAndPeriodTwo) {
+  const SweepPoint one = driven_prosthesis_point(14000, 0.070);
+  EXPECT_EQ(one.outcome, "completed") << one.message;
+  EXPECT_EQ(one.period, 1);
+  EXPECT_LT(one.spreads[0], 0.02);
+  const SweepPoint two = driven_prosthesis_point(14000, 0.085);
+  EXPECT_EQ(two.outcome, "completed") << two.message;
+  EXPECT_EQ(two.period, 2);
+  ASSERT_GE(two.spreads.size(), 2u);
+  EXPECT_GT(two.spreads[0], 10) << "the two states of the period-2 orbit";
+  EXPECT_LT(two.spreads[1], 0.02);
+}
+
+// README "Periodic gait": `find_gait --start params/human_gait_start.json --out
+// docs/results/gait_search` refines a fixed point of the full-state stride map (scaled residual
+// 2.7e-9) whose largest Floquet multiplier has modulus 0.251. The committed fixed point must still
+// be one (to the refinement's 1e-8 goal, with margin for round-off) and keep that multiplier.
+TEST(Headline, HumanLikeGaitIsAStableFixedPointOfTheStrideMap) {
+  const std::string state_file = std::string(GAIT_SOURCE_DIR) + "/docs/results/gait_search/fixed_point_state.json";
+  PoincareOptions map_options;  // find_gait's defaults
+  map_options.model.walk_settings =
+      std::make_shared<const WalkSettings>(CoupledGaitModel(map_options.model).walk_settings());
+  const StrideStateMap F(fixed_point_map_options(map_options));
+  const Eigen::VectorXd s = F.coordinates(read_state_file(state_file, CoupledGaitModel(map_options.model)));
+  const StateMapResult next = F(s);
+  ASSERT_TRUE(next.ok()) << next.message;
+  EXPECT_LT((next.s_next - s).cwiseProduct(F.scales()).norm(), 1e-7);
+  EXPECT_NEAR(next.stride_time, 1.1955, 5e-4);
+  EXPECT_NEAR(next.hip_advance, 1.145, 5e-4);
+  GaitStabilityOptions o;
+  o.progress = false;
+  o.refine_iterations = 0;  // judge the committed point itself
+  const GaitStability g = refine_and_judge(F, s, o);
+  ASSERT_TRUE(g.jacobian.ok) << g.jacobian.message;
+  EXPECT_NEAR(g.eigen.largest_modulus, 0.251, 0.005);
+  EXPECT_TRUE(g.eigen.stable);
+}
