@@ -20,6 +20,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -28,6 +29,7 @@
 #include "runtime/fixed_point.hpp"
 #include "runtime/gait_quality.hpp"
 #include "runtime/gait_stability.hpp"
+#include "runtime/parallel_map.hpp"
 #include "runtime/interrupt.hpp"
 #include "runtime/poincare_map.hpp"
 #include "runtime/pso.hpp"
@@ -134,10 +136,20 @@ int main(int argc, char** argv) {
                                           false, static_cast<std::size_t>(pso.particles));
       const gait::PsoJournal journal = gait::pso_journal(journal_file);
       const auto t0 = clock::now();
+      // On a terminal: the particles evaluated (the initial swarm and each iteration), the best
+      // cost, elapsed time and ETA.
+      gait::ProgressReporter swarm_line("swarm: particle", static_cast<std::size_t>(pso.particles) * (pso.iterations + 1));
       swarm = gait::minimize_pso(
-          [&](const Eigen::VectorXd& x) { return swarm_map.cost(gait::to_eta(x)); }, lo, hi, pso,
+          [&](const Eigen::VectorXd& x) {
+            const double f = swarm_map.cost(gait::to_eta(x));
+            swarm_line.advance();
+            return f;
+          },
+          lo, hi, pso,
           [&](const gait::PsoIteration& it) {
-            std::fprintf(stderr, "swarm: iteration %d, best cost %.6g\n", it.iteration, it.best_cost);
+            char detail[64];
+            std::snprintf(detail, sizeof detail, "iteration %d, best cost %.6g", it.iteration, it.best_cost);
+            swarm_line.advance(0, detail);
             return true;
           },
           &journal);
@@ -214,11 +226,15 @@ int main(int argc, char** argv) {
     std::string why;
     if (!F.state(star, y_star, &why)) throw std::runtime_error("fixed point off the section: " + why);
     const gait::CoupledGaitModel model(map_options.model);
+    gait::ProgressReporter long_run_line("long run: stride", static_cast<std::size_t>(max_strides));
     const gait::WalkResult walk = gait::simulate_walk(model, y_star, max_strides, model.walk_settings(),
         [&](const gait::WalkProgress& p) {
-          if (static_cast<int>(p.t) % 20 == 0)
-            std::fprintf(stderr, "long run: t = %.0f s, %d strides\n", p.t, p.strides);
+          const std::size_t strides_now = static_cast<std::size_t>(std::max(0, p.strides));
+          char detail[48];
+          std::snprintf(detail, sizeof detail, "t = %.0f s", p.t);
+          long_run_line.advance(strides_now > long_run_line.done() ? strides_now - long_run_line.done() : 0, detail);
         });
+    long_run_line.finish();
     const int strides = static_cast<int>(walk.gait.strides.size());
     const std::string long_run_end = walk.outcome + (walk.message.empty() ? "" : ": " + walk.message);
     // How human-like the gait is: the long run's last complete cycle against the bundled record.

@@ -16,12 +16,14 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
 #include "apps/app_common.hpp"
 #include "apps/eta_file.hpp"
 #include "runtime/gait_stability.hpp"
+#include "runtime/parallel_map.hpp"
 #include "runtime/interrupt.hpp"
 #include "runtime/resumable_results.hpp"
 
@@ -106,6 +108,10 @@ int main(int argc, char** argv) {
                               "; inputs " + inputs_fingerprint({start_state, params.empty() ? default_params_dir() : params});
     ResumableResults results(out + "/continuation.csv", fingerprint, columns);
 
+    // Elapsed time and ETA over the values this run computes (resumed ones cost nothing).
+    const auto run_start = std::chrono::steady_clock::now();
+    std::size_t computed = 0, to_compute = 0;
+    for (std::size_t i = 0; i < ks.size(); ++i) to_compute += results.done(static_cast<long>(i)) ? 0 : 1;
     for (std::size_t i = 0; i < ks.size(); ++i) {
       const long index = static_cast<long>(i);
       if (results.done(index)) {  // resume: carry on exactly as the run that recorded this k did
@@ -125,7 +131,12 @@ int main(int argc, char** argv) {
       o.model.hydraulic_stiffness = ks[i];
       if (c_over_k != -1) o.model.hydraulic_damping = c_over_k * ks[i];
       const StrideStateMap F(fixed_point_map_options(o));
-      std::fprintf(stderr, "gait_continuation: k = %g N/m (%zu of %zu)\n", ks[i], i + 1, ks.size());
+      {
+        char label[96];
+        std::snprintf(label, sizeof label, "gait_continuation: k = %g N/m (%zu of %zu); this run", ks[i], i + 1, ks.size());
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
+        std::fprintf(stderr, "%s\n", ProgressReporter::format_line(label, computed, to_compute, elapsed).c_str());
+      }
       // Iterating F pulls towards a stable orbit but pushes away from an unstable one: past the
       // previous k's loss of stability, refine from its fixed point directly.
       const SettleResult settled = settle(F, s, previous_unstable ? 0 : settle_iterates, "settle");
@@ -163,6 +174,7 @@ int main(int argc, char** argv) {
                    ks[i], g.converged() ? "converged" : "not converged", g.jacobian.ok ? g.eigen.eigenvalues[0].real() : NAN,
                    g.jacobian.ok ? g.eigen.eigenvalues[0].imag() : NAN, g.eigen.largest_modulus, stride_time,
                    walk.gait.strides.size(), walk_strides);
+      ++computed;
       if (g.converged()) s = g.fixed_point;
       previous_unstable = g.jacobian.ok && g.eigen.largest_modulus > 1;
     }

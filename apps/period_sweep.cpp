@@ -1,5 +1,5 @@
 // period_sweep: period of the driven prosthesis's response over a range of one parameter (or a
-// grid of two), paper section 3.2, FIGURES 5-6, issue 5. Per point: `cycles` driving cycles, the
+// grid of two), paper section 3.2, FIGURES 5-6. Per point: `cycles` driving cycles, the
 // first `transient` dropped, the stroboscopic section (knee angle, knee rate, foot angle once per
 // cycle) and its period (runtime/period_sweep.hpp for the definitions and the tolerance).
 //

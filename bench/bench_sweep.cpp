@@ -1,4 +1,4 @@
-// Benchmark of a k sweep of the driven prosthesis (issue 5, "Performance"): the issue's target is a
+// Benchmark of a k sweep of the driven prosthesis: the target is a
 // 200-point sweep with 60 cycles per point in under 60 s on the 2-core machine. The full case takes
 // about three minutes for both thread counts (`--points=200`), so by default this runs a smaller
 // sweep (8 points x 60 cycles, k from 20400 to 8000 N/m, c = 0.05 k) on 1 and 2 threads in the
@@ -114,12 +114,12 @@ int main(int argc, char** argv) {
       if (t > 1) std::printf("  speed-up 1 -> %d threads: %.2f\n", t, g_seconds[1] / s);
   const int best_t = g_seconds.empty() ? 0 : g_seconds.rbegin()->first;
   if (best_t > 0 && g_points == 200 && g_cycles == 60) {
-    std::printf("  MEASURED: the issue's case (200 points x 60 cycles) took %.1f s on %d thread%s (target < 60 s)\n",
+    std::printf("  MEASURED: the target case (200 points x 60 cycles) took %.1f s on %d thread%s (target < 60 s)\n",
                 g_seconds[best_t], best_t, best_t > 1 ? "s" : "");
   } else if (best_t > 0) {
     const double s = g_seconds[best_t] / (static_cast<double>(g_points) * g_cycles) * 200 * 60;
     std::printf("  EXTRAPOLATION (not measured): 200 points x 60 cycles on %d thread%s ~ %.0f s "
-                "(linear in points x cycles; the issue's target is < 60 s)\n",
+                "(linear in points x cycles; the target is < 60 s)\n",
                 best_t, best_t > 1 ? "s" : "", s);
     const double cpu_per_point_cycle = g_cpu_seconds[best_t] / (static_cast<double>(g_points) * g_cycles);
     std::printf("  EXTRAPOLATION (not measured): with %d otherwise idle cores, CPU time / cores = %.0f s\n", best_t,

@@ -1,6 +1,6 @@
-// One stride of the coupled walking model (issue 6 performance target: under 20 ms per stride),
-// one evaluation of each Poincare map (issue 7) and the particle swarm over the paper's map
-// (issue 7 target: the 30 x 30 swarm under 20 s), on 1 and 2 threads in the same run.
+// One stride of the coupled walking model (target: under 20 ms per stride),
+// one evaluation of each Poincare map and the particle swarm over the paper's map
+// (target: the 30 x 30 swarm under 20 s), on 1 and 2 threads in the same run.
 //
 //   bench_walk --benchmark_filter='Stride|Map'        # seconds
 //   bench_walk --benchmark_filter=Swarm/10            # 10 particles x 3 iterations, 1 and 2 threads

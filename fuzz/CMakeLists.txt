@@ -1,4 +1,4 @@
-# libFuzzer targets (issue 9), built only with clang and -DGAIT_FUZZ=ON:
+# libFuzzer targets, built only with clang and -DGAIT_FUZZ=ON:
 #   fuzz_description  the model-description parser (gaitgen::parse_description, then derive)
 #   fuzz_gait_csv     the gait CSV reader (gait::load_gait_csv, then extract_cycle)
 # The parser/reader sources are compiled into each target with -fsanitize=fuzzer,address,undefined

@@ -1,4 +1,4 @@
-// libFuzzer target for the model-description parser (issue 9): the input bytes are a
+// libFuzzer target for the model-description parser: the input bytes are a
 // models/*.yaml text. parse_description must either return a Description or throw an exception
 // derived from std::exception (DescriptionError for every documented problem); when it parses,
 // the derivation runs too (derive may throw DescriptionError for non-physical bodies). Crashes,

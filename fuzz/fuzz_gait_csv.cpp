@@ -1,4 +1,4 @@
-// libFuzzer target for the gait CSV reader (issue 9): the input bytes are written to a temporary
+// libFuzzer target for the gait CSV reader: the input bytes are written to a temporary
 // file and read with gait::load_gait_csv; when the record loads, a cycle is cut out at fixed
 // times (inside the record when possible) with gait::extract_cycle. Every rejection must be an
 // exception derived from std::exception (DataError, ParameterError); crashes, sanitizer reports

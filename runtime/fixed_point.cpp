@@ -191,8 +191,10 @@ class FixedPointCost : public ceres::CostFunction {
 // goal (Ceres' own tolerances are relative and would go on polishing numerical noise).
 class AbortCallback : public ceres::IterationCallback {
  public:
-  AbortCallback(const FixedPointCost& cost, double residual_tolerance) : cost_(cost), tolerance_(residual_tolerance) {}
+  AbortCallback(const FixedPointCost& cost, double residual_tolerance, const std::function<void(int, double)>& report)
+      : cost_(cost), tolerance_(residual_tolerance), report_(report) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& it) override {
+    if (report_ && it.iteration > 0) report_(it.iteration, std::sqrt(2 * it.cost));
     if (cost_.error() || interrupted()) return ceres::SOLVER_ABORT;
     // Ceres' cost is |r|^2 / 2 at the current (last accepted) point.
     if (std::sqrt(2 * it.cost) <= tolerance_) return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
@@ -202,6 +204,7 @@ class AbortCallback : public ceres::IterationCallback {
  private:
   const FixedPointCost& cost_;
   double tolerance_;
+  const std::function<void(int, double)>& report_;
 };
 
 }  // namespace
@@ -312,7 +315,7 @@ FixedPointResult refine_fixed_point(const PointMap& P, const Eigen::VectorXd& x0
   auto* cost = new FixedPointCost(map, scales, steps, o.scheme, o.threads);
   ceres::Problem problem;  // takes ownership of cost
   problem.AddResidualBlock(cost, nullptr, x.data());
-  AbortCallback abort(*cost, o.residual_tolerance);
+  AbortCallback abort(*cost, o.residual_tolerance, o.on_iteration);
 
   ceres::Solver::Options so;
   so.minimizer_type = ceres::TRUST_REGION;

@@ -74,6 +74,9 @@ struct FixedPointOptions {
                                       // one shrinks the Levenberg-Marquardt trust region)
   unsigned threads = 1;               // Jacobian evaluations in parallel; 0 = all cores
   bool verbose = false;               // Ceres' per-iteration progress on stdout
+  // Called after every Levenberg-Marquardt iteration with its number (from 1) and the scaled
+  // residual |r| at the current point (progress lines; empty: nothing).
+  std::function<void(int iteration, double scaled_residual)> on_iteration;
 };
 
 enum class FixedPointStatus {

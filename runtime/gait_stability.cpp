@@ -8,6 +8,7 @@
 #include <mutex>
 
 #include "runtime/interrupt.hpp"
+#include "runtime/parallel_map.hpp"
 #include "runtime/parameters.hpp"
 #include "runtime/plot.hpp"
 
@@ -98,7 +99,16 @@ GaitStability refine_and_judge(const SectionMap& F, const Eigen::VectorXd& start
   fp.threads = o.threads;
   fp.residual_tolerance = o.residual_tolerance;
   fp.max_iterations = o.refine_iterations;
+  std::unique_ptr<ProgressReporter> refine_line =
+      o.progress && o.refine_iterations > 0 ? std::make_unique<ProgressReporter>("refinement: iteration", o.refine_iterations) : nullptr;
+  if (refine_line)
+    fp.on_iteration = [&](int, double residual) {
+      char detail[64];
+      std::snprintf(detail, sizeof detail, "scaled residual %.3g", residual);
+      refine_line->advance(1, detail);
+    };
   g.fixed = refine_fixed_point(map, start, fp);
+  refine_line.reset();
   if (o.progress)
     std::fprintf(stderr, "refinement: %s, scaled residual %.3g after %d iterations, %ld map evaluations, %.1f s\n",
                  g.fixed.message.c_str(), g.fixed.scaled_residual_norm, g.fixed.iterations, g.fixed.map_evaluations,
@@ -109,9 +119,18 @@ GaitStability refine_and_judge(const SectionMap& F, const Eigen::VectorXd& start
   // A perturbed stride that CVODE gives up on (seen a few times: "too much work" while the healthy
   // heel alone carries the body late in the prosthetic swing) costs a backward difference for
   // that column instead of the whole analysis; the columns are reported (backward_components).
-  g.jacobian = map_jacobian(map, g.fixed_point, F.perturbations,
+  const long columns = F.perturbations.size();
+  std::unique_ptr<ProgressReporter> jacobian_line =
+      o.progress ? std::make_unique<ProgressReporter>("stability Jacobian: stride", (o.central ? 2 * columns : columns) + 1) : nullptr;
+  const PointMap counted = [&](const Eigen::VectorXd& x, Eigen::VectorXd& px) {
+    const bool ok = map(x, px);
+    if (jacobian_line) jacobian_line->advance();
+    return ok;
+  };
+  g.jacobian = map_jacobian(counted, g.fixed_point, F.perturbations,
                             o.central ? DifferenceScheme::central : DifferenceScheme::forward, o.threads,
                             /*backward_on_failure=*/true);
+  jacobian_line.reset();
   g.jacobian_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (g.jacobian.ok) g.eigen = analyse_eigenvalues(g.jacobian.J);
   if (o.progress)

@@ -158,18 +158,25 @@ class KneeCost : public ceres::CostFunction {
   const std::vector<double>& target_;
 };
 
+// The cost history, and on a terminal a progress line over the iteration budget (the ETA is that
+// of the whole budget; Levenberg-Marquardt usually stops earlier).
 class Progress : public ceres::IterationCallback {
  public:
-  Progress(bool print, std::vector<double>& history) : print_(print), history_(history) {}
+  Progress(bool print, int max_iterations, std::vector<double>& history)
+      : history_(history), line_(print ? std::make_unique<ProgressReporter>("fit: iteration", max_iterations) : nullptr) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
     history_.push_back(s.cost);
-    if (print_) std::fprintf(stderr, "fit: iteration %d, cost %.6g, |step| %.3g\n", s.iteration, s.cost, s.step_norm);
+    if (line_ && s.iteration > 0) {
+      char detail[64];
+      std::snprintf(detail, sizeof detail, "cost %.6g", s.cost);
+      line_->advance(1, detail);
+    }
     return interrupted() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
   }
 
  private:
-  bool print_;
   std::vector<double>& history_;
+  std::unique_ptr<ProgressReporter> line_;
 };
 
 }  // namespace
@@ -207,10 +214,14 @@ KneeFitResult fit_knee(const ProsthesisExperiment& experiment, const KneeFitOpti
       const double v = start * std::pow(o.grid_span, -1.0 + 2.0 * i / (g - 1));
       return std::min(hi, std::max(lo, v));
     };
+    std::unique_ptr<ProgressReporter> grid_line = o.progress ? std::make_unique<ProgressReporter>("fit: start grid", g * g) : nullptr;
     const std::vector<double> costs = parallel_map<double>(g * g, o.threads, [&](std::size_t idx) {
-      return sse(static_cast<long>(idx), node(o.k_start, static_cast<int>(idx) / g, o.k_min, o.k_max),
-                 node(o.c_start, static_cast<int>(idx) % g, o.c_min, o.c_max));
+      const double cost = sse(static_cast<long>(idx), node(o.k_start, static_cast<int>(idx) / g, o.k_min, o.k_max),
+                              node(o.c_start, static_cast<int>(idx) % g, o.c_min, o.c_max));
+      if (grid_line) grid_line->advance();
+      return cost;
     });
+    grid_line.reset();
     double best = sse(g * g, o.k_start, o.c_start);
     if (interrupted()) return stop_interrupted();
     for (int idx = 0; idx < g * g; ++idx)
@@ -238,7 +249,7 @@ KneeFitResult fit_knee(const ProsthesisExperiment& experiment, const KneeFitOpti
   so.function_tolerance = 1e-6;
   so.parameter_tolerance = 1e-5;
   so.logging_type = ceres::SILENT;
-  Progress progress(o.progress, result.cost_history);
+  Progress progress(o.progress, o.max_iterations, result.cost_history);
   so.callbacks.push_back(&progress);
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);

@@ -104,18 +104,18 @@ std::string format_duration(double seconds) {
 }  // namespace
 
 std::string ProgressReporter::format_line(const std::string& label, std::size_t done,
-                                          std::size_t total, double elapsed) {
+                                          std::size_t total, double elapsed, const std::string& detail) {
   double fraction = total == 0 ? 1.0 : static_cast<double>(done) / static_cast<double>(total);
   // Linear extrapolation of the rate so far: good enough for items of similar cost.
   std::string eta = done == 0 ? "?" : format_duration(elapsed * (1.0 - fraction) / fraction);
   char pct[16];
   std::snprintf(pct, sizeof pct, "%.0f%%", 100.0 * fraction);
-  return label + ": " + std::to_string(done) + "/" + std::to_string(total) + " (" + pct +
-         "), elapsed " + format_duration(elapsed) + ", ETA " + eta;
+  return label + ": " + std::to_string(done) + "/" + std::to_string(total) + " (" + pct + "), " +
+         (detail.empty() ? "" : detail + ", ") + "elapsed " + format_duration(elapsed) + ", ETA " + eta;
 }
 
 void ProgressReporter::print_locked(std::size_t done, double elapsed, bool final_line) {
-  std::string line = format_line(label_, done, total_, elapsed);
+  std::string line = format_line(label_, done, total_, elapsed, detail_);
   if (in_place_)
     *out_ << '\r' << line << "\x1b[K" << (final_line ? "\n" : "");  // \x1b[K clears the rest
   else
@@ -135,6 +135,14 @@ void ProgressReporter::advance(std::size_t k) {
   if (!lock.owns_lock() || finished_) return;
   if (elapsed - last_print_ < options_.interval_seconds) return;
   print_locked(done, elapsed, false);
+}
+
+void ProgressReporter::advance(std::size_t k, const std::string& detail) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    detail_ = detail;
+  }
+  advance(k);
 }
 
 void ProgressReporter::finish() {

@@ -47,7 +47,9 @@ std::vector<T> parallel_map(std::size_t n_items, unsigned n_threads, Fn&& fn) {
   return out;
 }
 
-// "label: done/total (xx%), elapsed 1m05s, ETA 2m10s" on stderr (or a given stream), thread safe.
+// "label: done/total (xx%), elapsed 1m05s, ETA 2m10s" on stderr (or a given stream), thread safe;
+// with a detail, "label: done/total (xx%), best cost 0.74, elapsed ...". For an iteration budget
+// that may end early (a refinement's maximum iterations) the ETA is that of the whole budget.
 // Quiet unless it is useful: nothing is printed before `quiet_seconds` have passed (short runs
 // stay silent), at most one line per `interval_seconds`, and only when stderr is a terminal
 // (then the line is redrawn in place with '\r'), unless `force` is set (then one line per report,
@@ -68,6 +70,8 @@ class ProgressReporter {
 
   // Marks k more items done (from any thread) and prints if a line is due.
   void advance(std::size_t k = 1);
+  // The same with a state to show after the count ("best cost 0.74"), kept for later lines.
+  void advance(std::size_t k, const std::string& detail);
   // Prints the final state once, if anything was printed before (so a silent run stays silent).
   void finish();
   std::size_t done() const { return done_.load(); }
@@ -75,7 +79,7 @@ class ProgressReporter {
 
   // The line text for a given state (no '\r' or newline); exposed for tests.
   static std::string format_line(const std::string& label, std::size_t done, std::size_t total,
-                                 double elapsed_seconds);
+                                 double elapsed_seconds, const std::string& detail = "");
 
  private:
   void print_locked(std::size_t done, double elapsed, bool final_line);
@@ -91,6 +95,7 @@ class ProgressReporter {
   std::mutex mutex_;
   double last_print_ = -1e300;  // seconds since start_, guarded by mutex_
   bool printed_ = false, finished_ = false;
+  std::string detail_;  // guarded by mutex_
 };
 
 }  // namespace gait

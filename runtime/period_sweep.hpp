@@ -1,5 +1,5 @@
 // Parameter sweeps of the driven prosthesis and the period of its response (paper section 3.2,
-// FIGURES 5-6; MODEL.md "Analyses in the paper", item 2; issue 5).
+// FIGURES 5-6; MODEL.md "Analyses in the paper", item 2).
 //
 // Each sweep point simulates the prosthesis driven by the measured hip motion (ProsthesisExperiment)
 // for `cycles` driving cycles of period T, drops the first `transient` cycles and samples the

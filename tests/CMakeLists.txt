@@ -12,3 +12,7 @@ endforeach()
 if(TARGET test_generator_models)
   target_link_libraries(test_generator_models PRIVATE gait_generated_folded)
 endif()
+
+# The README's ten-minute tour, every command run against this build (scripts/check_tour.sh).
+add_test(NAME Readme.TourCommandsRun COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check_tour.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(Readme.TourCommandsRun PROPERTIES TIMEOUT 900)

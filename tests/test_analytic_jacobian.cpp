@@ -1,4 +1,4 @@
-// The analytic Jacobian of the right-hand side (ConstrainedDynamics::jacobian, issue 8) against
+// The analytic Jacobian of the right-hand side (ConstrainedDynamics::jacobian) against
 // central finite differences of ConstrainedDynamics::derivatives (Richardson-extrapolated, so the
 // truncation error is O(h^4)) at random states of
 //   (a) the driven prosthesis of runtime/prosthesis_experiment.hpp (hip x, y, thigh a2 prescribed,

@@ -1,4 +1,4 @@
-// The coupled walking model (issue 6): standing statics against the body weight, the Eq. (18)
+// The coupled walking model: standing statics against the body weight, the Eq. (18)
 // completion against the ground and closure constraints, determinism of a simulated stride, and
 // the CPG drive's torques against Eq. (12) computed by hand.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Failure classes as outcomes (issue 9, "Tests"): each documented failure triggers, and its message
+// Failure classes as outcomes: each documented failure triggers, and its message
 // and exit status are checked. Bad input to the apps (a broken gait CSV, a non-physical or NaN
 // parameter, a missing params folder) is exit 2 with a message naming the offending file/row/
 // column or value and no output written; solver failures through the runtime API (CVODE too much

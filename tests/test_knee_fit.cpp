@@ -1,4 +1,4 @@
-// The k/c fit (issue 4): recovery of known parameters from noisy synthetic knee angles, and the
+// The k/c fit: recovery of known parameters from noisy synthetic knee angles, and the
 // refusal of non-physical input.
 #include <gtest/gtest.h>
 
@@ -42,7 +42,7 @@ TEST(KneeFit, RefusesNonPhysicalParameters) {
   EXPECT_THROW(fit_knee(experiment, bad), ParameterError);
 }
 
-// Issue 9: a fit interrupted (gait::interrupted(), as after Ctrl-C) and rerun with its journal
+// A fit interrupted (gait::interrupted(), as after Ctrl-C) and rerun with its journal
 // reuses the journaled simulations and ends at exactly the uninterrupted fit's k and c.
 TEST(KneeFit, InterruptedFitResumesFromItsJournalToTheSameResult) {
   const ProsthesisExperiment experiment(ProsthesisExperimentOptions{});

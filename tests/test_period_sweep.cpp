@@ -1,4 +1,4 @@
-// Parameter sweeps of the driven prosthesis (runtime/period_sweep.hpp, issue 5): the results file
+// Parameter sweeps of the driven prosthesis (runtime/period_sweep.hpp): the results file
 // is byte-identical across thread counts, an interrupted sweep resumes to the same file without
 // recomputing finished points, a failed simulation is a recorded point, and the grid/parameter
 // bookkeeping (c follows k, 2-D index order, drive experiments cached) is right.
@@ -35,7 +35,7 @@ std::string slurp(const std::string& path) {
   return ss.str();
 }
 
-// The small sweep of the issue's test: 4 values of k, 8 cycles, transient 4.
+// A small sweep: 4 values of k, 8 cycles, transient 4.
 gait::PeriodSweepSettings small_settings() {
   gait::PeriodSweepSettings s;
   s.axis = {gait::SweepParameter::k, 20400, 14000, 4};

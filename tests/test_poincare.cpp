@@ -1,4 +1,4 @@
-// The Poincare map of the coupled gait (issue 7): it returns states on the section G (prosthetic
+// The Poincare map of the coupled gait: it returns states on the section G (prosthetic
 // heel at the ground), its cost is finite whatever happens, and a collapse is the fall outcome.
 #include <gtest/gtest.h>
 

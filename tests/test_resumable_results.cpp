@@ -119,6 +119,22 @@ TEST(ProgressReporter, FormatsLine) {
             "x: 1/2 (50%), elapsed 2h00m, ETA 2h00m");
 }
 
+TEST(ProgressReporter, DetailIsShownAfterTheCountAndKept) {
+  EXPECT_EQ(gait::ProgressReporter::format_line("swarm: particle", 300, 930, 10.0, "iteration 9, best cost 0.74"),
+            "swarm: particle: 300/930 (32%), iteration 9, best cost 0.74, elapsed 10s, ETA 21s");
+  std::ostringstream out;
+  gait::ProgressReporter::Options o;
+  o.force = true, o.quiet_seconds = 0, o.interval_seconds = 0, o.out = &out;
+  {
+    gait::ProgressReporter p("fit: iteration", 25, o);
+    p.advance(1, "cost 3.1");
+    p.advance(1);  // the detail stays
+  }
+  const std::string text = out.str();
+  EXPECT_NE(text.find("fit: iteration: 1/25 (4%), cost 3.1, elapsed"), std::string::npos) << text;
+  EXPECT_NE(text.find("fit: iteration: 2/25 (8%), cost 3.1, elapsed"), std::string::npos) << text;
+}
+
 TEST(ProgressReporter, ForcedPrintsThrottledAndQuietOtherwise) {
   std::ostringstream forced_out;
   {

@@ -1,4 +1,4 @@
-// Physics of the runtime (issue 3): energy conservation, contact statics and friction, the free
+// Physics of the runtime: energy conservation, contact statics and friction, the free
 // four-bar pendulum against its hand-computed small-oscillation period, event location, and
 // prescribed motion. Each test asserts a number that an independent route gives.
 #include <gtest/gtest.h>
