@@ -42,6 +42,21 @@ add_subdirectory(generator)   # the code generator (GiNaC) and the model descrip
 add_subdirectory(runtime)     # simulation library: coupling, constraints, forces, CVODE, analyses
 add_subdirectory(apps)        # command-line programs users run
 enable_testing()
+# The Python module (python/): built when pybind11 and the Python headers are installed
+# (scripts/install_deps.sh installs them); without them its tests report themselves skipped.
+# Debian's interpreter, whose numpy, pytest and matplotlib the install script installs (not another
+# python3 that may come first on PATH).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development)
+find_package(pybind11 CONFIG QUIET)
+if(pybind11_FOUND AND Python3_Development_FOUND AND NOT GAIT_SANITIZE)
+  add_subdirectory(python)
+else()
+  add_test(NAME Python.Tests COMMAND sh -c "echo 'skipped: the Python module is not built (needs pybind11-dev, python3-dev; not in the sanitizer build)'; exit 77")
+  set_tests_properties(Python.Tests PROPERTIES SKIP_RETURN_CODE 77)
+endif()
 add_subdirectory(tests)
 option(GAIT_BENCH "Build the Google Benchmark binaries in bench/" ON)
 if(GAIT_BENCH)

@@ -1,5 +1,6 @@
 // What every app shares: the experiment options on the command line, the error-to-exit-status
-// mapping, and the knee-angle comparison output (CSV + figure).
+// mapping, the knee-angle comparison output (CSV + figure) and the files of a simulated motion
+// (animation page, OpenSim files).
 #pragma once
 #include <CLI/CLI.hpp>
 
@@ -7,8 +8,11 @@
 #include <functional>
 #include <iostream>
 
+#include "runtime/animation_page.hpp"
 #include "runtime/atomic_file.hpp"
+#include "runtime/csv_metadata.hpp"
 #include "runtime/gait_data.hpp"
+#include "runtime/opensim_files.hpp"
 #include "runtime/parameters.hpp"
 #include "runtime/plot.hpp"
 #include "runtime/prosthesis_experiment.hpp"
@@ -45,6 +49,22 @@ inline void add_experiment_options(CLI::App& app, ProsthesisExperimentOptions& o
   app.add_option("--leg-length-scale", o.leg_length_scale, "socket and pylon length factor (default: from the data)");
 }
 
+inline void add_opensim_option(CLI::App& app, bool& opensim) {
+  app.add_flag("--opensim", opensim,
+               "also write the motion for OpenSim: coordinates.mot (coordinates, angles in degrees) and "
+               "ground_reactions.sto (ground reaction force, centre of pressure and moment per foot)");
+}
+
+// The files of a simulated motion beside trajectory.csv: <out>/animation.html (the stick figure
+// over time, in a browser) and, with --opensim, <out>/coordinates.mot and ground_reactions.sto.
+inline void write_motion_files(const MultibodySystem& system, const Trajectory& trajectory, const std::string& out,
+                               const std::string& title, const std::string& note, bool opensim) {
+  const AnimationPage page = trajectory_animation(system, trajectory, title, note);
+  if (page.t.empty()) return;  // the run ended before its first finite output
+  write_animation_page(page, out + "/animation.html");
+  if (opensim) write_opensim_files(system, trajectory, out);
+}
+
 // Runs the app body, turning the documented failure classes into messages and exit statuses.
 inline int run_app(const std::function<int()>& body) {
   try {
@@ -64,9 +84,9 @@ inline int run_app(const std::function<int()>& body) {
 // <out>/<stem>.csv and <stem>.png: computed and measured knee angle over the last cycle.
 inline void write_knee_comparison(const std::string& out, const std::string& stem, const ProsthesisRun& run,
                                   const ProsthesisExperiment& experiment, const std::string& label) {
+  write_csv_metadata(out + "/" + stem + ".csv", {{"note", experiment.describe() + "; " + label}});
   AtomicFile csv(out + "/" + stem + ".csv");
-  csv.stream() << "# " << experiment.describe() << "; " << label << "\n"
-               << "phase_percent,knee_model_deg,knee_measured_deg\n";
+  csv.stream() << "phase_percent,knee_model_deg,knee_measured_deg\n";
   Series model{"model (" + label + ")", {}, {}, "lines"}, measured{"measured (" + experiment.cycle().source + ")", {}, {}, "points"};
   for (std::size_t i = 0; i < run.cycle_phase.size(); ++i) {
     const double ph = 100 * run.cycle_phase[i], km = run.knee_model[i] * 180 / M_PI, kx = run.knee_measured[i] * 180 / M_PI;

@@ -31,6 +31,7 @@
 
 #include "apps/app_common.hpp"
 #include "runtime/atomic_file.hpp"
+#include "runtime/csv_metadata.hpp"
 #include "runtime/interrupt.hpp"
 #include "runtime/parallel_map.hpp"
 #include "runtime/period_sweep.hpp"
@@ -293,13 +294,16 @@ nlohmann::json write_timeseries(const gait::PeriodSweep& sweep, const SeriesSpec
   const double t0 = std::max(0.0, (cycles_done - last_cycles) * T);
   constexpr double deg = 180 / M_PI;
 
-  gait::AtomicFile csv(out + "/timeseries_" + spec.label + ".csv");
-  csv.stream() << "# " << sweep.base_experiment().describe() << "; point " << spec.text << ": k = " << par.k
-               << " N/m, c = " << par.c << " N s/m, hip_y_scale " << par.hip_y_scale << ", thigh_scale "
-               << par.thigh_scale << ", hip_y_offset " << pt.hip_y_offset << " m; outcome " << pt.outcome
-               << ", detected period " << pt.period << " (spread " << pt.spread << ")\n"
-               << "# rows with is_section = 1 are the stroboscopic samples t = (j + " << s.section_phase << ") T\n"
-               << "t_s,t_over_T,knee_deg,knee_rate_deg_s,foot_deg,is_section\n";
+  const std::string csv_path = out + "/timeseries_" + spec.label + ".csv";
+  std::ostringstream note;
+  note << sweep.base_experiment().describe() << "; point " << spec.text << ": k = " << par.k << " N/m, c = " << par.c
+       << " N s/m, hip_y_scale " << par.hip_y_scale << ", thigh_scale " << par.thigh_scale << ", hip_y_offset "
+       << pt.hip_y_offset << " m; outcome " << pt.outcome << ", detected period " << pt.period << " (spread " << pt.spread << ")";
+  gait::write_csv_metadata(csv_path, {{"note", note.str()},
+                                      {"is_section", "rows with is_section = 1 are the stroboscopic samples t = (j + " +
+                                                         gait::format_field(s.section_phase) + ") T"}});
+  gait::AtomicFile csv(csv_path);
+  csv.stream() << "t_s,t_over_T,knee_deg,knee_rate_deg_s,foot_deg,is_section\n";
   csv.stream().precision(8);
   gait::Series knee{"knee angle", {}, {}, "lines"}, marks{"section samples", {}, {}, "points"};
   std::vector<std::pair<double, bool>> times;

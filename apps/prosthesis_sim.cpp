@@ -1,9 +1,12 @@
 // prosthesis_sim: the isolated prosthesis driven by the measured hip and thigh motion (paper
 // section 3.2, FIGURE 4). Simulates N driving cycles at given hydraulic k and c, writes the
-// trajectory (knee angle, foot angle, contact forces, hip motion) as CSV, the computed vs
-// measured knee angle over the last cycle as CSV and PNG, and prints the RMS difference.
+// trajectory (knee angle, foot angle, contact forces, hip motion) as CSV, the motion as a page
+// (animation.html) and, with --opensim, as OpenSim files (coordinates.mot, ground_reactions.sto),
+// the computed vs measured knee angle over the last cycle as CSV and PNG, and prints the RMS
+// difference.
 //
 //   prosthesis_sim --k 20400 --c 1020 --cycles 10 --out out/prosthesis
+//   prosthesis_sim --cycles 2 --opensim --out out/prosthesis   # open out/prosthesis/animation.html
 //
 // Exit status: 0 ok, 2 bad input, 4 solver failure (the partial trajectory is written, marked).
 #include <CLI/CLI.hpp>
@@ -22,12 +25,14 @@ int main(int argc, char** argv) {
   gait::ProsthesisExperimentOptions options;
   double k = 20400, c = 1020;
   int cycles = 10;
+  bool opensim = false;
   std::string out = "out/prosthesis";
   gait::add_experiment_options(app, options);
   app.add_option("--k", k, "hydraulic stiffness [N/m] (paper: 20400)");
   app.add_option("--c", c, "hydraulic damping [N s/m] (paper: c/k = 0.05)");
   app.add_option("--cycles", cycles, "driving cycles to simulate");
   app.add_option("--out", out, "output folder");
+  gait::add_opensim_option(app, opensim);
   CLI11_PARSE(app, argc, argv);
   return gait::run_app([&] {
     gait::ensure_directory(out);
@@ -36,12 +41,16 @@ int main(int argc, char** argv) {
     const gait::ProsthesisRun run = experiment.simulate(k, c, cycles);
     const std::string note = "prosthesis driven by " + experiment.describe() + "; k = " + std::to_string(k) +
                              " N/m, c = " + std::to_string(c) + " N s/m";
+    const std::string ended_early = run.ok() ? "" : run.sim.message;
+    run.sim.trajectory.write_csv(out + "/trajectory.csv", note, ended_early);
+    gait::write_motion_files(experiment.system(), run.sim.trajectory, out,
+                             "Prosthesis driven by the measured hip motion: " + std::to_string(cycles) + " cycles" +
+                                 (run.ok() ? "" : " (ended early)"),
+                             run.ok() ? note : "ended early: " + ended_early + "; " + note, opensim);
     if (!run.ok()) {
-      run.sim.trajectory.write_csv(out + "/trajectory.csv", "PARTIAL (" + run.sim.message + "); " + note);
       std::cerr << "prosthesis_sim: " << run.sim.message << "\n";
       return gait::exit_code(run.sim.outcome);
     }
-    run.sim.trajectory.write_csv(out + "/trajectory.csv", note);
     gait::write_knee_comparison(out, "knee", run, experiment, "k = " + std::to_string(static_cast<int>(k)) +
                                 " N/m, c = " + std::to_string(static_cast<int>(c)) + " N s/m");
     std::printf("knee angle RMS difference over the last cycle: %.3f deg (k = %g N/m, c = %g N s/m, %d cycles)\n",

@@ -12,12 +12,14 @@
 // Simulates N strides (prosthetic heel strike to prosthetic heel strike) or until a fall, and
 // writes into --out: trajectory.csv (coordinates, rates, joint angles, torques, contact forces,
 // cylinder, CPG outputs and states), steps.csv (steps and strides), summary.json (strides walked,
-// speed, stride time, outcome), snapshots.png (stick figures over one gait cycle) and
-// joint_angles.png (healthy knee and hip over the gait cycle against the measured data).
+// speed, stride time, outcome), snapshots.png (stick figures over one gait cycle),
+// joint_angles.png (healthy knee and hip over the gait cycle against the measured data),
+// animation.html (the walk in a browser: stick figure, ground reactions, joint angles) and, with
+// --opensim, coordinates.mot and ground_reactions.sto (the motion for OpenSim).
 //
 // Exit status: 0 N strides walked, 2 bad input (named), 3 fall or stall before N strides,
 // 4 solver failure (CVODE failure, singular linkage or non-finite state, named); outputs are written in every case
-// after the simulation started, the trajectory marked PARTIAL when the walk ended early.
+// after the simulation started, the trajectory marked partial (trajectory.meta.json) when the walk ended early.
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -25,17 +27,21 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "apps/app_common.hpp"
 #include "apps/eta_file.hpp"
+#include "apps/walk_start.hpp"
 #include "apps/reference_options.hpp"
 #include "runtime/atomic_file.hpp"
+#include "runtime/csv_metadata.hpp"
 #include "runtime/coupled_gait.hpp"
 #include "runtime/gait_data.hpp"
 #include "runtime/gait_quality.hpp"
 #include "runtime/plot.hpp"
+#include "runtime/stick_figure.hpp"
 
 using namespace gait;
 
@@ -87,14 +93,9 @@ void write_snapshots(const CoupledGaitModel& model, const WalkResult& w, const s
       hip{"hip path over the stride (from the first figure's hip)", {}, {}, "lines"},
       mass{"", {}, {}, "points"};
   Kinematics k = sys.make_workspace();
-  auto seg = [&](Series& s, int a, int b) {
-    s.x.push_back(k.r[2 * a]), s.y.push_back(k.r[2 * a + 1]);
-    s.x.push_back(k.r[2 * b]), s.y.push_back(k.r[2 * b + 1]);
-    s.x.push_back(kNaN), s.y.push_back(kNaN);
-  };
-  const int H = sys.point("H"), K1 = sys.point("knee1"), A1 = sys.point("ankle1"), He1 = sys.point("heel1"),
-            T1 = sys.point("toe1"), A = sys.point("A"), B = sys.point("B"), C = sys.point("C_via_B"), D = sys.point("D"),
-            A2 = sys.point("ankle2"), He2 = sys.point("heel2"), T2 = sys.point("toe2");
+  const StickFigure figure(sys);
+  std::map<std::string, Series*> limb_series = {{"healthy", &healthy}, {"prosthesis", &prosthesis}, {"trunk", &trunk}};
+  const int H = sys.point("H");
   // One figure per phase, left to right, each drawn about its own hip and spaced `spacing` apart
   // on a common scale (equal aspect), so the stride reads like a film strip; the hip path of the
   // stride is drawn relative to the first figure.
@@ -102,9 +103,6 @@ void write_snapshots(const CoupledGaitModel& model, const WalkResult& w, const s
   double xmin = 1e9, xmax = -1e9;
   std::size_t next = 0;
   Series ground{"ground", {}, {}, "lines"};
-  auto shifted = [&](Series& s, std::size_t from, double dx) {
-    for (std::size_t i = from; i < s.x.size(); ++i) s.x[i] += dx;
-  };
   for (int s = 0; s < shots; ++s) {
     const double ts = t0 + (t1 - t0) * s / (shots - 1);
     while (next + 1 < tr.rows.size() && tr.rows[next][0] < ts - 1e-12) ++next;
@@ -112,17 +110,22 @@ void write_snapshots(const CoupledGaitModel& model, const WalkResult& w, const s
     sys.evaluate(&row[1], &row[1 + n], k);
     const double hx = k.r[2 * H], hy = k.r[2 * H + 1];
     const double dx = s * spacing - hx;
-    const std::size_t h0 = healthy.x.size(), p0 = prosthesis.x.size(), r0 = trunk.x.size(), m0 = mass.x.size();
-    trunk.x.insert(trunk.x.end(), {hx, hx, kNaN});
-    trunk.y.insert(trunk.y.end(), {hy, hy + 0.45, kNaN});
-    mass.x.push_back(hx), mass.y.push_back(hy);
-    seg(healthy, H, K1), seg(healthy, K1, A1), seg(healthy, He1, T1);
-    seg(prosthesis, H, A), seg(prosthesis, A, B), seg(prosthesis, A, D), seg(prosthesis, B, C), seg(prosthesis, C, D),
-        seg(prosthesis, D, A2), seg(prosthesis, He2, T2);
-    shifted(healthy, h0, dx), shifted(prosthesis, p0, dx), shifted(trunk, r0, dx), shifted(mass, m0, dx);
+    const std::vector<double> xy = figure.positions(k);
+    for (const StickLimb& limb : figure.limbs()) {
+      Series& series = *limb_series.at(limb.name);
+      for (const auto& [a, b] : limb.segments) {
+        series.x.insert(series.x.end(), {xy[2 * a] + dx, xy[2 * b] + dx, kNaN});
+        series.y.insert(series.y.end(), {xy[2 * a + 1], xy[2 * b + 1], kNaN});
+      }
+      for (const std::string& p : limb.foot) {
+        const int i = figure.point(p);
+        xmin = std::min(xmin, xy[2 * i] + dx), xmax = std::max(xmax, xy[2 * i] + dx);
+      }
+    }
+    mass.x.push_back(hx + dx), mass.y.push_back(hy);
+    xmin = std::min(xmin, hx + dx), xmax = std::max(xmax, hx + dx);
     ground.x.insert(ground.x.end(), {s * spacing - 0.4, s * spacing + 0.4, kNaN});
     ground.y.insert(ground.y.end(), {0.0, 0.0, kNaN});
-    for (int p : {H, He1, T1, He2, T2}) xmin = std::min(xmin, k.r[2 * p] + dx), xmax = std::max(xmax, k.r[2 * p] + dx);
   }
   double hip_x0 = kNaN;
   for (const auto& row : tr.rows)
@@ -208,11 +211,12 @@ void write_joint_angles(const CoupledGaitModel& model, const WalkResult& w, cons
 }
 
 void write_steps_csv(const WalkResult& w, const std::string& path) {
+  write_csv_metadata(path, {{"steps", "first touch of a foot after >= min_swing_time airborne, >= min_step_reach ahead of the "
+                                      "hip (t = 0 is the initial prosthetic heel strike)"},
+                             {"strides", "prosthetic step to prosthetic step with a healthy step between"}});
   AtomicFile f(path);
   auto& os = f.stream();
   os.precision(10);
-  os << "# steps: first touch of a foot after >= min_swing_time airborne, >= min_step_reach ahead of the hip (t = 0 is the initial prosthetic heel "
-        "strike); strides: prosthetic step to prosthetic step with a healthy step between\n";
   os << "type,index,foot,point,t_start,t_end,duration,hip_x_start,hip_x_end,length,speed\n";
   for (std::size_t i = 0; i < w.gait.steps.size(); ++i) {
     const auto& s = w.gait.steps[i];
@@ -237,7 +241,7 @@ int main(int argc, char** argv) {
   bool paper_g = false, no_healthy_limits = false;
   int strides = 5;
   double cpg_phase = -1, hydraulic_k = 0, hydraulic_c = -1;
-  bool quiet = false;
+  bool quiet = false, opensim = false;
   MeasuredGaitSources reference;
   add_reference_options(app, reference);
   app.add_option("--eta", eta_text, "Eq. (18) vector: a1,a2,a1-a11,a2-a22,b1 and their rates (10 numbers)");
@@ -254,19 +258,10 @@ int main(int argc, char** argv) {
   app.add_option("--k", hydraulic_k, "hydraulic stiffness [N/m] (default: params/prosthesis.yaml)");
   app.add_option("--c", hydraulic_c, "hydraulic damping [N s/m] (default: params/prosthesis.yaml)");
   app.add_flag("--quiet", quiet, "no progress on stderr");
+  add_opensim_option(app, opensim);
   CLI11_PARSE(app, argc, argv);
   return run_app([&]() -> int {
-    if (!eta_text.empty() + !eta_file.empty() + !state_file.empty() + paper_g > 1)
-      throw ParameterError("give one of --eta, --eta-file, --state-file and --paper-g");
-    if (eta_text.empty() && eta_file.empty() && state_file.empty() && !paper_g)
-      state_file = (params_dir.empty() ? default_params_dir() : params_dir) + "/human_gait_state.json";
     if (strides < 1) throw ParameterError("--strides must be at least 1");
-    Eq18Vector eta = kPaperOptimalEta;
-    std::string eta_source = "paper's optimal particle g (section 3.3)";
-    if (!eta_text.empty()) eta = parse_eta_list(eta_text), eta_source = "--eta";
-    double file_phase = -1;
-    if (!eta_file.empty()) eta = read_eta_file(eta_file, &file_phase), eta_source = eta_file;
-
     CoupledGaitOptions mo;
     mo.params_dir = params_dir;
     mo.hydraulic_stiffness = hydraulic_k;
@@ -274,27 +269,25 @@ int main(int argc, char** argv) {
     mo.cpg_file = cpg_file;
     mo.healthy_joint_limits = !no_healthy_limits;
     CoupledGaitModel model(mo);
-    WalkSettings settings = model.walk_settings();
-    if (cpg_phase >= 0) settings.cpg_phase = check_range("--cpg-phase", cpg_phase, 0, 0.999999);
-    else if (cpg_phase != -1) throw ParameterError("--cpg-phase must lie in [0, 1)");
-    else if (file_phase != -1) settings.cpg_phase = check_range(eta_file + ": cpg_phase", file_phase, 0, 0.999999);
-    double cpg_period = 0;
-    const std::vector<double> cpg0 = model.drive()->limit_cycle_state(settings.cpg_phase, &cpg_period);
-    std::vector<double> y0;
-    double completion_residual = 0;  // m, of the Eq. (18) completion (0 for a full state)
-    if (!state_file.empty()) {
-      y0 = read_state_file(state_file, model);
-      eta = eq18_of_state(model, y0);
-      eta_source = state_file + " (full state)";
-      if (!quiet) std::fprintf(stderr, "walk: full state from %s, %d strides\n", state_file.c_str(), strides);
-    } else {
-      const Completion c = complete_eq18(model, eta, 1e-12, cpg0);
-      if (!c.ok) throw ParameterError("initial state from eta (" + eta_source + "): " + c.message);
-      y0 = c.y;
-      completion_residual = c.position_residual;
-      if (!quiet)
+    WalkStartOptions so;
+    if (!eta_text.empty()) so.eta = parse_eta_list(eta_text);
+    so.eta_file = eta_file;
+    so.state_file = state_file;
+    so.paper_g = paper_g;
+    so.cpg_phase = cpg_phase;
+    so.params_dir = params_dir;
+    const WalkStart start = choose_walk_start(model, so);
+    const Eq18Vector& eta = start.eta;
+    const std::string& eta_source = start.source;
+    const WalkSettings& settings = start.settings;
+    const std::vector<double>& y0 = start.y0;
+    const double completion_residual = start.completion_residual;
+    if (!quiet) {
+      if (start.full_state)
+        std::fprintf(stderr, "walk: full state from %s, %d strides\n", eta_source.c_str(), strides);
+      else
         std::fprintf(stderr, "walk: eta from %s, CPG phase %.4f (CPG period %.4f s), %d strides; completion residual %.1e m\n",
-                     eta_source.c_str(), settings.cpg_phase, cpg_period, strides, c.position_residual);
+                     eta_source.c_str(), settings.cpg_phase, start.cpg_period, strides, completion_residual);
     }
     load_measured_gait(reference);  // a bad reference is refused before the simulation
     ensure_directory(out);
@@ -315,8 +308,11 @@ int main(int argc, char** argv) {
     note << "coupled gait from eta = (";
     for (int i = 0; i < 10; ++i) note << (i ? " " : "") << eta[i];
     note << ") [" << eta_source << "], CPG " << cpg_file << " phase " << settings.cpg_phase << "; outcome " << w.outcome;
-    tr.write_csv(out + "/trajectory.csv", (done ? "" : "PARTIAL (" + w.message + "); ") + note.str());
+    tr.write_csv(out + "/trajectory.csv", note.str(), done ? "" : w.message.empty() ? w.outcome : w.message);
     write_steps_csv(w, out + "/steps.csv");
+    char label[128];
+    std::snprintf(label, sizeof label, "%d of %d strides, %s", walked, strides, w.outcome.c_str());
+    write_motion_files(model.system(), tr, out, std::string("Coupled model walking: ") + label, note.str(), opensim);
 
     nlohmann::json j;
     j["outcome"] = w.outcome;
@@ -339,7 +335,7 @@ int main(int argc, char** argv) {
     }();
     j["cpg_initial_phase"] = state_file.empty() ? nlohmann::json(settings.cpg_phase) : nlohmann::json();  // a full state carries its CPG
     j["cpg_file"] = cpg_file;
-    j["cpg_period_s"] = cpg_period;
+    j["cpg_period_s"] = start.cpg_period;
     j["completion_residual_m"] = completion_residual;
     j["cvode"] = {{"steps", w.run.stats.steps}, {"rhs_evals", w.run.stats.rhs_evals}, {"jac_evals", w.run.stats.jac_evals},
                   {"newton_iters", w.run.stats.newton_iters}, {"error_test_fails", w.run.stats.error_test_fails},
@@ -355,8 +351,6 @@ int main(int argc, char** argv) {
     const GaitQuality quality = report_gait_quality(model, w, reference, out);
 
     if (gnuplot_available()) {
-      char label[128];
-      std::snprintf(label, sizeof label, "%d of %d strides, %s", walked, strides, w.outcome.c_str());
       write_snapshots(model, w, out + "/snapshots.png", label);
       write_joint_angles(model, w, out + "/joint_angles.png");
     } else {

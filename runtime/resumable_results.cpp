@@ -1,5 +1,7 @@
 #include "runtime/resumable_results.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
@@ -13,6 +15,7 @@
 #include <sstream>
 
 #include "runtime/atomic_file.hpp"
+#include "runtime/csv_metadata.hpp"
 #include "runtime/parallel_map.hpp"
 
 namespace gait {
@@ -121,18 +124,35 @@ void ResumableResults::load_existing() {
   if (!in) throw ResultsFileError("cannot read results file '" + path_ + "'");
   const std::string hint = " (use a new file name, or ask for the old results to be overwritten)";
   std::string line;
-  if (!std::getline(in, line) || line.rfind(kFingerprintPrefix, 0) != 0)
-    throw ResultsFileError("'" + path_ + "' is not a results file: its first line is not '" +
-                           kFingerprintPrefix + "...'" + hint);
-  std::string found = line.substr(sizeof(kFingerprintPrefix) - 1);
+  if (!std::getline(in, line))
+    throw ResultsFileError("results file '" + path_ + "' is empty" + hint);
+  // The fingerprint: in the sidecar <name>.meta.json, or (files written before the CSV outputs
+  // became plain) in a first line "# fingerprint: ...".
+  std::string found;
+  int line_no = 1;
+  if (line.rfind(kFingerprintPrefix, 0) == 0) {
+    found = line.substr(sizeof(kFingerprintPrefix) - 1);
+    if (!std::getline(in, line)) line.clear();
+    line_no = 2;
+  } else {
+    std::optional<nlohmann::json> meta;
+    try {
+      meta = read_csv_metadata(path_);
+    } catch (const std::exception& e) {
+      throw ResultsFileError(e.what() + hint);
+    }
+    if (!meta || !meta->contains("fingerprint") || !(*meta)["fingerprint"].is_string())
+      throw ResultsFileError("'" + path_ + "' is not a results file: no fingerprint in '" + csv_metadata_path(path_) +
+                             "' nor a first line '" + kFingerprintPrefix + "...'" + hint);
+    found = (*meta)["fingerprint"].get<std::string>();
+  }
   if (found != fingerprint_)
     throw ResultsFileError("results file '" + path_ +
                            "' belongs to another run configuration: " + "fingerprint '" + found +
                            "', this run has '" + fingerprint_ + "'" + hint);
-  if (!std::getline(in, line) || line != header_line(columns_))
+  if (line != header_line(columns_))
     throw ResultsFileError("results file '" + path_ + "' has columns '" + line + "', this run '" +
                            header_line(columns_) + "'" + hint);
-  int line_no = 2;
   while (std::getline(in, line)) {
     ++line_no;
     std::vector<std::string> f = split_csv(line);
@@ -152,9 +172,12 @@ void ResumableResults::load_existing() {
 }
 
 void ResumableResults::write_locked() {
-  std::string content = kFingerprintPrefix + fingerprint_ + "\n" + header_line(columns_) + "\n";
+  std::string content = header_line(columns_) + "\n";
   for (const auto& [index, row] : rows_) content += row + "\n";
   try {
+    // The sidecar first: a results file on disk always has its fingerprint.
+    if (!metadata_written_) write_csv_metadata(path_, {{"fingerprint", fingerprint_}, {"columns", columns_}});
+    metadata_written_ = true;
     write_file_atomic(path_, content);
   } catch (const std::exception& e) {
     throw ResultsFileError("cannot write results file '" + path_ + "': " + e.what());

@@ -4,12 +4,12 @@
 // map of section 3.3 costs one stride simulation per point. Each finished point is one CSV line
 // keyed by its integer index:
 //
-//   # fingerprint: <run configuration fingerprint>
 //   index,<column 1>,<column 2>,...
 //   0,<field>,<field>,...
 //   1,...
 //
-// (read it with e.g. pandas.read_csv(path, comment='#')). On start, an existing file with the same
+// with the run configuration's fingerprint beside it in <name>.meta.json (runtime/csv_metadata.hpp;
+// files with it in a first line "# fingerprint: ..." are read too). On start, an existing file with the same
 // fingerprint and columns is read and its indices count as done; a different one is an error that
 // names the file, unless overwriting is asked for. The whole file is rewritten atomically (temp +
 // rename, AtomicFile) after each point or batch, so a crash or Ctrl-C never leaves a truncated
@@ -96,6 +96,7 @@ class ResumableResults {
   std::string path_, fingerprint_;
   std::vector<std::string> columns_;
   std::size_t flush_every_, pending_ = 0, resumed_ = 0;
+  bool metadata_written_ = false;  // the sidecar is written once per object (the fingerprint is fixed)
   mutable std::mutex mutex_;
   std::map<long, std::string> rows_;  // index -> rendered line without newline
 };

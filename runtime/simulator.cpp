@@ -1,5 +1,6 @@
 #include "runtime/simulator.hpp"
 
+#include "runtime/csv_metadata.hpp"
 #include "runtime/eigen_linear_solver.hpp"
 #include "runtime/fast_nvector.hpp"
 
@@ -78,11 +79,13 @@ double Trajectory::interpolate(int c, double t) const {
   return a[c] + w * (b[c] - a[c]);
 }
 
-void Trajectory::write_csv(const std::string& path, const std::string& header_comment) const {
+void Trajectory::write_csv(const std::string& path, const std::string& note, const std::string& ended_early) const {
+  nlohmann::json meta = {{"note", note}, {"partial", !ended_early.empty()}, {"columns", names}};
+  if (!ended_early.empty()) meta["ended_early"] = ended_early;
+  write_csv_metadata(path, meta);
   AtomicFile f(path);
   auto& os = f.stream();
   os.precision(10);
-  if (!header_comment.empty()) os << "# " << header_comment << "\n";
   for (std::size_t i = 0; i < names.size(); ++i) os << (i ? "," : "") << names[i];
   os << "\n";
   for (const auto& r : rows) {

@@ -71,8 +71,10 @@ struct Trajectory {
   std::vector<double> series(const std::string& name) const;
   // Linear interpolation of a column at time t (rows sorted by t; clamped at the ends).
   double interpolate(int column, double t) const;
-  // Writes CSV atomically; `partial` marks a run that ended early (first comment line).
-  void write_csv(const std::string& path, const std::string& header_comment = "") const;
+  // Writes the CSV (header line first) atomically, and beside it <name>.meta.json
+  // (runtime/csv_metadata.hpp) with `note` (how the run was made) and, for a run that ended early,
+  // "partial": true and `ended_early` (what happened, when and where).
+  void write_csv(const std::string& path, const std::string& note = "", const std::string& ended_early = "") const;
 };
 
 struct SimulationResult {

@@ -4,7 +4,7 @@
 # (Readme.TourCommandsRun) against the build it belongs to:
 #   scripts/check_tour.sh [build dir, default build]
 # The commands run as written, from a scratch folder that links the repository's models/, data/,
-# params/ and docs/ and the build folder as build/, so their outputs (out/tour/...) go to the
+# params/, docs/ and examples/ and the build folder as build/, so their outputs (out/tour/...) go to the
 # scratch folder and the working tree is left as it was.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -12,7 +12,7 @@ build=$(cd "${1:-$root/build}" && pwd)
 readme="$root/README.md"
 work=$(mktemp -d "${TMPDIR:-/tmp}/gait_tour.XXXXXX")
 trap 'rm -rf "$work"' EXIT
-for d in models data params docs; do ln -s "$root/$d" "$work/$d"; done
+for d in models data params docs examples; do ln -s "$root/$d" "$work/$d"; done
 ln -s "$build" "$work/build"
 awk '/^<!-- tour -->$/ {on = 1; next}
      /^<!-- \/tour -->$/ {on = 0}

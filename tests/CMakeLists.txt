@@ -13,6 +13,14 @@ if(TARGET test_generator_models)
   target_link_libraries(test_generator_models PRIVATE gait_generated_folded)
 endif()
 
-# The README's ten-minute tour, every command run against this build (scripts/check_tour.sh).
-add_test(NAME Readme.TourCommandsRun COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check_tour.sh ${CMAKE_BINARY_DIR})
-set_tests_properties(Readme.TourCommandsRun PROPERTIES TIMEOUT 900)
+# The README's ten-minute tour, every command run against this build (scripts/check_tour.sh). The
+# tour includes the Python module, which the sanitizer build does not make: there it is skipped.
+if(NOT GAIT_SANITIZE)
+  add_test(NAME Readme.TourCommandsRun COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check_tour.sh ${CMAKE_BINARY_DIR})
+  # `python3` in the tour is the interpreter the module was built for.
+  get_filename_component(tour_python_dir "${Python3_EXECUTABLE}" DIRECTORY)
+  set_tests_properties(Readme.TourCommandsRun PROPERTIES TIMEOUT 900 ENVIRONMENT "PATH=${tour_python_dir}:$ENV{PATH}")
+else()
+  add_test(NAME Readme.TourCommandsRun COMMAND sh -c "echo 'skipped in the sanitizer build (the tour uses the Python module)'; exit 77")
+  set_tests_properties(Readme.TourCommandsRun PROPERTIES SKIP_RETURN_CODE 77)
+endif()

@@ -21,6 +21,7 @@
 #include "tests/params_copy.hpp"
 #include "apps/app_common.hpp"
 #include "runtime/constrained_dynamics.hpp"
+#include "runtime/csv_metadata.hpp"
 #include "runtime/force_elements.hpp"
 #include "runtime/prosthesis_experiment.hpp"
 #include "runtime/simulator.hpp"
@@ -197,14 +198,18 @@ TEST(BadInput, GaitSearchOptions) {
 // replaces the journal, says so, and still fits.
 // ---- how a simulation ended, as the apps' exit status (README "Exit status") ----
 // Each documented status from the binaries themselves, with settings in a parameter folder that
-// lead there; the trajectory written up to the failure starts with the # PARTIAL line.
+// lead there; the trajectory written up to the failure is marked partial in its sidecar
+// trajectory.meta.json, with what happened.
 
 namespace {
 void expect_partial_trajectory(const std::string& path, const std::string& outcome) {
   const std::vector<std::string> lines = read_lines(path);
-  ASSERT_GE(lines.size(), 3u) << path << ": no partial trajectory";
-  EXPECT_EQ(lines[0].rfind("# PARTIAL (" + outcome, 0), 0u) << path << " starts with: " << lines[0];
-  EXPECT_EQ(lines[1].rfind("t,", 0), 0u) << "the header follows the marker: " << lines[1];
+  ASSERT_GE(lines.size(), 2u) << path << ": no partial trajectory";
+  EXPECT_EQ(lines[0].rfind("t,", 0), 0u) << "a plain CSV starts with its header: " << lines[0];
+  const std::optional<nlohmann::json> meta = read_csv_metadata(path);
+  ASSERT_TRUE(meta.has_value()) << "no " << csv_metadata_path(path);
+  EXPECT_EQ((*meta)["partial"], true) << meta->dump();
+  EXPECT_EQ((*meta)["ended_early"].get<std::string>().rfind(outcome, 0), 0u) << meta->dump();
 }
 }  // namespace
 

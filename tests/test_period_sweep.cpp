@@ -17,6 +17,7 @@
 
 #include "tests/temp_dir.hpp"
 #include "runtime/interrupt.hpp"
+#include "runtime/csv_metadata.hpp"
 #include "runtime/period_sweep.hpp"
 
 namespace fs = std::filesystem;
@@ -79,11 +80,14 @@ TEST(PeriodSweep, ResultsAreByteIdenticalAcrossThreadCounts) {
   EXPECT_EQ(r.outcome.computed, 4u);
   ASSERT_EQ(r.points.size(), 4u);
   EXPECT_EQ(slurp(tmp.file("sweep.csv")), reference_file());
-  // Header: fingerprint line, then the columns; one line per point.
+  // The columns, then one line per point; the fingerprint (every setting, the resolved solver
+  // options) in sweep.meta.json.
   const std::string& ref = reference_file();
-  EXPECT_EQ(ref.rfind("# fingerprint: period_sweep v2; sweep k from 20400 to 14000", 0), 0u) << ref.substr(0, 200);
-  EXPECT_NE(ref.find("; solver: rtol 9.9999999999999995e-08"), std::string::npos);  // resolved solver options
-  EXPECT_EQ(std::count(ref.begin(), ref.end(), '\n'), 2 + 4);
+  EXPECT_EQ(ref.rfind("index,", 0), 0u) << ref.substr(0, 200);
+  EXPECT_EQ(std::count(ref.begin(), ref.end(), '\n'), 1 + 4);
+  const std::string fingerprint = gait::read_csv_metadata(tmp.file("sweep.csv")).value()["fingerprint"];
+  EXPECT_EQ(fingerprint.rfind("period_sweep v2; sweep k from 20400 to 14000", 0), 0u) << fingerprint.substr(0, 200);
+  EXPECT_NE(fingerprint.find("; solver: rtol 9.9999999999999995e-08"), std::string::npos);
   for (int i = 0; i < 4; ++i) {
     const gait::SweepPoint& p = r.points[i];
     EXPECT_EQ(p.index, i);
@@ -120,9 +124,9 @@ TEST(PeriodSweep, InterruptedSweepResumesToTheSameFileWithoutRecomputing) {
   }
   EXPECT_TRUE(gait::interrupted());
   EXPECT_EQ(first, (std::vector<long>{0, 1}));
-  // The partial file: complete lines only, a prefix of the reference.
+  // The partial file: the column line and complete lines only, a prefix of the reference.
   const std::string partial = slurp(path);
-  EXPECT_EQ(std::count(partial.begin(), partial.end(), '\n'), 2 + 2);
+  EXPECT_EQ(std::count(partial.begin(), partial.end(), '\n'), 1 + 2);
   EXPECT_EQ(reference_file().rfind(partial, 0), 0u);
 
   gait::clear_interrupt();

@@ -17,6 +17,7 @@
 #include "tests/temp_dir.hpp"
 #include "runtime/interrupt.hpp"
 #include "runtime/parallel_map.hpp"
+#include "runtime/csv_metadata.hpp"
 #include "runtime/resumable_results.hpp"
 
 namespace fs = std::filesystem;
@@ -229,13 +230,15 @@ TEST(ResumableResults, FileIsIdenticalWithOneAndTwoThreads) {
     contents[threads - 1] = slurp(path);
   }
   EXPECT_EQ(contents[0], contents[1]);
-  // Header, column line, 50 sorted lines.
+  // A plain CSV: the column line, 50 sorted lines; the fingerprint beside it in sweep1.meta.json.
   std::istringstream in(contents[0]);
   std::string line;
   std::getline(in, line);
-  EXPECT_EQ(line, "# fingerprint: k-sweep v1 " + gait::fingerprint_hash("cfg"));
-  std::getline(in, line);
   EXPECT_EQ(line, "index,stiffness_N_per_m,period,spread");
+  const std::optional<nlohmann::json> meta = gait::read_csv_metadata(dir.file("sweep1.csv"));
+  ASSERT_TRUE(meta.has_value()) << "no sweep1.meta.json";
+  EXPECT_EQ((*meta)["fingerprint"], "k-sweep v1 " + gait::fingerprint_hash("cfg"));
+  EXPECT_EQ((*meta)["file"], "sweep1.csv");
   for (long i = 0; i < 50; ++i) {
     ASSERT_TRUE(std::getline(in, line));
     EXPECT_EQ(line.substr(0, line.find(',')), std::to_string(i));
@@ -298,6 +301,47 @@ TEST(ResumableResults, InterruptedRunResumesToTheSameFileWithoutRecomputing) {
   }
   for (const auto& f : dir.names()) EXPECT_EQ(f.find(".tmp"), std::string::npos) << f;
   gait::clear_interrupt();
+}
+
+// A results file written with the fingerprint in a first "# fingerprint: ..." line (before the
+// outputs became plain CSV) is resumed; the next write gives the plain file and its sidecar.
+TEST(ResumableResults, ResumesAFileWithTheFingerprintInAFirstCommentLine) {
+  TempDir dir;
+  const std::string path = dir.file("old.csv"), fp = "k-sweep v1 " + gait::fingerprint_hash("cfg");
+  {
+    std::ofstream out(path);
+    out << "# fingerprint: " << fp << "\nindex,stiffness_N_per_m,period,spread\n";
+    for (long i = 0; i < 3; ++i) {
+      const auto v = point_value(i);
+      out << i << "," << v[0] << "," << v[1] << "," << v[2] << "\n";
+    }
+  }
+  gait::ResumableResults results(path, fp, kColumns);
+  EXPECT_EQ(results.resumed(), 3u);
+  EXPECT_EQ(results.fields(2), point_value(2));
+  results.record(3, point_value(3));
+  results.flush();
+  std::ifstream in(path);
+  std::string first;
+  std::getline(in, first);
+  EXPECT_EQ(first, "index,stiffness_N_per_m,period,spread");
+  ASSERT_TRUE(gait::read_csv_metadata(path).has_value());
+  EXPECT_EQ((*gait::read_csv_metadata(path))["fingerprint"], fp);
+  // And the plain file resumes as well.
+  gait::ResumableResults again(path, fp, kColumns);
+  EXPECT_EQ(again.resumed(), 4u);
+}
+
+TEST(ResumableResults, APlainCsvWithoutItsSidecarIsNotAResultsFile) {
+  TempDir dir;
+  const std::string path = dir.file("plain.csv");
+  std::ofstream(path) << "index,stiffness_N_per_m,period,spread\n0,1,2,3\n";
+  try {
+    gait::ResumableResults results(path, "anything", kColumns);
+    FAIL() << "a CSV without fingerprint was accepted";
+  } catch (const gait::ResultsFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("plain.meta.json"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ResumableResults, StopCallbackAndAbandonedPoints) {
