@@ -64,7 +64,7 @@ TEST(FixedPoint, AffineMapFixedPointAndEigenvalues) {
   EXPECT_LT(r.residual_norm, 1e-9);
   EXPECT_EQ(r.failed_evaluations, 0);
   EXPECT_GT(r.map_evaluations, 9);  // at least one central Jacobian (2n + 1 = 9) and a check
-  EXPECT_GE(r.wall_seconds, 0);
+  EXPECT_GT(r.wall_seconds, 0) << "the refinement records the time it took";
 
   // Eq. (20) perturbations: 1e-5 for the "positions" (0, 1), 1e-4 for the "velocities" (2, 3).
   const Eigen::VectorXd steps = Eigen::Vector4d(1e-5, 1e-5, 1e-4, 1e-4);
