@@ -12,7 +12,10 @@ endif()
 
 option(GAIT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 if(GAIT_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # -g1: line tables only (the sanitizers' stack traces keep file and line), which compiles the
+  # instrumented sources 25-47 % faster than full -g (coupled.cpp 27.5 -> 14.6 s, coupled_gait.cpp
+  # 44.4 -> 33.9 s, one run each).
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all -g1)
   add_link_options(-fsanitize=address,undefined)
   # The sanitizer build compiles the kernels once (baseline only; the clones compute the same
   # bits): instrumenting three clones of the coupled kernels took 130 s instead of 37 s per file.
