@@ -18,7 +18,7 @@
 // --opensim, coordinates.mot and ground_reactions.sto (the motion for OpenSim).
 //
 // Exit status: 0 N strides walked, 2 bad input (named), 3 fall or stall before N strides,
-// 4 solver failure (CVODE failure, singular linkage or non-finite state, named); outputs are written in every case
+// 4 CVODE failure, 5 singular linkage, 6 non-finite state (named); outputs are written in every case
 // after the simulation started, the trajectory marked partial (trajectory.meta.json) when the walk ended early.
 #include <CLI/CLI.hpp>
 

@@ -19,10 +19,6 @@ constexpr double kDeg = 180.0 / M_PI;
 const std::map<std::string, std::string> kLimbColours = {
     {"healthy", "#9400d3"}, {"prosthesis", "#009e73"}, {"trunk", "#56b4e9"}};
 
-bool has_column(const Trajectory& tr, const std::string& name) {
-  return std::find(tr.names.begin(), tr.names.end(), name) != tr.names.end();
-}
-
 bool all_finite(const std::vector<double>& v) {
   return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
 }
@@ -400,16 +396,8 @@ AnimationPage trajectory_animation(const MultibodySystem& system, const Trajecto
     page.groups.push_back({limb.name, colour == kLimbColours.end() ? "#555555" : colour->second});
     for (const auto& [a, b] : limb.segments) page.segments.push_back({a, b, static_cast<int>(page.groups.size()) - 1});
   }
-  struct Contact {
-    int normal, friction;
-  };
-  std::vector<Contact> contacts;
-  for (const StickLimb& limb : figure.limbs())
-    for (const std::string& p : limb.foot)
-      if (has_column(tr, p + "_normal") && has_column(tr, p + "_friction")) {
-        page.forces.push_back({figure.point(p), {}, {}});
-        contacts.push_back({tr.column(p + "_normal"), tr.column(p + "_friction")});
-      }
+  const std::vector<ContactColumns> contacts = contact_columns(figure, tr);
+  for (const ContactColumns& c : contacts) page.forces.push_back({figure.point(c.point), {}, {}});
   std::vector<int> joints;
   for (const std::string& j : system.joint_names()) {
     joints.push_back(tr.column(j));
@@ -427,7 +415,7 @@ AnimationPage trajectory_animation(const MultibodySystem& system, const Trajecto
     system.point_positions(&row[1], k);
     std::vector<double> xy = figure.positions(k);
     std::vector<double> fx, fy, angles;
-    for (const Contact& c : contacts) fx.push_back(row[c.friction]), fy.push_back(row[c.normal]);
+    for (const ContactColumns& c : contacts) fx.push_back(row[c.friction]), fy.push_back(row[c.normal]);
     for (int j : joints) angles.push_back(row[j] * kDeg);
     // A run that ended in a non-finite state (an overflowing force, say) shows up to its last finite row.
     if (!all_finite(xy) || !all_finite(fx) || !all_finite(fy) || !all_finite(angles)) break;

@@ -91,21 +91,17 @@ void write_opensim_ground_reactions(const MultibodySystem& system, const Traject
     std::string name;
     std::vector<Contact> contacts;
   };
-  auto has_column = [&](const std::string& c) { return std::find(tr.names.begin(), tr.names.end(), c) != tr.names.end(); };
-  std::vector<Foot> feet;
+  std::vector<Foot> feet;  // the limbs in the figure's order, each with its reported contact points
+  for (const ContactColumns& c : contact_columns(figure, tr)) {
+    if (feet.empty() || feet.back().name != c.limb) feet.push_back({c.limb, {}});
+    feet.back().contacts.push_back({system.point(c.point), c.normal, c.friction});
+  }
   std::vector<std::string> labels = {"time"};
-  for (const StickLimb& limb : figure.limbs()) {
-    Foot foot{limb.name, {}};
-    for (const std::string& p : limb.foot)
-      if (has_column(p + "_normal") && has_column(p + "_friction"))
-        foot.contacts.push_back({system.point(p), tr.column(p + "_normal"), tr.column(p + "_friction")});
-    if (foot.contacts.empty()) continue;
+  for (const Foot& foot : feet)
     for (const char* s : {"_ground_force_vx", "_ground_force_vy", "_ground_force_vz", "_ground_force_px",
                           "_ground_force_py", "_ground_force_pz", "_ground_torque_x", "_ground_torque_y",
                           "_ground_torque_z"})
       labels.push_back(foot.name + s);
-    feet.push_back(foot);
-  }
   if (feet.empty()) throw std::invalid_argument(path + ": the trajectory has no ground contact forces (<point>_normal)");
 
   Kinematics k = system.make_workspace();

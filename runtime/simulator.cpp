@@ -58,6 +58,10 @@ int Trajectory::column(const std::string& name) const {
   throw ParameterError("trajectory has no column '" + name + "'");
 }
 
+bool Trajectory::has_column(const std::string& name) const {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
 std::vector<double> Trajectory::series(const std::string& name) const {
   const int c = column(name);
   std::vector<double> out;

@@ -68,6 +68,7 @@ struct Trajectory {
   std::vector<std::string> names;
   std::vector<std::vector<double>> rows;
   int column(const std::string& name) const;  // throws on unknown
+  bool has_column(const std::string& name) const;
   std::vector<double> series(const std::string& name) const;
   // Linear interpolation of a column at time t (rows sorted by t; clamped at the ends).
   double interpolate(int column, double t) const;

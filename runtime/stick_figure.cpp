@@ -78,4 +78,13 @@ std::vector<double> StickFigure::positions(const Kinematics& k) const {
   return xy;
 }
 
+std::vector<ContactColumns> contact_columns(const StickFigure& figure, const Trajectory& tr) {
+  std::vector<ContactColumns> out;
+  for (const StickLimb& limb : figure.limbs())
+    for (const std::string& p : limb.foot)
+      if (tr.has_column(p + "_normal") && tr.has_column(p + "_friction"))
+        out.push_back({limb.name, p, tr.column(p + "_normal"), tr.column(p + "_friction")});
+  return out;
+}
+
 }  // namespace gait

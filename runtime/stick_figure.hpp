@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "runtime/multibody.hpp"
+#include "runtime/simulator.hpp"
 
 namespace gait {
 
@@ -41,5 +42,15 @@ class StickFigure {
   int hip_ = -1;                  // model index of H (the trunk's base)
   std::vector<StickLimb> limbs_;
 };
+
+// A foot's contact point whose ground force a trajectory reports (<point>_normal, <point>_friction).
+struct ContactColumns {
+  std::string limb;      // the StickLimb's name
+  std::string point;     // the model point
+  int normal, friction;  // trajectory columns
+};
+// The figure's foot contact points that `trajectory` reports, limb by limb in the figure's order
+// (the animation page's arrows, the OpenSim ground reactions).
+std::vector<ContactColumns> contact_columns(const StickFigure& figure, const Trajectory& trajectory);
 
 }  // namespace gait
