@@ -34,6 +34,14 @@ find_package(pagmo REQUIRED)  # CMA-ES of the human-like gait search (runtime/cm
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac>=1.8)
 
+# MPI (Open MPI from Debian's libopenmpi-dev, optional): the apps' sweeps, swarms and Jacobians
+# then also run over the ranks of mpirun/srun (runtime/distributed.hpp). Not in the sanitizer build.
+option(GAIT_MPI "Use MPI when it is installed" ON)
+if(GAIT_MPI AND NOT GAIT_SANITIZE)
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API only (mpi.h), not the deprecated C++ bindings
+  find_package(MPI COMPONENTS CXX)
+endif()
+
 # SUNDIALS' CMake package drags optional back-ends in; the four libraries we use are plain.
 find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
 foreach(lib cvode cvodes nvecserial sunmatrixdense sunlinsoldense)

@@ -11,6 +11,7 @@
 #include "runtime/animation_page.hpp"
 #include "runtime/atomic_file.hpp"
 #include "runtime/csv_metadata.hpp"
+#include "runtime/distributed.hpp"
 #include "runtime/gait_data.hpp"
 #include "runtime/opensim_files.hpp"
 #include "runtime/parameters.hpp"
@@ -66,7 +67,9 @@ inline void write_motion_files(const MultibodySystem& system, const Trajectory& 
 }
 
 // Runs the app body, turning the documented failure classes into messages and exit statuses.
+// Under mpirun/srun the body runs on every rank (runtime/distributed.hpp; rank 0 reports).
 inline int run_app(const std::function<int()>& body) {
+  DistributedSession mpi;
   try {
     return body();
   } catch (const DataError& e) {

@@ -149,7 +149,10 @@ int main(int argc, char** argv) {
           [&](const gait::PsoIteration& it) {
             char detail[64];
             std::snprintf(detail, sizeof detail, "iteration %d, best cost %.6g", it.iteration, it.best_cost);
-            swarm_line.advance(0, detail);
+            // The count so far includes the particles evaluated on other MPI ranks and those
+            // read from the journal (the cost function counts only this process's evaluations).
+            const std::size_t so_far = static_cast<std::size_t>(it.iteration + 1) * static_cast<std::size_t>(pso.particles);
+            swarm_line.advance(so_far > swarm_line.done() ? so_far - swarm_line.done() : 0, detail);
             return true;
           },
           &journal);
@@ -160,6 +163,8 @@ int main(int argc, char** argv) {
         return static_cast<int>(gait::exit_interrupted);
       }
       swarm_s = std::chrono::duration<double>(clock::now() - t0).count();
+      std::fprintf(stderr, "find_gait: swarm: %ld evaluations (%ld read from the journal) in %.1f s on %s\n", swarm.evaluations,
+                   swarm.reused, swarm_s, gait::workers_description(gait::resolve_thread_count(pso.threads)).c_str());
       // The paper's unscaled |P(eta) - eta| at the swarm's best, for comparison with f_min = 1.448.
       at_best = P(gait::to_eta(swarm.best_x));
       unscaled = at_best.ok() ? (gait::to_vector(at_best.eta_next) - swarm.best_x).norm() : NAN;

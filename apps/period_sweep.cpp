@@ -408,14 +408,16 @@ int main(int argc, char** argv) {
       result = sweep.run(out + "/sweep.csv", ro);
     }
     const auto& oc = result.outcome;
-    std::fprintf(stderr, "period_sweep: %zu points computed in %.1f s (%.3f points/s, %u threads), %zu resumed from %s/sweep.csv\n",
-                 oc.computed, result.seconds, oc.computed > 0 ? oc.computed / result.seconds : 0.0, n_threads, oc.skipped,
-                 out.c_str());
+    std::fprintf(stderr, "period_sweep: %zu points computed in %.1f s (%.3f points/s, %s), %zu resumed from %s/sweep.csv\n",
+                 oc.computed, result.seconds, oc.computed > 0 ? oc.computed / result.seconds : 0.0,
+                 gait::workers_description(n_threads).c_str(), oc.skipped, out.c_str());
     if (oc.status == gait::RunStatus::interrupted) {
       std::fprintf(stderr, "period_sweep: interrupted with %zu of %ld points done; run the same command to resume\n",
                    result.points.size(), sweep.size());
       return gait::interrupted_exit_code();
     }
+    // Under MPI the other ranks have served their points; rank 0 writes the summary and figures.
+    if (!gait::is_output_process()) return 0;
     nlohmann::json summary = summary_json(sweep, result.points);
     // Time series of chosen points (in parallel; not resumable, each is one simulation).
     std::vector<nlohmann::json> ts(specs.size());

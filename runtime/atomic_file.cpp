@@ -6,9 +6,17 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "runtime/distributed.hpp"
+
 namespace gait {
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  if (!is_output_process()) {
+    // Under MPI only rank 0 writes (runtime/distributed.hpp): this rank's stream stays closed and
+    // swallows what is written to it.
+    discard_ = true;
+    return;
+  }
   tmp_ = path_ + ".tmp." + std::to_string(::getpid());
   out_.open(tmp_, std::ios::out | std::ios::trunc);
   if (!out_) throw std::runtime_error("cannot open '" + tmp_ + "' for writing");
@@ -16,13 +24,14 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
 }
 
 AtomicFile::~AtomicFile() {
-  if (!committed_) {
+  if (!committed_ && !discard_) {
     out_.close();
     std::remove(tmp_.c_str());
   }
 }
 
 void AtomicFile::commit() {
+  if (discard_) return;
   out_.flush();
   if (!out_) throw std::runtime_error("write error on '" + tmp_ + "'");
   out_.close();

@@ -1,5 +1,7 @@
 // Atomic output: results are written to "<path>.tmp.<pid>" and renamed over <path> only when
-// complete, so an interrupted or failed run never leaves a truncated file behind.
+// complete, so an interrupted or failed run never leaves a truncated file behind. Under MPI, the
+// ranks other than 0 write nothing (runtime/distributed.hpp): every output of the project goes
+// through this class or through the figures (runtime/plot.hpp), which do the same.
 #pragma once
 #include <fstream>
 #include <string>
@@ -21,6 +23,7 @@ class AtomicFile {
   std::string path_, tmp_;
   std::ofstream out_;
   bool committed_ = false;
+  bool discard_ = false;  // not the output process: nothing is written
 };
 
 // Writes `content` to `path` atomically.

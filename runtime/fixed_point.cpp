@@ -11,6 +11,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "runtime/distributed.hpp"
 #include "runtime/interrupt.hpp"
 #include "runtime/parallel_map.hpp"
 #include "runtime/parameters.hpp"
@@ -60,6 +61,47 @@ struct CountedMap {
   }
 };
 
+// out[k], ok[k], why[k] = P(point(k)) for the slots k in `slots`, over threads or MPI ranks
+// (runtime/distributed.hpp); every rank ends with rank 0's values.
+void evaluate_map_points(const PointMap& P, const std::vector<long>& slots, unsigned threads,
+                         std::vector<Eigen::VectorXd>& out, std::vector<char>& ok, std::vector<std::string>& why,
+                         const std::function<Eigen::VectorXd(long slot)>& point) {
+  distributed_for(
+      slots, threads,
+      [&](long k) -> std::optional<std::string> {
+        Eigen::VectorXd value;
+        std::string reason;
+        const bool good = call_map(P, point(k), value, &reason);
+        BytePacker b;
+        b.put(static_cast<std::int64_t>(good));
+        b.put(value.data(), static_cast<std::size_t>(value.size()));
+        b.put(reason);
+        return std::move(b.bytes());
+      },
+      [&](long k, std::string&& bytes) {
+        ByteReader r(bytes);
+        ok[k] = static_cast<char>(r.get_int());
+        const std::vector<double> v = r.get_doubles();
+        out[k] = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+        why[k] = r.get_string();
+      });
+  if (process_count() == 1) return;
+  BytePacker all;
+  for (long k : slots) {
+    all.put(static_cast<std::int64_t>(ok[k]));
+    all.put(out[k].data(), static_cast<std::size_t>(out[k].size()));
+    all.put(why[k]);
+  }
+  broadcast_from_root(all.bytes());
+  ByteReader r(all.bytes());
+  for (long k : slots) {
+    ok[k] = static_cast<char>(r.get_int());
+    const std::vector<double> v = r.get_doubles();
+    out[k] = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+    why[k] = r.get_string();
+  }
+}
+
 // `mirror`: a forward-difference evaluation x + h_j e_j that fails is retried at x - h_j e_j (a
 // backward difference for that column, same order; listed in backward_components). `previous`
 // (refinement only): if that fails too, column j is taken from *previous when it has the right
@@ -76,27 +118,28 @@ MapJacobian jacobian_impl(const PointMap& P, const Eigen::VectorXd& x, const Eig
   std::vector<Eigen::VectorXd> out(count);
   std::vector<char> ok(count, 0);
   std::vector<std::string> why(count);
-  parallel_for(count, threads, [&](std::size_t k) {
+  std::vector<long> all(count);
+  for (std::size_t k = 0; k < count; ++k) all[k] = static_cast<long>(k);
+  evaluate_map_points(P, all, threads, out, ok, why, [&](long k) {
     Eigen::VectorXd xk = x;
-    if (k >= 1 && k <= static_cast<std::size_t>(n))
+    if (k >= 1 && k <= n)
       xk[k - 1] += steps[k - 1];
-    else if (k > static_cast<std::size_t>(n))
+    else if (k > n)
       xk[k - 1 - n] -= steps[k - 1 - n];
-    ok[k] = call_map(P, xk, out[k], &why[k]);
+    return xk;
   });
   std::vector<double> h(steps.data(), steps.data() + n);
   std::vector<char> reused(static_cast<std::size_t>(n), 0);
   if (mirror && !central && ok[0]) {
-    std::vector<std::size_t> retry;
+    std::vector<long> retry;
     for (std::size_t k = 1; k < count; ++k)
-      if (!ok[k]) retry.push_back(k);
-    parallel_for(retry.size(), threads, [&](std::size_t i) {
-      const std::size_t k = retry[i];
+      if (!ok[k]) retry.push_back(static_cast<long>(k));
+    evaluate_map_points(P, retry, threads, out, ok, why, [&](long k) {
       Eigen::VectorXd xk = x;
       xk[k - 1] -= steps[k - 1];
-      ok[k] = call_map(P, xk, out[k], &why[k]);
+      return xk;
     });
-    for (std::size_t k : retry) {
+    for (long k : retry) {
       if (ok[k]) h[k - 1] = -steps[k - 1];
       else if (previous && previous->rows() == n && previous->cols() == n) ok[k] = reused[k - 1] = 1;
     }

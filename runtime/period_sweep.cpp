@@ -412,44 +412,18 @@ SweepRunResult PeriodSweep::run(const std::string& path, const SweepRunOptions& 
   const auto start = std::chrono::steady_clock::now();
   ResumableResults results(path, fingerprint(), columns(), options.overwrite);
   SweepRunResult out;
-  std::vector<long> todo;
-  for (long i = 0; i < size(); ++i) {
-    if (results.done(i)) ++out.outcome.skipped;
-    else todo.push_back(i);
+  ResumableRunOptions run;
+  run.threads = options.threads;
+  run.stop = options.stop;
+  if (options.progress) {
+    run.progress_label = "period sweep";
+    run.progress.force = true;
+    if (::isatty(STDERR_FILENO) != 1) run.progress.interval_seconds = 10;
   }
-  std::unique_ptr<ProgressReporter> progress;
-  if (options.progress && !todo.empty()) {
-    ProgressReporter::Options po;
-    po.force = true;
-    if (::isatty(STDERR_FILENO) != 1) po.interval_seconds = 10;
-    progress = std::make_unique<ProgressReporter>("period sweep", todo.size(), po);
-  }
-  std::mutex callback_mutex;
-  std::atomic<std::size_t> computed{0};
-  try {
-    parallel_for(
-        todo.size(), options.threads,
-        [&](std::size_t q) {
-          const SweepPoint pt = evaluate(todo[q]);
-          results.record(pt.index, fields(pt));
-          ++computed;
-          if (progress) progress->advance();
-          if (options.on_point) {
-            std::lock_guard<std::mutex> lock(callback_mutex);
-            options.on_point(pt);
-          }
-        },
-        options.stop);
-  } catch (...) {
-    results.flush();
-    throw;
-  }
-  results.flush();
-  if (progress) progress->finish();
-  out.outcome.computed = computed.load();
-  out.outcome.status = out.outcome.skipped + out.outcome.computed == static_cast<std::size_t>(size())
-                           ? RunStatus::completed
-                           : RunStatus::interrupted;
+  if (options.on_point)
+    run.on_record = [&](long index, const std::vector<std::string>& f) { options.on_point(parse(index, f)); };
+  out.outcome = run_resumable(
+      results, size(), [&](long index) { return std::optional(fields(evaluate(index))); }, run);
   for (long i : results.indices())
     if (i < size()) out.points.push_back(parse(i, results.fields(i)));
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

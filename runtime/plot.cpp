@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "runtime/atomic_file.hpp"
+#include "runtime/distributed.hpp"
 
 namespace gait {
 
@@ -177,6 +178,7 @@ std::string terminal_commands(int width, int height, const std::string& output) 
 // png_path. The temporary PNG sits next to the target so that the rename is atomic.
 void render(const TempDir& dir, int width, int height, const std::string& body,
             const std::string& png_path) {
+  if (!is_output_process()) return;  // under MPI rank 0 draws (runtime/distributed.hpp)
   const std::string gnuplot = find_gnuplot();
   if (gnuplot.empty()) throw std::runtime_error("gnuplot not found: install gnuplot-nox");
   const fs::path target(png_path);

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <random>
 
+#include "runtime/distributed.hpp"
 #include "runtime/parallel_map.hpp"
 #include "runtime/parameters.hpp"
 #include "runtime/resumable_results.hpp"
@@ -90,29 +91,36 @@ PsoResult minimize_pso(const PsoObjective& f, const Eigen::VectorXd& lo, const E
   PsoResult result;
   std::atomic<long> evaluations{0}, reused{0}, failed{0};
 
-  // Costs of the current positions; false if interrupted before all were known.
+  // Costs of the current positions; false if interrupted before all were known. Journaled
+  // particles are not evaluated again; the others are shared out over threads or MPI ranks
+  // (runtime/distributed.hpp), and rank 0's costs go to every rank so that all move the swarm alike.
   auto evaluate_swarm = [&](int iteration) {
+    auto journal_index = [&](long i) { return static_cast<long>(iteration) * P + i; };
+    std::vector<long> todo;
+    for (int i = 0; i < P; ++i) {
+      std::optional<double> c;
+      if (journal && journal->lookup) c = journal->lookup(journal_index(i), x[i]);
+      if (c) {
+        ++reused;
+        cost[i] = *c;
+      } else {
+        todo.push_back(i);
+      }
+    }
     bool complete = false;
     try {
-      complete = parallel_for(
-          P, o.threads,
-          [&](std::size_t i) {
-            long index = static_cast<long>(iteration) * P + static_cast<long>(i);
-            std::optional<double> c;
-            if (journal && journal->lookup) c = journal->lookup(index, x[i]);
-            if (c) {
-              ++reused;
-            } else {
-              c = f(x[i]);
-              ++evaluations;
-              if (journal && journal->record) journal->record(index, x[i], *c);
-            }
-            // Eq. (17) costs are >= 0; a failed stride (NaN/inf) must never win or poison g.
-            if (!std::isfinite(*c)) {
-              ++failed;
-              c = o.failure_cost;
-            }
-            cost[i] = *c;
+      complete = distributed_for(
+          todo, o.threads,
+          [&](long i) -> std::optional<std::string> {
+            BytePacker b;
+            b.put(f(x[i]));
+            return std::move(b.bytes());
+          },
+          [&](long i, std::string&& bytes) {
+            const double c = ByteReader(bytes).get_double();
+            ++evaluations;
+            if (journal && journal->record) journal->record(journal_index(i), x[i], c);
+            cost[i] = c;
           },
           [] { return interrupted(); });
     } catch (...) {
@@ -120,6 +128,15 @@ PsoResult minimize_pso(const PsoObjective& f, const Eigen::VectorXd& lo, const E
       throw;
     }
     if (journal && journal->flush) journal->flush();
+    BytePacker costs;
+    costs.put(cost);
+    broadcast_from_root(costs.bytes());
+    cost = ByteReader(costs.bytes()).get_doubles();
+    for (double& c : cost)
+      if (!std::isfinite(c)) {  // Eq. (17) costs are >= 0; a failed stride must never win or poison g
+        ++failed;
+        c = o.failure_cost;
+      }
     return complete;
   };
 
@@ -155,7 +172,7 @@ PsoResult minimize_pso(const PsoObjective& f, const Eigen::VectorXd& lo, const E
   if (!report(0)) return finish(RunStatus::interrupted);
 
   for (int it = 1; it <= o.iterations; ++it) {
-    if (interrupted()) return finish(RunStatus::interrupted);
+    if (agreed_by_root(interrupted())) return finish(RunStatus::interrupted);
     // Eq. (19), all random numbers drawn here on the calling thread.
     for (int i = 0; i < P; ++i) {
       for (Eigen::Index j = 0; j < d; ++j) {

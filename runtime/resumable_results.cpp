@@ -16,6 +16,7 @@
 
 #include "runtime/atomic_file.hpp"
 #include "runtime/csv_metadata.hpp"
+#include "runtime/distributed.hpp"
 #include "runtime/parallel_map.hpp"
 
 namespace gait {
@@ -248,13 +249,43 @@ void ResumableResults::flush() {
   if (pending_ > 0) write_locked();
 }
 
+namespace {
+std::string join_fields(const std::vector<std::string>& fields) {
+  std::string s;
+  for (std::size_t i = 0; i < fields.size(); ++i) s += (i ? "," : "") + fields[i];
+  return s;
+}
+
+std::vector<std::string> split_fields(const std::string& line) {
+  std::vector<std::string> fields;
+  std::size_t begin = 0;
+  for (;;) {
+    const std::size_t comma = line.find(',', begin);
+    fields.push_back(line.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin));
+    if (comma == std::string::npos) return fields;
+    begin = comma + 1;
+  }
+}
+}  // namespace
+
 SweepOutcome run_resumable(
     ResumableResults& results, long n_points, unsigned n_threads,
     const std::function<std::optional<std::vector<std::string>>(long index)>& evaluate,
     const std::function<bool()>& stop, const std::string& progress_label) {
+  ResumableRunOptions options;
+  options.threads = n_threads;
+  options.stop = stop;
+  options.progress_label = progress_label;
+  return run_resumable(results, n_points, evaluate, options);
+}
+
+SweepOutcome run_resumable(
+    ResumableResults& results, long n_points,
+    const std::function<std::optional<std::vector<std::string>>(long index)>& evaluate,
+    const ResumableRunOptions& options) {
   if (n_points < 0) throw std::invalid_argument("run_resumable: negative number of points");
   SweepOutcome outcome;
-  std::vector<long> todo;
+  std::vector<long> todo;  // rank 0's list is the one handed out (distributed_for)
   for (long i = 0; i < n_points; ++i) {
     if (results.done(i))
       ++outcome.skipped;
@@ -262,32 +293,58 @@ SweepOutcome run_resumable(
       todo.push_back(i);
   }
   std::unique_ptr<ProgressReporter> progress;
-  if (!progress_label.empty())
-    progress = std::make_unique<ProgressReporter>(progress_label, todo.size());
+  if (!options.progress_label.empty() && !todo.empty() && is_output_process())
+    progress = std::make_unique<ProgressReporter>(options.progress_label, todo.size(), options.progress);
 
-  std::atomic<std::size_t> computed{0}, discarded{0};
+  // A point travels as 'r' + its fields joined by commas (no field holds a comma), an abandoned
+  // one as 'a'; rank 0 records it and keeps the line for the other ranks.
+  BytePacker recorded_rows;
+  std::int64_t computed = 0, discarded = 0;
   try {
-    parallel_for(
-        todo.size(), n_threads,
-        [&](std::size_t k) {
-          std::optional<std::vector<std::string>> f = evaluate(todo[k]);
-          if (!f) {
+    distributed_for(
+        todo, options.threads,
+        [&](long index) -> std::optional<std::string> {
+          std::optional<std::vector<std::string>> f = evaluate(index);
+          return f ? "r" + join_fields(*f) : std::string("a");
+        },
+        [&](long index, std::string&& point) {
+          if (point[0] == 'a') {
             ++discarded;
             return;
           }
-          results.record(todo[k], *f);
+          const std::vector<std::string> fields = split_fields(point.substr(1));
+          results.record(index, fields);
           ++computed;
+          recorded_rows.put(static_cast<std::int64_t>(index));
+          recorded_rows.put(point);
           if (progress) progress->advance();
+          if (options.on_record) options.on_record(index, fields);
         },
-        stop);
+        options.stop);
   } catch (...) {
     results.flush();
     throw;
   }
   results.flush();
   if (progress) progress->finish();
-  outcome.computed = computed.load();
-  outcome.discarded = discarded.load();
+  // Every rank ends with rank 0's points and counts (the others' files are not written).
+  BytePacker summary;
+  summary.put(computed);
+  summary.put(discarded);
+  summary.put(recorded_rows.bytes());
+  broadcast_from_root(summary.bytes());
+  ByteReader r(summary.bytes());
+  outcome.computed = static_cast<std::size_t>(r.get_int());
+  outcome.discarded = static_cast<std::size_t>(r.get_int());
+  if (!is_output_process()) {
+    const std::string rows = r.get_string();
+    ByteReader row(rows);
+    while (!row.at_end()) {
+      const long index = static_cast<long>(row.get_int());
+      const std::string point = row.get_string();
+      if (!results.done(index)) results.record(index, split_fields(point.substr(1)));
+    }
+  }
   outcome.status = outcome.skipped + outcome.computed == static_cast<std::size_t>(n_points)
                        ? RunStatus::completed
                        : RunStatus::interrupted;

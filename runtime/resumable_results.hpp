@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "runtime/interrupt.hpp"
+#include "runtime/parallel_map.hpp"
 
 namespace gait {
 
@@ -118,9 +119,26 @@ struct SweepOutcome {
 // Exceptions from evaluate are rethrown (first by index, see parallel_for) after the points
 // finished so far are written. A non-empty `progress_label` shows a ProgressReporter (default
 // options: only on a terminal, only after 2 s) over the points still to do.
+//
+// Under MPI (runtime/distributed.hpp) the points are shared out over the ranks; rank 0 records
+// them and writes the file, and every rank returns with rank 0's points and counts.
 SweepOutcome run_resumable(
     ResumableResults& results, long n_points, unsigned n_threads,
     const std::function<std::optional<std::vector<std::string>>(long index)>& evaluate,
     const std::function<bool()>& stop = interrupted, const std::string& progress_label = "");
+
+struct ResumableRunOptions {
+  unsigned threads = 0;                      // one process: 0 = all cores
+  std::function<bool()> stop = interrupted;  // stop scheduling new points once true
+  std::string progress_label;                // non-empty: a progress line over the points to do
+  ProgressReporter::Options progress;        // its options
+  // Called after each newly computed point was recorded (on rank 0, one call at a time).
+  std::function<void(long index, const std::vector<std::string>& fields)> on_record;
+};
+// The same with all options.
+SweepOutcome run_resumable(
+    ResumableResults& results, long n_points,
+    const std::function<std::optional<std::vector<std::string>>(long index)>& evaluate,
+    const ResumableRunOptions& options);
 
 }  // namespace gait

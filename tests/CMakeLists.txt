@@ -24,3 +24,18 @@ else()
   add_test(NAME Readme.TourCommandsRun COMMAND sh -c "echo 'skipped in the sanitizer build (the tour uses the Python module)'; exit 77")
   set_tests_properties(Readme.TourCommandsRun PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+
+# Under MPI (when CMake found it): the distribution contract on 3 ranks, and the apps' results under
+# mpirun against their threaded runs, with a rank killed and the run resumed (tests/mpi/).
+if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+  add_executable(mpi_distributed_check mpi/distributed_check.cpp)
+  target_link_libraries(mpi_distributed_check PRIVATE gait_runtime)
+  # Root may start ranks only with these set (CI runs as root); --oversubscribe: 3 ranks on 2 cores.
+  set(gait_mpi_env "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" "OMPI_MCA_rmaps_base_oversubscribe=1")
+  add_test(NAME Mpi.DistributionContractOnThreeRanks
+           COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np 3 $<TARGET_FILE:mpi_distributed_check>)
+  add_test(NAME Mpi.AppsMatchTheirThreadedRuns
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_mpi_apps.sh ${CMAKE_BINARY_DIR} ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(Mpi.DistributionContractOnThreeRanks Mpi.AppsMatchTheirThreadedRuns
+                       PROPERTIES ENVIRONMENT "${gait_mpi_env}" TIMEOUT 900 RUN_SERIAL TRUE)
+endif()

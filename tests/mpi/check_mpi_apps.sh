@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# The apps under MPI give the files of their threaded runs, byte for byte (ctest
+# Mpi.AppsMatchTheirThreadedRuns; runtime/distributed.hpp):
+#   1. a period sweep (16 points) on 3 ranks: sweep.csv and summary.json;
+#   2. find_gait's swarm (8 particles, 2 iterations) and the stability Jacobian on 3 ranks:
+#      swarm_journal.csv, the swarm's best and the Jacobian's eigenvalues in report.json;
+#   3. a sweep whose rank 2 is killed (SIGKILL) after some points were recorded: the launcher ends
+#      the job, the file holds complete lines only, and rerunning the command under MPI completes
+#      the same file as the threaded run, computing only the missing points.
+# usage: check_mpi_apps.sh <build dir> <mpirun>
+set -Eeuo pipefail
+# Open MPI starts ranks as root only when told to (CI runs as root).
+if [ "$(id -u)" = 0 ]; then export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1; fi
+build=$(cd "$1" && pwd)
+mpirun=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+trap 'echo "FAILED (status $?): $BASH_COMMAND" >&2; cat "$tmp"/*.log >&2 2> /dev/null' ERR
+on_ranks() { "$mpirun" --oversubscribe -np 3 "$@"; }
+fail() { echo "FAILED: $*" >&2; exit 1; }
+
+# 1. Period sweep.
+# (the project's foot at k = 14000 N/m: period 1 up to a hip offset of about 80 mm, then not)
+sweep=("$build/apps/period_sweep" --param hip_y_offset --from 0.060 --to 0.090 --points 16 --k 14000 --no-figures)
+"${sweep[@]}" --threads 2 --out "$tmp/sweep_threads" > /dev/null 2> "$tmp/threads.log"
+on_ranks "${sweep[@]}" --out "$tmp/sweep_mpi" > /dev/null 2> "$tmp/mpi.log"
+grep -q "on 3 MPI ranks\|3 MPI ranks" "$tmp/mpi.log" || { cat "$tmp/mpi.log" >&2; fail "the MPI sweep's log does not say 3 MPI ranks served it"; }
+cmp "$tmp/sweep_threads/sweep.csv" "$tmp/sweep_mpi/sweep.csv" || fail "sweep.csv differs between threads and 3 ranks"
+cmp "$tmp/sweep_threads/summary.json" "$tmp/sweep_mpi/summary.json" || fail "summary.json differs between threads and 3 ranks"
+periods=$(cut -d, -f13 "$tmp/sweep_mpi/sweep.csv" | tail -n +2 | sort | uniq -c | tr -s ' \n' ' ')
+echo "sweep: sweep.csv and summary.json identical on 3 ranks and 2 threads (16 points; count, period:$periods)"
+
+# 2. The swarm and the Jacobian of find_gait (no refinement iterations, a one-stride long run).
+gait=("$build/apps/find_gait" --particles 8 --iterations 2 --seed 3 --refine-iterations 0 --max-strides 1)
+"${gait[@]}" --threads 2 --out "$tmp/gait_threads" > /dev/null 2> "$tmp/gait_threads.log" || true
+on_ranks "${gait[@]}" --out "$tmp/gait_mpi" > /dev/null 2> "$tmp/gait_mpi.log" || true
+grep -q "3 MPI ranks" "$tmp/gait_mpi.log" || { cat "$tmp/gait_mpi.log" >&2; fail "find_gait's log does not say 3 MPI ranks served it"; }
+cmp "$tmp/gait_threads/swarm_journal.csv" "$tmp/gait_mpi/swarm_journal.csv" || fail "swarm_journal.csv differs"
+/usr/bin/python3 - "$tmp/gait_threads/report.json" "$tmp/gait_mpi/report.json" <<'PY' || fail "report.json differs in the swarm or the stability"
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+for part, keys in (("swarm", ("best_cost", "best_eta", "history", "evaluations")),
+                   ("stability", ("eigenvalues_re_im", "largest_modulus", "map_evaluations")),
+                   ("refinement", ("fixed_point", "scaled_residual_norm"))):
+    for k in keys:
+        if a[part][k] != b[part][k]:
+            sys.exit(f"{part}.{k}: {a[part][k]} vs {b[part][k]}")
+print("find_gait: swarm journal, best particle, eigenvalues identical on 3 ranks and 2 threads")
+PY
+
+# 3. A killed rank, then a rerun.
+long_sweep=("$build/apps/period_sweep" --param hip_y_offset --from 0.060 --to 0.090 --points 30 --k 14000 --no-figures)
+"${long_sweep[@]}" --threads 2 --out "$tmp/long_threads" > /dev/null 2> /dev/null
+on_ranks "${long_sweep[@]}" --out "$tmp/long_mpi" > /dev/null 2> /dev/null &
+launcher=$!
+csv="$tmp/long_mpi/sweep.csv"
+for _ in $(seq 600); do  # until 6 points are recorded (at most 60 s)
+  [ -f "$csv" ] && [ "$(wc -l < "$csv")" -gt 6 ] && break
+  sleep 0.1
+done
+victim=""
+for pid in $(pgrep -f "$tmp/long_mpi" || true); do
+  if tr '\0' '\n' < "/proc/$pid/environ" 2>/dev/null | grep -qx 'OMPI_COMM_WORLD_RANK=2'; then victim=$pid; fi
+done
+[ -n "$victim" ] || fail "no rank 2 process found to kill"
+kill -9 "$victim"
+if wait "$launcher"; then fail "the launcher reported success although rank 2 was killed"; fi
+done_before=$(($(wc -l < "$csv") - 1))
+[ "$done_before" -lt 30 ] || fail "the killed run finished every point; nothing left to resume"
+# Complete lines only, each one of the threaded run's.
+while IFS= read -r line; do
+  grep -qxF -- "$line" "$tmp/long_threads/sweep.csv" || fail "a line of the interrupted file is not the threaded run's: $line"
+done < "$csv"
+on_ranks "${long_sweep[@]}" --out "$tmp/long_mpi" > /dev/null 2> "$tmp/resume.log"
+grep -q "resumed from" "$tmp/resume.log" || fail "the rerun did not resume"
+grep -q "$done_before resumed" "$tmp/resume.log" || { cat "$tmp/resume.log" >&2; fail "the rerun did not resume the $done_before points on file"; }
+cmp "$tmp/long_threads/sweep.csv" "$csv" || fail "the resumed file differs from the threaded run's"
+echo "killed rank 2 after $done_before of 30 points; the rerun completed the same file as 2 threads"
