@@ -27,6 +27,7 @@
 #include "runtime/atomic_file.hpp"
 #include "runtime/cmaes_search.hpp"
 #include "runtime/gait_search.hpp"
+#include "runtime/parallel_map.hpp"
 #include "runtime/plot.hpp"
 
 using namespace gait;
@@ -106,8 +107,9 @@ int main(int argc, char** argv) {
                              static_cast<std::size_t>(cmaes.population));
     if (journal.resumed())
       std::fprintf(stderr, "search_gait: resuming: %zu evaluations in %s\n", journal.resumed(), journal.path().c_str());
-    std::fprintf(stderr, "search_gait: %d free parameters, %d run(s) x %d generations x %d, %d strides per evaluation\n",
-                 problem.dimension(), cmaes.islands, cmaes.generations, cmaes.population, settings.strides);
+    std::fprintf(stderr, "search_gait: %d free parameters, %d run(s) x %d generations x %d, %d strides per evaluation, on %s\n",
+                 problem.dimension(), cmaes.islands, cmaes.generations, cmaes.population, settings.strides,
+                 workers_description(std::min<unsigned>(resolve_thread_count(cmaes.threads), cmaes.islands)).c_str());
     const auto t0 = std::chrono::steady_clock::now();
     const CmaesResult r = minimize_cmaes(
         [&](const std::vector<double>& x, std::vector<double>& extra) {

@@ -5,6 +5,7 @@
 #include <pagmo/problem.hpp>
 
 #include <algorithm>
+#include <numeric>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -14,6 +15,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "runtime/distributed.hpp"
 #include "runtime/parallel_map.hpp"
 
 namespace gait {
@@ -28,7 +30,8 @@ struct SearchContext {
   ResumableResults* journal = nullptr;
   int extra = 0;
   std::vector<long> counters;  // per island; each island is evaluated by one thread only
-  std::atomic<long> evaluations{0}, resumed{0};
+  std::vector<long> island_evaluations, island_resumed;  // per island, likewise
+  std::atomic<long> evaluations{0}, resumed{0};          // this process's, for its progress lines
 
   std::vector<double> to_x(const std::vector<double>& u) const {
     std::vector<double> x(u.size());
@@ -40,6 +43,7 @@ struct SearchContext {
     const long index = island * kIslandStride + counters[island]++;
     const std::vector<double> x = to_x(u);
     ++evaluations;
+    ++island_evaluations[island];
     if (journal->done(index)) {
       const std::vector<std::string> f = journal->fields(index);
       for (std::size_t i = 0; i < x.size(); ++i)
@@ -47,6 +51,7 @@ struct SearchContext {
           throw ResultsFileError(journal->path() + ": evaluation " + std::to_string(index) +
                                  " was of another decision vector: the journal is of another search (use a fresh output folder)");
       ++resumed;
+      ++island_resumed[island];
       return std::stod(f[0]);
     }
     std::vector<double> extra_values(extra, 0.0);
@@ -55,7 +60,12 @@ struct SearchContext {
     std::vector<double> row{c};
     row.insert(row.end(), extra_values.begin(), extra_values.end());
     row.insert(row.end(), x.begin(), x.end());
-    journal->record(index, row);
+    // Rank 0 records every evaluation as it is made, whichever rank runs the island
+    // (runtime/distributed.hpp; in one process this records at once).
+    BytePacker record;
+    record.put(static_cast<std::int64_t>(index));
+    record.put(row);
+    report_to_root(record.bytes());
     return c;
   }
 };
@@ -111,8 +121,11 @@ CmaesResult minimize_cmaes(const std::function<double(const std::vector<double>&
   const auto t0 = std::chrono::steady_clock::now();
   const int total_generations = o.islands * o.generations;
 
-  parallel_for(static_cast<std::size_t>(o.islands), std::min<unsigned>(resolve_thread_count(o.threads), o.islands),
-               [&](std::size_t island) {
+  ctx->island_evaluations.assign(o.islands, 0);
+  ctx->island_resumed.assign(o.islands, 0);
+  // The islands are the items: one thread or MPI rank runs each (runtime/distributed.hpp); an
+  // island's outcome comes back as bytes, and its evaluations are journaled on rank 0 as they go.
+  auto run_island = [&](std::size_t island) {
     const unsigned seed = o.seed + static_cast<unsigned>(island);
     pagmo::problem prob{UnitCubeProblem{ctx, static_cast<int>(island)}};
     pagmo::population pop{prob, 0u, seed};
@@ -150,15 +163,62 @@ CmaesResult minimize_cmaes(const std::function<double(const std::vector<double>&
         progress(line);
       }
     }
-  });
+  };
+  std::vector<long> islands(o.islands);
+  for (int i = 0; i < o.islands; ++i) islands[i] = i;
+  auto pack_island = [&](BytePacker& b, long i) {
+    b.put(static_cast<std::int64_t>(status[i] == RunStatus::interrupted));
+    b.put(best_f[i]);
+    b.put(best_u[i]);
+    b.put(result.history[i]);
+    b.put(static_cast<std::int64_t>(ctx->island_evaluations[i]));
+    b.put(static_cast<std::int64_t>(ctx->island_resumed[i]));
+  };
+  auto unpack_island = [&](ByteReader& r, long i) {
+    status[i] = r.get_int() ? RunStatus::interrupted : RunStatus::completed;
+    best_f[i] = r.get_double();
+    best_u[i] = r.get_doubles();
+    result.history[i] = r.get_doubles();
+    ctx->island_evaluations[i] = static_cast<long>(r.get_int());
+    ctx->island_resumed[i] = static_cast<long>(r.get_int());
+  };
+  try {
+    distributed_for(
+        islands, std::min<unsigned>(resolve_thread_count(o.threads), o.islands),
+        [&](long island) -> std::optional<std::string> {
+          run_island(static_cast<std::size_t>(island));
+          BytePacker b;
+          pack_island(b, island);
+          return std::move(b.bytes());
+        },
+        [&](long island, std::string&& bytes) {
+          ByteReader r(bytes);
+          unpack_island(r, island);
+        },
+        {},
+        [&](std::string&& bytes) {
+          ByteReader r(bytes);
+          const long index = static_cast<long>(r.get_int());
+          journal.record(index, r.get_doubles());
+        });
+  } catch (...) {
+    journal.flush();
+    throw;
+  }
   journal.flush();
+  // Every rank goes on with rank 0's islands.
+  BytePacker all;
+  for (long i : islands) pack_island(all, i);
+  broadcast_from_root(all.bytes());
+  ByteReader r(all.bytes());
+  for (long i : islands) unpack_island(r, i);
   for (int i = 0; i < o.islands; ++i) {
     if (status[i] == RunStatus::interrupted) result.status = RunStatus::interrupted;
     if (result.best_island < 0 || best_f[i] < result.best_cost) result.best_cost = best_f[i], result.best_island = i;
   }
   result.best_x = ctx->to_x(best_u[result.best_island]);
-  result.evaluations = ctx->evaluations;
-  result.resumed = ctx->resumed;
+  result.evaluations = std::accumulate(ctx->island_evaluations.begin(), ctx->island_evaluations.end(), 0L);
+  result.resumed = std::accumulate(ctx->island_resumed.begin(), ctx->island_resumed.end(), 0L);
   return result;
 }
 

@@ -24,6 +24,17 @@ namespace gait {
 namespace {
 int g_rank = 0, g_size = 1;
 
+// The running section's on_report, for report_to_root (sections do not nest). `callback_mutex`
+// keeps on_report and deliver one call at a time.
+const std::function<void(std::string&&)>* g_on_report = nullptr;
+std::mutex g_callback_mutex;
+
+// Sets the section's on_report for its lifetime.
+struct ReportSink {
+  explicit ReportSink(const std::function<void(std::string&&)>& on_report) { g_on_report = on_report ? &on_report : nullptr; }
+  ~ReportSink() { g_on_report = nullptr; }
+};
+
 // An exception crossing ranks travels as its class and message.
 enum ErrorClass : std::int64_t { runtime_error_class = 0, parameter_error_class = 1, data_error_class = 2 };
 
@@ -58,16 +69,21 @@ bool single_process_for(const std::vector<long>& items, unsigned threads,
                         const std::function<std::optional<std::string>(long)>& compute,
                         const std::function<void(long, std::string&&)>& deliver,
                         const std::function<bool()>& stop) {
-  std::mutex deliver_mutex;
   return parallel_for(
       items.size(), threads,
       [&](std::size_t k) {
         std::optional<std::string> result = compute(items[k]);
         if (!result) return;
-        std::lock_guard<std::mutex> lock(deliver_mutex);
+        std::lock_guard<std::mutex> lock(g_callback_mutex);
         deliver(items[k], std::move(*result));
       },
       stop);
+}
+
+// report_to_root where the section's callbacks run in this process.
+void report_locally(const std::string& bytes) {
+  std::lock_guard<std::mutex> lock(g_callback_mutex);
+  (*g_on_report)(std::string(bytes));
 }
 }  // namespace
 
@@ -146,8 +162,15 @@ DistributedSession::~DistributedSession() = default;
 
 bool distributed_for(const std::vector<long>& items, unsigned threads,
                      const std::function<std::optional<std::string>(long)>& compute,
-                     const std::function<void(long, std::string&&)>& deliver, const std::function<bool()>& stop) {
+                     const std::function<void(long, std::string&&)>& deliver, const std::function<bool()>& stop,
+                     const std::function<void(std::string&&)>& on_report) {
+  ReportSink sink(on_report);
   return single_process_for(items, threads, compute, deliver, stop);
+}
+
+void report_to_root(const std::string& bytes) {
+  if (!g_on_report) throw std::logic_error("report_to_root: not inside a section with an on_report");
+  report_locally(bytes);
 }
 
 void broadcast_from_root(std::string&) {}
@@ -157,7 +180,7 @@ void broadcast_from_root(std::string&) {}
 namespace {
 constexpr int work_tag = 1, result_tag = 2;
 // Message kinds, worker -> rank 0.
-constexpr std::int64_t ready_kind = 0, result_kind = 1, abandoned_kind = 2, error_kind = 3;
+constexpr std::int64_t ready_kind = 0, result_kind = 1, abandoned_kind = 2, error_kind = 3, report_kind = 4;
 // Waiting polls (Open MPI's blocking calls spin on a core, which the computing threads need).
 constexpr auto poll_interval = std::chrono::microseconds(100);
 
@@ -199,6 +222,8 @@ std::string evaluate_item(std::int64_t position, long item,
 
 constexpr std::size_t header_bytes = 2 * sizeof(std::int64_t);
 
+std::int64_t g_worker_position = -1;  // the item position a worker rank is computing (for its records)
+
 void serve_items(const std::function<std::optional<std::string>(long)>& compute) {
   BytePacker ready;
   ready.put(std::int64_t{-1});
@@ -213,7 +238,9 @@ void serve_items(const std::function<std::optional<std::string>(long)>& compute)
     MPI_Irecv(work, 2, MPI_INT64_T, 0, work_tag, MPI_COMM_WORLD, &receive);
     wait_polling(receive);
     if (work[0] < 0) return;
+    g_worker_position = work[0];
     message = evaluate_item(work[0], static_cast<long>(work[1]), compute);
+    g_worker_position = -1;
   }
 }
 
@@ -266,10 +293,20 @@ bool root_dispatch(const std::vector<long>& items, const std::function<std::opti
     local_finished.store(true);
   });
 
+  // Handles one message; false for a record sent while an item runs (its rank awaits no work).
   auto handle = [&](const std::string& message) {
     ByteReader r(message);
     const std::int64_t pos = r.get_int(), kind = r.get_int();
-    if (kind == ready_kind || kind == abandoned_kind) return;
+    if (kind == ready_kind || kind == abandoned_kind) return true;
+    if (kind == report_kind) {
+      try {
+        report_locally(message.substr(header_bytes));
+      } catch (...) {
+        const auto [cls, text] = describe_current_exception();
+        d.fail(pos, cls, text, std::current_exception());
+      }
+      return false;
+    }
     if (kind == error_kind) {
       const std::int64_t cls = r.get_int();
       std::string text = r.get_string();
@@ -279,14 +316,16 @@ bool root_dispatch(const std::vector<long>& items, const std::function<std::opti
         if (d.local_error_position == pos) original = d.local_error;
       }
       d.fail(pos, cls, text, original);
-      return;
+      return true;
     }
     try {
+      std::lock_guard<std::mutex> lock(g_callback_mutex);  // beside report_to_root from rank 0's own items
       deliver(items[static_cast<std::size_t>(pos)], message.substr(header_bytes));
     } catch (...) {
       const auto [cls, text] = describe_current_exception();
       d.fail(pos, cls, text, std::current_exception());
     }
+    return true;
   };
 
   int active = g_size - 1;
@@ -302,7 +341,8 @@ bool root_dispatch(const std::vector<long>& items, const std::function<std::opti
         MPI_Get_count(&status, MPI_BYTE, &count);
         std::string message(static_cast<std::size_t>(count), '\0');
         MPI_Recv(message.data(), count, MPI_BYTE, status.MPI_SOURCE, result_tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-        handle(message);
+        busy = true;
+        if (!handle(message)) continue;  // a record: the item is still running
         const std::int64_t pos = d.next_position();
         std::int64_t work[2] = {pos, pos >= 0 ? static_cast<std::int64_t>(items[static_cast<std::size_t>(pos)]) : 0};
         MPI_Send(work, 2, MPI_INT64_T, status.MPI_SOURCE, work_tag, MPI_COMM_WORLD);
@@ -373,7 +413,9 @@ DistributedSession::~DistributedSession() {
 
 bool distributed_for(const std::vector<long>& items, unsigned threads,
                      const std::function<std::optional<std::string>(long)>& compute,
-                     const std::function<void(long, std::string&&)>& deliver, const std::function<bool()>& stop) {
+                     const std::function<void(long, std::string&&)>& deliver, const std::function<bool()>& stop,
+                     const std::function<void(std::string&&)>& on_report) {
+  ReportSink sink(on_report);
   if (g_size == 1) return single_process_for(items, threads, compute, deliver, stop);
   if (g_rank == 0) return root_dispatch(items, compute, deliver, stop);
   serve_items(compute);
@@ -385,6 +427,23 @@ bool distributed_for(const std::vector<long>& items, unsigned threads,
   const std::string message = r.get_string();
   if (error_position >= 0) throw_error(error_class, message);
   return complete;
+}
+
+void report_to_root(const std::string& bytes) {
+  if (!g_on_report) throw std::logic_error("report_to_root: not inside a section with an on_report");
+  if (g_rank == 0) {
+    report_locally(bytes);
+    return;
+  }
+  // On the worker's main thread, which runs the item: the same tag as its result, so the record
+  // arrives before the result.
+  BytePacker m;
+  m.put(g_worker_position);
+  m.put(report_kind);
+  m.bytes() += bytes;
+  MPI_Request send;
+  MPI_Isend(m.bytes().data(), static_cast<int>(m.bytes().size()), MPI_BYTE, 0, result_tag, MPI_COMM_WORLD, &send);
+  wait_polling(send);
 }
 
 void broadcast_from_root(std::string& bytes) {

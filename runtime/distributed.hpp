@@ -58,10 +58,19 @@ std::string workers_description(unsigned threads);
 // position is rethrown on every rank after the items in flight finished (on other ranks than the
 // one it happened on as ParameterError, DataError or std::runtime_error with the same message).
 // Returns true on every rank when every item was evaluated. Collective: every rank calls it.
+//
+// Long items can send records to rank 0 while they run (a search's journal lines, so that a rank
+// that dies loses only its evaluation in flight): compute calls report_to_root(bytes), and
+// on_report(bytes) runs on rank 0, one call at a time with deliver, before that item's result.
 bool distributed_for(const std::vector<long>& items, unsigned threads,
                      const std::function<std::optional<std::string>(long item)>& compute,
                      const std::function<void(long item, std::string&& result)>& deliver,
-                     const std::function<bool()>& stop = {});
+                     const std::function<bool()>& stop = {},
+                     const std::function<void(std::string&& record)>& on_report = {});
+
+// From inside a compute of distributed_for: passes `bytes` to the section's on_report on rank 0.
+// Throws std::logic_error outside a section or when the section has no on_report.
+void report_to_root(const std::string& bytes);
 
 // Sends rank 0's `bytes` to every rank (a no-op with one process). Collective.
 void broadcast_from_root(std::string& bytes);

@@ -4,7 +4,9 @@
 #   1. a period sweep (16 points) on 3 ranks: sweep.csv and summary.json;
 #   2. find_gait's swarm (8 particles, 2 iterations) and the stability Jacobian on 3 ranks:
 #      swarm_journal.csv, the swarm's best and the Jacobian's eigenvalues in report.json;
-#   3. a sweep whose rank 2 is killed (SIGKILL) after some points were recorded: the launcher ends
+#   3. search_gait's CMA-ES (3 runs x 1 generation x 5) on 3 ranks: search_journal.csv,
+#      convergence.csv and the best walk in report.json;
+#   4. a sweep whose rank 2 is killed (SIGKILL) after some points were recorded: the launcher ends
 #      the job, the file holds complete lines only, and rerunning the command under MPI completes
 #      the same file as the threaded run, computing only the missing points.
 # usage: check_mpi_apps.sh <build dir> <mpirun>
@@ -48,7 +50,23 @@ for part, keys in (("swarm", ("best_cost", "best_eta", "history", "evaluations")
 print("find_gait: swarm journal, best particle, eigenvalues identical on 3 ranks and 2 threads")
 PY
 
-# 3. A killed rank, then a rerun.
+# 3. The CPG search (CMA-ES): its 3 runs on 3 ranks, each evaluation journaled by rank 0 as it is made.
+search=("$build/apps/search_gait" --runs 3 --generations 1 --population 5 --seed 2)
+"${search[@]}" --threads 2 --out "$tmp/search_threads" > /dev/null 2> "$tmp/search_threads.log"
+on_ranks "${search[@]}" --out "$tmp/search_mpi" > /dev/null 2> "$tmp/search_mpi.log"
+grep -q "on 3 MPI ranks" "$tmp/search_mpi.log" || { cat "$tmp/search_mpi.log" >&2; fail "search_gait's log does not say 3 MPI ranks served it"; }
+cmp "$tmp/search_threads/search_journal.csv" "$tmp/search_mpi/search_journal.csv" || fail "search_journal.csv differs"
+cmp "$tmp/search_threads/convergence.csv" "$tmp/search_mpi/convergence.csv" || fail "convergence.csv differs"
+/usr/bin/python3 - "$tmp/search_threads/report.json" "$tmp/search_mpi/report.json" <<'PY' || fail "search_gait's report.json differs"
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+for k in ("best_cost", "best_run", "best_walk", "evaluations", "free", "start_cost"):
+    if a[k] != b[k]:
+        sys.exit(f"{k}: {a[k]} vs {b[k]}")
+print(f"search_gait: journal ({a['evaluations']} evaluations), convergence and best walk identical on 3 ranks and 2 threads")
+PY
+
+# 4. A killed rank, then a rerun.
 long_sweep=("$build/apps/period_sweep" --param hip_y_offset --from 0.060 --to 0.090 --points 30 --k 14000 --no-figures)
 "${long_sweep[@]}" --threads 2 --out "$tmp/long_threads" > /dev/null 2> /dev/null
 on_ranks "${long_sweep[@]}" --out "$tmp/long_mpi" > /dev/null 2> /dev/null &
