@@ -43,6 +43,8 @@ inline void add_experiment_options(CLI::App& app, ProsthesisExperimentOptions& o
   app.add_option("--subject", o.subject_file, "subject file (segment lengths, belt speed, stance penetration)");
   app.add_option("--params", o.params_dir, "parameter folder (default: the project's params/)");
   app.add_option("--cycle", o.cycle, "which measured cycle drives the model (heel strike n to n+1)");
+  app.add_option("--events-method", o.events_method,
+                 "which heel strikes of the events file count: grf_20N (force plate, default) or kinematic");
   app.add_option("--harmonics", o.harmonics, "Fourier harmonics of the drive");
   app.add_option("--hip-y-scale", o.hip_y_scale, "factor on the vertical hip excursion (paper FIGURE 6: 1.06)");
   app.add_option("--thigh-scale", o.thigh_scale, "factor on the thigh motion excursion");

@@ -367,7 +367,7 @@ int main(int argc, char** argv) {
   app.add_option("--from2", from2, "first value of --param2");
   app.add_option("--to2", to2, "last value of --param2");
   app.add_option("--points2", points2, "number of values of --param2");
-  app.add_option("--k", settings.k, "hydraulic stiffness [N/m] when k is not swept");
+  app.add_option("--k", settings.k, "hydraulic stiffness [N/m] when k is not swept (default: the parameter folder's prosthesis.yaml)");
   app.add_option("--c-over-k", settings.c_over_k, "damping follows k: c = ratio * k [s] (paper: 0.05)");
   app.add_option("--c", c_fixed, "fixed damping [N s/m] instead of c = ratio * k");
   app.add_option("--cycles", settings.cycles, "driving cycles per point");
@@ -396,7 +396,7 @@ int main(int argc, char** argv) {
     gait::ensure_directory(out);
     const gait::PeriodSweep sweep(options, settings);
     std::fprintf(stderr, "period_sweep: %s\nperiod_sweep: %s\n", sweep.base_experiment().describe().c_str(),
-                 settings.describe().c_str());
+                 sweep.settings().describe().c_str());
     const unsigned n_threads = gait::resolve_thread_count(threads);
     gait::SweepRunResult result;
     {

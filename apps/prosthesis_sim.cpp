@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "apps/app_common.hpp"
 #include "runtime/atomic_file.hpp"
@@ -23,13 +24,13 @@
 int main(int argc, char** argv) {
   CLI::App app{"Simulate the prosthesis driven by measured hip motion and compare the knee angle"};
   gait::ProsthesisExperimentOptions options;
-  double k = 20400, c = 1020;
+  std::optional<double> k_flag, c_flag;  // default: the parameter folder's (params/prosthesis.yaml)
   int cycles = 10;
   bool opensim = false;
   std::string out = "out/prosthesis";
   gait::add_experiment_options(app, options);
-  app.add_option("--k", k, "hydraulic stiffness [N/m] (paper: 20400)");
-  app.add_option("--c", c, "hydraulic damping [N s/m] (paper: c/k = 0.05)");
+  app.add_option("--k", k_flag, "hydraulic stiffness [N/m] (default: the parameter folder's prosthesis.yaml; paper: 20400)");
+  app.add_option("--c", c_flag, "hydraulic damping [N s/m] (default: the parameter folder's prosthesis.yaml; paper: c/k = 0.05)");
   app.add_option("--cycles", cycles, "driving cycles to simulate");
   app.add_option("--out", out, "output folder");
   gait::add_opensim_option(app, opensim);
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
     gait::ensure_directory(out);
     const gait::ProsthesisExperiment experiment(options);
     std::fprintf(stderr, "prosthesis_sim: %s\n", experiment.describe().c_str());
+    const auto [k, c] = experiment.hydraulic(k_flag, c_flag);
     const gait::ProsthesisRun run = experiment.simulate(k, c, cycles);
     const std::string note = "prosthesis driven by " + experiment.describe() + "; k = " + std::to_string(k) +
                              " N/m, c = " + std::to_string(c) + " N s/m";

@@ -19,6 +19,7 @@
 
 #include <cmath>
 #include <optional>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -158,13 +159,6 @@ gait::ProsthesisExperimentOptions experiment_options(const std::optional<std::st
   return o;
 }
 
-// The cylinder's k and c: the given values, else the parameter folder's (params/prosthesis.yaml).
-std::pair<double, double> hydraulic(std::optional<double> k, std::optional<double> c, const std::optional<std::string>& params) {
-  const gait::ParameterSet p = gait::load_params(params ? *params : gait::default_params_dir(), "prosthesis.yaml");
-  return {k ? gait::check_range("k [N/m]", *k, 1.0, 1e7) : p.get_positive("hydraulic_stiffness", "N/m"),
-          c ? gait::check_range("c [N s/m]", *c, 0.0, 1e6) : p.get_nonnegative("hydraulic_damping", "N s/m")};
-}
-
 py::dict run_dict(const gait::ProsthesisRun& run, const gait::ProsthesisExperiment& e) {
   std::vector<double> section_flat;
   for (const auto& s : run.section) section_flat.insert(section_flat.end(), s.begin(), s.end());
@@ -202,9 +196,10 @@ py::dict simulate_prosthesis(std::optional<double> k, std::optional<double> c, i
   if (cycles < 1) throw gait::ParameterError("cycles must be at least 1");
   const auto options = experiment_options(data, events, subject, params, cycle, harmonics, hip_y_scale, thigh_scale,
                                           hip_y_offset, leg_length_scale);
-  const auto [kk, cc] = hydraulic(k, c, params);
+  double kk = 0, cc = 0;
   auto result = interruptible([&] {
     auto e = std::make_shared<const gait::ProsthesisExperiment>(options);
+    std::tie(kk, cc) = e->hydraulic(k, c);  // the parameter folder's unless given
     return std::make_pair(e, e->simulate(kk, cc, cycles, output_per_cycle));
   });
   py::dict d = run_dict(result.second, *result.first);
@@ -236,14 +231,14 @@ py::dict fit_knee(double k_start, double c_start, int cycles, int grid_points, u
                   "best"_a = run_dict(f.best, *result.first));
 }
 
-py::dict period_sweep(const std::string& param, double start, double stop, int points, double k, double c_over_k,
+py::dict period_sweep(const std::string& param, double start, double stop, int points, std::optional<double> k, double c_over_k,
                       std::optional<double> c, int cycles, int transient, int output_per_cycle, unsigned threads,
                       std::optional<std::string> data, std::optional<std::string> events, std::optional<std::string> subject,
                       std::optional<std::string> params, int cycle, int harmonics, double hip_y_scale, double thigh_scale,
                       std::optional<double> hip_y_offset, std::optional<double> leg_length_scale) {
   gait::PeriodSweepSettings s;
   s.axis = {gait::parse_sweep_parameter(param), start, stop, points};
-  s.k = k, s.c_over_k = c_over_k, s.c = c.value_or(NAN);
+  s.k = k.value_or(NAN), s.c_over_k = c_over_k, s.c = c.value_or(NAN);  // k: the parameter folder's unless given
   s.cycles = cycles, s.transient = transient, s.output_per_cycle = output_per_cycle;
   s.validate();
   const auto options = experiment_options(data, events, subject, params, cycle, harmonics, hip_y_scale, thigh_scale,
@@ -348,7 +343,7 @@ PYBIND11_MODULE(gaitgen, m) {
         "Fits the hydraulic k, c to the measured knee angle (fit_knee): k, c, standard errors, RMS (deg), the cost "
         "history and the best run (as simulate_prosthesis returns it).");
   m.def("period_sweep", &period_sweep, "param"_a = "k", "start"_a = 20400.0, "stop"_a = 12000.0, "points"_a = 60,
-        "k"_a = 20400.0, "c_over_k"_a = 0.05, "c"_a = py::none(), "cycles"_a = 60, "transient"_a = 30,
+        "k"_a = py::none(), "c_over_k"_a = 0.05, "c"_a = py::none(), "cycles"_a = 60, "transient"_a = 30,
         "output_per_cycle"_a = 100, "threads"_a = 0, "data"_a = py::none(), "events"_a = py::none(),
         "subject"_a = py::none(), "params"_a = py::none(), "cycle"_a = 2, "harmonics"_a = 8, "hip_y_scale"_a = 1.0,
         "thigh_scale"_a = 1.0, "hip_y_offset"_a = py::none(), "leg_length_scale"_a = py::none(),

@@ -130,7 +130,7 @@ void PeriodSweepSettings::validate() const {
     const bool c2 = axis2->parameter == SweepParameter::c || axis2->parameter == SweepParameter::c_over_k;
     if (c1 && c2) throw ParameterError("c and c/k cannot both be swept");
   }
-  check_range("base k [N/m]", k, 0, 1e7);
+  if (!std::isnan(k)) check_range("base k [N/m]", k, 0, 1e7);
   check_range("c/k [s]", c_over_k, 0, 10);
   if (!std::isnan(c)) check_range("fixed c [N s/m]", c, 0, 1e6);
   check_range("cycles", cycles, 1, 100000);
@@ -179,6 +179,7 @@ PeriodSweep::PeriodSweep(const ProsthesisExperimentOptions& experiment, const Pe
   settings_.validate();
   base_ = std::make_shared<const ProsthesisExperiment>(experiment_options_);
   experiment_options_ = base_->options();  // with the default paths filled in
+  if (std::isnan(settings_.k)) settings_.k = base_->hydraulic().first;  // the parameter folder's
 }
 
 PeriodSweep::~PeriodSweep() = default;

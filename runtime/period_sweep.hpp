@@ -73,7 +73,7 @@ struct SweepAxis {
 struct PeriodSweepSettings {
   SweepAxis axis;                  // first parameter (x of the figures)
   std::optional<SweepAxis> axis2;  // second parameter of a 2-D grid; point index = i2 * axis.points + i1
-  double k = 20400;                // N/m, when k is not swept
+  double k = NAN;                  // N/m, when k is not swept; NaN: the parameter folder's hydraulic_stiffness
   double c_over_k = 0.05;          // s: c = c_over_k * k unless c is swept or fixed ...
   double c = NAN;                  // N s/m: ... fixed here (finite)
   int cycles = 60;                 // driving cycles per point

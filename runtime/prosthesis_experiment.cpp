@@ -51,7 +51,7 @@ ProsthesisExperiment::ProsthesisExperiment(const ProsthesisExperimentOptions& op
   solver_params_ = load_params(options_.params_dir, "solver.yaml");
 
   const GaitRecord record = load_gait_csv(options_.gait_csv);
-  const GaitEvents events = load_gait_events(options_.events_csv);
+  const GaitEvents events = load_gait_events(options_.events_csv, options_.events_method);
   CycleOptions cycle_options;
   cycle_options.belt_speed = subject.get_positive("belt_speed", "m/s");
   cycle_ = extract_cycle(record, events, options_.cycle, cycle_options);
@@ -117,7 +117,16 @@ std::string ProsthesisExperiment::describe() const {
   if (stance_clearance_.second > stance_clearance_.first)
     os << " (straight-leg clearance over stance " << stance_clearance_.first * 1000 << " to "
        << stance_clearance_.second * 1000 << " mm)";
+  if (options_.events_method != "grf_20N") os << ", heel strikes of the '" << options_.events_method << "' events";
   return os.str();
+}
+
+std::pair<double, double> ProsthesisExperiment::hydraulic(std::optional<double> k, std::optional<double> c) const {
+  const std::string file = prosthesis_params_.source();
+  const double stiffness = k ? *k : prosthesis_params_.get("hydraulic_stiffness", "N/m");
+  const double damping = c ? *c : prosthesis_params_.get("hydraulic_damping", "N s/m");
+  return {check_range(k ? "hydraulic stiffness k [N/m]" : file + ": hydraulic_stiffness [N/m]", stiffness, 1.0, 1e7),
+          check_range(c ? "hydraulic damping c [N s/m]" : file + ": hydraulic_damping [N s/m]", damping, 0.0, 1e6)};
 }
 
 std::vector<double> ProsthesisExperiment::initial_state(const ConstrainedDynamics& dyn) const {

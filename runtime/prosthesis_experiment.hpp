@@ -22,6 +22,8 @@
 #pragma once
 #include <memory>
 #include <string>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "runtime/gait_data.hpp"
@@ -32,7 +34,8 @@ namespace gait {
 
 struct ProsthesisExperimentOptions {
   std::string gait_csv, events_csv, subject_file, params_dir;  // empty: bundled defaults
-  int cycle = 2;                  // heel strike to heel strike, by the grf_20N events
+  int cycle = 2;                  // heel strike to heel strike, by the events of events_method
+  std::string events_method = "grf_20N";  // the events file's method: grf_20N (force plate) or kinematic
   int harmonics = 8;              // Fourier harmonics of the drive
   double hip_y_scale = 1.0;       // vertical hip excursion factor (FIGURE 6: 1.06)
   double thigh_scale = 1.0;       // thigh motion excursion factor
@@ -56,6 +59,12 @@ struct ProsthesisRun {
 class ProsthesisExperiment {
  public:
   explicit ProsthesisExperiment(const ProsthesisExperimentOptions& options);
+
+  // The cylinder's k [N/m] and c [N s/m] of the parameter folder (prosthesis.yaml
+  // hydraulic_stiffness, hydraulic_damping), the defaults of every app; given values win, with
+  // the same range checks as the file's.
+  std::pair<double, double> hydraulic(std::optional<double> k = std::nullopt,
+                                      std::optional<double> c = std::nullopt) const;
 
   // Simulates `cycles` driving cycles at hydraulic stiffness k [N/m] and damping c [N s/m].
   // `output_per_cycle` trajectory rows per cycle (the comparison interpolates between them).

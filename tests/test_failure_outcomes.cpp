@@ -482,3 +482,47 @@ TEST(SolverOutcome, KneeForcedPastLockIsSingularConstraint) {
   EXPECT_LT(r.t_end, 0.6) << r.message;
   for (const auto& row : r.trajectory.rows) EXPECT_TRUE(all_finite(row)) << "NaN row recorded at t = " << row[0];
 }
+
+// The parameter folder holds the defaults; a flag overrides a file value, never the other way
+// round, and a file value gets the range check a flag gets, with the file named.
+namespace {
+std::string motion_note(const TempDir& dir) {
+  std::ifstream in(dir.file("out/trajectory.meta.json"));
+  return nlohmann::json::parse(in).at("note").get<std::string>();
+}
+}  // namespace
+
+TEST(ParameterFiles, ProsthesisSimTakesKAndCFromTheFolderAndFlagsOverrideThem) {
+  TempDir dir;
+  const gait_test::TempDir folder("params_k_c");
+  gait_test::copy_params(default_params_dir(), folder,
+                         {{"prosthesis.yaml", {{"hydraulic_stiffness", "14000"}, {"hydraulic_damping", "700"}}}});
+  const std::string params = "--params " + quote(folder.str());
+  AppRun r = run_app_cmd("prosthesis_sim", params + " --cycles 1 --out out", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(motion_note(dir).find("k = 14000.000000 N/m, c = 700.000000 N s/m"), std::string::npos) << motion_note(dir);
+  r = run_app_cmd("prosthesis_sim", params + " --k 16000 --cycles 1 --out out", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(motion_note(dir).find("k = 16000.000000 N/m, c = 700.000000 N s/m"), std::string::npos) << motion_note(dir);
+}
+
+TEST(BadInput, AnOutOfRangeFileValueNamesTheFileAndTheParameter) {
+  TempDir dir;
+  const gait_test::TempDir folder("params_negative_c");
+  gait_test::copy_params(default_params_dir(), folder, {{"prosthesis.yaml", {{"hydraulic_damping", "-3"}}}});
+  const AppRun r = run_app_cmd("prosthesis_sim", "--params " + quote(folder.str()) + " --cycles 1 --out out", dir);
+  EXPECT_EQ(r.status, exit_bad_input) << r.err;
+  EXPECT_NE(r.err.find("prosthesis.yaml"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("hydraulic_damping"), std::string::npos) << r.err;
+  EXPECT_EQ(files_in(dir / "out"), 0u);
+}
+
+TEST(ParameterFiles, TheEventsMethodChoosesTheHeelStrikes) {
+  TempDir dir;
+  AppRun r = run_app_cmd("prosthesis_sim", "--events-method kinematic --cycles 1 --out out", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(motion_note(dir).find("heel strikes of the 'kinematic' events"), std::string::npos) << motion_note(dir);
+  r = run_app_cmd("prosthesis_sim", "--events-method grf_200N --cycles 1 --out out2", dir);
+  EXPECT_EQ(r.status, exit_bad_input) << r.err;
+  EXPECT_NE(r.err.find("grf_200N"), std::string::npos) << r.err;
+}
