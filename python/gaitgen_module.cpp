@@ -144,7 +144,7 @@ std::string text_or_empty(const std::optional<std::string>& s) { return s ? *s :
 gait::ProsthesisExperimentOptions experiment_options(const std::optional<std::string>& data, const std::optional<std::string>& events,
                                                      const std::optional<std::string>& subject, const std::optional<std::string>& params,
                                                      int cycle, int harmonics, double hip_y_scale, double thigh_scale,
-                                                     std::optional<double> hip_y_offset, std::optional<double> leg_length_scale) {
+                                                     std::optional<double> hip_y_offset, std::optional<double> leg_length_scale, const std::string& events_method) {
   gait::ProsthesisExperimentOptions o;
   o.gait_csv = text_or_empty(data);
   o.events_csv = text_or_empty(events);
@@ -156,6 +156,7 @@ gait::ProsthesisExperimentOptions experiment_options(const std::optional<std::st
   o.thigh_scale = thigh_scale;
   o.hip_y_offset = hip_y_offset.value_or(NAN);
   o.leg_length_scale = leg_length_scale.value_or(NAN);
+  o.events_method = events_method;
   return o;
 }
 
@@ -192,10 +193,10 @@ py::dict simulate_prosthesis(std::optional<double> k, std::optional<double> c, i
                              std::optional<std::string> data, std::optional<std::string> events,
                              std::optional<std::string> subject, std::optional<std::string> params, int cycle, int harmonics,
                              double hip_y_scale, double thigh_scale, std::optional<double> hip_y_offset,
-                             std::optional<double> leg_length_scale) {
+                             std::optional<double> leg_length_scale, const std::string& events_method) {
   if (cycles < 1) throw gait::ParameterError("cycles must be at least 1");
   const auto options = experiment_options(data, events, subject, params, cycle, harmonics, hip_y_scale, thigh_scale,
-                                          hip_y_offset, leg_length_scale);
+                                          hip_y_offset, leg_length_scale, events_method);
   double kk = 0, cc = 0;
   auto result = interruptible([&] {
     auto e = std::make_shared<const gait::ProsthesisExperiment>(options);
@@ -212,9 +213,9 @@ py::dict fit_knee(double k_start, double c_start, int cycles, int grid_points, u
                   std::optional<std::string> journal, std::optional<std::string> data, std::optional<std::string> events,
                   std::optional<std::string> subject, std::optional<std::string> params, int cycle, int harmonics,
                   double hip_y_scale, double thigh_scale, std::optional<double> hip_y_offset,
-                  std::optional<double> leg_length_scale) {
+                  std::optional<double> leg_length_scale, const std::string& events_method) {
   const auto options = experiment_options(data, events, subject, params, cycle, harmonics, hip_y_scale, thigh_scale,
-                                          hip_y_offset, leg_length_scale);
+                                          hip_y_offset, leg_length_scale, events_method);
   gait::KneeFitOptions fo;
   fo.k_start = k_start, fo.c_start = c_start, fo.cycles = cycles, fo.grid_points = grid_points;
   fo.threads = threads, fo.progress = progress;
@@ -235,14 +236,14 @@ py::dict period_sweep(const std::string& param, double start, double stop, int p
                       std::optional<double> c, int cycles, int transient, int output_per_cycle, unsigned threads,
                       std::optional<std::string> data, std::optional<std::string> events, std::optional<std::string> subject,
                       std::optional<std::string> params, int cycle, int harmonics, double hip_y_scale, double thigh_scale,
-                      std::optional<double> hip_y_offset, std::optional<double> leg_length_scale) {
+                      std::optional<double> hip_y_offset, std::optional<double> leg_length_scale, const std::string& events_method) {
   gait::PeriodSweepSettings s;
   s.axis = {gait::parse_sweep_parameter(param), start, stop, points};
   s.k = k.value_or(NAN), s.c_over_k = c_over_k, s.c = c.value_or(NAN);  // k: the parameter folder's unless given
   s.cycles = cycles, s.transient = transient, s.output_per_cycle = output_per_cycle;
   s.validate();
   const auto options = experiment_options(data, events, subject, params, cycle, harmonics, hip_y_scale, thigh_scale,
-                                          hip_y_offset, leg_length_scale);
+                                          hip_y_offset, leg_length_scale, events_method);
   const std::vector<gait::SweepPoint> result = interruptible([&] {
     const gait::PeriodSweep sweep(options, s);
     gait::ProgressReporter line("period_sweep: point", static_cast<std::size_t>(sweep.size()));
@@ -332,21 +333,21 @@ PYBIND11_MODULE(gaitgen, m) {
   m.def("simulate_prosthesis", &simulate_prosthesis, "k"_a = py::none(), "c"_a = py::none(), "cycles"_a = 10,
         "output_per_cycle"_a = 400, "data"_a = py::none(), "events"_a = py::none(), "subject"_a = py::none(),
         "params"_a = py::none(), "cycle"_a = 2, "harmonics"_a = 8, "hip_y_scale"_a = 1.0, "thigh_scale"_a = 1.0,
-        "hip_y_offset"_a = py::none(), "leg_length_scale"_a = py::none(),
+        "hip_y_offset"_a = py::none(), "leg_length_scale"_a = py::none(), "events_method"_a = "grf_20N",
         "The prosthesis driven by the measured hip motion (prosthesis_sim): k, c default to the parameter folder's "
         "prosthesis.yaml. Returns the knee angle of the last cycle against the measured one (rad), the RMS (deg), the "
         "stroboscopic section, the trajectory (dict of arrays) and the outcome.");
   m.def("fit_knee", &fit_knee, "k_start"_a = 10200.0, "c_start"_a = 510.0, "cycles"_a = 6, "grid_points"_a = 5,
         "threads"_a = 0, "progress"_a = false, "journal"_a = py::none(), "data"_a = py::none(), "events"_a = py::none(),
         "subject"_a = py::none(), "params"_a = py::none(), "cycle"_a = 2, "harmonics"_a = 8, "hip_y_scale"_a = 1.0,
-        "thigh_scale"_a = 1.0, "hip_y_offset"_a = py::none(), "leg_length_scale"_a = py::none(),
+        "thigh_scale"_a = 1.0, "hip_y_offset"_a = py::none(), "leg_length_scale"_a = py::none(), "events_method"_a = "grf_20N",
         "Fits the hydraulic k, c to the measured knee angle (fit_knee): k, c, standard errors, RMS (deg), the cost "
         "history and the best run (as simulate_prosthesis returns it).");
   m.def("period_sweep", &period_sweep, "param"_a = "k", "start"_a = 20400.0, "stop"_a = 12000.0, "points"_a = 60,
         "k"_a = py::none(), "c_over_k"_a = 0.05, "c"_a = py::none(), "cycles"_a = 60, "transient"_a = 30,
         "output_per_cycle"_a = 100, "threads"_a = 0, "data"_a = py::none(), "events"_a = py::none(),
         "subject"_a = py::none(), "params"_a = py::none(), "cycle"_a = 2, "harmonics"_a = 8, "hip_y_scale"_a = 1.0,
-        "thigh_scale"_a = 1.0, "hip_y_offset"_a = py::none(), "leg_length_scale"_a = py::none(),
+        "thigh_scale"_a = 1.0, "hip_y_offset"_a = py::none(), "leg_length_scale"_a = py::none(), "events_method"_a = "grf_20N",
         "A sweep of the driven prosthesis over one parameter (period_sweep --param --from --to --points): per point "
         "the value, the detected period (0: none), its spread, the knee RMS and the outcome.");
   m.def("walk", &walk, "strides"_a = 10, "state_file"_a = py::none(), "eta"_a = py::none(), "eta_file"_a = py::none(),

@@ -90,6 +90,15 @@ def test_simulate_prosthesis_takes_k_and_c_from_the_parameter_folder():
     assert (run["k"], run["c"]) == (20400, 1020)  # params/prosthesis.yaml
 
 
+def test_the_events_method_chooses_the_heel_strikes():
+    force_plate = gaitgen.simulate_prosthesis(cycles=1)
+    kinematic = gaitgen.simulate_prosthesis(cycles=1, events_method="kinematic")
+    assert "'kinematic' events" in kinematic["experiment"]
+    assert kinematic["period"] != force_plate["period"]  # another pair of heel strikes bounds the cycle
+    with pytest.raises(gaitgen.BadInput, match="grf_200N"):
+        gaitgen.simulate_prosthesis(cycles=1, events_method="grf_200N")
+
+
 def test_simulate_prosthesis_bad_input_raises():
     with pytest.raises(gaitgen.BadInput, match="missing.csv"):
         gaitgen.simulate_prosthesis(data="missing.csv")
