@@ -87,7 +87,9 @@ void report_locally(const std::string& bytes) {
 }
 }  // namespace
 
-void BytePacker::append(const void* p, std::size_t n) { bytes_.append(static_cast<const char*>(p), n); }
+void BytePacker::append(const void* p, std::size_t n) {
+  if (n > 0) bytes_.append(static_cast<const char*>(p), n);  // (an empty vector's data() may be null)
+}
 
 void BytePacker::put(const double* v, std::size_t n) {
   put(static_cast<std::int64_t>(n));
@@ -103,6 +105,7 @@ void ByteReader::read(void* p, std::size_t n) {
   if (n > bytes_.size() - pos_)
     throw std::runtime_error("distributed: a message is shorter than its contents (" + std::to_string(bytes_.size()) +
                              " bytes)");
+  if (n == 0) return;  // an empty vector's data() may be null, which memcpy must not get
   std::memcpy(p, bytes_.data() + pos_, n);
   pos_ += n;
 }

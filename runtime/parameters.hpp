@@ -32,6 +32,7 @@ class ParameterSet {
   void set(const std::string& name, double value, const std::string& unit);
   const std::string& source() const { return source_; }
   std::vector<std::string> names() const;
+  int line(const std::string& name) const;  // 1-based line of `name` in source(); 0 if absent or set in code
 
  private:
   struct Entry {
@@ -47,8 +48,14 @@ class ParameterSet {
 
 // The project's params/ folder (compiled-in source path), or $GAIT_PARAMS_DIR when set.
 std::string default_params_dir();
-// Loads `<dir>/<file>`.
+// Loads `<dir>/<file>`. A file of the parameter folder that the runtime knows (contact.yaml,
+// prosthesis.yaml, solver.yaml, walk.yaml, healthy_joints.yaml, gait_quality.yaml,
+// gait_search.yaml) may hold only its known names: another name is a ParameterError naming the
+// file and line (a typo would otherwise leave the default acting, silently).
 ParameterSet load_params(const std::string& dir, const std::string& file);
+// The names a file of the parameter folder may hold; empty for files without a fixed set (the
+// CPG files, whose names follow the network).
+const std::vector<std::string>& known_parameter_names(const std::string& file);
 
 // Refuses NaN/inf and values outside [lo, hi] with a message naming `what`.
 double check_range(const std::string& what, double value, double lo, double hi);

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -525,4 +526,34 @@ TEST(ParameterFiles, TheEventsMethodChoosesTheHeelStrikes) {
   r = run_app_cmd("prosthesis_sim", "--events-method grf_200N --cycles 1 --out out2", dir);
   EXPECT_EQ(r.status, exit_bad_input) << r.err;
   EXPECT_NE(r.err.find("grf_200N"), std::string::npos) << r.err;
+}
+
+TEST(ParameterFiles, TheBundledFilesHoldEveryKnownNameAndNoOther) {
+  for (const char* file : {"contact.yaml", "prosthesis.yaml", "solver.yaml", "walk.yaml", "healthy_joints.yaml",
+                           "gait_quality.yaml", "gait_search.yaml"}) {
+    const std::vector<std::string>& known = known_parameter_names(file);
+    ASSERT_FALSE(known.empty()) << file;
+    std::vector<std::string> names = load_params(default_params_dir(), file).names();  // throws on an unknown one
+    std::vector<std::string> expected = known;
+    std::sort(expected.begin(), expected.end());
+    EXPECT_EQ(names, expected) << file << ": the bundled file and the known names differ";
+  }
+}
+
+TEST(BadInput, AMisspeltParameterNameIsAnErrorWithTheFileAndLine) {
+  // The typo l_ADx appended to prosthesis.yaml: refused by every app that reads the folder.
+  TempDir dir;
+  const gait_test::TempDir folder("params_typo");
+  gait_test::copy_params(default_params_dir(), folder);
+  const int lines = static_cast<int>(read_lines(folder.file("prosthesis.yaml")).size());
+  {
+    std::ofstream out(folder.file("prosthesis.yaml"), std::ios::app);
+    out << "l_ADx: {value: 0.17, unit: m}\n";
+  }
+  const AppRun r = run_app_cmd("prosthesis_sim", "--params " + quote(folder.str()) + " --cycles 1 --out out", dir);
+  EXPECT_EQ(r.status, exit_bad_input) << r.err;
+  EXPECT_NE(r.err.find("prosthesis.yaml:" + std::to_string(lines + 1) + ": unknown parameter 'l_ADx'"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("hydraulic_stiffness"), std::string::npos) << "the message lists the known names: " << r.err;
+  EXPECT_EQ(files_in(dir / "out"), 0u);
 }
