@@ -71,7 +71,7 @@ inline void write_motion_files(const MultibodySystem& system, const Trajectory& 
 // Runs the app body, turning the documented failure classes into messages and exit statuses.
 // Under mpirun/srun the body runs on every rank (runtime/distributed.hpp; rank 0 reports).
 inline int run_app(const std::function<int()>& body) {
-  DistributedSession mpi;
+  DistributedProcesses mpi;
   try {
     return body();
   } catch (const DataError& e) {

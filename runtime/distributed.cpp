@@ -156,12 +156,12 @@ bool agreed_by_root(bool value) {
 
 #ifndef GAIT_WITH_MPI
 
-DistributedSession::DistributedSession() {
+DistributedProcesses::DistributedProcesses() {
   if (launched_by_mpi())
     std::fprintf(stderr, "warning: started by an MPI launcher, but this build has no MPI: every rank runs the whole "
                          "job on its own (rebuild with libopenmpi-dev installed)\n");
 }
-DistributedSession::~DistributedSession() = default;
+DistributedProcesses::~DistributedProcesses() = default;
 
 bool distributed_for(const std::vector<long>& items, unsigned threads,
                      const std::function<std::optional<std::string>(long)>& compute,
@@ -389,7 +389,7 @@ bool root_dispatch(const std::vector<long>& items, const std::function<std::opti
 }
 }  // namespace
 
-DistributedSession::DistributedSession() {
+DistributedProcesses::DistributedProcesses() {
   if (!launched_by_mpi()) return;
   int already = 0;
   MPI_Initialized(&already);
@@ -407,7 +407,7 @@ DistributedSession::DistributedSession() {
   }
 }
 
-DistributedSession::~DistributedSession() {
+DistributedProcesses::~DistributedProcesses() {
   if (!initialised_) return;
   std::fflush(stdout);
   MPI_Finalize();

@@ -28,12 +28,12 @@ namespace gait {
 // Initialises MPI for the lifetime of the object when the process was started by an MPI launcher
 // (and the build has MPI); a no-op otherwise. One per process, in main (run_app makes it). The
 // ranks other than 0 get stdout and stderr redirected to /dev/null.
-class DistributedSession {
+class DistributedProcesses {
  public:
-  DistributedSession();
-  ~DistributedSession();  // MPI_Finalize
-  DistributedSession(const DistributedSession&) = delete;
-  DistributedSession& operator=(const DistributedSession&) = delete;
+  DistributedProcesses();
+  ~DistributedProcesses();  // MPI_Finalize
+  DistributedProcesses(const DistributedProcesses&) = delete;
+  DistributedProcesses& operator=(const DistributedProcesses&) = delete;
 
  private:
   bool initialised_ = false;

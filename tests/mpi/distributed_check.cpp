@@ -29,7 +29,7 @@ std::vector<long> numbered(long n) {
 }  // namespace
 
 int main() {
-  gait::DistributedSession session;
+  gait::DistributedProcesses processes;
   const int ranks = gait::process_count(), rank = gait::process_rank();
   check(ranks == 3, "3 ranks (got " + std::to_string(ranks) + ")");
   check(gait::is_output_process() == (rank == 0), "rank 0 alone is the output process");
