@@ -350,7 +350,6 @@ bool root_dispatch(const std::vector<long>& items, const std::function<std::opti
         std::int64_t work[2] = {pos, pos >= 0 ? static_cast<std::int64_t>(items[static_cast<std::size_t>(pos)]) : 0};
         MPI_Send(work, 2, MPI_INT64_T, status.MPI_SOURCE, work_tag, MPI_COMM_WORLD);
         if (pos < 0) --active;
-        busy = true;
       }
     }
     const bool finished = local_finished.load();  // read before draining: nothing is pushed after it
@@ -361,15 +360,9 @@ bool root_dispatch(const std::vector<long>& items, const std::function<std::opti
     }
     for (const std::string& m : mine) handle(m);
     busy = busy || !mine.empty();
-    if (finished && !local_joined) {
+    if (finished && !local_joined) {  // its last result was in the drain above
       local.join();
       local_joined = true;
-      mine.clear();
-      {
-        std::lock_guard<std::mutex> lock(d.mutex);
-        mine.swap(d.local_results);
-      }
-      for (const std::string& m : mine) handle(m);
     }
     if (!busy) std::this_thread::sleep_for(poll_interval);
   }

@@ -66,6 +66,18 @@ struct CountedMap {
 void evaluate_map_points(const PointMap& P, const std::vector<long>& slots, unsigned threads,
                          std::vector<Eigen::VectorXd>& out, std::vector<char>& ok, std::vector<std::string>& why,
                          const std::function<Eigen::VectorXd(long slot)>& point) {
+  // One evaluation as bytes: (success, value, reason), for its result and for the broadcast.
+  auto put = [](BytePacker& b, bool good, const Eigen::VectorXd& value, const std::string& reason) {
+    b.put(static_cast<std::int64_t>(good));
+    b.put(value.data(), static_cast<std::size_t>(value.size()));
+    b.put(reason);
+  };
+  auto get = [&](ByteReader& r, long k) {
+    ok[k] = static_cast<char>(r.get_int());
+    const std::vector<double> v = r.get_doubles();
+    out[k] = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+    why[k] = r.get_string();
+  };
   distributed_for(
       slots, threads,
       [&](long k) -> std::optional<std::string> {
@@ -73,33 +85,19 @@ void evaluate_map_points(const PointMap& P, const std::vector<long>& slots, unsi
         std::string reason;
         const bool good = call_map(P, point(k), value, &reason);
         BytePacker b;
-        b.put(static_cast<std::int64_t>(good));
-        b.put(value.data(), static_cast<std::size_t>(value.size()));
-        b.put(reason);
+        put(b, good, value, reason);
         return std::move(b.bytes());
       },
       [&](long k, std::string&& bytes) {
         ByteReader r(bytes);
-        ok[k] = static_cast<char>(r.get_int());
-        const std::vector<double> v = r.get_doubles();
-        out[k] = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
-        why[k] = r.get_string();
+        get(r, k);
       });
   if (process_count() == 1) return;
   BytePacker all;
-  for (long k : slots) {
-    all.put(static_cast<std::int64_t>(ok[k]));
-    all.put(out[k].data(), static_cast<std::size_t>(out[k].size()));
-    all.put(why[k]);
-  }
+  for (long k : slots) put(all, ok[k], out[k], why[k]);
   broadcast_from_root(all.bytes());
   ByteReader r(all.bytes());
-  for (long k : slots) {
-    ok[k] = static_cast<char>(r.get_int());
-    const std::vector<double> v = r.get_doubles();
-    out[k] = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
-    why[k] = r.get_string();
-  }
+  for (long k : slots) get(r, k);
 }
 
 // `mirror`: a forward-difference evaluation x + h_j e_j that fails is retried at x - h_j e_j (a

@@ -315,8 +315,10 @@ SweepOutcome run_resumable(
           const std::vector<std::string> fields = split_fields(point.substr(1));
           results.record(index, fields);
           ++computed;
-          recorded_rows.put(static_cast<std::int64_t>(index));
-          recorded_rows.put(point);
+          if (process_count() > 1) {  // for the other ranks, after the section
+            recorded_rows.put(static_cast<std::int64_t>(index));
+            recorded_rows.put(point);
+          }
           if (progress) progress->advance();
           if (options.on_record) options.on_record(index, fields);
         },
