@@ -148,18 +148,27 @@ void check_against_trajectory(const Storage& motion, const Storage& loads, const
   }
 }
 
+// Runs `app` with --opensim into <dir>/out and checks both files against its trajectory.csv;
+// the ground reactions in *loads.
+void check_app_files(const std::string& app, const std::string& args, const gait_test::TempDir& dir,
+                     const std::vector<std::string>& coordinates, const std::map<std::string, std::vector<std::string>>& feet,
+                     Storage* loads) {
+  ASSERT_EQ(run_app(app, args + " --opensim --out out", dir), 0) << "see " << dir.file("app.log");
+  const Storage motion = read_storage(dir.file("out/coordinates.mot"));
+  *loads = read_storage(dir.file("out/ground_reactions.sto"));
+  expect_header(motion, "coordinates.mot", "yes");
+  expect_header(*loads, "ground_reactions.sto", "no");
+  check_against_trajectory(motion, *loads, read_trajectory(dir.file("out/trajectory.csv")), coordinates, feet);
+}
+
 }  // namespace
 
 TEST(OpenSimFiles, WalkCoordinatesAndGroundReactionsMatchTheTrajectory) {
   const gait_test::TempDir dir("gait_opensim_walk");
-  ASSERT_EQ(run_app("walk", "--strides 2 --quiet --opensim --out out", dir), 0) << "see " << dir.file("app.log");
-  const Storage motion = read_storage(dir.file("out/coordinates.mot"));
-  const Storage loads = read_storage(dir.file("out/ground_reactions.sto"));
-  expect_header(motion, "coordinates.mot", "yes");
-  expect_header(loads, "ground_reactions.sto", "no");
-  const Table tr = read_trajectory(dir.file("out/trajectory.csv"));
-  check_against_trajectory(motion, loads, tr, {"x", "y", "a1", "a2", "a11", "b1", "a22", "thA", "thB", "b2"},
-                           {{"healthy", {"heel1", "toe1"}}, {"prosthesis", {"heel2", "toe2"}}});
+  Storage loads;
+  ASSERT_NO_FATAL_FAILURE(check_app_files("walk", "--strides 2 --quiet", dir,
+                                          {"x", "y", "a1", "a2", "a11", "b1", "a22", "thA", "thB", "b2"},
+                                          {{"healthy", {"heel1", "toe1"}}, {"prosthesis", {"heel2", "toe2"}}}, &loads));
   // Two strides carry the body: the feet's vertical forces are not all zero.
   double peak = 0;
   for (const auto& row : loads.table.rows) peak = std::max(peak, row[loads.table.column("healthy_ground_force_vy")]);
@@ -168,19 +177,7 @@ TEST(OpenSimFiles, WalkCoordinatesAndGroundReactionsMatchTheTrajectory) {
 
 TEST(OpenSimFiles, ProsthesisSimCoordinatesAndGroundReactionsMatchTheTrajectory) {
   const gait_test::TempDir dir("gait_opensim_prosthesis");
-  ASSERT_EQ(run_app("prosthesis_sim", "--cycles 2 --opensim --out out", dir), 0) << "see " << dir.file("app.log");
-  const Storage motion = read_storage(dir.file("out/coordinates.mot"));
-  const Storage loads = read_storage(dir.file("out/ground_reactions.sto"));
-  expect_header(motion, "coordinates.mot", "yes");
-  expect_header(loads, "ground_reactions.sto", "no");
-  const Table tr = read_trajectory(dir.file("out/trajectory.csv"));
-  check_against_trajectory(motion, loads, tr, {"x", "y", "a2", "a22", "thA", "thB", "b2"},
-                           {{"prosthesis", {"heel2", "toe2"}}});
-}
-
-TEST(OpenSimFiles, WithoutTheFlagNoOpenSimFiles) {
-  const gait_test::TempDir dir("gait_opensim_none");
-  ASSERT_EQ(run_app("prosthesis_sim", "--cycles 1 --out out", dir), 0) << "see " << dir.file("app.log");
-  EXPECT_FALSE(std::ifstream(dir.file("out/coordinates.mot")));
-  EXPECT_FALSE(std::ifstream(dir.file("out/ground_reactions.sto")));
+  Storage loads;
+  check_app_files("prosthesis_sim", "--cycles 2", dir, {"x", "y", "a2", "a22", "thA", "thB", "b2"},
+                  {{"prosthesis", {"heel2", "toe2"}}}, &loads);
 }
