@@ -190,6 +190,8 @@ std::string mjcf(const double* p) {
     w.capsule(o0, vec(B), 0.01);
     w.site("AB_com", vec(seg(p[pr::l_AB] / 2, -g1)));
     w.site("B", vec(B));
+    const P2 upper_offset = seg(p[pr::cylinder_upper_offset], 0);  // along the socket from B
+    w.site("cylinder_upper", vec(B.x + upper_offset.x, B.y + upper_offset.y));
     w.open_body("link_BC", vec(B), thB0);  // hinge at B, XML pose thB0 (absolute)
     w.hinge("thB", thB0);
     w.inertial(vec(seg(p[pr::l_BC] / 2, 0)), p[pr::m_BC], p[pr::I_BC]);
@@ -209,6 +211,7 @@ std::string mjcf(const double* p) {
     w.inertial(vec(seg(p[pr::c_s2], 0)), p[pr::m_s2], p[pr::I_s2]);
     w.capsule(o0, vec(seg(p[pr::l_s2], 0)), 0.015);
     w.site("pylon_com", vec(seg(p[pr::c_s2], 0)));
+    w.site("cylinder_lower", vec(seg(p[pr::cylinder_lower_offset], 0)));  // along the pylon from D
     w.site("ankle2", vec(seg(p[pr::l_s2], 0)));
     w.open_body("link_CD", o0);  // welded to the pylon, frame at D
     w.inertial(vec(seg(p[pr::l_CD] / 2, M_PI + g2)), p[pr::m_CD], p[pr::I_CD]);

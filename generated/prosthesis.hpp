@@ -5,7 +5,7 @@
 // ===========================================================================================
 // Model 'prosthesis': subsystems prosthesis.
 // Coordinates (7): x, y, a2, a22, thA, thB, b2; rates qd in the same order.
-// All arrays are row-major doubles; q, qd (7), p (27, see param::), SI units.
+// All arrays are row-major doubles; q, qd (7), p (29, see param::), SI units.
 #pragma once
 #include "model_descriptor.hpp"
 
@@ -16,10 +16,10 @@ namespace coord {
 enum : int { x = 0, y = 1, a2 = 2, a22 = 3, thA = 4, thB = 5, b2 = 6, count = 7 };
 }  // namespace coord
 namespace param {
-enum : int { g = 0, l_t2 = 1, m_t2 = 2, c_t2 = 3, I_t2 = 4, l_AB = 5, m_AB = 6, I_AB = 7, l_AD = 8, m_AD = 9, I_AD = 10, l_BC = 11, m_BC = 12, I_BC = 13, l_CD = 14, m_CD = 15, I_CD = 16, gamma1 = 17, gamma2 = 18, l_s2 = 19, m_s2 = 20, c_s2 = 21, I_s2 = 22, l_f2 = 23, r_f2 = 24, m_f2 = 25, I_f2 = 26, count = 27 };
+enum : int { g = 0, l_t2 = 1, m_t2 = 2, c_t2 = 3, I_t2 = 4, l_AB = 5, m_AB = 6, I_AB = 7, l_AD = 8, m_AD = 9, I_AD = 10, l_BC = 11, m_BC = 12, I_BC = 13, l_CD = 14, m_CD = 15, I_CD = 16, gamma1 = 17, gamma2 = 18, l_s2 = 19, m_s2 = 20, c_s2 = 21, I_s2 = 22, l_f2 = 23, r_f2 = 24, m_f2 = 25, I_f2 = 26, cylinder_upper_offset = 27, cylinder_lower_offset = 28, count = 29 };
 }  // namespace param
 namespace point {
-enum : int { H = 0, A = 1, B = 2, D = 3, C_via_B = 4, C_via_D = 5, ankle2 = 6, heel2 = 7, toe2 = 8, socket_com = 9, AB_com = 10, AD_com = 11, BC_com = 12, CD_com = 13, pylon_com = 14, foot2_com = 15, count = 16 };
+enum : int { H = 0, A = 1, B = 2, D = 3, C_via_B = 4, C_via_D = 5, ankle2 = 6, heel2 = 7, toe2 = 8, cylinder_upper = 9, cylinder_lower = 10, socket_com = 11, AB_com = 12, AD_com = 13, BC_com = 14, CD_com = 15, pylon_com = 16, foot2_com = 17, count = 18 };
 }  // namespace point
 namespace force {
 enum : int { hydraulic_cylinder = 0, count = 1 };
@@ -27,7 +27,7 @@ enum : int { hydraulic_cylinder = 0, count = 1 };
 namespace joint {
 enum : int { knee2 = 0, ankle2 = 1, count = 2 };
 }  // namespace joint
-constexpr int n_coords = 7, n_params = 27, n_constraints = 2, n_points = 16, n_forces = 1, n_joints = 2;
+constexpr int n_coords = 7, n_params = 29, n_constraints = 2, n_points = 18, n_forces = 1, n_joints = 2;
 
 // M(q), symmetric positive definite. Writes M (7 x 7). Operations: 83 add, 221 mul, 0 div, 7 calls (311 total).
 void mass_matrix(const double* q, const double* p, double* M);
@@ -41,15 +41,15 @@ void constraint_residual(const double* q, const double* p, double* xi);
 void constraint_jacobian(const double* q, const double* p, double* Phi);
 // dPhi/dt qd, the velocity part of the constraint acceleration. Writes out (2). Operations: 8 add, 20 mul, 0 div, 4 calls (32 total).
 void constraint_bias(const double* q, const double* qd, const double* p, double* out);
-// positions of the named points. Writes r (16 x 2). Operations: 85 add, 52 mul, 0 div, 7 calls (144 total).
+// positions of the named points. Writes r (18 x 2). Operations: 97 add, 56 mul, 0 div, 7 calls (160 total).
 void point_positions(const double* q, const double* p, double* r);
-// velocities of the named points. Writes v (16 x 2). Operations: 81 add, 84 mul, 0 div, 7 calls (172 total).
+// velocities of the named points. Writes v (18 x 2). Operations: 93 add, 92 mul, 0 div, 7 calls (192 total).
 void point_velocities(const double* q, const double* qd, const double* p, double* v);
-// d r / d q of the named points. Writes J (16 x 2 x 7). Operations: 9 add, 52 mul, 0 div, 7 calls (68 total).
+// d r / d q of the named points. Writes J (18 x 2 x 7). Operations: 13 add, 56 mul, 0 div, 7 calls (76 total).
 void point_jacobians(const double* q, const double* p, double* J);
-// lengths of the force elements. Writes l (1). Operations: 5 add, 8 mul, 0 div, 3 calls (16 total).
+// lengths of the force elements. Writes l (1). Operations: 9 add, 12 mul, 0 div, 5 calls (26 total).
 void force_lengths(const double* q, const double* p, double* l);
-// dl/dq of the force elements. Writes dl (1 x 7). Operations: 7 add, 18 mul, 1 div, 3 calls (29 total).
+// dl/dq of the force elements. Writes dl (1 x 7). Operations: 14 add, 25 mul, 1 div, 5 calls (45 total).
 void force_gradients(const double* q, const double* p, double* dl);
 // joint angles (MODEL.md: flexion positive). Writes theta (2). Operations: 2 add, 0 mul, 0 div, 0 calls (2 total).
 void joint_angles(const double* q, const double* p, double* theta);
@@ -59,9 +59,9 @@ void joint_gradients(const double* q, const double* p, double* G);
 void energies(const double* q, const double* qd, const double* p, double* T, double* V);
 // M, h = C qd and N together. Writes M (7 x 7), h (7), N (7). Operations: 153 add, 434 mul, 0 div, 7 calls (594 total).
 void equations_of_motion(const double* q, const double* qd, const double* p, double* M, double* h, double* N);
-// M, h, N, xi, Phi, dPhi/dt qd, point positions, velocities and Jacobians, force lengths and dl/dq, joint angles and d theta/dq. Writes as in the separate kernels. Operations: 330 add, 558 mul, 1 div, 9 calls (898 total).
+// M, h, N, xi, Phi, dPhi/dt qd, point positions, velocities and Jacobians, force lengths and dl/dq, joint angles and d theta/dq. Writes as in the separate kernels. Operations: 361 add, 571 mul, 1 div, 9 calls (942 total).
 void dynamics_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl, double* theta, double* G);
-// derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills). Writes dMa, dh_dq, dh_dqd, dN (7 x 7), dPhimu (7 x 7), dPhib, dcb_dq, dcb_dqd (2 x 7), Hr (16 x 2 x 7 x 7), Hl (1 x 7 x 7), HG (2 x 7 x 7). Operations: 287 add, 1249 mul, 1 div, 9 calls (1546 total).
+// derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills). Writes dMa, dh_dq, dh_dqd, dN (7 x 7), dPhimu (7 x 7), dPhib, dcb_dq, dcb_dqd (2 x 7), Hr (18 x 2 x 7 x 7), Hl (1 x 7 x 7), HG (2 x 7 x 7). Operations: 306 add, 1274 mul, 1 div, 9 calls (1590 total).
 void jacobian_terms(const double* q, const double* qd, const double* a, const double* b, const double* mu, const double* p, double* dMa, double* dh_dq, double* dh_dqd, double* dN, double* dPhimu, double* dPhib, double* dcb_dq, double* dcb_dqd, double* Hr, double* Hl, double* HG);
 
 extern const ModelDescriptor descriptor;

@@ -1,5 +1,7 @@
 # The passive prosthesis subsystem q (MODEL.md "Subsystems and coordinates", "Prosthetic knee
-# geometry (four-bar, TABLE 1 of the paper)", "Hydraulic cylinder"). The socket is rigid with the
+# geometry (four-bar, TABLE 1 of the paper)", "Hydraulic cylinder"). The cylinder acts between its
+# two mounts, at B and D by default; their offsets along the socket and the pylon are parameters
+# so that a fit can move them (fit_knee --free). The socket is rigid with the
 # stump (coordinate a2); the four-bar knee A-B-C-D closes through two routes to C.
 # Segment direction u(a) = (sin a, -cos a); foot direction e(b) = (cos b, sin b) (MODEL.md frame).
 model: prosthesis
@@ -40,6 +42,8 @@ parameters:
   r_f2:   {value: 0.25, unit: "1", kind: ratio, doc: "heel-to-ankle share of the foot length"}
   m_f2:   {value: 0.6, unit: kg, kind: mass, doc: "prosthetic foot"}
   I_f2:   {value: 0.00354, unit: kg m^2, kind: inertia, doc: "prosthetic foot about its centre of mass"}
+  cylinder_upper_offset: {value: 0.0, unit: m, kind: offset, doc: "hydraulic cylinder's upper mount from B along the socket, down positive (0: at B, MODEL.md)"}
+  cylinder_lower_offset: {value: 0.0, unit: m, kind: offset, doc: "hydraulic cylinder's lower mount from D along the pylon, down positive (0: at D, MODEL.md)"}
 points:
   H:        {at: [x, y]}
   A:        {from: H, length: l_t2, angle: a2}
@@ -50,6 +54,8 @@ points:
   ankle2:   {from: D, length: l_s2, angle: a22}
   heel2:    {from: ankle2, length: r_f2*l_f2, foot_angle: b2 + pi}
   toe2:     {from: ankle2, length: (1 - r_f2)*l_f2, foot_angle: b2}
+  cylinder_upper: {from: B, length: cylinder_upper_offset, angle: a2}
+  cylinder_lower: {from: D, length: cylinder_lower_offset, angle: a22}
   socket_com: {from: H, length: c_t2, angle: a2}
   AB_com:   {from: A, length: l_AB/2, angle: a2 - gamma1}
   AD_com:   {from: A, length: l_AD/2, angle: thA}
@@ -68,7 +74,7 @@ bodies:
 constraints:
   four_bar_closure: {coincide: [C_via_B, C_via_D]}
 force_elements:
-  hydraulic_cylinder: {between: [B, D]}
+  hydraulic_cylinder: {between: [cylinder_upper, cylinder_lower]}
 joints:
   knee2: {angle: a2 - a22}
   ankle2: {angle: b2 - a22}
