@@ -209,7 +209,17 @@ py::dict simulate_prosthesis(std::optional<double> k, std::optional<double> c, i
   return d;
 }
 
-py::dict fit_knee(double k_start, double c_start, int cycles, int grid_points, unsigned threads, bool progress,
+// Per free parameter: value, std_error and the 95 % interval ends (NaN: not defined / open), at_bound, verdict.
+py::dict fitted_parameters(const gait::KneeFitResult& f) {
+  py::dict d;
+  for (const gait::FittedParameter& p : f.parameters)
+    d[py::str(p.name)] = py::dict("value"_a = p.value, "unit"_a = p.unit, "std_error"_a = p.std_error,
+                                  "interval_lower"_a = p.interval_lower, "interval_upper"_a = p.interval_upper,
+                                  "at_bound"_a = p.at_bound, "identified"_a = p.identified, "verdict"_a = p.verdict);
+  return d;
+}
+
+py::dict fit_knee(const std::vector<std::string>& free, double k_start, double c_start, int cycles, int grid_points, unsigned threads, bool progress,
                   std::optional<std::string> journal, std::optional<std::string> data, std::optional<std::string> events,
                   std::optional<std::string> subject, std::optional<std::string> params, int cycle, int harmonics,
                   double hip_y_scale, double thigh_scale, std::optional<double> hip_y_offset,
@@ -217,7 +227,9 @@ py::dict fit_knee(double k_start, double c_start, int cycles, int grid_points, u
   const auto options = experiment_options(data, events, subject, params, cycle, harmonics, hip_y_scale, thigh_scale,
                                           hip_y_offset, leg_length_scale, events_method);
   gait::KneeFitOptions fo;
-  fo.k_start = k_start, fo.c_start = c_start, fo.cycles = cycles, fo.grid_points = grid_points;
+  fo.free = free;
+  fo.start = {{"k", k_start}, {"c", c_start}};
+  fo.cycles = cycles, fo.grid_points = grid_points;
   fo.threads = threads, fo.progress = progress;
   fo.journal_path = text_or_empty(journal);
   auto result = interruptible([&] {
@@ -229,7 +241,7 @@ py::dict fit_knee(double k_start, double c_start, int cycles, int grid_points, u
                   "rms_deg"_a = f.rms_deg, "converged"_a = f.converged, "simulations"_a = f.simulations,
                   "reused_simulations"_a = f.reused_simulations, "iterations"_a = f.iterations,
                   "wall_seconds"_a = f.wall_seconds, "report"_a = f.report, "cost_history"_a = array(f.cost_history),
-                  "best"_a = run_dict(f.best, *result.first));
+                  "parameters"_a = fitted_parameters(f), "best"_a = run_dict(f.best.front(), *result.first));
 }
 
 py::dict period_sweep(const std::string& param, double start, double stop, int points, std::optional<double> k, double c_over_k,
@@ -337,12 +349,14 @@ PYBIND11_MODULE(gaitgen, m) {
         "The prosthesis driven by the measured hip motion (prosthesis_sim): k, c default to the parameter folder's "
         "prosthesis.yaml. Returns the knee angle of the last cycle against the measured one (rad), the RMS (deg), the "
         "stroboscopic section, the trajectory (dict of arrays) and the outcome.");
-  m.def("fit_knee", &fit_knee, "k_start"_a = 10200.0, "c_start"_a = 510.0, "cycles"_a = 6, "grid_points"_a = 5,
+  m.def("fit_knee", &fit_knee, "free"_a = std::vector<std::string>{"k", "c"}, "k_start"_a = 10200.0, "c_start"_a = 510.0, "cycles"_a = 6, "grid_points"_a = 5,
         "threads"_a = 0, "progress"_a = false, "journal"_a = py::none(), "data"_a = py::none(), "events"_a = py::none(),
         "subject"_a = py::none(), "params"_a = py::none(), "cycle"_a = 2, "harmonics"_a = 8, "hip_y_scale"_a = 1.0,
         "thigh_scale"_a = 1.0, "hip_y_offset"_a = py::none(), "leg_length_scale"_a = py::none(), "events_method"_a = "grf_20N",
-        "Fits the hydraulic k, c to the measured knee angle (fit_knee): k, c, standard errors, RMS (deg), the cost "
-        "history and the best run (as simulate_prosthesis returns it).");
+        "Fits the free parameters (default k, c; any name with a fit_range in prosthesis.yaml) to the measured knee "
+        "angle (fit_knee): k, c, standard errors, per free parameter its value, standard error, 95 % profile interval, "
+        "at_bound and verdict ('parameters'), RMS (deg), the cost history and the best run (as simulate_prosthesis "
+        "returns it).");
   m.def("period_sweep", &period_sweep, "param"_a = "k", "start"_a = 20400.0, "stop"_a = 12000.0, "points"_a = 60,
         "k"_a = py::none(), "c_over_k"_a = 0.05, "c"_a = py::none(), "cycles"_a = 60, "transient"_a = 30,
         "output_per_cycle"_a = 100, "threads"_a = 0, "data"_a = py::none(), "events"_a = py::none(),

@@ -51,9 +51,10 @@ CoupledGaitModel::CoupledGaitModel(const CoupledGaitOptions& o) {
   walk_ = o.walk_settings ? *o.walk_settings : WalkSettings::from(load_params(params_dir_, "walk.yaml"));
   solver_ = o.solver_options ? *o.solver_options : SolverOptions::from(load_params(params_dir_, "solver.yaml"));
 
+  const ParameterSet prosthesis = load_params(params_dir_, "prosthesis.yaml");
+  system_->apply_parameters(prosthesis);  // its description parameters (the cylinder's mounts), as the driven prosthesis does
   ForceList forces = ground_contacts(*system_, kContactPoints, contact_);
-  for (auto& f : prosthesis_passive_elements(*system_, load_params(params_dir_, "prosthesis.yaml"),
-                                             o.hydraulic_stiffness, o.hydraulic_damping))
+  for (auto& f : prosthesis_passive_elements(*system_, prosthesis, o.hydraulic_stiffness, o.hydraulic_damping))
     forces.push_back(f);
   if (o.healthy_joint_limits)
     for (auto& f : healthy_joint_limits(*system_, load_params(params_dir_, "healthy_joints.yaml"))) forces.push_back(f);

@@ -131,9 +131,9 @@ class JointSpring : public ForceElement {
 };
 
 // The prosthesis' passive elements from params/prosthesis.yaml: the hydraulic cylinder, the
-// knee extension stop and the ankle spring-damper. `k`/`c` override the file when positive.
+// knee extension stop and the ankle spring-damper. `k`/`c` override the file when positive (k) or non-negative (c).
 ForceList prosthesis_passive_elements(const MultibodySystem& system, const ParameterSet& prosthesis,
-                                      double hydraulic_stiffness, double hydraulic_damping);
+                                      double hydraulic_stiffness = -1, double hydraulic_damping = -1);
 // The passive limits of the healthy knee (extension stop) and ankle (range) from
 // params/healthy_joints.yaml (MODEL.md "Healthy-limb drive: CPG"), on joints knee1 and ankle1.
 ForceList healthy_joint_limits(const MultibodySystem& system, const ParameterSet& healthy_joints);

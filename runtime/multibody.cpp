@@ -107,6 +107,20 @@ double MultibodySystem::parameter(const std::string& name) const {
   throw ParameterError("no subsystem has a parameter '" + name + "'");
 }
 
+bool MultibodySystem::has_parameter(const std::string& name) const {
+  for (const auto& sub : subsystems_)
+    for (int k = 0; k < sub.model->n_params; ++k)
+      if (name == sub.model->param_names[k]) return true;
+  return false;
+}
+
+const char* MultibodySystem::parameter_unit(const std::string& name) const {
+  for (const auto& sub : subsystems_)
+    for (int k = 0; k < sub.model->n_params; ++k)
+      if (name == sub.model->param_names[k]) return sub.model->param_units[k];
+  throw ParameterError("no subsystem has a parameter '" + name + "'");
+}
+
 void MultibodySystem::apply_parameters(const ParameterSet& set) {
   for (const std::string& name : set.names())
     for (const auto& sub : subsystems_)

@@ -98,6 +98,8 @@ class MultibodySystem {
   // description). Returns the number of subsystems changed; throws if none has it.
   int set_parameter(const std::string& name, double value, const std::string& unit);
   double parameter(const std::string& name) const;
+  bool has_parameter(const std::string& name) const;
+  const char* parameter_unit(const std::string& name) const;  // as in the description; throws if absent
   // Applies every entry of a parameter file whose name is a model parameter.
   void apply_parameters(const ParameterSet& set);
 

@@ -8,6 +8,8 @@
 #include <map>
 #include <sstream>
 
+#include "model_descriptor.hpp"
+
 namespace gait {
 
 ParameterSet ParameterSet::load(const std::string& path) {
@@ -30,6 +32,11 @@ ParameterSet ParameterSet::load(const std::string& path) {
       throw ParameterError(path + ":" + std::to_string(line) + ": parameter '" + name + "': " + msg);
     };
     if (!node.IsMap() || !node["value"] || !node["unit"]) fail("expected {value: <number>, unit: <unit>}");
+    for (const auto& field : node) {
+      const std::string key = field.first.as<std::string>();
+      if (key != "value" && key != "unit" && key != "note" && key != "fit_range")
+        fail("unknown field '" + key + "' (value, unit, note, fit_range)");
+    }
     Entry e;
     try {
       e.value = node["value"].as<double>();
@@ -39,6 +46,21 @@ ParameterSet ParameterSet::load(const std::string& path) {
     if (!std::isfinite(e.value)) fail("value is not finite");
     e.unit = node["unit"].as<std::string>();
     e.line = line;
+    if (const YAML::Node range = node["fit_range"]) {
+      double lo = NAN, hi = NAN;
+      try {
+        if (range.IsSequence() && range.size() == 2) lo = range[0].as<double>(), hi = range[1].as<double>();
+      } catch (const YAML::Exception&) {
+      }
+      if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi))
+        fail("fit_range must be [lower, upper] with finite lower < upper");
+      if (e.value < lo || e.value > hi) {
+        std::ostringstream os;
+        os << "value " << e.value << " is outside its fit_range [" << lo << ", " << hi << "]";
+        fail(os.str());
+      }
+      e.fit_range = std::make_pair(lo, hi);
+    }
     set.entries_[name] = e;
   }
   return set;
@@ -83,10 +105,31 @@ double ParameterSet::get_nonnegative(const std::string& name, const std::string&
 
 void ParameterSet::set(const std::string& name, double value, const std::string& unit) {
   if (!std::isfinite(value)) throw ParameterError("parameter '" + name + "' set to a non-finite value");
+  auto it = entries_.find(name);
+  if (it != entries_.end() && it->second.unit == unit) {
+    it->second.value = value;
+    return;
+  }
   Entry e;
   e.value = value;
   e.unit = unit;
   entries_[name] = e;
+}
+
+const std::string& ParameterSet::unit(const std::string& name) const {
+  auto it = entries_.find(name);
+  if (it == entries_.end()) throw ParameterError(source_ + ": missing parameter '" + name + "'");
+  return it->second.unit;
+}
+
+std::optional<std::pair<double, double>> ParameterSet::fit_range(const std::string& name) const {
+  auto it = entries_.find(name);
+  return it == entries_.end() ? std::nullopt : it->second.fit_range;
+}
+
+std::string ParameterSet::where(const std::string& name) const {
+  auto it = entries_.find(name);
+  return it == entries_.end() ? source_ : where(it->second);
 }
 
 std::vector<std::string> ParameterSet::names() const {
@@ -146,13 +189,21 @@ ParameterSet load_params(const std::string& dir, const std::string& file) {
   ParameterSet set = ParameterSet::load(dir + "/" + file);
   const std::vector<std::string>& known = known_parameter_names(file);
   if (known.empty()) return set;
+  // prosthesis.yaml may also give any parameter of the prosthesis description (a geometry change
+  // without regeneration, or a fit_range for fit_knee --free): MultibodySystem::apply_parameters.
+  const gait_generated::ModelDescriptor* model = file == "prosthesis.yaml" ? gait_generated::find_model("prosthesis") : nullptr;
+  auto in_model = [&](const std::string& name) {
+    for (int k = 0; model && k < model->n_params; ++k)
+      if (name == model->param_names[k]) return true;
+    return false;
+  };
   for (const std::string& name : set.names()) {
-    if (std::find(known.begin(), known.end(), name) != known.end()) continue;
+    if (std::find(known.begin(), known.end(), name) != known.end() || in_model(name)) continue;
     std::string list;
     for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
     // A misspelt name would otherwise be ignored while the value it was meant to change acts.
     throw ParameterError(set.source() + ":" + std::to_string(set.line(name)) + ": unknown parameter '" + name + "' (" +
-                         file + " holds " + list + ")");
+                         file + " holds " + list + (model ? ", and the parameters of models/prosthesis.yaml" : "") + ")");
   }
   return set;
 }

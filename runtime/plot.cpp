@@ -222,6 +222,18 @@ std::vector<double> cell_edges(const std::vector<double>& v) {
   return edges;
 }
 
+// The same on a logarithmic axis: edges half-way in log v (values > 0).
+std::vector<double> log_cell_edges(const std::vector<double>& v, const std::string& what, const std::string& title) {
+  std::vector<double> logs;
+  for (double x : v) {
+    if (!(x > 0)) throw std::invalid_argument("heat map '" + title + "': " + what + " value <= 0 on a logarithmic axis");
+    logs.push_back(std::log(x));
+  }
+  std::vector<double> edges = cell_edges(logs);
+  for (double& e : edges) e = std::exp(e);
+  return edges;
+}
+
 void check_axis(const std::vector<double>& v, const std::string& what, const std::string& title) {
   if (v.empty()) throw std::invalid_argument("heat map '" + title + "': no " + what + " values");
   for (std::size_t i = 0; i < v.size(); ++i) {
@@ -262,7 +274,7 @@ void write_heatmap_png(const std::string& title, const std::string& xlabel,
                        const std::vector<double>& y,
                        const std::vector<std::vector<double>>& values,
                        const std::string& colorbar_label, const std::string& png_path, int width,
-                       int height) {
+                       int height, const std::vector<Series>& overlay, bool logx, bool logy) {
   check_axis(x, "x", title);
   check_axis(y, "y", title);
   if (values.size() != y.size())
@@ -270,7 +282,8 @@ void write_heatmap_png(const std::string& title, const std::string& xlabel,
                                 " rows of values for " + std::to_string(y.size()) + " y values");
   if (width < 50 || height < 50 || width > 20000 || height > 20000)
     throw std::invalid_argument("heat map '" + title + "': implausible size");
-  const std::vector<double> xe = cell_edges(x), ye = cell_edges(y);
+  const std::vector<double> xe = logx ? log_cell_edges(x, "x", title) : cell_edges(x),
+                            ye = logy ? log_cell_edges(y, "y", title) : cell_edges(y);
   std::ostringstream cells;
   double lo = INFINITY, hi = -INFINITY;
   for (std::size_t j = 0; j < y.size(); ++j) {
@@ -306,10 +319,21 @@ void write_heatmap_png(const std::string& title, const std::string& xlabel,
      << "set xrange [" << number(xe.front()) << ":" << number(xe.back()) << "]\n"
      << "set yrange [" << number(ye.front()) << ":" << number(ye.back()) << "]\n"
      << "set cbrange [" << number(lo) << ":" << number(hi) << "]\n"
+     << (logx ? "set logscale x\n" : "") << (logy ? "set logscale y\n" : "")
      // viridis-like: ordered in lightness, readable in grey and by colour-blind readers
      << "set palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', 3 '#5ec962', 4 '#fde725')\n"
+     << "set key top right opaque\n"
      << "plot " << quoted(data)
-     << " using 1:2:3:4:5:6:7 with boxxyerror fs solid 1.0 noborder fc palette notitle\n";
+     << " using 1:2:3:4:5:6:7 with boxxyerror fs solid 1.0 noborder fc palette notitle";
+  // Overlaid curves in contrasting greys: white lines with black points read on every colour.
+  for (std::size_t i = 0; i < overlay.size(); ++i) {
+    const std::string path = dir.file("overlay" + std::to_string(i) + ".dat");
+    write_file_atomic(path, series_data(overlay[i]));
+    gp << ", \\\n     " << quoted(path) << " using 1:2 " << style_clause(overlay[i].style)
+       << (i % 2 ? " lc rgb 'black'" : " lc rgb 'white'") << " "
+       << (overlay[i].label.empty() ? std::string("notitle") : "title " + quoted(overlay[i].label));
+  }
+  gp << "\n";
   render(dir, width, height, gp.str(), png_path);
 }
 

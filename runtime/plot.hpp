@@ -49,12 +49,15 @@ void write_png(const std::vector<Figure>& panels, const std::string& png_path);
 // A colour map of values[j][i] at (x[i], y[j]), e.g. the number of distinct stroboscopic points
 // (period) over a grid of two parameters. x and y strictly increasing (spacing may vary); each
 // value fills the cell around its grid point up to half-way to the neighbours. NaN cells (no
-// result) stay blank. Sizes: values.size() == y.size(), values[j].size() == x.size().
+// result) stay blank. Sizes: values.size() == y.size(), values[j].size() == x.size(). `overlay`:
+// curves drawn over the map (a path through it), alternately white and black. logx, logy:
+// logarithmic axes (values > 0; cells end half-way in log).
 void write_heatmap_png(const std::string& title, const std::string& xlabel,
                        const std::string& ylabel, const std::vector<double>& x,
                        const std::vector<double>& y,
                        const std::vector<std::vector<double>>& values,
                        const std::string& colorbar_label, const std::string& png_path,
-                       int width = 900, int height = 700);
+                       int width = 900, int height = 700, const std::vector<Series>& overlay = {},
+                       bool logx = false, bool logy = false);
 
 }  // namespace gait

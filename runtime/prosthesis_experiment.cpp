@@ -3,6 +3,7 @@
 #include "runtime/resumable_results.hpp"
 
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 namespace gait {
@@ -162,13 +163,53 @@ std::vector<double> ProsthesisExperiment::initial_state(const ConstrainedDynamic
   return y;
 }
 
+TunableParameter ProsthesisExperiment::tunable(const std::string& alias) const {
+  const std::string name = alias == "k" ? "hydraulic_stiffness" : alias == "c" ? "hydraulic_damping" : alias;
+  TunableParameter t;
+  t.name = name;
+  if (system_->has_parameter(name)) {  // the description's, possibly overridden by prosthesis.yaml
+    t.unit = system_->parameter_unit(name);
+    t.value = system_->parameter(name);
+    t.where = prosthesis_params_.has(name) ? prosthesis_params_.where(name) : "models/prosthesis.yaml";
+  } else if (prosthesis_params_.has(name)) {
+    t.unit = prosthesis_params_.unit(name);
+    t.value = prosthesis_params_.get(name, t.unit);
+    t.where = prosthesis_params_.where(name);
+  } else {
+    throw ParameterError("unknown parameter '" + alias + "': neither " + prosthesis_params_.source() +
+                         " nor the prosthesis description (models/prosthesis.yaml) has it");
+  }
+  t.fit_range = prosthesis_params_.fit_range(name);
+  return t;
+}
+
 ProsthesisRun ProsthesisExperiment::simulate(double k, double c, int cycles, int output_per_cycle) const {
   check_range("hydraulic stiffness k [N/m]", k, 0.0, 1e7);
   check_range("hydraulic damping c [N s/m]", c, 0.0, 1e6);
+  return simulate({{"hydraulic_stiffness", k}, {"hydraulic_damping", c}}, cycles, output_per_cycle);
+}
+
+ProsthesisRun ProsthesisExperiment::simulate(const ParameterValues& values, int cycles, int output_per_cycle) const {
   check_range("cycles", cycles, 1, 100000);
-  const MultibodySystem& sys = *system_;
+  // The passive elements read their constants from a copy of prosthesis.yaml; a description
+  // parameter goes into a copy of the system (the kernels take parameters at run time).
+  ParameterSet passive = prosthesis_params_;
+  std::optional<MultibodySystem> moved;
+  for (const ParameterValue& v : values) {
+    const TunableParameter t = tunable(v.name);
+    if (t.fit_range && (v.value < t.fit_range->first || v.value > t.fit_range->second))
+      check_range(t.where + ": " + t.name + " [" + t.unit + "] (its fit_range)", v.value, t.fit_range->first,
+                  t.fit_range->second);
+    if (system_->has_parameter(t.name)) {
+      if (!moved) moved.emplace(*system_);
+      moved->set_parameter(t.name, v.value, t.unit);
+    } else {
+      passive.set(t.name, v.value, t.unit);
+    }
+  }
+  const MultibodySystem& sys = moved ? *moved : *system_;
   ForceList forces = ground_contacts(sys, {"heel2", "toe2"}, ContactParameters::from(contact_params_));
-  for (auto& f : prosthesis_passive_elements(sys, prosthesis_params_, k, c)) forces.push_back(f);
+  for (auto& f : prosthesis_passive_elements(sys, passive)) forces.push_back(f);
   PrescribedMotion drive;
   drive.coords = {sys.coord("x"), sys.coord("y"), sys.coord("a2")};
   const HipDrive* hip = drive_.get();

@@ -43,6 +43,26 @@ struct ProsthesisExperimentOptions {
   double leg_length_scale = NAN;  // 1; NaN: from the data (step a)
 };
 
+// A value given to one named parameter for one simulation: a constant of the parameter folder's
+// prosthesis.yaml (hydraulic_stiffness, hydraulic_rest_length, ankle_stiffness, ...; k and c
+// stand for the first two) or a parameter of the prosthesis description models/prosthesis.yaml
+// (cylinder_lower_offset, l_AD, ...). The description's kinematics change with it; the model
+// matching (leg length, hip offset) stays that of the experiment's own geometry.
+struct ParameterValue {
+  std::string name;
+  double value = 0;
+};
+using ParameterValues = std::vector<ParameterValue>;
+
+// What a fit needs to know of a parameter it may free.
+struct TunableParameter {
+  std::string name;   // the files' name (k, c resolved to hydraulic_stiffness, hydraulic_damping)
+  std::string unit;
+  double value = 0;   // what a simulation uses unless it is given another value
+  std::optional<std::pair<double, double>> fit_range;  // prosthesis.yaml's fit_range, if any
+  std::string where;  // where the value and range come from (file:line or the description)
+};
+
 // Knee angle and section data of one simulated run.
 struct ProsthesisRun {
   SimulationResult sim;
@@ -69,6 +89,12 @@ class ProsthesisExperiment {
   // Simulates `cycles` driving cycles at hydraulic stiffness k [N/m] and damping c [N s/m].
   // `output_per_cycle` trajectory rows per cycle (the comparison interpolates between them).
   ProsthesisRun simulate(double k, double c, int cycles, int output_per_cycle = 400) const;
+  // Simulates with the given parameter values (the others: the parameter folder's and the
+  // description's). An unknown name or a value outside its file's fit_range is a ParameterError.
+  ProsthesisRun simulate(const ParameterValues& values, int cycles, int output_per_cycle = 400) const;
+  // The parameter `name` (k, c or a name of prosthesis.yaml or of the prosthesis description);
+  // ParameterError naming the files when neither knows it.
+  TunableParameter tunable(const std::string& name) const;
 
   double period() const { return drive_->period(); }
   double hip_y_offset() const { return hip_y_offset_; }

@@ -282,8 +282,9 @@ TEST(Resume, FitKneeRerunReusesItsJournal) {
   AppRun again = run_app_cmd("fit_knee", args, dir);
   ASSERT_EQ(again.status, exit_ok) << again.err;
   const nlohmann::json b = fit_json();
-  EXPECT_EQ(b["simulations"].get<int>(), 1) << "only the final run at the fitted k, c is simulated again";
-  EXPECT_EQ(b["reused_simulations"].get<int>(), a["simulations"].get<int>() - 1);
+  // Only the runs at the fitted values are simulated again: the fitted cycle and the held-out one.
+  EXPECT_EQ(b["simulations"].get<int>(), 2);
+  EXPECT_EQ(b["reused_simulations"].get<int>(), a["simulations"].get<int>() - 2);
   EXPECT_EQ(b["k_N_per_m"].get<double>(), a["k_N_per_m"].get<double>());
   EXPECT_EQ(b["c_N_s_per_m"].get<double>(), a["c_N_s_per_m"].get<double>());
   AppRun other = run_app_cmd("fit_knee", "--cycles 3 --k-start 15000 --out out", dir);
@@ -534,6 +535,12 @@ TEST(ParameterFiles, TheBundledFilesHoldEveryKnownNameAndNoOther) {
     const std::vector<std::string>& known = known_parameter_names(file);
     ASSERT_FALSE(known.empty()) << file;
     std::vector<std::string> names = load_params(default_params_dir(), file).names();  // throws on an unknown one
+    if (std::string(file) == "prosthesis.yaml")  // it may give description parameters too (the mount offsets)
+      names.erase(std::remove_if(names.begin(), names.end(),
+                                 [](const std::string& n) {
+                                   return n == "cylinder_upper_offset" || n == "cylinder_lower_offset";
+                                 }),
+                  names.end());
     std::vector<std::string> expected = known;
     std::sort(expected.begin(), expected.end());
     EXPECT_EQ(names, expected) << file << ": the bundled file and the known names differ";

@@ -23,8 +23,7 @@ TEST(KneeFit, RecoversKnownStiffnessAndDampingFromNoisyKneeAngles) {
   std::normal_distribution<double> noise(0.0, 0.5 * M_PI / 180);
   std::vector<double> target = truth.knee_model;
   for (double& v : target) v += noise(rng);
-  options.k_start = 10200;  // half of each
-  options.c_start = 510;
+  options.start = {{"k", 10200}, {"c", 510}};  // half of each
   const KneeFitResult fit = fit_knee(experiment, options, target);
   EXPECT_NEAR(fit.k / 20400, 1.0, 0.02) << fit.report;
   EXPECT_NEAR(fit.c / 1020, 1.0, 0.02) << fit.report;
@@ -38,7 +37,7 @@ TEST(KneeFit, RefusesNonPhysicalParameters) {
   EXPECT_THROW(experiment.simulate(-1.0, 1020, 2), ParameterError);
   EXPECT_THROW(experiment.simulate(20400, std::nan(""), 2), ParameterError);
   KneeFitOptions bad;
-  bad.k_start = -5;
+  bad.start["k"] = -5;
   EXPECT_THROW(fit_knee(experiment, bad), ParameterError);
 }
 
@@ -76,7 +75,7 @@ TEST(KneeFit, InterruptedFitResumesFromItsJournalToTheSameResult) {
   EXPECT_EQ(resumed.simulations + resumed.reused_simulations, reference.simulations);
 
   // A journal of another configuration is refused, naming the file.
-  options.k_start *= 1.5;
+  options.start["k"] *= 1.5;
   try {
     fit_knee(experiment, options);
     ADD_FAILURE() << "a foreign journal was accepted";
