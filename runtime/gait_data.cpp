@@ -216,6 +216,20 @@ std::string GaitCycle::describe() const {
   return "'" + source + "' cycle [" + format_time(t_start) + ", " + format_time(t_end) + "] s";
 }
 
+CycleOptions cycle_options_for(const GaitRecord& record, const ParameterSet& subject) {
+  CycleOptions o;
+  if (record.has("hip_x_ground")) return o;  // the belt speed is not used
+  if (!subject.has("belt_speed"))
+    throw DataError("'" + record.source + "' has no hip_x_ground column, so " + subject.source() +
+                    " needs belt_speed [m/s] (0 for an overground record whose hip_x progresses)");
+  o.belt_speed = subject.get_nonnegative("belt_speed", "m/s");
+  return o;
+}
+
+double walking_speed(const GaitCycle& cycle) {
+  return (cycle.hip_x_ground.back() - cycle.hip_x_ground.front()) / (cycle.t.back() - cycle.t.front());
+}
+
 GaitCycle extract_cycle(const GaitRecord& record, double t_start, double t_end,
                         const CycleOptions& options) {
   check_range("hip_y closure tolerance [m]", options.hip_y_closure_tolerance, 0, 1);

@@ -98,6 +98,15 @@ struct GaitCycle {
   std::string describe() const;
 };
 
+class ParameterSet;
+// The frame conversion a subject file gives for a record: an overground record, or one with a
+// hip_x_ground column, needs no belt speed; a treadmill record without one takes belt_speed
+// [m/s] (>= 0; 0: hip_x already progresses) from the subject file, a missing one a DataError
+// naming both files.
+CycleOptions cycle_options_for(const GaitRecord& record, const ParameterSet& subject);
+// Mean forward speed over the cycle [m/s], from hip_x_ground (first to last sample).
+double walking_speed(const GaitCycle& cycle);
+
 // Cuts [t_start, t_end] (record time, both inside the record, t_start < t_end) out of `record`
 // and checks that it is periodic enough to be repeated: |closure| of hip_y, thigh_angle and
 // knee_angle within the tolerances, else DataError naming the column and the closure value.

@@ -95,12 +95,12 @@ MeasuredGait load_measured_gait(const MeasuredGaitSources& s) {
     subject_file = (k.size() > 4 && k.substr(k.size() - 4) == ".csv" ? k.substr(0, k.size() - 4) : k) + ".subject.yaml";
   }
   const ParameterSet subject = ParameterSet::load(subject_file);
-  CycleOptions co;
-  co.belt_speed = subject.get_positive("belt_speed", "m/s");
+  const CycleOptions co = cycle_options_for(record, subject);
   const GaitCycle cycle = extract_cycle(record, load_gait_events(s.events, s.event_method), s.cycle, co);
   MeasuredGait m;
   m.period = cycle.period();
-  m.speed = co.belt_speed;
+  // On a treadmill the belt's speed; overground (or with hip_x_ground) the hip's progression.
+  m.speed = record.has("hip_x_ground") || co.belt_speed == 0 ? walking_speed(cycle) : co.belt_speed;
   m.body_mass = subject.get_positive("body_mass", "kg");
   m.description = cycle.describe() + " (" + s.event_method + " heel strikes)";
   m.phase = phase_grid(s.phases);

@@ -32,7 +32,7 @@ namespace gait {
 struct MeasuredGait {
   std::string description;        // file, cycle, events method
   double period = 0;              // s
-  double speed = 0;               // m/s (the treadmill belt)
+  double speed = 0;               // m/s (the treadmill belt, or overground the hip's progression)
   double body_mass = 0;           // kg
   std::vector<double> phase;      // %
   std::vector<double> thigh, knee, ankle, vertical_force;

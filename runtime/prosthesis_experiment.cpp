@@ -53,9 +53,7 @@ ProsthesisExperiment::ProsthesisExperiment(const ProsthesisExperimentOptions& op
 
   const GaitRecord record = load_gait_csv(options_.gait_csv);
   const GaitEvents events = load_gait_events(options_.events_csv, options_.events_method);
-  CycleOptions cycle_options;
-  cycle_options.belt_speed = subject.get_positive("belt_speed", "m/s");
-  cycle_ = extract_cycle(record, events, options_.cycle, cycle_options);
+  cycle_ = extract_cycle(record, events, options_.cycle, cycle_options_for(record, subject));
 
   // (a) leg length: one factor on socket and pylon so the straight leg matches thigh + shank.
   system_ = std::make_unique<MultibodySystem>(std::vector<const ModelDescriptor*>{gait_generated::find_model("prosthesis")});

@@ -519,6 +519,28 @@ TEST(BadInput, AnOutOfRangeFileValueNamesTheFileAndTheParameter) {
   EXPECT_EQ(files_in(dir / "out"), 0u);
 }
 
+TEST(ParameterFiles, AFitRangeIsCheckedWhereItIsRead) {
+  const gait_test::TempDir folder("params_fit_range");
+  const std::string path = folder.file("p.yaml");
+  std::ofstream(path) << "a: {value: 3, unit: m, fit_range: [1, 5]}\n"
+                         "b: {value: 2, unit: m}\n";
+  const ParameterSet ok = ParameterSet::load(path);
+  ASSERT_TRUE(ok.fit_range("a").has_value());
+  EXPECT_EQ(*ok.fit_range("a"), std::make_pair(1.0, 5.0));
+  EXPECT_FALSE(ok.fit_range("b").has_value());
+  for (const char* bad : {"a: {value: 7, unit: m, fit_range: [1, 5]}\n", "a: {value: 3, unit: m, fit_range: [5, 1]}\n",
+                          "a: {value: 3, unit: m, fit_range: [1]}\n", "b: {value: 2, unit: m}\na: {value: 3, unit: m, range: [1, 5]}\n"}) {
+    std::ofstream(path) << bad;
+    try {
+      ParameterSet::load(path);
+      ADD_FAILURE() << "accepted: " << bad;
+    } catch (const ParameterError& e) {
+      EXPECT_NE(std::string(e.what()).find("p.yaml:"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("'a'"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(ParameterFiles, TheEventsMethodChoosesTheHeelStrikes) {
   TempDir dir;
   AppRun r = run_app_cmd("prosthesis_sim", "--events-method kinematic --cycles 1 --out out", dir);

@@ -36,6 +36,36 @@ TEST(Headline, KneeFitOnTheBundledRecord) {
   EXPECT_NEAR(fit.rms_deg, 8.64, 0.05);
   EXPECT_NEAR(fit.k, 10870, 430);
   EXPECT_LT(fit.c, 100);
+  // README: k is identified (its 95 % profile interval holds it), c is not: its profile stays
+  // within the threshold down to the bound of its range.
+  const FittedParameter &k = fit.parameters.at(0), &c = fit.parameters.at(1);
+  EXPECT_TRUE(k.identified) << k.verdict;
+  EXPECT_LT(k.interval_lower, k.value);
+  EXPECT_GT(k.interval_upper, k.value);
+  EXPECT_FALSE(c.identified) << c.verdict;
+  EXPECT_FALSE(std::isfinite(c.interval_lower));
+  EXPECT_NE(c.verdict.find("not identified"), std::string::npos) << c.verdict;
+}
+
+// README "Fitting k and c": with the cylinder's lower mount free as well (`fit_knee --free
+// k,c,cylinder_lower_offset`) the fit moves the mount 17 mm down the pylon and the RMS falls from
+// 8.6 to 1.4 deg, with every parameter identified; the held-out cycle 1 is within 1.9 deg.
+TEST(Headline, KneeFitWithTheLowerMountOnTheBundledRecord) {
+  ProsthesisExperimentOptions fitted, held_out;
+  held_out.cycle = 1;
+  const ProsthesisExperiment experiment{fitted}, validation{held_out};
+  KneeFitOptions options;
+  options.free = {"k", "c", "cylinder_lower_offset"};
+  options.profiles = false;  // the standard errors suffice here; the intervals are tested on synthetic data
+  options.progress = false;
+  const KneeFitResult fit = fit_knee({&experiment}, options, {}, &validation);
+  ASSERT_TRUE(fit.converged) << fit.report;
+  EXPECT_NEAR(fit.rms_deg, 1.39, 0.05);
+  EXPECT_NEAR(fit.parameters.at(2).value, 0.0171, 0.0005);  // m
+  EXPECT_NEAR(fit.k, 15500, 300);
+  EXPECT_NEAR(fit.c, 1377, 100);
+  EXPECT_NEAR(fit.validation_rms_deg, 1.89, 0.05);
+  for (const FittedParameter& p : fit.parameters) EXPECT_TRUE(p.identified) << p.name << ": " << p.verdict;
 }
 
 namespace {

@@ -1,15 +1,207 @@
-// The k/c fit: recovery of known parameters from noisy synthetic knee angles, and the
-// refusal of non-physical input.
+// The knee fit: recovery of known parameters (k, c and a cylinder mount) from noisy synthetic
+// knee angles with profile intervals covering them, a parameter ending on its bound, several
+// cycles and a held-out one, records without a belt speed, and the refusal of bad input.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <fstream>
 #include <random>
+#include <sstream>
 
 #include "runtime/interrupt.hpp"
 #include "runtime/knee_fit.hpp"
 #include "runtime/resumable_results.hpp"
+#include "tests/params_copy.hpp"
 #include "tests/temp_dir.hpp"
 
 using namespace gait;
+
+namespace {
+
+std::vector<double> with_noise(std::vector<double> curve, double sigma_deg, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0.0, sigma_deg * M_PI / 180);
+  for (double& v : curve) v += noise(rng);
+  return curve;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_text(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+// `text` with the line that starts with `prefix` replaced by `line` (or removed when empty).
+std::string replace_line(const std::string& text, const std::string& prefix, const std::string& line) {
+  std::istringstream in(text);
+  std::string out, l;
+  bool found = false;
+  while (std::getline(in, l)) {
+    if (l.rfind(prefix, 0) == 0) {
+      found = true;
+      if (!line.empty()) out += line + "\n";
+    } else {
+      out += l + "\n";
+    }
+  }
+  if (!found) throw std::runtime_error("no line starting with '" + prefix + "'");
+  return out;
+}
+
+}  // namespace
+
+// Three free parameters, one of them a position in the mechanism: the fit finds the truth from
+// half the paper's k and c with the mount at its default, and each 95 % profile interval holds
+// the true value (white noise: the intervals' assumptions hold here).
+TEST(KneeFit, RecoversStiffnessDampingAndTheLowerMountWithIntervalsHoldingThem) {
+  const ProsthesisExperiment experiment(ProsthesisExperimentOptions{});
+  KneeFitOptions options;
+  options.free = {"k", "c", "cylinder_lower_offset"};
+  options.cycles = 3;
+  options.grid_points = 3;
+  options.progress = false;
+  const std::vector<double> truth = {15500, 1380, 0.017};
+  const ProsthesisRun run = experiment.simulate(
+      {{"hydraulic_stiffness", truth[0]}, {"hydraulic_damping", truth[1]}, {"cylinder_lower_offset", truth[2]}},
+      options.cycles, 200);
+  ASSERT_TRUE(run.ok()) << run.sim.message;
+  const KneeFitResult fit = fit_knee(experiment, options, with_noise(run.knee_model, 0.5, 11));
+  ASSERT_TRUE(fit.converged) << fit.report;
+  ASSERT_EQ(fit.parameters.size(), 3u);
+  EXPECT_NEAR(fit.k / truth[0], 1.0, 0.02);
+  EXPECT_NEAR(fit.c / truth[1], 1.0, 0.05);
+  EXPECT_NEAR(fit.parameters[2].value, truth[2], 0.001);  // m
+  EXPECT_NEAR(fit.rms_deg, 0.5, 0.1);                     // the residual is the noise
+  for (int i = 0; i < 3; ++i) {
+    const FittedParameter& p = fit.parameters[i];
+    EXPECT_TRUE(p.identified) << p.name << ": " << p.verdict;
+    EXPECT_FALSE(p.at_bound) << p.name;
+    EXPECT_GT(p.std_error, 0) << p.name;
+    EXPECT_LE(p.interval_lower, truth[i]) << p.name;
+    EXPECT_GE(p.interval_upper, truth[i]) << p.name;
+    EXPECT_LT(p.interval_lower, p.value) << p.name;
+    EXPECT_GT(p.interval_upper, p.value) << p.name;
+    EXPECT_DOUBLE_EQ(fit.correlation[i][i], 1.0);
+    for (int j = 0; j < 3; ++j) EXPECT_DOUBLE_EQ(fit.correlation[i][j], fit.correlation[j][i]);
+  }
+  EXPECT_TRUE(fit.lower_minimum.empty());
+}
+
+// A fit that ends on its bound says so: no standard error, an open interval on that side, and a
+// verdict naming the bound. The data come from c = 1020 N s/m; c's fit_range is [1500, 20000].
+TEST(KneeFit, ADampingEndingOnItsBoundIsNotIdentifiedAndSaysWhy) {
+  const gait_test::TempDir folder("params_narrow_c");
+  gait_test::copy_params(default_params_dir(), folder);
+  const std::string file = folder.file("prosthesis.yaml");
+  write_text(file, replace_line(read_text(file), "hydraulic_damping:",
+                                "hydraulic_damping: {value: 2000, unit: N s/m, fit_range: [1500, 2.0e4]}"));
+  ProsthesisExperimentOptions narrow;
+  narrow.params_dir = folder.str();
+  const ProsthesisExperiment experiment(narrow);
+  const ProsthesisExperiment bundled(ProsthesisExperimentOptions{});
+  KneeFitOptions options;
+  options.free = {"c"};
+  options.start = {{"c", 3000}};
+  options.cycles = 3;
+  options.grid_points = 3;
+  options.progress = false;
+  const ProsthesisRun truth = bundled.simulate(20400, 1020, options.cycles, 200);
+  ASSERT_TRUE(truth.ok()) << truth.sim.message;
+  const KneeFitResult fit = fit_knee(experiment, options, truth.knee_model);
+  ASSERT_EQ(fit.parameters.size(), 1u);
+  const FittedParameter& c = fit.parameters[0];
+  EXPECT_EQ(c.name, "hydraulic_damping");
+  EXPECT_TRUE(c.at_bound);
+  EXPECT_DOUBLE_EQ(c.value, 1500);
+  EXPECT_FALSE(std::isfinite(c.std_error));
+  EXPECT_FALSE(std::isfinite(c.interval_lower));  // open: the bound is on that side
+  EXPECT_FALSE(c.identified);
+  EXPECT_NE(c.verdict.find("lower bound"), std::string::npos) << c.verdict;
+  EXPECT_NE(c.verdict.find("prosthesis.yaml"), std::string::npos) << c.verdict;
+  EXPECT_EQ(fit.k, 20400);  // not free: the file's value
+}
+
+// Several measured cycles fitted together: the total RMS is the samples' mean over both, and a
+// held-out cycle's RMS is that of its own simulation at the fitted values.
+TEST(KneeFit, FitsSeveralCyclesTogetherAndReportsAHeldOutOne) {
+  ProsthesisExperimentOptions first, second;
+  first.cycle = 1, second.cycle = 2;
+  const ProsthesisExperiment one(first), two(second);
+  KneeFitOptions options;
+  options.free = {"k"};
+  options.start = {{"k", 15000}};
+  options.cycles = 3;
+  options.grid_points = 0;
+  options.profiles = false;
+  options.progress = false;
+  const KneeFitResult joint = fit_knee({&one, &two}, options);
+  ASSERT_EQ(joint.rms_per_cycle.size(), 2u);
+  const double n1 = one.cycle().t.size(), n2 = two.cycle().t.size();
+  EXPECT_NEAR(joint.rms_deg * joint.rms_deg,
+              (n1 * joint.rms_per_cycle[0] * joint.rms_per_cycle[0] + n2 * joint.rms_per_cycle[1] * joint.rms_per_cycle[1]) /
+                  (n1 + n2),
+              1e-9);
+  EXPECT_FALSE(std::isfinite(joint.validation_rms_deg));
+
+  const KneeFitResult held_out = fit_knee({&two}, options, {}, &one);
+  ASSERT_TRUE(std::isfinite(held_out.validation_rms_deg));
+  EXPECT_EQ(held_out.validation_rms_deg, one.simulate(held_out.values(), options.cycles).rms_deg);
+  EXPECT_NE(held_out.k, joint.k);  // the second cycle alone fits another k
+}
+
+// Only a record without hip_x_ground needs the subject's belt speed; its absence then is an
+// error naming it, and 0 (overground: hip_x progresses) is accepted.
+TEST(KneeFit, ARecordWithItsGroundFrameHipNeedsNoBeltSpeed) {
+  const gait_test::TempDir dir("overground");
+  const std::string bundled_subject = std::string(GAIT_SOURCE_DIR) + "/data/gait_primary.subject.yaml";
+  const std::string no_belt = dir.file("no_belt.subject.yaml");
+  write_text(no_belt, replace_line(read_text(bundled_subject), "belt_speed:", ""));
+  ProsthesisExperimentOptions o;
+  o.subject_file = no_belt;
+  const ProsthesisExperiment overground(o);
+  const ProsthesisExperiment treadmill(ProsthesisExperimentOptions{});
+  EXPECT_EQ(overground.simulate(20400, 1020, 1).knee_model, treadmill.simulate(20400, 1020, 1).knee_model);
+
+  // The record without its hip_x_ground column (the last one).
+  std::istringstream in(read_text(default_gait_csv_path()));
+  std::string line, csv;
+  while (std::getline(in, line)) csv += line.substr(0, line.rfind(',')) + "\n";
+  o.gait_csv = dir.file("no_ground_x.csv");
+  write_text(o.gait_csv, csv);
+  try {
+    ProsthesisExperiment{o};
+    ADD_FAILURE() << "a record without hip_x_ground was accepted without a belt speed";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("belt_speed"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no_belt.subject.yaml"), std::string::npos) << e.what();
+  }
+  o.subject_file = dir.file("zero_belt.subject.yaml");
+  write_text(o.subject_file, replace_line(read_text(bundled_subject), "belt_speed:",
+                                          "belt_speed: {value: 0, unit: m/s, note: overground}"));
+  const ProsthesisExperiment progressing(o);
+  EXPECT_EQ(progressing.cycle().hip_x_ground_origin, "hip_x + 0 m/s * t");
+}
+
+TEST(KneeFit, RefusesAFreeParameterWithoutAFitRangeOrUnknown) {
+  const ProsthesisExperiment experiment(ProsthesisExperimentOptions{});
+  KneeFitOptions options;
+  options.progress = false;
+  options.free = {"knee_stop_stiffness"};
+  try {
+    fit_knee(experiment, options);
+    ADD_FAILURE() << "a parameter without a fit_range was fitted";
+  } catch (const ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("fit_range"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("prosthesis.yaml"), std::string::npos) << e.what();
+  }
+  options.free = {"l_ADx"};
+  EXPECT_THROW(fit_knee(experiment, options), ParameterError);
+  options.free = {"k", "hydraulic_stiffness"};
+  EXPECT_THROW(fit_knee(experiment, options), ParameterError);  // the same parameter twice
+}
 
 TEST(KneeFit, RecoversKnownStiffnessAndDampingFromNoisyKneeAngles) {
   const ProsthesisExperiment experiment(ProsthesisExperimentOptions{});
