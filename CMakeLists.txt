@@ -42,9 +42,11 @@ if(GAIT_MPI AND NOT GAIT_SANITIZE)
   find_package(MPI COMPONENTS CXX)
 endif()
 
-# SUNDIALS' CMake package drags optional back-ends in; the four libraries we use are plain.
-find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
-foreach(lib cvode cvodes nvecserial sunmatrixdense sunlinsoldense)
+# SUNDIALS' CMake package drags optional back-ends in; the four libraries we use are plain. CVODES
+# is CVODE with forward sensitivities (the knee fit's exact gradients): the same integrator, so the
+# project links it instead of CVODE (both define the CVode* symbols; never link the two).
+find_path(SUNDIALS_INCLUDE_DIR cvodes/cvodes.h REQUIRED)
+foreach(lib cvodes nvecserial sunmatrixdense sunlinsoldense)
   find_library(SUNDIALS_${lib}_LIB sundials_${lib} REQUIRED)
   list(APPEND SUNDIALS_LIBS ${SUNDIALS_${lib}_LIB})
 endforeach()

@@ -4,8 +4,8 @@
 #include "runtime/eigen_linear_solver.hpp"
 #include "runtime/fast_nvector.hpp"
 
-#include <cvode/cvode.h>
-#include <cvode/cvode_proj.h>
+#include <cvodes/cvodes.h>
+#include <cvodes/cvodes_proj.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
@@ -112,6 +112,7 @@ struct CallbackData {
   int failures_in_a_row = 0;
   std::string error_message;
   std::vector<double> qbuf, jbuf;
+  const std::vector<SensitivitySpec>* sensitivities = nullptr;
 };
 
 int rhs_callback(realtype t, N_Vector y, N_Vector ydot, void* user) {
@@ -125,6 +126,26 @@ int rhs_callback(realtype t, N_Vector y, N_Vector ydot, void* user) {
   // step); if it persists it is not a step-size problem, and the run ends with its cause.
   d->last_failure = s;
   return ++d->failures_in_a_row > 20 ? -1 : 1;
+}
+
+// CVSensRhs1Fn: sensitivity iS's right-hand side by the directional difference quotient of
+// SensitivitySpec (tmp1 holds y + h s).
+int sensitivity_rhs_callback(int /*Ns*/, realtype t, N_Vector y, N_Vector ydot, int iS, N_Vector yS, N_Vector ySdot,
+                             void* user, N_Vector tmp1, N_Vector /*tmp2*/) {
+  auto* d = static_cast<CallbackData*>(user);
+  const SensitivitySpec& spec = (*d->sensitivities)[iS];
+  const int size = d->dyn->state_size();
+  const double *yy = N_VGetArrayPointer(y), *f = N_VGetArrayPointer(ydot), *s = N_VGetArrayPointer(yS);
+  double* moved = N_VGetArrayPointer(tmp1);
+  double* out = N_VGetArrayPointer(ySdot);
+  for (int k = 0; k < size; ++k) moved[k] = yy[k] + spec.h * s[k];
+  const DynamicsStatus status = spec.perturbed->derivatives(t, moved, out);
+  if (status != DynamicsStatus::ok) {
+    d->last_failure = status;
+    return 1;  // recoverable: CVODE retries with a smaller step
+  }
+  for (int k = 0; k < size; ++k) out[k] = (out[k] - f[k]) / spec.h;
+  return 0;
 }
 
 int jacobian_callback(realtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void* user, N_Vector /*tmp1*/,
@@ -221,10 +242,16 @@ void Simulator::add_fall_event() {
   add_event({"fall", EventSpec::Kind::coordinate_value, dyn_.system().coord("y"), opt_.fall_hip_height, -1, true});
 }
 
-SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double t_end, double output_dt) const {
+SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double t_end, double output_dt,
+                               const std::vector<SensitivitySpec>& sensitivities) const {
   SimulationResult result;
   const int size = dyn_.state_size();
   if (static_cast<int>(y0.size()) != size) throw std::invalid_argument("initial state has the wrong size");
+  const int ns = static_cast<int>(sensitivities.size());
+  for (const SensitivitySpec& spec : sensitivities)
+    if (!spec.perturbed || spec.perturbed->state_size() != size || static_cast<int>(spec.initial.size()) != size ||
+        !(spec.h != 0) || !std::isfinite(spec.h))
+      throw std::invalid_argument("a sensitivity needs a perturbed model of the same state size, d y0/dp and h != 0");
   SUNContext ctx = static_cast<SUNContext>(sun_context_);
   CallbackData data{&dyn_, &events_, &opt_};
   for (const auto& e : events_) {
@@ -241,16 +268,33 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
   for (int i = 2 * dyn_.n_free(); i < size; ++i)
     result.trajectory.names.push_back("internal" + std::to_string(i - 2 * dyn_.n_free()));
   std::vector<double> qfull(2 * n), outs(out_names.size());
-  auto record = [&](double t, const double* y) {
+  auto row_of = [&](const ConstrainedDynamics& dyn, double t, const double* y) {
     std::vector<double> row;
     row.reserve(result.trajectory.names.size());
     row.push_back(t);
-    dyn_.full_state(t, y, qfull.data(), qfull.data() + n);
+    dyn.full_state(t, y, qfull.data(), qfull.data() + n);
     row.insert(row.end(), qfull.begin(), qfull.end());
-    dyn_.outputs(t, y, outs.data());
+    dyn.outputs(t, y, outs.data());
     row.insert(row.end(), outs.begin(), outs.end());
-    for (int i = 2 * dyn_.n_free(); i < size; ++i) row.push_back(y[i]);
-    result.trajectory.rows.push_back(std::move(row));
+    for (int i = 2 * dyn.n_free(); i < size; ++i) row.push_back(y[i]);
+    return row;
+  };
+  result.sensitivities.assign(ns, Trajectory{result.trajectory.names, {}});
+  N_Vector* yS = nullptr;  // the sensitivities, CVODES' (allocated below, with CVODE's memory)
+  std::vector<double> moved(size);
+  auto record = [&](double t, const double* y) {
+    result.trajectory.rows.push_back(row_of(dyn_, t, y));
+    // d(row)/dp by the same difference quotient as the sensitivity right-hand side: the row of
+    // the perturbed model at y + h s, less the row, over h (t stays in column 0).
+    for (int i = 0; i < ns; ++i) {
+      const SensitivitySpec& spec = sensitivities[i];
+      const double* s = N_VGetArrayPointer(yS[i]);
+      for (int k = 0; k < size; ++k) moved[k] = y[k] + spec.h * s[k];
+      std::vector<double> d = row_of(*spec.perturbed, t, moved.data());
+      const std::vector<double>& base = result.trajectory.rows.back();
+      for (std::size_t c = 1; c < d.size(); ++c) d[c] = (d[c] - base[c]) / spec.h;
+      result.sensitivities[i].rows.push_back(std::move(d));
+    }
   };
 
   // CVODE's own vectors are clones of y, and its saved Jacobian a clone of A.
@@ -270,6 +314,7 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
     throw std::runtime_error("cannot create the CVODE linear solver");
   }
   auto cleanup = [&] {
+    if (yS) N_VDestroyVectorArray(yS, ns);
     CVodeFree(&mem);
     SUNLinSolFree(LS);
     SUNMatDestroy(A);
@@ -302,6 +347,22 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
     check(CVodeSetRootDirection(mem, dirs.data()), "CVodeSetRootDirection");
     check(CVodeSetNoInactiveRootWarn(mem), "CVodeSetNoInactiveRootWarn");
   }
+
+  if (ns > 0) {
+    yS = N_VCloneVectorArray(ns, y);
+    if (yS == nullptr) check(-1, "N_VCloneVectorArray");
+    for (int i = 0; i < ns; ++i) std::copy(sensitivities[i].initial.begin(), sensitivities[i].initial.end(), N_VGetArrayPointer(yS[i]));
+    data.sensitivities = &sensitivities;
+    check(CVodeSensInit1(mem, ns, CV_STAGGERED, sensitivity_rhs_callback, yS), "CVodeSensInit1");
+    check(CVodeSensEEtolerances(mem), "CVodeSensEEtolerances");
+    check(CVodeSetSensErrCon(mem, SUNTRUE), "CVodeSetSensErrCon");
+  }
+  // The sensitivities at the state CVODE returned (t), into yS.
+  auto fetch_sensitivities = [&] {
+    double ts = 0;
+    if (ns > 0) check(CVodeGetSens(mem, &ts, yS), "CVodeGetSens");
+  };
+  std::vector<std::vector<double>> root_sensitivities(ns);
 
   double t = t0;
   if (output_dt > 0) record(t, N_VGetArrayPointer(y));
@@ -349,13 +410,21 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
       std::copy(root_state.begin(), root_state.end(), N_VGetArrayPointer(y));
       add_counters();
       check(CVodeReInit(mem, t, y), "CVodeReInit");
+      if (ns > 0) {
+        for (int i = 0; i < ns; ++i)
+          std::copy(root_sensitivities[i].begin(), root_sensitivities[i].end(), N_VGetArrayPointer(yS[i]));
+        check(CVodeSensReInit(mem, CV_STAGGERED, yS), "CVodeSensReInit");
+      }
       after_root = false;
       continue;
     }
     after_root = flag == CV_ROOT_RETURN;
+    if (flag >= 0) fetch_sensitivities();
     if (after_root) {
       root_time = t;
       root_state.assign(N_VGetArrayPointer(y), N_VGetArrayPointer(y) + size);
+      for (int i = 0; i < ns; ++i)
+        root_sensitivities[i].assign(N_VGetArrayPointer(yS[i]), N_VGetArrayPointer(yS[i]) + size);
     }
     if (flag < 0) {
       if (data.last_failure == DynamicsStatus::singular_constraint) result.outcome = Outcome::singular_constraint;

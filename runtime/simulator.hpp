@@ -78,6 +78,17 @@ struct Trajectory {
   void write_csv(const std::string& path, const std::string& note = "", const std::string& ended_early = "") const;
 };
 
+// Forward sensitivity of a run with respect to one parameter p (CVODES, staggered corrector, the
+// sensitivities in the error test): the same model with p moved by h, and d y0 / d p. The
+// sensitivity right-hand side is the directional difference quotient of the right-hand side,
+// f_y s + f_p = [f_perturbed(t, y + h s) - f(t, y)] / h (CVODES' own DQ method, with the
+// perturbed model standing in for its in-place parameter change).
+struct SensitivitySpec {
+  const ConstrainedDynamics* perturbed = nullptr;  // same state layout as the simulator's dynamics
+  double h = 0;
+  std::vector<double> initial;  // d y0 / d p (state size)
+};
+
 struct SimulationResult {
   Outcome outcome = Outcome::completed;
   std::string message;    // empty when completed; else what happened, when and where
@@ -85,6 +96,8 @@ struct SimulationResult {
   std::vector<double> y_end;
   std::vector<Event> events;
   Trajectory trajectory;
+  // One per SensitivitySpec: d(row)/dp of every trajectory row, same columns (column 0 is t).
+  std::vector<Trajectory> sensitivities;
   IntegratorStats stats;
   bool ok() const { return outcome == Outcome::completed || outcome == Outcome::terminal_event; }
 };
@@ -104,7 +117,9 @@ class Simulator {
 
   // Integrates from (t0, y0) to t_end. Records a trajectory row every `output_dt` (0: none) and
   // at every event. The first event whose spec is terminal ends the run (Outcome::terminal_event).
-  SimulationResult run(double t0, const std::vector<double>& y0, double t_end, double output_dt) const;
+  // With `sensitivities`, also integrates d y / d p for each (result.sensitivities).
+  SimulationResult run(double t0, const std::vector<double>& y0, double t_end, double output_dt,
+                       const std::vector<SensitivitySpec>& sensitivities = {}) const;
 
   const ConstrainedDynamics& dynamics() const { return dyn_; }
   const SolverOptions& options() const { return opt_; }
