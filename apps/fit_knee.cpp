@@ -94,6 +94,8 @@ int main(int argc, char** argv) {
   app.add_option("--max-iterations", fit.max_iterations, "Levenberg-Marquardt iterations");
   app.add_option("--landscape", fit.landscape_points, "n x n cost landscape over the two most correlated parameters (0: none)")
       ->default_val(11);
+  app.add_flag("--sensitivities", fit.sensitivities,
+               "Levenberg-Marquardt's Jacobian from CVODES forward sensitivities (one run) instead of forward differences");
   bool no_profiles = false;
   app.add_flag("--no-profiles", no_profiles, "skip the 95 % profile intervals (standard errors only)");
   app.add_option("--threads", fit.threads, "threads for the simulations (0: all cores)");
@@ -230,6 +232,7 @@ int main(int argc, char** argv) {
     j["wall_seconds"] = r.wall_seconds;
     j["converged"] = r.converged;
     j["ceres"] = r.report;
+    j["derivatives"] = fit.sensitivities ? "CVODES forward sensitivities" : "forward differences";
     j["cost_history"] = r.cost_history;
     j["path"] = r.path;
     j["matching"] = {{"description", fitted.front()->describe()},

@@ -160,15 +160,33 @@ void BM_TenProsthesisCycles(benchmark::State& state) {
 }
 BENCHMARK(BM_TenProsthesisCycles)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 
+// The fit itself (grid and Levenberg-Marquardt, no profile intervals or landscape). Arg 0: k, c
+// free; 1: k, c and the cylinder's lower mount. Arg 1: 0 forward differences, 1 CVODES forward
+// sensitivities; same run.
 void BM_KneeFit(benchmark::State& state) {
+  KneeFitOptions o;
+  o.progress = false;
+  o.profiles = false;
+  if (state.range(0)) o.free = {"k", "c", "cylinder_lower_offset"};
+  o.sensitivities = state.range(1) != 0;
+  KneeFitResult r;
+  for (auto _ : state) r = fit_knee(experiment(), o);
+  state.counters["simulations"] = r.simulations;
+  state.counters["iterations"] = r.iterations;
+  state.counters["rms_deg"] = r.rms_deg;
+  state.counters["k"] = r.k;
+}
+BENCHMARK(BM_KneeFit)->Args({0, 0})->Args({0, 1})->Args({1, 0})->Args({1, 1})->Unit(benchmark::kSecond)->Iterations(1);
+
+// The k, c fit with its uncertainty: profile intervals on both sides of both parameters.
+void BM_KneeFitWithProfiles(benchmark::State& state) {
   KneeFitOptions o;
   o.progress = false;
   KneeFitResult r;
   for (auto _ : state) r = fit_knee(experiment(), o);
   state.counters["simulations"] = r.simulations;
-  state.counters["rms_deg"] = r.rms_deg;
 }
-BENCHMARK(BM_KneeFit)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_KneeFitWithProfiles)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 

@@ -25,6 +25,9 @@ namespace {
 // chi^2 with one degree of freedom at 95 %, halved: the rise of cost = sum r^2 / 2 (in units of
 // the residual variance s^2) that bounds a 95 % profile interval.
 constexpr double kProfileRise = 0.5 * 3.841458820694124;
+// Step of a parameter's value, relative to its scale (the value, or the fit_range width), in the
+// difference quotients of the sensitivity right-hand side.
+constexpr double kSensitivityStep = 3e-4;
 
 // A free parameter and its fitted coordinate u: log p for a positive fit_range, p / width
 // otherwise, so that one relative step and one trust region suit stiffnesses and offsets alike.
@@ -62,7 +65,8 @@ class KneeRuns {
                 format_field(f.upper) + "]";
     config += "; cycles " + std::to_string(o.cycles) + "; iterations " + std::to_string(o.max_iterations) + "/" +
               std::to_string(o.profile_max_iterations) + "; step " + format_field(o.relative_step) + "; grid " +
-              std::to_string(o.grid_points) + " x " + format_field(o.grid_span) + "; target";
+              std::to_string(o.grid_points) + " x " + format_field(o.grid_span) + "; derivatives " +
+              (o.sensitivities ? "sensitivities" : "differences") + "; target";
     for (double v : target) config += " " + format_field(v);
     for (const ProsthesisExperiment* x : e) config += "; " + x->fingerprint();
     std::vector<std::string> columns;
@@ -121,6 +125,43 @@ class KneeRuns {
     if (!ok) return std::nullopt;
     return knee;
   }
+  // The knee curves at u and their derivatives with respect to u (one column per free parameter)
+  // by CVODES forward sensitivities; not journaled (a resumed fit simulates these again, to the
+  // same numbers). nullopt if a simulation failed or the fit was interrupted.
+  std::optional<std::pair<std::vector<double>, std::vector<std::vector<double>>>> knee_and_jacobian(
+      const std::vector<double>& u) {
+    if (interrupted()) return std::nullopt;
+    ParameterValues named, steps;
+    std::vector<double> chain;  // d value / d u
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      const FreeParameter& f = free_[i];
+      const double value = f.value(u[i]);
+      const double scale = f.log_scale ? value : f.upper - f.lower;
+      named.push_back({f.t.name, value});
+      // The sensitivity right-hand side's difference quotient: sqrt(rtol)-sized steps, as CVODES'
+      // own DQ takes; 1e-7 of the value let the mount's sensitivity error test collapse the step.
+      const double h = kSensitivityStep * scale;
+      steps.push_back({f.t.name, value + h <= f.upper ? h : -h});  // inside the fit_range
+      chain.push_back(scale);
+    }
+    std::pair<std::vector<double>, std::vector<std::vector<double>>> out;
+    out.second.assign(u.size(), {});
+    for (const ProsthesisExperiment* e : e_) {
+      std::vector<std::vector<double>> d;
+      const ProsthesisRun run = e->simulate_with_derivatives(named, steps, o_.cycles, 200, d);
+      if (!run.ok()) return std::nullopt;
+      out.first.insert(out.first.end(), run.knee_model.begin(), run.knee_model.end());
+      for (std::size_t i = 0; i < u.size(); ++i)
+        for (double v : d[i]) out.second[i].push_back(v * chain[i]);
+    }
+    const int count = ++simulated;
+    if (o_.on_simulation) {
+      std::lock_guard<std::mutex> lock(callback_mutex_);
+      o_.on_simulation(count);
+    }
+    return out;
+  }
+
   std::optional<std::vector<double>> knee_at_u(long index, const std::vector<double>& u) {
     std::vector<double> values;
     for (std::size_t i = 0; i < u.size(); ++i) values.push_back(free_[i].value(u[i]));
@@ -169,6 +210,19 @@ class KneeCost : public ceres::CostFunction {
     // reused. The simulation is deterministic, so a reused curve is the one a rerun would give,
     // to the bit; the index numbering above is unaffected (a reused run leaves its number unused).
     Known& known = known_at(u);
+    if (o_.sensitivities && runs.size() > 1) {  // the Jacobian from one run with sensitivities
+      if (!known.jacobian) {
+        auto with = runs_.knee_and_jacobian(u);
+        if (!with) return false;
+        if (!known.curve[0]) known.curve[0] = std::move(with->first);
+        known.jacobian = std::move(with->second);
+      }
+      const std::size_t n = target_.size();
+      for (std::size_t i = 0; i < n; ++i) residuals[i] = (*known.curve[0])[i] - target_[i];
+      for (int r : runs)
+        if (r > 0) std::copy(known.jacobian->at(r - 1).begin(), known.jacobian->at(r - 1).end(), jacobians[r - 1]);
+      return true;
+    }
     std::vector<int> missing;
     for (int r : runs) {
       if (known.curve[r]) {
@@ -207,12 +261,13 @@ class KneeCost : public ceres::CostFunction {
   struct Known {
     std::vector<double> u;
     std::vector<std::optional<std::vector<double>>> curve;
+    std::optional<std::vector<std::vector<double>>> jacobian;  // d curve / d u_i (sensitivities)
   };
   Known& known_at(const std::vector<double>& u) const {
     for (Known& k : known_)
       if (k.u == u) return k;
     if (known_.size() == 8) known_.pop_front();  // Ceres returns to recent points only
-    known_.push_back(Known{u, std::vector<std::optional<std::vector<double>>>(p_ + 1)});
+    known_.push_back(Known{u, std::vector<std::optional<std::vector<double>>>(p_ + 1), std::nullopt});
     return known_.back();
   }
 

@@ -6,7 +6,8 @@
 // knee_target(t_i) over the last of `cycles` simulated driving cycles of each fitted measured
 // cycle, all cycles' residuals together. A free parameter whose fit_range (prosthesis.yaml) is
 // positive is fitted in log p, the others in p / (range width), so that one relative step suits
-// all. Derivatives are forward differences of the simulation (the perturbed runs in parallel).
+// all. Derivatives are forward differences of the simulation (the perturbed runs in parallel) or,
+// with `sensitivities`, CVODES forward sensitivities of one run.
 //
 // Uncertainty, per free parameter (MODEL.md is silent; the standard nonlinear-regression recipe):
 //  - the standard error from the Gauss-Newton covariance s^2 (J'J)^-1 with s^2 = 2 cost / (N - p),
@@ -39,6 +40,10 @@ struct KneeFitOptions {
   int cycles = 6;                 // simulated cycles per evaluation (last one compared)
   int max_iterations = 25;
   double relative_step = 1e-4;    // finite-difference step in the fitted coordinate (log p or p / width)
+  // Derivatives of the knee curve for Levenberg-Marquardt from CVODES forward sensitivities
+  // (ProsthesisExperiment::simulate_with_derivatives, one run per Jacobian) instead of forward
+  // differences of 1 + p runs.
+  bool sensitivities = false;
   unsigned threads = 0;           // 0 = all cores
   bool progress = true;
   // The knee response is not a convex function of (k, c): Levenberg-Marquardt from a poor start

@@ -187,39 +187,83 @@ ProsthesisRun ProsthesisExperiment::simulate(double k, double c, int cycles, int
   return simulate({{"hydraulic_stiffness", k}, {"hydraulic_damping", c}}, cycles, output_per_cycle);
 }
 
-ProsthesisRun ProsthesisExperiment::simulate(const ParameterValues& values, int cycles, int output_per_cycle) const {
-  check_range("cycles", cycles, 1, 100000);
+struct ProsthesisExperiment::Model {
+  std::unique_ptr<MultibodySystem> moved;  // a copy of the system when a description parameter moved
+  std::unique_ptr<ConstrainedDynamics> dynamics;
+};
+
+ProsthesisExperiment::~ProsthesisExperiment() = default;
+ProsthesisExperiment::ProsthesisExperiment(ProsthesisExperiment&&) noexcept = default;
+ProsthesisExperiment& ProsthesisExperiment::operator=(ProsthesisExperiment&&) noexcept = default;
+
+std::unique_ptr<ProsthesisExperiment::Model> ProsthesisExperiment::build(const ParameterValues& values) const {
   // The passive elements read their constants from a copy of prosthesis.yaml; a description
   // parameter goes into a copy of the system (the kernels take parameters at run time).
+  auto model = std::make_unique<Model>();
   ParameterSet passive = prosthesis_params_;
-  std::optional<MultibodySystem> moved;
   for (const ParameterValue& v : values) {
     const TunableParameter t = tunable(v.name);
     if (t.fit_range && (v.value < t.fit_range->first || v.value > t.fit_range->second))
       check_range(t.where + ": " + t.name + " [" + t.unit + "] (its fit_range)", v.value, t.fit_range->first,
                   t.fit_range->second);
     if (system_->has_parameter(t.name)) {
-      if (!moved) moved.emplace(*system_);
-      moved->set_parameter(t.name, v.value, t.unit);
+      if (!model->moved) model->moved = std::make_unique<MultibodySystem>(*system_);
+      model->moved->set_parameter(t.name, v.value, t.unit);
     } else {
       passive.set(t.name, v.value, t.unit);
     }
   }
-  const MultibodySystem& sys = moved ? *moved : *system_;
+  const MultibodySystem& sys = model->moved ? *model->moved : *system_;
   ForceList forces = ground_contacts(sys, {"heel2", "toe2"}, ContactParameters::from(contact_params_));
   for (auto& f : prosthesis_passive_elements(sys, passive)) forces.push_back(f);
   PrescribedMotion drive;
   drive.coords = {sys.coord("x"), sys.coord("y"), sys.coord("a2")};
   const HipDrive* hip = drive_.get();
   drive.motion = [hip](double t, double* q, double* qd, double* qdd) { hip->evaluate(t, q, qd, qdd); };
-  const SolverOptions solver = SolverOptions::from(solver_params_);
-  ConstrainedDynamics dyn(sys, forces, drive, solver.stabilisation);
-  Simulator sim(dyn, solver);
+  model->dynamics = std::make_unique<ConstrainedDynamics>(sys, forces, drive, SolverOptions::from(solver_params_).stabilisation);
+  return model;
+}
+
+ProsthesisRun ProsthesisExperiment::simulate(const ParameterValues& values, int cycles, int output_per_cycle) const {
+  return run(values, {}, cycles, output_per_cycle, nullptr);
+}
+
+ProsthesisRun ProsthesisExperiment::simulate_with_derivatives(const ParameterValues& values, const ParameterValues& steps,
+                                                              int cycles, int output_per_cycle,
+                                                              std::vector<std::vector<double>>& knee_derivatives) const {
+  return run(values, steps, cycles, output_per_cycle, &knee_derivatives);
+}
+
+ProsthesisRun ProsthesisExperiment::run(const ParameterValues& values, const ParameterValues& steps, int cycles,
+                                        int output_per_cycle, std::vector<std::vector<double>>* knee_derivatives) const {
+  check_range("cycles", cycles, 1, 100000);
+  const std::unique_ptr<Model> model = build(values);
+  const ConstrainedDynamics& dyn = *model->dynamics;
+  const std::vector<double> y0 = initial_state(dyn);
+  // One model per derivative, at its parameter moved by its step.
+  std::vector<std::unique_ptr<Model>> perturbed;
+  std::vector<SensitivitySpec> sensitivities;
+  for (const ParameterValue& step : steps) {
+    const std::string name = tunable(step.name).name;
+    ParameterValues moved = values;
+    bool found = false;
+    for (ParameterValue& v : moved)
+      if (tunable(v.name).name == name) v.value += step.value, found = true;
+    if (!found) moved.push_back({name, tunable(name).value + step.value});
+    perturbed.push_back(build(moved));
+    const std::vector<double> y0_moved = initial_state(*perturbed.back()->dynamics);
+    SensitivitySpec spec;
+    spec.perturbed = perturbed.back()->dynamics.get();
+    spec.h = step.value;
+    for (std::size_t k = 0; k < y0.size(); ++k) spec.initial.push_back((y0_moved[k] - y0[k]) / step.value);
+    sensitivities.push_back(std::move(spec));
+  }
+  Simulator sim(dyn, SolverOptions::from(solver_params_));
   sim.add_contact_events({"heel2"}, {"toe2"});
 
   ProsthesisRun run;
   run.period = period();
-  run.sim = sim.run(0, initial_state(dyn), cycles * period(), period() / output_per_cycle);
+  run.sim = sim.run(0, y0, cycles * period(), period() / output_per_cycle, sensitivities);
   const Trajectory& tr = run.sim.trajectory;
   const int knee = tr.column("knee2"), knee_rate = tr.column("knee2_rate"), foot = tr.column("b2");
   const double t_last = tr.rows.empty() ? 0 : tr.rows.back()[0];
@@ -231,12 +275,17 @@ ProsthesisRun ProsthesisExperiment::simulate(const ParameterValues& values, int 
   if (!run.sim.ok()) return run;
   const std::vector<double>& measured = cycle_.column("knee_angle");
   double sum = 0;
+  if (knee_derivatives) knee_derivatives->assign(steps.size(), {});
   for (std::size_t i = 0; i < cycle_.t.size(); ++i) {
-    const double model = tr.interpolate(knee, (cycles - 1) * period() + cycle_.t[i]);
+    const double at = (cycles - 1) * period() + cycle_.t[i];
+    const double model_knee = tr.interpolate(knee, at);
     run.cycle_phase.push_back(cycle_.t[i] / period());
-    run.knee_model.push_back(model);
+    run.knee_model.push_back(model_knee);
     run.knee_measured.push_back(measured[i]);
-    sum += (model - measured[i]) * (model - measured[i]);
+    sum += (model_knee - measured[i]) * (model_knee - measured[i]);
+    // The knee curve is the trajectory interpolated linearly; so is its derivative.
+    for (std::size_t p = 0; knee_derivatives && p < steps.size(); ++p)
+      (*knee_derivatives)[p].push_back(run.sim.sensitivities[p].interpolate(knee, at));
   }
   run.rms_deg = std::sqrt(sum / cycle_.t.size()) * 180 / M_PI;
   return run;

@@ -79,6 +79,9 @@ struct ProsthesisRun {
 class ProsthesisExperiment {
  public:
   explicit ProsthesisExperiment(const ProsthesisExperimentOptions& options);
+  ~ProsthesisExperiment();
+  ProsthesisExperiment(ProsthesisExperiment&&) noexcept;
+  ProsthesisExperiment& operator=(ProsthesisExperiment&&) noexcept;
 
   // The cylinder's k [N/m] and c [N s/m] of the parameter folder (prosthesis.yaml
   // hydraulic_stiffness, hydraulic_damping), the defaults of every app; given values win, with
@@ -92,6 +95,14 @@ class ProsthesisExperiment {
   // Simulates with the given parameter values (the others: the parameter folder's and the
   // description's). An unknown name or a value outside its file's fit_range is a ParameterError.
   ProsthesisRun simulate(const ParameterValues& values, int cycles, int output_per_cycle = 400) const;
+  // The same, with the knee curve's derivatives with respect to the parameters of `steps` (each
+  // a name and the step h of its value for the difference quotients of the sensitivity
+  // right-hand side): knee_derivatives[i][j] = d knee_model[j] / d value_i, by CVODES forward
+  // sensitivities (SensitivitySpec; the models at value_i + h_i, the initial state's derivative
+  // by its difference quotient).
+  ProsthesisRun simulate_with_derivatives(const ParameterValues& values, const ParameterValues& steps, int cycles,
+                                          int output_per_cycle,
+                                          std::vector<std::vector<double>>& knee_derivatives) const;
   // The parameter `name` (k, c or a name of prosthesis.yaml or of the prosthesis description);
   // ParameterError naming the files when neither knows it.
   TunableParameter tunable(const std::string& name) const;
@@ -115,6 +126,10 @@ class ProsthesisExperiment {
   std::vector<double> initial_state(const ConstrainedDynamics& dyn) const;
 
  private:
+  struct Model;  // one parameter configuration's system, forces and dynamics (the .cpp)
+  std::unique_ptr<Model> build(const ParameterValues& values) const;
+  ProsthesisRun run(const ParameterValues& values, const ParameterValues& steps, int cycles, int output_per_cycle,
+                    std::vector<std::vector<double>>* knee_derivatives) const;
   ProsthesisExperimentOptions options_;
   GaitCycle cycle_;
   std::unique_ptr<HipDrive> drive_;

@@ -185,6 +185,64 @@ TEST(KneeFit, ARecordWithItsGroundFrameHipNeedsNoBeltSpeed) {
   EXPECT_EQ(progressing.cycle().hip_x_ground_origin, "hip_x + 0 m/s * t");
 }
 
+// CVODES forward sensitivities of the knee curve against central differences of whole
+// simulations, for a stiffness, a damping and a mount position.
+TEST(KneeFit, KneeSensitivitiesAgreeWithCentralDifferencesOfTheSimulation) {
+  const ProsthesisExperiment experiment(ProsthesisExperimentOptions{});
+  const ParameterValues at = {{"hydraulic_stiffness", 15500}, {"hydraulic_damping", 1380}, {"cylinder_lower_offset", 0.017}};
+  // The fit's steps: 3e-4 of the value (k, c) or of the fit_range width (the offset, 0.08 m).
+  const ParameterValues steps = {{"hydraulic_stiffness", 15500 * 3e-4}, {"hydraulic_damping", 1380 * 3e-4}, {"cylinder_lower_offset", 0.08 * 3e-4}};
+  const std::vector<double> deltas = {15500e-3, 1380e-3, 1e-4};  // central differences
+  const int cycles = 3;
+  std::vector<std::vector<double>> derivatives;
+  const ProsthesisRun run = experiment.simulate_with_derivatives(at, steps, cycles, 200, derivatives);
+  ASSERT_TRUE(run.ok()) << run.sim.message;
+  ASSERT_EQ(derivatives.size(), 3u);
+  const ProsthesisRun plain = experiment.simulate(at, cycles, 200);
+  double base_difference = 0;
+  for (std::size_t j = 0; j < run.knee_model.size(); ++j)
+    base_difference = std::max(base_difference, std::fabs(run.knee_model[j] - plain.knee_model[j]));
+  EXPECT_LT(base_difference, 1e-4) << "the knee curve itself moves with the sensitivities' error control";
+  for (std::size_t p = 0; p < 3; ++p) {
+    ParameterValues plus = at, minus = at;
+    plus[p].value += deltas[p];
+    minus[p].value -= deltas[p];
+    const ProsthesisRun up = experiment.simulate(plus, cycles, 200), down = experiment.simulate(minus, cycles, 200);
+    ASSERT_TRUE(up.ok() && down.ok());
+    double error = 0, norm = 0;
+    for (std::size_t j = 0; j < run.knee_model.size(); ++j) {
+      const double central = (up.knee_model[j] - down.knee_model[j]) / (2 * deltas[p]);
+      error += (derivatives[p][j] - central) * (derivatives[p][j] - central);
+      norm += central * central;
+    }
+    std::printf("%s: |d knee/dp| = %.4g, relative difference from central differences %.3g\n", at[p].name.c_str(),
+                std::sqrt(norm), std::sqrt(error / norm));
+    EXPECT_GT(norm, 0);
+    EXPECT_LT(std::sqrt(error / norm), 1e-2) << at[p].name;
+  }
+}
+
+// The fit with sensitivity Jacobians reaches the fit with difference Jacobians (the same minimum
+// of the same cost; the paths differ).
+TEST(KneeFit, SensitivityAndDifferenceJacobiansReachTheSameFit) {
+  const ProsthesisExperiment experiment(ProsthesisExperimentOptions{});
+  KneeFitOptions options;
+  options.cycles = 4;
+  options.progress = false;
+  options.profiles = false;
+  const ProsthesisRun truth = experiment.simulate(20400, 1020, options.cycles, 200);
+  ASSERT_TRUE(truth.ok()) << truth.sim.message;
+  const std::vector<double> target = with_noise(truth.knee_model, 0.5, 5);
+  const KneeFitResult differences = fit_knee(experiment, options, target);
+  options.sensitivities = true;
+  const KneeFitResult sensitivities = fit_knee(experiment, options, target);
+  ASSERT_TRUE(differences.converged && sensitivities.converged) << sensitivities.report;
+  EXPECT_NEAR(sensitivities.k / differences.k, 1.0, 2e-3);
+  EXPECT_NEAR(sensitivities.c / differences.c, 1.0, 5e-3);
+  EXPECT_NEAR(sensitivities.rms_deg, differences.rms_deg, 1e-3);
+  EXPECT_NEAR(sensitivities.se_k / differences.se_k, 1.0, 0.02);
+}
+
 TEST(KneeFit, RefusesAFreeParameterWithoutAFitRangeOrUnknown) {
   const ProsthesisExperiment experiment(ProsthesisExperimentOptions{});
   KneeFitOptions options;
