@@ -219,7 +219,7 @@ py::dict fitted_parameters(const gait::KneeFitResult& f) {
   return d;
 }
 
-py::dict fit_knee(const std::vector<std::string>& free, double k_start, double c_start, int cycles, int grid_points, unsigned threads, bool progress,
+py::dict fit_knee(const std::vector<std::string>& free, bool sensitivities, double k_start, double c_start, int cycles, int grid_points, unsigned threads, bool progress,
                   std::optional<std::string> journal, std::optional<std::string> data, std::optional<std::string> events,
                   std::optional<std::string> subject, std::optional<std::string> params, int cycle, int harmonics,
                   double hip_y_scale, double thigh_scale, std::optional<double> hip_y_offset,
@@ -228,6 +228,7 @@ py::dict fit_knee(const std::vector<std::string>& free, double k_start, double c
                                           hip_y_offset, leg_length_scale, events_method);
   gait::KneeFitOptions fo;
   fo.free = free;
+  fo.sensitivities = sensitivities;
   fo.start = {{"k", k_start}, {"c", c_start}};
   fo.cycles = cycles, fo.grid_points = grid_points;
   fo.threads = threads, fo.progress = progress;
@@ -349,7 +350,7 @@ PYBIND11_MODULE(gaitgen, m) {
         "The prosthesis driven by the measured hip motion (prosthesis_sim): k, c default to the parameter folder's "
         "prosthesis.yaml. Returns the knee angle of the last cycle against the measured one (rad), the RMS (deg), the "
         "stroboscopic section, the trajectory (dict of arrays) and the outcome.");
-  m.def("fit_knee", &fit_knee, "free"_a = std::vector<std::string>{"k", "c"}, "k_start"_a = 10200.0, "c_start"_a = 510.0, "cycles"_a = 6, "grid_points"_a = 5,
+  m.def("fit_knee", &fit_knee, "free"_a = std::vector<std::string>{"k", "c"}, "sensitivities"_a = false, "k_start"_a = 10200.0, "c_start"_a = 510.0, "cycles"_a = 6, "grid_points"_a = 5,
         "threads"_a = 0, "progress"_a = false, "journal"_a = py::none(), "data"_a = py::none(), "events"_a = py::none(),
         "subject"_a = py::none(), "params"_a = py::none(), "cycle"_a = 2, "harmonics"_a = 8, "hip_y_scale"_a = 1.0,
         "thigh_scale"_a = 1.0, "hip_y_offset"_a = py::none(), "leg_length_scale"_a = py::none(), "events_method"_a = "grf_20N",

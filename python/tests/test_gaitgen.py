@@ -117,6 +117,9 @@ def test_fit_knee_matches_the_app(tmp_path):
     assert fit["k"] == pytest.approx(expected["k_N_per_m"], rel=1e-9)
     assert fit["rms_deg"] == pytest.approx(expected["rms_deg"], rel=1e-9)
     assert fit["best"]["knee_model"].shape == fit["best"]["knee_measured"].shape
+    k = fit["parameters"]["hydraulic_stiffness"]
+    assert k["interval_lower"] == pytest.approx(expected["parameters"]["hydraulic_stiffness"]["interval_95"]["lower"], rel=1e-9)
+    assert k["identified"] and not fit["parameters"]["hydraulic_damping"]["identified"]
 
 
 def test_period_sweep_matches_the_app(tmp_path):
