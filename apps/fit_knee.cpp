@@ -197,7 +197,10 @@ int main(int argc, char** argv) {
                           {"identified", p.identified},
                           {"verdict", p.verdict}};
       if (std::isfinite(p.std_error)) e["std_error"] = p.std_error;
-      if (fit.profiles) e["interval_95"] = {{"lower", number_or_null(p.interval_lower)}, {"upper", number_or_null(p.interval_upper)}};
+      if (fit.profiles) {
+        e["interval_95"] = {{"lower", number_or_null(p.interval_lower)}, {"upper", number_or_null(p.interval_upper)}};
+        e["interval_end_is_jump"] = {{"lower", p.lower_end_is_jump}, {"upper", p.upper_end_is_jump}};
+      }
       parameters[p.name] = e;
     }
     j["parameters"] = parameters;

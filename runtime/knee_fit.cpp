@@ -564,6 +564,7 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
         o.progress ? std::make_unique<ProgressReporter>("fit: profile intervals, side", 2 * p) : nullptr;
     struct SideEnd {
       double end = NAN;
+      bool jump = false;  // the crossing is a jump of the cost (another branch of the response)
       double lowest_cost = INFINITY;  // the lowest profile cost met on the way, and where
       std::vector<double> lowest_u;
     };
@@ -630,6 +631,9 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
       }
       const double t_end = std::isfinite(c_out) ? t_in + (t_out - t_in) * (threshold - c_in) / (c_out - c_in)
                                                 : 0.5 * (t_in + t_out);
+      // After the bisection the bracket is 1/8 of the last step: a cost still ten rises above the
+      // threshold at its outer end is a jump (the knee response changes branch), not curvature.
+      result_side.jump = !(c_out < threshold + 10 * (threshold - cost));
       return finish(free[i].value(u[i] + d * t_end));
     });
     line.reset();
@@ -637,6 +641,8 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
     for (int i = 0; i < p; ++i) {
       result.parameters[i].interval_lower = ends[2 * i].end;
       result.parameters[i].interval_upper = ends[2 * i + 1].end;
+      result.parameters[i].lower_end_is_jump = std::isfinite(ends[2 * i].end) && ends[2 * i].jump;
+      result.parameters[i].upper_end_is_jump = std::isfinite(ends[2 * i + 1].end) && ends[2 * i + 1].jump;
     }
     // A profile that went clearly below the fit's cost (by more than the interval's rise) found
     // a better minimum: the fit is a local one, and its intervals describe that valley only.
@@ -673,6 +679,9 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
                   ": the cost stays within its 95 % threshold up to the bound of its fit_range";
     } else if (profiled) {
       r.verdict = "identified: 95 % interval " + number(r.interval_lower, "") + "to " + number(r.interval_upper, f.t.unit);
+      if (r.lower_end_is_jump || r.upper_end_is_jump)
+        r.verdict += std::string(" (its ") + (r.lower_end_is_jump && r.upper_end_is_jump ? "two ends are" : r.lower_end_is_jump ? "lower end is" : "upper end is") +
+                     " a jump of the knee response to another branch, not the curvature of the cost: the fit sits at a cliff)";
     } else {
       r.verdict = "identified by its standard error (profile intervals not computed)";
     }

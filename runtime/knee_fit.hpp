@@ -80,6 +80,9 @@ struct FittedParameter {
   double std_error = NAN;        // NaN: not defined (at a bound, or a direction the data do not determine)
   double interval_lower = NAN, interval_upper = NAN;  // 95 % profile interval; NaN: open on that side (or not computed)
   bool at_bound = false;
+  // An interval end where the profile cost jumps (the knee response changes branch) rather than
+  // rises: the interval there is the cliff's position, not a statistical bound.
+  bool lower_end_is_jump = false, upper_end_is_jump = false;
   bool identified = false;       // a standard error and both interval ends
   std::string verdict;           // in words: identified, or why not
 };

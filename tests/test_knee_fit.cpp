@@ -88,6 +88,7 @@ TEST(KneeFit, RecoversStiffnessDampingAndTheLowerMountWithIntervalsHoldingThem) 
     for (int j = 0; j < 3; ++j) EXPECT_DOUBLE_EQ(fit.correlation[i][j], fit.correlation[j][i]);
   }
   EXPECT_TRUE(fit.lower_minimum.empty());
+  for (const FittedParameter& p : fit.parameters) EXPECT_FALSE(p.lower_end_is_jump || p.upper_end_is_jump) << p.verdict;
 }
 
 // A fit that ends on its bound says so: no standard error, an open interval on that side, and a
@@ -122,6 +123,32 @@ TEST(KneeFit, ADampingEndingOnItsBoundIsNotIdentifiedAndSaysWhy) {
   EXPECT_NE(c.verdict.find("lower bound"), std::string::npos) << c.verdict;
   EXPECT_NE(c.verdict.find("prosthesis.yaml"), std::string::npos) << c.verdict;
   EXPECT_EQ(fit.k, 20400);  // not free: the file's value
+}
+
+// With the rest length at 166 mm the bundled record's fit sits at the edge of a cliff of the cost
+// (below c ~ 212 N s/m at k = 13295 N/m the knee response jumps to another branch, about 20 deg
+// RMS; README's fit_landscape.png): the profile's lower end is that jump, and it says so.
+TEST(KneeFit, AnIntervalEndAtAJumpOfTheResponseIsMarked) {
+  // c alone, k fixed at the two-parameter fit's value.
+  const gait_test::TempDir folder("params_l0_166");
+  gait_test::copy_params(default_params_dir(), folder,
+                         {{"prosthesis.yaml", {{"hydraulic_rest_length", "0.166"}, {"hydraulic_stiffness", "13294.7"}}}});
+  ProsthesisExperimentOptions eo;
+  eo.params_dir = folder.str();
+  const ProsthesisExperiment experiment(eo);
+  KneeFitOptions options;
+  options.free = {"c"};
+  options.start = {{"c", 240}};
+  options.grid_points = 0;
+  options.progress = false;
+  const KneeFitResult fit = fit_knee(experiment, options);
+  const FittedParameter& c = fit.parameters.at(0);
+  EXPECT_TRUE(c.identified) << c.verdict;
+  EXPECT_TRUE(c.lower_end_is_jump) << c.verdict;
+  EXPECT_FALSE(c.upper_end_is_jump) << c.verdict;
+  EXPECT_NE(c.verdict.find("jump"), std::string::npos) << c.verdict;
+  // The cliff is much nearer than the curvature puts a 95 % end (1.96 standard errors).
+  EXPECT_LT(c.value - c.interval_lower, 0.5 * c.std_error) << c.verdict;
 }
 
 // Several measured cycles fitted together: the total RMS is the samples' mean over both, and a
