@@ -40,7 +40,8 @@ inline int exit_code(Outcome o) {
 inline void add_experiment_options(CLI::App& app, ProsthesisExperimentOptions& o) {
   app.add_option("--data", o.gait_csv, "gait CSV (columns t, hip_x, hip_y, thigh_angle, knee_angle; default: bundled)");
   app.add_option("--events", o.events_csv, "gait events CSV (event,t,method; default: bundled)");
-  app.add_option("--subject", o.subject_file, "subject file (segment lengths, belt speed, stance penetration)");
+  app.add_option("--subject", o.subject_file,
+                 "subject file (segment lengths, stance penetration; belt_speed for a treadmill record without hip_x_ground)");
   app.add_option("--params", o.params_dir, "parameter folder (default: the project's params/)");
   app.add_option("--cycle", o.cycle, "which measured cycle drives the model (heel strike n to n+1)");
   app.add_option("--events-method", o.events_method,
