@@ -275,7 +275,7 @@ TEST(Resume, FitKneeRerunReusesItsJournal) {
     in >> j;
     return j;
   };
-  const std::string args = "--cycles 3 --out out";
+  const std::string args = "--cycles 3 --landscape 5 --out out";  // profiles and landscape journaled too
   AppRun first = run_app_cmd("fit_knee", args, dir);
   ASSERT_EQ(first.status, exit_ok) << first.err;
   const nlohmann::json a = fit_json();

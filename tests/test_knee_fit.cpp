@@ -293,6 +293,7 @@ TEST(KneeFit, RecoversKnownStiffnessAndDampingFromNoisyKneeAngles) {
   KneeFitOptions options;
   options.cycles = 4;
   options.progress = false;
+  options.profiles = false;  // the intervals: RecoversStiffnessDampingAndTheLowerMount...
   // Synthetic "measurement": the model at k = 20400 N/m, c = 1020 N s/m plus 0.5 deg noise.
   const ProsthesisRun truth = experiment.simulate(20400, 1020, options.cycles, 200);
   ASSERT_TRUE(truth.ok()) << truth.sim.message;
@@ -326,6 +327,7 @@ TEST(KneeFit, InterruptedFitResumesFromItsJournalToTheSameResult) {
   options.cycles = 3;
   options.grid_points = 3;
   options.progress = false;
+  options.profiles = false;  // resuming the profiles: Resume.FitKneeRerunReusesItsJournal (the app)
   const KneeFitResult reference = fit_knee(experiment, options);
   ASSERT_FALSE(reference.interrupted);
 
