@@ -287,7 +287,7 @@ TEST(Resume, FitKneeRerunReusesItsJournal) {
   EXPECT_EQ(b["reused_simulations"].get<int>(), a["simulations"].get<int>() - 2);
   EXPECT_EQ(b["k_N_per_m"].get<double>(), a["k_N_per_m"].get<double>());
   EXPECT_EQ(b["c_N_s_per_m"].get<double>(), a["c_N_s_per_m"].get<double>());
-  AppRun other = run_app_cmd("fit_knee", "--cycles 3 --k-start 15000 --out out", dir);
+  AppRun other = run_app_cmd("fit_knee", "--cycles 3 --k-start 15000 --no-profiles --landscape 0 --out out", dir);
   ASSERT_EQ(other.status, exit_ok) << other.err;
   EXPECT_NE(other.err.find("starting afresh"), std::string::npos) << other.err;
   EXPECT_EQ(fit_json()["reused_simulations"].get<int>(), 0);
