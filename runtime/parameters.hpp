@@ -62,7 +62,7 @@ class ParameterSet {
 
 // The project's params/ folder (compiled-in source path), or $GAIT_PARAMS_DIR when set.
 std::string default_params_dir();
-// Loads `<dir>/<file>`. A file of the parameter folder that the runtime knows (contact.yaml,
+// Loads `<dir>/<file>` (this and known_parameter_names: runtime/parameter_folder.cpp). A file of the parameter folder that the runtime knows (contact.yaml,
 // prosthesis.yaml, solver.yaml, walk.yaml, healthy_joints.yaml, gait_quality.yaml,
 // gait_search.yaml) may hold only its known names: another name is a ParameterError naming the
 // file and line (a typo would otherwise leave the default acting, silently).
