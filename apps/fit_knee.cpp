@@ -16,7 +16,6 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <sstream>
 
 #include "apps/app_common.hpp"
 #include "runtime/interrupt.hpp"
@@ -25,15 +24,6 @@
 #include "runtime/resumable_results.hpp"
 
 namespace {
-
-std::vector<std::string> split_list(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
 
 // NaN (not defined) as JSON null.
 nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
@@ -77,17 +67,21 @@ int main(int argc, char** argv) {
   CLI::App app{"Fit the prosthesis (hydraulic k and c, or any --free parameters) to the measured knee angle (Ceres)"};
   gait::ProsthesisExperimentOptions options;
   gait::KneeFitOptions fit;
-  std::string out = "out/fit", free = "k,c", starts, fit_cycles;
+  std::string out = "out/fit";
+  std::vector<std::string> starts, fit_cycles;
   double k_start = fit.start.at("k"), c_start = fit.start.at("c");
   int validation_cycle = -1;
   gait::add_experiment_options(app, options);
-  app.add_option("--free", free,
+  app.add_option("--free", fit.free,
                  "free parameters, comma-separated: k, c or any name of prosthesis.yaml or of the prosthesis "
-                 "description with a fit_range in prosthesis.yaml (e.g. k,c,cylinder_lower_offset)");
+                 "description with a fit_range in prosthesis.yaml (e.g. k,c,cylinder_lower_offset)")
+      ->delimiter(',');
   app.add_option("--k-start", k_start, "start value of k [N/m]");
   app.add_option("--c-start", c_start, "start value of c [N s/m]");
-  app.add_option("--start", starts, "start values of other free parameters, name=value,... (default: their file values)");
-  app.add_option("--fit-cycles", fit_cycles, "measured cycles fitted together, comma-separated (default: --cycle)");
+  app.add_option("--start", starts, "start values of other free parameters, name=value,... (default: their file values)")
+      ->delimiter(',');
+  app.add_option("--fit-cycles", fit_cycles, "measured cycles fitted together, comma-separated (default: --cycle)")
+      ->delimiter(',');
   app.add_option("--validation-cycle", validation_cycle,
                  "held-out measured cycle whose RMS is reported (default: another cycle of the record, if any; 0: none)");
   app.add_option("--cycles", fit.cycles, "simulated cycles per evaluation; the last is compared");
@@ -104,26 +98,22 @@ int main(int argc, char** argv) {
   app.add_flag("--fresh", fresh, "start afresh: ignore and replace <out>/fit_journal.csv (a journal of another configuration is replaced anyway)");
   CLI11_PARSE(app, argc, argv);
   return gait::run_app([&] {
-    fit.free = split_list(free);
     fit.profiles = !no_profiles;
     fit.start = {{"k", k_start}, {"c", c_start}};
-    for (const std::string& item : split_list(starts)) {
+    for (const std::string& item : starts) {
       const auto eq = item.find('=');
       if (eq == std::string::npos) throw gait::ParameterError("--start: '" + item + "' is not name=value");
-      try {
-        fit.start[item.substr(0, eq)] = std::stod(item.substr(eq + 1));
-      } catch (const std::exception&) {
+      double value = NAN;
+      if (!CLI::detail::lexical_cast(item.substr(eq + 1), value))
         throw gait::ParameterError("--start: '" + item + "' has no number after '='");
-      }
+      fit.start[item.substr(0, eq)] = value;
     }
-    // The measured cycles: fitted ones and the held-out one.
+    // The measured cycles: fitted ones and the held-out one (a bad number is bad input, status 2).
     std::vector<int> cycles;
-    for (const std::string& c : split_list(fit_cycles)) {
-      try {
-        cycles.push_back(std::stoi(c));
-      } catch (const std::exception&) {
-        throw gait::ParameterError("--fit-cycles: '" + c + "' is not a cycle number");
-      }
+    for (const std::string& c : fit_cycles) {
+      int cycle = 0;
+      if (!CLI::detail::lexical_cast(c, cycle)) throw gait::ParameterError("--fit-cycles: '" + c + "' is not a cycle number");
+      cycles.push_back(cycle);
     }
     if (cycles.empty()) cycles.push_back(options.cycle);
     const int available = measured_cycles(options);
@@ -162,7 +152,7 @@ int main(int argc, char** argv) {
       if (s.first == "k" || s.first == "c") continue;  // --k-start, --c-start always have a value
       bool used = false;
       for (const std::string& f : fit.free) used = used || fitted.front()->tunable(f).name == fitted.front()->tunable(s.first).name;
-      if (!used) throw gait::ParameterError("--start: '" + s.first + "' is not a free parameter (--free " + free + ")");
+      if (!used) throw gait::ParameterError("--start: '" + s.first + "' is not a free parameter (--free " + CLI::detail::join(fit.free) + ")");
     }
     gait::KneeFitResult r;
     try {
@@ -275,7 +265,7 @@ int main(int argc, char** argv) {
       std::printf("fit_knee: this is a local minimum: a profile found RMS %.3f deg; rerun with --start %s\n",
                   r.lower_minimum_rms_deg, start.c_str());
     }
-    std::printf("RMS %.3f deg over cycle(s) %s", r.rms_deg, fit_cycles.empty() ? std::to_string(options.cycle).c_str() : fit_cycles.c_str());
+    std::printf("RMS %.3f deg over cycle(s) %s", r.rms_deg, CLI::detail::join(cycles).c_str());
     if (held_out) std::printf(", %.3f deg on held-out cycle %d", r.validation_rms_deg, validation_cycle);
     std::printf("; %d simulations, %d iterations, %.2f s\n", r.simulations, r.iterations, r.wall_seconds);
     return 0;

@@ -43,12 +43,6 @@ struct FreeParameter {
   double u_upper() const { return u(upper); }
 };
 
-ParameterValues values_at(const std::vector<FreeParameter>& free, const std::vector<double>& u) {
-  ParameterValues v;
-  for (std::size_t i = 0; i < free.size(); ++i) v.push_back({free[i].t.name, free[i].value(u[i])});
-  return v;
-}
-
 // The fit's simulations, numbered in the (deterministic) order the fit asks for them: the grid
 // first, then the start, then 1 + p per Ceres evaluation (the base and one per free parameter),
 // then each profile side and the landscape in ranges of their own. With a journal each one is
@@ -110,11 +104,7 @@ class KneeRuns {
       }
       knee.insert(knee.end(), run.knee_model.begin(), run.knee_model.end());
     }
-    const int count = ++simulated;
-    if (o_.on_simulation) {
-      std::lock_guard<std::mutex> lock(callback_mutex_);
-      o_.on_simulation(count);
-    }
+    count_simulation();
     if (journal_) {
       std::vector<std::string> f = given;
       f.push_back(ok ? "1" : "0");
@@ -154,11 +144,7 @@ class KneeRuns {
       for (std::size_t i = 0; i < u.size(); ++i)
         for (double v : d[i]) out.second[i].push_back(v * chain[i]);
     }
-    const int count = ++simulated;
-    if (o_.on_simulation) {
-      std::lock_guard<std::mutex> lock(callback_mutex_);
-      o_.on_simulation(count);
-    }
+    count_simulation();
     return out;
   }
 
@@ -174,6 +160,14 @@ class KneeRuns {
   std::atomic<int> simulated{0}, reused{0};
 
  private:
+  void count_simulation() {
+    const int count = ++simulated;
+    if (o_.on_simulation) {
+      std::lock_guard<std::mutex> lock(callback_mutex_);
+      o_.on_simulation(count);
+    }
+  }
+
   const std::vector<const ProsthesisExperiment*>& e_;
   const std::vector<FreeParameter>& free_;
   const KneeFitOptions& o_;
@@ -586,21 +580,19 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
       if (room < 1e-6 * width) return finish(NAN);  // at this bound already
       std::vector<double> others = u;
       // Profile cost at distance t from the fit, the others refitted from the last inside point.
-      auto profile = [&](double t, std::vector<double>* refitted) {
-        std::vector<double> x = others;
-        x[i] = u[i] + d * t;
-        if (p == 1) {
-          const auto knee = runs.knee_at_u(index++, x);
-          if (refitted) *refitted = x;
-          const double c = knee ? 0.5 * sum_of_squares(*knee, target) : static_cast<double>(INFINITY);
-          if (c < result_side.lowest_cost) result_side.lowest_cost = c, result_side.lowest_u = x;
-          return c;
+      auto profile = [&](double t, std::vector<double>& refitted) {
+        refitted = others;
+        refitted[i] = u[i] + d * t;
+        double c = INFINITY;
+        if (p == 1) {  // nothing to refit
+          if (const auto knee = runs.knee_at_u(index++, refitted)) c = 0.5 * sum_of_squares(*knee, target);
+        } else {
+          KneeCost side_cost(runs, &index, free, o, target, 1);
+          const Solved s = solve(side_cost, free, refitted, fixed, o.profile_max_iterations);
+          refitted = s.u;
+          if (s.summary.IsSolutionUsable()) c = s.cost;
         }
-        KneeCost side_cost(runs, &index, free, o, target, 1);
-        const Solved s = solve(side_cost, free, x, fixed, o.profile_max_iterations);
-        if (refitted) *refitted = s.u;
-        const double c = s.summary.IsSolutionUsable() ? s.cost : static_cast<double>(INFINITY);
-        if (c < result_side.lowest_cost) result_side.lowest_cost = c, result_side.lowest_u = s.u;
+        if (c < result_side.lowest_cost) result_side.lowest_cost = c, result_side.lowest_u = refitted;
         return c;
       };
       double step = std::isfinite(se_u[i]) && se_u[i] > 0 ? se_u[i] : 0.02 * width;
@@ -609,7 +601,7 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
       for (int k = 0; k < 12 && !interrupted(); ++k) {
         const double t = std::min(step, room);
         std::vector<double> refitted;
-        const double c = profile(t, &refitted);
+        const double c = profile(t, refitted);
         if (c > threshold) {
           t_out = t, c_out = c;
           break;
@@ -622,7 +614,7 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
       for (int k = 0; k < 3 && !interrupted(); ++k) {  // bisection of the crossing
         const double t = 0.5 * (t_in + t_out);
         std::vector<double> refitted;
-        const double c = profile(t, &refitted);
+        const double c = profile(t, refitted);
         if (c > threshold) {
           t_out = t, c_out = c;
         } else {

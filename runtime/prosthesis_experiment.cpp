@@ -203,7 +203,7 @@ std::unique_ptr<ProsthesisExperiment::Model> ProsthesisExperiment::build(const P
   ParameterSet passive = prosthesis_params_;
   for (const ParameterValue& v : values) {
     const TunableParameter t = tunable(v.name);
-    if (t.fit_range && (v.value < t.fit_range->first || v.value > t.fit_range->second))
+    if (t.fit_range)
       check_range(t.where + ": " + t.name + " [" + t.unit + "] (its fit_range)", v.value, t.fit_range->first,
                   t.fit_range->second);
     if (system_->has_parameter(t.name)) {
