@@ -43,6 +43,9 @@ inline void add_experiment_options(CLI::App& app, ProsthesisExperimentOptions& o
   app.add_option("--subject", o.subject_file,
                  "subject file (segment lengths, stance penetration; belt_speed for a treadmill record without hip_x_ground)");
   app.add_option("--params", o.params_dir, "parameter folder (default: the project's params/)");
+  app.add_option("--model", o.model,
+                 "prosthesis description models/<NAME>.yaml, constants <params>/<NAME>.yaml: prosthesis (four-bar "
+                 "knee, default) or prosthesis_single_axis");
   app.add_option("--cycle", o.cycle, "which measured cycle drives the model (heel strike n to n+1)");
   app.add_option("--events-method", o.events_method,
                  "which heel strikes of the events file count: grf_20N (force plate, default) or kinematic");

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <optional>
 
 #include "apps/app_common.hpp"
 #include "runtime/interrupt.hpp"
@@ -69,15 +70,15 @@ int main(int argc, char** argv) {
   gait::KneeFitOptions fit;
   std::string out = "out/fit";
   std::vector<std::string> starts, fit_cycles;
-  double k_start = fit.start.at("k"), c_start = fit.start.at("c");
+  std::optional<double> k_start, c_start;  // default: half the parameter file's k and c (the paper's start: 10200, 510)
   int validation_cycle = -1;
   gait::add_experiment_options(app, options);
   app.add_option("--free", fit.free,
                  "free parameters, comma-separated: k, c or any name of prosthesis.yaml or of the prosthesis "
                  "description with a fit_range in prosthesis.yaml (e.g. k,c,cylinder_lower_offset)")
       ->delimiter(',');
-  app.add_option("--k-start", k_start, "start value of k [N/m]");
-  app.add_option("--c-start", c_start, "start value of c [N s/m]");
+  app.add_option("--k-start", k_start, "start value of k (four-bar: [N/m]; default: half the parameter file's k)");
+  app.add_option("--c-start", c_start, "start value of c (four-bar: [N s/m]; default: half the parameter file's c)");
   app.add_option("--start", starts, "start values of other free parameters, name=value,... (default: their file values)")
       ->delimiter(',');
   app.add_option("--fit-cycles", fit_cycles, "measured cycles fitted together, comma-separated (default: --cycle)")
@@ -99,7 +100,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   return gait::run_app([&] {
     fit.profiles = !no_profiles;
-    fit.start = {{"k", k_start}, {"c", c_start}};
+    fit.start.clear();
     for (const std::string& item : starts) {
       const auto eq = item.find('=');
       if (eq == std::string::npos) throw gait::ParameterError("--start: '" + item + "' is not name=value");
@@ -146,6 +147,12 @@ int main(int argc, char** argv) {
       o.cycle = validation_cycle;
       held_out = std::make_unique<gait::ProsthesisExperiment>(o);
       std::fprintf(stderr, "fit_knee: validation on %s\n", held_out->describe().c_str());
+    }
+    // k and c start at half their file values unless given: a start the fit must work from.
+    for (const auto& [alias, given] : {std::pair{"k", k_start}, std::pair{"c", c_start}}) {
+      const gait::TunableParameter t = fitted.front()->tunable(alias);
+      if (given) fit.start[alias] = *given;
+      else if (!fit.start.count(t.name)) fit.start[alias] = 0.5 * t.value;  // --start by the file's name wins
     }
     // A start value for a parameter that is not free would be ignored silently.
     for (const auto& s : fit.start) {
@@ -202,11 +209,13 @@ int main(int argc, char** argv) {
       matrix.push_back(row);
     }
     j["correlation"] = {{"parameters", names}, {"matrix", matrix}};
-    j["k_N_per_m"] = r.k;
-    j["c_N_s_per_m"] = r.c;
-    j["c_over_k_s"] = r.c_over_k;
-    j["se_k_N_per_m"] = number_or_null(r.se_k);
-    j["se_c_N_s_per_m"] = number_or_null(r.se_c);
+    if (options.model == "prosthesis") {  // the four-bar's hydraulic cylinder (the paper's k, c)
+      j["k_N_per_m"] = r.k;
+      j["c_N_s_per_m"] = r.c;
+      j["c_over_k_s"] = r.c_over_k;
+      j["se_k_N_per_m"] = number_or_null(r.se_k);
+      j["se_c_N_s_per_m"] = number_or_null(r.se_c);
+    }
     j["rms_deg"] = r.rms_deg;
     nlohmann::json per_cycle = nlohmann::json::array();
     for (std::size_t i = 0; i < cycles.size(); ++i) per_cycle.push_back({{"cycle", cycles[i]}, {"rms_deg", r.rms_per_cycle[i]}});
@@ -233,7 +242,8 @@ int main(int argc, char** argv) {
                      {"leg_length_scale", fitted.front()->leg_length_scale()},
                      {"hip_y_scale", options.hip_y_scale},
                      {"cycles_per_evaluation", fit.cycles}};
-    j["paper"] = {{"k_N_per_m", 20400}, {"c_over_k_s", 0.05}};
+    j["model"] = options.model;
+    if (options.model == "prosthesis") j["paper"] = {{"k_N_per_m", 20400}, {"c_over_k_s", 0.05}};
     gait::write_file_atomic(out + "/fit.json", j.dump(2) + "\n");
 
     std::string label = "fit:";

@@ -24,13 +24,17 @@
 int main(int argc, char** argv) {
   CLI::App app{"Simulate the prosthesis driven by measured hip motion and compare the knee angle"};
   gait::ProsthesisExperimentOptions options;
-  std::optional<double> k_flag, c_flag;  // default: the parameter folder's (params/prosthesis.yaml)
+  std::optional<double> k_flag, c_flag;  // default: the parameter folder's (params/<model>.yaml)
   int cycles = 10;
   bool opensim = false;
   std::string out = "out/prosthesis";
   gait::add_experiment_options(app, options);
-  app.add_option("--k", k_flag, "hydraulic stiffness [N/m] (default: the parameter folder's prosthesis.yaml; paper: 20400)");
-  app.add_option("--c", c_flag, "hydraulic damping [N s/m] (default: the parameter folder's prosthesis.yaml; paper: c/k = 0.05)");
+  app.add_option("--k", k_flag,
+                 "knee stiffness: the four-bar's hydraulic k [N/m] (paper: 20400), the single-axis knee's [N m/rad] "
+                 "(default: the parameter folder's <model>.yaml)");
+  app.add_option("--c", c_flag,
+                 "knee damping: the four-bar's hydraulic c [N s/m] (paper: c/k = 0.05), the single-axis knee's [N m s/rad] "
+                 "(default: the parameter folder's <model>.yaml)");
   app.add_option("--cycles", cycles, "driving cycles to simulate");
   app.add_option("--out", out, "output folder");
   gait::add_opensim_option(app, opensim);
@@ -40,9 +44,10 @@ int main(int argc, char** argv) {
     const gait::ProsthesisExperiment experiment(options);
     std::fprintf(stderr, "prosthesis_sim: %s\n", experiment.describe().c_str());
     const auto [k, c] = experiment.hydraulic(k_flag, c_flag);
+    const std::string k_unit = experiment.tunable("k").unit, c_unit = experiment.tunable("c").unit;
     const gait::ProsthesisRun run = experiment.simulate(k, c, cycles);
-    const std::string note = "prosthesis driven by " + experiment.describe() + "; k = " + std::to_string(k) +
-                             " N/m, c = " + std::to_string(c) + " N s/m";
+    const std::string note = "prosthesis (" + options.model + ") driven by " + experiment.describe() + "; k = " +
+                             std::to_string(k) + " " + k_unit + ", c = " + std::to_string(c) + " " + c_unit;
     const std::string ended_early = run.ok() ? "" : run.sim.message;
     run.sim.trajectory.write_csv(out + "/trajectory.csv", note, ended_early);
     gait::write_motion_files(experiment.system(), run.sim.trajectory, out,
@@ -53,10 +58,10 @@ int main(int argc, char** argv) {
       std::cerr << "prosthesis_sim: " << run.sim.message << "\n";
       return gait::exit_code(run.sim.outcome);
     }
-    gait::write_knee_comparison(out, "knee", run, experiment, "k = " + std::to_string(static_cast<int>(k)) +
-                                " N/m, c = " + std::to_string(static_cast<int>(c)) + " N s/m");
-    std::printf("knee angle RMS difference over the last cycle: %.3f deg (k = %g N/m, c = %g N s/m, %d cycles)\n",
-                run.rms_deg, k, c, cycles);
+    char label[160];
+    std::snprintf(label, sizeof label, "k = %g %s, c = %g %s", k, k_unit.c_str(), c, c_unit.c_str());
+    gait::write_knee_comparison(out, "knee", run, experiment, label);
+    std::printf("knee angle RMS difference over the last cycle: %.3f deg (%s, %d cycles)\n", run.rms_deg, label, cycles);
     std::printf("CVODE: %ld steps, %ld RHS evaluations, %ld Jacobian evaluations over %d cycles\n",
                 run.sim.stats.steps, run.sim.stats.rhs_evals, run.sim.stats.jac_evals, cycles);
     return 0;

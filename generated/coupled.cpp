@@ -1546,6 +1546,16 @@ GAIT_KERNEL void joint_gradients(const double* q, const double* p, double* G) {
   G[59] = 1.0;
 }
 
+// where the closure's Newton starts for the assembly unknowns (the branch).
+// Writes guess (2). Operations: 3 add, 2 mul, 0 div, 0 calls (5 total).
+GAIT_KERNEL void assembly_guess(const double* q, const double* p, double* guess) {
+  const double a2 = q[coord::a2];
+  const double a22 = q[coord::a22];
+  (void)p;
+  guess[0] = 0.5*a22 + 0.01174 + 0.5*a2;
+  guess[1] = -(0.205124 - a2);
+}
+
 // kinetic and potential energy.
 // Writes T (1), V (1). Operations: 130 add, 234 mul, 0 div, 10 calls (374 total).
 GAIT_KERNEL void energies(const double* q, const double* qd, const double* p, double* T, double* V) {
@@ -3627,6 +3637,15 @@ const char* const joint_names[] = {"hip1", "hip2", "knee1", "ankle1", "knee2", "
 const char* const constraint_names[] = {"four_bar_closure"};
 const char* const body_names[] = {"trunk", "healthy_thigh", "healthy_shank", "healthy_foot", "stump", "socket", "link_AB", "link_AD", "link_BC", "link_CD", "pylon", "prosthetic_foot"};
 const char* const body_subsystems[] = {"healthy", "healthy", "healthy", "healthy", "healthy", "prosthesis", "prosthesis", "prosthesis", "prosthesis", "prosthesis", "prosthesis", "prosthesis"};
+const char* const assembly_unknowns[] = {"thA", "thB"};
+const char* const passive_element_names[] = {"knee1_extension_stop", "ankle1_range", "hydraulic_cylinder", "knee2_extension_stop", "ankle2_spring"};
+const char* const passive_element_laws[] = {"joint_spring", "joint_spring", "linear_spring_damper", "joint_spring", "joint_spring"};
+const char* const passive_element_targets[] = {"knee1", "ankle1", "hydraulic_cylinder", "knee2", "ankle2"};
+const int passive_element_offsets[] = {0, 4, 9, 12, 16, 24};
+const char* const passive_element_fields[] = {"lower", "stop_stiffness", "stop_damping", "stop_damping_depth", "lower", "upper", "stop_stiffness", "stop_damping", "stop_damping_depth", "stiffness", "damping", "rest_length", "lower", "stop_stiffness", "stop_damping", "stop_damping_depth", "stiffness", "damping", "neutral", "lower", "upper", "stop_stiffness", "stop_damping", "stop_damping_depth"};
+const char* const passive_element_parameters[] = {"knee_stop_angle", "knee_stop_stiffness", "knee_stop_damping", "stop_damping_depth", "ankle_range_lower", "ankle_range_upper", "ankle_stop_stiffness", "ankle_stop_damping", "stop_damping_depth", "hydraulic_stiffness", "hydraulic_damping", "hydraulic_rest_length", "knee_stop_angle", "knee_stop_stiffness", "knee_stop_damping", "stop_damping_depth", "ankle_stiffness", "ankle_damping", "ankle_neutral", "ankle_range_lower", "ankle_range_upper", "ankle_stop_stiffness", "ankle_stop_damping", "stop_damping_depth"};
+const char* const segment_points[] = {"H", "knee1", "knee1", "ankle1", "heel1", "toe1", "H", "A", "A", "B", "A", "D", "B", "C_via_B", "C_via_B", "D", "D", "ankle2", "heel2", "toe2"};
+const char* const foot_points[] = {"heel1", "toe1", "heel2", "toe2"};
 }  // namespace
 
 const ModelDescriptor descriptor = {
@@ -3636,7 +3655,11 @@ const ModelDescriptor descriptor = {
     constraint_names, body_names, body_subsystems,
     mass_matrix, bias_forces, gravity_forces, constraint_residual, constraint_jacobian, constraint_bias,
     point_positions, point_velocities, point_jacobians, force_lengths, force_gradients, joint_angles,
-    joint_gradients, energies, equations_of_motion, dynamics_terms, jacobian_terms};
+    joint_gradients, energies, equations_of_motion, dynamics_terms, jacobian_terms,
+    2, assembly_unknowns, assembly_guess,
+    5, passive_element_names, passive_element_laws, passive_element_targets,
+    passive_element_offsets, passive_element_fields, passive_element_parameters,
+    10, segment_points, 4, foot_points, "hydraulic_stiffness", "hydraulic_damping"};
 
 }  // namespace coupled
 }  // namespace gait_generated

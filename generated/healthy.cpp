@@ -522,6 +522,13 @@ GAIT_KERNEL void joint_gradients(const double* q, const double* p, double* G) {
   G[23] = 1.0;
 }
 
+// where the closure's Newton starts for the assembly unknowns (the branch).
+// Writes guess (0). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
+GAIT_KERNEL void assembly_guess(const double* q, const double* p, double* guess) {
+  (void)q;
+  (void)p;
+}
+
 // kinetic and potential energy.
 // Writes T (1), V (1). Operations: 42 add, 92 mul, 0 div, 4 calls (138 total).
 GAIT_KERNEL void energies(const double* q, const double* qd, const double* p, double* T, double* V) {
@@ -1209,6 +1216,15 @@ const char* const joint_names[] = {"hip1", "hip2", "knee1", "ankle1"};
 const char* const constraint_names[] = {nullptr};
 const char* const body_names[] = {"trunk", "healthy_thigh", "healthy_shank", "healthy_foot", "stump"};
 const char* const body_subsystems[] = {"healthy", "healthy", "healthy", "healthy", "healthy"};
+const char* const assembly_unknowns[] = {nullptr};
+const char* const passive_element_names[] = {"knee1_extension_stop", "ankle1_range"};
+const char* const passive_element_laws[] = {"joint_spring", "joint_spring"};
+const char* const passive_element_targets[] = {"knee1", "ankle1"};
+const int passive_element_offsets[] = {0, 4, 9};
+const char* const passive_element_fields[] = {"lower", "stop_stiffness", "stop_damping", "stop_damping_depth", "lower", "upper", "stop_stiffness", "stop_damping", "stop_damping_depth"};
+const char* const passive_element_parameters[] = {"knee_stop_angle", "knee_stop_stiffness", "knee_stop_damping", "stop_damping_depth", "ankle_range_lower", "ankle_range_upper", "ankle_stop_stiffness", "ankle_stop_damping", "stop_damping_depth"};
+const char* const segment_points[] = {"H", "knee1", "knee1", "ankle1", "heel1", "toe1"};
+const char* const foot_points[] = {"heel1", "toe1"};
 }  // namespace
 
 const ModelDescriptor descriptor = {
@@ -1218,7 +1234,11 @@ const ModelDescriptor descriptor = {
     constraint_names, body_names, body_subsystems,
     mass_matrix, bias_forces, gravity_forces, constraint_residual, constraint_jacobian, constraint_bias,
     point_positions, point_velocities, point_jacobians, force_lengths, force_gradients, joint_angles,
-    joint_gradients, energies, equations_of_motion, dynamics_terms, jacobian_terms};
+    joint_gradients, energies, equations_of_motion, dynamics_terms, jacobian_terms,
+    0, assembly_unknowns, assembly_guess,
+    2, passive_element_names, passive_element_laws, passive_element_targets,
+    passive_element_offsets, passive_element_fields, passive_element_parameters,
+    3, segment_points, 2, foot_points, "", ""};
 
 }  // namespace healthy
 }  // namespace gait_generated

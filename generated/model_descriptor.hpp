@@ -53,6 +53,27 @@ struct ModelDescriptor {
   void (*jacobian_terms)(const double* q, const double* qd, const double* a, const double* b, const double* mu,
                          const double* p, double* dMa, double* dh_dq, double* dh_dqd, double* dN, double* dPhimu,
                          double* dPhib, double* dcb_dq, double* dcb_dqd, double* Hr, double* Hl, double* HG);
+  // The mechanism (the description's assembly, passive_elements, drawing and knee_fit sections).
+  // The coordinates the loop closure fixes, and the guess its Newton starts from (the branch).
+  int n_assembly_unknowns;
+  const char* const* assembly_unknowns;                                                      // (n_assembly_unknowns)
+  void (*assembly_guess)(const double* q, const double* p, double* guess);                   // (n_assembly_unknowns)
+  // Passive elements: name, force law, the force element or joint it acts on, and its constants:
+  // element e's law fields are passive_element_fields[offsets[e] .. offsets[e + 1]), each read
+  // from the parameter-file entry of the same index in passive_element_parameters.
+  int n_passive_elements;
+  const char* const* passive_element_names;       // (n_passive_elements)
+  const char* const* passive_element_laws;        // (n_passive_elements)
+  const char* const* passive_element_targets;     // (n_passive_elements)
+  const int* passive_element_offsets;             // (n_passive_elements + 1)
+  const char* const* passive_element_fields;      // (offsets[n_passive_elements])
+  const char* const* passive_element_parameters;  // (offsets[n_passive_elements])
+  int n_segments;
+  const char* const* segment_points;  // (2 n_segments): the stick figure's segments, point names
+  int n_foot_points;
+  const char* const* foot_points;     // (n_foot_points): the drawn foot's ground-contact points
+  const char* knee_stiffness;         // parameter-file names fit_knee's k and c stand for ("" if none)
+  const char* knee_damping;
 };
 
 // The models emitted together with this file (model_registry.cpp); nullptr for an unknown name.

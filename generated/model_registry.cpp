@@ -12,12 +12,13 @@
 #include "moving_pivot_rod.hpp"
 #include "healthy.hpp"
 #include "prosthesis.hpp"
+#include "prosthesis_single_axis.hpp"
 #include "coupled.hpp"
 
 namespace gait_generated {
 
-const ModelDescriptor* const all_models[] = {&double_pendulum::descriptor, &free_rod::descriptor, &moving_pivot_pendulum::descriptor, &moving_pivot_rod::descriptor, &healthy::descriptor, &prosthesis::descriptor, &coupled::descriptor};
-const int n_models = 7;
+const ModelDescriptor* const all_models[] = {&double_pendulum::descriptor, &free_rod::descriptor, &moving_pivot_pendulum::descriptor, &moving_pivot_rod::descriptor, &healthy::descriptor, &prosthesis::descriptor, &prosthesis_single_axis::descriptor, &coupled::descriptor};
+const int n_models = 8;
 
 const ModelDescriptor* find_model(const char* name) {
   for (const ModelDescriptor* m : all_models)

@@ -55,6 +55,8 @@ void force_gradients(const double* q, const double* p, double* dl);
 void joint_angles(const double* q, const double* p, double* theta);
 // d theta / d q. Writes G (1 x 4). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
 void joint_gradients(const double* q, const double* p, double* G);
+// where the closure's Newton starts for the assembly unknowns (the branch). Writes guess (0). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
+void assembly_guess(const double* q, const double* p, double* guess);
 // kinetic and potential energy. Writes T (1), V (1). Operations: 15 add, 41 mul, 0 div, 2 calls (58 total).
 void energies(const double* q, const double* qd, const double* p, double* T, double* V);
 // M, h = C qd and N together. Writes M (4 x 4), h (4), N (4). Operations: 17 add, 88 mul, 0 div, 2 calls (107 total).

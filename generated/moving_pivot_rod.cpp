@@ -264,6 +264,13 @@ GAIT_KERNEL void joint_gradients(const double* q, const double* p, double* G) {
   G[4] = 1.0;
 }
 
+// where the closure's Newton starts for the assembly unknowns (the branch).
+// Writes guess (0). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
+GAIT_KERNEL void assembly_guess(const double* q, const double* p, double* guess) {
+  (void)q;
+  (void)p;
+}
+
 // kinetic and potential energy.
 // Writes T (1), V (1). Operations: 5 add, 15 mul, 0 div, 0 calls (20 total).
 GAIT_KERNEL void energies(const double* q, const double* qd, const double* p, double* T, double* V) {
@@ -519,6 +526,15 @@ const char* const joint_names[] = {"swing"};
 const char* const constraint_names[] = {"hinge"};
 const char* const body_names[] = {"rod", "pivot_slider"};
 const char* const body_subsystems[] = {"rod", "rod"};
+const char* const assembly_unknowns[] = {nullptr};
+const char* const passive_element_names[] = {nullptr};
+const char* const passive_element_laws[] = {nullptr};
+const char* const passive_element_targets[] = {nullptr};
+const int passive_element_offsets[] = {0};
+const char* const passive_element_fields[] = {nullptr};
+const char* const passive_element_parameters[] = {nullptr};
+const char* const segment_points[] = {nullptr};
+const char* const foot_points[] = {nullptr};
 }  // namespace
 
 const ModelDescriptor descriptor = {
@@ -528,7 +544,11 @@ const ModelDescriptor descriptor = {
     constraint_names, body_names, body_subsystems,
     mass_matrix, bias_forces, gravity_forces, constraint_residual, constraint_jacobian, constraint_bias,
     point_positions, point_velocities, point_jacobians, force_lengths, force_gradients, joint_angles,
-    joint_gradients, energies, equations_of_motion, dynamics_terms, jacobian_terms};
+    joint_gradients, energies, equations_of_motion, dynamics_terms, jacobian_terms,
+    0, assembly_unknowns, assembly_guess,
+    0, passive_element_names, passive_element_laws, passive_element_targets,
+    passive_element_offsets, passive_element_fields, passive_element_parameters,
+    0, segment_points, 0, foot_points, "", ""};
 
 }  // namespace moving_pivot_rod
 }  // namespace gait_generated

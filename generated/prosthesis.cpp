@@ -963,6 +963,16 @@ GAIT_KERNEL void joint_gradients(const double* q, const double* p, double* G) {
   G[13] = 1.0;
 }
 
+// where the closure's Newton starts for the assembly unknowns (the branch).
+// Writes guess (2). Operations: 3 add, 2 mul, 0 div, 0 calls (5 total).
+GAIT_KERNEL void assembly_guess(const double* q, const double* p, double* guess) {
+  const double a2 = q[coord::a2];
+  const double a22 = q[coord::a22];
+  (void)p;
+  guess[0] = 0.5*a22 + 0.01174 + 0.5*a2;
+  guess[1] = -(0.205124 - a2);
+}
+
 // kinetic and potential energy.
 // Writes T (1), V (1). Operations: 86 add, 146 mul, 0 div, 7 calls (239 total).
 GAIT_KERNEL void energies(const double* q, const double* qd, const double* p, double* T, double* V) {
@@ -2255,6 +2265,15 @@ const char* const joint_names[] = {"knee2", "ankle2"};
 const char* const constraint_names[] = {"four_bar_closure"};
 const char* const body_names[] = {"socket", "link_AB", "link_AD", "link_BC", "link_CD", "pylon", "prosthetic_foot"};
 const char* const body_subsystems[] = {"prosthesis", "prosthesis", "prosthesis", "prosthesis", "prosthesis", "prosthesis", "prosthesis"};
+const char* const assembly_unknowns[] = {"thA", "thB"};
+const char* const passive_element_names[] = {"hydraulic_cylinder", "knee2_extension_stop", "ankle2_spring"};
+const char* const passive_element_laws[] = {"linear_spring_damper", "joint_spring", "joint_spring"};
+const char* const passive_element_targets[] = {"hydraulic_cylinder", "knee2", "ankle2"};
+const int passive_element_offsets[] = {0, 3, 7, 15};
+const char* const passive_element_fields[] = {"stiffness", "damping", "rest_length", "lower", "stop_stiffness", "stop_damping", "stop_damping_depth", "stiffness", "damping", "neutral", "lower", "upper", "stop_stiffness", "stop_damping", "stop_damping_depth"};
+const char* const passive_element_parameters[] = {"hydraulic_stiffness", "hydraulic_damping", "hydraulic_rest_length", "knee_stop_angle", "knee_stop_stiffness", "knee_stop_damping", "stop_damping_depth", "ankle_stiffness", "ankle_damping", "ankle_neutral", "ankle_range_lower", "ankle_range_upper", "ankle_stop_stiffness", "ankle_stop_damping", "stop_damping_depth"};
+const char* const segment_points[] = {"H", "A", "A", "B", "A", "D", "B", "C_via_B", "C_via_B", "D", "D", "ankle2", "heel2", "toe2"};
+const char* const foot_points[] = {"heel2", "toe2"};
 }  // namespace
 
 const ModelDescriptor descriptor = {
@@ -2264,7 +2283,11 @@ const ModelDescriptor descriptor = {
     constraint_names, body_names, body_subsystems,
     mass_matrix, bias_forces, gravity_forces, constraint_residual, constraint_jacobian, constraint_bias,
     point_positions, point_velocities, point_jacobians, force_lengths, force_gradients, joint_angles,
-    joint_gradients, energies, equations_of_motion, dynamics_terms, jacobian_terms};
+    joint_gradients, energies, equations_of_motion, dynamics_terms, jacobian_terms,
+    2, assembly_unknowns, assembly_guess,
+    3, passive_element_names, passive_element_laws, passive_element_targets,
+    passive_element_offsets, passive_element_fields, passive_element_parameters,
+    7, segment_points, 2, foot_points, "hydraulic_stiffness", "hydraulic_damping"};
 
 }  // namespace prosthesis
 }  // namespace gait_generated

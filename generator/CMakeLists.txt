@@ -10,7 +10,7 @@ target_link_libraries(gaitgen_core PUBLIC PkgConfig::GINAC yaml-cpp)
 add_executable(gaitgen main.cpp)
 target_link_libraries(gaitgen PRIVATE gaitgen_core CLI11::CLI11)
 
-set(GAIT_MODELS double_pendulum free_rod moving_pivot_pendulum moving_pivot_rod healthy prosthesis coupled CACHE INTERNAL "")
+set(GAIT_MODELS double_pendulum free_rod moving_pivot_pendulum moving_pivot_rod healthy prosthesis prosthesis_single_axis coupled CACHE INTERNAL "")
 set(GAIT_MODEL_DIR ${CMAKE_SOURCE_DIR}/models CACHE INTERNAL "")
 set(GAIT_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated CACHE INTERNAL "")
 file(GLOB GAIT_MODEL_FILES ${GAIT_MODEL_DIR}/*.yaml)

@@ -170,6 +170,7 @@ class Builder {
       out_.joint_angles.push_back(a);
       for (const ex& gi : gradient(a)) out_.joint_gradients.push_back(gi);
     }
+    for (const auto& u : d_.assembly) out_.assembly_guess.push_back(parse(u.guess));
     derive_jacobian_terms();
     out_.desc = d_;
     return out_;

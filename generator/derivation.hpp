@@ -36,6 +36,7 @@ struct Derived {
   std::vector<GiNaC::ex> force_gradients;      // dl/dq (nf x n)
   std::vector<GiNaC::ex> joint_angles;         // (nj)
   std::vector<GiNaC::ex> joint_gradients;      // (nj x n)
+  std::vector<GiNaC::ex> assembly_guess;       // (n_assembly_unknowns) where the closure's Newton starts
   GiNaC::ex kinetic_energy, potential_energy;
 
   // Derivatives for the analytic Jacobian of the right-hand side (ConstrainedDynamics::jacobian).

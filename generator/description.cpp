@@ -231,6 +231,50 @@ void validate(const Description& d) {
     need_point(f.point_b, f, "force element '" + f.name + "'");
   }
   for (const auto& j : d.joints) check_expr(j.angle, j, "joint '" + j.name + "'");
+
+  // The mechanism: assembly unknowns are coordinates, one per closure row, each with a guess in
+  // the other coordinates; passive elements act on declared items; drawn segments join points.
+  std::set<std::string> coordinate_names, unknown_names;
+  for (const auto& c : d.coordinates) coordinate_names.insert(c.name);
+  const int closure_rows = 2 * static_cast<int>(d.constraints.size());
+  for (const auto& u : d.assembly) {
+    const std::string what = "assembly unknown '" + u.name + "'";
+    if (!coordinate_names.count(u.name)) fail(u.file, u.line, what + " is not a coordinate");
+    if (!unknown_names.insert(u.name).second) fail(u.file, u.line, "duplicate " + what);
+    check_expr(u.guess, u, what);
+  }
+  for (const auto& u : d.assembly)
+    for (const auto& other : d.assembly)
+      if (check_expr(u.guess, u, "assembly unknown '" + u.name + "'").has(table[other.name]))
+        fail(u.file, u.line, "assembly unknown '" + u.name + "': its guess '" + u.guess + "' uses the unknown '" +
+                                 other.name + "'; a guess may use only the other coordinates and parameters");
+  if (!d.assembly.empty() && static_cast<int>(d.assembly.size()) != closure_rows)
+    fail(d.assembly[0].file, d.assembly[0].line,
+         "assembly: " + std::to_string(d.assembly.size()) + " unknowns for " + std::to_string(closure_rows) +
+             " closure equations (two per constraint); the closure fixes exactly as many coordinates as it has rows");
+  if (d.assembly.empty() && closure_rows > 0 && !d.passive_elements.empty())
+    fail(d.constraints[0].file, d.constraints[0].line,
+         "a closed mechanism with passive elements needs 'assembly: {unknowns: {coordinate: guess, ...}}' to be assembled");
+  std::set<std::string> force_names, joint_names;
+  for (const auto& f : d.force_elements) force_names.insert(f.name);
+  for (const auto& j : d.joints) joint_names.insert(j.name);
+  for (const auto& e : d.passive_elements) {
+    const PassiveLaw* law = nullptr;
+    for (const PassiveLaw& l : passive_laws())
+      if (e.law == l.name) law = &l;
+    std::string laws;
+    for (const PassiveLaw& l : passive_laws()) laws += (laws.empty() ? "" : ", ") + std::string(l.name);
+    const std::string what = "passive element '" + e.name + "'";
+    if (!law) fail(e.file, e.line, what + ": unknown law '" + e.law + "' (known: " + laws + ")");
+    const bool on_joint = std::string(law->target) == "joint";
+    if (!(on_joint ? joint_names : force_names).count(e.target))
+      fail(e.file, e.line, what + ": '" + e.target + "' is not a " + (on_joint ? "joint" : "force element") + " of the description");
+    for (const char* field : law->required) {
+      bool given = false;
+      for (const auto& c : e.constants) given = given || c.first == field;
+      if (!given) fail(e.file, e.line, what + ": law " + e.law + " needs '" + field + "'");
+    }
+  }
   if (d.coordinates.empty()) throw DescriptionError(d.source + ":1: no coordinates declared");
   if (d.bodies.empty()) throw DescriptionError(d.source + ":1: no bodies declared");
 }
@@ -244,10 +288,87 @@ std::pair<std::string, std::string> two_points(const YAML::Node& node, const cha
   return {v[0].Scalar(), v[1].Scalar()};
 }
 
+// The mechanism sections: assembly, passive_elements, drawing, knee_fit.
+void parse_mechanism(const YAML::Node& root, const std::string& file, Description& d) {
+  if (const YAML::Node assembly = root["assembly"]) {
+    if (!assembly.IsMap()) fail(file, line_of(assembly), "'assembly' must be a mapping {unknowns: {coordinate: guess}}");
+    only_keys(assembly, {"unknowns"}, file, "assembly");
+    const YAML::Node unknowns = assembly["unknowns"];
+    if (!unknowns || !unknowns.IsMap() || unknowns.size() == 0)
+      fail(file, line_of(assembly), "assembly: 'unknowns' must map each coordinate the closure fixes to its guess");
+    for (const auto& kv : unknowns) {
+      AssemblyUnknown u;
+      u.file = file;
+      u.line = line_of(kv.first);
+      u.name = kv.first.Scalar();
+      if (!kv.second.IsScalar()) fail(file, u.line, "assembly unknown '" + u.name + "': the guess must be one expression");
+      u.guess = kv.second.Scalar();
+      d.assembly.push_back(u);
+    }
+  }
+  for_each_named(root["passive_elements"], file, "passive_elements",
+                 [&](const std::string& name, int line, const YAML::Node& n) {
+                   PassiveElement e;
+                   e.file = file;
+                   e.line = line;
+                   e.name = name;
+                   const std::string what = "passive element '" + name + "'";
+                   e.law = scalar(n, "law", file, what, true, line);
+                   const PassiveLaw* law = nullptr;
+                   for (const PassiveLaw& l : passive_laws())
+                     if (e.law == l.name) law = &l;
+                   if (!law) return d.passive_elements.push_back(e);  // validate() names the known laws
+                   e.target = scalar(n, law->target, file, what, true, line);
+                   for (const auto& kv : n) {
+                     const std::string key = kv.first.Scalar();
+                     if (key == "law" || key == law->target) continue;
+                     bool known = false;
+                     for (const auto* fields : {&law->required, &law->optional})
+                       for (const char* f : *fields) known = known || key == f;
+                     if (!known) fail(file, line_of(kv.first), what + ": law " + e.law + " has no constant '" + key + "'");
+                     if (!kv.second.IsScalar() || !is_identifier(kv.second.Scalar()))
+                       fail(file, line_of(kv.second), what + ": '" + key + "' must name a parameter-file entry");
+                     e.constants.push_back({key, kv.second.Scalar()});
+                   }
+                   d.passive_elements.push_back(e);
+                 });
+  if (const YAML::Node drawing = root["drawing"]) {
+    if (!drawing.IsMap()) fail(file, line_of(drawing), "'drawing' must be a mapping {segments: [[point, point], ...], foot: [point, ...]}");
+    only_keys(drawing, {"segments", "foot"}, file, "drawing");
+    const YAML::Node segments = drawing["segments"], foot = drawing["foot"];
+    if (!segments || !segments.IsSequence()) fail(file, line_of(drawing), "drawing: 'segments' must be a list of [point, point]");
+    if (foot) {
+      if (!foot.IsSequence()) fail(file, line_of(foot), "drawing: 'foot' must be a list of point names");
+      for (const auto& p : foot) d.foot.push_back(p.Scalar());
+    }
+    // Points are parsed before the mechanism sections, so a drawn name is checked where it is written.
+    auto need_point = [&](const YAML::Node& name) {
+      for (const auto& p : d.points)
+        if (p.name == name.Scalar()) return;
+      fail(file, line_of(name), "drawing: unknown point '" + name.Scalar() + "'");
+    };
+    if (foot)
+      for (const auto& p : foot) need_point(p);
+    for (const auto& segment : segments) {
+      if (!segment.IsSequence() || segment.size() != 2 || !segment[0].IsScalar() || !segment[1].IsScalar())
+        fail(file, line_of(segment), "drawing: each segment must be a list of two point names");
+      need_point(segment[0]);
+      need_point(segment[1]);
+      d.drawing.push_back({segment[0].Scalar(), segment[1].Scalar()});
+    }
+  }
+  if (const YAML::Node knee = root["knee_fit"]) {
+    if (!knee.IsMap()) fail(file, line_of(knee), "'knee_fit' must be a mapping {k: name, c: name}");
+    only_keys(knee, {"k", "c"}, file, "knee_fit");
+    d.knee_stiffness = scalar(knee, "k", file, "knee_fit", true, line_of(knee));
+    d.knee_damping = scalar(knee, "c", file, "knee_fit", true, line_of(knee));
+  }
+}
+
 Description parse_one(const YAML::Node& root, const std::string& file, const std::string& base_dir) {
   if (!root.IsMap()) fail(file, 1, "a description must be a mapping with 'model', 'coordinates', 'points', 'bodies'");
   only_keys(root, {"model", "subsystem", "compose", "coordinates", "parameters", "points", "bodies", "constraints",
-                   "force_elements", "joints"},
+                   "force_elements", "joints", "assembly", "passive_elements", "drawing", "knee_fit"},
             file, "description");
   Description d;
   d.source = display_source(file);
@@ -273,6 +394,12 @@ Description parse_one(const YAML::Node& root, const std::string& file, const std
       merge_named(d.force_elements, part.force_elements,
                   [](const ForceElement& f) { return f.point_a + "," + f.point_b; }, "force element");
       merge_named(d.joints, part.joints, [](const Joint& j) { return j.angle; }, "joint");
+      merge_named(d.assembly, part.assembly, [](const AssemblyUnknown& u) { return u.guess; }, "assembly unknown");
+      merge_named(d.passive_elements, part.passive_elements,
+                  [](const PassiveElement& e) { return std::string("\x01") + e.file; }, "passive element");
+      for (const auto& segment : part.drawing) d.drawing.push_back(segment);
+      for (const auto& p : part.foot) d.foot.push_back(p);
+      if (d.knee_stiffness.empty()) d.knee_stiffness = part.knee_stiffness, d.knee_damping = part.knee_damping;
       for (const auto& s : part.subsystems) d.subsystems.push_back(s);
     }
     if (const YAML::Node order = root["coordinates"]) {
@@ -415,6 +542,7 @@ Description parse_one(const YAML::Node& root, const std::string& file, const std
     d.joints.push_back(j);
   });
 
+  parse_mechanism(root, file, d);
   if (!root["points"]) fail(file, 1, "description: missing field 'points'");
   if (!root["bodies"]) fail(file, 1, "description: missing field 'bodies'");
   validate(d);
@@ -422,6 +550,15 @@ Description parse_one(const YAML::Node& root, const std::string& file, const std
 }
 
 }  // namespace
+
+const std::vector<PassiveLaw>& passive_laws() {
+  static const std::vector<PassiveLaw> laws = {
+      {"linear_spring_damper", "element", {"stiffness", "damping", "rest_length"}, {}},
+      {"joint_spring", "joint", {},
+       {"stiffness", "damping", "neutral", "lower", "upper", "stop_stiffness", "stop_damping", "stop_damping_depth"}},
+  };
+  return laws;
+}
 
 std::string Point::signature() const {
   switch (kind) {

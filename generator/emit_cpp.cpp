@@ -136,6 +136,8 @@ ModelReport emit_model(const Derived& d, const std::string& out_dir, const EmitO
        false, {{"theta", fold(d.joint_angles)}}},
       {"joint_gradients", "d theta / d q", "G (" + std::to_string(joints.size()) + " x " + nn + ")", false,
        {{"G", fold(d.joint_gradients)}}},
+      {"assembly_guess", "where the closure's Newton starts for the assembly unknowns (the branch)",
+       "guess (" + std::to_string(desc.assembly.size()) + ")", false, {{"guess", fold(d.assembly_guess)}}},
       {"energies", "kinetic and potential energy", "T (1), V (1)", true,
        {{"T", fold({d.kinetic_energy})}, {"V", fold({d.potential_energy})}}},
       // Everything one right-hand-side evaluation needs, with subexpressions shared across them.
@@ -285,6 +287,21 @@ ModelReport emit_model(const Derived& d, const std::string& out_dir, const EmitO
   for (const auto& c : desc.constraints) constraint_names.push_back(c.name);
   std::vector<std::string> body_subsystems;
   for (const auto& b : desc.bodies) body_subsystems.push_back(b.subsystem);
+  // The mechanism: assembly unknowns, passive elements (constants flattened, with offsets) and
+  // the stick figure's segments.
+  std::vector<std::string> unknowns, element_names, element_laws, element_targets, element_fields, element_parameters,
+      segments;
+  std::vector<int> element_offsets = {0};
+  for (const auto& u : desc.assembly) unknowns.push_back(u.name);
+  for (const auto& e : desc.passive_elements) {
+    element_names.push_back(e.name), element_laws.push_back(e.law), element_targets.push_back(e.target);
+    for (const auto& [field, parameter] : e.constants) element_fields.push_back(field), element_parameters.push_back(parameter);
+    element_offsets.push_back(static_cast<int>(element_fields.size()));
+  }
+  for (const auto& [a, b] : desc.drawing) segments.push_back(a), segments.push_back(b);
+  std::string offsets = "{";
+  for (std::size_t i = 0; i < element_offsets.size(); ++i) offsets += (i ? ", " : "") + std::to_string(element_offsets[i]);
+  offsets += "}";
   hdr << "\nextern const ModelDescriptor descriptor;\n\n}  // namespace " << name << "\n}  // namespace gait_generated\n";
   src << "\nnamespace {\n"
       << "const char* const coord_names[] = " << c_string_array(coords) << ";\n"
@@ -300,6 +317,15 @@ ModelReport emit_model(const Derived& d, const std::string& out_dir, const EmitO
       << "const char* const constraint_names[] = " << c_string_array(constraint_names) << ";\n"
       << "const char* const body_names[] = " << c_string_array(bodies) << ";\n"
       << "const char* const body_subsystems[] = " << c_string_array(body_subsystems) << ";\n"
+      << "const char* const assembly_unknowns[] = " << c_string_array(unknowns) << ";\n"
+      << "const char* const passive_element_names[] = " << c_string_array(element_names) << ";\n"
+      << "const char* const passive_element_laws[] = " << c_string_array(element_laws) << ";\n"
+      << "const char* const passive_element_targets[] = " << c_string_array(element_targets) << ";\n"
+      << "const int passive_element_offsets[] = " << offsets << ";\n"
+      << "const char* const passive_element_fields[] = " << c_string_array(element_fields) << ";\n"
+      << "const char* const passive_element_parameters[] = " << c_string_array(element_parameters) << ";\n"
+      << "const char* const segment_points[] = " << c_string_array(segments) << ";\n"
+      << "const char* const foot_points[] = " << c_string_array(desc.foot) << ";\n"
       << "}  // namespace\n\n"
       << "const ModelDescriptor descriptor = {\n"
       << "    \"" << name << "\", \"" << desc.source << "\", " << (options.fold_parameters ? "true" : "false") << ",\n"
@@ -308,7 +334,11 @@ ModelReport emit_model(const Derived& d, const std::string& out_dir, const EmitO
       << "    constraint_names, body_names, body_subsystems,\n"
       << "    mass_matrix, bias_forces, gravity_forces, constraint_residual, constraint_jacobian, constraint_bias,\n"
       << "    point_positions, point_velocities, point_jacobians, force_lengths, force_gradients, joint_angles,\n"
-      << "    joint_gradients, energies, equations_of_motion, dynamics_terms, jacobian_terms};\n\n"
+      << "    joint_gradients, energies, equations_of_motion, dynamics_terms, jacobian_terms,\n"
+      << "    " << unknowns.size() << ", assembly_unknowns, assembly_guess,\n"
+      << "    " << element_names.size() << ", passive_element_names, passive_element_laws, passive_element_targets,\n"
+      << "    passive_element_offsets, passive_element_fields, passive_element_parameters,\n"
+      << "    " << desc.drawing.size() << ", segment_points, " << desc.foot.size() << ", foot_points, \"" << desc.knee_stiffness << "\", \"" << desc.knee_damping << "\"};\n\n"
       << "}  // namespace " << name << "\n}  // namespace gait_generated\n";
 
   write_if_changed(out_dir + "/" + name + ".hpp", hdr.str());
@@ -369,6 +399,27 @@ struct ModelDescriptor {
   void (*jacobian_terms)(const double* q, const double* qd, const double* a, const double* b, const double* mu,
                          const double* p, double* dMa, double* dh_dq, double* dh_dqd, double* dN, double* dPhimu,
                          double* dPhib, double* dcb_dq, double* dcb_dqd, double* Hr, double* Hl, double* HG);
+  // The mechanism (the description's assembly, passive_elements, drawing and knee_fit sections).
+  // The coordinates the loop closure fixes, and the guess its Newton starts from (the branch).
+  int n_assembly_unknowns;
+  const char* const* assembly_unknowns;                                                      // (n_assembly_unknowns)
+  void (*assembly_guess)(const double* q, const double* p, double* guess);                   // (n_assembly_unknowns)
+  // Passive elements: name, force law, the force element or joint it acts on, and its constants:
+  // element e's law fields are passive_element_fields[offsets[e] .. offsets[e + 1]), each read
+  // from the parameter-file entry of the same index in passive_element_parameters.
+  int n_passive_elements;
+  const char* const* passive_element_names;       // (n_passive_elements)
+  const char* const* passive_element_laws;        // (n_passive_elements)
+  const char* const* passive_element_targets;     // (n_passive_elements)
+  const int* passive_element_offsets;             // (n_passive_elements + 1)
+  const char* const* passive_element_fields;      // (offsets[n_passive_elements])
+  const char* const* passive_element_parameters;  // (offsets[n_passive_elements])
+  int n_segments;
+  const char* const* segment_points;  // (2 n_segments): the stick figure's segments, point names
+  int n_foot_points;
+  const char* const* foot_points;     // (n_foot_points): the drawn foot's ground-contact points
+  const char* knee_stiffness;         // parameter-file names fit_knee's k and c stand for ("" if none)
+  const char* knee_damping;
 };
 
 // The models emitted together with this file (model_registry.cpp); nullptr for an unknown name.

@@ -49,3 +49,13 @@ joints:
   hip2:   {angle: a2}
   knee1:  {angle: a1 - a11}
   ankle1: {angle: b1 - a11}
+# The passive limits of the healthy knee (extension stop) and ankle (range), constants in
+# params/healthy_joints.yaml (MODEL.md "Healthy-limb drive: CPG"); the CPG drives the joints between them.
+passive_elements:
+  knee1_extension_stop: {law: joint_spring, joint: knee1, lower: knee_stop_angle, stop_stiffness: knee_stop_stiffness,
+                         stop_damping: knee_stop_damping, stop_damping_depth: stop_damping_depth}
+  ankle1_range: {law: joint_spring, joint: ankle1, lower: ankle_range_lower, upper: ankle_range_upper,
+                 stop_stiffness: ankle_stop_stiffness, stop_damping: ankle_stop_damping,
+                 stop_damping_depth: stop_damping_depth}
+# The stick figure: thigh, shank and foot (the ankle lies on the heel-toe line).
+drawing: {segments: [[H, knee1], [knee1, ankle1], [heel1, toe1]], foot: [heel1, toe1]}

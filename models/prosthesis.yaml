@@ -78,3 +78,24 @@ force_elements:
 joints:
   knee2: {angle: a2 - a22}
   ankle2: {angle: b2 - a22}
+# The closure fixes thA and thB; Newton starts from the open (working) assembly near the straight
+# knee, rotated with the socket and the pylon (D below A; the crossed assembly has D above A).
+assembly:
+  unknowns: {thA: "a22 + 0.011740 + 0.5*(a2 - a22)", thB: "a2 - 0.205124"}
+# The passive elements and the params/prosthesis.yaml entries that hold their constants: the
+# hydraulic cylinder (Eqs. 7-8), the knee's extension stop (no hyperextension; flexion is the
+# cylinder's) and the passive foot about the ankle with its range stops (MODEL.md).
+passive_elements:
+  hydraulic_cylinder: {law: linear_spring_damper, element: hydraulic_cylinder, stiffness: hydraulic_stiffness,
+                       damping: hydraulic_damping, rest_length: hydraulic_rest_length}
+  knee2_extension_stop: {law: joint_spring, joint: knee2, lower: knee_stop_angle, stop_stiffness: knee_stop_stiffness,
+                         stop_damping: knee_stop_damping, stop_damping_depth: stop_damping_depth}
+  ankle2_spring: {law: joint_spring, joint: ankle2, stiffness: ankle_stiffness, damping: ankle_damping,
+                  neutral: ankle_neutral, lower: ankle_range_lower, upper: ankle_range_upper,
+                  stop_stiffness: ankle_stop_stiffness, stop_damping: ankle_stop_damping,
+                  stop_damping_depth: stop_damping_depth}
+# What fit_knee's k and c are for this knee.
+knee_fit: {k: hydraulic_stiffness, c: hydraulic_damping}
+# The stick figure: the socket, the four-bar (A-B, A-D, B-C, C-D; C drawn where link BC ends),
+# the pylon from D and the foot.
+drawing: {segments: [[H, A], [A, B], [A, D], [B, C_via_B], [C_via_B, D], [D, ankle2], [heel2, toe2]], foot: [heel2, toe2]}

@@ -1,5 +1,7 @@
 #include "runtime/coupled_gait.hpp"
 
+#include "runtime/assembly.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -113,11 +115,9 @@ std::vector<std::string> CoupledGaitModel::state_names() const {
 // ---- Eq. (18) -------------------------------------------------------------------------------------
 
 void linkage_branch_start(const MultibodySystem& sys, std::vector<double>& q) {
-  const int ia2 = sys.coord("a2"), ia22 = sys.coord("a22");
-  // thA, thB of the working assembly near the straight knee, rotated with the thigh and shank:
-  // Newton on the closure converges from here to the working branch.
-  q[sys.coord("thA")] = q[ia22] + 0.011740 + 0.5 * (q[ia2] - q[ia22]);
-  q[sys.coord("thB")] = q[ia2] - 0.205124;
+  // The description's guess (models/prosthesis.yaml assembly): the working assembly near the
+  // straight knee, rotated with the thigh and shank; Newton on the closure converges from here.
+  assembly_guess(sys, q.data());
 }
 
 bool on_working_branch(const MultibodySystem& sys, const Kinematics& k) {

@@ -210,44 +210,90 @@ void JointSpring::apply(const ForceContext& c, double* Q, double* outputs) const
 }
 
 namespace {
-// The stop constants <prefix>_stop_stiffness, <prefix>_stop_damping and the shared
-// stop_damping_depth of a parameter file.
-void read_stops(const ParameterSet& p, const std::string& prefix, JointSpringParameters& j) {
-  j.stop_stiffness = p.get_positive(prefix + "_stop_stiffness", "N m/rad");
-  j.stop_damping = p.get_nonnegative(prefix + "_stop_damping", "N m s/rad");
-  j.stop_damping_depth = p.get_positive("stop_damping_depth", "rad");
+
+// The constants of passive element e of `model`, by law field (passive_element_fields).
+struct ElementConstants {
+  const ModelDescriptor& model;
+  int element;
+  const ParameterSet& file;
+  const char* name() const { return model.passive_element_names[element]; }
+  // The parameter-file entry that field `field` names, or null if the description gives none.
+  const char* entry(const char* field) const {
+    for (int i = model.passive_element_offsets[element]; i < model.passive_element_offsets[element + 1]; ++i)
+      if (std::string(model.passive_element_fields[i]) == field) return model.passive_element_parameters[i];
+    return nullptr;
+  }
+  bool has(const char* field) const { return entry(field) != nullptr; }
+  enum Sign { any, nonnegative, positive };
+  double get(const char* field, const char* unit, Sign sign, double absent) const {
+    const char* name = entry(field);
+    if (!name) return absent;
+    if (!file.has(name))
+      throw ParameterError(file.source() + ": missing parameter '" + name + "' [" + unit + "], the " + field +
+                           " of passive element '" + this->name() + "' (" + model.source + ")");
+    return sign == positive ? file.get_positive(name, unit) : sign == nonnegative ? file.get_nonnegative(name, unit)
+                                                                                 : file.get(name, unit);
+  }
+};
+
+std::shared_ptr<const ForceElement> bind_passive_element(const MultibodySystem& system, const ElementConstants& e) {
+  const std::string law = e.model.passive_element_laws[e.element];
+  const std::string target = e.model.passive_element_targets[e.element];
+  using S = ElementConstants::Sign;
+  if (law == "linear_spring_damper")  // Eqs. (7-8) along a force element
+    return std::make_shared<HydraulicCylinder>(system, target, e.get("stiffness", "N/m", S::positive, 0),
+                                               e.get("damping", "N s/m", S::nonnegative, 0),
+                                               e.get("rest_length", "m", S::positive, 0));
+  if (law == "joint_spring") {
+    JointSpringParameters j;
+    j.stiffness = e.get("stiffness", "N m/rad", S::nonnegative, 0);
+    j.damping = e.get("damping", "N m s/rad", S::nonnegative, 0);
+    j.neutral = e.get("neutral", "rad", S::any, 0);
+    j.lower = e.get("lower", "rad", S::any, j.lower);
+    j.upper = e.get("upper", "rad", S::any, j.upper);
+    if (e.has("lower") || e.has("upper")) {  // a stop needs its spring, damping and ramp depth
+      for (const char* field : {"stop_stiffness", "stop_damping", "stop_damping_depth"})
+        if (!e.has(field))
+          throw ParameterError(std::string(e.model.source) + ": passive element '" + e.name() +
+                               "' has a range but no '" + field + "'");
+      j.stop_stiffness = e.get("stop_stiffness", "N m/rad", S::positive, 0);
+      j.stop_damping = e.get("stop_damping", "N m s/rad", S::nonnegative, 0);
+      j.stop_damping_depth = e.get("stop_damping_depth", "rad", S::positive, 0);
+    }
+    return std::make_shared<JointSpring>(system, target, j);
+  }
+  throw ParameterError(std::string(e.model.source) + ": passive element '" + e.name() + "' has the unknown law '" +
+                       law + "'");
 }
+
 }  // namespace
 
-ForceList prosthesis_passive_elements(const MultibodySystem& system, const ParameterSet& p, double k, double c) {
+ForceList passive_elements(const MultibodySystem& system, const ModelDescriptor& model, const ParameterSet& constants) {
   ForceList out;
-  const double stiffness = k > 0 ? k : p.get_positive("hydraulic_stiffness", "N/m");
-  const double damping = c >= 0 ? c : p.get_nonnegative("hydraulic_damping", "N s/m");
-  out.push_back(std::make_shared<HydraulicCylinder>(system, "hydraulic_cylinder", stiffness, damping,
-                                                    p.get_positive("hydraulic_rest_length", "m")));
-  JointSpringParameters knee;  // the extension stop only: flexion is free (the cylinder acts there)
-  knee.lower = p.get("knee_stop_angle", "rad");
-  read_stops(p, "knee", knee);
-  out.push_back(std::make_shared<JointSpring>(system, "knee2", knee));
-  JointSpringParameters ankle;
-  ankle.stiffness = p.get_nonnegative("ankle_stiffness", "N m/rad");
-  ankle.damping = p.get_nonnegative("ankle_damping", "N m s/rad");
-  ankle.neutral = p.get("ankle_neutral", "rad");
-  ankle.lower = p.get("ankle_range_lower", "rad");
-  ankle.upper = p.get("ankle_range_upper", "rad");
-  read_stops(p, "ankle", ankle);
-  out.push_back(std::make_shared<JointSpring>(system, "ankle2", ankle));
+  for (int e = 0; e < model.n_passive_elements; ++e)
+    out.push_back(bind_passive_element(system, {model, e, constants}));
   return out;
 }
 
+const ModelDescriptor& knee_model(const MultibodySystem& system) {
+  for (const Subsystem& s : system.subsystems())
+    if (*s.model->knee_stiffness) return *s.model;
+  throw ParameterError("no subsystem of the model has a knee (a description with 'knee_fit: {k: ..., c: ...}')");
+}
+
+ForceList prosthesis_passive_elements(const MultibodySystem& system, const ParameterSet& p, double k, double c) {
+  const ModelDescriptor& model = knee_model(system);
+  if (k <= 0 && c < 0) return passive_elements(system, model, p);
+  ParameterSet constants = p;
+  if (k > 0) constants.set(model.knee_stiffness, k, p.unit(model.knee_stiffness));
+  if (c >= 0) constants.set(model.knee_damping, c, p.unit(model.knee_damping));
+  return passive_elements(system, model, constants);
+}
+
 ForceList healthy_joint_limits(const MultibodySystem& system, const ParameterSet& p) {
-  JointSpringParameters knee, ankle;  // stops only: the CPG drives the joints between them
-  knee.lower = p.get("knee_stop_angle", "rad");
-  read_stops(p, "knee", knee);
-  ankle.lower = p.get("ankle_range_lower", "rad");
-  ankle.upper = p.get("ankle_range_upper", "rad");
-  read_stops(p, "ankle", ankle);
-  return {std::make_shared<JointSpring>(system, "knee1", knee), std::make_shared<JointSpring>(system, "ankle1", ankle)};
+  for (const Subsystem& s : system.subsystems())
+    if (std::string(s.model->name) == "healthy") return passive_elements(system, *s.model, p);
+  throw ParameterError("the model has no healthy subsystem");
 }
 
 ForceList ground_contacts(const MultibodySystem& system, const std::vector<std::string>& points,

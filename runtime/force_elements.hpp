@@ -130,12 +130,20 @@ class JointSpring : public ForceElement {
   JointSpringParameters p_;
 };
 
-// The prosthesis' passive elements from params/prosthesis.yaml: the hydraulic cylinder, the
-// knee extension stop and the ankle spring-damper. `k`/`c` override the file when positive (k) or non-negative (c).
+// The passive elements a description declares (its passive_elements section, in order): each
+// bound to its force law (linear_spring_damper: HydraulicCylinder; joint_spring: JointSpring) on
+// its force element or joint, with its constants read from `constants` under the names the
+// description gives (params/<model>.yaml). A missing or out-of-range constant is a ParameterError
+// naming the file, the entry and the element.
+ForceList passive_elements(const MultibodySystem& system, const ModelDescriptor& model, const ParameterSet& constants);
+// The subsystem with a knee (its description's knee_fit names the constants k and c stand for).
+const ModelDescriptor& knee_model(const MultibodySystem& system);
+// The knee model's passive elements (params/prosthesis.yaml for the four-bar); `k`/`c` override
+// its knee_fit stiffness and damping when positive (k) or non-negative (c).
 ForceList prosthesis_passive_elements(const MultibodySystem& system, const ParameterSet& prosthesis,
-                                      double hydraulic_stiffness = -1, double hydraulic_damping = -1);
-// The passive limits of the healthy knee (extension stop) and ankle (range) from
-// params/healthy_joints.yaml (MODEL.md "Healthy-limb drive: CPG"), on joints knee1 and ankle1.
+                                      double knee_stiffness = -1, double knee_damping = -1);
+// The healthy subsystem's passive elements (the knee's extension stop and the ankle's range,
+// params/healthy_joints.yaml; MODEL.md "Healthy-limb drive: CPG").
 ForceList healthy_joint_limits(const MultibodySystem& system, const ParameterSet& healthy_joints);
 // Ground contact at each named point.
 ForceList ground_contacts(const MultibodySystem& system, const std::vector<std::string>& points,

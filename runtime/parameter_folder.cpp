@@ -1,13 +1,27 @@
 // The files of a parameter folder and the names each may hold (runtime/parameters.hpp,
-// load_params). Apart from parameters.cpp, the YAML reader, because prosthesis.yaml may also give
-// the prosthesis description's parameters, whose names come from the generated model registry.
+// load_params). Apart from parameters.cpp, the YAML reader, because a model's constants file
+// (prosthesis.yaml, healthy_joints.yaml) holds the names its description's passive elements give,
+// and may give the description's parameters: both come from the generated model registry.
 #include <algorithm>
 #include <map>
+#include <mutex>
 
 #include "model_descriptor.hpp"
 #include "runtime/parameters.hpp"
 
 namespace gait {
+
+namespace {
+// The generated model whose passive elements' constants `file` holds, or null.
+const gait_generated::ModelDescriptor* constants_model(const std::string& file) {
+  // healthy_joints.yaml holds the healthy limb's; <model>.yaml a prosthesis model's.
+  const std::string stem = file == "healthy_joints.yaml" ? "healthy"
+                           : file.size() > 5 && file.compare(file.size() - 5, 5, ".yaml") == 0 ? file.substr(0, file.size() - 5)
+                                                                                               : "";
+  const gait_generated::ModelDescriptor* model = gait_generated::find_model(stem.c_str());
+  return model && model->n_passive_elements > 0 ? model : nullptr;
+}
+}  // namespace
 
 const std::vector<std::string>& known_parameter_names(const std::string& file) {
   // What the solver, the force elements and the analyses read from each file of a parameter
@@ -16,10 +30,6 @@ const std::vector<std::string>& known_parameter_names(const std::string& file) {
       {"contact.yaml",
        {"contact_stiffness", "contact_damping", "friction_coefficient", "smoothing_normal", "smoothing_friction",
         "allow_adhesion"}},
-      {"prosthesis.yaml",
-       {"hydraulic_stiffness", "hydraulic_damping", "hydraulic_rest_length", "knee_stop_angle", "knee_stop_stiffness",
-        "knee_stop_damping", "ankle_stiffness", "ankle_damping", "ankle_neutral", "ankle_range_lower",
-        "ankle_range_upper", "ankle_stop_stiffness", "ankle_stop_damping", "stop_damping_depth"}},
       {"solver.yaml",
        {"relative_tolerance", "absolute_tolerance", "max_step", "max_steps", "baumgarte_alpha", "baumgarte_beta",
         "project_constraints", "projection_tolerance", "fall_hip_height", "analytic_jacobian", "eigen_linear_solver",
@@ -29,9 +39,6 @@ const std::vector<std::string>& known_parameter_names(const std::string& file) {
       {"walk.yaml",
        {"contact_force_scale", "cpg_initial_phase", "min_swing_time", "max_stride_time", "output_dt", "chunk",
         "min_stride_length", "max_initial_penetration", "min_step_reach"}},
-      {"healthy_joints.yaml",
-       {"knee_stop_angle", "knee_stop_stiffness", "knee_stop_damping", "ankle_range_lower", "ankle_range_upper",
-        "ankle_stop_stiffness", "ankle_stop_damping", "stop_damping_depth"}},
       {"gait_quality.yaml",
        {"phase_points", "contact_threshold", "target_thigh_rms", "target_knee_rms", "target_ankle_rms",
         "target_healthy_knee_min", "target_prosthetic_knee_peak_min", "target_grf_peak", "target_grf_rms",
@@ -43,8 +50,21 @@ const std::vector<std::string>& known_parameter_names(const std::string& file) {
   };
   static const std::vector<std::string> none;
   auto it = names.find(file);
-  return it == names.end() ? none : it->second;
+  if (it != names.end()) return it->second;
+  const gait_generated::ModelDescriptor* model = constants_model(file);
+  if (!model) return none;
+  // The constants of the model's passive elements, as its description names them.
+  static std::map<std::string, std::vector<std::string>> passive;
+  static std::mutex guard;
+  const std::lock_guard<std::mutex> lock(guard);
+  std::vector<std::string>& list = passive[file];
+  if (list.empty())
+    for (int i = 0; i < model->passive_element_offsets[model->n_passive_elements]; ++i)
+      if (std::find(list.begin(), list.end(), model->passive_element_parameters[i]) == list.end())
+        list.push_back(model->passive_element_parameters[i]);
+  return list;
 }
+
 
 ParameterSet load_params(const std::string& dir, const std::string& file) {
   ParameterSet set = ParameterSet::load(dir + "/" + file);
@@ -52,7 +72,7 @@ ParameterSet load_params(const std::string& dir, const std::string& file) {
   if (known.empty()) return set;
   // prosthesis.yaml may also give any parameter of the prosthesis description (a geometry change
   // without regeneration, or a fit_range for fit_knee --free): MultibodySystem::apply_parameters.
-  const gait_generated::ModelDescriptor* model = file == "prosthesis.yaml" ? gait_generated::find_model("prosthesis") : nullptr;
+  const gait_generated::ModelDescriptor* model = file == "healthy_joints.yaml" ? nullptr : constants_model(file);
   auto in_model = [&](const std::string& name) {
     for (int k = 0; model && k < model->n_params; ++k)
       if (name == model->param_names[k]) return true;
@@ -64,7 +84,7 @@ ParameterSet load_params(const std::string& dir, const std::string& file) {
     for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
     // A misspelt name would otherwise be ignored while the value it was meant to change acts.
     throw ParameterError(set.source() + ":" + std::to_string(set.line(name)) + ": unknown parameter '" + name + "' (" +
-                         file + " holds " + list + (model ? ", and the parameters of models/prosthesis.yaml" : "") + ")");
+                         file + " holds " + list + (model ? ", and the parameters of " + std::string(model->source) : "") + ")");
   }
   return set;
 }

@@ -1,5 +1,7 @@
 #include "runtime/poincare_map.hpp"
 
+#include "runtime/assembly.hpp"
+
 #include <cmath>
 
 namespace gait {
@@ -215,12 +217,8 @@ bool StrideStateMap::state(const CoupledGaitModel& model, const Eigen::VectorXd&
   const ConstrainedDynamics& dyn = model.dynamics();
   y.assign(dyn.state_size(), 0.0);
   for (int i = 0; i < size(); ++i) y[y_of_s_[i]] = s[i];
-  // The closure's start on the working branch (z order -> y), then Gauss-Newton moving thA, thB.
-  std::vector<double> q(sys.n_coords(), 0.0);
-  for (const auto& c : {"a2", "a22"}) q[sys.coord(c)] = y[model.y_index(c)];
-  linkage_branch_start(sys, q);
-  for (const auto& c : {"thA", "thB"}) y[model.y_index(c)] = q[sys.coord(c)];
-  if (!dyn.project(0, y.data(), 1e-13, {sys.coord("thA"), sys.coord("thB")}))
+  // The closure from the description's guess (the working branch), solved moving its unknowns.
+  if (!assemble(dyn, 0, y.data(), 1e-13))
     return fail("the four-bar does not close at a2 = " + std::to_string(s[1]) + ", a22 = " + std::to_string(s[4]));
   const int heel2 = sys.point("heel2");
   const Kinematics& k = dyn.evaluate(0, y.data());

@@ -1,5 +1,6 @@
 #include "runtime/prosthesis_experiment.hpp"
 
+#include "runtime/assembly.hpp"
 #include "runtime/resumable_results.hpp"
 
 #include <cmath>
@@ -10,8 +11,6 @@ namespace gait {
 
 namespace {
 
-const std::vector<std::string> kProsthesisFree = {"a22", "thA", "thB", "b2"};
-
 // Straight-leg (knee angle 0) depth below the hip of the ankle (`sole` false) or of the lowest of
 // heel and toe with the foot at the ankle's neutral angle (`sole` true), closure solved.
 double straight_leg_depth(const MultibodySystem& sys, double a2, bool sole = false, double ankle_neutral = 0) {
@@ -20,11 +19,9 @@ double straight_leg_depth(const MultibodySystem& sys, double a2, bool sole = fal
   y[sys.coord("y")] = 1.0;
   y[sys.coord("a2")] = a2;
   y[sys.coord("a22")] = a2;
-  y[sys.coord("thA")] = a2 + 0.0117;
-  y[sys.coord("thB")] = a2 - 0.205;
   y[sys.coord("b2")] = a2 + ankle_neutral;  // ankle angle b2 - a22 at neutral
-  if (!dyn.project(0, y.data(), 1e-13, {sys.coord("thA"), sys.coord("thB")}))
-    throw std::runtime_error("four-bar closure does not solve for a straight leg at thigh angle " + std::to_string(a2));
+  if (!assemble(dyn, 0, y.data(), 1e-13))
+    throw std::runtime_error("the knee mechanism does not assemble for a straight leg at thigh angle " + std::to_string(a2));
   const Kinematics& k = dyn.evaluate(0, y.data());
   const int ankle = sys.point("ankle2"), heel = sys.point("heel2"), toe = sys.point("toe2");
   if (!sole) return 1.0 - k.r[2 * ankle + 1];
@@ -47,7 +44,23 @@ ProsthesisExperiment::ProsthesisExperiment(const ProsthesisExperimentOptions& op
   check_range("--thigh-scale", options_.thigh_scale, 0.0, 3.0);
   check_range("--harmonics", options_.harmonics, 1, 40);
   const ParameterSet subject = ParameterSet::load(options_.subject_file);
-  prosthesis_params_ = load_params(options_.params_dir, "prosthesis.yaml");
+  // A prosthesis model: one subsystem, with a knee (its description's knee_fit).
+  auto is_prosthesis = [](const ModelDescriptor* m) {
+    if (!m || !*m->knee_stiffness) return false;
+    for (int b = 0; b < m->n_bodies; ++b)
+      if (std::string(m->body_subsystems[b]) != m->body_subsystems[0]) return false;
+    return true;
+  };
+  const ModelDescriptor* description = gait_generated::find_model(options_.model.c_str());
+  if (!is_prosthesis(description)) {
+    std::string knees;
+    for (int m = 0; m < gait_generated::n_models; ++m)
+      if (is_prosthesis(gait_generated::all_models[m]))
+        knees += std::string(knees.empty() ? "" : ", ") + gait_generated::all_models[m]->name;
+    throw ParameterError("--model '" + options_.model + "' is not a generated prosthesis model (a description with a " +
+                         "knee_fit section); known: " + knees);
+  }
+  prosthesis_params_ = load_params(options_.params_dir, options_.model + ".yaml");
   contact_params_ = load_params(options_.params_dir, "contact.yaml");
   solver_params_ = load_params(options_.params_dir, "solver.yaml");
 
@@ -56,7 +69,7 @@ ProsthesisExperiment::ProsthesisExperiment(const ProsthesisExperimentOptions& op
   cycle_ = extract_cycle(record, events, options_.cycle, cycle_options_for(record, subject));
 
   // (a) leg length: one factor on socket and pylon so the straight leg matches thigh + shank.
-  system_ = std::make_unique<MultibodySystem>(std::vector<const ModelDescriptor*>{gait_generated::find_model("prosthesis")});
+  system_ = std::make_unique<MultibodySystem>(std::vector<const ModelDescriptor*>{description});
   const std::vector<double> base = {system_->parameter("l_t2"), system_->parameter("c_t2"), system_->parameter("l_s2"),
                                     system_->parameter("c_s2")};
   if (std::isnan(options_.leg_length_scale)) {
@@ -122,10 +135,11 @@ std::string ProsthesisExperiment::describe() const {
 
 std::pair<double, double> ProsthesisExperiment::hydraulic(std::optional<double> k, std::optional<double> c) const {
   const std::string file = prosthesis_params_.source();
-  const double stiffness = k ? *k : prosthesis_params_.get("hydraulic_stiffness", "N/m");
-  const double damping = c ? *c : prosthesis_params_.get("hydraulic_damping", "N s/m");
-  return {check_range(k ? "hydraulic stiffness k [N/m]" : file + ": hydraulic_stiffness [N/m]", stiffness, 1.0, 1e7),
-          check_range(c ? "hydraulic damping c [N s/m]" : file + ": hydraulic_damping [N s/m]", damping, 0.0, 1e6)};
+  const TunableParameter stiffness = tunable("k"), damping = tunable("c");
+  return {check_range(k ? "knee stiffness k [" + stiffness.unit + "]" : stiffness.where + ": " + stiffness.name + " [" + stiffness.unit + "]",
+                      k ? *k : stiffness.value, 1.0, 1e7),
+          check_range(c ? "knee damping c [" + damping.unit + "]" : damping.where + ": " + damping.name + " [" + damping.unit + "]",
+                      c ? *c : damping.value, 0.0, 1e6)};
 }
 
 std::vector<double> ProsthesisExperiment::initial_state(const ConstrainedDynamics& dyn) const {
@@ -151,31 +165,30 @@ std::vector<double> ProsthesisExperiment::initial_state(const ConstrainedDynamic
   };
   const double a22 = pos[2] - knee.value(0);
   y[slot("a22")] = a22;
-  y[slot("thA")] = a22 + 0.0117;
-  y[slot("thB")] = a22 - 0.205;
   y[slot("b2")] = foot;
   y[nf + slot("a22")] = vel[2] - knee.rate(0);
   y[nf + slot("b2")] = foot_rate;
-  if (!dyn.project(0, y.data(), 1e-12, {sys.coord("thA"), sys.coord("thB")}))
-    throw std::runtime_error("cannot close the four-bar at the initial knee angle");
+  if (!assemble(dyn, 0, y.data(), 1e-12))
+    throw std::runtime_error("the knee mechanism does not assemble at the initial knee angle");
   return y;
 }
 
 TunableParameter ProsthesisExperiment::tunable(const std::string& alias) const {
-  const std::string name = alias == "k" ? "hydraulic_stiffness" : alias == "c" ? "hydraulic_damping" : alias;
+  const ModelDescriptor& knee = *system_->subsystems()[0].model;
+  const std::string name = alias == "k" ? knee.knee_stiffness : alias == "c" ? knee.knee_damping : alias;
   TunableParameter t;
   t.name = name;
   if (system_->has_parameter(name)) {  // the description's, possibly overridden by prosthesis.yaml
     t.unit = system_->parameter_unit(name);
     t.value = system_->parameter(name);
-    t.where = prosthesis_params_.has(name) ? prosthesis_params_.where(name) : "models/prosthesis.yaml";
+    t.where = prosthesis_params_.has(name) ? prosthesis_params_.where(name) : knee.source;
   } else if (prosthesis_params_.has(name)) {
     t.unit = prosthesis_params_.unit(name);
     t.value = prosthesis_params_.get(name, t.unit);
     t.where = prosthesis_params_.where(name);
   } else {
     throw ParameterError("unknown parameter '" + alias + "': neither " + prosthesis_params_.source() +
-                         " nor the prosthesis description (models/prosthesis.yaml) has it");
+                         " nor the prosthesis description (" + knee.source + ") has it");
   }
   t.fit_range = prosthesis_params_.fit_range(name);
   return t;
@@ -184,7 +197,7 @@ TunableParameter ProsthesisExperiment::tunable(const std::string& alias) const {
 ProsthesisRun ProsthesisExperiment::simulate(double k, double c, int cycles, int output_per_cycle) const {
   check_range("hydraulic stiffness k [N/m]", k, 0.0, 1e7);
   check_range("hydraulic damping c [N s/m]", c, 0.0, 1e6);
-  return simulate({{"hydraulic_stiffness", k}, {"hydraulic_damping", c}}, cycles, output_per_cycle);
+  return simulate({{tunable("k").name, k}, {tunable("c").name, c}}, cycles, output_per_cycle);
 }
 
 struct ProsthesisExperiment::Model {
@@ -197,7 +210,7 @@ ProsthesisExperiment::ProsthesisExperiment(ProsthesisExperiment&&) noexcept = de
 ProsthesisExperiment& ProsthesisExperiment::operator=(ProsthesisExperiment&&) noexcept = default;
 
 std::unique_ptr<ProsthesisExperiment::Model> ProsthesisExperiment::build(const ParameterValues& values) const {
-  // The passive elements read their constants from a copy of prosthesis.yaml; a description
+  // The passive elements read their constants from a copy of the model's parameter file; a description
   // parameter goes into a copy of the system (the kernels take parameters at run time).
   auto model = std::make_unique<Model>();
   ParameterSet passive = prosthesis_params_;
@@ -294,7 +307,7 @@ ProsthesisRun ProsthesisExperiment::run(const ParameterValues& values, const Par
 std::string ProsthesisExperiment::fingerprint() const {
   const ProsthesisExperimentOptions& o = options_;
   const std::string inputs =
-      inputs_fingerprint({o.gait_csv, o.events_csv, o.subject_file, o.params_dir + "/prosthesis.yaml",
+      inputs_fingerprint({o.gait_csv, o.events_csv, o.subject_file, o.params_dir + "/" + o.model + ".yaml",
                           o.params_dir + "/contact.yaml", o.params_dir + "/solver.yaml"});
   const SolverOptions so = SolverOptions::from(load_params(o.params_dir, "solver.yaml"));
   const std::string solver = "rtol " + format_field(so.relative_tolerance) + ", atol " + format_field(so.absolute_tolerance) +

@@ -34,6 +34,9 @@ namespace gait {
 
 struct ProsthesisExperimentOptions {
   std::string gait_csv, events_csv, subject_file, params_dir;  // empty: bundled defaults
+  // The generated prosthesis description (models/<model>.yaml, a knee_fit section) and its
+  // parameter file <params_dir>/<model>.yaml: prosthesis (the four-bar) or prosthesis_single_axis.
+  std::string model = "prosthesis";
   int cycle = 2;                  // heel strike to heel strike, by the events of events_method
   std::string events_method = "grf_20N";  // the events file's method: grf_20N (force plate) or kinematic
   int harmonics = 8;              // Fourier harmonics of the drive

@@ -6,25 +6,6 @@ namespace gait {
 
 namespace {
 
-struct LimbSpec {
-  const char* name;
-  std::vector<std::pair<const char*, const char*>> segments;
-  std::vector<std::string> foot;
-};
-
-// healthy.yaml and prosthesis.yaml: the healthy thigh, shank and foot (the ankle lies on the
-// heel-toe line); the socket, the four-bar (A-B, A-D, B-C, C-D; C drawn where link BC ends),
-// the pylon from D and the foot.
-const std::vector<LimbSpec>& limb_specs() {
-  static const std::vector<LimbSpec> specs = {
-      {"healthy", {{"H", "knee1"}, {"knee1", "ankle1"}, {"heel1", "toe1"}}, {"heel1", "toe1"}},
-      {"prosthesis",
-       {{"H", "A"}, {"A", "B"}, {"A", "D"}, {"B", "C_via_B"}, {"C_via_B", "D"}, {"D", "ankle2"}, {"heel2", "toe2"}},
-       {"heel2", "toe2"}},
-  };
-  return specs;
-}
-
 bool has_trunk(const MultibodySystem& sys) {
   for (const Subsystem& s : sys.subsystems())
     for (int b = 0; b < s.model->n_bodies; ++b)
@@ -35,8 +16,6 @@ bool has_trunk(const MultibodySystem& sys) {
 }  // namespace
 
 StickFigure::StickFigure(const MultibodySystem& system) {
-  const std::vector<std::string>& names = system.point_names();
-  auto has = [&](const std::string& p) { return std::find(names.begin(), names.end(), p) != names.end(); };
   auto index = [&](const std::string& p) {
     const auto it = std::find(points_.begin(), points_.end(), p);
     if (it != points_.end()) return static_cast<int>(it - points_.begin());
@@ -44,19 +23,21 @@ StickFigure::StickFigure(const MultibodySystem& system) {
     model_point_.push_back(p == kTrunkTop ? -1 : system.point(p));
     return static_cast<int>(points_.size()) - 1;
   };
-  for (const LimbSpec& spec : limb_specs()) {
-    const bool complete = std::all_of(spec.segments.begin(), spec.segments.end(),
-                                      [&](const auto& s) { return has(s.first) && has(s.second); });
-    if (!complete) continue;
-    StickLimb limb{spec.name, {}, spec.foot};
-    for (const auto& [a, b] : spec.segments) limb.segments.push_back({index(a), index(b)});
+  // One limb per subsystem, drawn as its description's `drawing` says.
+  for (const Subsystem& sub : system.subsystems()) {
+    const ModelDescriptor& m = *sub.model;
+    if (m.n_segments == 0) continue;
+    StickLimb limb{m.n_bodies > 0 ? m.body_subsystems[0] : m.name, {}, {}};
+    for (int s = 0; s < m.n_segments; ++s)
+      limb.segments.push_back({index(m.segment_points[2 * s]), index(m.segment_points[2 * s + 1])});
+    for (int f = 0; f < m.n_foot_points; ++f) limb.foot.push_back(m.foot_points[f]);
     limbs_.push_back(limb);
   }
   if (has_trunk(system)) {
     hip_ = system.point("H");
     limbs_.push_back({"trunk", {{index("H"), index(kTrunkTop)}}, {}});
   }
-  if (limbs_.empty()) throw ParameterError("the model has none of the stick figure's limbs (healthy leg, prosthesis, trunk)");
+  if (limbs_.empty()) throw ParameterError("no subsystem of the model has a drawing (its description's 'drawing' section) or a trunk");
 }
 
 int StickFigure::point(const std::string& name) const {

@@ -1,7 +1,6 @@
-// The walking models as drawn and as loaded: which named points each limb's stick figure joins,
-// and which of its points are its foot's ground contacts. One list for every model: the coupled
-// walker (healthy leg, prosthesis, trunk) and the prosthesis driven alone (the prosthesis) keep
-// the limbs whose points they have. Used by the snapshots (walk), the animation page and the
+// The walking models as drawn: one limb per subsystem, joining the named points its description's
+// `drawing` section lists, with its foot's ground-contact points; a trunk stroke when the model
+// has the body "trunk". Used by the snapshots (walk), the animation page and the
 // ground-reaction files (one centre of pressure per foot).
 #pragma once
 #include <string>
@@ -25,7 +24,7 @@ class StickFigure {
   static constexpr double kTrunkStroke = 0.45;  // m
   static constexpr const char* kTrunkTop = "trunk_top";
 
-  // The limbs of the list whose points `system` has all of; the trunk when it has the body "trunk".
+  // The limbs of the subsystems with a drawing; the trunk when the model has the body "trunk".
   explicit StickFigure(const MultibodySystem& system);
 
   // The drawn points: model points, then kTrunkTop when the trunk is drawn.

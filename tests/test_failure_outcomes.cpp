@@ -552,8 +552,8 @@ TEST(ParameterFiles, TheEventsMethodChoosesTheHeelStrikes) {
 }
 
 TEST(ParameterFiles, TheBundledFilesHoldEveryKnownNameAndNoOther) {
-  for (const char* file : {"contact.yaml", "prosthesis.yaml", "solver.yaml", "walk.yaml", "healthy_joints.yaml",
-                           "gait_quality.yaml", "gait_search.yaml"}) {
+  for (const char* file : {"contact.yaml", "prosthesis.yaml", "prosthesis_single_axis.yaml", "solver.yaml", "walk.yaml",
+                           "healthy_joints.yaml", "gait_quality.yaml", "gait_search.yaml"}) {
     const std::vector<std::string>& known = known_parameter_names(file);
     ASSERT_FALSE(known.empty()) << file;
     std::vector<std::string> names = load_params(default_params_dir(), file).names();  // throws on an unknown one

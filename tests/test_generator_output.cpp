@@ -291,6 +291,10 @@ std::string replace_line(const std::string& text, int line, const std::string& r
   return out;
 }
 
+// The lines after kGood's joint that assemble its pin and open a passive_elements section.
+const std::string kAssembled =
+    "  relative: {angle: th1 - th2}\nassembly:\n  unknowns: {th1: \"0.1\", th2: \"0.2\"}\npassive_elements:\n";
+
 struct BadCase {
   std::string name;
   int replace;              // line of kGood to replace
@@ -346,6 +350,24 @@ std::vector<BadCase> bad_cases() {
       {"unknown_field_in_point", 14, "  pivot: {at: [0, 0], fixed: true}", 14, "unknown field 'fixed'"},
       {"unknown_field_at_top_level", 22, "gravity: 9.81\nconstraints:", 22, "unknown field 'gravity'"},
       {"reserved_name", 18, "  M:     {from: elbow, length: l2/2, angle: th2}", 18, "'M' is a reserved name"},
+      // The mechanism sections (after the joints, line 27; the pin's two rows need two assembly unknowns).
+      {"unknown_passive_law", 27, kAssembled + "  damper: {law: magic, joint: relative}", 31, "unknown law 'magic'"},
+      {"passive_element_on_unknown_joint", 27, kAssembled + "  damper: {law: joint_spring, joint: hinge, damping: c}", 31,
+       "'hinge' is not a joint"},
+      {"passive_element_unknown_constant", 27, kAssembled + "  damper: {law: joint_spring, joint: relative, colour: red}",
+       31, "has no constant 'colour'"},
+      {"passive_element_missing_constant", 27,
+       kAssembled + "  damper: {law: linear_spring_damper, element: spring, stiffness: k}", 31, "needs 'damping'"},
+      {"passive_elements_without_assembly", 27, "  relative: {angle: th1 - th2}\npassive_elements:\n  damper: {law: joint_spring, joint: relative}",
+       23, "needs 'assembly"},
+      {"assembly_count_mismatch", 27, "  relative: {angle: th1 - th2}\nassembly:\n  unknowns: {th1: \"0.1\"}", 29,
+       "1 unknowns for 2 closure equations"},
+      {"assembly_unknown_not_a_coordinate", 27, "  relative: {angle: th1 - th2}\nassembly:\n  unknowns: {th1: \"0.1\", th9: \"0\"}",
+       29, "'th9' is not a coordinate"},
+      {"assembly_guess_uses_an_unknown", 27,
+       "  relative: {angle: th1 - th2}\nassembly:\n  unknowns: {th1: \"th2 + 0.1\", th2: \"0.2\"}", 29, "uses the unknown 'th2'"},
+      {"drawing_unknown_point", 27, "  relative: {angle: th1 - th2}\ndrawing:\n  segments: [[pivot, toe]]", 29,
+       "unknown point 'toe'"},
   };
 }
 

@@ -1,0 +1,58 @@
+# A passive prosthesis with a single-axis knee: the socket (rigid with the stump, coordinate a2)
+# and the pylon (a22) turn about one pin at the knee axis, l_t2 below the hip along the socket.
+# A rotational hydraulic damper-spring and an extension stop act on the knee angle; the foot is
+# the four-bar prosthesis' (models/prosthesis.yaml), so the two knees differ in the knee alone.
+# The knee housing (the mass of the four-bar's links, TABLE 1) is a point mass at the axis.
+# Segment direction u(a) = (sin a, -cos a); foot direction e(b) = (cos b, sin b) (MODEL.md frame).
+model: prosthesis_single_axis
+subsystem: prosthesis
+coordinates:
+  - {name: x,   unit: m,   doc: "hip horizontal position"}
+  - {name: y,   unit: m,   doc: "hip height"}
+  - {name: a2,  unit: rad, doc: "residual thigh / socket angle"}
+  - {name: a22, unit: rad, doc: "pylon (prosthetic shank) angle"}
+  - {name: b2,  unit: rad, doc: "prosthetic foot angle from the horizontal"}
+parameters:
+  g:      {value: 9.81, unit: m/s^2, kind: acceleration, doc: "gravity"}
+  l_t2:   {value: 0.40, unit: m, kind: length, doc: "socket, H to the knee axis (2 cm below the four-bar's A)"}
+  m_t2:   {value: 1.0, unit: kg, kind: mass, doc: "socket (as the four-bar's)"}
+  c_t2:   {value: 0.30, unit: m, kind: length, doc: "socket centre of mass from H"}
+  I_t2:   {value: 0.01, unit: kg m^2, kind: inertia, doc: "socket about its centre of mass"}
+  m_knee: {value: 0.9097, unit: kg, kind: mass, doc: "knee housing at the axis: the four-bar's four links (TABLE 1)"}
+  l_s2:   {value: 0.46, unit: m, kind: length, doc: "pylon, knee axis to ankle (the straight leg as long as the four-bar's)"}
+  m_s2:   {value: 0.5, unit: kg, kind: mass, doc: "pylon"}
+  c_s2:   {value: 0.23, unit: m, kind: length, doc: "pylon centre of mass from the knee axis"}
+  I_s2:   {value: 0.00406, unit: kg m^2, kind: inertia, doc: "pylon about its centre of mass"}
+  l_f2:   {value: 0.266, unit: m, kind: length, doc: "prosthetic foot length, heel to toe"}
+  r_f2:   {value: 0.25, unit: "1", kind: ratio, doc: "heel-to-ankle share of the foot length"}
+  m_f2:   {value: 0.6, unit: kg, kind: mass, doc: "prosthetic foot"}
+  I_f2:   {value: 0.00354, unit: kg m^2, kind: inertia, doc: "prosthetic foot about its centre of mass"}
+points:
+  H:         {at: [x, y]}
+  knee2:     {from: H, length: l_t2, angle: a2}
+  ankle2:    {from: knee2, length: l_s2, angle: a22}
+  heel2:     {from: ankle2, length: r_f2*l_f2, foot_angle: b2 + pi}
+  toe2:      {from: ankle2, length: (1 - r_f2)*l_f2, foot_angle: b2}
+  socket_com: {from: H, length: c_t2, angle: a2}
+  pylon_com: {from: knee2, length: c_s2, angle: a22}
+  foot2_com: {midpoint: [heel2, toe2]}
+bodies:
+  socket:          {mass: m_t2, com: socket_com, angle: a2, inertia: I_t2}
+  knee_housing:    {mass: m_knee, com: knee2}
+  pylon:           {mass: m_s2, com: pylon_com, angle: a22, inertia: I_s2}
+  prosthetic_foot: {mass: m_f2, com: foot2_com, angle: b2, inertia: I_f2}
+joints:
+  knee2: {angle: a2 - a22}
+  ankle2: {angle: b2 - a22}
+# Constants in params/prosthesis_single_axis.yaml: the knee's rotational hydraulic unit,
+# tau = -k (theta - theta_0) - c dtheta/dt, with its extension stop, and the passive foot.
+passive_elements:
+  knee2_hydraulic: {law: joint_spring, joint: knee2, stiffness: knee_stiffness, damping: knee_damping,
+                    neutral: knee_neutral, lower: knee_stop_angle, stop_stiffness: knee_stop_stiffness,
+                    stop_damping: knee_stop_damping, stop_damping_depth: stop_damping_depth}
+  ankle2_spring: {law: joint_spring, joint: ankle2, stiffness: ankle_stiffness, damping: ankle_damping,
+                  neutral: ankle_neutral, lower: ankle_range_lower, upper: ankle_range_upper,
+                  stop_stiffness: ankle_stop_stiffness, stop_damping: ankle_stop_damping,
+                  stop_damping_depth: stop_damping_depth}
+knee_fit: {k: knee_stiffness, c: knee_damping}
+drawing: {segments: [[H, knee2], [knee2, ankle2], [heel2, toe2]], foot: [heel2, toe2]}
