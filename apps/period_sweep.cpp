@@ -42,9 +42,9 @@ namespace {
 using gait::SweepParameter;
 using gait::SweepPoint;
 
-std::string axis_label(SweepParameter p) {
+std::string axis_label(SweepParameter p, const gait::PeriodSweepSettings& settings) {
   std::string s = gait::parameter_name(p);
-  const std::string unit = gait::parameter_unit(p);
+  const std::string unit = gait::parameter_unit(p, settings);
   return unit == "1" ? s : s + " [" + unit + "]";
 }
 
@@ -101,7 +101,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
 // detected period; a last panel with the period. For a grid, one knee panel per (chosen) row.
 void write_bifurcation(const gait::PeriodSweep& sweep, const std::vector<SweepPoint>& points, const std::string& path) {
   const auto& s = sweep.settings();
-  const std::string xlabel = axis_label(s.axis.parameter);
+  const std::string xlabel = axis_label(s.axis.parameter, s);
   std::vector<int> rows;
   if (s.axis2) {
     const int n2 = s.axis2->points, shown = std::min(n2, 6);
@@ -194,7 +194,7 @@ void write_period_map(const gait::PeriodSweep& sweep, const std::vector<SweepPoi
     v[pos2[p.i2]][pos1[p.i1]] = p.bounded ? std::min(p.period, 4) : NAN;
   gait::write_heatmap_png("Detected period of the stroboscopic section (0 = none up to " +
                               std::to_string(s.period.max_period) + ", 4 = 4 or more, blank = failed)",
-                          axis_label(s.axis.parameter), axis_label(s.axis2->parameter), x, y, v,
+                          axis_label(s.axis.parameter, s), axis_label(s.axis2->parameter, s), x, y, v,
                           "period [driving cycles]", path);
 }
 
@@ -220,10 +220,10 @@ nlohmann::json summary_json(const gait::PeriodSweep& sweep, const std::vector<Sw
   j["fingerprint"] = sweep.fingerprint();
   j["experiment"] = sweep.base_experiment().describe();
   j["parameter"] = gait::parameter_name(s.axis.parameter);
-  j["parameter_unit"] = gait::parameter_unit(s.axis.parameter);
+  j["parameter_unit"] = gait::parameter_unit(s.axis.parameter, s);
   if (s.axis2) {
     j["parameter2"] = gait::parameter_name(s.axis2->parameter);
-    j["parameter2_unit"] = gait::parameter_unit(s.axis2->parameter);
+    j["parameter2_unit"] = gait::parameter_unit(s.axis2->parameter, s);
   }
   j["points"] = sweep.size();
   j["recorded"] = points.size();
@@ -296,8 +296,8 @@ nlohmann::json write_timeseries(const gait::PeriodSweep& sweep, const SeriesSpec
 
   const std::string csv_path = out + "/timeseries_" + spec.label + ".csv";
   std::ostringstream note;
-  note << sweep.base_experiment().describe() << "; point " << spec.text << ": k = " << par.k << " N/m, c = " << par.c
-       << " N s/m, hip_y_scale " << par.hip_y_scale << ", thigh_scale " << par.thigh_scale << ", hip_y_offset "
+  note << sweep.base_experiment().describe() << "; point " << spec.text << ": k = " << par.k << " " << s.stiffness_unit
+       << ", c = " << par.c << " " << s.damping_unit << ", hip_y_scale " << par.hip_y_scale << ", thigh_scale " << par.thigh_scale << ", hip_y_offset "
        << pt.hip_y_offset << " m; outcome " << pt.outcome << ", detected period " << pt.period << " (spread " << pt.spread << ")";
   gait::write_csv_metadata(csv_path, {{"note", note.str()},
                                       {"is_section", "rows with is_section = 1 are the stroboscopic samples t = (j + " +
@@ -323,9 +323,9 @@ nlohmann::json write_timeseries(const gait::PeriodSweep& sweep, const SeriesSpec
 
   gait::Figure f1;
   char title[512];
-  std::snprintf(title, sizeof title, "Knee angle at %s: %s, spread %.2g (c = %.0f N s/m, hip offset %.2f mm)",
+  std::snprintf(title, sizeof title, "Knee angle at %s: %s, spread %.2g (c = %.4g %s, hip offset %.2f mm)",
                 spec.text.c_str(), pt.bounded ? period_label(pt.period).c_str() : ("failed: " + pt.outcome).c_str(),
-                pt.spread, par.c, pt.hip_y_offset * 1000);
+                pt.spread, par.c, s.damping_unit.c_str(), pt.hip_y_offset * 1000);
   f1.title = title;
   f1.xlabel = "time / driving period T";
   f1.ylabel = "knee angle [deg]";

@@ -41,6 +41,7 @@
 #include "runtime/gait_data.hpp"
 #include "runtime/gait_quality.hpp"
 #include "runtime/plot.hpp"
+#include "runtime/assembly.hpp"
 #include "runtime/stick_figure.hpp"
 
 using namespace gait;
@@ -89,7 +90,7 @@ void write_snapshots(const CoupledGaitModel& model, const WalkResult& w, const s
   const auto [t0, t1] = shown_cycle(w);
   const int shots = 10;
   Series trunk{"trunk (vertical, point mass at H)", {}, {}, "lines"}, healthy{"healthy leg", {}, {}, "lines"},
-      prosthesis{"prosthesis (socket, four-bar, pylon, foot)", {}, {}, "lines"},
+      prosthesis{std::string("prosthesis (") + (assembly_coordinates(sys).empty() ? "socket, knee, pylon, foot)" : "socket, four-bar, pylon, foot)"), {}, {}, "lines"},
       hip{"hip path over the stride (from the first figure's hip)", {}, {}, "lines"},
       mass{"", {}, {}, "points"};
   Kinematics k = sys.make_workspace();
@@ -237,7 +238,7 @@ void write_steps_csv(const WalkResult& w, const std::string& path) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Simulate the coupled healthy-limb + prosthesis model walking from an Eq. (18) initial state"};
-  std::string eta_text, eta_file, state_file, out = "out/walk", params_dir, cpg_file = "cpg_human.yaml";
+  std::string eta_text, eta_file, state_file, out = "out/walk", params_dir, cpg_file = "cpg_human.yaml", model_name = "prosthesis";
   bool paper_g = false, no_healthy_limits = false;
   int strides = 5;
   double cpg_phase = -1, hydraulic_k = 0, hydraulic_c = -1;
@@ -255,8 +256,11 @@ int main(int argc, char** argv) {
   app.add_option("--params", params_dir, "parameter folder (default: the project's params/)");
   app.add_option("--cpg-phase", cpg_phase, "initial CPG phase in [0, 1) (default: the eta file's cpg_phase, else params/walk.yaml cpg_initial_phase)");
   app.add_option("--cpg", cpg_file, "CPG parameter file in the parameter folder (default cpg_human.yaml, the human-like gait search's; cpg_walk.yaml: the earlier walking network; cpg.yaml: fitted to the measured gait)");
-  app.add_option("--k", hydraulic_k, "hydraulic stiffness [N/m] (default: params/prosthesis.yaml)");
-  app.add_option("--c", hydraulic_c, "hydraulic damping [N s/m] (default: params/prosthesis.yaml)");
+  app.add_option("--model", model_name,
+                 "prosthesis description models/<NAME>.yaml, constants <params>/<NAME>.yaml: prosthesis (four-bar "
+                 "knee, default) or prosthesis_single_axis (default start then: params/human_gait_start.json)");
+  app.add_option("--k", hydraulic_k, "knee stiffness (four-bar: hydraulic k [N/m]; default: the constants file's)");
+  app.add_option("--c", hydraulic_c, "knee damping (four-bar: hydraulic c [N s/m]; default: the constants file's)");
   app.add_flag("--quiet", quiet, "no progress on stderr");
   add_opensim_option(app, opensim);
   CLI11_PARSE(app, argc, argv);
@@ -264,6 +268,7 @@ int main(int argc, char** argv) {
     if (strides < 1) throw ParameterError("--strides must be at least 1");
     CoupledGaitOptions mo;
     mo.params_dir = params_dir;
+    mo.prosthesis_model = model_name;
     mo.hydraulic_stiffness = hydraulic_k;
     mo.hydraulic_damping = hydraulic_c;
     mo.cpg_file = cpg_file;

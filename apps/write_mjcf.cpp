@@ -38,6 +38,7 @@
 #include <string>
 
 #include "coupled.hpp"
+#include "runtime/assembly.hpp"
 
 namespace {
 
@@ -57,27 +58,18 @@ struct P2 {
 P2 seg(double l, double a) { return {l * std::sin(a), -l * std::cos(a)}; }
 std::string vec(P2 p) { return vec(p.x, p.y); }
 
-// Solves the closure xi(thA, thB) = 0 at a2 = a22 = 0 on the working branch (MODEL.md: thA =
-// +0.011740, thB = -0.205124) with Newton on the generated residual and Jacobian.
-void assemble(const double* p, double& thA, double& thB) {
-  double q[gc::n_coords] = {0};
-  thA = 0.0, thB = -0.2;
-  for (int it = 0; it < 50; ++it) {
-    q[gc::coord::thA] = thA, q[gc::coord::thB] = thB;
-    double xi[2], Phi[2 * gc::n_coords];
-    gc::constraint_residual(q, p, xi);
-    gc::constraint_jacobian(q, p, Phi);
-    const double a = Phi[gc::coord::thA], b = Phi[gc::coord::thB];
-    const double c = Phi[gc::n_coords + gc::coord::thA], d = Phi[gc::n_coords + gc::coord::thB];
-    const double det = a * d - b * c;
-    const double dA = (d * xi[0] - b * xi[1]) / det, dB = (-c * xi[0] + a * xi[1]) / det;
-    thA -= dA, thB -= dB;
-    if (std::fabs(dA) + std::fabs(dB) < 1e-16) break;
-  }
-  q[gc::coord::thA] = thA, q[gc::coord::thB] = thB;
-  double xi[2];
-  gc::constraint_residual(q, p, xi);
-  if (std::hypot(xi[0], xi[1]) > 1e-14) throw std::runtime_error("four-bar assembly did not converge");
+// The four-bar assembled at a2 = a22 = 0 on its working branch (MODEL.md: thA = +0.011740,
+// thB = -0.205124) by the runtime's assembly (the description's guess, Gauss-Newton on the closure).
+void assemble_straight_knee(const double* p, double& thA, double& thB) {
+  gait::MultibodySystem sys({&gc::descriptor});
+  for (int k = 0; k < gc::n_params; ++k)
+    sys.set_parameter(gc::descriptor.param_names[k], p[k], gc::descriptor.param_units[k]);
+  const gait::ConstrainedDynamics dyn(sys, {});
+  std::vector<double> y(dyn.state_size(), 0.0);
+  if (!gait::assemble(dyn, 0, y.data(), 1e-16) || !gait::on_assembly_branch(sys, y.data()))
+    throw std::runtime_error("four-bar assembly did not converge on its working branch");
+  thA = y[gc::coord::thA];
+  thB = y[gc::coord::thB];
 }
 
 struct Writer {
@@ -115,7 +107,7 @@ struct Writer {
 std::string mjcf(const double* p) {
   namespace pr = gc::param;
   double thA0, thB0;
-  assemble(p, thA0, thB0);
+  assemble_straight_knee(p, thA0, thB0);
   const double g = p[pr::g], g1 = p[pr::gamma1], g2 = p[pr::gamma2];
   const double y0 = p[pr::l_t1] + p[pr::l_s1];  // hip height of the XML pose (standing, for viewing)
   const std::string o0 = "0 0 0";

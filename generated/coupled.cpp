@@ -1556,6 +1556,18 @@ GAIT_KERNEL void assembly_guess(const double* q, const double* p, double* guess)
   guess[1] = -(0.205124 - a2);
 }
 
+// positive on the assembly branch the guess aims at (1 when the description names none).
+// Writes branch (1). Operations: 0 add, 0 mul, 0 div, 1 calls (1 total).
+GAIT_KERNEL void assembly_branch(const double* q, const double* p, double* branch) {
+  const double thA = q[coord::thA];
+  (void)p;
+  // The sines and cosines of 1 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[1] = {thA};
+  double sin_of[1], cos_of[1];
+  sincos_batch<1>(trig_argument, sin_of, cos_of);
+  branch[0] = cos_of[0];
+}
+
 // kinetic and potential energy.
 // Writes T (1), V (1). Operations: 130 add, 234 mul, 0 div, 10 calls (374 total).
 GAIT_KERNEL void energies(const double* q, const double* qd, const double* p, double* T, double* V) {
@@ -3656,7 +3668,7 @@ const ModelDescriptor descriptor = {
     mass_matrix, bias_forces, gravity_forces, constraint_residual, constraint_jacobian, constraint_bias,
     point_positions, point_velocities, point_jacobians, force_lengths, force_gradients, joint_angles,
     joint_gradients, energies, equations_of_motion, dynamics_terms, jacobian_terms,
-    2, assembly_unknowns, assembly_guess,
+    2, assembly_unknowns, assembly_guess, assembly_branch,
     5, passive_element_names, passive_element_laws, passive_element_targets,
     passive_element_offsets, passive_element_fields, passive_element_parameters,
     10, segment_points, 4, foot_points, "hydraulic_stiffness", "hydraulic_damping"};

@@ -57,6 +57,8 @@ void joint_angles(const double* q, const double* p, double* theta);
 void joint_gradients(const double* q, const double* p, double* G);
 // where the closure's Newton starts for the assembly unknowns (the branch). Writes guess (2). Operations: 3 add, 2 mul, 0 div, 0 calls (5 total).
 void assembly_guess(const double* q, const double* p, double* guess);
+// positive on the assembly branch the guess aims at (1 when the description names none). Writes branch (1). Operations: 0 add, 0 mul, 0 div, 1 calls (1 total).
+void assembly_branch(const double* q, const double* p, double* branch);
 // kinetic and potential energy. Writes T (1), V (1). Operations: 130 add, 234 mul, 0 div, 10 calls (374 total).
 void energies(const double* q, const double* qd, const double* p, double* T, double* V);
 // M, h = C qd and N together. Writes M (10 x 10), h (10), N (10). Operations: 218 add, 620 mul, 0 div, 10 calls (848 total).

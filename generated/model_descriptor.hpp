@@ -58,6 +58,7 @@ struct ModelDescriptor {
   int n_assembly_unknowns;
   const char* const* assembly_unknowns;                                                      // (n_assembly_unknowns)
   void (*assembly_guess)(const double* q, const double* p, double* guess);                   // (n_assembly_unknowns)
+  void (*assembly_branch)(const double* q, const double* p, double* branch);                 // (1): > 0 on the branch
   // Passive elements: name, force law, the force element or joint it acts on, and its constants:
   // element e's law fields are passive_element_fields[offsets[e] .. offsets[e + 1]), each read
   // from the parameter-file entry of the same index in passive_element_parameters.

@@ -271,6 +271,14 @@ GAIT_KERNEL void assembly_guess(const double* q, const double* p, double* guess)
   (void)p;
 }
 
+// positive on the assembly branch the guess aims at (1 when the description names none).
+// Writes branch (1). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
+GAIT_KERNEL void assembly_branch(const double* q, const double* p, double* branch) {
+  (void)q;
+  (void)p;
+  branch[0] = 1.0;
+}
+
 // kinetic and potential energy.
 // Writes T (1), V (1). Operations: 5 add, 15 mul, 0 div, 0 calls (20 total).
 GAIT_KERNEL void energies(const double* q, const double* qd, const double* p, double* T, double* V) {
@@ -545,7 +553,7 @@ const ModelDescriptor descriptor = {
     mass_matrix, bias_forces, gravity_forces, constraint_residual, constraint_jacobian, constraint_bias,
     point_positions, point_velocities, point_jacobians, force_lengths, force_gradients, joint_angles,
     joint_gradients, energies, equations_of_motion, dynamics_terms, jacobian_terms,
-    0, assembly_unknowns, assembly_guess,
+    0, assembly_unknowns, assembly_guess, assembly_branch,
     0, passive_element_names, passive_element_laws, passive_element_targets,
     passive_element_offsets, passive_element_fields, passive_element_parameters,
     0, segment_points, 0, foot_points, "", ""};

@@ -57,6 +57,8 @@ void joint_angles(const double* q, const double* p, double* theta);
 void joint_gradients(const double* q, const double* p, double* G);
 // where the closure's Newton starts for the assembly unknowns (the branch). Writes guess (0). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
 void assembly_guess(const double* q, const double* p, double* guess);
+// positive on the assembly branch the guess aims at (1 when the description names none). Writes branch (1). Operations: 0 add, 0 mul, 0 div, 0 calls (0 total).
+void assembly_branch(const double* q, const double* p, double* branch);
 // kinetic and potential energy. Writes T (1), V (1). Operations: 5 add, 15 mul, 0 div, 0 calls (20 total).
 void energies(const double* q, const double* qd, const double* p, double* T, double* V);
 // M, h = C qd and N together. Writes M (5 x 5), h (5), N (5). Operations: 0 add, 2 mul, 0 div, 0 calls (2 total).

@@ -57,6 +57,8 @@ void joint_angles(const double* q, const double* p, double* theta);
 void joint_gradients(const double* q, const double* p, double* G);
 // where the closure's Newton starts for the assembly unknowns (the branch). Writes guess (2). Operations: 3 add, 2 mul, 0 div, 0 calls (5 total).
 void assembly_guess(const double* q, const double* p, double* guess);
+// positive on the assembly branch the guess aims at (1 when the description names none). Writes branch (1). Operations: 0 add, 0 mul, 0 div, 1 calls (1 total).
+void assembly_branch(const double* q, const double* p, double* branch);
 // kinetic and potential energy. Writes T (1), V (1). Operations: 86 add, 146 mul, 0 div, 7 calls (239 total).
 void energies(const double* q, const double* qd, const double* p, double* T, double* V);
 // M, h = C qd and N together. Writes M (7 x 7), h (7), N (7). Operations: 153 add, 434 mul, 0 div, 7 calls (594 total).

@@ -171,6 +171,7 @@ class Builder {
       for (const ex& gi : gradient(a)) out_.joint_gradients.push_back(gi);
     }
     for (const auto& u : d_.assembly) out_.assembly_guess.push_back(parse(u.guess));
+    out_.assembly_branch = d_.assembly_branch.empty() ? ex(1) : parse(d_.assembly_branch);
     derive_jacobian_terms();
     out_.desc = d_;
     return out_;

@@ -37,6 +37,7 @@ struct Derived {
   std::vector<GiNaC::ex> joint_angles;         // (nj)
   std::vector<GiNaC::ex> joint_gradients;      // (nj x n)
   std::vector<GiNaC::ex> assembly_guess;       // (n_assembly_unknowns) where the closure's Newton starts
+  GiNaC::ex assembly_branch;                   // > 0 on the assembly branch the guess aims at (1 if none)
   GiNaC::ex kinetic_energy, potential_energy;
 
   // Derivatives for the analytic Jacobian of the right-hand side (ConstrainedDynamics::jacobian).

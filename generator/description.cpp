@@ -248,6 +248,12 @@ void validate(const Description& d) {
       if (check_expr(u.guess, u, "assembly unknown '" + u.name + "'").has(table[other.name]))
         fail(u.file, u.line, "assembly unknown '" + u.name + "': its guess '" + u.guess + "' uses the unknown '" +
                                  other.name + "'; a guess may use only the other coordinates and parameters");
+  if (!d.assembly_branch.empty()) {
+    Located where;
+    where.file = d.assembly.empty() ? d.source : d.assembly[0].file;
+    where.line = d.assembly_branch_line;
+    check_expr(d.assembly_branch, where, "assembly branch");
+  }
   if (!d.assembly.empty() && static_cast<int>(d.assembly.size()) != closure_rows)
     fail(d.assembly[0].file, d.assembly[0].line,
          "assembly: " + std::to_string(d.assembly.size()) + " unknowns for " + std::to_string(closure_rows) +
@@ -292,7 +298,11 @@ std::pair<std::string, std::string> two_points(const YAML::Node& node, const cha
 void parse_mechanism(const YAML::Node& root, const std::string& file, Description& d) {
   if (const YAML::Node assembly = root["assembly"]) {
     if (!assembly.IsMap()) fail(file, line_of(assembly), "'assembly' must be a mapping {unknowns: {coordinate: guess}}");
-    only_keys(assembly, {"unknowns"}, file, "assembly");
+    only_keys(assembly, {"unknowns", "branch"}, file, "assembly");
+    if (assembly["branch"]) {
+      d.assembly_branch = scalar(assembly, "branch", file, "assembly");
+      d.assembly_branch_line = line_of(assembly["branch"]);
+    }
     const YAML::Node unknowns = assembly["unknowns"];
     if (!unknowns || !unknowns.IsMap() || unknowns.size() == 0)
       fail(file, line_of(assembly), "assembly: 'unknowns' must map each coordinate the closure fixes to its guess");
@@ -395,6 +405,11 @@ Description parse_one(const YAML::Node& root, const std::string& file, const std
                   [](const ForceElement& f) { return f.point_a + "," + f.point_b; }, "force element");
       merge_named(d.joints, part.joints, [](const Joint& j) { return j.angle; }, "joint");
       merge_named(d.assembly, part.assembly, [](const AssemblyUnknown& u) { return u.guess; }, "assembly unknown");
+      if (!part.assembly_branch.empty()) {
+        if (!d.assembly_branch.empty())
+          fail(part.assembly[0].file, part.assembly_branch_line, "only one composed part may have an assembly branch");
+        d.assembly_branch = part.assembly_branch, d.assembly_branch_line = part.assembly_branch_line;
+      }
       merge_named(d.passive_elements, part.passive_elements,
                   [](const PassiveElement& e) { return std::string("\x01") + e.file; }, "passive element");
       for (const auto& segment : part.drawing) d.drawing.push_back(segment);

@@ -99,6 +99,10 @@ struct Description {
   std::vector<ForceElement> force_elements;
   std::vector<Joint> joints;
   std::vector<AssemblyUnknown> assembly;            // (n_constraints of the closure, when it has one)
+  // An expression of the coordinates that is positive on the assembly branch the guess aims at
+  // (the four-bar: cos(thA), D below A); empty: every assembly is accepted.
+  std::string assembly_branch;
+  int assembly_branch_line = 0;
   std::vector<PassiveElement> passive_elements;
   std::vector<std::pair<std::string, std::string>> drawing;  // segments of the stick figure
   std::vector<std::string> foot;                             // its foot's ground-contact points

@@ -138,6 +138,8 @@ ModelReport emit_model(const Derived& d, const std::string& out_dir, const EmitO
        {{"G", fold(d.joint_gradients)}}},
       {"assembly_guess", "where the closure's Newton starts for the assembly unknowns (the branch)",
        "guess (" + std::to_string(desc.assembly.size()) + ")", false, {{"guess", fold(d.assembly_guess)}}},
+      {"assembly_branch", "positive on the assembly branch the guess aims at (1 when the description names none)",
+       "branch (1)", false, {{"branch", fold({d.assembly_branch})}}},
       {"energies", "kinetic and potential energy", "T (1), V (1)", true,
        {{"T", fold({d.kinetic_energy})}, {"V", fold({d.potential_energy})}}},
       // Everything one right-hand-side evaluation needs, with subexpressions shared across them.
@@ -335,7 +337,7 @@ ModelReport emit_model(const Derived& d, const std::string& out_dir, const EmitO
       << "    mass_matrix, bias_forces, gravity_forces, constraint_residual, constraint_jacobian, constraint_bias,\n"
       << "    point_positions, point_velocities, point_jacobians, force_lengths, force_gradients, joint_angles,\n"
       << "    joint_gradients, energies, equations_of_motion, dynamics_terms, jacobian_terms,\n"
-      << "    " << unknowns.size() << ", assembly_unknowns, assembly_guess,\n"
+      << "    " << unknowns.size() << ", assembly_unknowns, assembly_guess, assembly_branch,\n"
       << "    " << element_names.size() << ", passive_element_names, passive_element_laws, passive_element_targets,\n"
       << "    passive_element_offsets, passive_element_fields, passive_element_parameters,\n"
       << "    " << desc.drawing.size() << ", segment_points, " << desc.foot.size() << ", foot_points, \"" << desc.knee_stiffness << "\", \"" << desc.knee_damping << "\"};\n\n"
@@ -404,6 +406,7 @@ struct ModelDescriptor {
   int n_assembly_unknowns;
   const char* const* assembly_unknowns;                                                      // (n_assembly_unknowns)
   void (*assembly_guess)(const double* q, const double* p, double* guess);                   // (n_assembly_unknowns)
+  void (*assembly_branch)(const double* q, const double* p, double* branch);                 // (1): > 0 on the branch
   // Passive elements: name, force law, the force element or joint it acts on, and its constants:
   // element e's law fields are passive_element_fields[offsets[e] .. offsets[e + 1]), each read
   // from the parameter-file entry of the same index in passive_element_parameters.

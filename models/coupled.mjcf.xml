@@ -4,7 +4,7 @@
      Hinges about -y (counter-clockwise in the project's x-y plane); hinge qpos is the child's
      absolute angle minus the parent's: qpos = (x, y, a1, a11-a1, b1-a11, a2, thA-a2, a22-thA,
      b2-a22, thB-a2), joints named after the child's coordinate. XML pose = qpos0: a2 = a22 = 0,
-     thA = 0.011740041553552313, thB = -0.20512433081388654 (four-bar closed), hip at y = 0.85925000000000007.
+     thA = 0.011740041553553128, thB = -0.20512433081388473 (four-bar closed), hip at y = 0.85925000000000007.
      The connect at C closes the four-bar; it enters neither M nor qfrc_bias. -->
 <mujoco model="coupled">
   <compiler angle="radian" inertiafromgeom="false"/>
@@ -58,22 +58,22 @@
             <site name="AB_com" pos="-0.01125 0 -6.8886382452038619e-19"/>
             <site name="B" pos="-0.022499999999999999 0 -1.3777276490407724e-18"/>
             <site name="cylinder_upper" pos="-0.022499999999999999 0 -1.3777276490407724e-18"/>
-            <body name="link_BC" pos="-0.022499999999999999 0 -1.3777276490407724e-18" axisangle="0 -1 0 -0.20512433081388654">
-              <joint name="thB" type="hinge" axis="0 -1 0" ref="-0.20512433081388654"/>
+            <body name="link_BC" pos="-0.022499999999999999 0 -1.3777276490407724e-18" axisangle="0 -1 0 -0.20512433081388473">
+              <joint name="thB" type="hinge" axis="0 -1 0" ref="-0.20512433081388473"/>
               <inertial pos="0 0 -0.039" mass="0.1356" diaginertia="0.00011879099999999999 0.00011879099999999999 0.00011879099999999999"/>
               <geom type="capsule" fromto="0 0 0 0 0 -0.078" size="0.0080000000000000002"/>
               <site name="BC_com" pos="0 0 -0.039"/>
               <site name="C_via_B" pos="0 0 -0.078"/>
             </body>
           </body>
-          <body name="link_AD" pos="0 0 -0.38" axisangle="0 -1 0 0.011740041553552313">
-            <joint name="thA" type="hinge" axis="0 -1 0" ref="0.011740041553552313"/>
+          <body name="link_AD" pos="0 0 -0.38" axisangle="0 -1 0 0.011740041553553128">
+            <joint name="thA" type="hinge" axis="0 -1 0" ref="0.011740041553553128"/>
             <inertial pos="0 0 -0.083500000000000005" mass="0.24440000000000001" diaginertia="0.00085255300000000003 0.00085255300000000003 0.00085255300000000003"/>
             <geom type="capsule" fromto="0 0 0 0 0 -0.16700000000000001" size="0.01"/>
             <site name="AD_com" pos="0 0 -0.083500000000000005"/>
             <site name="D" pos="0 0 -0.16700000000000001"/>
-            <body name="pylon" pos="0 0 -0.16700000000000001" axisangle="0 -1 0 -0.011740041553552313">
-              <joint name="a22" type="hinge" axis="0 -1 0" ref="-0.011740041553552313"/>
+            <body name="pylon" pos="0 0 -0.16700000000000001" axisangle="0 -1 0 -0.011740041553553128">
+              <joint name="a22" type="hinge" axis="0 -1 0" ref="-0.011740041553553128"/>
               <inertial pos="0 0 -0.15612500000000001" mass="0.5" diaginertia="0.0040600000000000002 0.0040600000000000002 0.0040600000000000002"/>
               <geom type="capsule" fromto="0 0 0 0 0 -0.31225000000000003" size="0.014999999999999999"/>
               <site name="pylon_com" pos="0 0 -0.15612500000000001"/>

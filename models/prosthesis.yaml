@@ -79,9 +79,11 @@ joints:
   knee2: {angle: a2 - a22}
   ankle2: {angle: b2 - a22}
 # The closure fixes thA and thB; Newton starts from the open (working) assembly near the straight
-# knee, rotated with the socket and the pylon (D below A; the crossed assembly has D above A).
+# knee, rotated with the socket and the pylon. On that branch D is below A, i.e. cos(thA) > 0 (D =
+# A + l_AD u(thA)); the crossed assembly has D above A.
 assembly:
   unknowns: {thA: "a22 + 0.011740 + 0.5*(a2 - a22)", thB: "a2 - 0.205124"}
+  branch: "cos(thA)"
 # The passive elements and the params/prosthesis.yaml entries that hold their constants: the
 # hydraulic cylinder (Eqs. 7-8), the knee's extension stop (no hyperextension; flexion is the
 # cylinder's) and the passive foot about the ankle with its range stops (MODEL.md).

@@ -23,6 +23,19 @@ void assembly_guess(const MultibodySystem& system, double* q) {
   }
 }
 
+bool on_assembly_branch(const MultibodySystem& system, const double* q) {
+  double local_q[kMaxCoords];
+  for (const Subsystem& s : system.subsystems()) {
+    const ModelDescriptor& m = *s.model;
+    if (m.n_assembly_unknowns == 0) continue;
+    for (int i = 0; i < m.n_coords; ++i) local_q[i] = q[s.z_index[i]];
+    double branch = 0;
+    m.assembly_branch(local_q, s.params.data(), &branch);
+    if (!(branch > 0)) return false;
+  }
+  return true;
+}
+
 bool assemble(const ConstrainedDynamics& dynamics, double t, double* y, double tolerance) {
   const MultibodySystem& system = dynamics.system();
   const std::vector<int> unknowns = assembly_coordinates(system);

@@ -16,6 +16,9 @@ std::vector<int> assembly_coordinates(const MultibodySystem& system);
 // Overwrites the assembly unknowns of q (n, z coordinates) with their guesses, computed from the
 // other coordinates of q (generated assembly_guess kernels).
 void assembly_guess(const MultibodySystem& system, double* q);
+// True when q (n, z coordinates) is on every subsystem's assembly branch (the description's
+// `assembly: branch` expression positive: the four-bar's working assembly, D below A).
+bool on_assembly_branch(const MultibodySystem& system, const double* q);
 // Assembles the state y of `dynamics` at time t: the unknowns (which must be free coordinates)
 // from their guess, then the closure solved to `tolerance` moving only them. False if Gauss-Newton
 // does not converge (the mechanism cannot be assembled at these coordinates).

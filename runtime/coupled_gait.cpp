@@ -47,13 +47,18 @@ WalkSettings WalkSettings::from(const ParameterSet& s) {
 
 CoupledGaitModel::CoupledGaitModel(const CoupledGaitOptions& o) {
   params_dir_ = o.params_dir.empty() ? default_params_dir() : o.params_dir;
-  system_ = std::make_unique<MultibodySystem>(
-      std::vector<const ModelDescriptor*>{find_model("healthy"), find_model("prosthesis")}, coupled_coordinate_order());
+  // z: the healthy subsystem's coordinates, then the prosthesis' new ones (the four-bar:
+  // coupled_coordinate_order()).
+  const ModelDescriptor* prosthesis_model = find_model(o.prosthesis_model.c_str());
+  if (!is_prosthesis_model(prosthesis_model))
+    throw ParameterError("--model '" + o.prosthesis_model + "' is not a generated prosthesis model (a description " +
+                         "with a knee_fit section); known: " + prosthesis_model_names());
+  system_ = std::make_unique<MultibodySystem>(std::vector<const ModelDescriptor*>{find_model("healthy"), prosthesis_model});
   contact_ = ContactParameters::from(o.contact_parameters ? *o.contact_parameters : load_params(params_dir_, "contact.yaml"));
   walk_ = o.walk_settings ? *o.walk_settings : WalkSettings::from(load_params(params_dir_, "walk.yaml"));
   solver_ = o.solver_options ? *o.solver_options : SolverOptions::from(load_params(params_dir_, "solver.yaml"));
 
-  const ParameterSet prosthesis = load_params(params_dir_, "prosthesis.yaml");
+  const ParameterSet prosthesis = load_params(params_dir_, o.prosthesis_model + ".yaml");
   system_->apply_parameters(prosthesis);  // its description parameters (the cylinder's mounts), as the driven prosthesis does
   ForceList forces = ground_contacts(*system_, kContactPoints, contact_);
   for (auto& f : prosthesis_passive_elements(*system_, prosthesis, o.hydraulic_stiffness, o.hydraulic_damping))
@@ -120,10 +125,6 @@ void linkage_branch_start(const MultibodySystem& sys, std::vector<double>& q) {
   assembly_guess(sys, q.data());
 }
 
-bool on_working_branch(const MultibodySystem& sys, const Kinematics& k) {
-  // The working assembly: D below A (MODEL.md four-bar; the crossed assembly has D above A).
-  return k.r[2 * sys.point("D") + 1] < k.r[2 * sys.point("A") + 1];
-}
 
 Completion complete_eq18(const CoupledGaitModel& model, const Eq18Vector& eta, double tolerance,
                          const std::vector<double>& cpg_state) {
@@ -136,13 +137,14 @@ Completion complete_eq18(const CoupledGaitModel& model, const Eq18Vector& eta, d
       out.message = "eta has a non-finite entry";
       return out;
     }
-  if (nc != 2) {
-    out.message = "expected the two four-bar closure rows";
+  const std::vector<int> closure_unknowns = assembly_coordinates(sys);
+  if (static_cast<int>(closure_unknowns.size()) != nc) {
+    out.message = "the prosthesis description's assembly fixes " + std::to_string(closure_unknowns.size()) +
+                  " coordinates for " + std::to_string(nc) + " closure rows";
     return out;
   }
   const int ix = sys.coord("x"), iy = sys.coord("y"), ia1 = sys.coord("a1"), ia2 = sys.coord("a2"),
-            ia11 = sys.coord("a11"), ib1 = sys.coord("b1"), ia22 = sys.coord("a22"), ithA = sys.coord("thA"),
-            ithB = sys.coord("thB"), ib2 = sys.coord("b2");
+            ia11 = sys.coord("a11"), ib1 = sys.coord("b1"), ia22 = sys.coord("a22"), ib2 = sys.coord("b2");
   const int ptoe1 = sys.point("toe1"), pheel2 = sys.point("heel2");
   std::vector<double> q(n, 0.0), qd(n, 0.0);
   q[ia1] = eta[0];
@@ -164,16 +166,20 @@ Completion complete_eq18(const CoupledGaitModel& model, const Eq18Vector& eta, d
   linkage_branch_start(sys, q);
   q[ib2] = q[ia22];
 
-  const int unknown[5] = {ix, iy, ib2, ithA, ithB};
+  // Unknowns: the hip position and the prosthetic foot angle, then the closure's (the
+  // description's assembly unknowns, none for a single-axis knee). Rows: toe1 at the origin, heel2
+  // on the ground, then the closure.
+  std::vector<int> unknown = {ix, iy, ib2};
+  unknown.insert(unknown.end(), closure_unknowns.begin(), closure_unknowns.end());
+  const int m = static_cast<int>(unknown.size());
   Kinematics k = sys.make_workspace();
   auto residual = [&](double* F) {
     F[0] = k.r[2 * ptoe1];
     F[1] = k.r[2 * ptoe1 + 1];
     F[2] = k.r[2 * pheel2 + 1];
-    F[3] = k.xi[0];
-    F[4] = k.xi[1];
+    for (int r = 0; r < nc; ++r) F[3 + r] = k.xi[r];
   };
-  // Row r of the 5 constraint gradients with respect to z coordinate i.
+  // Row r of the m constraint gradients with respect to z coordinate i.
   auto grad = [&](int r, int i) {
     switch (r) {
       case 0: return k.J[(2 * ptoe1) * n + i];
@@ -182,8 +188,10 @@ Completion complete_eq18(const CoupledGaitModel& model, const Eq18Vector& eta, d
       default: return k.Phi(r - 3, i);
     }
   };
-  Eigen::Matrix<double, 5, 5> A;
-  Eigen::Matrix<double, 5, 1> F;
+  using Square = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3 + kMaxConstraints, 3 + kMaxConstraints>;
+  using Column = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3 + kMaxConstraints, 1>;
+  Square A(m, m);
+  Column F(m);
   double worst = 0;
   bool converged = false;
   for (int it = 0; it < 50; ++it) {
@@ -195,13 +203,13 @@ Completion complete_eq18(const CoupledGaitModel& model, const Eq18Vector& eta, d
       converged = true;
       break;
     }
-    for (int r = 0; r < 5; ++r)
-      for (int c = 0; c < 5; ++c) A(r, c) = grad(r, unknown[c]);
-    Eigen::Matrix<double, 5, 1> dq = A.fullPivLu().solve(-F);
-    // Damped: no angle moves more than 0.2 rad per iteration.
-    const double biggest = dq.tail<3>().lpNorm<Eigen::Infinity>();
+    for (int r = 0; r < m; ++r)
+      for (int c = 0; c < m; ++c) A(r, c) = grad(r, unknown[c]);
+    Column dq = A.fullPivLu().solve(-F);
+    // Damped: no angle (every unknown but x, y) moves more than 0.2 rad per iteration.
+    const double biggest = dq.tail(m - 2).lpNorm<Eigen::Infinity>();
     if (biggest > 0.2) dq *= 0.2 / biggest;
-    for (int c = 0; c < 5; ++c) q[unknown[c]] += dq[c];
+    for (int c = 0; c < m; ++c) q[unknown[c]] += dq[c];
   }
   out.position_residual = worst;
   if (!converged) {
@@ -210,8 +218,8 @@ Completion complete_eq18(const CoupledGaitModel& model, const Eq18Vector& eta, d
     out.message = os.str();
     return out;
   }
-  if (!on_working_branch(sys, k)) {
-    out.message = "Eq. (18) completion landed on the wrong four-bar branch (D above A)";
+  if (!on_assembly_branch(sys, q.data())) {
+    out.message = "Eq. (18) completion landed on the wrong assembly branch of the knee (the four-bar: D above A)";
     return out;
   }
 
@@ -231,23 +239,23 @@ Completion complete_eq18(const CoupledGaitModel& model, const Eq18Vector& eta, d
   // Rates: the same five rows, linear in qd.
   for (int i : unknown) qd[i] = 0;
   sys.evaluate(q.data(), qd.data(), k);
-  Eigen::Matrix<double, 5, 1> b;
-  for (int r = 0; r < 5; ++r) {
+  Column b(m);
+  for (int r = 0; r < m; ++r) {
     double s = 0;
     for (int i = 0; i < n; ++i) s += grad(r, i) * qd[i];
     b[r] = -s;
-    for (int c = 0; c < 5; ++c) A(r, c) = grad(r, unknown[c]);
+    for (int c = 0; c < m; ++c) A(r, c) = grad(r, unknown[c]);
   }
-  Eigen::FullPivLU<Eigen::Matrix<double, 5, 5>> lu(A);
+  Eigen::FullPivLU<Square> lu(A);
   if (!lu.isInvertible()) {
     out.message = "Eq. (18) completion: the velocity equations are singular (locked linkage?)";
     return out;
   }
-  const Eigen::Matrix<double, 5, 1> v = lu.solve(b);
-  for (int c = 0; c < 5; ++c) qd[unknown[c]] = v[c];
+  const Column v = lu.solve(b);
+  for (int c = 0; c < m; ++c) qd[unknown[c]] = v[c];
   sys.evaluate(q.data(), qd.data(), k);
   double vres = 0;
-  for (int r = 0; r < 5; ++r) {
+  for (int r = 0; r < m; ++r) {
     double s = 0;
     for (int i = 0; i < n; ++i) s += grad(r, i) * qd[i];
     vres = std::max(vres, std::abs(s));

@@ -54,8 +54,12 @@ struct CoupledGaitOptions {
   std::string params_dir;           // empty: default_params_dir()
   bool cpg_drive = true;            // false: no CPG (e.g. replaced by joint springs in `extra_forces`)
   bool healthy_joint_limits = true; // the healthy knee and ankle stops of params/healthy_joints.yaml
-  double hydraulic_stiffness = 0;   // N/m, <= 0: params/prosthesis.yaml
-  double hydraulic_damping = -1;    // N s/m, < 0: params/prosthesis.yaml
+  // The prosthesis subsystem: the generated description models/<prosthesis_model>.yaml, its
+  // constants <params_dir>/<prosthesis_model>.yaml (prosthesis: the four-bar knee;
+  // prosthesis_single_axis).
+  std::string prosthesis_model = "prosthesis";
+  double hydraulic_stiffness = 0;   // the knee's k (four-bar: N/m), <= 0: the constants file's
+  double hydraulic_damping = -1;    // the knee's c (four-bar: N s/m), < 0: the constants file's
   // The CPG constants: <params_dir>/<cpg_file>. The default is the network of the human-like gait
   // search (params/cpg_human.yaml, apps/search_gait, docs/results/human_gait); "cpg_walk.yaml" is
   // the earlier walking network (docs/cpg.md section 10), "cpg.yaml" the one fitted to the measured
@@ -112,14 +116,16 @@ class CoupledGaitModel {
 
 // Eq. (18) completion. Given eta, the state y (dynamics().state_size()) with
 //   a1, a2, a11 = a1 - eta[2], a22 = a2 - eta[3], b1 and their rates from eta,
-//   x, y, b2, thA, thB from Newton on: toe1 = (0, 0), heel2 height = 0, four-bar closure (5 eqs),
+//   x, y, b2 and the knee's assembly unknowns (the four-bar: thA, thB) from Newton on: toe1 = (0, 0),
+//   heel2 height = 0 and the closure (3 + its rows),
 //   their rates from the linear velocity equations: toe1 velocity = 0, heel2 vertical velocity = 0,
 //   Phi qd = 0,
 // and the internal (CPG) states from `cpg_state` (32 values) or, when empty, the model's
 // initial internal state. The ground constraints pin only toe1 and heel2; a state that puts heel1
 // or toe2 deeper than walk_settings().max_initial_penetration into the ground (a foot tilted
-// through it, with a kilonewton contact force at t = 0) is refused (ok = false, message names it). Newton starts from the closure's working branch (thA = 0.0117,
-// thB = -0.205 about the thigh) and the foot flat, so it lands on the working assembly.
+// through it, with a kilonewton contact force at t = 0) is refused (ok = false, message names it).
+// Newton starts from the description's assembly guess and the foot flat, so it lands on the
+// description's branch (the four-bar: D below A), which is checked.
 struct Completion {
   std::vector<double> y;
   bool ok = false;
@@ -132,10 +138,9 @@ struct Completion {
 };
 Completion complete_eq18(const CoupledGaitModel& model, const Eq18Vector& eta, double tolerance = 1e-12,
                          const std::vector<double>& cpg_state = {});
-// Newton start for the four-bar's thA, thB on its working branch, from a2 and a22 in q (z order).
+// Newton start for the knee's assembly unknowns (the four-bar's thA, thB on its working branch),
+// from the other coordinates of q (z order): the description's guess.
 void linkage_branch_start(const MultibodySystem& sys, std::vector<double>& q);
-// True when the kinematics `k` show the four-bar's working assembly (D below A), not the crossed one.
-bool on_working_branch(const MultibodySystem& sys, const Kinematics& k);
 // eta of a state (the inverse of complete_eq18's free part).
 Eq18Vector eq18_of_state(const CoupledGaitModel& model, const std::vector<double>& y);
 

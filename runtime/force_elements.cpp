@@ -275,6 +275,21 @@ ForceList passive_elements(const MultibodySystem& system, const ModelDescriptor&
   return out;
 }
 
+bool is_prosthesis_model(const ModelDescriptor* m) {
+  if (!m || !*m->knee_stiffness) return false;
+  for (int b = 0; b < m->n_bodies; ++b)
+    if (std::string(m->body_subsystems[b]) != m->body_subsystems[0]) return false;
+  return true;
+}
+
+std::string prosthesis_model_names() {
+  std::string names;
+  for (int m = 0; m < gait_generated::n_models; ++m)
+    if (is_prosthesis_model(gait_generated::all_models[m]))
+      names += std::string(names.empty() ? "" : ", ") + gait_generated::all_models[m]->name;
+  return names;
+}
+
 const ModelDescriptor& knee_model(const MultibodySystem& system) {
   for (const Subsystem& s : system.subsystems())
     if (*s.model->knee_stiffness) return *s.model;

@@ -92,10 +92,10 @@ const char* parameter_name(SweepParameter p) {
   return "?";
 }
 
-const char* parameter_unit(SweepParameter p) {
+std::string parameter_unit(SweepParameter p, const PeriodSweepSettings& settings) {
   switch (p) {
-    case SweepParameter::k: return "N/m";
-    case SweepParameter::c: return "N s/m";
+    case SweepParameter::k: return settings.stiffness_unit;
+    case SweepParameter::c: return settings.damping_unit;
     case SweepParameter::c_over_k: return "s";
     case SweepParameter::hip_y_scale:
     case SweepParameter::thigh_scale: return "1";
@@ -151,14 +151,14 @@ void PeriodSweepSettings::validate() const {
 int PeriodSweepSettings::n_samples() const { return cycles - transient + (section_phase == 0 ? 1 : 0); }
 
 std::string PeriodSweepSettings::describe() const {
-  auto axis_text = [](const SweepAxis& a) {
+  auto axis_text = [this](const SweepAxis& a) {
     return std::string(parameter_name(a.parameter)) + " from " + format_field(a.from) + " to " + format_field(a.to) +
-           " [" + parameter_unit(a.parameter) + "] in " + std::to_string(a.points) + " points";
+           " [" + parameter_unit(a.parameter, *this) + "] in " + std::to_string(a.points) + " points";
   };
   std::string s = "sweep " + axis_text(axis);
   if (axis2) s += " x " + axis_text(*axis2);
-  s += "; base k " + format_field(k) + " N/m; ";
-  s += std::isnan(c) ? "c = " + format_field(c_over_k) + " s * k" : "c fixed " + format_field(c) + " N s/m";
+  s += "; base k " + format_field(k) + " " + stiffness_unit + "; ";
+  s += std::isnan(c) ? "c = " + format_field(c_over_k) + " s * k" : "c fixed " + format_field(c) + " " + damping_unit;
   s += "; cycles " + std::to_string(cycles) + ", transient " + std::to_string(transient) + ", " +
        std::to_string(output_per_cycle) + " rows per cycle, section phase " + format_field(section_phase);
   s += "; scales " + format_field(scales[0]) + " rad, " + format_field(scales[1]) + " rad/s, " +
@@ -179,6 +179,8 @@ PeriodSweep::PeriodSweep(const ProsthesisExperimentOptions& experiment, const Pe
   settings_.validate();
   base_ = std::make_shared<const ProsthesisExperiment>(experiment_options_);
   experiment_options_ = base_->options();  // with the default paths filled in
+  settings_.stiffness_unit = base_->tunable("k").unit;
+  settings_.damping_unit = base_->tunable("c").unit;
   if (std::isnan(settings_.k)) settings_.k = base_->hydraulic().first;  // the parameter folder's
 }
 

@@ -56,8 +56,6 @@ enum class SweepParameter { k, c, c_over_k, hip_y_scale, thigh_scale, hip_y_offs
 
 // "k", "c", "c_over_k", "hip_y_scale", "thigh_scale", "hip_y_offset".
 const char* parameter_name(SweepParameter p);
-// "N/m", "N s/m", "s", "1", "1", "m".
-const char* parameter_unit(SweepParameter p);
 // Accepts the names above and "c/k"; throws ParameterError listing the valid names.
 SweepParameter parse_sweep_parameter(const std::string& name);
 
@@ -76,6 +74,8 @@ struct PeriodSweepSettings {
   double k = NAN;                  // N/m, when k is not swept; NaN: the parameter folder's hydraulic_stiffness
   double c_over_k = 0.05;          // s: c = c_over_k * k unless c is swept or fixed ...
   double c = NAN;                  // N s/m: ... fixed here (finite)
+  // The units of the knee's k and c (the four-bar's cylinder; PeriodSweep sets the model's).
+  std::string stiffness_unit = "N/m", damping_unit = "N s/m";
   int cycles = 60;                 // driving cycles per point
   int transient = 30;              // cycles dropped before sampling
   int output_per_cycle = 100;      // trajectory rows per cycle (does not change the integration)
@@ -92,6 +92,9 @@ struct PeriodSweepSettings {
   // One line with every setting (part of the results fingerprint).
   std::string describe() const;
 };
+
+// "N/m", "N s/m" (the settings' stiffness_unit, damping_unit), "s", "1", "1", "m".
+std::string parameter_unit(SweepParameter p, const PeriodSweepSettings& settings);
 
 // The physical parameters of one point.
 struct PointParameters {

@@ -222,7 +222,7 @@ bool StrideStateMap::state(const CoupledGaitModel& model, const Eigen::VectorXd&
     return fail("the four-bar does not close at a2 = " + std::to_string(s[1]) + ", a22 = " + std::to_string(s[4]));
   const int heel2 = sys.point("heel2");
   const Kinematics& k = dyn.evaluate(0, y.data());
-  if (!on_working_branch(sys, k)) return fail("the four-bar closed on the crossed assembly");
+  if (!on_assembly_branch(sys, y.data())) return fail("the four-bar closed on the crossed assembly");
   // heel2 height = y + (terms without y): one exact shift puts the heel on the ground.
   y[model.y_index("y")] -= k.r[2 * heel2 + 1];
   return true;

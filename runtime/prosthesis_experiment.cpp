@@ -44,22 +44,10 @@ ProsthesisExperiment::ProsthesisExperiment(const ProsthesisExperimentOptions& op
   check_range("--thigh-scale", options_.thigh_scale, 0.0, 3.0);
   check_range("--harmonics", options_.harmonics, 1, 40);
   const ParameterSet subject = ParameterSet::load(options_.subject_file);
-  // A prosthesis model: one subsystem, with a knee (its description's knee_fit).
-  auto is_prosthesis = [](const ModelDescriptor* m) {
-    if (!m || !*m->knee_stiffness) return false;
-    for (int b = 0; b < m->n_bodies; ++b)
-      if (std::string(m->body_subsystems[b]) != m->body_subsystems[0]) return false;
-    return true;
-  };
   const ModelDescriptor* description = gait_generated::find_model(options_.model.c_str());
-  if (!is_prosthesis(description)) {
-    std::string knees;
-    for (int m = 0; m < gait_generated::n_models; ++m)
-      if (is_prosthesis(gait_generated::all_models[m]))
-        knees += std::string(knees.empty() ? "" : ", ") + gait_generated::all_models[m]->name;
+  if (!is_prosthesis_model(description))
     throw ParameterError("--model '" + options_.model + "' is not a generated prosthesis model (a description with a " +
-                         "knee_fit section); known: " + knees);
-  }
+                         "knee_fit section); known: " + prosthesis_model_names());
   prosthesis_params_ = load_params(options_.params_dir, options_.model + ".yaml");
   contact_params_ = load_params(options_.params_dir, "contact.yaml");
   solver_params_ = load_params(options_.params_dir, "solver.yaml");

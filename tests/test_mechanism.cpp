@@ -7,9 +7,12 @@
 
 #include <cmath>
 
+#include "apps/eta_file.hpp"
 #include "runtime/assembly.hpp"
+#include "runtime/coupled_gait.hpp"
 #include "runtime/force_elements.hpp"
 #include "runtime/knee_fit.hpp"
+#include "runtime/period_sweep.hpp"
 #include "runtime/prosthesis_experiment.hpp"
 #include "runtime/stick_figure.hpp"
 
@@ -165,4 +168,37 @@ TEST(Mechanism, AnUnknownModelNamesTheKnownProsthesisModels) {
     EXPECT_NE(msg.find("'polycentric'"), std::string::npos) << msg;
     EXPECT_NE(msg.find("prosthesis, prosthesis_single_axis"), std::string::npos) << msg;
   }
+}
+
+// The walker with the single-axis knee: z has no thA, thB; Eq. (18) completes with the foot and
+// the hip alone (no closure) from the human-like gait's eta and CPG phase, and the model walks.
+TEST(Mechanism, TheWalkerWithASingleAxisKneeCompletesEq18AndWalks) {
+  CoupledGaitOptions o;
+  o.prosthesis_model = "prosthesis_single_axis";
+  const CoupledGaitModel model(o);
+  EXPECT_EQ(model.system().coord_names(), (std::vector<std::string>{"x", "y", "a1", "a2", "a11", "b1", "a22", "b2"}));
+  EXPECT_EQ(model.system().n_constraints(), 0);
+  double phase = 0;
+  const Eq18Vector eta = read_eta_file(default_params_dir() + "/human_gait_start.json", &phase);
+  WalkSettings settings = model.walk_settings();
+  settings.cpg_phase = phase;
+  const Completion c = complete_eq18(model, eta, 1e-12, model.drive()->limit_cycle_state(phase));
+  ASSERT_TRUE(c.ok) << c.message;
+  EXPECT_LT(c.position_residual, 1e-12);
+  EXPECT_LT(c.velocity_residual, 1e-9);
+  const WalkResult w = simulate_walk(model, c.y, 2, settings);
+  EXPECT_EQ(w.outcome, "completed") << w.message;
+  ASSERT_EQ(w.gait.strides.size(), 2u);
+  EXPECT_GT(w.gait.mean_speed, 0.2);
+}
+
+TEST(Mechanism, APeriodSweepOfTheSingleAxisKneeSaysItsUnits) {
+  ProsthesisExperimentOptions e;
+  e.model = "prosthesis_single_axis";
+  PeriodSweepSettings s;
+  s.axis = {SweepParameter::k, 0.5, 1.0, 2};
+  s.c = 0.5;
+  const PeriodSweep sweep(e, s);
+  EXPECT_EQ(parameter_unit(SweepParameter::k, sweep.settings()), "N m/rad");
+  EXPECT_NE(sweep.settings().describe().find("c fixed 0.5 N m s/rad"), std::string::npos) << sweep.settings().describe();
 }
