@@ -83,8 +83,12 @@ int main(int argc, char** argv) {
   app.add_option("--cpg-phase", cpg_phase,
                  "CPG phase the map resets to at heel strike, in [0, 1) (default: the --start file's, else params/walk.yaml)");
   app.add_option("--start", start_file, "Eq. (18) JSON file ({\"eta\": [...], \"cpg_phase\": p}) iterated --settle times as a second candidate");
-  app.add_option("--k", hydraulic_k, "hydraulic stiffness [N/m] (default: params/prosthesis.yaml)");
-  app.add_option("--c", hydraulic_c, "hydraulic damping [N s/m] (default: params/prosthesis.yaml)");
+  std::string model_name = "prosthesis";
+  app.add_option("--model", model_name,
+                 "prosthesis description models/<NAME>.yaml, constants <params>/<NAME>.yaml: prosthesis (four-bar "
+                 "knee, default) or prosthesis_single_axis");
+  app.add_option("--k", hydraulic_k, "knee stiffness (four-bar: hydraulic k [N/m]; default: the constants file's)");
+  app.add_option("--c", hydraulic_c, "knee damping (four-bar: hydraulic c [N s/m]; default: the constants file's)");
   app.add_option("--start-state", start_state_file,
                  "full state on the section ({\"names\", \"y\"}, e.g. another run's fixed_point_state.json) as a candidate, "
                  "iterated --settle times: continuation from a neighbouring parameter value");
@@ -101,8 +105,9 @@ int main(int argc, char** argv) {
     gait::PoincareOptions map_options;
     map_options.model.params_dir = params;
     map_options.model.cpg_file = cpg_file;
-    if (hydraulic_k != 0) map_options.model.hydraulic_stiffness = gait::check_range("--k [N/m]", hydraulic_k, 1.0, 1e7);
-    if (hydraulic_c != -1) map_options.model.hydraulic_damping = gait::check_range("--c [N s/m]", hydraulic_c, 0.0, 1e6);
+    map_options.model.prosthesis_model = model_name;
+    if (hydraulic_k != 0) map_options.model.hydraulic_stiffness = gait::check_range("--k", hydraulic_k, 1e-3, 1e7);
+    if (hydraulic_c != -1) map_options.model.hydraulic_damping = gait::check_range("--c", hydraulic_c, 0.0, 1e6);
     gait::Eq18Vector start_eta{};
     double file_phase = -1;
     if (!start_file.empty()) start_eta = gait::read_eta_file(start_file, &file_phase);
