@@ -30,12 +30,12 @@ find_package(nlohmann_json REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
-find_package(pagmo REQUIRED)  # CMA-ES of the human-like gait search (runtime/cmaes_search.hpp)
+find_package(pagmo REQUIRED)  # CMA-ES of the human-like gait search (runtime/numerics/cmaes_search.hpp)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac>=1.8)
 
 # MPI (Open MPI from Debian's libopenmpi-dev, optional): the apps' sweeps, swarms and Jacobians
-# then also run over the ranks of mpirun/srun (runtime/distributed.hpp). Not in the sanitizer build.
+# then also run over the ranks of mpirun/srun (runtime/support/distributed.hpp). Not in the sanitizer build.
 option(GAIT_MPI "Use MPI when it is installed" ON)
 if(GAIT_MPI AND NOT GAIT_SANITIZE)
   set(MPI_CXX_SKIP_MPICXX ON)  # the C API only (mpi.h), not the deprecated C++ bindings

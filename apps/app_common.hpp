@@ -8,15 +8,15 @@
 #include <functional>
 #include <iostream>
 
-#include "runtime/animation_page.hpp"
-#include "runtime/atomic_file.hpp"
-#include "runtime/csv_metadata.hpp"
-#include "runtime/distributed.hpp"
-#include "runtime/gait_data.hpp"
-#include "runtime/opensim_files.hpp"
-#include "runtime/parameters.hpp"
-#include "runtime/plot.hpp"
-#include "runtime/prosthesis_experiment.hpp"
+#include "runtime/presentation/animation_page.hpp"
+#include "runtime/support/atomic_file.hpp"
+#include "runtime/support/csv_metadata.hpp"
+#include "runtime/support/distributed.hpp"
+#include "runtime/signals/gait_data.hpp"
+#include "runtime/presentation/opensim_files.hpp"
+#include "runtime/support/parameters.hpp"
+#include "runtime/presentation/plot.hpp"
+#include "runtime/prosthesis/prosthesis_experiment.hpp"
 
 namespace gait {
 
@@ -73,7 +73,7 @@ inline void write_motion_files(const MultibodySystem& system, const Trajectory& 
 }
 
 // Runs the app body, turning the documented failure classes into messages and exit statuses.
-// Under mpirun/srun the body runs on every rank (runtime/distributed.hpp; rank 0 reports).
+// Under mpirun/srun the body runs on every rank (runtime/support/distributed.hpp; rank 0 reports).
 inline int run_app(const std::function<int()>& body) {
   DistributedProcesses mpi;
   try {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "runtime/coupled_gait.hpp"
-#include "runtime/parameters.hpp"
+#include "runtime/walker/coupled_gait.hpp"
+#include "runtime/support/parameters.hpp"
 
 namespace gait {
 

@@ -1,6 +1,6 @@
 // find_gait: search for a periodic gait of the coupled model (paper section 3.3, Eqs. 16-20):
 // particle swarm over the 10 numbers of Eq. (18) in the paper's box minimising
-// f = |S (P(eta) - eta)| (Eq. 17, runtime/poincare_map.hpp), Ceres refinement of P(eta) = eta,
+// f = |S (P(eta) - eta)| (Eq. 17, runtime/walker/poincare_map.hpp), Ceres refinement of P(eta) = eta,
 // the Jacobian of P by finite differences (1e-5 on angles, 1e-4 on rates, Eq. 20), its
 // eigenvalues, and iterating P from the fixed point counting strides until a failure.
 //
@@ -26,14 +26,15 @@
 
 #include "apps/app_common.hpp"
 #include "apps/eta_file.hpp"
-#include "runtime/fixed_point.hpp"
-#include "runtime/gait_quality.hpp"
-#include "runtime/gait_stability.hpp"
-#include "runtime/parallel_map.hpp"
-#include "runtime/interrupt.hpp"
-#include "runtime/poincare_map.hpp"
-#include "runtime/pso.hpp"
-#include "runtime/resumable_results.hpp"
+#include "runtime/numerics/fixed_point.hpp"
+#include "runtime/walker/gait_quality.hpp"
+#include "runtime/presentation/walker_figures.hpp"
+#include "runtime/walker/gait_stability.hpp"
+#include "runtime/support/parallel_map.hpp"
+#include "runtime/support/interrupt.hpp"
+#include "runtime/walker/poincare_map.hpp"
+#include "runtime/numerics/pso.hpp"
+#include "runtime/support/resumable_results.hpp"
 
 namespace {
 

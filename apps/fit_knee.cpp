@@ -19,10 +19,10 @@
 #include <optional>
 
 #include "apps/app_common.hpp"
-#include "runtime/interrupt.hpp"
-#include "runtime/knee_fit.hpp"
-#include "runtime/plot.hpp"
-#include "runtime/resumable_results.hpp"
+#include "runtime/support/interrupt.hpp"
+#include "runtime/prosthesis/knee_fit.hpp"
+#include "runtime/presentation/plot.hpp"
+#include "runtime/support/resumable_results.hpp"
 
 namespace {
 

@@ -3,7 +3,7 @@
 // studies it for the driven prosthesis, this asks the same of the walker): at each k, from the
 // previous k's fixed point, a few iterates of the full-state stride map F (none once the orbit
 // has lost stability: they would push away from it), the Ceres refinement
-// of F(s) = s and the eigenvalues of its Jacobian (runtime/gait_stability.hpp), and a short
+// of F(s) = s and the eigenvalues of its Jacobian (runtime/walker/gait_stability.hpp), and a short
 // continuous walk from the fixed point.
 //
 //   gait_continuation --start-state docs/results/gait_search/fixed_point_state.json \
@@ -22,10 +22,10 @@
 
 #include "apps/app_common.hpp"
 #include "apps/eta_file.hpp"
-#include "runtime/gait_stability.hpp"
-#include "runtime/parallel_map.hpp"
-#include "runtime/interrupt.hpp"
-#include "runtime/resumable_results.hpp"
+#include "runtime/walker/gait_stability.hpp"
+#include "runtime/support/parallel_map.hpp"
+#include "runtime/support/interrupt.hpp"
+#include "runtime/support/resumable_results.hpp"
 
 using namespace gait;
 

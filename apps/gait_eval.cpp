@@ -31,8 +31,8 @@
 #include <vector>
 
 #include "apps/app_common.hpp"
-#include "runtime/atomic_file.hpp"
-#include "runtime/kernel_evaluation.hpp"
+#include "runtime/support/atomic_file.hpp"
+#include "runtime/mechanics/kernel_evaluation.hpp"
 
 namespace {
 

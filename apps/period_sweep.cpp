@@ -1,7 +1,7 @@
 // period_sweep: period of the driven prosthesis's response over a range of one parameter (or a
 // grid of two), paper section 3.2, FIGURES 5-6. Per point: `cycles` driving cycles, the
 // first `transient` dropped, the stroboscopic section (knee angle, knee rate, foot angle once per
-// cycle) and its period (runtime/period_sweep.hpp for the definitions and the tolerance).
+// cycle) and its period (runtime/prosthesis/period_sweep.hpp for the definitions and the tolerance).
 //
 //   period_sweep --param k --from 20400 --to 12000 --points 60 --out out/period_sweep
 //   period_sweep --param k --from 20400 --to 8000 --points 40 --param2 hip_y_scale --from2 1.0
@@ -30,12 +30,12 @@
 #include <sstream>
 
 #include "apps/app_common.hpp"
-#include "runtime/atomic_file.hpp"
-#include "runtime/csv_metadata.hpp"
-#include "runtime/interrupt.hpp"
-#include "runtime/parallel_map.hpp"
-#include "runtime/period_sweep.hpp"
-#include "runtime/plot.hpp"
+#include "runtime/support/atomic_file.hpp"
+#include "runtime/support/csv_metadata.hpp"
+#include "runtime/support/interrupt.hpp"
+#include "runtime/support/parallel_map.hpp"
+#include "runtime/prosthesis/period_sweep.hpp"
+#include "runtime/presentation/plot.hpp"
 
 namespace {
 

@@ -17,9 +17,9 @@
 #include <optional>
 
 #include "apps/app_common.hpp"
-#include "runtime/atomic_file.hpp"
-#include "runtime/plot.hpp"
-#include "runtime/prosthesis_experiment.hpp"
+#include "runtime/support/atomic_file.hpp"
+#include "runtime/presentation/plot.hpp"
+#include "runtime/prosthesis/prosthesis_experiment.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Simulate the prosthesis driven by measured hip motion and compare the knee angle"};

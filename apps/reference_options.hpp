@@ -1,9 +1,9 @@
 // The command-line options that choose the measured record a gait is compared with (the
-// gait-quality report, runtime/gait_quality.hpp), shared by the apps that produce gaits.
+// gait-quality report, runtime/walker/gait_quality.hpp), shared by the apps that produce gaits.
 #pragma once
 #include <CLI/CLI.hpp>
 
-#include "runtime/gait_quality.hpp"
+#include "runtime/walker/gait_quality.hpp"
 
 namespace gait {
 

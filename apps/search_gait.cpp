@@ -1,6 +1,6 @@
 // search_gait: a human-like gait of the coupled model. CMA-ES (pagmo2) over the CPG constants,
 // the Eq. (18) start angles and the CPG's initial phase (params/gait_search_space.yaml), with the
-// cost of runtime/gait_search.hpp: joint-angle tracking of the measured cycle plus penalties for
+// cost of runtime/walker/gait_search.hpp: joint-angle tracking of the measured cycle plus penalties for
 // ground-reaction peaks, extra contact phases, healthy-knee hyperextension, a short prosthetic
 // swing, a speed off the data's and a walk that is not period 1 (params/gait_search.yaml).
 //
@@ -24,11 +24,12 @@
 #include "apps/app_common.hpp"
 #include "apps/eta_file.hpp"
 #include "apps/reference_options.hpp"
-#include "runtime/atomic_file.hpp"
-#include "runtime/cmaes_search.hpp"
-#include "runtime/gait_search.hpp"
-#include "runtime/parallel_map.hpp"
-#include "runtime/plot.hpp"
+#include "runtime/support/atomic_file.hpp"
+#include "runtime/numerics/cmaes_search.hpp"
+#include "runtime/walker/gait_search.hpp"
+#include "runtime/presentation/walker_figures.hpp"
+#include "runtime/support/parallel_map.hpp"
+#include "runtime/presentation/plot.hpp"
 
 using namespace gait;
 
@@ -46,7 +47,7 @@ void write_convergence(const CmaesResult& r, int population, const std::string& 
   Figure f;
   f.title = "Human-like gait search: best cost per generation (CMA-ES, each run from the same start)";
   f.xlabel = "evaluations of the run";
-  f.ylabel = "best cost so far (runtime/gait_search.hpp)";
+  f.ylabel = "best cost so far (runtime/walker/gait_search.hpp)";
   f.logy = true;
   for (std::size_t i = 0; i < r.history.size(); ++i) {
     Series s{"run " + std::to_string(i), {}, {}, "lines"};

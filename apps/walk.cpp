@@ -35,14 +35,15 @@
 #include "apps/eta_file.hpp"
 #include "apps/walk_start.hpp"
 #include "apps/reference_options.hpp"
-#include "runtime/atomic_file.hpp"
-#include "runtime/csv_metadata.hpp"
-#include "runtime/coupled_gait.hpp"
-#include "runtime/gait_data.hpp"
-#include "runtime/gait_quality.hpp"
-#include "runtime/plot.hpp"
-#include "runtime/assembly.hpp"
-#include "runtime/stick_figure.hpp"
+#include "runtime/support/atomic_file.hpp"
+#include "runtime/support/csv_metadata.hpp"
+#include "runtime/walker/coupled_gait.hpp"
+#include "runtime/presentation/walker_figures.hpp"
+#include "runtime/signals/gait_data.hpp"
+#include "runtime/walker/gait_quality.hpp"
+#include "runtime/presentation/plot.hpp"
+#include "runtime/mechanics/assembly.hpp"
+#include "runtime/presentation/stick_figure.hpp"
 
 using namespace gait;
 

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "apps/eta_file.hpp"
-#include "runtime/coupled_gait.hpp"
-#include "runtime/parameters.hpp"
+#include "runtime/walker/coupled_gait.hpp"
+#include "runtime/support/parameters.hpp"
 
 namespace gait {
 

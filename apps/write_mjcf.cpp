@@ -38,7 +38,7 @@
 #include <string>
 
 #include "coupled.hpp"
-#include "runtime/assembly.hpp"
+#include "runtime/mechanics/assembly.hpp"
 
 namespace {
 

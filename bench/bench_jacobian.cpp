@@ -11,7 +11,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "runtime/prosthesis_experiment.hpp"
+#include "runtime/prosthesis/prosthesis_experiment.hpp"
 
 using namespace gait;
 

@@ -10,9 +10,9 @@
 #include <stdexcept>
 
 #include "apps/eta_file.hpp"
-#include "runtime/coupled_gait.hpp"
-#include "runtime/knee_fit.hpp"
-#include "runtime/prosthesis_experiment.hpp"
+#include "runtime/walker/coupled_gait.hpp"
+#include "runtime/prosthesis/knee_fit.hpp"
+#include "runtime/prosthesis/prosthesis_experiment.hpp"
 
 using namespace gait;
 

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/period_sweep.hpp"
+#include "runtime/prosthesis/period_sweep.hpp"
 
 namespace {
 

@@ -21,10 +21,10 @@
 #include <sstream>
 
 #include "apps/eta_file.hpp"
-#include "runtime/coupled_gait.hpp"
-#include "runtime/gait_stability.hpp"
-#include "runtime/poincare_map.hpp"
-#include "runtime/pso.hpp"
+#include "runtime/walker/coupled_gait.hpp"
+#include "runtime/walker/gait_stability.hpp"
+#include "runtime/walker/poincare_map.hpp"
+#include "runtime/numerics/pso.hpp"
 
 using namespace gait;
 

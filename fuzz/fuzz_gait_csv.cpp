@@ -12,7 +12,7 @@
 #include <exception>
 #include <string>
 
-#include "runtime/gait_data.hpp"
+#include "runtime/signals/gait_data.hpp"
 
 namespace {
 

@@ -1,6 +1,6 @@
 # Central pattern generator of the healthy-limb drive: seed paper Eqs. (12)-(14), MODEL.md
 # "Healthy-limb drive: CPG". Equations, symbols and the reasoning behind every value: docs/cpg.md.
-# Read by gait::MatsuokaCpg (runtime/matsuoka_cpg.hpp). Joints: hip1 = healthy hip (a1),
+# Read by gait::MatsuokaCpg (runtime/control/matsuoka_cpg.hpp). Joints: hip1 = healthy hip (a1),
 # hip2 = stump hip (a2), knee and ankle of the healthy leg; angles as in MODEL.md (flexion and
 # dorsiflexion positive). The paper takes its CPG constants from Huang & Wang (2016) without
 # listing them, so every value below is chosen here; none is copied from that paper.

@@ -1,4 +1,4 @@
-# The CPG for the COUPLED WALKING MODEL (runtime/coupled_gait.hpp, apps/walk.cpp): params/cpg.yaml
+# The CPG for the COUPLED WALKING MODEL (runtime/walker/coupled_gait.hpp, apps/walk.cpp): params/cpg.yaml
 # with the values of 22 entries changed (and the claims re-measured) so that the coupled model
 # walks; docs/cpg.md section 10 "Tuning for the coupled model" lists every change and why.
 # Same keys, same equations; the changed entries say "coupled-model tuning" and give the cpg.yaml
@@ -8,7 +8,7 @@
 # which is why they live in their own file. Keep the two in step when cpg.yaml's structure changes.
 # Central pattern generator of the healthy-limb drive: seed paper Eqs. (12)-(14), MODEL.md
 # "Healthy-limb drive: CPG". Equations, symbols and the reasoning behind every value: docs/cpg.md.
-# Read by gait::MatsuokaCpg (runtime/matsuoka_cpg.hpp). Joints: hip1 = healthy hip (a1),
+# Read by gait::MatsuokaCpg (runtime/control/matsuoka_cpg.hpp). Joints: hip1 = healthy hip (a1),
 # hip2 = stump hip (a2), knee and ankle of the healthy leg; angles as in MODEL.md (flexion and
 # dorsiflexion positive). The paper takes its CPG constants from Huang & Wang (2016) without
 # listing them, so every value below is chosen here; none is copied from that paper.

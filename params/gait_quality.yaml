@@ -1,4 +1,4 @@
-# The gait-quality report (runtime/gait_quality.hpp; walk and search_gait write gait_quality.json):
+# The gait-quality report (runtime/walker/gait_quality.hpp; walk and search_gait write gait_quality.json):
 # how a gait of the coupled model is compared with the measured able-bodied cycle, and the targets
 # it is judged by (MODEL.md: what "walks like a person" means for this model).
 phase_points:      {value: 101, unit: "1", note: "points of the 0-100 % gait-cycle grid the curves are compared on"}

@@ -1,4 +1,4 @@
-# The human-like gait search (apps/search_gait, runtime/gait_search.hpp): what one evaluation
+# The human-like gait search (apps/search_gait, runtime/walker/gait_search.hpp): what one evaluation
 # simulates and how its gait-quality report (params/gait_quality.yaml) becomes one cost. Every
 # term is normalised by its target, so a gait that meets all targets costs about 3-4.
 strides_per_evaluation: {value: 6,   unit: "1", note: "strides walked per evaluation; the cost is of the last complete cycle, the periodicity of the last two strides"}

@@ -1,6 +1,6 @@
 # Passive limits of the healthy joints (MODEL.md "Healthy-limb drive: CPG", last paragraphs): a
 # real knee's ligaments stop hyperextension and a real ankle has a range. They act in the coupled
-# model (runtime/coupled_gait.cpp) in addition to the CPG torques, with the stop law of every
+# model (runtime/walker/coupled_gait.cpp) in addition to the CPG torques, with the stop law of every
 # joint stop: tau = max(0, k_s d + c_s min(d/d_s, 1) dd/dt), d the penetration past the limit.
 knee_stop_angle:      {value: 0.0,      unit: rad,       note: "extension stop on the healthy knee angle a1 - a11 (no hyperextension)"}
 knee_stop_stiffness:  {value: 2000,     unit: N m/rad,   note: "= the prosthetic knee stop (params/prosthesis.yaml), MODEL.md"}

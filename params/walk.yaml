@@ -1,4 +1,4 @@
-# The coupled walking model (runtime/coupled_gait.hpp, apps/walk.cpp; seed paper section 3.3).
+# The coupled walking model (runtime/walker/coupled_gait.hpp, apps/walk.cpp; seed paper section 3.3).
 contact_force_scale: {value: 100.0, unit: N, note: "F_ref of the CPG contact flag tanh((F_heel + F_toe) / F_ref) of each foot: 0.96 at 200 N (under a third of body weight), so the flag is 'loaded' soon after heel strike"}
 cpg_initial_phase:   {value: 0.374691, unit: "1", note: "CPG state at the start (prosthetic heel strike) and, in the Poincare map, after every reset at heel strike: this fraction of the period after theta_ref_hip2 upward crossing of its cycle mean. 0.374691 is the phase of the human-like gait search with params/cpg_human.yaml (params/human_gait_start.json); 0.463667 goes with the earlier network params/cpg_walk.yaml (params/walk_best_eta.json, docs/cpg.md section 10); with params/cpg.yaml use 0.2865 (1.80 rad / 2 pi, where that network puts the prosthetic heel strike)"}
 min_swing_time:      {value: 0.10, unit: s, note: "a foot counts a new step only after being airborne (heel and toe above the ground) this long: rejects contact bounces"}

@@ -9,8 +9,11 @@ set_target_properties(gaitgen_python PROPERTIES OUTPUT_NAME gaitgen LIBRARY_OUTP
 # The static runtime libraries are linked into a shared object, so they are compiled as position-
 # independent code; -fno-semantic-interposition keeps GCC inlining their global functions as it
 # does in the (PIE) executables.
-set_property(TARGET gait_runtime gait_generated PROPERTY POSITION_INDEPENDENT_CODE ON)
-target_compile_options(gait_runtime PRIVATE -fno-semantic-interposition)
+foreach(layer ${GAIT_RUNTIME_LAYERS})
+  set_property(TARGET gait_${layer} PROPERTY POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(gait_${layer} PRIVATE -fno-semantic-interposition)
+endforeach()
+set_property(TARGET gait_generated PROPERTY POSITION_INDEPENDENT_CODE ON)
 target_compile_options(gait_generated PRIVATE -fno-semantic-interposition)
 
 set(gaitgen_python_env "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "GAIT_BINARY_DIR=${CMAKE_BINARY_DIR}"

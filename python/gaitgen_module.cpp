@@ -24,14 +24,14 @@
 #include <vector>
 
 #include "apps/walk_start.hpp"
-#include "runtime/gait_data.hpp"
-#include "runtime/interrupt.hpp"
-#include "runtime/kernel_evaluation.hpp"
-#include "runtime/knee_fit.hpp"
-#include "runtime/parallel_map.hpp"
-#include "runtime/parameters.hpp"
-#include "runtime/period_sweep.hpp"
-#include "runtime/prosthesis_experiment.hpp"
+#include "runtime/signals/gait_data.hpp"
+#include "runtime/support/interrupt.hpp"
+#include "runtime/mechanics/kernel_evaluation.hpp"
+#include "runtime/prosthesis/knee_fit.hpp"
+#include "runtime/support/parallel_map.hpp"
+#include "runtime/support/parameters.hpp"
+#include "runtime/prosthesis/period_sweep.hpp"
+#include "runtime/prosthesis/prosthesis_experiment.hpp"
 
 namespace py = pybind11;
 using namespace py::literals;

@@ -1,17 +1,51 @@
-# The runtime library: every runtime/*.cpp is one stage of the pipeline (see README "Architecture").
-file(GLOB runtime_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(gait_runtime STATIC ${runtime_sources})
-target_include_directories(gait_runtime PUBLIC ${CMAKE_SOURCE_DIR})
-target_include_directories(gait_runtime SYSTEM PUBLIC ${SUNDIALS_INCLUDE_DIR})
-target_link_libraries(gait_runtime PUBLIC gait_generated Eigen3::Eigen Ceres::ceres yaml-cpp
-  nlohmann_json::nlohmann_json Threads::Threads Pagmo::pagmo ${SUNDIALS_LIBS})
-target_compile_definitions(gait_runtime PUBLIC GAIT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The runtime in layers (README "Architecture"): each folder is one static library, and each layer
+# links only the layers below it, so a dependency runs one way:
+#
+#   support       parameters and parameter folders, files, CSV metadata, interrupts, the parallel
+#                 map, MPI distribution, resumable results
+#   mechanics     the assembled multibody system (Eq. 15), force elements, the constrained
+#                 dynamics, the assembly of a closed mechanism, kernel evaluation
+#   integration   CVODE(S): the simulator, its linear solver and vector arithmetic
+#   signals       measured gait records, periodic (Fourier) signals, period detection
+#   control       the Matsuoka CPG and its joint drive
+#   numerics      fixed points, particle swarm, CMA-ES
+#   prosthesis    the driven prosthesis (section 3.2): experiment, knee fit, period sweeps
+#   walker        the coupled walker (section 3.3): Eq. (18), Poincare maps, stability, quality, search
+#   presentation  figures (gnuplot), stick figures, the animation page, OpenSim files
+#
+# tests/test_layers.cpp checks every runtime file's includes against this order.
+# gait_runtime is all of them, for the apps, tests, benchmarks and the Python module.
+set(GAIT_RUNTIME_LAYERS support mechanics integration signals control numerics prosthesis walker presentation CACHE INTERNAL "")
+set(gait_layer_deps_support)
+set(gait_layer_deps_mechanics gait_support)
+set(gait_layer_deps_integration gait_mechanics)
+set(gait_layer_deps_signals gait_support)
+set(gait_layer_deps_control gait_mechanics)
+set(gait_layer_deps_numerics gait_support)
+set(gait_layer_deps_prosthesis gait_integration gait_signals gait_numerics)
+set(gait_layer_deps_walker gait_integration gait_signals gait_control gait_numerics)
+set(gait_layer_deps_presentation gait_walker gait_prosthesis)
+foreach(layer ${GAIT_RUNTIME_LAYERS})
+  file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
+  add_library(gait_${layer} STATIC ${layer_sources})
+  target_include_directories(gait_${layer} PUBLIC ${CMAKE_SOURCE_DIR})
+  target_link_libraries(gait_${layer} PUBLIC ${gait_layer_deps_${layer}})
+endforeach()
+target_link_libraries(gait_support PUBLIC gait_generated Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(gait_support PUBLIC GAIT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 if(MPI_CXX_FOUND)
-  target_link_libraries(gait_runtime PUBLIC MPI::MPI_CXX)
-  target_compile_definitions(gait_runtime PUBLIC GAIT_WITH_MPI)
+  target_link_libraries(gait_support PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(gait_support PUBLIC GAIT_WITH_MPI)
 endif()
+target_include_directories(gait_integration SYSTEM PUBLIC ${SUNDIALS_INCLUDE_DIR})
+target_link_libraries(gait_integration PUBLIC ${SUNDIALS_LIBS})
+target_link_libraries(gait_numerics PUBLIC Ceres::ceres Pagmo::pagmo)
+target_link_libraries(gait_prosthesis PUBLIC Ceres::ceres)
 # pagmo's cmaes holds Eigen vectors that libpagmo allocates with plain malloc (Debian's build:
 # glibc x86-64, EIGEN_MALLOC_ALREADY_ALIGNED = 1) and this file's inlined destructor frees. Eigen
 # turns that setting off under AddressSanitizer (__SANITIZE_ADDRESS__), which would free them as
 # "handmade aligned" blocks; the file that owns the cmaes object keeps libpagmo's setting.
-set_source_files_properties(cmaes_search.cpp PROPERTIES COMPILE_DEFINITIONS EIGEN_MALLOC_ALREADY_ALIGNED=1)
+set_source_files_properties(numerics/cmaes_search.cpp PROPERTIES COMPILE_DEFINITIONS EIGEN_MALLOC_ALREADY_ALIGNED=1)
+
+add_library(gait_runtime INTERFACE)
+target_link_libraries(gait_runtime INTERFACE gait_presentation)

@@ -1,7 +1,7 @@
 // The analytic Jacobian of the right-hand side (ConstrainedDynamics::jacobian) against
 // central finite differences of ConstrainedDynamics::derivatives (Richardson-extrapolated, so the
 // truncation error is O(h^4)) at random states of
-//   (a) the driven prosthesis of runtime/prosthesis_experiment.hpp (hip x, y, thigh a2 prescribed,
+//   (a) the driven prosthesis of runtime/prosthesis/prosthesis_experiment.hpp (hip x, y, thigh a2 prescribed,
 //       four-bar closed, cylinder, knee stop, ankle spring, contact at heel2 and toe2), and
 //   (b) the free coupled model with contact at both heels and toes and the prosthesis' passive
 //       elements (ten coordinates, no prescribed motion),
@@ -19,12 +19,12 @@
 #include <random>
 
 #include "apps/eta_file.hpp"
-#include "runtime/constrained_dynamics.hpp"
-#include "runtime/coupled_gait.hpp"
-#include "runtime/matsuoka_cpg.hpp"
-#include "runtime/force_elements.hpp"
-#include "runtime/prosthesis_experiment.hpp"
-#include "runtime/simulator.hpp"
+#include "runtime/mechanics/constrained_dynamics.hpp"
+#include "runtime/walker/coupled_gait.hpp"
+#include "runtime/control/matsuoka_cpg.hpp"
+#include "runtime/mechanics/force_elements.hpp"
+#include "runtime/prosthesis/prosthesis_experiment.hpp"
+#include "runtime/integration/simulator.hpp"
 
 using namespace gait;
 using gait_generated::find_model;

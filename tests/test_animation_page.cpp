@@ -12,7 +12,7 @@
 #include <sstream>
 #include <string>
 
-#include "runtime/animation_page.hpp"
+#include "runtime/presentation/animation_page.hpp"
 #include "tests/temp_dir.hpp"
 
 namespace fs = std::filesystem;

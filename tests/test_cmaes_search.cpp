@@ -1,4 +1,4 @@
-// The journaled CMA-ES driver (runtime/cmaes_search.hpp): it minimises, its result does not depend
+// The journaled CMA-ES driver (runtime/numerics/cmaes_search.hpp): it minimises, its result does not depend
 // on the thread count, and an interrupted search resumes from its journal to the same result; the
 // same for the human-like gait search on a small budget.
 #include <gtest/gtest.h>
@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "apps/eta_file.hpp"
-#include "runtime/cmaes_search.hpp"
-#include "runtime/gait_search.hpp"
+#include "runtime/numerics/cmaes_search.hpp"
+#include "runtime/walker/gait_search.hpp"
 #include "temp_dir.hpp"
 
 using namespace gait;

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "runtime/coupled_gait.hpp"
+#include "runtime/walker/coupled_gait.hpp"
 
 using namespace gait;
 

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <random>
 
-#include "runtime/multibody.hpp"
-#include "runtime/prosthesis_experiment.hpp"
+#include "runtime/mechanics/multibody.hpp"
+#include "runtime/prosthesis/prosthesis_experiment.hpp"
 
 using namespace gait;
 using gait_generated::find_model;

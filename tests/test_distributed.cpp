@@ -1,4 +1,4 @@
-// The work distribution of runtime/distributed.hpp in one process (the MPI side is checked under
+// The work distribution of runtime/support/distributed.hpp in one process (the MPI side is checked under
 // mpirun by tests/mpi/): every item delivered once, on the calling process, the stop and exception
 // contracts of parallel_for, and the byte packing that carries results between ranks.
 #include <gtest/gtest.h>
@@ -8,9 +8,9 @@
 #include <limits>
 #include <set>
 
-#include "runtime/distributed.hpp"
-#include "runtime/gait_data.hpp"
-#include "runtime/parameters.hpp"
+#include "runtime/support/distributed.hpp"
+#include "runtime/signals/gait_data.hpp"
+#include "runtime/support/parameters.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// The Eigen-backed CVODE linear solver (runtime/eigen_linear_solver.hpp): it solves what
+// The Eigen-backed CVODE linear solver (runtime/integration/eigen_linear_solver.hpp): it solves what
 // SUNLinSol_Dense solves, reports a zero pivot as SUNDIALS' recoverable set-up failure, and a
 // simulation through it follows the same trajectory as through SUNLinSol_Dense.
 #include <gtest/gtest.h>
@@ -15,8 +15,8 @@
 #include <utility>
 #include <sstream>
 
-#include "runtime/eigen_linear_solver.hpp"
-#include "runtime/prosthesis_experiment.hpp"
+#include "runtime/integration/eigen_linear_solver.hpp"
+#include "runtime/prosthesis/prosthesis_experiment.hpp"
 #include "sundials_context.hpp"
 #include "tests/params_copy.hpp"
 

@@ -21,11 +21,11 @@
 
 #include "tests/params_copy.hpp"
 #include "apps/app_common.hpp"
-#include "runtime/constrained_dynamics.hpp"
-#include "runtime/csv_metadata.hpp"
-#include "runtime/force_elements.hpp"
-#include "runtime/prosthesis_experiment.hpp"
-#include "runtime/simulator.hpp"
+#include "runtime/mechanics/constrained_dynamics.hpp"
+#include "runtime/support/csv_metadata.hpp"
+#include "runtime/mechanics/force_elements.hpp"
+#include "runtime/prosthesis/prosthesis_experiment.hpp"
+#include "runtime/integration/simulator.hpp"
 
 namespace fs = std::filesystem;
 using namespace gait;

@@ -1,4 +1,4 @@
-// The project's state vectors (runtime/fast_nvector.hpp) compute what SUNDIALS' serial vectors
+// The project's state vectors (runtime/integration/fast_nvector.hpp) compute what SUNDIALS' serial vectors
 // compute, to the last bit: every operation CVODE may call, on the coefficient special cases
 // the serial vector treats separately (+-1, a == b, a == -b, 0) and with the output aliasing
 // an input, is compared bit for bit with the same operation on plain serial vectors.
@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/fast_nvector.hpp"
+#include "runtime/integration/fast_nvector.hpp"
 #include "sundials_context.hpp"
 
 using namespace gait;

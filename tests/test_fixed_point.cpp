@@ -7,8 +7,8 @@
 #include <complex>
 #include <limits>
 
-#include "runtime/fixed_point.hpp"
-#include "runtime/interrupt.hpp"
+#include "runtime/numerics/fixed_point.hpp"
+#include "runtime/support/interrupt.hpp"
 
 namespace {
 

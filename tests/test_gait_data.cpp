@@ -12,10 +12,10 @@
 #include <functional>
 #include <sstream>
 
-#include "runtime/gait_data.hpp"
-#include "runtime/parameters.hpp"
-#include "runtime/periodic_signal.hpp"
-#include "runtime/plot.hpp"
+#include "runtime/signals/gait_data.hpp"
+#include "runtime/support/parameters.hpp"
+#include "runtime/signals/periodic_signal.hpp"
+#include "runtime/presentation/plot.hpp"
 
 namespace fs = std::filesystem;
 using namespace gait;

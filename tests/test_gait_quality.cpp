@@ -1,10 +1,10 @@
-// The gait-quality report (runtime/gait_quality.hpp) on synthetic trajectories with known answers,
+// The gait-quality report (runtime/walker/gait_quality.hpp) on synthetic trajectories with known answers,
 // and on the bundled measured record.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "runtime/gait_quality.hpp"
+#include "runtime/walker/gait_quality.hpp"
 
 using namespace gait;
 

@@ -1,4 +1,4 @@
-// runtime/gait_stability.cpp (settle, refine, judge) on section maps whose fixed point and
+// runtime/walker/gait_stability.cpp (settle, refine, judge) on section maps whose fixed point and
 // multipliers are known in closed form: F(s) = s* + A (s - s*) + quadratic terms, so dF/ds at s*
 // is A, and the eigenvalues of A are the multipliers the analysis must report.
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 #include <complex>
 #include <vector>
 
-#include "runtime/gait_stability.hpp"
+#include "runtime/walker/gait_stability.hpp"
 
 using namespace gait;
 

@@ -7,10 +7,10 @@
 #include <cmath>
 
 #include "apps/eta_file.hpp"
-#include "runtime/gait_stability.hpp"
-#include "runtime/knee_fit.hpp"
-#include "runtime/period_sweep.hpp"
-#include "runtime/prosthesis_experiment.hpp"
+#include "runtime/walker/gait_stability.hpp"
+#include "runtime/prosthesis/knee_fit.hpp"
+#include "runtime/prosthesis/period_sweep.hpp"
+#include "runtime/prosthesis/prosthesis_experiment.hpp"
 
 using namespace gait;
 

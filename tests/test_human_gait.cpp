@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "apps/eta_file.hpp"
-#include "runtime/gait_quality.hpp"
-#include "runtime/gait_stability.hpp"
+#include "runtime/walker/gait_quality.hpp"
+#include "runtime/walker/gait_stability.hpp"
 
 using namespace gait;
 

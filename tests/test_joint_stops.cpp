@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "runtime/coupled_gait.hpp"
-#include "runtime/force_elements.hpp"
+#include "runtime/walker/coupled_gait.hpp"
+#include "runtime/mechanics/force_elements.hpp"
 
 using namespace gait;
 using gait_generated::find_model;

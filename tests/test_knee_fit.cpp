@@ -8,9 +8,9 @@
 #include <random>
 #include <sstream>
 
-#include "runtime/interrupt.hpp"
-#include "runtime/knee_fit.hpp"
-#include "runtime/resumable_results.hpp"
+#include "runtime/support/interrupt.hpp"
+#include "runtime/prosthesis/knee_fit.hpp"
+#include "runtime/support/resumable_results.hpp"
 #include "tests/params_copy.hpp"
 #include "tests/temp_dir.hpp"
 

@@ -1,6 +1,6 @@
 // The CPG of Eqs. (12)-(14) alone (no mechanics): limit cycle, claimed period and phase lags of
 // params/cpg.yaml, attraction after perturbations, output limits, parameter errors, Eq. (12).
-#include "runtime/matsuoka_cpg.hpp"
+#include "runtime/control/matsuoka_cpg.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/parameters.hpp"
+#include "runtime/support/parameters.hpp"
 
 // ---- allocation counter (derivatives/outputs/torques run in the integrator's RHS) -------------
 #if !defined(__SANITIZE_ADDRESS__)

@@ -8,13 +8,13 @@
 #include <cmath>
 
 #include "apps/eta_file.hpp"
-#include "runtime/assembly.hpp"
-#include "runtime/coupled_gait.hpp"
-#include "runtime/force_elements.hpp"
-#include "runtime/knee_fit.hpp"
-#include "runtime/period_sweep.hpp"
-#include "runtime/prosthesis_experiment.hpp"
-#include "runtime/stick_figure.hpp"
+#include "runtime/mechanics/assembly.hpp"
+#include "runtime/walker/coupled_gait.hpp"
+#include "runtime/mechanics/force_elements.hpp"
+#include "runtime/prosthesis/knee_fit.hpp"
+#include "runtime/prosthesis/period_sweep.hpp"
+#include "runtime/prosthesis/prosthesis_experiment.hpp"
+#include "runtime/presentation/stick_figure.hpp"
 
 using namespace gait;
 using gait_generated::find_model;

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 
-#include "runtime/parameters.hpp"
-#include "runtime/period_detection.hpp"
+#include "runtime/support/parameters.hpp"
+#include "runtime/signals/period_detection.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// Parameter sweeps of the driven prosthesis (runtime/period_sweep.hpp): the results file
+// Parameter sweeps of the driven prosthesis (runtime/prosthesis/period_sweep.hpp): the results file
 // is byte-identical across thread counts, an interrupted sweep resumes to the same file without
 // recomputing finished points, a failed simulation is a recorded point, and the grid/parameter
 // bookkeeping (c follows k, 2-D index order, drive experiments cached) is right.
@@ -16,9 +16,9 @@
 #include <sstream>
 
 #include "tests/temp_dir.hpp"
-#include "runtime/interrupt.hpp"
-#include "runtime/csv_metadata.hpp"
-#include "runtime/period_sweep.hpp"
+#include "runtime/support/interrupt.hpp"
+#include "runtime/support/csv_metadata.hpp"
+#include "runtime/prosthesis/period_sweep.hpp"
 
 namespace fs = std::filesystem;
 

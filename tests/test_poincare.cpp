@@ -7,7 +7,7 @@
 #include <thread>
 
 #include "apps/eta_file.hpp"
-#include "runtime/poincare_map.hpp"
+#include "runtime/walker/poincare_map.hpp"
 
 using namespace gait;
 
@@ -43,7 +43,7 @@ TEST(PoincareMap, InvalidStartIsAnOutcomeNotAnException) {
   EXPECT_EQ(P.cost(eta), P.options().failure_cost);
 }
 
-// The map leases its models from a pool (runtime/model_pool.hpp): an evaluation on a model that
+// The map leases its models from a pool (runtime/walker/model_pool.hpp): an evaluation on a model that
 // served an earlier one, and evaluations running at once on two threads (two models), give the
 // result of the first evaluation to the last bit, and the pool builds no more models than ran
 // at once.

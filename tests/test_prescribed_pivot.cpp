@@ -1,4 +1,4 @@
-// Prescribed coordinates (runtime/constrained_dynamics.hpp, the equations behind every driven-
+// Prescribed coordinates (runtime/mechanics/constrained_dynamics.hpp, the equations behind every driven-
 // prosthesis result) against closed forms that do not use the generator or the runtime:
 //
 // - a double pendulum on a pivot moving as (px(t), py(t)): in the pivot's frame it is the fixed-
@@ -20,8 +20,8 @@
 #include <functional>
 #include <random>
 
-#include "runtime/constrained_dynamics.hpp"
-#include "runtime/simulator.hpp"
+#include "runtime/mechanics/constrained_dynamics.hpp"
+#include "runtime/integration/simulator.hpp"
 
 using namespace gait;
 using gait_generated::find_model;

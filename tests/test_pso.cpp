@@ -9,9 +9,9 @@
 #include <filesystem>
 #include <limits>
 
-#include "runtime/parameters.hpp"
-#include "runtime/pso.hpp"
-#include "runtime/resumable_results.hpp"
+#include "runtime/support/parameters.hpp"
+#include "runtime/numerics/pso.hpp"
+#include "runtime/support/resumable_results.hpp"
 
 namespace {
 

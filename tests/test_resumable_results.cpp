@@ -15,10 +15,10 @@
 #include <thread>
 
 #include "tests/temp_dir.hpp"
-#include "runtime/interrupt.hpp"
-#include "runtime/parallel_map.hpp"
-#include "runtime/csv_metadata.hpp"
-#include "runtime/resumable_results.hpp"
+#include "runtime/support/interrupt.hpp"
+#include "runtime/support/parallel_map.hpp"
+#include "runtime/support/csv_metadata.hpp"
+#include "runtime/support/resumable_results.hpp"
 
 namespace fs = std::filesystem;
 

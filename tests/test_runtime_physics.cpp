@@ -6,10 +6,10 @@
 #include <cmath>
 #include <random>
 
-#include "runtime/constrained_dynamics.hpp"
-#include "runtime/coupled_gait.hpp"
-#include "runtime/force_elements.hpp"
-#include "runtime/simulator.hpp"
+#include "runtime/mechanics/constrained_dynamics.hpp"
+#include "runtime/walker/coupled_gait.hpp"
+#include "runtime/mechanics/force_elements.hpp"
+#include "runtime/integration/simulator.hpp"
 
 using namespace gait;
 using gait_generated::find_model;

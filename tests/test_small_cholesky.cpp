@@ -1,4 +1,4 @@
-// The right-hand side's fixed-storage Cholesky (runtime/small_cholesky.hpp): A = L L' solves agree
+// The right-hand side's fixed-storage Cholesky (runtime/mechanics/small_cholesky.hpp): A = L L' solves agree
 // with Eigen's LLT to round-off on random SPD matrices of the sizes the models use, the forward
 // and back substitutions compose to the solve, and a matrix that is not positive definite (or
 // not finite) is refused rather than factored.
@@ -9,7 +9,7 @@
 #include <limits>
 #include <random>
 
-#include "runtime/small_cholesky.hpp"
+#include "runtime/mechanics/small_cholesky.hpp"
 
 using gait::SmallCholesky;
 

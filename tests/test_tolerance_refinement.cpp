@@ -12,8 +12,8 @@
 #include <cstdio>
 
 #include "apps/eta_file.hpp"
-#include "runtime/poincare_map.hpp"
-#include "runtime/prosthesis_experiment.hpp"
+#include "runtime/walker/poincare_map.hpp"
+#include "runtime/prosthesis/prosthesis_experiment.hpp"
 #include "tests/params_copy.hpp"
 
 using namespace gait;

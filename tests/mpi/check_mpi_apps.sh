@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The apps under MPI give the files of their threaded runs, byte for byte (ctest
-# Mpi.AppsMatchTheirThreadedRuns; runtime/distributed.hpp):
+# Mpi.AppsMatchTheirThreadedRuns; runtime/support/distributed.hpp):
 #   1. a period sweep (16 points) on 3 ranks: sweep.csv and summary.json;
 #   2. find_gait's swarm (8 particles, 2 iterations) and the stability Jacobian on 3 ranks:
 #      swarm_journal.csv, the swarm's best and the Jacobian's eigenvalues in report.json;

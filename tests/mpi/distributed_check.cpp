@@ -1,4 +1,4 @@
-// The contract of runtime/distributed.hpp across MPI ranks, run by ctest under
+// The contract of runtime/support/distributed.hpp across MPI ranks, run by ctest under
 // `mpirun --oversubscribe -np 3` (tests/CMakeLists.txt): every item is computed once, by some rank,
 // and delivered on rank 0; every rank serves; broadcasts reach every rank; the exception of the
 // lowest failing item reaches every rank with its class; a stop seen by rank 0 ends the section on
@@ -10,8 +10,8 @@
 #include <string>
 #include <thread>
 
-#include "runtime/distributed.hpp"
-#include "runtime/parameters.hpp"
+#include "runtime/support/distributed.hpp"
+#include "runtime/support/parameters.hpp"
 
 namespace {
 int failures = 0;

@@ -1,0 +1,338 @@
+#include "runtime/mechanics/constrained_dynamics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gait {
+
+ConstrainedDynamics::ConstrainedDynamics(const MultibodySystem& system, ForceList forces, PrescribedMotion prescribed,
+                                         StabilisationOptions stabilisation)
+    : system_(system), forces_(std::move(forces)), prescribed_(std::move(prescribed)), stab_(stabilisation) {
+  const int n = system_.n_coords();
+  for (int i = 0; i < n; ++i)
+    if (std::find(prescribed_.coords.begin(), prescribed_.coords.end(), i) == prescribed_.coords.end()) free_.push_back(i);
+  if (!prescribed_.coords.empty() && !prescribed_.motion)
+    throw ParameterError("prescribed coordinates given without a motion");
+  for (const auto& f : forces_) {
+    internal_offset_.push_back(2 * n_free() + n_internal_);
+    n_internal_ += f->state_size();
+  }
+  std::vector<int> jacobian_points;  // the point Jacobians the elements read, each once
+  for (const auto& f : forces_)
+    for (int p : f->jacobian_points())
+      if (std::find(jacobian_points.begin(), jacobian_points.end(), p) == jacobian_points.end())
+        jacobian_points.push_back(p);
+  k_ = system_.make_workspace(jacobian_points);
+  dk_ = system_.make_derivative_workspace();
+  q_.setZero(n);
+  qd_.setZero(n);
+  Q_.setZero(n);
+  const int np = static_cast<int>(prescribed_.coords.size());
+  pq_.setZero(np);
+  pqd_.setZero(np);
+  pqdd_.setZero(np);
+}
+
+void ConstrainedDynamics::full_state(double t, const double* y, double* q, double* qd, double* qdd_p) const {
+  const int nf = n_free();
+  for (int i = 0; i < nf; ++i) q[free_[i]] = y[i], qd[free_[i]] = y[nf + i];
+  const int np = static_cast<int>(prescribed_.coords.size());
+  if (np == 0) return;
+  if (!(t == drive_t_)) {  // the motion is a function of t alone: same t, same values
+    prescribed_.motion(t, drive_q_, drive_qd_, drive_qdd_);
+    drive_t_ = t;
+  }
+  for (int i = 0; i < np; ++i) {
+    q[prescribed_.coords[i]] = drive_q_[i];
+    qd[prescribed_.coords[i]] = drive_qd_[i];
+    if (qdd_p) qdd_p[i] = drive_qdd_[i];
+  }
+}
+
+const Kinematics& ConstrainedDynamics::evaluate(double t, const double* y) const {
+  full_state(t, y, q_.data(), qd_.data(), pqdd_.data());
+  system_.evaluate(q_.data(), qd_.data(), k_);
+  return k_;
+}
+
+const std::vector<double>& ConstrainedDynamics::point_positions(double t, const double* y) const {
+  full_state(t, y, q_.data(), qd_.data());
+  system_.point_positions(q_.data(), k_);
+  return k_.r;
+}
+
+DynamicsStatus ConstrainedDynamics::derivatives(double t, const double* y, double* ydot) const {
+  const int n = system_.n_coords(), nf = n_free(), nc = system_.n_constraints();
+  const int np = static_cast<int>(prescribed_.coords.size());
+  for (int i = 0; i < state_size(); ++i)
+    if (!std::isfinite(y[i])) return DynamicsStatus::non_finite;
+  evaluate(t, y);
+
+  // Generalized forces of every element (and the rates of their internal states).
+  Q_.setZero();
+  ForceContext c{t, q_.data(), qd_.data(), &k_, nullptr};
+  for (std::size_t e = 0; e < forces_.size(); ++e) {
+    c.state = forces_[e]->state_size() ? y + internal_offset_[e] : nullptr;
+    forces_[e]->apply(c, Q_.data(), nullptr);
+    if (forces_[e]->state_size()) forces_[e]->state_derivatives(c, ydot + internal_offset_[e]);
+  }
+
+  // Right-hand side of the free equations and of the closure, prescribed accelerations moved over.
+  CoordVector& qdd = qdd_;
+  qdd.resize(nf);
+  for (int a = 0; a < nf; ++a) {
+    const int i = free_[a];
+    double r = Q_[i] - k_.h[i] - k_.N[i];
+    for (int b = 0; b < np; ++b) r -= k_.M(i, prescribed_.coords[b]) * pqdd_[b];
+    qdd[a] = r;
+  }
+  // M_ff: M itself when nothing is prescribed (free_ is then 0..n-1), else its free block.
+  const double* Mff = k_.M.data();
+  if (np > 0) {
+    for (int a = 0; a < nf; ++a)
+      for (int b = 0; b < nf; ++b) Mff_[a * nf + b] = k_.M(free_[a], free_[b]);
+    Mff = Mff_;
+  }
+  if (!chol_.factor(nf, Mff, nf)) return DynamicsStatus::singular_constraint;
+  // With M_ff = L L', z = L^-1 rhs and W = L^-1 Phi_f': Phi_f M_ff^-1 Phi_f' = W' W and
+  // Phi_f M_ff^-1 rhs = W' z, so the closure costs forward substitutions only, and one back
+  // substitution gives qdd = L'^-1 (z - W mu).
+  chol_.forward_solve(qdd.data());
+  mu_.setZero(nc);
+  if (nc > 0) {
+    ConstraintMatrix& Phif = Phif_;
+    Phif.resize(nc, nf);
+    double crhs[kMaxConstraints];
+    for (int r = 0; r < nc; ++r) {
+      double phi_qd = 0, v = -k_.cbias[r];
+      for (int b = 0; b < n; ++b) phi_qd += k_.Phi(r, b) * qd_[b];
+      for (int b = 0; b < np; ++b) v -= k_.Phi(r, prescribed_.coords[b]) * pqdd_[b];
+      v -= 2 * stab_.alpha * phi_qd + stab_.beta * stab_.beta * k_.xi[r];
+      crhs[r] = v;
+      for (int a = 0; a < nf; ++a) W_[r][a] = Phif(r, a) = k_.Phi(r, free_[a]);
+      chol_.forward_solve(W_[r]);
+    }
+    // Schur complement S = W' W; S mu = W' z - crhs.
+    double S[kMaxConstraints * kMaxConstraints];
+    for (int r = 0; r < nc; ++r)
+      for (int c = 0; c < nc; ++c) {
+        double sum = 0;
+        for (int a = 0; a < nf; ++a) sum += W_[r][a] * W_[c][a];
+        S[r * nc + c] = sum;
+      }
+    // A locked linkage makes Phi_f rank-deficient: S loses positive definiteness or its smallest
+    // pivot collapses relative to the largest.
+    if (!schur_.factor(nc, S, nc)) return DynamicsStatus::singular_constraint;
+    double smallest = schur_.diagonal(0), largest = smallest;
+    for (int r = 1; r < nc; ++r) smallest = std::min(smallest, schur_.diagonal(r)), largest = std::max(largest, schur_.diagonal(r));
+    if (smallest < 1e-7 * largest) return DynamicsStatus::singular_constraint;
+    for (int r = 0; r < nc; ++r) {
+      double v = -crhs[r];
+      for (int a = 0; a < nf; ++a) v += W_[r][a] * qdd[a];
+      mu_[r] = v;
+    }
+    schur_.solve(mu_.data());
+    for (int r = 0; r < nc; ++r)
+      for (int a = 0; a < nf; ++a) qdd[a] -= W_[r][a] * mu_[r];
+  }
+  chol_.back_solve(qdd.data());
+  for (int a = 0; a < nf; ++a) {
+    ydot[a] = y[nf + a];
+    ydot[nf + a] = qdd[a];
+  }
+  for (int a = 0; a < nf; ++a)
+    if (!std::isfinite(qdd[a])) return DynamicsStatus::non_finite;
+  return DynamicsStatus::ok;
+}
+
+DynamicsStatus ConstrainedDynamics::jacobian(double t, const double* y, double* J) const {
+  const int n = system_.n_coords(), nf = n_free(), nc = system_.n_constraints(), size = state_size();
+  std::fill(J, J + size * size, 0.0);
+  Eigen::MatrixXd dQ = Eigen::MatrixXd::Zero(n, size);  // d Q / d y (z rows)
+
+  // Elements without an analytic derivative: central differences of Q and of their state rates.
+  std::vector<std::size_t> numeric;
+  CoordVector Qp(n), Qm(n);
+  std::vector<double> yp(y, y + size), sp(size), sm(size);
+  // A column of q_f or qd_f moves the kinematics, which are evaluated again on each side; an
+  // internal-state column does not, and reuses the workspace at y.
+  auto differenced = [&](const std::vector<std::size_t>& elements, int col) {
+    const double h = 1e-7 * std::max(1.0, std::abs(y[col]));
+    const bool moves_kinematics = col < 2 * nf;
+    for (int side = 0; side < 2; ++side) {
+      yp[col] = y[col] + (side ? -h : h);
+      CoordVector& Q = side ? Qm : Qp;
+      std::vector<double>& rate = side ? sm : sp;
+      Q.setZero();
+      if (moves_kinematics) evaluate(t, yp.data());
+      ForceContext c{t, q_.data(), qd_.data(), &k_, nullptr};
+      for (std::size_t e : elements) {
+        c.state = forces_[e]->state_size() ? yp.data() + internal_offset_[e] : nullptr;
+        forces_[e]->apply(c, Q.data(), nullptr);
+        if (forces_[e]->state_size()) forces_[e]->state_derivatives(c, rate.data() + internal_offset_[e]);
+      }
+    }
+    yp[col] = y[col];
+    for (int i = 0; i < n; ++i) dQ(i, col) += (Qp[i] - Qm[i]) / (2 * h);
+    for (std::size_t e : elements)
+      for (int r = internal_offset_[e]; r < internal_offset_[e] + forces_[e]->state_size(); ++r)
+        J[r * size + col] = (sp[r] - sm[r]) / (2 * h);
+  };
+
+  // The solve at y (kinematics, factorizations, A, mu), then the analytic elements' dQ.
+  std::vector<double> ydot(size);
+  DynamicsStatus status = derivatives(t, y, ydot.data());
+  if (status != DynamicsStatus::ok) return status;
+  CoordMatrix dQq = CoordMatrix::Zero(n, n), dQqd = CoordMatrix::Zero(n, n);
+  ForceContext c{t, q_.data(), qd_.data(), &k_, nullptr, &dk_};
+  CoordVector A(n), B(n);
+  for (int a = 0; a < nf; ++a) A[free_[a]] = qdd_[a];
+  for (std::size_t b = 0; b < prescribed_.coords.size(); ++b) A[prescribed_.coords[b]] = pqdd_[b];
+  B = A + 2 * stab_.alpha * qd_.head(n);
+  system_.evaluate_derivatives(q_.data(), qd_.data(), A.data(), B.data(), mu_.data(), dk_);
+  for (std::size_t e = 0; e < forces_.size(); ++e) {
+    const int ns = forces_[e]->state_size();
+    if (ns == 0) {
+      if (!forces_[e]->add_jacobian(c, dQq.data(), dQqd.data())) numeric.push_back(e);
+      continue;
+    }
+    // An element with internal states: its dQ/ds columns and the rows of its state rates.
+    const int off = internal_offset_[e];
+    std::vector<double> dQs(static_cast<std::size_t>(n) * ns, 0.0), dRq(static_cast<std::size_t>(ns) * n, 0.0),
+        dRqd(static_cast<std::size_t>(ns) * n, 0.0), dRs(static_cast<std::size_t>(ns) * ns, 0.0);
+    c.state = y + off;
+    const bool analytic = forces_[e]->add_state_jacobian(c, dQq.data(), dQqd.data(), dQs.data(), dRq.data(),
+                                                         dRqd.data(), dRs.data());
+    c.state = nullptr;
+    if (!analytic) {
+      numeric.push_back(e);
+      continue;
+    }
+    for (int i = 0; i < n; ++i)
+      for (int l = 0; l < ns; ++l) dQ(i, off + l) += dQs[static_cast<std::size_t>(i) * ns + l];
+    for (int r = 0; r < ns; ++r) {
+      double* row = J + static_cast<std::size_t>(off + r) * size;
+      for (int a = 0; a < nf; ++a) {
+        row[a] = dRq[static_cast<std::size_t>(r) * n + free_[a]];
+        row[nf + a] = dRqd[static_cast<std::size_t>(r) * n + free_[a]];
+      }
+      for (int l = 0; l < ns; ++l) row[off + l] = dRs[static_cast<std::size_t>(r) * ns + l];
+    }
+  }
+  for (int a = 0; a < nf; ++a)
+    for (int i = 0; i < n; ++i) dQ(i, a) += dQq(i, free_[a]), dQ(i, nf + a) += dQqd(i, free_[a]);
+
+  // Copy what the assembly needs before the differencing moves the kinematics workspace.
+  const CoordMatrix dMa = dk_.dMa, dh_dq = dk_.dh_dq, dh_dqd = dk_.dh_dqd, dN = dk_.dN, dPm = dk_.dPhimu;
+  const ConstraintMatrix Phi = k_.Phi, dPhib = dk_.dPhib, dcb_dq = dk_.dcb_dq, dcb_dqd = dk_.dcb_dqd;
+  if (!numeric.empty()) {
+    for (int col = 0; col < 2 * nf; ++col) differenced(numeric, col);
+    evaluate(t, y);  // back at y: the internal-state columns and the caller use it
+    for (std::size_t e : numeric)
+      for (int k = 0; k < forces_[e]->state_size(); ++k) differenced({e}, internal_offset_[e] + k);
+  }
+
+  Eigen::MatrixXd R1 = Eigen::MatrixXd::Zero(nf, size), R2 = Eigen::MatrixXd::Zero(nc, size);
+  const double beta2 = stab_.beta * stab_.beta;
+  for (int col = 0; col < size; ++col)
+    for (int a = 0; a < nf; ++a) R1(a, col) = dQ(free_[a], col);
+  for (int j = 0; j < nf; ++j) {
+    const int z = free_[j];
+    for (int a = 0; a < nf; ++a) {
+      const int i = free_[a];
+      R1(a, j) -= dh_dq(i, z) + dN(i, z) + dMa(i, z) + dPm(i, z);
+      R1(a, nf + j) -= dh_dqd(i, z);
+    }
+    for (int r = 0; r < nc; ++r) {
+      R2(r, j) = -dcb_dq(r, z) - dPhib(r, z) - beta2 * Phi(r, z);
+      R2(r, nf + j) = -dcb_dqd(r, z) - 2 * stab_.alpha * Phi(r, z);
+    }
+  }
+  Eigen::MatrixXd dA = R1;  // column-major: each column is one solve
+  for (int col = 0; col < size; ++col) chol_.solve(dA.col(col).data());
+  if (nc > 0) {
+    Eigen::MatrixXd MinvPhiT(nf, nc);  // M_ff^-1 Phi_f' = L'^-1 W
+    for (int r = 0; r < nc; ++r) {
+      for (int a = 0; a < nf; ++a) MinvPhiT(a, r) = W_[r][a];
+      chol_.back_solve(MinvPhiT.col(r).data());
+    }
+    Eigen::MatrixXd dmu = Phif_ * dA - R2;
+    for (int col = 0; col < size; ++col) schur_.solve(dmu.col(col).data());
+    dA -= MinvPhiT * dmu;
+  }
+  for (int a = 0; a < nf; ++a) {
+    J[a * size + nf + a] = 1;
+    for (int col = 0; col < size; ++col) {
+      J[(nf + a) * size + col] = dA(a, col);
+      if (!std::isfinite(dA(a, col))) return DynamicsStatus::non_finite;
+    }
+  }
+  return DynamicsStatus::ok;
+}
+
+bool ConstrainedDynamics::project(double t, double* y, double tolerance, const std::vector<int>& movable) const {
+  const int n = system_.n_coords(), nf = n_free(), nc = system_.n_constraints();
+  if (nc == 0) return true;
+  int cols[kMaxCoords];  // positions in y (0..nf) that may move; no allocation (called every step)
+  int m = 0;
+  for (int a = 0; a < nf; ++a)
+    if (movable.empty() || std::find(movable.begin(), movable.end(), free_[a]) != movable.end()) cols[m++] = a;
+  ConstraintVector xi;
+  ConstraintMatrix Phi;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxConstraints, kMaxCoords> A(nc, m);
+  bool converged = false;
+  for (int it = 0; it < 30; ++it) {
+    full_state(t, y, q_.data(), qd_.data());
+    system_.constraint(q_.data(), xi, Phi);
+    for (int r = 0; r < nc; ++r)
+      for (int a = 0; a < m; ++a) A(r, a) = Phi(r, free_[cols[a]]);
+    if (xi.lpNorm<Eigen::Infinity>() < tolerance) {
+      converged = true;  // q_, qd_ and A are at the final positions
+      break;
+    }
+    // Minimum-norm Gauss-Newton step: dq = -A' (A A')^-1 xi.
+    const ConstraintVector w = (A * A.transpose()).ldlt().solve(xi);
+    const CoordVector dq = -A.transpose() * w;
+    for (int a = 0; a < m; ++a) y[cols[a]] += dq[a];
+  }
+  if (!converged) return false;
+  // Velocities: remove the component that violates Phi qd = 0 (Phi at the projected positions).
+  const ConstraintVector violation = Phi * qd_.head(n);
+  const ConstraintVector w = (A * A.transpose()).ldlt().solve(violation);
+  const CoordVector dqd = -A.transpose() * w;
+  for (int a = 0; a < m; ++a) y[nf + cols[a]] += dqd[a];
+  return true;
+}
+
+void ConstrainedDynamics::initial_internal_state(double* y) const {
+  for (std::size_t e = 0; e < forces_.size(); ++e)
+    if (forces_[e]->state_size()) forces_[e]->initial_state(y + internal_offset_[e]);
+}
+
+std::vector<std::string> ConstrainedDynamics::output_names() const {
+  std::vector<std::string> names;
+  for (const auto& j : system_.joint_names()) names.push_back(j);
+  for (const auto& j : system_.joint_names()) names.push_back(j + "_rate");
+  for (const auto& f : forces_)
+    for (const auto& o : f->output_names()) names.push_back(o);
+  names.push_back("closure_residual");
+  return names;
+}
+
+void ConstrainedDynamics::outputs(double t, const double* y, double* out) const {
+  evaluate(t, y);
+  const int nj = system_.n_joints();
+  for (int j = 0; j < nj; ++j) out[j] = k_.theta[j], out[nj + j] = k_.theta_rate[j];
+  double* o = out + 2 * nj;
+  CoordVector Q(system_.n_coords());
+  Q.setZero();
+  ForceContext c{t, q_.data(), qd_.data(), &k_, nullptr};
+  for (std::size_t e = 0; e < forces_.size(); ++e) {
+    c.state = forces_[e]->state_size() ? y + internal_offset_[e] : nullptr;
+    forces_[e]->apply(c, Q.data(), o);
+    o += forces_[e]->output_names().size();
+  }
+  *o = system_.n_constraints() ? k_.xi.norm() : 0.0;
+}
+
+}  // namespace gait

@@ -1,0 +1,156 @@
+// Force elements: each turns the current kinematics into generalized forces Q (virtual work,
+// Q = J' F for a force F at a point, Q = tau * d theta/dq for a joint torque, Q = F' dl/dq for a
+// force along a line). Each has its constants in a parameter file (params/*.yaml) and reports
+// the numbers users plot (contact normal/friction forces, cylinder force, stop torques).
+// Elements may carry internal states integrated with the mechanics (the CPG).
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "runtime/mechanics/multibody.hpp"
+
+namespace gait {
+
+struct ForceContext {
+  double t = 0;
+  const double* q = nullptr;   // (n) coordinates z
+  const double* qd = nullptr;  // (n) rates
+  const Kinematics* k = nullptr;
+  const double* state = nullptr;  // this element's internal states (state_size()), else null
+  const KinematicsDerivatives* dk = nullptr;  // second derivatives (only in add_jacobian)
+};
+
+class ForceElement {
+ public:
+  virtual ~ForceElement() = default;
+  // Adds the generalized force to Q (n). When `outputs` is not null, writes output_names().size()
+  // reported values there.
+  virtual void apply(const ForceContext& c, double* Q, double* outputs) const = 0;
+  virtual std::vector<std::string> output_names() const { return {}; }
+  // The points whose Jacobian rows (Kinematics::J) this element reads, in apply() or in its
+  // Jacobian methods: the dynamics' workspace assembles only the rows its elements declare.
+  virtual std::vector<int> jacobian_points() const { return {}; }
+  virtual int state_size() const { return 0; }
+  virtual void initial_state(double* /*s*/) const {}
+  virtual void state_derivatives(const ForceContext& /*c*/, double* /*ds*/) const {}
+  // The analytic derivative of the generalized force: adds dQ/dq and dQ/dqd (n x n row-major,
+  // [i * n + j] = dQ_i / d z_j, resp. / d zd_j) at the state of c, whose c.dk holds the second
+  // derivatives of the kinematics. Returns false when the element has none (the default):
+  // ConstrainedDynamics::jacobian then differences its Q and its internal state rates
+  // numerically. Elements with internal states always take that route.
+  virtual bool add_jacobian(const ForceContext& /*c*/, double* /*dQ_dq*/, double* /*dQ_dqd*/) const { return false; }
+  // The same for an element with internal states s (ns = state_size(), c.state set): adds dQ/dq,
+  // dQ/dqd (n x n) and dQ/ds (n x ns), and adds the derivatives of its state rates ds/dt: by q and
+  // qd (ns x n each) and by s (ns x ns); all row-major, zero-filled by the caller. Returns false
+  // when the element has none (the default): its Q and rates are then differenced.
+  virtual bool add_state_jacobian(const ForceContext& /*c*/, double* /*dQ_dq*/, double* /*dQ_dqd*/,
+                                  double* /*dQ_ds*/, double* /*drate_dq*/, double* /*drate_dqd*/,
+                                  double* /*drate_ds*/) const {
+    return false;
+  }
+};
+
+using ForceList = std::vector<std::shared_ptr<const ForceElement>>;
+
+// Foot-ground contact at a point (MODEL.md "Foot-ground contact", Eqs. 3-4 with the typos fixed):
+//   F_N = -(K_N yc + chi_N yc') (1/2 - atan(C1 yc)/pi),  clipped at 0 unless adhesion is allowed,
+//   F_f = -(2/pi) atan(C2 xc') mu F_N.
+// The ground is y = 0 and stationary, so the point's velocity is its velocity relative to it.
+struct ContactParameters {
+  double stiffness = 0, damping = 0, friction = 0, smoothing_normal = 0, smoothing_friction = 0;
+  bool allow_adhesion = false;
+  static ContactParameters from(const ParameterSet& set);  // params/contact.yaml
+};
+
+class GroundContact : public ForceElement {
+ public:
+  GroundContact(const MultibodySystem& system, const std::string& point, ContactParameters params);
+  void apply(const ForceContext& c, double* Q, double* outputs) const override;
+  std::vector<std::string> output_names() const override;
+  std::vector<int> jacobian_points() const override { return {point_}; }
+  // The normal force alone (Eq. 3), for height y and rate yd.
+  static double normal_force(const ContactParameters& p, double y, double yd);
+  // The contact law alone: (normal, friction) for height y, rates (xd, yd).
+  static void contact_force(const ContactParameters& p, double y, double xd, double yd, double& normal,
+                            double& friction);
+  // dF_N/dy and dF_N/dyd of the law at (y, yd) (both 0 where F_N is clipped to 0); `normal` is F_N.
+  static void normal_force_derivatives(const ContactParameters& p, double y, double yd, double normal,
+                                       double& dN_dy, double& dN_dyd);
+  // Q = J' F: dQ/dq = (dJ/dq)' F + J' dF/dq, with F through the point height and velocity
+  // (v = J qd, dv/dq = (dJ/dq) qd, dv/dqd = J); the derivatives of the law are in the .cpp.
+  bool add_jacobian(const ForceContext& c, double* dQ_dq, double* dQ_dqd) const override;
+
+ private:
+  std::string name_;
+  int point_, n_;
+  ContactParameters p_;
+};
+
+// The hydraulic cylinder between B and D (Eqs. 7-8): F' = -k (l - l0) - c dl/dt, Q = F' dl/dq.
+class HydraulicCylinder : public ForceElement {
+ public:
+  HydraulicCylinder(const MultibodySystem& system, const std::string& force_element, double stiffness,
+                    double damping, double rest_length);
+  void apply(const ForceContext& c, double* Q, double* outputs) const override;
+  std::vector<std::string> output_names() const override { return {"cylinder_length", "cylinder_force"}; }
+  bool add_jacobian(const ForceContext& c, double* dQ_dq, double* dQ_dqd) const override;
+
+ private:
+  int force_, n_;
+  double k_, c_, l0_;
+};
+
+// A passive rotational spring-damper on a joint angle about a neutral angle, with one-sided stiff
+// stops at the ends of its range: tau = -k (theta - theta0) - c dtheta/dt + stop torques, each
+// stop tau_s = max(0, k_s d + c_s min(d / d_s, 1) dd/dt) in its penetration d (MODEL.md). With
+// k = c = 0 and an infinite range it is absent; with only a lower stop it is the prosthetic knee's
+// extension stop (MODEL.md "Hydraulic cylinder": no hyperextension).
+struct JointSpringParameters {
+  double stiffness = 0, damping = 0, neutral = 0;
+  double lower = -1e9, upper = 1e9;  // range [rad]
+  double stop_stiffness = 0, stop_damping = 0;
+  double stop_damping_depth = 0;  // rad, d_s: the stop damping ramps in over this penetration (0: at once)
+};
+
+class JointSpring : public ForceElement {
+ public:
+  JointSpring(const MultibodySystem& system, const std::string& joint, JointSpringParameters params);
+  void apply(const ForceContext& c, double* Q, double* outputs) const override;
+  std::vector<std::string> output_names() const override { return {name_ + "_torque"}; }
+  double torque(double theta, double theta_rate) const;
+  // d tau / d theta and d tau / d theta_rate (one-sided at the stops, as torque()).
+  void torque_derivatives(double theta, double theta_rate, double& d_theta, double& d_rate) const;
+  bool add_jacobian(const ForceContext& c, double* dQ_dq, double* dQ_dqd) const override;
+
+ private:
+  double stop_torque(double penetration, double penetration_rate, double* by_d, double* by_rate) const;
+  std::string name_;
+  int joint_, n_;
+  JointSpringParameters p_;
+};
+
+// The passive elements a description declares (its passive_elements section, in order): each
+// bound to its force law (linear_spring_damper: HydraulicCylinder; joint_spring: JointSpring) on
+// its force element or joint, with its constants read from `constants` under the names the
+// description gives (params/<model>.yaml). A missing or out-of-range constant is a ParameterError
+// naming the file, the entry and the element.
+ForceList passive_elements(const MultibodySystem& system, const ModelDescriptor& model, const ParameterSet& constants);
+// A prosthesis model: a generated description of one subsystem with a knee (its knee_fit section);
+// the names of all of them, comma-separated, for messages.
+bool is_prosthesis_model(const ModelDescriptor* model);
+std::string prosthesis_model_names();
+// The subsystem with a knee (its description's knee_fit names the constants k and c stand for).
+const ModelDescriptor& knee_model(const MultibodySystem& system);
+// The knee model's passive elements (params/prosthesis.yaml for the four-bar); `k`/`c` override
+// its knee_fit stiffness and damping when positive (k) or non-negative (c).
+ForceList prosthesis_passive_elements(const MultibodySystem& system, const ParameterSet& prosthesis,
+                                      double knee_stiffness = -1, double knee_damping = -1);
+// The healthy subsystem's passive elements (the knee's extension stop and the ankle's range,
+// params/healthy_joints.yaml; MODEL.md "Healthy-limb drive: CPG").
+ForceList healthy_joint_limits(const MultibodySystem& system, const ParameterSet& healthy_joints);
+// Ground contact at each named point.
+ForceList ground_contacts(const MultibodySystem& system, const std::vector<std::string>& points,
+                          const ContactParameters& params);
+
+}  // namespace gait

@@ -1,0 +1,100 @@
+#include "runtime/presentation/walker_figures.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "runtime/presentation/plot.hpp"
+#include "runtime/support/atomic_file.hpp"
+
+namespace gait {
+
+namespace {
+constexpr double kDeg = 180.0 / M_PI;
+}  // namespace
+
+void write_gait_quality_figures(const GaitQuality& q, const MeasuredGait& m, const std::string& stem) {
+  if (!q.ok) return;
+  auto series = [](const std::string& label, const std::vector<double>& x, const std::vector<double>& y, double scale,
+                   const std::string& style) {
+    Series s{label, x, {}, style};
+    for (double v : y) s.y.push_back(v * scale);
+    return s;
+  };
+  auto panel = [&](const std::string& title, const std::string& ylabel, const std::vector<double>& model,
+                   const std::vector<double>& measured, double rms, const std::string& model_label) {
+    Figure f;
+    char t[256];
+    std::snprintf(t, sizeof t, "%s: RMS difference %.1f deg", title.c_str(), rms);
+    f.title = t;
+    f.xlabel = "gait cycle [% from heel strike]";
+    f.ylabel = ylabel;
+    f.series = {series("measured (" + m.description.substr(0, m.description.find(';')) + ")", m.phase, measured, kDeg, "points"),
+                series(model_label, q.healthy_cycle.phase, model, kDeg, "lines")};
+    f.xrange = std::make_pair(0.0, 100.0);
+    f.width = 1100;
+    f.height = 360;
+    return f;
+  };
+  write_png(std::vector<Figure>{
+                panel("Healthy thigh angle", "thigh from vertical [deg]", q.healthy_cycle.thigh, m.thigh, q.thigh_rms,
+                      "model healthy thigh a1"),
+                panel("Healthy knee angle", "knee flexion [deg]", q.healthy_cycle.knee, m.knee, q.knee_rms,
+                      "model healthy knee a1 - a11"),
+                panel("Healthy ankle angle", "ankle dorsiflexion [deg]", q.healthy_cycle.ankle, m.ankle, q.ankle_rms,
+                      "model healthy ankle b1 - a11"),
+                panel("Prosthetic knee (from prosthetic heel strike) vs measured knee", "knee flexion [deg]",
+                      q.prosthetic_cycle.knee_prosthetic, m.knee, q.prosthetic_knee_rms, "model prosthetic knee a2 - a22")},
+            stem + "_angles.png");
+  Figure f;
+  char t[256];
+  std::snprintf(t, sizeof t, "Vertical ground reaction force: peaks %.2f (healthy) and %.2f (prosthetic) body weights; "
+                "healthy vs plate RMS %.2f BW", q.force_peak_healthy, q.force_peak_prosthetic, q.force_rms);
+  f.title = t;
+  f.xlabel = "gait cycle of each foot [% from its heel strike]";
+  f.ylabel = "vertical force [body weights]";
+  f.series = {series("force plate, measured right foot", m.phase, m.vertical_force, 1.0, "points"),
+              series("model healthy foot (heel + toe)", q.healthy_cycle.phase, q.healthy_cycle.force_healthy, 1.0, "lines"),
+              series("model prosthetic foot (heel + toe)", q.prosthetic_cycle.phase, q.prosthetic_cycle.force_prosthetic, 1.0,
+                     "lines")};
+  f.xrange = std::make_pair(0.0, 100.0);
+  f.width = 1100;
+  f.height = 500;
+  write_png(f, stem + "_grf.png");
+}
+
+GaitQuality report_gait_quality(const CoupledGaitModel& model, const WalkResult& walk, MeasuredGaitSources sources,
+                                const std::string& out_dir) {
+  GaitQualitySettings settings = GaitQualitySettings::from(load_params(model.params_dir(), "gait_quality.yaml"));
+  settings.body_weight = model.total_mass() * model.gravity();
+  sources.phases = settings.phases;
+  const MeasuredGait measured = load_measured_gait(sources);
+  const GaitQuality q = assess_gait(walk.run.trajectory, walk.gait, measured, settings);
+  write_file_atomic(out_dir + "/gait_quality.json", gait_quality_json(q, measured).dump(2) + "\n");
+  if (gnuplot_available()) write_gait_quality_figures(q, measured, out_dir + "/gait_quality");
+  return q;
+}
+
+void write_eigenvalue_figure(const EigenAnalysis& eigen, const std::string& title, const std::string& png_path) {
+  Series circle{"unit circle", {}, {}, "lines"}, multipliers{"eigenvalues of dF/ds", {}, {}, "points"};
+  for (int i = 0; i <= 200; ++i) {
+    circle.x.push_back(std::cos(2 * M_PI * i / 200));
+    circle.y.push_back(std::sin(2 * M_PI * i / 200));
+  }
+  for (int i = 0; i < eigen.eigenvalues.size(); ++i) {
+    multipliers.x.push_back(eigen.eigenvalues[i].real());
+    multipliers.y.push_back(eigen.eigenvalues[i].imag());
+  }
+  Figure fig;
+  fig.title = title;
+  fig.xlabel = "real part";
+  fig.ylabel = "imaginary part";
+  fig.series = {circle, multipliers};
+  fig.equal_aspect = true;
+  const double r = std::max(1.1, eigen.largest_modulus * 1.1);
+  fig.xrange = std::make_pair(-r, r);
+  fig.yrange = std::make_pair(-r, r);
+  fig.width = fig.height = 800;
+  write_png(fig, png_path);
+}
+
+}  // namespace gait

@@ -1,0 +1,753 @@
+#include "runtime/prosthesis/knee_fit.hpp"
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <optional>
+
+#include "runtime/support/interrupt.hpp"
+#include "runtime/support/parallel_map.hpp"
+#include "runtime/support/resumable_results.hpp"
+
+namespace gait {
+
+namespace {
+
+// chi^2 with one degree of freedom at 95 %, halved: the rise of cost = sum r^2 / 2 (in units of
+// the residual variance s^2) that bounds a 95 % profile interval.
+constexpr double kProfileRise = 0.5 * 3.841458820694124;
+// Step of a parameter's value, relative to its scale (the value, or the fit_range width), in the
+// difference quotients of the sensitivity right-hand side.
+constexpr double kSensitivityStep = 3e-4;
+
+// A free parameter and its fitted coordinate u: log p for a positive fit_range, p / width
+// otherwise, so that one relative step and one trust region suit stiffnesses and offsets alike.
+struct FreeParameter {
+  TunableParameter t;
+  double lower = 0, upper = 0, start = 0;
+  bool log_scale = false;
+  double u(double value) const { return log_scale ? std::log(value) : value / (upper - lower); }
+  double value(double u) const {  // within the range also where exp(log(bound)) rounds outside it
+    return std::min(upper, std::max(lower, log_scale ? std::exp(u) : u * (upper - lower)));
+  }
+  double u_lower() const { return u(lower); }
+  double u_upper() const { return u(upper); }
+};
+
+// The fit's simulations, numbered in the (deterministic) order the fit asks for them: the grid
+// first, then the start, then 1 + p per Ceres evaluation (the base and one per free parameter),
+// then each profile side and the landscape in ranges of their own. With a journal each one is
+// looked up first and recorded after it ran, so a resumed fit replays the same numbers.
+class KneeRuns {
+ public:
+  KneeRuns(const std::vector<const ProsthesisExperiment*>& e, const std::vector<FreeParameter>& free,
+           const KneeFitOptions& o, const std::vector<double>& target)
+      : e_(e), free_(free), o_(o) {
+    if (o.journal_path.empty()) return;
+    std::string config = "fit_knee v2; free";
+    for (const FreeParameter& f : free)
+      config += " " + f.t.name + " from " + format_field(f.start) + " in [" + format_field(f.lower) + ", " +
+                format_field(f.upper) + "]";
+    config += "; cycles " + std::to_string(o.cycles) + "; iterations " + std::to_string(o.max_iterations) + "/" +
+              std::to_string(o.profile_max_iterations) + "; step " + format_field(o.relative_step) + "; grid " +
+              std::to_string(o.grid_points) + " x " + format_field(o.grid_span) + "; derivatives " +
+              (o.sensitivities ? "sensitivities" : "differences") + "; target";
+    for (double v : target) config += " " + format_field(v);
+    for (const ProsthesisExperiment* x : e) config += "; " + x->fingerprint();
+    std::vector<std::string> columns;
+    for (const FreeParameter& f : free) columns.push_back(f.t.name);
+    columns.push_back("ok");
+    for (std::size_t i = 0; i < target.size(); ++i) columns.push_back("knee_" + std::to_string(i));
+    // Rows are a few kB (the knee curves) and the file is rewritten on each flush: every 8 runs
+    // keeps a long fit's journal writes small; an interrupted fit flushes before it returns.
+    journal_ = std::make_unique<ResumableResults>(o.journal_path, "fit_knee v2 " + fingerprint_hash(config), columns,
+                                                  o.journal_overwrite, 8);
+  }
+
+  // The knee curves of run `index` (all experiments' last cycles, concatenated) at the values of
+  // the free parameters; nullopt if a simulation failed (journaled as such) or the fit was
+  // interrupted before it started (not journaled: rerun, it is simulated then).
+  std::optional<std::vector<double>> knee(long index, const std::vector<double>& values) {
+    std::vector<std::string> given;
+    for (double v : values) given.push_back(format_field(v));
+    if (journal_ && journal_->done(index)) {
+      const std::vector<std::string> f = journal_->fields(index);
+      for (std::size_t i = 0; i < values.size(); ++i)
+        if (f[i] != given[i])
+          throw ResultsFileError(o_.journal_path + ": run " + std::to_string(index) + " was " + free_[i].t.name + " = " +
+                                 f[i] + ", this fit asks for " + given[i] + " (delete the journal to start afresh)");
+      ++reused;
+      if (f[values.size()] != "1") return std::nullopt;
+      std::vector<double> knee;
+      for (std::size_t i = values.size() + 1; i < f.size(); ++i) knee.push_back(std::stod(f[i]));
+      return knee;
+    }
+    if (interrupted()) return std::nullopt;
+    ParameterValues named;
+    for (std::size_t i = 0; i < values.size(); ++i) named.push_back({free_[i].t.name, values[i]});
+    std::vector<double> knee;
+    bool ok = true;
+    for (const ProsthesisExperiment* e : e_) {
+      const ProsthesisRun run = e->simulate(named, o_.cycles, 200);
+      if (!run.ok()) {
+        ok = false;
+        break;
+      }
+      knee.insert(knee.end(), run.knee_model.begin(), run.knee_model.end());
+    }
+    count_simulation();
+    if (journal_) {
+      std::vector<std::string> f = given;
+      f.push_back(ok ? "1" : "0");
+      for (std::size_t i = 0; i < knee.size() && ok; ++i) f.push_back(format_field(knee[i]));
+      while (f.size() < journal_->columns().size()) f.push_back("nan");
+      journal_->record(index, f);
+    }
+    if (!ok) return std::nullopt;
+    return knee;
+  }
+  // The knee curves at u and their derivatives with respect to u (one column per free parameter)
+  // by CVODES forward sensitivities; not journaled (a resumed fit simulates these again, to the
+  // same numbers). nullopt if a simulation failed or the fit was interrupted.
+  std::optional<std::pair<std::vector<double>, std::vector<std::vector<double>>>> knee_and_jacobian(
+      const std::vector<double>& u) {
+    if (interrupted()) return std::nullopt;
+    ParameterValues named, steps;
+    std::vector<double> chain;  // d value / d u
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      const FreeParameter& f = free_[i];
+      const double value = f.value(u[i]);
+      const double scale = f.log_scale ? value : f.upper - f.lower;
+      named.push_back({f.t.name, value});
+      // The sensitivity right-hand side's difference quotient: sqrt(rtol)-sized steps, as CVODES'
+      // own DQ takes; 1e-7 of the value let the mount's sensitivity error test collapse the step.
+      const double h = kSensitivityStep * scale;
+      steps.push_back({f.t.name, value + h <= f.upper ? h : -h});  // inside the fit_range
+      chain.push_back(scale);
+    }
+    std::pair<std::vector<double>, std::vector<std::vector<double>>> out;
+    out.second.assign(u.size(), {});
+    for (const ProsthesisExperiment* e : e_) {
+      std::vector<std::vector<double>> d;
+      const ProsthesisRun run = e->simulate_with_derivatives(named, steps, o_.cycles, 200, d);
+      if (!run.ok()) return std::nullopt;
+      out.first.insert(out.first.end(), run.knee_model.begin(), run.knee_model.end());
+      for (std::size_t i = 0; i < u.size(); ++i)
+        for (double v : d[i]) out.second[i].push_back(v * chain[i]);
+    }
+    count_simulation();
+    return out;
+  }
+
+  std::optional<std::vector<double>> knee_at_u(long index, const std::vector<double>& u) {
+    std::vector<double> values;
+    for (std::size_t i = 0; i < u.size(); ++i) values.push_back(free_[i].value(u[i]));
+    return knee(index, values);
+  }
+  void flush() {
+    if (journal_) journal_->flush();
+  }
+
+  std::atomic<int> simulated{0}, reused{0};
+
+ private:
+  void count_simulation() {
+    const int count = ++simulated;
+    if (o_.on_simulation) {
+      std::lock_guard<std::mutex> lock(callback_mutex_);
+      o_.on_simulation(count);
+    }
+  }
+
+  const std::vector<const ProsthesisExperiment*>& e_;
+  const std::vector<FreeParameter>& free_;
+  const KneeFitOptions& o_;
+  std::unique_ptr<ResumableResults> journal_;
+  std::mutex callback_mutex_;
+};
+
+// Residuals knee_model - target over p one-value parameter blocks (the fitted coordinates u), so
+// that a profile can hold one of them constant; Ceres asks for no Jacobian of a constant block and
+// none is simulated. Failed simulations make Ceres' evaluation fail (it then shortens the step)
+// instead of feeding it non-finite numbers.
+class KneeCost : public ceres::CostFunction {
+ public:
+  KneeCost(KneeRuns& runs, long* next_index, const std::vector<FreeParameter>& free, const KneeFitOptions& o,
+           const std::vector<double>& target, unsigned threads)
+      : runs_(runs), next_index_(next_index), free_(free), o_(o), target_(target), threads_(threads),
+        p_(static_cast<int>(free.size())) {
+    set_num_residuals(static_cast<int>(target.size()));
+    for (int i = 0; i < p_; ++i) mutable_parameter_block_sizes()->push_back(1);
+  }
+
+  bool Evaluate(double const* const* params, double* residuals, double** jacobians) const override {
+    std::vector<double> u(p_);
+    for (int i = 0; i < p_; ++i) u[i] = params[i][0];
+    std::vector<int> runs = {0};  // 0: the base; 1 + i: u_i + step
+    for (int i = 0; jacobians && i < p_; ++i)
+      if (jacobians[i]) runs.push_back(1 + i);
+    std::vector<std::vector<double>> knees(p_ + 1);
+    std::vector<char> ok(p_ + 1, 0);
+    const long first = *next_index_;
+    *next_index_ += 1 + p_;  // 1 + p numbers per evaluation, used or not: the numbering stays fixed
+    // Ceres often asks twice for the same point (a candidate with its Jacobian, then the accepted
+    // point's residuals, then its Jacobian again): curves already simulated at this point are
+    // reused. The simulation is deterministic, so a reused curve is the one a rerun would give,
+    // to the bit; the index numbering above is unaffected (a reused run leaves its number unused).
+    Known& known = known_at(u);
+    if (o_.sensitivities && runs.size() > 1) {  // the Jacobian from one run with sensitivities
+      if (!known.jacobian) {
+        auto with = runs_.knee_and_jacobian(u);
+        if (!with) return false;
+        if (!known.curve[0]) known.curve[0] = std::move(with->first);
+        known.jacobian = std::move(with->second);
+      }
+      const std::size_t n = target_.size();
+      for (std::size_t i = 0; i < n; ++i) residuals[i] = (*known.curve[0])[i] - target_[i];
+      for (int r : runs)
+        if (r > 0) std::copy(known.jacobian->at(r - 1).begin(), known.jacobian->at(r - 1).end(), jacobians[r - 1]);
+      return true;
+    }
+    std::vector<int> missing;
+    for (int r : runs) {
+      if (known.curve[r]) {
+        knees[r] = *known.curve[r];
+        ok[r] = 1;
+      } else {
+        missing.push_back(r);
+      }
+    }
+    // Forward differences, backward at the upper bound (the fit_range holds every simulation).
+    std::vector<double> step(p_);
+    for (int i = 0; i < p_; ++i) step[i] = u[i] + o_.relative_step <= free_[i].u_upper() ? o_.relative_step : -o_.relative_step;
+    parallel_for(missing.size(), threads_, [&](std::size_t job) {
+      const int r = missing[job];
+      std::vector<double> shifted = u;
+      if (r > 0) shifted[r - 1] += step[r - 1];
+      if (auto knee = runs_.knee_at_u(first + r, shifted)) {
+        knees[r] = std::move(*knee);
+        ok[r] = 1;
+      }
+    });
+    for (int r : missing)
+      if (ok[r]) known.curve[r] = knees[r];
+    for (int r : runs)
+      if (!ok[r]) return false;
+    const std::size_t n = target_.size();
+    for (std::size_t i = 0; i < n; ++i) residuals[i] = knees[0][i] - target_[i];
+    for (int r : runs)
+      if (r > 0)
+        for (std::size_t i = 0; i < n; ++i) jacobians[r - 1][i] = (knees[r][i] - knees[0][i]) / step[r - 1];
+    return true;
+  }
+
+ private:
+  // The curves simulated at one point u: base and one per perturbed parameter.
+  struct Known {
+    std::vector<double> u;
+    std::vector<std::optional<std::vector<double>>> curve;
+    std::optional<std::vector<std::vector<double>>> jacobian;  // d curve / d u_i (sensitivities)
+  };
+  Known& known_at(const std::vector<double>& u) const {
+    for (Known& k : known_)
+      if (k.u == u) return k;
+    if (known_.size() == 8) known_.pop_front();  // Ceres returns to recent points only
+    known_.push_back(Known{u, std::vector<std::optional<std::vector<double>>>(p_ + 1), std::nullopt});
+    return known_.back();
+  }
+
+  KneeRuns& runs_;
+  long* next_index_;  // Ceres evaluates serially (num_threads 1)
+  const std::vector<FreeParameter>& free_;
+  mutable std::deque<Known> known_;
+  const KneeFitOptions& o_;
+  const std::vector<double>& target_;
+  unsigned threads_;
+  int p_;
+};
+
+// The cost and path history, and on a terminal a progress line over the iteration budget (the ETA
+// is that of the whole budget; Levenberg-Marquardt usually stops earlier).
+class Progress : public ceres::IterationCallback {
+ public:
+  Progress(bool print, int max_iterations, const std::vector<FreeParameter>& free, const std::vector<double>& u,
+           std::vector<double>& history, std::vector<std::vector<double>>& path)
+      : free_(free), u_(u), history_(history), path_(path),
+        line_(print ? std::make_unique<ProgressReporter>("fit: iteration", max_iterations) : nullptr) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    history_.push_back(s.cost);
+    std::vector<double> values;
+    for (std::size_t i = 0; i < free_.size(); ++i) values.push_back(free_[i].value(u_[i]));
+    path_.push_back(values);
+    if (line_ && s.iteration > 0) {
+      char detail[64];
+      std::snprintf(detail, sizeof detail, "cost %.6g", s.cost);
+      line_->advance(1, detail);
+    }
+    return interrupted() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const std::vector<FreeParameter>& free_;
+  const std::vector<double>& u_;  // the parameter blocks (updated every iteration)
+  std::vector<double>& history_;
+  std::vector<std::vector<double>>& path_;
+  std::unique_ptr<ProgressReporter> line_;
+};
+
+struct Solved {
+  std::vector<double> u;
+  double cost = INFINITY;
+  ceres::Solver::Summary summary;
+};
+
+// Levenberg-Marquardt from u over the free parameters, those of `fixed` held at their value.
+Solved solve(KneeCost& cost, const std::vector<FreeParameter>& free, std::vector<double> u,
+             const std::vector<bool>& fixed, int max_iterations, ceres::IterationCallback* callback = nullptr,
+             std::vector<double>* live_u = nullptr) {
+  const int p = static_cast<int>(free.size());
+  std::vector<double>& x = live_u ? *live_u : u;
+  x = u;
+  ceres::Problem::Options po;
+  po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;  // its cache serves the covariance after the fit
+  ceres::Problem problem(po);
+  std::vector<double*> blocks;
+  for (int i = 0; i < p; ++i) blocks.push_back(&x[i]);
+  problem.AddResidualBlock(&cost, nullptr, blocks);
+  for (int i = 0; i < p; ++i) {
+    problem.SetParameterLowerBound(&x[i], 0, free[i].u_lower());
+    problem.SetParameterUpperBound(&x[i], 0, free[i].u_upper());
+    if (fixed[i]) problem.SetParameterBlockConstant(&x[i]);
+  }
+  Solved s;
+  ceres::Solver::Options so;
+  so.max_num_iterations = max_iterations;
+  so.linear_solver_type = ceres::DENSE_QR;
+  // The simulation is accurate to about 1e-7 relative (CVODE tolerances): tighter stopping
+  // criteria only chase integration noise.
+  so.function_tolerance = 1e-6;
+  so.parameter_tolerance = 1e-5;
+  so.logging_type = ceres::SILENT;
+  if (callback) {
+    so.callbacks.push_back(callback);
+    so.update_state_every_iteration = true;
+  }
+  ceres::Solve(so, &problem, &s.summary);
+  s.u = x;
+  s.cost = s.summary.final_cost;
+  return s;
+}
+
+double sum_of_squares(const std::vector<double>& knee, const std::vector<double>& target) {
+  double s = 0;
+  for (std::size_t i = 0; i < target.size(); ++i) s += (knee[i] - target[i]) * (knee[i] - target[i]);
+  return s;
+}
+
+std::string number(double v, const std::string& unit) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.4g %s", v, unit.c_str());
+  return b;
+}
+
+}  // namespace
+
+ParameterValues KneeFitResult::values() const {
+  ParameterValues v;
+  for (const FittedParameter& p : parameters) v.push_back({p.name, p.value});
+  return v;
+}
+
+KneeFitResult fit_knee(const ProsthesisExperiment& experiment, const KneeFitOptions& options, std::vector<double> target) {
+  std::vector<std::vector<double>> targets;
+  if (!target.empty()) targets.push_back(std::move(target));
+  return fit_knee(std::vector<const ProsthesisExperiment*>{&experiment}, options, targets);
+}
+
+KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experiments, const KneeFitOptions& o,
+                       std::vector<std::vector<double>> targets, const ProsthesisExperiment* validation) {
+  if (experiments.empty()) throw ParameterError("fit_knee: no measured cycle to fit");
+  if (o.free.empty()) throw ParameterError("fit_knee: no free parameter (--free)");
+  check_range("--max-iterations", o.max_iterations, 0, 10000);
+  check_range("relative finite-difference step", o.relative_step, 1e-10, 0.1);
+  if (targets.empty())
+    for (const ProsthesisExperiment* e : experiments) targets.push_back(e->cycle().column("knee_angle"));
+  if (targets.size() != experiments.size())
+    throw ParameterError("fit_knee: " + std::to_string(targets.size()) + " knee targets for " +
+                         std::to_string(experiments.size()) + " cycles");
+  std::vector<double> target;
+  std::vector<std::size_t> cycle_end;
+  for (std::size_t e = 0; e < experiments.size(); ++e) {
+    if (targets[e].size() != experiments[e]->cycle().t.size())
+      throw ParameterError("knee target has " + std::to_string(targets[e].size()) + " samples, the cycle has " +
+                           std::to_string(experiments[e]->cycle().t.size()));
+    target.insert(target.end(), targets[e].begin(), targets[e].end());
+    cycle_end.push_back(target.size());
+  }
+
+  // The free parameters, their ranges (prosthesis.yaml fit_range) and starts.
+  std::vector<FreeParameter> free;
+  for (const std::string& name : o.free) {
+    FreeParameter f;
+    f.t = experiments.front()->tunable(name);
+    for (const FreeParameter& g : free)
+      if (g.t.name == f.t.name) throw ParameterError("fit_knee: '" + name + "' is free twice");
+    if (!f.t.fit_range)
+      throw ParameterError(f.t.where + ": " + f.t.name + " has no fit_range: give it one in the parameter folder's "
+                           "prosthesis.yaml, e.g. " + f.t.name + ": {value: " + format_field(f.t.value) + ", unit: " +
+                           f.t.unit + ", fit_range: [lower, upper]}");
+    f.lower = f.t.fit_range->first;
+    f.upper = f.t.fit_range->second;
+    f.log_scale = f.lower > 0;
+    auto given = o.start.find(name);
+    if (given == o.start.end()) given = o.start.find(f.t.name);
+    f.start = given != o.start.end() ? given->second : f.t.value;
+    check_range("start of " + f.t.name + " [" + f.t.unit + "] (its fit_range, " + f.t.where + ")", f.start, f.lower,
+                f.upper);
+    free.push_back(f);
+  }
+  const int p = static_cast<int>(free.size());
+  const std::size_t n = target.size();
+  if (n <= static_cast<std::size_t>(p)) throw ParameterError("fit_knee: fewer knee samples than free parameters");
+
+  const auto t0 = std::chrono::steady_clock::now();
+  KneeFitResult result;
+  KneeRuns runs(experiments, free, o, target);
+  std::vector<double> u(p);
+  for (int i = 0; i < p; ++i) u[i] = free[i].u(free[i].start);
+  const auto stop_interrupted = [&] {
+    runs.flush();
+    result.interrupted = true;
+    result.parameters.clear();
+    for (const FreeParameter& f : free) result.parameters.push_back({f.t.name, f.t.unit, f.start, f.start});
+    result.simulations = runs.simulated.load();
+    result.reused_simulations = runs.reused.load();
+    result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return result;
+  };
+
+  // The start grid over the first two free parameters.
+  const int g = o.grid_points > 1 ? o.grid_points : 0;
+  const int grid_dims = std::min(3, p);
+  long grid_runs = g > 1 ? 1 : 0;
+  for (int d = 0; d < grid_dims && g > 1; ++d) grid_runs *= g;
+  if (g > 1) {
+    auto node = [&](const FreeParameter& f, int i) {
+      const double v = f.log_scale ? f.start * std::pow(o.grid_span, -1.0 + 2.0 * i / (g - 1))
+                                   : f.lower + (f.upper - f.lower) * i / (g - 1);
+      return std::min(f.upper, std::max(f.lower, v));
+    };
+    auto grid_u = [&](long idx) {  // the last grid parameter varies fastest
+      std::vector<double> x = u;
+      for (int d = grid_dims - 1; d >= 0; --d, idx /= g) x[d] = free[d].u(node(free[d], static_cast<int>(idx % g)));
+      return x;
+    };
+    auto sse = [&](long index, const std::vector<double>& x) {
+      const auto knee = runs.knee_at_u(index, x);
+      return knee ? sum_of_squares(*knee, target) : static_cast<double>(INFINITY);
+    };
+    std::unique_ptr<ProgressReporter> grid_line =
+        o.progress ? std::make_unique<ProgressReporter>("fit: start grid", grid_runs) : nullptr;
+    const std::vector<double> costs = parallel_map<double>(grid_runs, o.threads, [&](std::size_t idx) {
+      const double cost = sse(static_cast<long>(idx), grid_u(static_cast<long>(idx)));
+      if (grid_line) grid_line->advance();
+      return cost;
+    });
+    grid_line.reset();
+    double best = sse(grid_runs, u);
+    if (interrupted()) return stop_interrupted();
+    std::vector<double> best_u = u;
+    for (long idx = 0; idx < grid_runs; ++idx)
+      if (costs[idx] < best) {
+        best = costs[idx];
+        best_u = grid_u(idx);
+      }
+    u = best_u;
+    if (o.progress) {
+      std::string at;
+      for (int i = 0; i < grid_dims; ++i) at += (i ? ", " : "") + free[i].t.name + " = " + number(free[i].value(u[i]), free[i].t.unit);
+      std::fprintf(stderr, "fit: grid of %ld simulations, best start %s\n", grid_runs, at.c_str());
+    }
+  }
+
+  // The refinement.
+  long next_index = grid_runs + 1;
+  KneeCost cost_function(runs, &next_index, free, o, target, o.threads);
+  std::vector<double> live_u;
+  Progress progress(o.progress, o.max_iterations, free, live_u, result.cost_history, result.path);
+  const Solved fit = solve(cost_function, free, u, std::vector<bool>(p, false), o.max_iterations, &progress, &live_u);
+  if (interrupted()) return stop_interrupted();
+  u = fit.u;
+  const double cost = fit.cost;
+  result.report = fit.summary.BriefReport();
+  result.converged = fit.summary.termination_type == ceres::CONVERGENCE;
+  result.iterations = static_cast<int>(fit.summary.iterations.size()) - 1;
+  for (const FreeParameter& f : free) {
+    FittedParameter r;
+    r.name = f.t.name, r.unit = f.t.unit, r.start = f.start, r.lower = f.lower, r.upper = f.upper;
+    r.log_scale = f.log_scale;
+    r.value = f.value(u[static_cast<std::size_t>(&f - free.data())]);
+    result.parameters.push_back(r);
+  }
+
+  // Standard errors and correlations: s^2 (J'J)^-1 over the parameters not at a bound.
+  const double s2 = 2 * cost / static_cast<double>(n - p);
+  std::vector<double> se_u(p, NAN);
+  std::vector<double> final_residuals(n, NAN);  // at the fit (the curves Ceres simulated there)
+  result.correlation.assign(p, std::vector<double>(p, NAN));
+  {
+    std::vector<std::vector<double>> columns(p, std::vector<double>(n));
+    std::vector<double*> jac(p);
+    std::vector<const double*> par(p);
+    for (int i = 0; i < p; ++i) jac[i] = columns[i].data(), par[i] = &u[i];
+    const bool have_jacobian = cost_function.Evaluate(par.data(), final_residuals.data(), jac.data());
+    std::vector<int> inside;  // parameters not at a bound
+    for (int i = 0; i < p; ++i) {
+      const double tol = 1e-6 * (free[i].u_upper() - free[i].u_lower());
+      result.parameters[i].at_bound = u[i] - free[i].u_lower() < tol || free[i].u_upper() - u[i] < tol;
+      if (!result.parameters[i].at_bound) inside.push_back(i);
+    }
+    const int m = static_cast<int>(inside.size());
+    if (have_jacobian && m > 0) {
+      Eigen::MatrixXd J(n, m);
+      for (int a = 0; a < m; ++a)
+        for (std::size_t r = 0; r < n; ++r) J(r, a) = columns[inside[a]][r];
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(J.transpose() * J);
+      const Eigen::VectorXd lambda = eig.eigenvalues();
+      const Eigen::MatrixXd V = eig.eigenvectors();
+      const double largest = lambda.maxCoeff();
+      Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(m, m);
+      std::vector<bool> determined(m, largest > 0);
+      for (int k = 0; k < m; ++k) {
+        if (largest > 0 && lambda(k) > 1e-10 * largest) {
+          cov += V.col(k) * V.col(k).transpose() * (s2 / lambda(k));
+        } else {
+          for (int a = 0; a < m; ++a)
+            if (V(a, k) * V(a, k) > 1e-6) determined[a] = false;  // it has a share of a flat direction
+        }
+      }
+      for (int a = 0; a < m; ++a)
+        if (determined[a]) se_u[inside[a]] = std::sqrt(cov(a, a));
+      for (int a = 0; a < m; ++a)
+        for (int b = 0; b < m; ++b)
+          if (determined[a] && determined[b])
+            result.correlation[inside[a]][inside[b]] = cov(a, b) / std::sqrt(cov(a, a) * cov(b, b));
+    }
+    for (int i = 0; i < p; ++i) {
+      const FreeParameter& f = free[i];
+      result.parameters[i].std_error = f.log_scale ? result.parameters[i].value * se_u[i] : se_u[i] * (f.upper - f.lower);
+    }
+  }
+
+  // The 95 % profile intervals: each side of each parameter walks away from the fit, the others
+  // refitted at each point, until the cost has risen by kProfileRise s^2 (then bisection) or the
+  // bound is reached (open side). The sides run in parallel, each serially on its own numbers.
+  if (o.profiles) {
+    const double threshold = cost + kProfileRise * s2;
+    const long side_stride = 10000000;  // simulation numbers of one side: [side_stride (1 + side), ...)
+    std::unique_ptr<ProgressReporter> line =
+        o.progress ? std::make_unique<ProgressReporter>("fit: profile intervals, side", 2 * p) : nullptr;
+    struct SideEnd {
+      double end = NAN;
+      bool jump = false;  // the crossing is a jump of the cost (another branch of the response)
+      double lowest_cost = INFINITY;  // the lowest profile cost met on the way, and where
+      std::vector<double> lowest_u;
+    };
+    const std::vector<SideEnd> ends = parallel_map<SideEnd>(2 * p, o.threads, [&](std::size_t side) -> SideEnd {
+      const int i = static_cast<int>(side / 2);
+      const double d = side % 2 ? 1.0 : -1.0;
+      long index = side_stride * static_cast<long>(side + 1);
+      std::vector<bool> fixed(p, false);
+      fixed[i] = true;
+      const double bound = d > 0 ? free[i].u_upper() : free[i].u_lower();
+      const double room = std::fabs(bound - u[i]);
+      const double width = free[i].u_upper() - free[i].u_lower();
+      SideEnd result_side;
+      auto finish = [&](double v) {
+        if (line) line->advance();
+        result_side.end = v;
+        return result_side;
+      };
+      if (room < 1e-6 * width) return finish(NAN);  // at this bound already
+      std::vector<double> others = u;
+      // Profile cost at distance t from the fit, the others refitted from the last inside point.
+      auto profile = [&](double t, std::vector<double>& refitted) {
+        refitted = others;
+        refitted[i] = u[i] + d * t;
+        double c = INFINITY;
+        if (p == 1) {  // nothing to refit
+          if (const auto knee = runs.knee_at_u(index++, refitted)) c = 0.5 * sum_of_squares(*knee, target);
+        } else {
+          KneeCost side_cost(runs, &index, free, o, target, 1);
+          const Solved s = solve(side_cost, free, refitted, fixed, o.profile_max_iterations);
+          refitted = s.u;
+          if (s.summary.IsSolutionUsable()) c = s.cost;
+        }
+        if (c < result_side.lowest_cost) result_side.lowest_cost = c, result_side.lowest_u = refitted;
+        return c;
+      };
+      double step = std::isfinite(se_u[i]) && se_u[i] > 0 ? se_u[i] : 0.02 * width;
+      step = std::max(step, 1e-4 * width);
+      double t_in = 0, c_in = cost, t_out = NAN, c_out = NAN;
+      for (int k = 0; k < 12 && !interrupted(); ++k) {
+        const double t = std::min(step, room);
+        std::vector<double> refitted;
+        const double c = profile(t, refitted);
+        if (c > threshold) {
+          t_out = t, c_out = c;
+          break;
+        }
+        t_in = t, c_in = c, others = refitted;
+        if (t >= room) return finish(NAN);  // within the threshold up to the bound: open
+        step *= 2;
+      }
+      if (std::isnan(t_out)) return finish(NAN);
+      for (int k = 0; k < 3 && !interrupted(); ++k) {  // bisection of the crossing
+        const double t = 0.5 * (t_in + t_out);
+        std::vector<double> refitted;
+        const double c = profile(t, refitted);
+        if (c > threshold) {
+          t_out = t, c_out = c;
+        } else {
+          t_in = t, c_in = c, others = refitted;
+        }
+      }
+      const double t_end = std::isfinite(c_out) ? t_in + (t_out - t_in) * (threshold - c_in) / (c_out - c_in)
+                                                : 0.5 * (t_in + t_out);
+      // After the bisection the bracket is 1/8 of the last step: a cost still ten rises above the
+      // threshold at its outer end is a jump (the knee response changes branch), not curvature.
+      result_side.jump = !(c_out < threshold + 10 * (threshold - cost));
+      return finish(free[i].value(u[i] + d * t_end));
+    });
+    line.reset();
+    if (interrupted()) return stop_interrupted();
+    for (int i = 0; i < p; ++i) {
+      result.parameters[i].interval_lower = ends[2 * i].end;
+      result.parameters[i].interval_upper = ends[2 * i + 1].end;
+      result.parameters[i].lower_end_is_jump = std::isfinite(ends[2 * i].end) && ends[2 * i].jump;
+      result.parameters[i].upper_end_is_jump = std::isfinite(ends[2 * i + 1].end) && ends[2 * i + 1].jump;
+    }
+    // A profile that went clearly below the fit's cost (by more than the interval's rise) found
+    // a better minimum: the fit is a local one, and its intervals describe that valley only.
+    double lowest = cost - kProfileRise * s2;
+    for (const SideEnd& e : ends)
+      if (e.lowest_cost < lowest) {
+        lowest = e.lowest_cost;
+        result.lower_minimum.clear();
+        for (int i = 0; i < p; ++i) result.lower_minimum.push_back(free[i].value(e.lowest_u[i]));
+        result.lower_minimum_rms_deg = std::sqrt(2 * e.lowest_cost / n) * 180 / M_PI;
+      }
+  }
+
+  // Verdicts in words.
+  for (int i = 0; i < p; ++i) {
+    FittedParameter& r = result.parameters[i];
+    const FreeParameter& f = free[i];
+    const bool profiled = o.profiles;
+    r.identified = std::isfinite(r.std_error) && (!profiled || (std::isfinite(r.interval_lower) && std::isfinite(r.interval_upper))) &&
+                   result.lower_minimum.empty();
+    if (!result.lower_minimum.empty()) {
+      r.verdict = "not identified: the fit is a local minimum (a profile reached a lower cost, RMS " +
+                  number(result.lower_minimum_rms_deg, "deg") + "), at " + number(result.lower_minimum[i], f.t.unit) + ")";
+    } else if (r.at_bound) {
+      const bool low = r.value - f.lower < f.upper - r.value;
+      r.verdict = "not identified: it ends at its " + std::string(low ? "lower" : "upper") + " bound " +
+                  number(low ? f.lower : f.upper, f.t.unit) + " (fit_range, " + f.t.where + ")";
+    } else if (!std::isfinite(r.std_error)) {
+      r.verdict = "not identified: the data do not determine it (the cost is flat along it)";
+    } else if (profiled && (!std::isfinite(r.interval_lower) || !std::isfinite(r.interval_upper))) {
+      const bool both = !std::isfinite(r.interval_lower) && !std::isfinite(r.interval_upper);
+      r.verdict = std::string("not identified ") +
+                  (both ? "on either side" : !std::isfinite(r.interval_lower) ? "below" : "above") +
+                  ": the cost stays within its 95 % threshold up to the bound of its fit_range";
+    } else if (profiled) {
+      r.verdict = "identified: 95 % interval " + number(r.interval_lower, "") + "to " + number(r.interval_upper, f.t.unit);
+      if (r.lower_end_is_jump || r.upper_end_is_jump)
+        r.verdict += std::string(" (its ") + (r.lower_end_is_jump && r.upper_end_is_jump ? "two ends are" : r.lower_end_is_jump ? "lower end is" : "upper end is") +
+                     " a jump of the knee response to another branch, not the curvature of the cost: the fit sits at a cliff)";
+    } else {
+      r.verdict = "identified by its standard error (profile intervals not computed)";
+    }
+  }
+
+  // The cost landscape over the two most correlated free parameters.
+  if (o.landscape_points > 1 && p >= 2) {
+    int a = 0, b = 1;
+    double strongest = -1;
+    for (int i = 0; i < p; ++i)
+      for (int j = i + 1; j < p; ++j)
+        if (std::isfinite(result.correlation[i][j]) && std::fabs(result.correlation[i][j]) > strongest)
+          strongest = std::fabs(result.correlation[i][j]), a = i, b = j;
+    const int np = o.landscape_points;
+    auto axis = [&](int i) {  // over the path, the fit +- 3 standard errors and the interval, within the range
+      double lo = u[i], hi = u[i];
+      for (const auto& v : result.path) lo = std::min(lo, free[i].u(v[i])), hi = std::max(hi, free[i].u(v[i]));
+      const double spread = std::isfinite(se_u[i]) ? 3 * se_u[i] : 0.1 * (free[i].u_upper() - free[i].u_lower());
+      lo = std::min(lo, u[i] - spread), hi = std::max(hi, u[i] + spread);
+      const double margin = 0.1 * (hi - lo);
+      lo = std::max(free[i].u_lower(), lo - margin), hi = std::min(free[i].u_upper(), hi + margin);
+      std::vector<double> grid;
+      for (int k = 0; k < np; ++k) grid.push_back(lo + (hi - lo) * k / (np - 1));
+      return grid;
+    };
+    const std::vector<double> ua = axis(a), ub = axis(b);
+    const long base = 10000000L * (2 * p + 1);
+    std::unique_ptr<ProgressReporter> line = o.progress ? std::make_unique<ProgressReporter>("fit: landscape", np * np) : nullptr;
+    const std::vector<double> rms = parallel_map<double>(np * np, o.threads, [&](std::size_t cell) {
+      std::vector<double> x = u;
+      x[a] = ua[cell % np], x[b] = ub[cell / np];
+      const auto knee = runs.knee_at_u(base + static_cast<long>(cell), x);
+      if (line) line->advance();
+      return knee ? std::sqrt(sum_of_squares(*knee, target) / n) * 180 / M_PI : static_cast<double>(NAN);
+    });
+    line.reset();
+    if (interrupted()) return stop_interrupted();
+    result.landscape.x = a, result.landscape.y = b;
+    for (int k = 0; k < np; ++k) {
+      result.landscape.xs.push_back(free[a].value(ua[k]));
+      result.landscape.ys.push_back(free[b].value(ub[k]));
+    }
+    result.landscape.rms_deg.assign(np, std::vector<double>(np));
+    for (int j = 0; j < np; ++j)
+      for (int i = 0; i < np; ++i) result.landscape.rms_deg[j][i] = rms[j * np + i];
+  }
+  runs.flush();
+
+  // The runs at the fitted values, the per-cycle RMS and the held-out cycle.
+  const ParameterValues fitted = result.values();
+  for (const ProsthesisExperiment* e : experiments) result.best.push_back(e->simulate(fitted, o.cycles));
+  std::size_t begin = 0;
+  for (std::size_t end : cycle_end) {
+    double s = 0;
+    for (std::size_t r = begin; r < end; ++r) s += final_residuals[r] * final_residuals[r];
+    result.rms_per_cycle.push_back(std::sqrt(s / (end - begin)) * 180 / M_PI);
+    begin = end;
+  }
+  if (validation) {
+    result.validation = validation->simulate(fitted, o.cycles);
+    if (result.validation.ok()) result.validation_rms_deg = result.validation.rms_deg;
+  }
+  const TunableParameter k = experiments.front()->tunable("k"), c = experiments.front()->tunable("c");
+  result.k = k.value, result.c = c.value;
+  for (const FittedParameter& r : result.parameters) {
+    if (r.name == k.name) result.k = r.value, result.se_k = r.std_error;
+    if (r.name == c.name) result.c = r.value, result.se_c = r.std_error;
+  }
+  result.c_over_k = result.c / result.k;
+  result.rms_deg = std::sqrt(2 * cost / n) * 180 / M_PI;
+  result.simulations = runs.simulated.load() + static_cast<int>(experiments.size()) + (validation ? 1 : 0);
+  result.reused_simulations = runs.reused.load();
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace gait

@@ -1,0 +1,92 @@
+// The files of a parameter folder and the names each may hold (runtime/support/parameters.hpp,
+// load_params). Apart from parameters.cpp, the YAML reader, because a model's constants file
+// (prosthesis.yaml, healthy_joints.yaml) holds the names its description's passive elements give,
+// and may give the description's parameters: both come from the generated model registry.
+#include <algorithm>
+#include <map>
+#include <mutex>
+
+#include "model_descriptor.hpp"
+#include "runtime/support/parameters.hpp"
+
+namespace gait {
+
+namespace {
+// The generated model whose passive elements' constants `file` holds, or null.
+const gait_generated::ModelDescriptor* constants_model(const std::string& file) {
+  // healthy_joints.yaml holds the healthy limb's; <model>.yaml a prosthesis model's.
+  const std::string stem = file == "healthy_joints.yaml" ? "healthy"
+                           : file.size() > 5 && file.compare(file.size() - 5, 5, ".yaml") == 0 ? file.substr(0, file.size() - 5)
+                                                                                               : "";
+  const gait_generated::ModelDescriptor* model = gait_generated::find_model(stem.c_str());
+  return model && model->n_passive_elements > 0 ? model : nullptr;
+}
+}  // namespace
+
+const std::vector<std::string>& known_parameter_names(const std::string& file) {
+  // What the solver, the force elements and the analyses read from each file of a parameter
+  // folder (the bundled params/ holds every one: test ParameterFiles.TheBundledFilesHoldEveryKnownName).
+  static const std::map<std::string, std::vector<std::string>> names{
+      {"contact.yaml",
+       {"contact_stiffness", "contact_damping", "friction_coefficient", "smoothing_normal", "smoothing_friction",
+        "allow_adhesion"}},
+      {"solver.yaml",
+       {"relative_tolerance", "absolute_tolerance", "max_step", "max_steps", "baumgarte_alpha", "baumgarte_beta",
+        "project_constraints", "projection_tolerance", "fall_hip_height", "analytic_jacobian", "eigen_linear_solver",
+        "own_vector_arithmetic", "jacobian_max_age", "newton_convergence_coefficient",
+        "fixed_point_relative_tolerance", "fixed_point_absolute_tolerance", "swarm_relative_tolerance",
+        "swarm_absolute_tolerance"}},
+      {"walk.yaml",
+       {"contact_force_scale", "cpg_initial_phase", "min_swing_time", "max_stride_time", "output_dt", "chunk",
+        "min_stride_length", "max_initial_penetration", "min_step_reach"}},
+      {"gait_quality.yaml",
+       {"phase_points", "contact_threshold", "target_thigh_rms", "target_knee_rms", "target_ankle_rms",
+        "target_healthy_knee_min", "target_prosthetic_knee_peak_min", "target_grf_peak", "target_grf_rms",
+        "target_contact_phases", "target_stance_share_tolerance", "target_speed_min", "target_speed_max"}},
+      {"gait_search.yaml",
+       {"strides_per_evaluation", "max_time_per_stride", "weight_force", "weight_force_peak", "weight_contact_phases",
+        "weight_hyperextension", "weight_prosthetic_swing", "weight_speed", "weight_periodicity",
+        "weight_stance_share", "fall_cost", "fall_cost_per_stride"}},
+  };
+  static const std::vector<std::string> none;
+  auto it = names.find(file);
+  if (it != names.end()) return it->second;
+  const gait_generated::ModelDescriptor* model = constants_model(file);
+  if (!model) return none;
+  // The constants of the model's passive elements, as its description names them.
+  static std::map<std::string, std::vector<std::string>> passive;
+  static std::mutex guard;
+  const std::lock_guard<std::mutex> lock(guard);
+  std::vector<std::string>& list = passive[file];
+  if (list.empty())
+    for (int i = 0; i < model->passive_element_offsets[model->n_passive_elements]; ++i)
+      if (std::find(list.begin(), list.end(), model->passive_element_parameters[i]) == list.end())
+        list.push_back(model->passive_element_parameters[i]);
+  return list;
+}
+
+
+ParameterSet load_params(const std::string& dir, const std::string& file) {
+  ParameterSet set = ParameterSet::load(dir + "/" + file);
+  const std::vector<std::string>& known = known_parameter_names(file);
+  if (known.empty()) return set;
+  // prosthesis.yaml may also give any parameter of the prosthesis description (a geometry change
+  // without regeneration, or a fit_range for fit_knee --free): MultibodySystem::apply_parameters.
+  const gait_generated::ModelDescriptor* model = file == "healthy_joints.yaml" ? nullptr : constants_model(file);
+  auto in_model = [&](const std::string& name) {
+    for (int k = 0; model && k < model->n_params; ++k)
+      if (name == model->param_names[k]) return true;
+    return false;
+  };
+  for (const std::string& name : set.names()) {
+    if (std::find(known.begin(), known.end(), name) != known.end() || in_model(name)) continue;
+    std::string list;
+    for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+    // A misspelt name would otherwise be ignored while the value it was meant to change acts.
+    throw ParameterError(set.source() + ":" + std::to_string(set.line(name)) + ": unknown parameter '" + name + "' (" +
+                         file + " holds " + list + (model ? ", and the parameters of " + std::string(model->source) : "") + ")");
+  }
+  return set;
+}
+
+}  // namespace gait

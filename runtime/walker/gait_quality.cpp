@@ -1,0 +1,320 @@
+#include "runtime/walker/gait_quality.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "runtime/support/atomic_file.hpp"
+
+namespace gait {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kDeg = 180.0 / M_PI;
+
+// Linear interpolation of v(t) at s (t increasing; clamped at the ends).
+double interpolate_at(const std::vector<double>& t, const std::vector<double>& v, double s) {
+  if (s <= t.front()) return v.front();
+  if (s >= t.back()) return v.back();
+  const std::size_t i = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), s) - t.begin());
+  const double w = (s - t[i - 1]) / (t[i] - t[i - 1]);
+  return v[i - 1] + w * (v[i] - v[i - 1]);
+}
+
+std::vector<double> phase_grid(int phases) {
+  if (phases < 3) throw ParameterError("gait quality: the phase grid needs at least 3 points, got " + std::to_string(phases));
+  std::vector<double> p(phases);
+  for (int i = 0; i < phases; ++i) p[i] = 100.0 * i / (phases - 1);
+  return p;
+}
+
+double rms_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
+    if (std::isfinite(a[i]) && std::isfinite(b[i])) s += (a[i] - b[i]) * (a[i] - b[i]), ++n;
+  return n ? std::sqrt(s / n) : kNaN;
+}
+
+// Rows of the trajectory with t in [t0, t1].
+struct Window {
+  std::vector<double> t;
+  std::vector<std::vector<double>> columns;
+};
+Window window(const Trajectory& tr, double t0, double t1, const std::vector<int>& columns) {
+  Window w;
+  w.columns.resize(columns.size());
+  for (const auto& r : tr.rows) {
+    if (r[0] < t0 || r[0] > t1) continue;
+    if (!w.t.empty() && !(r[0] > w.t.back())) continue;  // rows at an event may repeat a time
+    w.t.push_back(r[0]);
+    for (std::size_t c = 0; c < columns.size(); ++c) w.columns[c].push_back(r[columns[c]]);
+  }
+  return w;
+}
+
+// Contact intervals of a force series over one cycle, counted around the cycle: the number of
+// rising crossings of the threshold in the cyclic sequence (1 when always loaded, 0 when never).
+int contact_phases(const std::vector<double>& force, double threshold) {
+  const std::size_t n = force.size();
+  if (n == 0) return 0;
+  int rising = 0;
+  bool any = false, all = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool on = force[i] > threshold, before = force[(i + n - 1) % n] > threshold;
+    any = any || on;
+    all = all && on;
+    if (on && !before) ++rising;
+  }
+  if (all) return 1;
+  return any ? rising : 0;
+}
+
+double symmetry_index(double a, double b) { return 200.0 * std::abs(a - b) / (a + b); }
+
+// % of a phase grid's intervals whose mid-point force (the mean of its ends) is above `threshold`.
+double stance_share(const std::vector<double>& force, double threshold) {
+  if (force.size() < 2) return kNaN;
+  int on = 0;
+  for (std::size_t i = 1; i < force.size(); ++i) on += 0.5 * (force[i - 1] + force[i]) > threshold;
+  return 100.0 * on / (force.size() - 1);
+}
+
+constexpr double kPlateContactThreshold = 20;  // N, the grf_20N events of the bundled record
+
+}  // namespace
+
+MeasuredGait load_measured_gait(const MeasuredGaitSources& s) {
+  const GaitRecord record = load_gait_csv(s.kinematics);
+  std::string subject_file = s.subject;
+  if (subject_file.empty()) {
+    const std::string& k = s.kinematics;
+    subject_file = (k.size() > 4 && k.substr(k.size() - 4) == ".csv" ? k.substr(0, k.size() - 4) : k) + ".subject.yaml";
+  }
+  const ParameterSet subject = ParameterSet::load(subject_file);
+  const CycleOptions co = cycle_options_for(record, subject);
+  const GaitCycle cycle = extract_cycle(record, load_gait_events(s.events, s.event_method), s.cycle, co);
+  MeasuredGait m;
+  m.period = cycle.period();
+  // On a treadmill the belt's speed; overground (or with hip_x_ground) the hip's progression.
+  m.speed = record.has("hip_x_ground") || co.belt_speed == 0 ? walking_speed(cycle) : co.belt_speed;
+  m.body_mass = subject.get_positive("body_mass", "kg");
+  m.description = cycle.describe() + " (" + s.event_method + " heel strikes)";
+  m.phase = phase_grid(s.phases);
+  const std::vector<double>& t = record.t();
+  for (double p : m.phase) {
+    const double at = cycle.t_start + p / 100.0 * cycle.period();
+    m.thigh.push_back(interpolate_at(t, record.column("thigh_angle"), at));
+    m.knee.push_back(interpolate_at(t, record.column("knee_angle"), at));
+    m.ankle.push_back(interpolate_at(t, record.column("ankle_angle"), at));
+  }
+  m.vertical_force.assign(m.phase.size(), kNaN);
+  m.stance_share = kNaN;
+  if (!s.forces.empty()) {
+    const GaitRecord plate = load_record_csv(s.forces, {"grf_y"});
+    if (plate.t().front() > cycle.t_start || plate.t().back() < cycle.t_end)
+      throw DataError("'" + s.forces + "' does not cover the cycle " + cycle.describe());
+    const double weight = m.body_mass * 9.81;
+    for (std::size_t i = 0; i < m.phase.size(); ++i)
+      m.vertical_force[i] = interpolate_at(plate.t(), plate.column("grf_y"), cycle.t_start + m.phase[i] / 100.0 * cycle.period()) / weight;
+    m.stance_share = stance_share(m.vertical_force, kPlateContactThreshold / weight);
+    char mass[32];
+    std::snprintf(mass, sizeof mass, "%.1f", m.body_mass);
+    m.description += "; vertical force " + s.forces + " (grf_y / " + mass + " kg g)";
+  }
+  return m;
+}
+
+GaitQualitySettings GaitQualitySettings::from(const ParameterSet& p) {
+  GaitQualitySettings s;
+  s.phases = static_cast<int>(p.get_positive("phase_points", "1"));
+  s.contact_threshold = p.get_positive("contact_threshold", "N");
+  s.thigh_rms_max = p.get_positive("target_thigh_rms", "deg");
+  s.knee_rms_max = p.get_positive("target_knee_rms", "deg");
+  s.ankle_rms_max = p.get_positive("target_ankle_rms", "deg");
+  s.healthy_knee_min = p.get("target_healthy_knee_min", "deg");
+  s.prosthetic_knee_peak_min = p.get("target_prosthetic_knee_peak_min", "deg");
+  s.grf_peak_max = p.get_positive("target_grf_peak", "body weights");
+  s.grf_rms_max = p.get_positive("target_grf_rms", "body weights");
+  s.contact_phases = static_cast<int>(p.get_positive("target_contact_phases", "1"));
+  s.stance_share_tolerance = p.get_positive("target_stance_share_tolerance", "%");
+  s.speed_min = p.get_positive("target_speed_min", "m/s");
+  s.speed_max = p.get_positive("target_speed_max", "m/s");
+  if (!(s.speed_min < s.speed_max)) throw ParameterError(p.source() + ": target_speed_min must be below target_speed_max");
+  return s;
+}
+
+GaitQuality assess_gait(const Trajectory& tr, const GaitSteps& steps, const MeasuredGait& measured,
+                        const GaitQualitySettings& settings) {
+  GaitQuality q;
+  q.settings = settings;
+  if (!(settings.body_weight > 0)) throw ParameterError("gait quality: body weight must be positive");
+  // The last two successive healthy strikes inside the trajectory with a prosthetic strike
+  // between them (the healthy cycle), and the last two prosthetic strikes (the prosthetic cycle).
+  const double t_last = tr.rows.empty() ? -1 : tr.rows.back()[0];
+  std::vector<const GaitStep*> healthy, prosthetic;
+  for (const auto& s : steps.steps)
+    if (s.t <= t_last) (s.foot == 0 ? healthy : prosthetic).push_back(&s);
+  const GaitStep *h0 = nullptr, *h1 = nullptr, *p_mid = nullptr;
+  for (std::size_t i = healthy.size(); i-- > 1 && !h0;)
+    for (const GaitStep* p : prosthetic)
+      if (p->t > healthy[i - 1]->t && p->t < healthy[i]->t) h0 = healthy[i - 1], h1 = healthy[i], p_mid = p;
+  if (!h0) {
+    q.message = "no complete healthy gait cycle (healthy strike, prosthetic strike, healthy strike) in the walk";
+    return q;
+  }
+  const GaitStep* p_prev = prosthetic.size() >= 2 ? prosthetic[prosthetic.size() - 2] : nullptr;
+  const GaitStep* p_last = prosthetic.size() >= 2 ? prosthetic.back() : nullptr;
+
+  const int cx = tr.column("x"), c_thigh = tr.column("hip1"), c_knee = tr.column("knee1"),
+            c_ankle = tr.column("ankle1"), c_knee2 = tr.column("knee2"), ch1 = tr.column("heel1_normal"),
+            ct1 = tr.column("toe1_normal"), ch2 = tr.column("heel2_normal"), ct2 = tr.column("toe2_normal");
+  const double bw = settings.body_weight;
+  auto resample = [&](ModelCycle& m, double t0, double t1) {
+    const Window w = window(tr, t0, t1, {c_thigh, c_knee, c_ankle, c_knee2, ch1, ct1, ch2, ct2});
+    m.t_start = t0, m.t_end = t1;
+    m.phase = phase_grid(settings.phases);
+    for (double p : m.phase) {
+      const double at = t0 + p / 100.0 * (t1 - t0);
+      m.thigh.push_back(interpolate_at(w.t, w.columns[0], at));
+      m.knee.push_back(interpolate_at(w.t, w.columns[1], at));
+      m.ankle.push_back(interpolate_at(w.t, w.columns[2], at));
+      m.knee_prosthetic.push_back(interpolate_at(w.t, w.columns[3], at));
+      m.force_healthy.push_back((interpolate_at(w.t, w.columns[4], at) + interpolate_at(w.t, w.columns[5], at)) / bw);
+      m.force_prosthetic.push_back((interpolate_at(w.t, w.columns[6], at) + interpolate_at(w.t, w.columns[7], at)) / bw);
+    }
+    return w;
+  };
+  const Window wh = resample(q.healthy_cycle, h0->t, h1->t);
+  // Extremes, peaks and contact phases from every row (the grid could miss a short bounce).
+  std::vector<double> fh, fp;
+  for (std::size_t i = 0; i < wh.t.size(); ++i) fh.push_back(wh.columns[4][i] + wh.columns[5][i]);
+  q.thigh_min = *std::min_element(wh.columns[0].begin(), wh.columns[0].end()) * kDeg;
+  q.thigh_max = *std::max_element(wh.columns[0].begin(), wh.columns[0].end()) * kDeg;
+  q.healthy_knee_min = *std::min_element(wh.columns[1].begin(), wh.columns[1].end()) * kDeg;
+  q.force_peak_healthy = *std::max_element(fh.begin(), fh.end()) / bw;
+  q.contact_phases_healthy = contact_phases(fh, settings.contact_threshold);
+
+  // Prosthetic cycle: the last complete one (prosthetic strike to prosthetic strike).
+  if (p_prev) {
+    const Window wp = resample(q.prosthetic_cycle, p_prev->t, p_last->t);
+    for (std::size_t i = 0; i < wp.t.size(); ++i) fp.push_back(wp.columns[6][i] + wp.columns[7][i]);
+    q.prosthetic_knee_peak = *std::max_element(wp.columns[3].begin(), wp.columns[3].end()) * kDeg;
+    q.force_peak_prosthetic = *std::max_element(fp.begin(), fp.end()) / bw;
+    q.contact_phases_prosthetic = contact_phases(fp, settings.contact_threshold);
+    q.prosthetic_knee_rms = rms_difference(q.prosthetic_cycle.knee_prosthetic, measured.knee) * kDeg;
+  } else {
+    q.message = "no complete prosthetic cycle in the walk";
+    return q;
+  }
+
+  q.thigh_rms = rms_difference(q.healthy_cycle.thigh, measured.thigh) * kDeg;
+  q.knee_rms = rms_difference(q.healthy_cycle.knee, measured.knee) * kDeg;
+  q.ankle_rms = rms_difference(q.healthy_cycle.ankle, measured.ankle) * kDeg;
+  q.force_rms = rms_difference(q.healthy_cycle.force_healthy, measured.vertical_force);
+  q.stance_share_healthy = stance_share(q.healthy_cycle.force_healthy, settings.contact_threshold / bw);
+  q.stance_share_prosthetic = stance_share(q.prosthetic_cycle.force_prosthetic, settings.contact_threshold / bw);
+  q.stance_share_measured = measured.stance_share;
+
+  auto hip_x = [&](double t) { return tr.interpolate(cx, t); };
+  q.stride_time = h1->t - h0->t;
+  q.stride_length = hip_x(h1->t) - hip_x(h0->t);
+  q.speed = q.stride_length / q.stride_time;
+  q.step_time_prosthetic = p_mid->t - h0->t;
+  q.step_time_healthy = h1->t - p_mid->t;
+  q.step_length_prosthetic = hip_x(p_mid->t) - hip_x(h0->t);
+  q.step_length_healthy = hip_x(h1->t) - hip_x(p_mid->t);
+  q.step_time_symmetry = symmetry_index(q.step_time_healthy, q.step_time_prosthetic);
+  q.step_length_symmetry = symmetry_index(q.step_length_healthy, q.step_length_prosthetic);
+  q.ok = true;
+  return q;
+}
+
+nlohmann::json GaitQuality::targets() const {
+  const GaitQualitySettings& s = settings;
+  nlohmann::json t;
+  auto upper = [&](const char* name, double value, double bound) {
+    t[name] = {{"value", value}, {"at_most", bound}, {"met", ok && value <= bound}};
+  };
+  auto lower = [&](const char* name, double value, double bound) {
+    t[name] = {{"value", value}, {"at_least", bound}, {"met", ok && value >= bound}};
+  };
+  upper("thigh_rms_deg", thigh_rms, s.thigh_rms_max);
+  upper("knee_rms_deg", knee_rms, s.knee_rms_max);
+  upper("ankle_rms_deg", ankle_rms, s.ankle_rms_max);
+  lower("healthy_knee_min_deg", healthy_knee_min, s.healthy_knee_min);
+  lower("prosthetic_knee_swing_peak_deg", prosthetic_knee_peak, s.prosthetic_knee_peak_min);
+  upper("grf_peak_healthy_bw", force_peak_healthy, s.grf_peak_max);
+  upper("grf_peak_prosthetic_bw", force_peak_prosthetic, s.grf_peak_max);
+  if (std::isfinite(force_rms)) upper("grf_rms_healthy_vs_plate_bw", force_rms, s.grf_rms_max);
+  t["contact_phases_healthy"] = {{"value", contact_phases_healthy}, {"equal_to", s.contact_phases},
+                                 {"met", ok && contact_phases_healthy == s.contact_phases}};
+  t["contact_phases_prosthetic"] = {{"value", contact_phases_prosthetic}, {"equal_to", s.contact_phases},
+                                    {"met", ok && contact_phases_prosthetic == s.contact_phases}};
+  if (std::isfinite(stance_share_measured)) {
+    const double tol = s.stance_share_tolerance;
+    t["stance_share_healthy_percent"] = {{"value", stance_share_healthy}, {"within", {stance_share_measured - tol, stance_share_measured + tol}},
+                                         {"met", ok && std::abs(stance_share_healthy - stance_share_measured) <= tol}};
+    t["stance_share_prosthetic_percent"] = {{"value", stance_share_prosthetic}, {"within", {stance_share_measured - tol, stance_share_measured + tol}},
+                                            {"met", ok && std::abs(stance_share_prosthetic - stance_share_measured) <= tol}};
+  }
+  t["speed_m_s"] = {{"value", speed}, {"between", {s.speed_min, s.speed_max}},
+                    {"met", ok && speed >= s.speed_min && speed <= s.speed_max}};
+  return t;
+}
+
+bool GaitQuality::all_targets_met() const {
+  const nlohmann::json t = targets();
+  for (const auto& item : t.items())
+    if (!item.value()["met"].get<bool>()) return false;
+  return ok;
+}
+
+nlohmann::json gait_quality_json(const GaitQuality& q, const MeasuredGait& m) {
+  nlohmann::json j;
+  j["ok"] = q.ok;
+  if (!q.message.empty()) j["message"] = q.message;
+  j["reference"] = {{"description", m.description}, {"period_s", m.period}, {"speed_m_s", m.speed},
+                    {"body_mass_kg", m.body_mass}};
+  j["healthy_cycle_s"] = {q.healthy_cycle.t_start, q.healthy_cycle.t_end};
+  j["prosthetic_cycle_s"] = {q.prosthetic_cycle.t_start, q.prosthetic_cycle.t_end};
+  j["angles_deg"] = {{"thigh_rms", q.thigh_rms}, {"knee_rms", q.knee_rms}, {"ankle_rms", q.ankle_rms},
+                     {"prosthetic_knee_rms_vs_measured_knee", q.prosthetic_knee_rms},
+                     {"thigh_range", {q.thigh_min, q.thigh_max}}, {"healthy_knee_min", q.healthy_knee_min},
+                     {"prosthetic_knee_swing_peak", q.prosthetic_knee_peak}};
+  j["vertical_force_bw"] = {{"peak_healthy", q.force_peak_healthy}, {"peak_prosthetic", q.force_peak_prosthetic},
+                            {"rms_healthy_vs_plate", std::isfinite(q.force_rms) ? nlohmann::json(q.force_rms) : nlohmann::json()},
+                            {"body_weight_N", q.settings.body_weight}};
+  j["contact_phases_per_cycle"] = {{"healthy", q.contact_phases_healthy}, {"prosthetic", q.contact_phases_prosthetic},
+                                   {"threshold_N", q.settings.contact_threshold}};
+  auto finite = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+  j["stance_share_percent"] = {{"healthy", finite(q.stance_share_healthy)}, {"prosthetic", finite(q.stance_share_prosthetic)},
+                               {"measured", finite(q.stance_share_measured)}};
+  j["steps"] = {{"healthy", {{"time_s", q.step_time_healthy}, {"length_m", q.step_length_healthy}}},
+                {"prosthetic", {{"time_s", q.step_time_prosthetic}, {"length_m", q.step_length_prosthetic}}},
+                {"symmetry_index_time_percent", q.step_time_symmetry},
+                {"symmetry_index_length_percent", q.step_length_symmetry}};
+  j["speed_m_s"] = q.speed;
+  j["stride_time_s"] = q.stride_time;
+  j["stride_length_m"] = q.stride_length;
+  j["targets"] = q.targets();
+  j["all_targets_met"] = q.all_targets_met();
+  auto deg = [](const std::vector<double>& v) {
+    std::vector<double> d;
+    for (double x : v) d.push_back(x * kDeg);
+    return d;
+  };
+  j["curves"] = {{"phase_percent", q.healthy_cycle.phase},
+                 {"model_thigh_deg", deg(q.healthy_cycle.thigh)}, {"model_knee_deg", deg(q.healthy_cycle.knee)},
+                 {"model_ankle_deg", deg(q.healthy_cycle.ankle)},
+                 {"model_prosthetic_knee_deg", deg(q.prosthetic_cycle.knee_prosthetic)},
+                 {"model_force_healthy_bw", q.healthy_cycle.force_healthy},
+                 {"model_force_prosthetic_bw", q.prosthetic_cycle.force_prosthetic},
+                 {"measured_thigh_deg", deg(m.thigh)}, {"measured_knee_deg", deg(m.knee)},
+                 {"measured_ankle_deg", deg(m.ankle)}, {"measured_force_bw", m.vertical_force}};
+  return j;
+}
+
+}  // namespace gait

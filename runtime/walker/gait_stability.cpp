@@ -1,0 +1,142 @@
+#include "runtime/walker/gait_stability.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <mutex>
+
+#include "runtime/support/interrupt.hpp"
+#include "runtime/support/parallel_map.hpp"
+#include "runtime/support/parameters.hpp"
+
+namespace gait {
+
+namespace {
+// The options with <prefix>_relative_tolerance and <prefix>_absolute_tolerance of solver.yaml.
+PoincareOptions with_tolerances(PoincareOptions options, const std::string& prefix) {
+  const std::string dir = options.model.params_dir.empty() ? default_params_dir() : options.model.params_dir;
+  const ParameterSet solver_file = load_params(dir, "solver.yaml");
+  SolverOptions o = options.model.solver_options ? *options.model.solver_options : SolverOptions::from(solver_file);
+  o.relative_tolerance = solver_file.get_positive(prefix + "_relative_tolerance", "1");
+  o.absolute_tolerance = solver_file.get_positive(prefix + "_absolute_tolerance", "1");
+  options.model.solver_options = std::make_shared<const SolverOptions>(o);
+  return options;
+}
+}  // namespace
+
+PoincareOptions fixed_point_map_options(PoincareOptions options) { return with_tolerances(options, "fixed_point"); }
+
+PoincareOptions swarm_map_options(PoincareOptions options) { return with_tolerances(options, "swarm"); }
+
+SectionMap section_map(const StrideStateMap& F) {
+  return {[&F](const Eigen::VectorXd& s) { return F(s); }, F.scales(), F.perturbations()};
+}
+
+SettleResult settle(const StrideStateMap& F, const Eigen::VectorXd& start, int iterates, const std::string& label) {
+  return settle(section_map(F), start, iterates, label);
+}
+
+GaitStability refine_and_judge(const StrideStateMap& F, const Eigen::VectorXd& start, const GaitStabilityOptions& o) {
+  return refine_and_judge(section_map(F), start, o);
+}
+
+SettleResult settle(const StrideStateMap& F, const StateMapResult& start, int iterates, const std::string& label) {
+  if (start.ok()) return settle(F, start.s_next, iterates, label);
+  SettleResult out;
+  out.message = std::string(map_outcome_name(start.outcome)) + " reaching the section: " + start.message;
+  return out;
+}
+
+SettleResult settle(const SectionMap& F, const Eigen::VectorXd& start, int iterates, const std::string& label) {
+  SettleResult out;
+  const Eigen::VectorXd& S = F.scales;
+  Eigen::VectorXd s = start;
+  for (int i = 0; i <= iterates; ++i) {
+    if (interrupted()) {
+      out.message = "interrupted";
+      break;
+    }
+    const StateMapResult next = F.map(s);
+    if (!next.ok()) {
+      out.message = std::string(map_outcome_name(next.outcome)) + " at iterate " + std::to_string(i) + ": " + next.message;
+      break;
+    }
+    const double f = (next.s_next - s).cwiseProduct(S).norm();
+    if (!label.empty())
+      std::fprintf(stderr, "%s: iterate %d of F, cost %.6g, stride %.4f s, %.3f m\n", label.c_str(), i, f,
+                   next.stride_time, next.hip_advance);
+    out.costs.push_back(f);
+    out.stride_times.push_back(next.stride_time);
+    out.stride_lengths.push_back(next.hip_advance);
+    out.s = s;
+    if (i < iterates) s = next.s_next;
+  }
+  return out;
+}
+
+GaitStability refine_and_judge(const SectionMap& F, const Eigen::VectorXd& start, const GaitStabilityOptions& o) {
+  GaitStability g;
+  std::mutex log_mutex;
+  const PointMap map = [&](const Eigen::VectorXd& x, Eigen::VectorXd& px) {
+    const StateMapResult r = F.map(x);
+    if (!r.ok()) {
+      if (o.progress) {
+        std::lock_guard<std::mutex> lock(log_mutex);
+        std::fprintf(stderr, "stride map failed (%s): %s\n", map_outcome_name(r.outcome), r.message.c_str());
+      }
+      return false;
+    }
+    px = r.s_next;
+    return true;
+  };
+  FixedPointOptions fp;
+  fp.scales = F.scales.cwiseInverse();  // r = S (F - s): angles in rad, rates in units of 10 rad/s
+  fp.scheme = DifferenceScheme::forward;
+  fp.steps = F.perturbations;           // Eq. (20)
+  fp.threads = o.threads;
+  fp.residual_tolerance = o.residual_tolerance;
+  fp.max_iterations = o.refine_iterations;
+  std::unique_ptr<ProgressReporter> refine_line =
+      o.progress && o.refine_iterations > 0 ? std::make_unique<ProgressReporter>("refinement: iteration", o.refine_iterations) : nullptr;
+  if (refine_line)
+    fp.on_iteration = [&](int, double residual) {
+      char detail[64];
+      std::snprintf(detail, sizeof detail, "scaled residual %.3g", residual);
+      refine_line->advance(1, detail);
+    };
+  g.fixed = refine_fixed_point(map, start, fp);
+  refine_line.reset();
+  if (o.progress)
+    std::fprintf(stderr, "refinement: %s, scaled residual %.3g after %d iterations, %ld map evaluations, %.1f s\n",
+                 g.fixed.message.c_str(), g.fixed.scaled_residual_norm, g.fixed.iterations, g.fixed.map_evaluations,
+                 g.fixed.wall_seconds);
+  g.fixed_point = g.fixed.x.size() ? g.fixed.x : start;
+  if (g.fixed.status == FixedPointStatus::interrupted) return g;
+  const auto t0 = std::chrono::steady_clock::now();
+  // A perturbed stride that CVODE gives up on (seen a few times: "too much work" while the healthy
+  // heel alone carries the body late in the prosthetic swing) costs a backward difference for
+  // that column instead of the whole analysis; the columns are reported (backward_components).
+  const long columns = F.perturbations.size();
+  std::unique_ptr<ProgressReporter> jacobian_line =
+      o.progress ? std::make_unique<ProgressReporter>("stability Jacobian: stride", (o.central ? 2 * columns : columns) + 1) : nullptr;
+  const PointMap counted = [&](const Eigen::VectorXd& x, Eigen::VectorXd& px) {
+    const bool ok = map(x, px);
+    if (jacobian_line) jacobian_line->advance();
+    return ok;
+  };
+  g.jacobian = map_jacobian(counted, g.fixed_point, F.perturbations,
+                            o.central ? DifferenceScheme::central : DifferenceScheme::forward, o.threads,
+                            /*backward_on_failure=*/true);
+  jacobian_line.reset();
+  g.jacobian_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (g.jacobian.ok) g.eigen = analyse_eigenvalues(g.jacobian.J);
+  if (o.progress)
+    std::fprintf(stderr, "stability: %s (%zu backward columns), largest |eigenvalue| %.4g\n",
+                 g.jacobian.ok ? "Jacobian ok" : g.jacobian.message.c_str(), g.jacobian.backward_components.size(),
+                 g.eigen.largest_modulus);
+  return g;
+}
+
+}  // namespace gait

@@ -1,0 +1,273 @@
+#include "runtime/walker/poincare_map.hpp"
+
+#include "runtime/mechanics/assembly.hpp"
+
+#include <cmath>
+
+namespace gait {
+
+const char* map_outcome_name(MapOutcome o) {
+  switch (o) {
+    case MapOutcome::crossed: return "crossed";
+    case MapOutcome::fall: return "fall";
+    case MapOutcome::stalled: return "stalled";
+    case MapOutcome::invalid_start: return "invalid_start";
+    case MapOutcome::solver_failure: return "solver_failure";
+  }
+  return "?";
+}
+
+Eigen::VectorXd to_vector(const Eq18Vector& eta) {
+  Eigen::VectorXd v(10);
+  for (int i = 0; i < 10; ++i) v[i] = eta[i];
+  return v;
+}
+
+Eq18Vector to_eta(const Eigen::VectorXd& v) {
+  Eq18Vector eta{};
+  for (int i = 0; i < 10; ++i) eta[i] = v[i];
+  return eta;
+}
+
+void paper_search_box(Eigen::VectorXd& lo, Eigen::VectorXd& hi) {
+  const double d = M_PI / 180;
+  lo.resize(10);
+  hi.resize(10);
+  // a1, a2, a1 - a11, a2 - a22, b1 [rad]; then their rates [rad/s] (section 3.3).
+  lo << -20 * d, 20 * d, 0, 0, -10 * d, -1, -3, 0, 0, -1;
+  hi << -10 * d, 30 * d, 10 * d, 10 * d, 0, 2, 0, 1, 1, 0;
+}
+
+namespace {
+// Both maps' options (ParameterError naming the value).
+const PoincareOptions& checked(const PoincareOptions& o) {
+  check_range("Poincare min_time [s]", o.min_time, 0.0, 10.0);
+  check_range("Poincare max_time [s]", o.max_time, o.min_time, 100.0);
+  check_range("Poincare velocity_scale [s]", o.velocity_scale, 1e-6, 10.0);
+  return o;
+}
+
+std::shared_ptr<const ModelPool<CoupledGaitModel>> model_pool(const CoupledGaitOptions& options) {
+  return std::make_shared<const ModelPool<CoupledGaitModel>>(
+      [options] { return std::make_unique<CoupledGaitModel>(options); });
+}
+}  // namespace
+
+PoincareMap::PoincareMap(PoincareOptions options) : options_(checked(options)), models_(model_pool(options_.model)) {}
+
+Eigen::VectorXd PoincareMap::scales() const {
+  Eigen::VectorXd s(10);
+  for (int i = 0; i < 10; ++i) s[i] = i < 5 ? 1.0 : options_.velocity_scale;
+  return s;
+}
+
+namespace {
+
+// The coupled model simulated from (0, y0) to the next prosthetic heel strike: the downward
+// crossing of heel2 through y = 0 that ends the prosthetic foot's swing (after toe-off, toe2
+// rising with heel2 already in the air after `min_time`, and min_swing_time into the swing), so a
+// bounce of the heel that just struck or a scuff early in the swing does not end the stride.
+struct StrikeRun {
+  MapOutcome outcome = MapOutcome::solver_failure;
+  std::string message;
+  double t = 0;            // s, time of the strike
+  std::vector<double> y;   // state there (on G)
+  double heel_height = 0;  // m, heel2 height at y
+};
+
+StrikeRun next_prosthetic_heel_strike(const CoupledGaitModel& model, const std::vector<double>& y0,
+                                      const PoincareOptions& options) {
+  StrikeRun r;
+  const MultibodySystem& sys = model.system();
+  const int heel2 = sys.point("heel2"), toe2 = sys.point("toe2");
+  const auto height = [&](const SimulationResult& run, int point) {
+    return model.dynamics().evaluate(run.t_end, run.y_end.data()).r[2 * point + 1];
+  };
+  // A run's failure as the map's outcome; true when the run ended without reaching its target.
+  const auto failed = [&](const SimulationResult& run, const std::string& phase) {
+    if (run.ok()) return false;
+    r.outcome = run.outcome == Outcome::fall ? MapOutcome::fall : MapOutcome::solver_failure;
+    r.message = phase + ": " + run.message;
+    return true;
+  };
+  const auto stalled = [&](const std::string& what) {
+    r.outcome = MapOutcome::stalled;
+    r.message = "no " + what + " within " + std::to_string(options.max_time) + " s";
+    return r;
+  };
+  // 1. to toe-off: the first rising crossing of toe2 after min_time with heel2 already airborne;
+  Simulator to_toe_off(model.dynamics(), model.solver_options());
+  to_toe_off.add_event({"toe_off:toe2", EventSpec::Kind::point_height, toe2, kContactEventLevel, +1, true});
+  to_toe_off.add_fall_event();
+  SimulationResult run = to_toe_off.run(0, y0, options.max_time, 0.0);
+  while (true) {
+    if (failed(run, "before toe-off")) return r;
+    if (run.outcome != Outcome::terminal_event) return stalled("prosthetic toe-off");
+    if (run.t_end >= options.min_time && height(run, heel2) > kContactEventLevel) break;
+    run = to_toe_off.run(run.t_end, run.y_end, options.max_time, 0.0);
+  }
+  // 2. through the first min_swing_time of the swing (touches there are scuffs, not strikes);
+  const double swing_from = run.t_end + model.walk_settings().min_swing_time;
+  if (swing_from >= options.max_time) return stalled("prosthetic heel strike");
+  Simulator swing(model.dynamics(), model.solver_options());
+  swing.add_fall_event();
+  run = swing.run(run.t_end, run.y_end, swing_from, 0.0);
+  if (failed(run, "in swing")) return r;
+  // 3. to the heel strike: the downward crossing of heel2 through y = 0, which ends the run on G.
+  Simulator strike(model.dynamics(), model.solver_options());
+  strike.add_event({"heel_strike:heel2", EventSpec::Kind::point_height, heel2, 0.0, -1, true});
+  strike.add_fall_event();
+  run = strike.run(run.t_end, run.y_end, options.max_time, 0.0);
+  if (failed(run, "to heel strike")) return r;
+  if (run.outcome != Outcome::terminal_event) return stalled("prosthetic heel strike");
+  r.outcome = MapOutcome::crossed;
+  r.t = run.t_end;
+  r.heel_height = height(run, heel2);
+  r.y = std::move(run.y_end);
+  return r;
+}
+
+}  // namespace
+
+MapResult PoincareMap::operator()(const Eq18Vector& eta) const {
+  MapResult r;
+  for (double v : eta)
+    if (!std::isfinite(v)) {
+      r.message = "non-finite eta";
+      return r;
+    }
+  const auto lease = models_->lease();
+  const CoupledGaitModel& model = *lease;
+  const Completion start = complete_eq18(model, eta);
+  if (!start.ok) {
+    r.message = "completion failed: " + start.message;
+    return r;
+  }
+  const StrikeRun strike = next_prosthetic_heel_strike(model, start.y, options_);
+  r.outcome = strike.outcome;
+  r.message = strike.message;
+  if (strike.outcome != MapOutcome::crossed) return r;
+  r.heel_height = strike.heel_height;
+  r.hip_advance = strike.y[model.y_index("x")] - start.y[model.y_index("x")];
+  r.stride_time = strike.t;
+  r.eta_next = eq18_of_state(model, strike.y);
+  return r;
+}
+
+double PoincareMap::cost(const Eq18Vector& eta) const {
+  const MapResult r = (*this)(eta);
+  if (!r.ok()) return options_.failure_cost;
+  const Eigen::VectorXd d = (to_vector(r.eta_next) - to_vector(eta)).cwiseProduct(scales());
+  const double f = d.norm();
+  return std::isfinite(f) ? f : options_.failure_cost;
+}
+
+// ---- StrideStateMap -------------------------------------------------------------------------
+
+namespace {
+const std::vector<std::string> kSectionPositions = {"a1", "a2", "a11", "b1", "a22", "b2"};
+const std::vector<std::string> kSectionRates = {"x", "y", "a1", "a2", "a11", "b1", "a22", "b2"};
+}  // namespace
+
+StrideStateMap::StrideStateMap(PoincareOptions options)
+    : options_(checked(options)), models_(model_pool(options_.model)) {
+  const auto lease = models_->lease();  // the first model, built here: bad options fail at construction
+  const CoupledGaitModel& model = *lease;
+  const int nf = model.dynamics().n_free();
+  for (const auto& c : kSectionPositions) names_.push_back(c), y_of_s_.push_back(model.y_index(c));
+  for (const auto& c : kSectionRates) names_.push_back("d" + c), y_of_s_.push_back(nf + model.y_index(c));
+  n_positions_ = static_cast<int>(kSectionPositions.size());
+  n_rates_ = static_cast<int>(kSectionRates.size());
+  const std::vector<std::string> state = model.state_names();
+  for (int i = 0; i < model.dynamics().n_internal(); ++i) names_.push_back(state[2 * nf + i]), y_of_s_.push_back(2 * nf + i);
+}
+
+Eigen::VectorXd StrideStateMap::scales() const {
+  Eigen::VectorXd w = Eigen::VectorXd::Ones(size());
+  w.segment(n_positions_, n_rates_).setConstant(options_.velocity_scale);
+  return w;
+}
+
+Eigen::VectorXd StrideStateMap::perturbations() const {
+  Eigen::VectorXd h = Eigen::VectorXd::Constant(size(), 1e-5);
+  h.segment(n_positions_, n_rates_).setConstant(1e-4);
+  return h;
+}
+
+Eigen::VectorXd StrideStateMap::coordinates(const std::vector<double>& y) const {
+  Eigen::VectorXd s(size());
+  for (int i = 0; i < size(); ++i) s[i] = y[y_of_s_[i]];
+  return s;
+}
+
+bool StrideStateMap::state(const Eigen::VectorXd& s, std::vector<double>& y, std::string* why) const {
+  return state(*models_->lease(), s, y, why);
+}
+
+bool StrideStateMap::state(const CoupledGaitModel& model, const Eigen::VectorXd& s, std::vector<double>& y,
+                           std::string* why) const {
+  const auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (s.size() != size()) return fail("expected " + std::to_string(size()) + " section coordinates");
+  for (int i = 0; i < size(); ++i)
+    if (!std::isfinite(s[i])) return fail("section coordinate " + names_[i] + " is not finite");
+  const MultibodySystem& sys = model.system();
+  const ConstrainedDynamics& dyn = model.dynamics();
+  y.assign(dyn.state_size(), 0.0);
+  for (int i = 0; i < size(); ++i) y[y_of_s_[i]] = s[i];
+  // The closure from the description's guess (the working branch), solved moving its unknowns.
+  if (!assemble(dyn, 0, y.data(), 1e-13))
+    return fail("the four-bar does not close at a2 = " + std::to_string(s[1]) + ", a22 = " + std::to_string(s[4]));
+  const int heel2 = sys.point("heel2");
+  const Kinematics& k = dyn.evaluate(0, y.data());
+  if (!on_assembly_branch(sys, y.data())) return fail("the four-bar closed on the crossed assembly");
+  // heel2 height = y + (terms without y): one exact shift puts the heel on the ground.
+  y[model.y_index("y")] -= k.r[2 * heel2 + 1];
+  return true;
+}
+
+StateMapResult StrideStateMap::simulate(const CoupledGaitModel& model, const std::vector<double>& y0) const {
+  StateMapResult r;
+  const StrikeRun strike = next_prosthetic_heel_strike(model, y0, options_);
+  r.outcome = strike.outcome;
+  r.message = strike.message;
+  if (!r.ok()) return r;
+  r.stride_time = strike.t;
+  r.heel_height = strike.heel_height;
+  r.hip_advance = strike.y[model.y_index("x")] - y0[model.y_index("x")];
+  r.y_next = strike.y;
+  r.s_next = coordinates(strike.y);
+  return r;
+}
+
+StateMapResult StrideStateMap::operator()(const Eigen::VectorXd& s) const {
+  StateMapResult r;
+  const auto lease = models_->lease();
+  const CoupledGaitModel& model = *lease;
+  std::vector<double> y0;
+  if (!state(model, s, y0, &r.message)) return r;
+  return simulate(model, y0);
+}
+
+StateMapResult StrideStateMap::from_eq18(const Eq18Vector& eta) const {
+  StateMapResult r;
+  const auto lease = models_->lease();
+  const CoupledGaitModel& model = *lease;
+  const Completion start = complete_eq18(model, eta);
+  if (!start.ok) {
+    r.message = "completion failed: " + start.message;
+    return r;
+  }
+  return simulate(model, start.y);
+}
+
+double StrideStateMap::cost(const Eigen::VectorXd& s) const {
+  const StateMapResult r = (*this)(s);
+  if (!r.ok()) return options_.failure_cost;
+  const double f = (r.s_next - s).cwiseProduct(scales()).norm();
+  return std::isfinite(f) ? f : options_.failure_cost;
+}
+
+}  // namespace gait

@@ -1,0 +1,70 @@
+// The runtime's layers (runtime/CMakeLists.txt, README "Architecture"): a file of one layer
+// includes the headers of its own layer and of the layers below it, never of a layer above or
+// beside it. The CMake targets link the same way; this test reads every file's includes, so a
+// header-only dependency upwards (which would still link) is caught too.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <string>
+
+namespace {
+
+// Each layer and every layer it may include (itself included).
+const std::map<std::string, std::set<std::string>>& allowed() {
+  static const std::map<std::string, std::set<std::string>> layers = [] {
+    const std::map<std::string, std::set<std::string>> below = {
+        {"support", {}},
+        {"mechanics", {"support"}},
+        {"integration", {"mechanics"}},
+        {"signals", {"support"}},
+        {"control", {"mechanics"}},
+        {"numerics", {"support"}},
+        {"prosthesis", {"integration", "signals", "numerics"}},
+        {"walker", {"integration", "signals", "control", "numerics"}},
+        {"presentation", {"walker", "prosthesis"}},
+    };
+    std::map<std::string, std::set<std::string>> closure;
+    for (const auto& [layer, deps] : below) {  // transitive closure of the direct dependencies
+      std::set<std::string> all = {layer}, open(deps.begin(), deps.end());
+      while (!open.empty()) {
+        const std::string l = *open.begin();
+        open.erase(open.begin());
+        if (all.insert(l).second)
+          for (const auto& d : below.at(l)) open.insert(d);
+      }
+      closure[layer] = all;
+    }
+    return closure;
+  }();
+  return layers;
+}
+
+}  // namespace
+
+TEST(Layers, EveryRuntimeFileIncludesOnlyItsLayerAndTheLayersBelow) {
+  const std::filesystem::path runtime = std::filesystem::path(GAIT_SOURCE_DIR) / "runtime";
+  const std::regex include(R"(#include\s+"runtime/([a-z_]+)/[a-z_]+\.hpp")");
+  int files = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(runtime)) {
+    const std::string ext = entry.path().extension().string();
+    if (!entry.is_regular_file() || (ext != ".cpp" && ext != ".hpp")) continue;
+    const std::string layer = entry.path().parent_path().filename().string();
+    ASSERT_TRUE(allowed().count(layer)) << entry.path() << " is in no layer (runtime/CMakeLists.txt)";
+    ++files;
+    std::ifstream in(entry.path());
+    std::string line;
+    int number = 0;
+    while (std::getline(in, line)) {
+      ++number;
+      std::smatch m;
+      if (std::regex_search(line, m, include))
+        EXPECT_TRUE(allowed().at(layer).count(m[1])) << entry.path().string() << ":" << number << ": the " << layer
+                                                     << " layer includes the " << m[1] << " layer";
+    }
+  }
+  EXPECT_GT(files, 60);
+}
