@@ -163,7 +163,7 @@ int main(int argc, char** argv) {
           },
           &journal);
       journal_file.flush();
-      if (swarm.status == gait::RunStatus::interrupted) {
+      if (swarm.status == gait::Outcome::interrupted) {
         std::fprintf(stderr, "find_gait: interrupted; rerun the same command to resume from %s/swarm_journal.csv\n",
                      out.c_str());
         return static_cast<int>(gait::exit_interrupted);
@@ -247,7 +247,7 @@ int main(int argc, char** argv) {
         });
     long_run_line.finish();
     const int strides = static_cast<int>(walk.gait.strides.size());
-    const std::string long_run_end = walk.outcome + (walk.message.empty() ? "" : ": " + walk.message);
+    const std::string long_run_end = std::string(gait::outcome_name(walk.outcome)) + (walk.message.empty() ? "" : ": " + walk.message);
     // How human-like the gait is: the long run's last complete cycle against the bundled record.
     const gait::GaitQuality quality = gait::report_gait_quality(model, walk, {}, out);
     {

@@ -205,7 +205,7 @@ nlohmann::json point_json(const SweepPoint& p) {
   j["hip_y_scale"] = p.parameters.hip_y_scale;
   j["thigh_scale"] = p.parameters.thigh_scale;
   j["hip_y_offset_m"] = p.hip_y_offset;
-  j["outcome"] = p.outcome;
+  j["outcome"] = gait::outcome_name(p.outcome);
   j["period"] = p.period;
   j["bounded"] = p.bounded;
   j["spread"] = std::isfinite(p.spread) ? nlohmann::json(p.spread) : nlohmann::json(nullptr);
@@ -298,7 +298,7 @@ nlohmann::json write_timeseries(const gait::PeriodSweep& sweep, const SeriesSpec
   std::ostringstream note;
   note << sweep.base_experiment().describe() << "; point " << spec.text << ": k = " << par.k << " " << s.stiffness_unit
        << ", c = " << par.c << " " << s.damping_unit << ", hip_y_scale " << par.hip_y_scale << ", thigh_scale " << par.thigh_scale << ", hip_y_offset "
-       << pt.hip_y_offset << " m; outcome " << pt.outcome << ", detected period " << pt.period << " (spread " << pt.spread << ")";
+       << pt.hip_y_offset << " m; outcome " << gait::outcome_name(pt.outcome) << ", detected period " << pt.period << " (spread " << pt.spread << ")";
   gait::write_csv_metadata(csv_path, {{"note", note.str()},
                                       {"is_section", "rows with is_section = 1 are the stroboscopic samples t = (j + " +
                                                          gait::format_field(s.section_phase) + ") T"}});
@@ -324,7 +324,7 @@ nlohmann::json write_timeseries(const gait::PeriodSweep& sweep, const SeriesSpec
   gait::Figure f1;
   char title[512];
   std::snprintf(title, sizeof title, "Knee angle at %s: %s, spread %.2g (c = %.4g %s, hip offset %.2f mm)",
-                spec.text.c_str(), pt.bounded ? period_label(pt.period).c_str() : ("failed: " + pt.outcome).c_str(),
+                spec.text.c_str(), pt.bounded ? period_label(pt.period).c_str() : (std::string("failed: ") + gait::outcome_name(pt.outcome)).c_str(),
                 pt.spread, par.c, s.damping_unit.c_str(), pt.hip_y_offset * 1000);
   f1.title = title;
   f1.xlabel = "time / driving period T";
@@ -411,7 +411,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "period_sweep: %zu points computed in %.1f s (%.3f points/s, %s), %zu resumed from %s/sweep.csv\n",
                  oc.computed, result.seconds, oc.computed > 0 ? oc.computed / result.seconds : 0.0,
                  gait::workers_description(n_threads).c_str(), oc.skipped, out.c_str());
-    if (oc.status == gait::RunStatus::interrupted) {
+    if (oc.status == gait::Outcome::interrupted) {
       std::fprintf(stderr, "period_sweep: interrupted with %zu of %ld points done; run the same command to resume\n",
                    result.points.size(), sweep.size());
       return gait::interrupted_exit_code();

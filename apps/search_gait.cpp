@@ -126,7 +126,7 @@ int main(int argc, char** argv) {
         problem.lower(), problem.upper(), problem.start(), cmaes, journal, static_cast<int>(kJournalExtra.size()),
         [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (r.status == RunStatus::interrupted) {
+    if (r.status == Outcome::interrupted) {
       std::fprintf(stderr, "search_gait: interrupted; rerun the same command to resume from %s\n", journal.path().c_str());
       return static_cast<int>(exit_interrupted);
     }
@@ -162,7 +162,7 @@ int main(int argc, char** argv) {
                            {"start", problem.start()[i]}, {"best", x[i]}});
     j["best_cost"] = r.best_cost;
     j["best_run"] = r.best_island;
-    j["best_walk"] = {{"outcome", best.outcome}, {"strides", best.strides}, {"periodicity", best.periodicity},
+    j["best_walk"] = {{"outcome", gait::outcome_name(best.outcome)}, {"message", best.message}, {"strides", best.strides}, {"periodicity", best.periodicity},
                       {"all_targets_met", best.quality.all_targets_met()}};
     j["start_cost"] = problem.evaluate(problem.start()).cost;
     j["evaluations"] = r.evaluations;

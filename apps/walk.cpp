@@ -303,7 +303,8 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "walk: t = %.2f s, %d stride(s), hip at x = %.3f m, y = %.3f m\n", p.t, p.strides, p.hip_x, p.hip_y);
     });
     const int walked = static_cast<int>(w.gait.strides.size());
-    const bool done = w.outcome == "completed";
+    const bool done = w.outcome == Outcome::completed;
+    const std::string outcome = outcome_name(w.outcome);
 
     // Trajectory with named CPG states.
     Trajectory& tr = w.run.trajectory;
@@ -313,15 +314,15 @@ int main(int argc, char** argv) {
     std::ostringstream note;
     note << "coupled gait from eta = (";
     for (int i = 0; i < 10; ++i) note << (i ? " " : "") << eta[i];
-    note << ") [" << eta_source << "], CPG " << cpg_file << " phase " << settings.cpg_phase << "; outcome " << w.outcome;
-    tr.write_csv(out + "/trajectory.csv", note.str(), done ? "" : w.message.empty() ? w.outcome : w.message);
+    note << ") [" << eta_source << "], CPG " << cpg_file << " phase " << settings.cpg_phase << "; outcome " << outcome;
+    tr.write_csv(out + "/trajectory.csv", note.str(), done ? "" : w.message.empty() ? outcome : w.message);
     write_steps_csv(w, out + "/steps.csv");
     char label[128];
-    std::snprintf(label, sizeof label, "%d of %d strides, %s", walked, strides, w.outcome.c_str());
+    std::snprintf(label, sizeof label, "%d of %d strides, %s", walked, strides, outcome.c_str());
     write_motion_files(model.system(), tr, out, std::string("Coupled model walking: ") + label, note.str(), opensim);
 
     nlohmann::json j;
-    j["outcome"] = w.outcome;
+    j["outcome"] = outcome;
     j["message"] = w.message;
     j["strides_requested"] = strides;
     j["strides_walked"] = walked;
@@ -363,7 +364,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "walk: gnuplot not found (install gnuplot-nox): no PNG figures\n");
     }
 
-    std::printf("walk: %s; %d of %d strides in %.3f s simulated (%.2f s wall)\n", w.outcome.c_str(), walked, strides,
+    std::printf("walk: %s; %d of %d strides in %.3f s simulated (%.2f s wall)\n", outcome.c_str(), walked, strides,
                 w.run.t_end, w.wall_seconds);
     if (walked)
       std::printf("walk: walking speed %.4f m/s, mean stride time %.4f s, mean stride length %.4f m\n", w.gait.mean_speed,
@@ -380,9 +381,9 @@ int main(int argc, char** argv) {
       std::printf("walk: no gait-quality report: %s\n", quality.message.c_str());
     if (!w.message.empty()) std::fprintf(stderr, "walk: %s\n", w.message.c_str());
     if (done) return static_cast<int>(exit_ok);
-    if (w.outcome == "fall" || w.outcome == "stalled") return static_cast<int>(exit_fall);
-    if (w.outcome == "singular_constraint") return static_cast<int>(exit_singular);
-    if (w.outcome == "non_finite") return static_cast<int>(exit_non_finite);
+    if (w.outcome == Outcome::fall || w.outcome == Outcome::stalled) return static_cast<int>(exit_fall);
+    if (w.outcome == Outcome::singular_constraint) return static_cast<int>(exit_singular);
+    if (w.outcome == Outcome::non_finite) return static_cast<int>(exit_non_finite);
     return static_cast<int>(exit_solver_failure);
   });
 }

@@ -272,7 +272,7 @@ py::dict period_sweep(const std::string& param, double start, double stop, int p
   for (const auto& p : result) {
     value.push_back(p.value1), period.push_back(p.period), spread.push_back(p.spread), rms.push_back(p.rms_deg);
     kk.push_back(p.parameters.k), cc.push_back(p.parameters.c), offset.push_back(p.hip_y_offset);
-    outcome.append(p.outcome), message.append(p.message);
+    outcome.append(gait::outcome_name(p.outcome)), message.append(p.message);
   }
   return py::dict("parameter"_a = param, "value"_a = array(value), "period"_a = array(period), "spread"_a = array(spread),
                   "rms_deg"_a = array(rms), "k"_a = array(kk), "c"_a = array(cc), "hip_y_offset"_a = array(offset),
@@ -312,7 +312,7 @@ py::dict walk(int strides, std::optional<std::string> state_file, std::optional<
     steps.append(py::dict("foot"_a = s.foot == 0 ? "healthy" : "prosthetic", "t"_a = s.t, "point"_a = s.point, "hip_x"_a = s.hip_x));
   std::vector<double> stride_times, stride_lengths;
   for (const auto& s : w.gait.strides) stride_times.push_back(s.duration), stride_lengths.push_back(s.length);
-  return py::dict("outcome"_a = w.outcome, "message"_a = w.message, "strides"_a = w.gait.strides.size(),
+  return py::dict("outcome"_a = gait::outcome_name(w.outcome), "message"_a = w.message, "strides"_a = w.gait.strides.size(),
                   "stride_time"_a = array(stride_times), "stride_length"_a = array(stride_lengths),
                   "mean_stride_time"_a = w.gait.mean_stride_time, "mean_speed"_a = w.gait.mean_speed, "steps"_a = steps,
                   "trajectory"_a = trajectory_dict(w.run.trajectory), "stats"_a = stats_dict(w.run.stats),

@@ -38,7 +38,7 @@ CmaesResult run(const std::string& journal_path, unsigned threads, int generatio
 TEST(CmaesSearch, MinimisesAnIllConditionedEllipsoid) {
   gait_test::TempDir dir("cmaes");
   const CmaesResult r = run(dir.path().string() + "/j.csv", 2, 120);
-  EXPECT_EQ(r.status, RunStatus::completed);
+  EXPECT_EQ(r.status, Outcome::completed);
   EXPECT_LT(r.best_cost, 1e-6);
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(r.best_x[i], 0.3 * (i + 1), 1e-3);
   EXPECT_EQ(r.evaluations, 2 * 8 * 121);  // the initial population and 120 generations, two runs

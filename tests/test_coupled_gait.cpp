@@ -153,7 +153,7 @@ TEST(CoupledGait, SimulatedStrideIsDeterministic) {
   const WalkResult a = once(), b = once();
   // With params/cpg_human.yaml its start walks: one full stride (prosthetic heel strike to the
   // next, a healthy step between), cut at its end.
-  EXPECT_EQ(a.outcome, "completed") << a.message;
+  EXPECT_EQ(a.outcome, Outcome::completed) << a.message;
   ASSERT_EQ(a.gait.strides.size(), 1u);
   EXPECT_GT(a.gait.strides[0].duration, 0.9);
   EXPECT_LT(a.gait.strides[0].duration, 1.5);

@@ -38,14 +38,14 @@ struct KnownMap {
     m.map = [this](const Eigen::VectorXd& s) {
       StateMapResult r;
       if (calls++ == fail_at_call) {
-        r.outcome = MapOutcome::fall;
+        r.outcome = Outcome::fall;
         r.message = "the walker fell";
         return r;
       }
       const Eigen::Vector3d d = s - fixed;
       // Quadratic terms: the map is not linear, but its Jacobian at the fixed point is A.
       const Eigen::Vector3d quadratic(0.3 * d[0] * d[0], -0.2 * d[0] * d[1], 0.1 * d[2] * d[2]);
-      r.outcome = MapOutcome::crossed;
+      r.outcome = Outcome::completed;
       r.s_next = fixed + A * d + quadratic;
       r.stride_time = 1.1;
       r.hip_advance = 1.3;

@@ -87,11 +87,11 @@ SweepPoint driven_prosthesis_point(double k, double hip_y_offset) {
 // robust case.)
 TEST(Headline, DrivenProsthesisPeriodOneAndPeriodTwo) {
   const SweepPoint one = driven_prosthesis_point(14000, 0.070);
-  EXPECT_EQ(one.outcome, "completed") << one.message;
+  EXPECT_EQ(one.outcome, Outcome::completed) << one.message;
   EXPECT_EQ(one.period, 1);
   EXPECT_LT(one.spreads[0], 0.02);
   const SweepPoint two = driven_prosthesis_point(14000, 0.085);
-  EXPECT_EQ(two.outcome, "completed") << two.message;
+  EXPECT_EQ(two.outcome, Outcome::completed) << two.message;
   EXPECT_EQ(two.period, 2);
   ASSERT_GE(two.spreads.size(), 2u);
   EXPECT_GT(two.spreads[0], 10) << "the two states of the period-2 orbit";

@@ -30,7 +30,7 @@ TEST(HumanGait, CommittedStateIsAFixedPointOfTheStrideMap) {
 TEST(HumanGait, WalksWithItsCommittedQuality) {
   const CoupledGaitModel model;
   const WalkResult w = simulate_walk(model, read_state_file(kState, model), 8, model.walk_settings());
-  ASSERT_EQ(w.outcome, "completed") << w.message;
+  ASSERT_EQ(w.outcome, Outcome::completed) << w.message;
   GaitQualitySettings settings = GaitQualitySettings::from(load_params(model.params_dir(), "gait_quality.yaml"));
   settings.body_weight = model.total_mass() * model.gravity();
   const GaitQuality q = assess_gait(w.run.trajectory, w.gait, load_measured_gait(), settings);

@@ -187,7 +187,7 @@ TEST(Mechanism, TheWalkerWithASingleAxisKneeCompletesEq18AndWalks) {
   EXPECT_LT(c.position_residual, 1e-12);
   EXPECT_LT(c.velocity_residual, 1e-9);
   const WalkResult w = simulate_walk(model, c.y, 2, settings);
-  EXPECT_EQ(w.outcome, "completed") << w.message;
+  EXPECT_EQ(w.outcome, Outcome::completed) << w.message;
   ASSERT_EQ(w.gait.strides.size(), 2u);
   EXPECT_GT(w.gait.mean_speed, 0.2);
 }

@@ -61,7 +61,7 @@ const std::string& reference_file() {
     o.threads = 1;
     o.stop = [] { return false; };
     const gait::SweepRunResult r = small_sweep().run((dir / "sweep.csv").string(), o);
-    EXPECT_EQ(r.outcome.status, gait::RunStatus::completed);
+    EXPECT_EQ(r.outcome.status, gait::Outcome::completed);
     EXPECT_EQ(r.outcome.computed, 4u);
     std::string c = slurp((dir / "sweep.csv").string());
     fs::remove_all(dir);
@@ -76,7 +76,7 @@ TEST(PeriodSweep, ResultsAreByteIdenticalAcrossThreadCounts) {
   o.threads = 2;
   o.stop = [] { return false; };
   const gait::SweepRunResult r = small_sweep().run(tmp.file("sweep.csv"), o);
-  EXPECT_EQ(r.outcome.status, gait::RunStatus::completed);
+  EXPECT_EQ(r.outcome.status, gait::Outcome::completed);
   EXPECT_EQ(r.outcome.computed, 4u);
   ASSERT_EQ(r.points.size(), 4u);
   EXPECT_EQ(slurp(tmp.file("sweep.csv")), reference_file());
@@ -91,7 +91,7 @@ TEST(PeriodSweep, ResultsAreByteIdenticalAcrossThreadCounts) {
   for (int i = 0; i < 4; ++i) {
     const gait::SweepPoint& p = r.points[i];
     EXPECT_EQ(p.index, i);
-    EXPECT_EQ(p.outcome, "completed");
+    EXPECT_EQ(p.outcome, gait::Outcome::completed);
     EXPECT_TRUE(p.bounded);
     EXPECT_DOUBLE_EQ(p.parameters.k, 20400 - i * (6400 / 3.0));
     EXPECT_DOUBLE_EQ(p.parameters.c, 0.05 * p.parameters.k);  // damping follows k
@@ -118,7 +118,7 @@ TEST(PeriodSweep, InterruptedSweepResumesToTheSameFileWithoutRecomputing) {
       if (first.size() == 2) gait::request_interrupt();
     };
     const gait::SweepRunResult r = small_sweep().run(path, o);
-    EXPECT_EQ(r.outcome.status, gait::RunStatus::interrupted);
+    EXPECT_EQ(r.outcome.status, gait::Outcome::interrupted);
     EXPECT_EQ(r.outcome.computed, 2u);
     EXPECT_EQ(r.points.size(), 2u);
   }
@@ -135,7 +135,7 @@ TEST(PeriodSweep, InterruptedSweepResumesToTheSameFileWithoutRecomputing) {
   o.threads = 2;
   o.on_point = [&](const gait::SweepPoint& p) { second.push_back(p.index); };
   const gait::SweepRunResult r = small_sweep().run(path, o);
-  EXPECT_EQ(r.outcome.status, gait::RunStatus::completed);
+  EXPECT_EQ(r.outcome.status, gait::Outcome::completed);
   EXPECT_EQ(r.outcome.skipped, 2u);
   EXPECT_EQ(r.outcome.computed, 2u);
   std::sort(second.begin(), second.end());
@@ -168,7 +168,7 @@ TEST(PeriodSweep, OtherSettingsRefuseTheFileUnlessOverwriting) {
   EXPECT_EQ(slurp(path), reference_file());
   o.overwrite = true;
   const gait::SweepRunResult r = sweep.run(path, o);
-  EXPECT_EQ(r.outcome.status, gait::RunStatus::interrupted);
+  EXPECT_EQ(r.outcome.status, gait::Outcome::interrupted);
   EXPECT_EQ(r.points.size(), 0u);
 }
 
@@ -202,10 +202,10 @@ TEST(PeriodSweep, AFailedSimulationIsARecordedPoint) {
   o.threads = 2;
   o.stop = [] { return false; };
   const gait::SweepRunResult r = sweep.run(tmp.file("sweep.csv"), o);
-  EXPECT_EQ(r.outcome.status, gait::RunStatus::completed);
+  EXPECT_EQ(r.outcome.status, gait::Outcome::completed);
   ASSERT_EQ(r.points.size(), 2u);
   for (const gait::SweepPoint& p : r.points) {
-    EXPECT_EQ(p.outcome, "solver_failure");
+    EXPECT_EQ(p.outcome, gait::Outcome::solver_failure);
     EXPECT_FALSE(p.message.empty());
     EXPECT_EQ(p.message.find(','), std::string::npos);
     EXPECT_FALSE(p.bounded);

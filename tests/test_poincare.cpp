@@ -14,7 +14,7 @@ using namespace gait;
 TEST(PoincareMap, ReturnsStatesOnTheSection) {
   const PoincareMap P;
   const MapResult r = P(kPaperOptimalEta);
-  ASSERT_TRUE(r.ok()) << map_outcome_name(r.outcome) << ": " << r.message;
+  ASSERT_TRUE(r.ok()) << outcome_name(r.outcome) << ": " << r.message;
   EXPECT_LT(std::abs(r.heel_height), 1e-9) << "heel2 height at the returned state";
   EXPECT_GT(r.stride_time, P.options().min_time);
   for (double v : r.eta_next) EXPECT_TRUE(std::isfinite(v));
@@ -30,7 +30,7 @@ TEST(PoincareMap, ACollapseIsTheFallOutcomeWithAFiniteCost) {
   o.max_time = 4.0;
   const PoincareMap P(o);
   const MapResult r = P(kPaperOptimalEta);
-  EXPECT_EQ(r.outcome, MapOutcome::fall) << map_outcome_name(r.outcome) << ": " << r.message;
+  EXPECT_EQ(r.outcome, Outcome::fall) << outcome_name(r.outcome) << ": " << r.message;
   EXPECT_FALSE(r.message.empty());
   EXPECT_EQ(P.cost(kPaperOptimalEta), o.failure_cost);
 }
@@ -39,7 +39,7 @@ TEST(PoincareMap, InvalidStartIsAnOutcomeNotAnException) {
   const PoincareMap P;
   Eq18Vector eta = kPaperOptimalEta;
   eta[0] = std::nan("");
-  EXPECT_EQ(P(eta).outcome, MapOutcome::invalid_start);
+  EXPECT_EQ(P(eta).outcome, Outcome::invalid_start);
   EXPECT_EQ(P.cost(eta), P.options().failure_cost);
 }
 
@@ -91,7 +91,7 @@ TEST(StrideStateMap, SectionCoordinatesRoundTripOnTheSection) {
   // an assembly that the section's closure from the working-branch guess does not find again).
   double phase = -1;
   const StateMapResult first = F.from_eq18(read_eta_file(default_params_dir() + "/human_gait_start.json", &phase));
-  ASSERT_TRUE(first.ok()) << map_outcome_name(first.outcome) << ": " << first.message;
+  ASSERT_TRUE(first.ok()) << outcome_name(first.outcome) << ": " << first.message;
   EXPECT_LT(std::abs(first.heel_height), 1e-9);
 
   std::vector<double> y;
@@ -119,7 +119,7 @@ TEST(StrideStateMap, SectionCoordinatesRoundTripOnTheSection) {
   bad[0] = std::nan("");
   EXPECT_FALSE(F.state(bad, y, &why));
   EXPECT_NE(why.find("a1"), std::string::npos) << why;
-  EXPECT_EQ(F(bad).outcome, MapOutcome::invalid_start);
+  EXPECT_EQ(F(bad).outcome, Outcome::invalid_start);
   EXPECT_EQ(F.cost(bad), F.options().failure_cost);
 }
 

@@ -37,7 +37,7 @@ TEST(Pso, Sphere10D) {
   gait::PsoOptions o;
   o.iterations = 200;
   gait::PsoResult r = gait::minimize_pso(sphere, box(-5.12), box(5.12), o);
-  EXPECT_EQ(r.status, gait::RunStatus::completed);
+  EXPECT_EQ(r.status, gait::Outcome::completed);
   EXPECT_LT(r.best_cost, 1e-6);
   EXPECT_LT(r.best_x.norm(), 1e-3);
   EXPECT_EQ(r.iterations_done, 200);
@@ -144,7 +144,7 @@ TEST(Pso, CallbackAndInterruptStopTheSwarm) {
         EXPECT_EQ(it.costs.size(), 10u);
         return it.iteration < 3;  // stop after iteration 3
       });
-  EXPECT_EQ(r.status, gait::RunStatus::interrupted);
+  EXPECT_EQ(r.status, gait::Outcome::interrupted);
   EXPECT_EQ(seen, (std::vector<int>{0, 1, 2, 3}));
   EXPECT_EQ(r.iterations_done, 3);
 
@@ -158,7 +158,7 @@ TEST(Pso, CallbackAndInterruptStopTheSwarm) {
           return sphere(x);
         },
         box(-1), box(1), o);
-    EXPECT_EQ(s.status, gait::RunStatus::interrupted);
+    EXPECT_EQ(s.status, gait::Outcome::interrupted);
     EXPECT_EQ(s.iterations_done, 3);
     EXPECT_EQ(s.evaluations, 45);
     EXPECT_TRUE(std::isfinite(s.best_cost));
@@ -191,7 +191,7 @@ TEST(Pso, ResumesFromJournalToTheSameResult) {
     gait::PsoJournal journal = gait::pso_journal(journal_file);
     o.threads = 2;
     gait::PsoResult partial = gait::minimize_pso(counted, box(-5), box(5), o, {}, &journal);
-    EXPECT_EQ(partial.status, gait::RunStatus::interrupted);
+    EXPECT_EQ(partial.status, gait::Outcome::interrupted);
     EXPECT_EQ(partial.iterations_done, 2);
     first = partial.evaluations;
     EXPECT_GE(first, 100);
@@ -203,7 +203,7 @@ TEST(Pso, ResumesFromJournalToTheSameResult) {
     gait::PsoJournal journal = gait::pso_journal(journal_file);
     o.threads = 1;
     gait::PsoResult resumed = gait::minimize_pso(counted, box(-5), box(5), o, {}, &journal);
-    EXPECT_EQ(resumed.status, gait::RunStatus::completed);
+    EXPECT_EQ(resumed.status, gait::Outcome::completed);
     EXPECT_TRUE(identical(resumed, reference));
     EXPECT_EQ(resumed.reused, first);
     EXPECT_EQ(resumed.evaluations + resumed.reused, 30L * 21);

@@ -204,7 +204,7 @@ TEST(InterruptGuard, SignalSetsFlagOnceAndHandlerIsRestored) {
   EXPECT_TRUE(gait::interrupted());
   gait::clear_interrupt();
   EXPECT_FALSE(gait::interrupted());
-  EXPECT_STREQ(gait::to_string(gait::RunStatus::interrupted), "interrupted");
+  EXPECT_STREQ(gait::outcome_name(gait::Outcome::interrupted), "interrupted");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -223,7 +223,7 @@ TEST(ResumableResults, FileIsIdenticalWithOneAndTwoThreads) {
       std::this_thread::sleep_for(std::chrono::microseconds(100 * ((i * 7) % 5)));
       return std::optional<std::vector<std::string>>(point_value(i));
     });
-    EXPECT_EQ(out.status, gait::RunStatus::completed);
+    EXPECT_EQ(out.status, gait::Outcome::completed);
     EXPECT_EQ(out.computed, 50u);
     EXPECT_EQ(out.skipped, 0u);
     EXPECT_EQ(evaluations.load(), 50);
@@ -275,7 +275,7 @@ TEST(ResumableResults, InterruptedRunResumesToTheSameFileWithoutRecomputing) {
       gait::ResumableResults r(path, fp, kColumns);
       gait::SweepOutcome out = gait::run_resumable(r, 50, threads, evaluate);
       EXPECT_TRUE(gait::interrupted());
-      EXPECT_EQ(out.status, gait::RunStatus::interrupted);
+      EXPECT_EQ(out.status, gait::Outcome::interrupted);
       first_run = out.computed;
       // The point that saw the signal and any in flight were finished and kept.
       EXPECT_GE(first_run, 20u);
@@ -292,7 +292,7 @@ TEST(ResumableResults, InterruptedRunResumesToTheSameFileWithoutRecomputing) {
       gait::InterruptGuard guard;  // starts un-interrupted again
       gait::ResumableResults r(path, fp, kColumns);
       gait::SweepOutcome out = gait::run_resumable(r, 50, threads, evaluate);
-      EXPECT_EQ(out.status, gait::RunStatus::completed);
+      EXPECT_EQ(out.status, gait::Outcome::completed);
       EXPECT_EQ(out.skipped, first_run);
       EXPECT_EQ(out.computed, 50u - first_run);
     }
@@ -357,7 +357,7 @@ TEST(ResumableResults, StopCallbackAndAbandonedPoints) {
         return std::vector<std::string>{std::to_string(i)};
       },
       [&] { return n.load() >= 9; });
-  EXPECT_EQ(out.status, gait::RunStatus::interrupted);
+  EXPECT_EQ(out.status, gait::Outcome::interrupted);
   EXPECT_EQ(out.computed, 8u);
   EXPECT_EQ(out.discarded, 1u);
   EXPECT_FALSE(r.done(5));

@@ -39,19 +39,6 @@ SolverOptions SolverOptions::from(const ParameterSet& s) {
   return o;
 }
 
-const char* outcome_name(Outcome o) {
-  switch (o) {
-    case Outcome::completed: return "completed";
-    case Outcome::terminal_event: return "terminal_event";
-    case Outcome::fall: return "fall";
-    case Outcome::solver_failure: return "solver_failure";
-    case Outcome::singular_constraint: return "singular_constraint";
-    case Outcome::non_finite: return "non_finite";
-    case Outcome::interrupted: return "interrupted";
-  }
-  return "?";
-}
-
 int Trajectory::column(const std::string& name) const {
   for (std::size_t i = 0; i < names.size(); ++i)
     if (names[i] == name) return static_cast<int>(i);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "runtime/mechanics/constrained_dynamics.hpp"
+#include "runtime/support/outcome.hpp"
 
 namespace gait {
 
@@ -52,8 +53,6 @@ struct Event {
   int spec;  // index into the simulator's event list
 };
 
-enum class Outcome { completed, terminal_event, fall, solver_failure, singular_constraint, non_finite, interrupted };
-const char* outcome_name(Outcome o);
 
 struct IntegratorStats {
   long steps = 0, rhs_evals = 0, jac_evals = 0, newton_iters = 0, error_test_fails = 0, root_evals = 0;

@@ -115,7 +115,7 @@ CmaesResult minimize_cmaes(const std::function<double(const std::vector<double>&
   result.history.assign(o.islands, {});
   std::vector<pagmo::vector_double> best_u(o.islands);
   std::vector<double> best_f(o.islands, INFINITY);
-  std::vector<RunStatus> status(o.islands, RunStatus::completed);
+  std::vector<Outcome> status(o.islands, Outcome::completed);
   std::mutex print_mutex;
   std::atomic<int> generations_done{0};
   const auto t0 = std::chrono::steady_clock::now();
@@ -147,7 +147,7 @@ CmaesResult minimize_cmaes(const std::function<double(const std::vector<double>&
     pagmo::cmaes algorithm(1, -1, -1, -1, -1, o.sigma0, 1e-12, 1e-12, /*memory=*/true, /*force_bounds=*/true, seed);
     for (int g = 1; g <= o.generations; ++g) {
       if (interrupted()) {
-        status[island] = RunStatus::interrupted;
+        status[island] = Outcome::interrupted;
         return;
       }
       pop = algorithm.evolve(pop);
@@ -167,7 +167,7 @@ CmaesResult minimize_cmaes(const std::function<double(const std::vector<double>&
   std::vector<long> islands(o.islands);
   for (int i = 0; i < o.islands; ++i) islands[i] = i;
   auto pack_island = [&](BytePacker& b, long i) {
-    b.put(static_cast<std::int64_t>(status[i] == RunStatus::interrupted));
+    b.put(static_cast<std::int64_t>(status[i] == Outcome::interrupted));
     b.put(best_f[i]);
     b.put(best_u[i]);
     b.put(result.history[i]);
@@ -175,7 +175,7 @@ CmaesResult minimize_cmaes(const std::function<double(const std::vector<double>&
     b.put(static_cast<std::int64_t>(ctx->island_resumed[i]));
   };
   auto unpack_island = [&](ByteReader& r, long i) {
-    status[i] = r.get_int() ? RunStatus::interrupted : RunStatus::completed;
+    status[i] = r.get_int() ? Outcome::interrupted : Outcome::completed;
     best_f[i] = r.get_double();
     best_u[i] = r.get_doubles();
     result.history[i] = r.get_doubles();
@@ -213,7 +213,7 @@ CmaesResult minimize_cmaes(const std::function<double(const std::vector<double>&
   ByteReader r(all.bytes());
   for (long i : islands) unpack_island(r, i);
   for (int i = 0; i < o.islands; ++i) {
-    if (status[i] == RunStatus::interrupted) result.status = RunStatus::interrupted;
+    if (status[i] == Outcome::interrupted) result.status = Outcome::interrupted;
     if (result.best_island < 0 || best_f[i] < result.best_cost) result.best_cost = best_f[i], result.best_island = i;
   }
   result.best_x = ctx->to_x(best_u[result.best_island]);

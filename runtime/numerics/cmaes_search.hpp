@@ -32,7 +32,7 @@ struct CmaesOptions {
 };
 
 struct CmaesResult {
-  RunStatus status = RunStatus::completed;
+  Outcome status = Outcome::completed;
   std::vector<double> best_x;
   double best_cost = 0;
   int best_island = -1;

@@ -140,7 +140,7 @@ PsoResult minimize_pso(const PsoObjective& f, const Eigen::VectorXd& lo, const E
     return complete;
   };
 
-  auto finish = [&](RunStatus status) {
+  auto finish = [&](Outcome status) {
     result.status = status;
     result.evaluations = evaluations.load();
     result.reused = reused.load();
@@ -158,7 +158,7 @@ PsoResult minimize_pso(const PsoObjective& f, const Eigen::VectorXd& lo, const E
     // Interrupted before the initial swarm was complete: there is no result (see the header).
     result.best_x.resize(0);
     result.best_cost = o.failure_cost;
-    return finish(RunStatus::interrupted);
+    return finish(Outcome::interrupted);
   }
   int best = 0;
   for (int i = 0; i < P; ++i) {
@@ -169,10 +169,10 @@ PsoResult minimize_pso(const PsoObjective& f, const Eigen::VectorXd& lo, const E
   result.best_x = x[best];
   result.best_cost = cost[best];
   result.history.push_back(result.best_cost);
-  if (!report(0)) return finish(RunStatus::interrupted);
+  if (!report(0)) return finish(Outcome::interrupted);
 
   for (int it = 1; it <= o.iterations; ++it) {
-    if (agreed_by_root(interrupted())) return finish(RunStatus::interrupted);
+    if (agreed_by_root(interrupted())) return finish(Outcome::interrupted);
     // Eq. (19), all random numbers drawn here on the calling thread.
     for (int i = 0; i < P; ++i) {
       for (Eigen::Index j = 0; j < d; ++j) {
@@ -190,7 +190,7 @@ PsoResult minimize_pso(const PsoObjective& f, const Eigen::VectorXd& lo, const E
       }
     }
     if (!evaluate_swarm(it))
-      return finish(RunStatus::interrupted);  // discard the partial iteration
+      return finish(Outcome::interrupted);  // discard the partial iteration
     // Synchronous update in particle order: independent of evaluation order and thread count.
     for (int i = 0; i < P; ++i) {
       if (cost[i] < pcost[i]) {
@@ -203,9 +203,9 @@ PsoResult minimize_pso(const PsoObjective& f, const Eigen::VectorXd& lo, const E
       }
     }
     result.history.push_back(result.best_cost);
-    if (!report(it)) return finish(RunStatus::interrupted);
+    if (!report(it)) return finish(Outcome::interrupted);
   }
-  return finish(RunStatus::completed);
+  return finish(Outcome::completed);
 }
 
 }  // namespace gait

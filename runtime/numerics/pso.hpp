@@ -88,7 +88,7 @@ struct PsoResult {
   long evaluations = 0;         // objective calls made by this run
   long reused = 0;              // costs taken from the journal instead
   long failed = 0;              // non-finite costs (evaluated or reused)
-  RunStatus status = RunStatus::completed;  // interrupted: signal, interrupted() or callback
+  Outcome status = Outcome::completed;  // interrupted: signal, interrupted() or callback
 };
 
 // Minimises f over the box [lo, hi] (same size d >= 1, lo < hi, finite). Honours

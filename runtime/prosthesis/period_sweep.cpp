@@ -272,7 +272,7 @@ SweepPoint PeriodSweep::make_point(const PointParameters& p, ProsthesisRun* keep
     std::shared_ptr<const ProsthesisExperiment> ex = experiment(p);
     pt.hip_y_offset = ex->hip_y_offset();
     run = ex->simulate(p.k, p.c, s.cycles, s.output_per_cycle);
-    pt.outcome = outcome_name(run.sim.outcome);
+    pt.outcome = run.sim.outcome;
     pt.message = clean_message(run.sim.message);
     pt.t_end = run.sim.t_end;
     if (run.ok()) pt.rms_deg = run.rms_deg;
@@ -292,12 +292,12 @@ SweepPoint PeriodSweep::make_point(const PointParameters& p, ProsthesisRun* keep
       }
     }
   } catch (const std::exception& e) {
-    pt.outcome = "error";
+    pt.outcome = Outcome::error;
     pt.message = clean_message(e.what());
   }
 
   // Period of the section (in the solver's units, rad and rad/s, against the scales).
-  const bool sim_ok = pt.outcome == outcome_name(Outcome::completed) || pt.outcome == outcome_name(Outcome::terminal_event);
+  const bool sim_ok = pt.outcome == Outcome::completed || pt.outcome == Outcome::terminal_event;
   std::vector<Eigen::VectorXd> samples;
   for (const auto& v : pt.section) samples.push_back(Eigen::Vector3d(v[0], v[1], v[2]) / kDeg);
   const Eigen::VectorXd scales = s.scales;
@@ -359,7 +359,7 @@ std::vector<std::string> PeriodSweep::fields(const SweepPoint& pt) const {
                                 format_field(pt.parameters.hip_y_scale),
                                 format_field(pt.parameters.thigh_scale),
                                 format_field(pt.hip_y_offset),
-                                pt.outcome,
+                                outcome_name(pt.outcome),
                                 format_field(pt.t_end),
                                 std::to_string(pt.period),
                                 format_field(pt.spread),
@@ -390,7 +390,9 @@ SweepPoint PeriodSweep::parse(long index, const std::vector<std::string>& f) con
   pt.parameters.thigh_scale = num(7);
   pt.hip_y_offset = num(8);
   pt.parameters.hip_y_offset = parameters(index).hip_y_offset;
-  pt.outcome = f[9];
+  const std::optional<Outcome> outcome = parse_outcome(f[9]);
+  if (!outcome) throw ResultsFileError("sweep point " + std::to_string(index) + ": unknown outcome '" + f[9] + "'");
+  pt.outcome = *outcome;
   pt.t_end = num(10);
   pt.period = static_cast<int>(num(11));
   pt.spread = num(12);

@@ -109,7 +109,7 @@ struct SweepPoint {
   double value1 = 0, value2 = NAN;  // swept parameter values (value2 NaN for a 1-D sweep)
   PointParameters parameters;
   double hip_y_offset = NAN;     // m, the offset actually used (from the data unless fixed)
-  std::string outcome;           // simulation outcome (outcome_name) or "error" (exception)
+  Outcome outcome = Outcome::completed;  // the simulation's, or error (the point threw: bad input)
   std::string message;           // empty when completed
   double t_end = 0;              // s, simulated time reached
   double rms_deg = NAN;          // knee angle vs measured over the last cycle (NaN if failed)

@@ -48,9 +48,6 @@ void install(int sig, struct sigaction* previous) {
 
 }  // namespace
 
-const char* to_string(RunStatus status) {
-  return status == RunStatus::completed ? "completed" : "interrupted";
-}
 
 InterruptGuard::InterruptGuard() {
   std::lock_guard<std::mutex> lock(g_guard_mutex);

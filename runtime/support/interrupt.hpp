@@ -4,17 +4,15 @@
 // a Poincare map, each a full stride) should not lose its finished work to Ctrl-C. While an
 // InterruptGuard is alive, the first SIGINT or SIGTERM only sets a process-wide flag: loops stop
 // scheduling new work, finish (or discard) the item in progress, write what is complete and return
-// RunStatus::interrupted. The handler is one-shot (SA_RESETHAND): a second Ctrl-C gets the default
+// Outcome::interrupted. The handler is one-shot (SA_RESETHAND): a second Ctrl-C gets the default
 // action and kills the process at once, for when the current item itself takes too long.
 #pragma once
+#include "runtime/support/outcome.hpp"
 
 namespace gait {
 
-// How a long loop ended. Loops that honour the flag return `interrupted` instead of throwing, so
+// Loops that honour the flag end with Outcome::interrupted (outcome.hpp) instead of throwing, so
 // the caller can report partial results and exit with interrupted_exit_code().
-enum class RunStatus { completed, interrupted };
-
-const char* to_string(RunStatus status);
 
 class InterruptGuard {
  public:

@@ -348,8 +348,8 @@ SweepOutcome run_resumable(
     }
   }
   outcome.status = outcome.skipped + outcome.computed == static_cast<std::size_t>(n_points)
-                       ? RunStatus::completed
-                       : RunStatus::interrupted;
+                       ? Outcome::completed
+                       : Outcome::interrupted;
   return outcome;
 }
 

@@ -103,7 +103,7 @@ class ResumableResults {
 };
 
 struct SweepOutcome {
-  RunStatus status = RunStatus::completed;
+  Outcome status = Outcome::completed;
   std::size_t computed = 0;   // points evaluated and recorded by this call
   std::size_t skipped = 0;    // points already done (resumed) and not evaluated again
   std::size_t discarded = 0;  // points whose evaluation returned nullopt (abandoned mid-way)

@@ -457,12 +457,12 @@ WalkResult simulate_walk(const CoupledGaitModel& model, const std::vector<double
         m.y_end = state_of_row(model, m.trajectory.rows.back());
         m.t_end = t_cut;
       }
-      w.outcome = "completed";
+      w.outcome = Outcome::completed;
       m.outcome = Outcome::completed;
       break;
     }
     if (!r.ok()) {
-      w.outcome = outcome_name(r.outcome);
+      w.outcome = r.outcome;
       w.message = r.message;
       break;
     }
@@ -474,12 +474,12 @@ WalkResult simulate_walk(const CoupledGaitModel& model, const std::vector<double
       os << "stalled: no complete stride for " << settings.max_stride_time << " s (last ended at t = " << last_stride
          << " s, now " << r.t_end << " s, hip at x = " << r.y_end[model.y_index("x")]
          << " m, y = " << r.y_end[model.y_index("y")] << " m)";
-      w.outcome = "stalled";
+      w.outcome = Outcome::stalled;
       w.message = os.str();
       break;
     }
     if (settings.max_time > 0 && r.t_end >= settings.max_time - 1e-9) {
-      w.outcome = "time_limit";
+      w.outcome = Outcome::time_limit;
       w.message = "time limit of " + std::to_string(settings.max_time) + " s reached";
       break;
     }

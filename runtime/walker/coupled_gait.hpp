@@ -191,7 +191,8 @@ struct WalkProgress {
 struct WalkResult {
   SimulationResult run;   // merged chunks: trajectory, events, stats, final state
   GaitSteps gait;
-  std::string outcome;    // "completed", "fall", "stalled", "time_limit", "solver_failure", "singular_constraint", "non_finite"
+  // completed, fall, stalled, time_limit, solver_failure, singular_constraint or non_finite.
+  Outcome outcome = Outcome::completed;
   std::string message;
   double wall_seconds = 0;
 };

@@ -177,7 +177,7 @@ CoupledGaitOptions GaitSearchProblem::model_options(const std::vector<double>& x
 double GaitSearchProblem::cost(const GaitQuality& q, const WalkResult& walk, double periodicity) const {
   const GaitSearchSettings& s = settings_;
   const int walked = static_cast<int>(walk.gait.strides.size());
-  if (walk.outcome != "completed" || !q.ok)
+  if (walk.outcome != Outcome::completed || !q.ok)
     return s.fall_cost + s.fall_cost_per_stride * std::max(0, s.strides - walked);
   const GaitQualitySettings& t = quality_;
   double c = q.thigh_rms / t.thigh_rms_max + q.knee_rms / t.knee_rms_max + q.ankle_rms / t.ankle_rms_max;
@@ -202,7 +202,8 @@ GaitEvaluation GaitSearchProblem::evaluate(const std::vector<double>& x) const {
     const CoupledGaitModel model(model_options(x));
     const Completion start = complete_eq18(model, eta(x));
     if (!start.ok) {
-      r.outcome = "no start: " + start.message;
+      r.outcome = Outcome::invalid_start;
+      r.message = "no start: " + start.message;
       r.cost = refused;
       return r;
     }
@@ -210,6 +211,7 @@ GaitEvaluation GaitSearchProblem::evaluate(const std::vector<double>& x) const {
     ws.max_time = settings_.max_time_per_stride * settings_.strides;
     const WalkResult walk = simulate_walk(model, start.y, settings_.strides, ws);
     r.outcome = walk.outcome;
+    r.message = walk.message;
     r.strides = static_cast<int>(walk.gait.strides.size());
     r.quality = assess_gait(walk.run.trajectory, walk.gait, measured_, quality_);
     r.periodicity = std::numeric_limits<double>::quiet_NaN();
@@ -223,7 +225,8 @@ GaitEvaluation GaitSearchProblem::evaluate(const std::vector<double>& x) const {
     if (!std::isfinite(r.periodicity)) r.periodicity = 1.0;
     r.cost = cost(r.quality, walk, r.periodicity);
   } catch (const ParameterError& e) {
-    r.outcome = std::string("refused: ") + e.what();  // e.g. a CPG network that does not oscillate
+    r.outcome = Outcome::invalid_start;
+    r.message = std::string("refused: ") + e.what();  // e.g. a CPG network that does not oscillate
     r.cost = refused;
   }
   return r;

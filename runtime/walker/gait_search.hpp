@@ -58,7 +58,8 @@ struct GaitSearchSettings {
 
 struct GaitEvaluation {
   double cost = 0;
-  std::string outcome;     // the walk's outcome ("completed", "fall", ...) or why it did not start
+  Outcome outcome = Outcome::invalid_start;  // the walk's, or invalid_start (no Eq. 18 start, a CPG that does not oscillate)
+  std::string message;                       // why, when not completed
   int strides = 0;
   double periodicity = 0;  // |S (s_last - s_previous)|
   GaitQuality quality;

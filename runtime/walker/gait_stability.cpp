@@ -45,7 +45,7 @@ GaitStability refine_and_judge(const StrideStateMap& F, const Eigen::VectorXd& s
 SettleResult settle(const StrideStateMap& F, const StateMapResult& start, int iterates, const std::string& label) {
   if (start.ok()) return settle(F, start.s_next, iterates, label);
   SettleResult out;
-  out.message = std::string(map_outcome_name(start.outcome)) + " reaching the section: " + start.message;
+  out.message = std::string(outcome_name(start.outcome)) + " reaching the section: " + start.message;
   return out;
 }
 
@@ -60,7 +60,7 @@ SettleResult settle(const SectionMap& F, const Eigen::VectorXd& start, int itera
     }
     const StateMapResult next = F.map(s);
     if (!next.ok()) {
-      out.message = std::string(map_outcome_name(next.outcome)) + " at iterate " + std::to_string(i) + ": " + next.message;
+      out.message = std::string(outcome_name(next.outcome)) + " at iterate " + std::to_string(i) + ": " + next.message;
       break;
     }
     const double f = (next.s_next - s).cwiseProduct(S).norm();
@@ -84,7 +84,7 @@ GaitStability refine_and_judge(const SectionMap& F, const Eigen::VectorXd& start
     if (!r.ok()) {
       if (o.progress) {
         std::lock_guard<std::mutex> lock(log_mutex);
-        std::fprintf(stderr, "stride map failed (%s): %s\n", map_outcome_name(r.outcome), r.message.c_str());
+        std::fprintf(stderr, "stride map failed (%s): %s\n", outcome_name(r.outcome), r.message.c_str());
       }
       return false;
     }

@@ -6,17 +6,6 @@
 
 namespace gait {
 
-const char* map_outcome_name(MapOutcome o) {
-  switch (o) {
-    case MapOutcome::crossed: return "crossed";
-    case MapOutcome::fall: return "fall";
-    case MapOutcome::stalled: return "stalled";
-    case MapOutcome::invalid_start: return "invalid_start";
-    case MapOutcome::solver_failure: return "solver_failure";
-  }
-  return "?";
-}
-
 Eigen::VectorXd to_vector(const Eq18Vector& eta) {
   Eigen::VectorXd v(10);
   for (int i = 0; i < 10; ++i) v[i] = eta[i];
@@ -68,7 +57,7 @@ namespace {
 // rising with heel2 already in the air after `min_time`, and min_swing_time into the swing), so a
 // bounce of the heel that just struck or a scuff early in the swing does not end the stride.
 struct StrikeRun {
-  MapOutcome outcome = MapOutcome::solver_failure;
+  Outcome outcome = Outcome::solver_failure;
   std::string message;
   double t = 0;            // s, time of the strike
   std::vector<double> y;   // state there (on G)
@@ -86,12 +75,12 @@ StrikeRun next_prosthetic_heel_strike(const CoupledGaitModel& model, const std::
   // A run's failure as the map's outcome; true when the run ended without reaching its target.
   const auto failed = [&](const SimulationResult& run, const std::string& phase) {
     if (run.ok()) return false;
-    r.outcome = run.outcome == Outcome::fall ? MapOutcome::fall : MapOutcome::solver_failure;
+    r.outcome = run.outcome == Outcome::fall ? Outcome::fall : Outcome::solver_failure;
     r.message = phase + ": " + run.message;
     return true;
   };
   const auto stalled = [&](const std::string& what) {
-    r.outcome = MapOutcome::stalled;
+    r.outcome = Outcome::stalled;
     r.message = "no " + what + " within " + std::to_string(options.max_time) + " s";
     return r;
   };
@@ -120,7 +109,7 @@ StrikeRun next_prosthetic_heel_strike(const CoupledGaitModel& model, const std::
   run = strike.run(run.t_end, run.y_end, options.max_time, 0.0);
   if (failed(run, "to heel strike")) return r;
   if (run.outcome != Outcome::terminal_event) return stalled("prosthetic heel strike");
-  r.outcome = MapOutcome::crossed;
+  r.outcome = Outcome::completed;
   r.t = run.t_end;
   r.heel_height = height(run, heel2);
   r.y = std::move(run.y_end);
@@ -146,7 +135,7 @@ MapResult PoincareMap::operator()(const Eq18Vector& eta) const {
   const StrikeRun strike = next_prosthetic_heel_strike(model, start.y, options_);
   r.outcome = strike.outcome;
   r.message = strike.message;
-  if (strike.outcome != MapOutcome::crossed) return r;
+  if (strike.outcome != Outcome::completed) return r;
   r.heel_height = strike.heel_height;
   r.hip_advance = strike.y[model.y_index("x")] - start.y[model.y_index("x")];
   r.stride_time = strike.t;

@@ -36,17 +36,16 @@ struct PoincareOptions {
   CoupledGaitOptions model;      // the model the map is built from (params folder, k, c, CPG)
 };
 
-enum class MapOutcome { crossed, fall, stalled, invalid_start, solver_failure };
-const char* map_outcome_name(MapOutcome o);
 
 struct MapResult {
-  MapOutcome outcome = MapOutcome::invalid_start;
+  // completed: the section reached; fall, stalled, invalid_start or solver_failure otherwise.
+  Outcome outcome = Outcome::invalid_start;
   Eq18Vector eta_next{};
   double stride_time = 0;   // s, from the start to the crossing
   double heel_height = 0;   // m, heel2 height at the returned state (|.| below 1e-9 on G)
   double hip_advance = 0;   // m, forward progress of the hip over the step
   std::string message;
-  bool ok() const { return outcome == MapOutcome::crossed; }
+  bool ok() const { return outcome == Outcome::completed; }
 };
 
 class PoincareMap {
@@ -80,14 +79,15 @@ class PoincareMap {
 // Its fixed point is a periodic orbit of the continuous model; its Jacobian's eigenvalues are the
 // orbit's Floquet multipliers (without the trivial one along the flow).
 struct StateMapResult {
-  MapOutcome outcome = MapOutcome::invalid_start;
+  // completed: the section reached; fall, stalled, invalid_start or solver_failure otherwise.
+  Outcome outcome = Outcome::invalid_start;
   Eigen::VectorXd s_next;       // section coordinates at the next prosthetic heel strike
   std::vector<double> y_next;   // the state there (x as simulated from x = 0)
   double stride_time = 0;       // s
   double heel_height = 0;       // m, heel2 height at y_next
   double hip_advance = 0;       // m, stride length
   std::string message;
-  bool ok() const { return outcome == MapOutcome::crossed; }
+  bool ok() const { return outcome == Outcome::completed; }
 };
 
 class StrideStateMap {
