@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "runtime/walker/coupled_gait.hpp"
+#include "runtime/walker/eq18_completion.hpp"
+#include "runtime/walker/walk_driver.hpp"
 #include "runtime/support/parameters.hpp"
 
 namespace gait {

@@ -38,6 +38,8 @@
 #include "runtime/support/atomic_file.hpp"
 #include "runtime/support/csv_metadata.hpp"
 #include "runtime/walker/coupled_gait.hpp"
+#include "runtime/walker/eq18_completion.hpp"
+#include "runtime/walker/walk_driver.hpp"
 #include "runtime/presentation/walker_figures.hpp"
 #include "runtime/signals/gait_data.hpp"
 #include "runtime/walker/gait_quality.hpp"

@@ -22,6 +22,8 @@
 
 #include "apps/eta_file.hpp"
 #include "runtime/walker/coupled_gait.hpp"
+#include "runtime/walker/eq18_completion.hpp"
+#include "runtime/walker/walk_driver.hpp"
 #include "runtime/walker/gait_stability.hpp"
 #include "runtime/walker/poincare_map.hpp"
 #include "runtime/numerics/pso.hpp"

@@ -21,6 +21,8 @@
 #include "apps/eta_file.hpp"
 #include "runtime/mechanics/constrained_dynamics.hpp"
 #include "runtime/walker/coupled_gait.hpp"
+#include "runtime/walker/eq18_completion.hpp"
+#include "runtime/walker/walk_driver.hpp"
 #include "runtime/control/matsuoka_cpg.hpp"
 #include "runtime/mechanics/force_elements.hpp"
 #include "runtime/prosthesis/prosthesis_experiment.hpp"

@@ -9,6 +9,8 @@
 #include <cstdio>
 
 #include "runtime/walker/coupled_gait.hpp"
+#include "runtime/walker/eq18_completion.hpp"
+#include "runtime/walker/walk_driver.hpp"
 
 using namespace gait;
 

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "runtime/walker/coupled_gait.hpp"
+#include "runtime/walker/eq18_completion.hpp"
+#include "runtime/walker/walk_driver.hpp"
 #include "runtime/mechanics/force_elements.hpp"
 
 using namespace gait;

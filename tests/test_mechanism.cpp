@@ -10,6 +10,8 @@
 #include "apps/eta_file.hpp"
 #include "runtime/mechanics/assembly.hpp"
 #include "runtime/walker/coupled_gait.hpp"
+#include "runtime/walker/eq18_completion.hpp"
+#include "runtime/walker/walk_driver.hpp"
 #include "runtime/mechanics/force_elements.hpp"
 #include "runtime/prosthesis/knee_fit.hpp"
 #include "runtime/prosthesis/period_sweep.hpp"

@@ -8,6 +8,8 @@
 
 #include "runtime/mechanics/constrained_dynamics.hpp"
 #include "runtime/walker/coupled_gait.hpp"
+#include "runtime/walker/eq18_completion.hpp"
+#include "runtime/walker/walk_driver.hpp"
 #include "runtime/mechanics/force_elements.hpp"
 #include "runtime/integration/simulator.hpp"
 

@@ -1,19 +1,17 @@
 // The coupled heterogeneous walking model (seed paper section 2.4 and 3.3, Eqs. 15-18):
 //
-//   * MultibodySystem of the generated subsystems healthy (x, y, a1, a2, a11, b1) and prosthesis
-//     (x, y, a2, a22, thA, thB, b2) over z = (x, y, a1, a2, a11, b1, a22, thA, thB, b2), Eq. (15);
-//   * forces: ground contact at heel1, toe1, heel2, toe2 (params/contact.yaml), the prosthesis'
-//     passive elements (hydraulic cylinder, knee extension stop, ankle spring; params/prosthesis.yaml),
-//     the healthy knee's extension stop and ankle range (params/healthy_joints.yaml)
-//     and the CPG drive of the healthy limb (CpgJointDrive, params/cpg_human.yaml: the network of
-//     the human-like gait search, apps/search_gait), unless replaced;
-//   * initial states from the paper's 10-number vector eta of Eq. (18) completed by the ground
-//     constraints (complete_eq18);
-//   * steps and strides from the contact events (detect_steps), and a chunked walk driver
-//     (simulate_walk) that stops after N strides, a fall, a stall or a solver failure.
+//   * MultibodySystem of the generated subsystems healthy (x, y, a1, a2, a11, b1) and a prosthesis
+//     description (the four-bar: x, y, a2, a22, thA, thB, b2) over their union z, Eq. (15);
+//   * forces: ground contact at heel1, toe1, heel2, toe2 (params/contact.yaml), the passive
+//     elements both descriptions declare (the four-bar: hydraulic cylinder, knee extension stop,
+//     ankle spring, params/prosthesis.yaml; the healthy knee's extension stop and ankle range,
+//     params/healthy_joints.yaml) and the CPG drive of the healthy limb (CpgJointDrive,
+//     params/cpg_human.yaml: the network of the human-like gait search, apps/search_gait), unless
+//     replaced.
 // Walking settings (contact feedback scale, initial CPG phase, step detection): params/walk.yaml.
+// The rest of the walker: eq18_completion.hpp (initial states from Eq. 18), gait_steps.hpp
+// (steps and strides from the contact events), walk_driver.hpp (simulate_walk).
 #pragma once
-#include <array>
 #include <functional>
 #include <memory>
 #include <string>
@@ -25,15 +23,10 @@
 
 namespace gait {
 
-// Eq. (18): (a1, a2, a1 - a11, a2 - a22, b1, and the five rates).
-using Eq18Vector = std::array<double, 10>;
-// The paper's optimal particle g (section 3.3).
-constexpr Eq18Vector kPaperOptimalEta = {-0.2201, 0.3805, 0.0211, 0.0388, -0.0120,
-                                         -0.1344, -1.9049, 0.6274, 0.6219, 0.1438};
-// "a1", "a2", "knee1", "knee2", "b1", "da1", "da2", "dknee1", "dknee2", "db1".
-const std::array<const char*, 10>& eq18_names();
+// The ground-contact points of both feet: heel1, toe1, heel2, toe2.
+const std::vector<std::string>& coupled_contact_points();
 
-// The coordinate order of z (Eq. 15).
+// The coordinate order of z (Eq. 15) with the four-bar prosthesis.
 const std::vector<std::string>& coupled_coordinate_order();
 
 struct WalkSettings {
@@ -113,97 +106,5 @@ class CoupledGaitModel {
   WalkSettings walk_;
   SolverOptions solver_;
 };
-
-// Eq. (18) completion. Given eta, the state y (dynamics().state_size()) with
-//   a1, a2, a11 = a1 - eta[2], a22 = a2 - eta[3], b1 and their rates from eta,
-//   x, y, b2 and the knee's assembly unknowns (the four-bar: thA, thB) from Newton on: toe1 = (0, 0),
-//   heel2 height = 0 and the closure (3 + its rows),
-//   their rates from the linear velocity equations: toe1 velocity = 0, heel2 vertical velocity = 0,
-//   Phi qd = 0,
-// and the internal (CPG) states from `cpg_state` (32 values) or, when empty, the model's
-// initial internal state. The ground constraints pin only toe1 and heel2; a state that puts heel1
-// or toe2 deeper than walk_settings().max_initial_penetration into the ground (a foot tilted
-// through it, with a kilonewton contact force at t = 0) is refused (ok = false, message names it).
-// Newton starts from the description's assembly guess and the foot flat, so it lands on the
-// description's branch (the four-bar: D below A), which is checked.
-struct Completion {
-  std::vector<double> y;
-  bool ok = false;
-  double position_residual = 0;  // max |constraint| after Newton [m]
-  double velocity_residual = 0;  // max |constraint rate| [m/s]
-  double lowest_height = 0;      // m, lowest of heel1, toe1, heel2, toe2 (<= 0)
-  std::string lowest_point;
-  int iterations = 0;
-  std::string message;  // why it failed
-};
-Completion complete_eq18(const CoupledGaitModel& model, const Eq18Vector& eta, double tolerance = 1e-12,
-                         const std::vector<double>& cpg_state = {});
-// Newton start for the knee's assembly unknowns (the four-bar's thA, thB on its working branch),
-// from the other coordinates of q (z order): the description's guess.
-void linkage_branch_start(const MultibodySystem& sys, std::vector<double>& q);
-// eta of a state (the inverse of complete_eq18's free part).
-Eq18Vector eq18_of_state(const CoupledGaitModel& model, const std::vector<double>& y);
-
-// ---- steps and strides ------------------------------------------------------------------------
-// Height at which the contact events fire: 1e-9 m, not 0. A point height is the difference of
-// O(1) terms, so near the ground it is a multiple of about 2^-54 m and is exactly 0.0 whenever
-// the true height is below that; where a foot point lifts slowly, CVODE then sees g = 0 both at
-// the root and a rounding step later and fails ("root found at and very near t", cvRcheck2),
-// and the Eq. (18) state itself has toe1 and heel2 at exactly 0. The double nearest to 1e-9 is
-// not on that grid, so height - level is never exactly zero; the offset is physically nil.
-constexpr double kContactEventLevel = 1e-9;
-// Adds rising and falling ground-crossing events of heel1, toe1, heel2, toe2 (names
-// "strike:<point>" and "lift:<point>", level kContactEventLevel) and the fall event.
-void add_gait_events(Simulator& sim);
-
-struct GaitStep {
-  int foot = 0;          // 0 healthy, 1 prosthetic
-  double t = 0;          // s, first ground contact of the foot after a swing
-  std::string point;     // the point that touched first (heel1, toe1, heel2, toe2)
-  double hip_x = 0;      // m at t (NaN without a trajectory)
-};
-struct Stride {           // prosthetic step to prosthetic step with a healthy step between
-  double t_start = 0, t_end = 0, duration = 0;
-  double hip_x_start = 0, hip_x_end = 0, length = 0, speed = 0;
-};
-struct GaitSteps {
-  std::vector<GaitStep> steps;      // both feet, in time order; the t0 state counts as a prosthetic step
-  std::vector<Stride> strides;
-  double mean_stride_time = 0, mean_speed = 0;  // over `strides` (0 when none)
-};
-// Steps from the events "strike:/lift:<point>" of a run starting at t0 with the initial contact
-// status of each point given by its height at t0 (<= kContactEventLevel touching). A foot is
-// airborne while both its points are above the ground; a step is its first touch after at least
-// settings.min_swing_time in the air, with the touching point at least settings.min_step_reach
-// ahead of the hip (a swing foot scuffing the ground under or behind the hip is not a step). The
-// state at t0 is the first prosthetic step (the Poincare section G of Eq. 16). Strides with hip
-// progress below settings.min_stride_length are not counted (the next one starts there). Without
-// a trajectory (rows at the event times) the reach and length checks are skipped, hip_x is NaN.
-GaitSteps detect_steps(const CoupledGaitModel& model, const SimulationResult& run, const std::vector<double>& y0,
-                       double t0, const WalkSettings& settings);
-
-// ---- the walk driver ----------------------------------------------------------------------------
-struct WalkProgress {
-  double t;
-  int strides;
-  double hip_x, hip_y;
-};
-struct WalkResult {
-  SimulationResult run;   // merged chunks: trajectory, events, stats, final state
-  GaitSteps gait;
-  // completed, fall, stalled, time_limit, solver_failure, singular_constraint or non_finite.
-  Outcome outcome = Outcome::completed;
-  std::string message;
-  double wall_seconds = 0;
-};
-// The state y of a row of a walk's trajectory (t, coordinates, rates, outputs, internal states
-// last), e.g. the row recorded at a strike event.
-std::vector<double> state_of_row(const CoupledGaitModel& model, const std::vector<double>& row);
-// Simulates from y0 at t = 0 until `strides` strides are complete (the trajectory is cut at the
-// end of the last one), a fall, no new stride within settings.max_stride_time, settings.max_time
-// (when set), or a failure.
-// `output_dt` 0 records no trajectory (events only; steps then have NaN hip_x).
-WalkResult simulate_walk(const CoupledGaitModel& model, const std::vector<double>& y0, int strides,
-                         const WalkSettings& settings, const std::function<void(const WalkProgress&)>& progress = {});
 
 }  // namespace gait

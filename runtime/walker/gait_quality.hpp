@@ -22,6 +22,8 @@
 #include <nlohmann/json.hpp>
 
 #include "runtime/walker/coupled_gait.hpp"
+#include "runtime/walker/eq18_completion.hpp"
+#include "runtime/walker/walk_driver.hpp"
 #include "runtime/signals/gait_data.hpp"
 #include "runtime/support/parameters.hpp"
 

@@ -24,6 +24,8 @@
 #include <vector>
 
 #include "runtime/walker/coupled_gait.hpp"
+#include "runtime/walker/eq18_completion.hpp"
+#include "runtime/walker/walk_driver.hpp"
 #include "runtime/walker/model_pool.hpp"
 
 namespace gait {
