@@ -21,12 +21,12 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "apps/app_common.hpp"
 #include "apps/eta_file.hpp"
 #include "runtime/numerics/fixed_point.hpp"
+#include "runtime/walker/gait_finder.hpp"
 #include "runtime/walker/gait_quality.hpp"
 #include "runtime/presentation/walker_figures.hpp"
 #include "runtime/walker/gait_stability.hpp"
@@ -97,7 +97,6 @@ int main(int argc, char** argv) {
   app.add_option("--refine-iterations", refine_iterations, "Levenberg-Marquardt iterations of the refinement");
   CLI11_PARSE(app, argc, argv);
   return gait::run_app([&] {
-    using clock = std::chrono::steady_clock;
     gait::ensure_directory(out);
     gait::InterruptGuard guard;
     if (pso.particles < 0 || (pso.particles == 0 && start_file.empty() && start_state_file.empty()))
@@ -119,108 +118,49 @@ int main(int argc, char** argv) {
       else if (file_phase != -1) ws.cpg_phase = gait::check_range(start_file + ": cpg_phase", file_phase, 0, 0.999999);
       map_options.model.walk_settings = std::make_shared<const gait::WalkSettings>(ws);
     }
-    const gait::PoincareMap P(map_options);
-    // The swarm ranks particles at its own, looser tolerances (solver.yaml swarm_*_tolerance).
-    const gait::PoincareMap swarm_map(gait::swarm_map_options(map_options));
-    Eigen::VectorXd lo, hi;
-    gait::paper_search_box(lo, hi);
-
-    // 1. Particle swarm (Eq. 19). Every evaluation goes to a journal (swarm_journal.csv), so an
-    // interrupted search (Ctrl-C) resumes where it stopped when rerun with the same options.
-    gait::PsoResult swarm;
-    double swarm_s = 0, unscaled = NAN;
-    gait::MapResult at_best;
-    if (pso.particles > 0) {
-      const std::string fingerprint = "find_gait v2 particles=" + std::to_string(pso.particles) +
-                                      " iterations=" + std::to_string(pso.iterations) + " seed=" + std::to_string(pso.seed) +
-                                      " w=" + gait::format_field(pso.inertia) + " c1=" + gait::format_field(pso.c1) +
-                                      " c2=" + gait::format_field(pso.c2) + " params=" + (params.empty() ? "default" : params) +
-                                      " cpg=" + cpg_file + " phase=" + gait::format_field(map_options.model.walk_settings->cpg_phase) +
-                                      " k=" + gait::format_field(hydraulic_k) + " c=" + gait::format_field(hydraulic_c) +
-                                      " inputs=" + gait::inputs_fingerprint({params.empty() ? gait::default_params_dir() : params});
-      gait::ResumableResults journal_file(out + "/swarm_journal.csv", fingerprint, gait::pso_journal_columns(10),
-                                          false, static_cast<std::size_t>(pso.particles));
-      const gait::PsoJournal journal = gait::pso_journal(journal_file);
-      const auto t0 = clock::now();
-      // On a terminal: the particles evaluated (the initial swarm and each iteration), the best
-      // cost, elapsed time and ETA.
-      gait::ProgressReporter swarm_line("swarm: particle", static_cast<std::size_t>(pso.particles) * (pso.iterations + 1));
-      swarm = gait::minimize_pso(
-          [&](const Eigen::VectorXd& x) {
-            const double f = swarm_map.cost(gait::to_eta(x));
-            swarm_line.advance();
-            return f;
-          },
-          lo, hi, pso,
-          [&](const gait::PsoIteration& it) {
-            char detail[64];
-            std::snprintf(detail, sizeof detail, "iteration %d, best cost %.6g", it.iteration, it.best_cost);
-            // The count so far includes the particles evaluated on other MPI ranks and those
-            // read from the journal (the cost function counts only this process's evaluations).
-            const std::size_t so_far = static_cast<std::size_t>(it.iteration + 1) * static_cast<std::size_t>(pso.particles);
-            swarm_line.advance(so_far > swarm_line.done() ? so_far - swarm_line.done() : 0, detail);
-            return true;
-          },
-          &journal);
-      journal_file.flush();
-      if (swarm.status == gait::Outcome::interrupted) {
-        std::fprintf(stderr, "find_gait: interrupted; rerun the same command to resume from %s/swarm_journal.csv\n",
-                     out.c_str());
-        return static_cast<int>(gait::exit_interrupted);
-      }
-      swarm_s = std::chrono::duration<double>(clock::now() - t0).count();
-      std::fprintf(stderr, "find_gait: swarm: %ld evaluations (%ld read from the journal) in %.1f s on %s\n", swarm.evaluations,
-                   swarm.reused, swarm_s, gait::workers_description(gait::resolve_thread_count(pso.threads)).c_str());
-      // The paper's unscaled |P(eta) - eta| at the swarm's best, for comparison with f_min = 1.448.
-      at_best = P(gait::to_eta(swarm.best_x));
-      unscaled = at_best.ok() ? (gait::to_vector(at_best.eta_next) - swarm.best_x).norm() : NAN;
+    gait::GaitFinderOptions fo;
+    fo.map = map_options;
+    fo.swarm = pso;
+    fo.journal_path = out + "/swarm_journal.csv";
+    // Every swarm evaluation goes to the journal, so an interrupted search (Ctrl-C) resumes where
+    // it stopped when rerun with the same options.
+    fo.journal_fingerprint = "find_gait v2 particles=" + std::to_string(pso.particles) +
+                             " iterations=" + std::to_string(pso.iterations) + " seed=" + std::to_string(pso.seed) +
+                             " w=" + gait::format_field(pso.inertia) + " c1=" + gait::format_field(pso.c1) +
+                             " c2=" + gait::format_field(pso.c2) + " params=" + (params.empty() ? "default" : params) +
+                             " cpg=" + cpg_file + " phase=" + gait::format_field(map_options.model.walk_settings->cpg_phase) +
+                             " k=" + gait::format_field(hydraulic_k) + " c=" + gait::format_field(hydraulic_c) +
+                             " inputs=" + gait::inputs_fingerprint({params.empty() ? gait::default_params_dir() : params});
+    if (!start_file.empty()) fo.start_eta = start_eta, fo.start_label = "start " + start_file;
+    if (!start_state_file.empty()) {
+      fo.start_state = gait::read_state_file(start_state_file, gait::CoupledGaitModel(map_options.model));
+      fo.start_state_label = "state " + start_state_file;
+    }
+    fo.settle = settle;
+    fo.refine_iterations = refine_iterations;
+    fo.central = central;
+    fo.max_strides = max_strides;
+    const gait::GaitFinderResult found = gait::find_periodic_gait(fo);
+    if (found.outcome == gait::Outcome::interrupted) {
+      if (!found.message.empty()) std::fprintf(stderr, "find_gait: %s\n", found.message.c_str());
+      return static_cast<int>(gait::exit_interrupted);
+    }
+    const gait::PsoResult& swarm = found.swarm;
+    const double swarm_s = found.swarm_seconds, unscaled = found.unscaled_cost;
+    const gait::MapResult& at_best = found.at_swarm_best;
+    const std::vector<gait::GaitCandidate>& candidates = found.candidates;
+    if (pso.particles > 0)
       write_history(out + "/convergence", "Particle swarm: best cost per iteration (cf. paper FIGURE 8)", "iteration",
                     "f = |S (P(eta) - eta)| (Eq. 17)", swarm.history);
-    }
-
-    // 2. Onto the full state. The 10 numbers of Eq. (18) do not determine the future (see
-    // StrideStateMap); the refinement, the stability and the long run use the full-state map F on
-    // the section's 46 independent coordinates, with the CPG carried, not reset. Candidates: the
-    // swarm's best and the --start state, each simulated to its first prosthetic heel strike;
-    // from --start, F is iterated --settle times (an attracting orbit pulls the iterates in).
-    const gait::StrideStateMap F(gait::fixed_point_map_options(map_options));
-    struct Candidate {
-      std::string source;
-      gait::SettleResult settled;
-      double cost() const { return settled.costs.empty() ? INFINITY : settled.costs.back(); }
-    };
-    std::vector<Candidate> candidates;
-    if (pso.particles > 0)
-      candidates.push_back({"swarm best", gait::settle(F, F.from_eq18(gait::to_eta(swarm.best_x)), 0, "swarm best")});
-    if (!start_file.empty())
-      candidates.push_back({"start " + start_file, gait::settle(F, F.from_eq18(start_eta), settle, "start")});
-    if (!start_state_file.empty()) {
-      const Eigen::VectorXd given =
-          F.coordinates(gait::read_state_file(start_state_file, gait::CoupledGaitModel(map_options.model)));
-      candidates.push_back({"state " + start_state_file, gait::settle(F, given, settle, "start state")});
-    }
-    if (gait::interrupted()) return static_cast<int>(gait::exit_interrupted);
-    if (candidates.back().source != "swarm best" && candidates.back().settled.costs.size() > 1)
+    if (!candidates.empty() && candidates.back().source != "swarm best" && candidates.back().settled.costs.size() > 1)
       write_history(out + "/settle", "Full-state stride map F iterated from the " + candidates.back().source, "iterate",
                     "|S (F(s) - s)|, 46 section coordinates", candidates.back().settled.costs);
-    const Candidate* best = nullptr;
-    for (const auto& c : candidates)
-      if (c.settled.s.size() && (!best || c.cost() < best->cost())) best = &c;
-    if (!best) {
-      std::string why;
-      for (const auto& c : candidates) why += " " + c.source + ": " + c.settled.message + ";";
-      std::fprintf(stderr, "find_gait: no candidate reaches a second prosthetic heel strike:%s\n", why.c_str());
+    if (found.outcome == gait::Outcome::invalid_start) {
+      std::fprintf(stderr, "find_gait: %s\n", found.message.c_str());
       return static_cast<int>(gait::exit_fall);
     }
-    std::fprintf(stderr, "find_gait: refining from the %s (cost %.4g)\n", best->source.c_str(), best->cost());
-
-    // 3. Ceres refinement of F(s) = s; 4. stability: the Jacobian of F there and its eigenvalues.
-    gait::GaitStabilityOptions go;
-    go.threads = pso.threads;
-    go.refine_iterations = refine_iterations;
-    go.central = central;
-    const gait::GaitStability g = gait::refine_and_judge(F, best->settled.s, go);
-    if (g.fixed.status == gait::FixedPointStatus::interrupted) return static_cast<int>(gait::exit_interrupted);
+    const gait::GaitCandidate* best = &candidates[found.best];
+    const gait::GaitStability& g = found.stability;
     const gait::FixedPointResult& fixed = g.fixed;
     const gait::MapJacobian& J = g.jacobian;
     const gait::EigenAnalysis& eig = g.eigen;
@@ -231,21 +171,10 @@ int main(int argc, char** argv) {
                     eig.largest_modulus);
       gait::write_eigenvalue_figure(eig, title, out + "/eigenvalues.png");
     }
-
-    // 5. The long run: the continuous model (no resets) walking from the fixed point.
-    std::vector<double> y_star;
-    std::string why;
-    if (!F.state(star, y_star, &why)) throw std::runtime_error("fixed point off the section: " + why);
+    const std::vector<double>& y_star = found.fixed_point_state;
+    const gait::StrideStateMap F(gait::fixed_point_map_options(map_options));
     const gait::CoupledGaitModel model(map_options.model);
-    gait::ProgressReporter long_run_line("long run: stride", static_cast<std::size_t>(max_strides));
-    const gait::WalkResult walk = gait::simulate_walk(model, y_star, max_strides, model.walk_settings(),
-        [&](const gait::WalkProgress& p) {
-          const std::size_t strides_now = static_cast<std::size_t>(std::max(0, p.strides));
-          char detail[48];
-          std::snprintf(detail, sizeof detail, "t = %.0f s", p.t);
-          long_run_line.advance(strides_now > long_run_line.done() ? strides_now - long_run_line.done() : 0, detail);
-        });
-    long_run_line.finish();
+    const gait::WalkResult& walk = found.long_run;
     const int strides = static_cast<int>(walk.gait.strides.size());
     const std::string long_run_end = std::string(gait::outcome_name(walk.outcome)) + (walk.message.empty() ? "" : ": " + walk.message);
     // How human-like the gait is: the long run's last complete cycle against the bundled record.
