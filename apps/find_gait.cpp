@@ -172,8 +172,8 @@ int main(int argc, char** argv) {
       gait::write_eigenvalue_figure(eig, title, out + "/eigenvalues.png");
     }
     const std::vector<double>& y_star = found.fixed_point_state;
-    const gait::StrideStateMap F(gait::fixed_point_map_options(map_options));
-    const gait::CoupledGaitModel model(map_options.model);
+    const std::vector<std::string>& section_names = found.section_names;
+    const gait::CoupledGaitModel& model = *found.model;
     const gait::WalkResult& walk = found.long_run;
     const int strides = static_cast<int>(walk.gait.strides.size());
     const std::string long_run_end = std::string(gait::outcome_name(walk.outcome)) + (walk.message.empty() ? "" : ": " + walk.message);
@@ -186,7 +186,7 @@ int main(int argc, char** argv) {
       st["names"] = model.state_names();
       st["y"] = y_star;
       st["section_coordinates"] = std::vector<double>(star.data(), star.data() + star.size());
-      st["section_names"] = F.names();
+      st["section_names"] = section_names;
       gait::write_file_atomic(out + "/fixed_point_state.json", st.dump(2) + "\n");
     }
 
@@ -210,12 +210,12 @@ int main(int argc, char** argv) {
                        {"converged", fixed.status == gait::FixedPointStatus::converged},
                        {"scaled_residual_norm", fixed.scaled_residual_norm}, {"residual_norm", fixed.residual_norm},
                        {"iterations", fixed.iterations}, {"map_evaluations", fixed.map_evaluations},
-                       {"wall_seconds", fixed.wall_seconds}, {"section_names", F.names()},
+                       {"wall_seconds", fixed.wall_seconds}, {"section_names", section_names},
                        {"fixed_point", std::vector<double>(star.data(), star.data() + star.size())}};
     std::vector<std::vector<double>> eigenvalues;
     for (int i = 0; i < eig.eigenvalues.size(); ++i) eigenvalues.push_back({eig.eigenvalues[i].real(), eig.eigenvalues[i].imag()});
     std::vector<std::string> backward;
-    for (int c : J.backward_components) backward.push_back(F.names()[c]);
+    for (int c : J.backward_components) backward.push_back(section_names[c]);
     j["stability"] = {{"jacobian_ok", J.ok}, {"message", J.message}, {"backward_difference_columns", backward}, {"eigenvalues_re_im", eigenvalues},
                       {"largest_modulus", eig.largest_modulus}, {"stable", eig.stable},
                       {"scheme", central ? "central" : "forward"}, {"map_evaluations", J.evaluations},

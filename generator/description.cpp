@@ -118,6 +118,13 @@ void merge_named(std::vector<T>& into, const std::vector<T>& part, Sig signature
   }
 }
 
+// The passive law named `name`, or null.
+const PassiveLaw* find_passive_law(const std::string& name) {
+  for (const PassiveLaw& l : passive_laws())
+    if (name == l.name) return &l;
+  return nullptr;
+}
+
 // Checks every expression against the declared symbols, every point reference, that the
 // point chain reaches a root without cycles, and physical ranges of the parameters.
 void validate(const Description& d) {
@@ -241,13 +248,14 @@ void validate(const Description& d) {
     const std::string what = "assembly unknown '" + u.name + "'";
     if (!coordinate_names.count(u.name)) fail(u.file, u.line, what + " is not a coordinate");
     if (!unknown_names.insert(u.name).second) fail(u.file, u.line, "duplicate " + what);
-    check_expr(u.guess, u, what);
   }
-  for (const auto& u : d.assembly)
+  for (const auto& u : d.assembly) {
+    const GiNaC::ex guess = check_expr(u.guess, u, "assembly unknown '" + u.name + "'");
     for (const auto& other : d.assembly)
-      if (check_expr(u.guess, u, "assembly unknown '" + u.name + "'").has(table[other.name]))
+      if (guess.has(table[other.name]))
         fail(u.file, u.line, "assembly unknown '" + u.name + "': its guess '" + u.guess + "' uses the unknown '" +
                                  other.name + "'; a guess may use only the other coordinates and parameters");
+  }
   if (!d.assembly_branch.empty()) {
     Located where;
     where.file = d.assembly.empty() ? d.source : d.assembly[0].file;
@@ -265,9 +273,7 @@ void validate(const Description& d) {
   for (const auto& f : d.force_elements) force_names.insert(f.name);
   for (const auto& j : d.joints) joint_names.insert(j.name);
   for (const auto& e : d.passive_elements) {
-    const PassiveLaw* law = nullptr;
-    for (const PassiveLaw& l : passive_laws())
-      if (e.law == l.name) law = &l;
+    const PassiveLaw* law = find_passive_law(e.law);
     std::string laws;
     for (const PassiveLaw& l : passive_laws()) laws += (laws.empty() ? "" : ", ") + std::string(l.name);
     const std::string what = "passive element '" + e.name + "'";
@@ -324,9 +330,7 @@ void parse_mechanism(const YAML::Node& root, const std::string& file, Descriptio
                    e.name = name;
                    const std::string what = "passive element '" + name + "'";
                    e.law = scalar(n, "law", file, what, true, line);
-                   const PassiveLaw* law = nullptr;
-                   for (const PassiveLaw& l : passive_laws())
-                     if (e.law == l.name) law = &l;
+                   const PassiveLaw* law = find_passive_law(e.law);
                    if (!law) return d.passive_elements.push_back(e);  // validate() names the known laws
                    e.target = scalar(n, law->target, file, what, true, line);
                    for (const auto& kv : n) {

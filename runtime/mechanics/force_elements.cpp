@@ -275,19 +275,24 @@ ForceList passive_elements(const MultibodySystem& system, const ModelDescriptor&
   return out;
 }
 
+namespace {
 bool is_prosthesis_model(const ModelDescriptor* m) {
   if (!m || !*m->knee_stiffness) return false;
   for (int b = 0; b < m->n_bodies; ++b)
     if (std::string(m->body_subsystems[b]) != m->body_subsystems[0]) return false;
   return true;
 }
+}  // namespace
 
-std::string prosthesis_model_names() {
-  std::string names;
+const ModelDescriptor& prosthesis_model(const std::string& name) {
+  const ModelDescriptor* model = gait_generated::find_model(name.c_str());
+  if (is_prosthesis_model(model)) return *model;
+  std::string known;
   for (int m = 0; m < gait_generated::n_models; ++m)
     if (is_prosthesis_model(gait_generated::all_models[m]))
-      names += std::string(names.empty() ? "" : ", ") + gait_generated::all_models[m]->name;
-  return names;
+      known += std::string(known.empty() ? "" : ", ") + gait_generated::all_models[m]->name;
+  throw ParameterError("--model '" + name + "' is not a generated prosthesis model (a description with a knee_fit "
+                       "section); known: " + known);
 }
 
 const ModelDescriptor& knee_model(const MultibodySystem& system) {

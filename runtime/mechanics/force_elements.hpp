@@ -136,10 +136,9 @@ class JointSpring : public ForceElement {
 // description gives (params/<model>.yaml). A missing or out-of-range constant is a ParameterError
 // naming the file, the entry and the element.
 ForceList passive_elements(const MultibodySystem& system, const ModelDescriptor& model, const ParameterSet& constants);
-// A prosthesis model: a generated description of one subsystem with a knee (its knee_fit section);
-// the names of all of them, comma-separated, for messages.
-bool is_prosthesis_model(const ModelDescriptor* model);
-std::string prosthesis_model_names();
+// The generated prosthesis model `name`: a description of one subsystem with a knee (its knee_fit
+// section). Throws ParameterError naming the known ones.
+const ModelDescriptor& prosthesis_model(const std::string& name);
 // The subsystem with a knee (its description's knee_fit names the constants k and c stand for).
 const ModelDescriptor& knee_model(const MultibodySystem& system);
 // The knee model's passive elements (params/prosthesis.yaml for the four-bar); `k`/`c` override

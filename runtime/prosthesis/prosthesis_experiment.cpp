@@ -44,10 +44,7 @@ ProsthesisExperiment::ProsthesisExperiment(const ProsthesisExperimentOptions& op
   check_range("--thigh-scale", options_.thigh_scale, 0.0, 3.0);
   check_range("--harmonics", options_.harmonics, 1, 40);
   const ParameterSet subject = ParameterSet::load(options_.subject_file);
-  const ModelDescriptor* description = gait_generated::find_model(options_.model.c_str());
-  if (!is_prosthesis_model(description))
-    throw ParameterError("--model '" + options_.model + "' is not a generated prosthesis model (a description with a " +
-                         "knee_fit section); known: " + prosthesis_model_names());
+  const ModelDescriptor* description = &prosthesis_model(options_.model);
   prosthesis_params_ = load_params(options_.params_dir, options_.model + ".yaml");
   contact_params_ = load_params(options_.params_dir, "contact.yaml");
   solver_params_ = load_params(options_.params_dir, "solver.yaml");
@@ -162,7 +159,7 @@ std::vector<double> ProsthesisExperiment::initial_state(const ConstrainedDynamic
 }
 
 TunableParameter ProsthesisExperiment::tunable(const std::string& alias) const {
-  const ModelDescriptor& knee = *system_->subsystems()[0].model;
+  const ModelDescriptor& knee = knee_model(*system_);
   const std::string name = alias == "k" ? knee.knee_stiffness : alias == "c" ? knee.knee_damping : alias;
   TunableParameter t;
   t.name = name;

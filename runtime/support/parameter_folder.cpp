@@ -4,7 +4,6 @@
 // and may give the description's parameters: both come from the generated model registry.
 #include <algorithm>
 #include <map>
-#include <mutex>
 
 #include "model_descriptor.hpp"
 #include "runtime/support/parameters.hpp"
@@ -12,21 +11,27 @@
 namespace gait {
 
 namespace {
+// The constants file of a model with passive elements: healthy_joints.yaml for the healthy limb,
+// <model>.yaml for a prosthesis.
+std::string constants_file(const gait_generated::ModelDescriptor& model) {
+  return std::string(model.name) == "healthy" ? "healthy_joints.yaml" : std::string(model.name) + ".yaml";
+}
+
 // The generated model whose passive elements' constants `file` holds, or null.
 const gait_generated::ModelDescriptor* constants_model(const std::string& file) {
-  // healthy_joints.yaml holds the healthy limb's; <model>.yaml a prosthesis model's.
-  const std::string stem = file == "healthy_joints.yaml" ? "healthy"
-                           : file.size() > 5 && file.compare(file.size() - 5, 5, ".yaml") == 0 ? file.substr(0, file.size() - 5)
-                                                                                               : "";
-  const gait_generated::ModelDescriptor* model = gait_generated::find_model(stem.c_str());
-  return model && model->n_passive_elements > 0 ? model : nullptr;
+  for (int m = 0; m < gait_generated::n_models; ++m) {
+    const gait_generated::ModelDescriptor* model = gait_generated::all_models[m];
+    if (model->n_passive_elements > 0 && constants_file(*model) == file) return model;
+  }
+  return nullptr;
 }
 }  // namespace
 
 const std::vector<std::string>& known_parameter_names(const std::string& file) {
   // What the solver, the force elements and the analyses read from each file of a parameter
   // folder (the bundled params/ holds every one: test ParameterFiles.TheBundledFilesHoldEveryKnownName).
-  static const std::map<std::string, std::vector<std::string>> names{
+  static const std::map<std::string, std::vector<std::string>> names = [] {
+    std::map<std::string, std::vector<std::string>> table{
       {"contact.yaml",
        {"contact_stiffness", "contact_damping", "friction_coefficient", "smoothing_normal", "smoothing_friction",
         "allow_adhesion"}},
@@ -48,23 +53,21 @@ const std::vector<std::string>& known_parameter_names(const std::string& file) {
         "weight_hyperextension", "weight_prosthetic_swing", "weight_speed", "weight_periodicity",
         "weight_stance_share", "fall_cost", "fall_cost_per_stride"}},
   };
+    // A model's constants file: the names its description's passive elements give.
+    for (int m = 0; m < gait_generated::n_models; ++m) {
+      const gait_generated::ModelDescriptor& model = *gait_generated::all_models[m];
+      if (model.n_passive_elements == 0) continue;
+      std::vector<std::string>& list = table[constants_file(model)];
+      for (int i = 0; i < model.passive_element_offsets[model.n_passive_elements]; ++i)
+        if (std::find(list.begin(), list.end(), model.passive_element_parameters[i]) == list.end())
+          list.push_back(model.passive_element_parameters[i]);
+    }
+    return table;
+  }();
   static const std::vector<std::string> none;
   auto it = names.find(file);
-  if (it != names.end()) return it->second;
-  const gait_generated::ModelDescriptor* model = constants_model(file);
-  if (!model) return none;
-  // The constants of the model's passive elements, as its description names them.
-  static std::map<std::string, std::vector<std::string>> passive;
-  static std::mutex guard;
-  const std::lock_guard<std::mutex> lock(guard);
-  std::vector<std::string>& list = passive[file];
-  if (list.empty())
-    for (int i = 0; i < model->passive_element_offsets[model->n_passive_elements]; ++i)
-      if (std::find(list.begin(), list.end(), model->passive_element_parameters[i]) == list.end())
-        list.push_back(model->passive_element_parameters[i]);
-  return list;
+  return it == names.end() ? none : it->second;
 }
-
 
 ParameterSet load_params(const std::string& dir, const std::string& file) {
   ParameterSet set = ParameterSet::load(dir + "/" + file);

@@ -36,11 +36,8 @@ CoupledGaitModel::CoupledGaitModel(const CoupledGaitOptions& o) {
   params_dir_ = o.params_dir.empty() ? default_params_dir() : o.params_dir;
   // z: the healthy subsystem's coordinates, then the prosthesis' new ones (the four-bar:
   // coupled_coordinate_order()).
-  const ModelDescriptor* prosthesis_model = find_model(o.prosthesis_model.c_str());
-  if (!is_prosthesis_model(prosthesis_model))
-    throw ParameterError("--model '" + o.prosthesis_model + "' is not a generated prosthesis model (a description " +
-                         "with a knee_fit section); known: " + prosthesis_model_names());
-  system_ = std::make_unique<MultibodySystem>(std::vector<const ModelDescriptor*>{find_model("healthy"), prosthesis_model});
+  system_ = std::make_unique<MultibodySystem>(
+      std::vector<const ModelDescriptor*>{find_model("healthy"), &prosthesis_model(o.prosthesis_model)});
   contact_ = ContactParameters::from(o.contact_parameters ? *o.contact_parameters : load_params(params_dir_, "contact.yaml"));
   walk_ = o.walk_settings ? *o.walk_settings : WalkSettings::from(load_params(params_dir_, "walk.yaml"));
   solver_ = o.solver_options ? *o.solver_options : SolverOptions::from(load_params(params_dir_, "solver.yaml"));

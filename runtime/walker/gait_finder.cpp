@@ -77,6 +77,7 @@ GaitFinderResult find_periodic_gait(const GaitFinderOptions& o) {
   // swarm's best and the starts, each simulated to its first prosthetic heel strike; from a
   // start, F is iterated `settle` times (an attracting orbit pulls the iterates in).
   const StrideStateMap F(fixed_point_map_options(o.map));
+  r.section_names = F.names();
   if (o.swarm.particles > 0)
     r.candidates.push_back({"swarm best", settle(F, F.from_eq18(to_eta(r.swarm.best_x)), 0, "swarm best")});
   if (o.start_eta) r.candidates.push_back({o.start_label, settle(F, F.from_eq18(*o.start_eta), o.settle, "start")});
@@ -112,7 +113,8 @@ GaitFinderResult find_periodic_gait(const GaitFinderOptions& o) {
   std::string why;
   if (!F.state(r.stability.fixed_point, r.fixed_point_state, &why))
     throw std::runtime_error("fixed point off the section: " + why);
-  const CoupledGaitModel model(o.map.model);
+  r.model = std::make_shared<const CoupledGaitModel>(o.map.model);
+  const CoupledGaitModel& model = *r.model;
   ProgressReporter long_run_line("long run: stride", static_cast<std::size_t>(o.max_strides));
   r.long_run = simulate_walk(model, r.fixed_point_state, o.max_strides, model.walk_settings(), [&](const WalkProgress& p) {
     const std::size_t strides_now = static_cast<std::size_t>(std::max(0, p.strides));

@@ -9,6 +9,7 @@
 //   5. the long run: the continuous model walking from the fixed point.
 // apps/find_gait writes its figures and report; this is the computation.
 #pragma once
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,7 +54,9 @@ struct GaitFinderResult {
   std::vector<GaitCandidate> candidates;
   int best = -1;                  // index into candidates
   GaitStability stability;        // the refinement, the Jacobian and its eigenvalues
-  std::vector<double> fixed_point_state;  // the full state y at the fixed point
+  std::vector<std::string> section_names;  // F's 46 section coordinates (the fixed point's entries)
+  std::vector<double> fixed_point_state;   // the full state y at the fixed point
+  std::shared_ptr<const CoupledGaitModel> model;  // the model the long run walked (for its report)
   WalkResult long_run;
 };
 
