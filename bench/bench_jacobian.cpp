@@ -97,15 +97,16 @@ void BM_OneJacobian(benchmark::State& state) {
   const DrivenProsthesis& p = prosthesis();
   const int size = p.dyn->state_size();
   std::vector<double> y = p.y0, f0(size), f1(size), J(size * size);
-  p.dyn->derivatives(0.1, y.data(), f0.data());
+  DynamicsWorkspace work(*p.dyn);
+  p.dyn->derivatives(work, 0.1, y.data(), f0.data());
   for (auto _ : state) {
     if (state.range(0)) {
-      benchmark::DoNotOptimize(p.dyn->jacobian(0.1, y.data(), J.data()));
+      benchmark::DoNotOptimize(p.dyn->jacobian(work, 0.1, y.data(), J.data()));
     } else {
       for (int j = 0; j < size; ++j) {
         const double yj = y[j], h = 1e-8 * std::max(1.0, std::abs(yj));
         y[j] = yj + h;
-        p.dyn->derivatives(0.1, y.data(), f1.data());
+        p.dyn->derivatives(work, 0.1, y.data(), f1.data());
         y[j] = yj;
         for (int i = 0; i < size; ++i) J[j * size + i] = (f1[i] - f0[i]) / h;
       }

@@ -62,9 +62,10 @@ void BM_ProsthesisRhs(benchmark::State& state) {
   drive.motion = [&](double t, double* q, double* qd, double* qdd) { e.drive().evaluate(t, q, qd, qdd); };
   ConstrainedDynamics dyn(sys, forces, drive);
   std::vector<double> y = e.initial_state(dyn), ydot(y.size());
+  DynamicsWorkspace work(dyn);
   double t = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(dyn.derivatives(t, y.data(), ydot.data()));
+    benchmark::DoNotOptimize(dyn.derivatives(work, t, y.data(), ydot.data()));
     t += 1e-4;
   }
 }
@@ -82,8 +83,9 @@ void BM_CoupledRhs(benchmark::State& state) {
   y[sys.coord("y")] = 0.85;
   y[sys.coord("thA")] = 0.0117;
   y[sys.coord("thB")] = -0.205;
-  dyn.project(0, y.data(), 1e-12);
-  for (auto _ : state) benchmark::DoNotOptimize(dyn.derivatives(0, y.data(), ydot.data()));
+  DynamicsWorkspace work(dyn);
+  dyn.project(work, 0, y.data(), 1e-12);
+  for (auto _ : state) benchmark::DoNotOptimize(dyn.derivatives(work, 0, y.data(), ydot.data()));
 }
 BENCHMARK(BM_CoupledRhs);
 
@@ -113,7 +115,8 @@ const WalkerState& walker() {
 void BM_WalkerRhs(benchmark::State& state) {
   const WalkerState& w = walker();
   std::vector<double> ydot(w.y.size());
-  for (auto _ : state) benchmark::DoNotOptimize(w.model.dynamics().derivatives(0, w.y.data(), ydot.data()));
+  DynamicsWorkspace work(w.model.dynamics());
+  for (auto _ : state) benchmark::DoNotOptimize(w.model.dynamics().derivatives(work, 0, w.y.data(), ydot.data()));
 }
 BENCHMARK(BM_WalkerRhs);
 
@@ -145,7 +148,8 @@ BENCHMARK(BM_WalkerKernels);
 // positions of both subsystems at the state (Simulator's root callback).
 void BM_WalkerPointPositions(benchmark::State& state) {
   const WalkerState& w = walker();
-  for (auto _ : state) benchmark::DoNotOptimize(w.model.dynamics().point_positions(0, w.y.data()).data());
+  DynamicsWorkspace work(w.model.dynamics());
+  for (auto _ : state) benchmark::DoNotOptimize(w.model.dynamics().point_positions(work, 0, w.y.data()).data());
 }
 BENCHMARK(BM_WalkerPointPositions);
 

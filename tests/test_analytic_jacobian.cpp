@@ -37,13 +37,14 @@ const ContactParameters kContact = ContactParameters::from(load_params(default_p
 const ParameterSet kProsthesis = load_params(default_params_dir(), "prosthesis.yaml");
 
 std::vector<double> finite_difference_jacobian(const ConstrainedDynamics& dyn, double t, const std::vector<double>& y) {
+  DynamicsWorkspace work(dyn);
   const int size = dyn.state_size();
   std::vector<double> J(size * size), yp = y, fp(size), fm(size);
   auto central = [&](int j, double h, std::vector<double>& d) {
     yp[j] = y[j] + h;
-    EXPECT_EQ(dyn.derivatives(t, yp.data(), fp.data()), DynamicsStatus::ok);
+    EXPECT_EQ(dyn.derivatives(work, t, yp.data(), fp.data()), DynamicsStatus::ok);
     yp[j] = y[j] - h;
-    EXPECT_EQ(dyn.derivatives(t, yp.data(), fm.data()), DynamicsStatus::ok);
+    EXPECT_EQ(dyn.derivatives(work, t, yp.data(), fm.data()), DynamicsStatus::ok);
     yp[j] = y[j];
     for (int i = 0; i < size; ++i) d[i] = (fp[i] - fm[i]) / (2 * h);
   };
@@ -63,7 +64,8 @@ std::vector<double> finite_difference_jacobian(const ConstrainedDynamics& dyn, d
 double worst_column_error(const ConstrainedDynamics& dyn, double t, const std::vector<double>& y) {
   const int size = dyn.state_size();
   std::vector<double> Ja(size * size);
-  EXPECT_EQ(dyn.jacobian(t, y.data(), Ja.data()), DynamicsStatus::ok);
+  DynamicsWorkspace work(dyn);
+  EXPECT_EQ(dyn.jacobian(work, t, y.data(), Ja.data()), DynamicsStatus::ok);
   const std::vector<double> Jn = finite_difference_jacobian(dyn, t, y);
   double worst = 0;
   for (int j = 0; j < size; ++j) {
@@ -81,7 +83,8 @@ double worst_column_error(const ConstrainedDynamics& dyn, double t, const std::v
 // Contact state of each contact element: +1 pressing (well away from the switches), 0 in the
 // air (well above the ground), -1 too close to a switch for a derivative.
 int contact_state(const ConstrainedDynamics& dyn, double t, const std::vector<double>& y, const std::string& point) {
-  const Kinematics& k = dyn.evaluate(t, y.data());
+  DynamicsWorkspace work(dyn);
+  const Kinematics& k = dyn.evaluate(work, t, y.data());
   const int p = dyn.system().point(point);
   const double h = k.r[2 * p + 1], xd = k.v[2 * p], yd = k.v[2 * p + 1];
   if (h > 1e-3) return 0;
@@ -94,7 +97,8 @@ int contact_state(const ConstrainedDynamics& dyn, double t, const std::vector<do
 
 // Joint angles well away from the stops' switches (theta = limit).
 bool joints_clear(const ConstrainedDynamics& dyn, double t, const std::vector<double>& y) {
-  const Kinematics& k = dyn.evaluate(t, y.data());
+  DynamicsWorkspace work(dyn);
+  const Kinematics& k = dyn.evaluate(work, t, y.data());
   const MultibodySystem& sys = dyn.system();
   const double knee = k.theta[sys.joint("knee2")], ankle = k.theta[sys.joint("ankle2")];
   const double lower = kProsthesis.get("knee_stop_angle", "rad");
@@ -140,6 +144,7 @@ TEST(AnalyticJacobian, DrivenProsthesisMatchesFiniteDifferences) {
   const HipDrive* hip = &ex.drive();
   drive.motion = [hip](double t, double* q, double* qd, double* qdd) { hip->evaluate(t, q, qd, qdd); };
   const ConstrainedDynamics dyn(sys, forces, drive);
+  DynamicsWorkspace work(dyn);
   const std::vector<double> y0 = ex.initial_state(dyn);
   const int nf = dyn.n_free();
 
@@ -158,7 +163,7 @@ TEST(AnalyticJacobian, DrivenProsthesisMatchesFiniteDifferences) {
     y[slot(dyn, "thB")] = a22 - 0.205;
     y[slot(dyn, "b2")] = a22 + 0.3 * u(rng);
     for (int a = 0; a < nf; ++a) y[nf + a] = 3 * u(rng);
-    if (!dyn.project(t, y.data(), 1e-12, {sys.coord("thA"), sys.coord("thB")})) continue;
+    if (!dyn.project(work, t, y.data(), 1e-12, {sys.coord("thA"), sys.coord("thB")})) continue;
     const int heel = contact_state(dyn, t, y, "heel2"), toe = contact_state(dyn, t, y, "toe2");
     if (heel < 0 || toe < 0 || !joints_clear(dyn, t, y)) continue;
     const bool contact = heel > 0 || toe > 0;
@@ -180,6 +185,7 @@ TEST(AnalyticJacobian, FreeCoupledModelWithContactsMatchesFiniteDifferences) {
   ForceList forces = ground_contacts(sys, {"heel1", "toe1", "heel2", "toe2"}, kContact);
   for (auto& f : prosthesis_passive_elements(sys, kProsthesis, 20400, 1020)) forces.push_back(f);
   const ConstrainedDynamics dyn(sys, forces);
+  DynamicsWorkspace work(dyn);
   ASSERT_EQ(dyn.n_free(), 10);
   const int nf = dyn.n_free();
 
@@ -201,10 +207,10 @@ TEST(AnalyticJacobian, FreeCoupledModelWithContactsMatchesFiniteDifferences) {
     set("thB", a22 - 0.205);
     set("b2", a22 + 0.3 * u(rng));
     for (int a = 0; a < nf; ++a) y[nf + a] = 2 * u(rng);
-    if (!dyn.project(0, y.data(), 1e-12, {sys.coord("thA"), sys.coord("thB")})) continue;
+    if (!dyn.project(work, 0, y.data(), 1e-12, {sys.coord("thA"), sys.coord("thB")})) continue;
     // Lower the hip so that the lowest contact point presses in by 0.3-6 mm (a translation keeps
     // the closure); the others are wherever the posture puts them.
-    const Kinematics& k = dyn.evaluate(0, y.data());
+    const Kinematics& k = dyn.evaluate(work, 0, y.data());
     double lowest = 1e9;
     for (const char* c : kCoupledContacts) lowest = std::min(lowest, k.r[2 * sys.point(c) + 1]);
     y[slot(dyn, "y")] -= lowest + (attempt % 4 == 0 ? -0.05 : depth(rng));  // every 4th in the air
@@ -294,6 +300,7 @@ TEST(AnalyticJacobian, ElementsWithInternalStatesUseTheNumericFallback) {
   ForceList forces = prosthesis_passive_elements(sys, kProsthesis, 20400, 1020);
   forces.push_back(std::make_shared<LaggedTorque>(sys));
   const ConstrainedDynamics dyn(sys, forces);
+  DynamicsWorkspace work(dyn);
   ASSERT_EQ(dyn.n_internal(), 1);
   std::vector<double> y(dyn.state_size(), 0.0);
   const int nf = dyn.n_free();
@@ -305,7 +312,7 @@ TEST(AnalyticJacobian, ElementsWithInternalStatesUseTheNumericFallback) {
   y[slot(dyn, "b2")] = 0.05;
   for (int a = 0; a < nf; ++a) y[nf + a] = 0.3 * std::sin(a + 1.0);
   y[2 * nf] = 0.7;
-  ASSERT_TRUE(dyn.project(0, y.data(), 1e-12, {sys.coord("thA"), sys.coord("thB")}));
+  ASSERT_TRUE(dyn.project(work, 0, y.data(), 1e-12, {sys.coord("thA"), sys.coord("thB")}));
   const double err = worst_column_error(dyn, 0, y);
   std::printf("internal-state fallback: worst column-relative error %.3g\n", err);
   EXPECT_LT(err, 1e-6);

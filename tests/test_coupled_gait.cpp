@@ -35,7 +35,8 @@ ForceList standing_springs(const MultibodySystem& sys) {
 
 double max_abs_constraint(const CoupledGaitModel& m, const std::vector<double>& y, double* velocity) {
   const MultibodySystem& sys = m.system();
-  const Kinematics& k = m.dynamics().evaluate(0, y.data());
+  DynamicsWorkspace work_k(m.dynamics());
+  const Kinematics& k = m.dynamics().evaluate(work_k, 0, y.data());
   const int n = sys.n_coords(), nf = m.dynamics().n_free();
   const int toe = sys.point("toe1"), heel = sys.point("heel2");
   double pos = std::max({std::abs(k.r[2 * toe]), std::abs(k.r[2 * toe + 1]), std::abs(k.r[2 * heel + 1]),
@@ -67,7 +68,8 @@ TEST(CoupledGait, StandingOnJointSpringsCarriesTheBodyWeight) {
   const double weight = model.total_mass() * model.gravity();
   // The mass from the parameters equals the generalized gravity force on the hip height (every
   // body's height moves one-for-one with y): an independent check of total_mass().
-  const Kinematics& k = model.dynamics().evaluate(0, c.y.data());
+  DynamicsWorkspace work_k(model.dynamics());
+  const Kinematics& k = model.dynamics().evaluate(work_k, 0, c.y.data());
   EXPECT_NEAR(k.N[model.system().coord("y")], weight, 1e-9 * weight);
   // MODEL.md body table: trunk, healthy thigh, shank, foot, stump (62.93 kg) plus socket, the four
   // links, pylon and prosthetic foot (3.0097 kg): a 70 kg subject minus the amputated limb.
@@ -124,7 +126,8 @@ TEST(CoupledGait, Eq18CompletionSatisfiesGroundAndClosureConstraints) {
     const Eq18Vector back = eq18_of_state(model, c.y);
     for (int i = 0; i < 10; ++i) EXPECT_NEAR(back[i], eta[i], 1e-14) << eq18_names()[i];
     // The working four-bar branch: cylinder length near l0 (MODEL.md 168.77 mm at a2 = a22 = 0).
-    const Kinematics& k = model.dynamics().evaluate(0, c.y.data());
+    DynamicsWorkspace work_k(model.dynamics());
+    const Kinematics& k = model.dynamics().evaluate(work_k, 0, c.y.data());
     EXPECT_NEAR(k.l[model.system().force("hydraulic_cylinder")], 0.1688, 0.01);
   }
   // Bad input is refused with a message, not a wrong state.
@@ -182,7 +185,8 @@ TEST(CoupledGait, CpgDriveTorquesAreEq12) {
                                drive.limit_cycle_state(0.4));
   ASSERT_TRUE(c.ok) << c.message;
   const int nf = model.dynamics().n_free();
-  const Kinematics& k = model.dynamics().evaluate(0, c.y.data());
+  DynamicsWorkspace work_k(model.dynamics());
+  const Kinematics& k = model.dynamics().evaluate(work_k, 0, c.y.data());
   std::vector<double> q(n), qd(n);
   model.dynamics().full_state(0, c.y.data(), q.data(), qd.data());
   const double* s = c.y.data() + 2 * nf;
@@ -216,7 +220,8 @@ TEST(CoupledGait, CpgDriveTorquesAreEq12) {
   // so press it 1 mm in), the prosthetic heel likewise; flags follow tanh(F / F_ref).
   std::vector<double> y = c.y;
   y[model.y_index("y")] -= 1e-3;
-  const Kinematics& k2 = model.dynamics().evaluate(0, y.data());
+  DynamicsWorkspace work_k2(model.dynamics());
+  const Kinematics& k2 = model.dynamics().evaluate(work_k2, 0, y.data());
   model.dynamics().full_state(0, y.data(), q.data(), qd.data());
   ForceContext ctx2{0, q.data(), qd.data(), &k2, s};
   const CpgFeedback fb = drive.feedback(ctx2);

@@ -338,6 +338,7 @@ class ConstantTorque : public ForceElement {
 TEST(SolverOutcome, TooMuchWorkIsSolverFailureWithTimeAndState) {
   MultibodySystem sys({find_model("free_rod")});
   ConstrainedDynamics dyn(sys, {});
+  DynamicsWorkspace work(dyn);
   std::vector<double> y0(dyn.state_size(), 0.0);
   y0[sys.coord("y")] = 10.0;
   SolverOptions o = default_solver();
@@ -367,6 +368,7 @@ TEST(SolverOutcome, RootFunctionStuckAtZeroRestartsTheIntegrationInsteadOfFailin
     q[0] = t < 0.5 ? 0.5 - t : 0.0, qd[0] = t < 0.5 ? -1.0 : 0.0, qdd[0] = 0;
   };
   ConstrainedDynamics dyn(sys, {}, slide);
+  DynamicsWorkspace work(dyn);
   Simulator sim(dyn, default_solver());
   sim.add_event({"x_reaches_0", EventSpec::Kind::coordinate_value, sys.coord("x"), 0.0, -1, false});
   std::vector<double> y0(dyn.state_size(), 0.0);  // free: y, th
@@ -386,6 +388,7 @@ TEST(SolverOutcome, RootFunctionStuckAtZeroRestartsTheIntegrationInsteadOfFailin
 TEST(SolverOutcome, NaNForceIsReportedNotPropagated) {
   MultibodySystem sys({find_model("free_rod")});
   ConstrainedDynamics dyn(sys, {std::make_shared<NaNForce>(0.1)});
+  DynamicsWorkspace work(dyn);
   std::vector<double> y0(dyn.state_size(), 0.0);
   y0[sys.coord("y")] = 10.0;
   Simulator sim(dyn, default_solver());
@@ -404,6 +407,7 @@ TEST(SolverOutcome, NaNForceIsReportedNotPropagated) {
 TEST(SolverOutcome, FallIsReported) {
   MultibodySystem sys({find_model("free_rod")});
   ConstrainedDynamics dyn(sys, {});
+  DynamicsWorkspace work(dyn);
   std::vector<double> y0(dyn.state_size(), 0.0);
   y0[sys.coord("y")] = 1.0;
   SolverOptions o = default_solver();
@@ -443,13 +447,14 @@ PrescribedMotion hold_hip(const MultibodySystem& sys, bool drive_knee) {
 }
 
 std::vector<double> closed_state(const ConstrainedDynamics& dyn) {
+  DynamicsWorkspace work(dyn);
   const auto& sys = dyn.system();
   std::vector<double> y(dyn.state_size(), 0.0);
   for (int a = 0; a < dyn.n_free(); ++a) {
     if (dyn.free_coords()[a] == sys.coord("thA")) y[a] = 0.0117;
     if (dyn.free_coords()[a] == sys.coord("thB")) y[a] = -0.205;
   }
-  EXPECT_TRUE(dyn.project(0, y.data(), 1e-13, {sys.coord("thA"), sys.coord("thB")}));
+  EXPECT_TRUE(dyn.project(work, 0, y.data(), 1e-13, {sys.coord("thA"), sys.coord("thB")}));
   return y;
 }
 
@@ -458,6 +463,7 @@ std::vector<double> closed_state(const ConstrainedDynamics& dyn) {
 TEST(SolverOutcome, KneeTorquedIntoLockTurnsBackWithoutPassingIt) {
   MultibodySystem sys({find_model("prosthesis")});
   ConstrainedDynamics dyn(sys, {std::make_shared<ConstantTorque>(sys.coord("a22"), 500.0)}, hold_hip(sys, false));
+  DynamicsWorkspace work(dyn);
   Simulator sim(dyn, default_solver());
   const SimulationResult r = sim.run(0, closed_state(dyn), 1.0, 0.001);
   ASSERT_TRUE(r.ok()) << outcome_name(r.outcome) << ": " << r.message;
@@ -466,13 +472,14 @@ TEST(SolverOutcome, KneeTorquedIntoLockTurnsBackWithoutPassingIt) {
   for (double v : r.trajectory.series("a22")) max_knee = std::max(max_knee, v);
   EXPECT_GT(max_knee, 0.15) << "the torque should drive the knee to the lock";
   EXPECT_LT(max_knee, 0.1556 + 1e-3) << "the knee passed the four-bar lock";
-  const Kinematics& k = dyn.evaluate(r.t_end, r.y_end.data());
+  const Kinematics& k = dyn.evaluate(work, r.t_end, r.y_end.data());
   EXPECT_LT(k.xi.norm(), 1e-8) << "closure lost";
 }
 
 TEST(SolverOutcome, KneeForcedPastLockIsSingularConstraint) {
   MultibodySystem sys({find_model("prosthesis")});
   ConstrainedDynamics dyn(sys, {}, hold_hip(sys, true));
+  DynamicsWorkspace work(dyn);
   Simulator sim(dyn, default_solver());
   const SimulationResult r = sim.run(0, closed_state(dyn), 1.0, 0.001);
   ASSERT_EQ(r.outcome, Outcome::singular_constraint) << outcome_name(r.outcome) << " at t_end " << r.t_end << ": " << r.message;

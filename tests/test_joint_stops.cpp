@@ -82,9 +82,10 @@ TEST(JointStop, CoupledModelHasTheHealthyKneeAndAnkleLimits) {
   y[with.y_index("a11")] = a1 + 5 * M_PI / 180;
   y[with.y_index("b1")] = y[with.y_index("a11")] - 40 * M_PI / 180;
   std::vector<double> dy_with(y.size()), dy_without(y.size());
-  with.dynamics().derivatives(0, y.data(), dy_with.data());
-  without.dynamics().derivatives(0, y.data(), dy_without.data());
-  const Kinematics& k = with.dynamics().evaluate(0, y.data());
+  DynamicsWorkspace work_with(with.dynamics()), work_without(without.dynamics());
+  with.dynamics().derivatives(work_with, 0, y.data(), dy_with.data());
+  without.dynamics().derivatives(work_without, 0, y.data(), dy_without.data());
+  const Kinematics& k = with.dynamics().evaluate(work_with, 0, y.data());
   EXPECT_NEAR(k.theta[sys.joint("knee1")], -5 * M_PI / 180, 1e-9);
   EXPECT_NEAR(k.theta[sys.joint("ankle1")], -40 * M_PI / 180, 1e-9);
   const int nf = with.dynamics().n_free();

@@ -43,11 +43,10 @@ TEST(PoincareMap, InvalidStartIsAnOutcomeNotAnException) {
   EXPECT_EQ(P.cost(eta), P.options().failure_cost);
 }
 
-// The map leases its models from a pool (runtime/walker/model_pool.hpp): an evaluation on a model that
-// served an earlier one, and evaluations running at once on two threads (two models), give the
-// result of the first evaluation to the last bit, and the pool builds no more models than ran
-// at once.
-TEST(PoincareMap, PooledModelsGiveTheSameResultOnAnyThread) {
+// The map's evaluations share one immutable model, each simulation with a workspace of its own
+// (DynamicsWorkspace): a second evaluation, and two evaluations running at once on two threads on
+// the same model, give the result of the first evaluation to the last bit.
+TEST(PoincareMap, OneSharedModelGivesTheSameResultOnAnyThread) {
   const PoincareMap P;
   const MapResult first = P(kPaperOptimalEta);
   ASSERT_TRUE(first.ok()) << first.message;
@@ -62,21 +61,6 @@ TEST(PoincareMap, PooledModelsGiveTheSameResultOnAnyThread) {
   EXPECT_EQ(b.eta_next, first.eta_next);
   EXPECT_EQ(a.stride_time, first.stride_time);
   EXPECT_EQ(b.stride_time, first.stride_time);
-}
-
-TEST(ModelPool, BuildsOnlyWhenEveryModelIsLeased) {
-  int built = 0;
-  const ModelPool<int> pool([&] { return std::make_unique<int>(++built); });
-  {
-    const auto first = pool.lease();
-    EXPECT_EQ(*first, 1);
-    const auto second = pool.lease();  // the first is in use: a second is built
-    EXPECT_EQ(*second, 2);
-  }
-  EXPECT_EQ(pool.idle(), 2u);
-  const auto again = pool.lease();  // an idle one, not a new one
-  EXPECT_EQ(built, 2);
-  EXPECT_EQ(pool.idle(), 1u);
 }
 
 // ---- the full-state stride map ----------------------------------------------------------------
@@ -98,7 +82,8 @@ TEST(StrideStateMap, SectionCoordinatesRoundTripOnTheSection) {
   std::string why;
   ASSERT_TRUE(F.state(first.s_next, y, &why)) << why;
   const CoupledGaitModel model;
-  const Kinematics& k = model.dynamics().evaluate(0, y.data());
+  DynamicsWorkspace work_k(model.dynamics());
+  const Kinematics& k = model.dynamics().evaluate(work_k, 0, y.data());
   EXPECT_LT(std::abs(k.r[2 * model.system().point("heel2") + 1]), 1e-12);
   EXPECT_LT(k.xi.lpNorm<Eigen::Infinity>(), 1e-12);
   EXPECT_EQ(y[model.y_index("x")], 0.0);

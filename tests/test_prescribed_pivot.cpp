@@ -121,6 +121,7 @@ TEST(PrescribedPivot, DoublePendulumAccelerationsAreTheFixedPivotOnesInEffective
   MultibodySystem sys({find_model("moving_pivot_pendulum")});
   const PivotMotion pivot;
   ConstrainedDynamics dyn(sys, {}, drive_pivot(sys, pivot));
+  DynamicsWorkspace work(dyn);
   ASSERT_EQ(dyn.n_free(), 2);
   const DoublePendulumClosedForm closed(sys, pivot);
   std::mt19937_64 rng(11);
@@ -129,7 +130,7 @@ TEST(PrescribedPivot, DoublePendulumAccelerationsAreTheFixedPivotOnesInEffective
     const double t = time(rng);
     const std::vector<double> y = {angle(rng), angle(rng), rate(rng), rate(rng)};
     std::vector<double> ydot(4);
-    ASSERT_EQ(dyn.derivatives(t, y.data(), ydot.data()), DynamicsStatus::ok);
+    ASSERT_EQ(dyn.derivatives(work, t, y.data(), ydot.data()), DynamicsStatus::ok);
     const auto a = closed.accelerations(t, y[0], y[1], y[2], y[3]);
     EXPECT_NEAR(ydot[0], y[2], 1e-15);
     for (int i = 0; i < 2; ++i)
@@ -141,6 +142,7 @@ TEST(PrescribedPivot, DoublePendulumTrajectoryMatchesAnIndependentIntegration) {
   MultibodySystem sys({find_model("moving_pivot_pendulum")});
   const PivotMotion pivot;
   ConstrainedDynamics dyn(sys, {}, drive_pivot(sys, pivot));
+  DynamicsWorkspace work(dyn);
   const DoublePendulumClosedForm closed(sys, pivot);
   const std::array<double, 4> x0 = {0.4, -0.3, 0.5, -1.0};
   Simulator sim(dyn, tight_solver());
@@ -168,6 +170,7 @@ TEST(PrescribedPivot, RodOnAClosureToTheMovingPivotSwingsAsTheClosedFormPendulum
   MultibodySystem sys({find_model("moving_pivot_rod")});
   const PivotMotion pivot;
   ConstrainedDynamics dyn(sys, {}, drive_pivot(sys, pivot));
+  DynamicsWorkspace work(dyn);
   ASSERT_EQ(dyn.n_free(), 3);
   ASSERT_EQ(sys.n_constraints(), 2);
   const RodClosedForm closed(sys, pivot);
@@ -178,7 +181,7 @@ TEST(PrescribedPivot, RodOnAClosureToTheMovingPivotSwingsAsTheClosedFormPendulum
     const double t = time(rng), th = angle(rng), w = rate(rng);
     const std::vector<double> y = closed.state(t, th, w);
     std::vector<double> ydot(6);
-    ASSERT_EQ(dyn.derivatives(t, y.data(), ydot.data()), DynamicsStatus::ok);
+    ASSERT_EQ(dyn.derivatives(work, t, y.data(), ydot.data()), DynamicsStatus::ok);
     const double a = closed.acceleration(t, th);
     EXPECT_NEAR(ydot[5], a, 1e-10 * (1 + std::abs(a))) << "th'' at trial " << trial;
     // The centre's acceleration follows from the pivot's and the rod's rotation.
@@ -205,6 +208,7 @@ std::vector<std::pair<double, double>> closure_error_without_projection(double a
   MultibodySystem sys({find_model("moving_pivot_rod")});
   const PivotMotion pivot;
   ConstrainedDynamics dyn(sys, {}, drive_pivot(sys, pivot), StabilisationOptions{alpha, beta});
+  DynamicsWorkspace work(dyn);
   const RodClosedForm closed(sys, pivot);
   SolverOptions o = tight_solver();
   o.project_constraints = false;

@@ -29,6 +29,7 @@ ContactParameters table2_contact() { return ContactParameters::from(load_params(
 
 // The prosthesis at a2 = a22 = 0 with the closure solved (the working branch of MODEL.md).
 std::vector<double> closed_prosthesis_state(const ConstrainedDynamics& dyn, double y_hip, double a2, double a22) {
+  DynamicsWorkspace work(dyn);
   const auto& sys = dyn.system();
   std::vector<double> y(dyn.state_size(), 0.0);
   auto set = [&](const char* name, double v) {
@@ -41,11 +42,12 @@ std::vector<double> closed_prosthesis_state(const ConstrainedDynamics& dyn, doub
   set("a22", a22);
   set("thA", 0.0117);
   set("thB", -0.205);
-  EXPECT_TRUE(dyn.project(0, y.data(), 1e-13, {sys.coord("thA"), sys.coord("thB")}));
+  EXPECT_TRUE(dyn.project(work, 0, y.data(), 1e-13, {sys.coord("thA"), sys.coord("thB")}));
   return y;
 }
 
 double total_energy(const ConstrainedDynamics& dyn, double t, const double* y) {
+  DynamicsWorkspace work(dyn);
   const int n = dyn.system().n_coords();
   std::vector<double> q(n), qd(n);
   dyn.full_state(t, y, q.data(), qd.data());
@@ -56,6 +58,7 @@ double total_energy(const ConstrainedDynamics& dyn, double t, const double* y) {
 
 // Drift of T + V over 5 s relative to T0 + |V0| (V's datum is y = 0, the hip starts near 1 m).
 void expect_energy_conserved(const ConstrainedDynamics& dyn, std::vector<double> y0) {
+  DynamicsWorkspace work(dyn);
   const int n = dyn.system().n_coords();
   std::vector<double> q(n), qd(n);
   dyn.full_state(0, y0.data(), q.data(), qd.data());
@@ -81,19 +84,21 @@ void expect_energy_conserved(const ConstrainedDynamics& dyn, std::vector<double>
 TEST(Energy, FreeProsthesisConservesEnergy) {
   MultibodySystem sys({find_model("prosthesis")});
   ConstrainedDynamics dyn(sys, {});
+  DynamicsWorkspace work(dyn);
   std::vector<double> y0 = closed_prosthesis_state(dyn, 1.0, 0.3, 0.1);
   const int nf = dyn.n_free();
   y0[nf + sys.coord("x")] = 0.5;   // throw it forwards and up, swinging
   y0[nf + sys.coord("y")] = 2.0;
   y0[nf + sys.coord("a2")] = 3.0;
   y0[nf + sys.coord("a22")] = -2.0;
-  ASSERT_TRUE(dyn.project(0, y0.data(), 1e-13));
+  ASSERT_TRUE(dyn.project(work, 0, y0.data(), 1e-13));
   expect_energy_conserved(dyn, y0);
 }
 
 TEST(Energy, FreeCoupledModelConservesEnergy) {
   MultibodySystem sys({find_model("healthy"), find_model("prosthesis")}, coupled_coordinate_order());
   ConstrainedDynamics dyn(sys, {});
+  DynamicsWorkspace work(dyn);
   std::vector<double> y0 = closed_prosthesis_state(dyn, 1.0, 0.2, 0.05);
   const int nf = dyn.n_free();
   y0[sys.coord("a1")] = -0.3;
@@ -103,7 +108,7 @@ TEST(Energy, FreeCoupledModelConservesEnergy) {
   y0[nf + sys.coord("b1")] = 3.0;
   y0[nf + sys.coord("a2")] = 1.5;  // flexing the knee: the free linkage stays away from its lock
   y0[nf + sys.coord("y")] = 1.0;
-  ASSERT_TRUE(dyn.project(0, y0.data(), 1e-13));
+  ASSERT_TRUE(dyn.project(work, 0, y0.data(), 1e-13));
   expect_energy_conserved(dyn, y0);
 }
 
@@ -111,6 +116,7 @@ TEST(Contact, DroppedRodSettlesAtStaticPenetration) {
   MultibodySystem sys({find_model("free_rod")});
   const ContactParameters contact = table2_contact();
   ConstrainedDynamics dyn(sys, ground_contacts(sys, {"end_a", "end_b"}, contact));
+  DynamicsWorkspace work(dyn);
   std::vector<double> y0(dyn.state_size(), 0.0);
   y0[sys.coord("y")] = 0.02;  // dropped flat from 2 cm
   Simulator sim(dyn, SolverOptions::from(load_params(default_params_dir(), "solver.yaml")));
@@ -127,6 +133,7 @@ TEST(Contact, SlidingBlockDeceleratesAtMuG) {
   MultibodySystem sys({find_model("free_rod")});
   const ContactParameters contact = table2_contact();
   ConstrainedDynamics dyn(sys, ground_contacts(sys, {"end_a", "end_b"}, contact));
+  DynamicsWorkspace work(dyn);
   std::vector<double> y0(dyn.state_size(), 0.0);
   y0[sys.coord("y")] = -sys.parameter("m_rod") * 9.81 / 2 / contact.stiffness;  // resting on the ground
   y0[dyn.n_free() + sys.coord("x")] = 2.0;                                     // pushed at 2 m/s
@@ -152,6 +159,7 @@ TEST(FourBar, FreeSwingKeepsClosureAndMatchesSmallOscillationPeriod) {
     for (int i = 0; i < 3; ++i) qd[i] = qdd[i] = 0;
   };
   ConstrainedDynamics dyn(sys, {}, hold);
+  DynamicsWorkspace work(dyn);
   const int nf = dyn.n_free();  // a22, thA, thB, b2
   auto slot = [&](const char* name) {
     for (int a = 0; a < nf; ++a)
@@ -166,7 +174,7 @@ TEST(FourBar, FreeSwingKeepsClosureAndMatchesSmallOscillationPeriod) {
     y[slot("b2")] = b2;
     y[slot("thA")] = 0.0117;
     y[slot("thB")] = -0.205;
-    EXPECT_TRUE(dyn.project(0, y.data(), 1e-14, {sys.coord("thA"), sys.coord("thB")}));
+    EXPECT_TRUE(dyn.project(work, 0, y.data(), 1e-14, {sys.coord("thA"), sys.coord("thB")}));
     return y;
   };
   auto potential = [&](double a22, double b2) {
@@ -239,6 +247,7 @@ TEST(Events, HeelStrikeLocatedToANanosecond) {
   // A rod in free fall (no contact) hits y = 0 with its lower end at t* = sqrt(2 h / g).
   MultibodySystem sys({find_model("free_rod")});
   ConstrainedDynamics dyn(sys, {});
+  DynamicsWorkspace work(dyn);
   Simulator sim(dyn, tight_solver());
   sim.add_contact_events({"end_a"}, {});
   std::vector<double> y0(dyn.state_size(), 0.0);
@@ -263,6 +272,7 @@ TEST(Prescribed, ExactSolutionLeavesZeroResidual) {
     q[1] = y0v + vy * t - g * t * t / 2, qd[1] = vy - g * t, qdd[1] = -g;
   };
   ConstrainedDynamics dyn(sys, {}, drive);
+  DynamicsWorkspace work(dyn);
   Simulator sim(dyn, tight_solver());
   std::vector<double> y0 = {0.0, w};  // th, dth
   const SimulationResult r = sim.run(0, y0, 1.0, 0.0);

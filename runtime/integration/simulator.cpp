@@ -91,6 +91,7 @@ namespace {
 // Everything CVODE's callbacks need.
 struct CallbackData {
   const ConstrainedDynamics* dyn;
+  DynamicsWorkspace* work;  // the run's own: the dynamics is shared, its scratch is not
   const std::vector<EventSpec>* events;
   const SolverOptions* opt;
   bool events_need_points = false;  // some event watches a point height (set once per run)
@@ -100,11 +101,12 @@ struct CallbackData {
   std::string error_message;
   std::vector<double> qbuf, jbuf;
   const std::vector<SensitivitySpec>* sensitivities = nullptr;
+  std::vector<DynamicsWorkspace>* perturbed_work = nullptr;  // one per sensitivity
 };
 
 int rhs_callback(realtype t, N_Vector y, N_Vector ydot, void* user) {
   auto* d = static_cast<CallbackData*>(user);
-  const DynamicsStatus s = d->dyn->derivatives(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  const DynamicsStatus s = d->dyn->derivatives(*d->work, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
   if (s == DynamicsStatus::ok) {
     d->failures_in_a_row = 0;
     return 0;
@@ -126,7 +128,7 @@ int sensitivity_rhs_callback(int /*Ns*/, realtype t, N_Vector y, N_Vector ydot, 
   double* moved = N_VGetArrayPointer(tmp1);
   double* out = N_VGetArrayPointer(ySdot);
   for (int k = 0; k < size; ++k) moved[k] = yy[k] + spec.h * s[k];
-  const DynamicsStatus status = spec.perturbed->derivatives(t, moved, out);
+  const DynamicsStatus status = spec.perturbed->derivatives((*d->perturbed_work)[iS], t, moved, out);
   if (status != DynamicsStatus::ok) {
     d->last_failure = status;
     return 1;  // recoverable: CVODE retries with a smaller step
@@ -140,7 +142,7 @@ int jacobian_callback(realtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void
   auto* d = static_cast<CallbackData*>(user);
   const int size = d->dyn->state_size();
   d->jbuf.resize(static_cast<std::size_t>(size) * size);
-  const DynamicsStatus s = d->dyn->jacobian(t, N_VGetArrayPointer(y), d->jbuf.data());
+  const DynamicsStatus s = d->dyn->jacobian(*d->work, t, N_VGetArrayPointer(y), d->jbuf.data());
   if (s != DynamicsStatus::ok) {
     d->last_failure = s;
     return 1;  // recoverable: CVODE retries with a smaller step
@@ -155,11 +157,11 @@ int jacobian_callback(realtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void
 int root_callback(realtype t, N_Vector y, realtype* g, void* user) {
   auto* d = static_cast<CallbackData*>(user);
   const double* yy = N_VGetArrayPointer(y);
-  const std::vector<double>* r = d->events_need_points ? &d->dyn->point_positions(t, yy) : nullptr;
+  const std::vector<double>* r = d->events_need_points ? &d->dyn->point_positions(*d->work, t, yy) : nullptr;
   if (d->events_need_coords) {
     const int n = d->dyn->system().n_coords();
     d->qbuf.resize(2 * n);
-    d->dyn->full_state(t, yy, d->qbuf.data(), d->qbuf.data() + n);
+    d->dyn->full_state(*d->work, t, yy, d->qbuf.data(), d->qbuf.data() + n);
   }
   for (std::size_t i = 0; i < d->events->size(); ++i) {
     const EventSpec& e = (*d->events)[i];
@@ -181,7 +183,7 @@ int projection_callback(realtype t, N_Vector ycur, N_Vector corr, realtype eps, 
   std::vector<double>& projected = d->qbuf;
   projected.assign(y, y + size);
   const double tolerance = std::min(d->opt->projection_tolerance, eps * d->opt->absolute_tolerance);
-  if (!d->dyn->project(t, projected.data(), tolerance)) return 1;  // recoverable
+  if (!d->dyn->project(*d->work, t, projected.data(), tolerance)) return 1;  // recoverable
   for (int i = 0; i < size; ++i) c[i] = projected[i] - y[i];
   return 0;
 }
@@ -240,7 +242,10 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
         !(spec.h != 0) || !std::isfinite(spec.h))
       throw std::invalid_argument("a sensitivity needs a perturbed model of the same state size, d y0/dp and h != 0");
   SUNContext ctx = static_cast<SUNContext>(sun_context_);
-  CallbackData data{&dyn_, &events_, &opt_};
+  DynamicsWorkspace work(dyn_);
+  std::vector<DynamicsWorkspace> perturbed_work;
+  for (const SensitivitySpec& spec : sensitivities) perturbed_work.emplace_back(*spec.perturbed);
+  CallbackData data{&dyn_, &work, &events_, &opt_};
   for (const auto& e : events_) {
     data.events_need_points = data.events_need_points || e.kind == EventSpec::Kind::point_height;
     data.events_need_coords = data.events_need_coords || e.kind == EventSpec::Kind::coordinate_value;
@@ -255,13 +260,13 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
   for (int i = 2 * dyn_.n_free(); i < size; ++i)
     result.trajectory.names.push_back("internal" + std::to_string(i - 2 * dyn_.n_free()));
   std::vector<double> qfull(2 * n), outs(out_names.size());
-  auto row_of = [&](const ConstrainedDynamics& dyn, double t, const double* y) {
+  auto row_of = [&](const ConstrainedDynamics& dyn, DynamicsWorkspace& w, double t, const double* y) {
     std::vector<double> row;
     row.reserve(result.trajectory.names.size());
     row.push_back(t);
-    dyn.full_state(t, y, qfull.data(), qfull.data() + n);
+    dyn.full_state(w, t, y, qfull.data(), qfull.data() + n);
     row.insert(row.end(), qfull.begin(), qfull.end());
-    dyn.outputs(t, y, outs.data());
+    dyn.outputs(w, t, y, outs.data());
     row.insert(row.end(), outs.begin(), outs.end());
     for (int i = 2 * dyn.n_free(); i < size; ++i) row.push_back(y[i]);
     return row;
@@ -270,14 +275,14 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
   N_Vector* yS = nullptr;  // the sensitivities, CVODES' (allocated below, with CVODE's memory)
   std::vector<double> moved(size);
   auto record = [&](double t, const double* y) {
-    result.trajectory.rows.push_back(row_of(dyn_, t, y));
+    result.trajectory.rows.push_back(row_of(dyn_, work, t, y));
     // d(row)/dp by the same difference quotient as the sensitivity right-hand side: the row of
     // the perturbed model at y + h s, less the row, over h (t stays in column 0).
     for (int i = 0; i < ns; ++i) {
       const SensitivitySpec& spec = sensitivities[i];
       const double* s = N_VGetArrayPointer(yS[i]);
       for (int k = 0; k < size; ++k) moved[k] = y[k] + spec.h * s[k];
-      std::vector<double> d = row_of(*spec.perturbed, t, moved.data());
+      std::vector<double> d = row_of(*spec.perturbed, perturbed_work[i], t, moved.data());
       const std::vector<double>& base = result.trajectory.rows.back();
       for (std::size_t c = 1; c < d.size(); ++c) d[c] = (d[c] - base[c]) / spec.h;
       result.sensitivities[i].rows.push_back(std::move(d));
@@ -340,6 +345,7 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
     if (yS == nullptr) check(-1, "N_VCloneVectorArray");
     for (int i = 0; i < ns; ++i) std::copy(sensitivities[i].initial.begin(), sensitivities[i].initial.end(), N_VGetArrayPointer(yS[i]));
     data.sensitivities = &sensitivities;
+    data.perturbed_work = &perturbed_work;
     check(CVodeSensInit1(mem, ns, CV_STAGGERED, sensitivity_rhs_callback, yS), "CVodeSensInit1");
     check(CVodeSensEEtolerances(mem), "CVodeSensEEtolerances");
     check(CVodeSetSensErrCon(mem, SUNTRUE), "CVodeSetSensErrCon");

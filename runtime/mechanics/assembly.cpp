@@ -39,7 +39,8 @@ bool on_assembly_branch(const MultibodySystem& system, const double* q) {
 bool assemble(const ConstrainedDynamics& dynamics, double t, double* y, double tolerance) {
   const MultibodySystem& system = dynamics.system();
   const std::vector<int> unknowns = assembly_coordinates(system);
-  if (unknowns.empty()) return dynamics.project(t, y, tolerance);
+  DynamicsWorkspace work(dynamics);
+  if (unknowns.empty()) return dynamics.project(work, t, y, tolerance);
   const int n = system.n_coords();
   std::vector<double> q(n), qd(n);
   dynamics.full_state(t, y, q.data(), qd.data());
@@ -51,7 +52,7 @@ bool assemble(const ConstrainedDynamics& dynamics, double t, double* y, double t
       throw std::logic_error("assembly unknown '" + system.coord_names()[z] + "' is a prescribed coordinate");
     y[slot - free.begin()] = q[z];
   }
-  return dynamics.project(t, y, tolerance, unknowns);
+  return dynamics.project(work, t, y, tolerance, unknowns);
 }
 
 }  // namespace gait

@@ -17,125 +17,136 @@ ConstrainedDynamics::ConstrainedDynamics(const MultibodySystem& system, ForceLis
     internal_offset_.push_back(2 * n_free() + n_internal_);
     n_internal_ += f->state_size();
   }
-  std::vector<int> jacobian_points;  // the point Jacobians the elements read, each once
-  for (const auto& f : forces_)
+  for (const auto& f : forces_)  // the point Jacobians the elements read, each once
     for (int p : f->jacobian_points())
-      if (std::find(jacobian_points.begin(), jacobian_points.end(), p) == jacobian_points.end())
-        jacobian_points.push_back(p);
-  k_ = system_.make_workspace(jacobian_points);
-  dk_ = system_.make_derivative_workspace();
+      if (std::find(jacobian_points_.begin(), jacobian_points_.end(), p) == jacobian_points_.end())
+        jacobian_points_.push_back(p);
+}
+
+DynamicsWorkspace::DynamicsWorkspace(const ConstrainedDynamics& dynamics) {
+  const MultibodySystem& system = dynamics.system();
+  const int n = system.n_coords();
+  k_ = system.make_workspace(dynamics.jacobian_points());
+  dk_ = system.make_derivative_workspace();
   q_.setZero(n);
   qd_.setZero(n);
   Q_.setZero(n);
-  const int np = static_cast<int>(prescribed_.coords.size());
-  pq_.setZero(np);
-  pqd_.setZero(np);
-  pqdd_.setZero(np);
+  pqdd_.setZero(static_cast<int>(dynamics.prescribed_coords().size()));
+}
+
+void ConstrainedDynamics::scatter(const double* y, const double* drive_q, const double* drive_qd,
+                                  const double* drive_qdd, double* q, double* qd, double* qdd_p) const {
+  const int nf = n_free();
+  for (int i = 0; i < nf; ++i) q[free_[i]] = y[i], qd[free_[i]] = y[nf + i];
+  for (std::size_t i = 0; i < prescribed_.coords.size(); ++i) {
+    q[prescribed_.coords[i]] = drive_q[i];
+    qd[prescribed_.coords[i]] = drive_qd[i];
+    if (qdd_p) qdd_p[i] = drive_qdd[i];
+  }
+}
+
+void ConstrainedDynamics::full_state(DynamicsWorkspace& w, double t, const double* y, double* q, double* qd,
+                                     double* qdd_p) const {
+  if (!prescribed_.coords.empty() && !(t == w.drive_t_)) {  // the motion is a function of t alone
+    prescribed_.motion(t, w.drive_q_, w.drive_qd_, w.drive_qdd_);
+    w.drive_t_ = t;
+  }
+  scatter(y, w.drive_q_, w.drive_qd_, w.drive_qdd_, q, qd, qdd_p);
 }
 
 void ConstrainedDynamics::full_state(double t, const double* y, double* q, double* qd, double* qdd_p) const {
-  const int nf = n_free();
-  for (int i = 0; i < nf; ++i) q[free_[i]] = y[i], qd[free_[i]] = y[nf + i];
-  const int np = static_cast<int>(prescribed_.coords.size());
-  if (np == 0) return;
-  if (!(t == drive_t_)) {  // the motion is a function of t alone: same t, same values
-    prescribed_.motion(t, drive_q_, drive_qd_, drive_qdd_);
-    drive_t_ = t;
-  }
-  for (int i = 0; i < np; ++i) {
-    q[prescribed_.coords[i]] = drive_q_[i];
-    qd[prescribed_.coords[i]] = drive_qd_[i];
-    if (qdd_p) qdd_p[i] = drive_qdd_[i];
-  }
+  double drive_q[kMaxCoords], drive_qd[kMaxCoords], drive_qdd[kMaxCoords];
+  if (!prescribed_.coords.empty()) prescribed_.motion(t, drive_q, drive_qd, drive_qdd);
+  scatter(y, drive_q, drive_qd, drive_qdd, q, qd, qdd_p);
 }
 
-const Kinematics& ConstrainedDynamics::evaluate(double t, const double* y) const {
-  full_state(t, y, q_.data(), qd_.data(), pqdd_.data());
-  system_.evaluate(q_.data(), qd_.data(), k_);
-  return k_;
+const Kinematics& ConstrainedDynamics::evaluate(DynamicsWorkspace& w, double t, const double* y) const {
+  full_state(w, t, y, w.q_.data(), w.qd_.data(), w.pqdd_.data());
+  system_.evaluate(w.q_.data(), w.qd_.data(), w.k_);
+  return w.k_;
 }
 
-const std::vector<double>& ConstrainedDynamics::point_positions(double t, const double* y) const {
-  full_state(t, y, q_.data(), qd_.data());
-  system_.point_positions(q_.data(), k_);
-  return k_.r;
+const std::vector<double>& ConstrainedDynamics::point_positions(DynamicsWorkspace& w, double t, const double* y) const {
+  full_state(w, t, y, w.q_.data(), w.qd_.data());
+  system_.point_positions(w.q_.data(), w.k_);
+  return w.k_.r;
 }
 
-DynamicsStatus ConstrainedDynamics::derivatives(double t, const double* y, double* ydot) const {
+DynamicsStatus ConstrainedDynamics::derivatives(DynamicsWorkspace& w, double t, const double* y, double* ydot) const {
   const int n = system_.n_coords(), nf = n_free(), nc = system_.n_constraints();
   const int np = static_cast<int>(prescribed_.coords.size());
   for (int i = 0; i < state_size(); ++i)
     if (!std::isfinite(y[i])) return DynamicsStatus::non_finite;
-  evaluate(t, y);
+  evaluate(w, t, y);
 
   // Generalized forces of every element (and the rates of their internal states).
-  Q_.setZero();
-  ForceContext c{t, q_.data(), qd_.data(), &k_, nullptr};
+  w.Q_.setZero();
+  ForceContext c{t, w.q_.data(), w.qd_.data(), &w.k_, nullptr};
   for (std::size_t e = 0; e < forces_.size(); ++e) {
     c.state = forces_[e]->state_size() ? y + internal_offset_[e] : nullptr;
-    forces_[e]->apply(c, Q_.data(), nullptr);
+    forces_[e]->apply(c, w.Q_.data(), nullptr);
     if (forces_[e]->state_size()) forces_[e]->state_derivatives(c, ydot + internal_offset_[e]);
   }
 
   // Right-hand side of the free equations and of the closure, prescribed accelerations moved over.
-  CoordVector& qdd = qdd_;
+  CoordVector& qdd = w.qdd_;
   qdd.resize(nf);
   for (int a = 0; a < nf; ++a) {
     const int i = free_[a];
-    double r = Q_[i] - k_.h[i] - k_.N[i];
-    for (int b = 0; b < np; ++b) r -= k_.M(i, prescribed_.coords[b]) * pqdd_[b];
+    double r = w.Q_[i] - w.k_.h[i] - w.k_.N[i];
+    for (int b = 0; b < np; ++b) r -= w.k_.M(i, prescribed_.coords[b]) * w.pqdd_[b];
     qdd[a] = r;
   }
   // M_ff: M itself when nothing is prescribed (free_ is then 0..n-1), else its free block.
-  const double* Mff = k_.M.data();
+  const double* Mff = w.k_.M.data();
   if (np > 0) {
     for (int a = 0; a < nf; ++a)
-      for (int b = 0; b < nf; ++b) Mff_[a * nf + b] = k_.M(free_[a], free_[b]);
-    Mff = Mff_;
+      for (int b = 0; b < nf; ++b) w.Mff_[a * nf + b] = w.k_.M(free_[a], free_[b]);
+    Mff = w.Mff_;
   }
-  if (!chol_.factor(nf, Mff, nf)) return DynamicsStatus::singular_constraint;
+  if (!w.chol_.factor(nf, Mff, nf)) return DynamicsStatus::singular_constraint;
   // With M_ff = L L', z = L^-1 rhs and W = L^-1 Phi_f': Phi_f M_ff^-1 Phi_f' = W' W and
   // Phi_f M_ff^-1 rhs = W' z, so the closure costs forward substitutions only, and one back
   // substitution gives qdd = L'^-1 (z - W mu).
-  chol_.forward_solve(qdd.data());
-  mu_.setZero(nc);
+  w.chol_.forward_solve(qdd.data());
+  w.mu_.setZero(nc);
   if (nc > 0) {
-    ConstraintMatrix& Phif = Phif_;
+    ConstraintMatrix& Phif = w.Phif_;
     Phif.resize(nc, nf);
     double crhs[kMaxConstraints];
     for (int r = 0; r < nc; ++r) {
-      double phi_qd = 0, v = -k_.cbias[r];
-      for (int b = 0; b < n; ++b) phi_qd += k_.Phi(r, b) * qd_[b];
-      for (int b = 0; b < np; ++b) v -= k_.Phi(r, prescribed_.coords[b]) * pqdd_[b];
-      v -= 2 * stab_.alpha * phi_qd + stab_.beta * stab_.beta * k_.xi[r];
+      double phi_qd = 0, v = -w.k_.cbias[r];
+      for (int b = 0; b < n; ++b) phi_qd += w.k_.Phi(r, b) * w.qd_[b];
+      for (int b = 0; b < np; ++b) v -= w.k_.Phi(r, prescribed_.coords[b]) * w.pqdd_[b];
+      v -= 2 * stab_.alpha * phi_qd + stab_.beta * stab_.beta * w.k_.xi[r];
       crhs[r] = v;
-      for (int a = 0; a < nf; ++a) W_[r][a] = Phif(r, a) = k_.Phi(r, free_[a]);
-      chol_.forward_solve(W_[r]);
+      for (int a = 0; a < nf; ++a) w.W_[r][a] = Phif(r, a) = w.k_.Phi(r, free_[a]);
+      w.chol_.forward_solve(w.W_[r]);
     }
     // Schur complement S = W' W; S mu = W' z - crhs.
     double S[kMaxConstraints * kMaxConstraints];
     for (int r = 0; r < nc; ++r)
       for (int c = 0; c < nc; ++c) {
         double sum = 0;
-        for (int a = 0; a < nf; ++a) sum += W_[r][a] * W_[c][a];
+        for (int a = 0; a < nf; ++a) sum += w.W_[r][a] * w.W_[c][a];
         S[r * nc + c] = sum;
       }
     // A locked linkage makes Phi_f rank-deficient: S loses positive definiteness or its smallest
     // pivot collapses relative to the largest.
-    if (!schur_.factor(nc, S, nc)) return DynamicsStatus::singular_constraint;
-    double smallest = schur_.diagonal(0), largest = smallest;
-    for (int r = 1; r < nc; ++r) smallest = std::min(smallest, schur_.diagonal(r)), largest = std::max(largest, schur_.diagonal(r));
+    if (!w.schur_.factor(nc, S, nc)) return DynamicsStatus::singular_constraint;
+    double smallest = w.schur_.diagonal(0), largest = smallest;
+    for (int r = 1; r < nc; ++r) smallest = std::min(smallest, w.schur_.diagonal(r)), largest = std::max(largest, w.schur_.diagonal(r));
     if (smallest < 1e-7 * largest) return DynamicsStatus::singular_constraint;
     for (int r = 0; r < nc; ++r) {
       double v = -crhs[r];
-      for (int a = 0; a < nf; ++a) v += W_[r][a] * qdd[a];
-      mu_[r] = v;
+      for (int a = 0; a < nf; ++a) v += w.W_[r][a] * qdd[a];
+      w.mu_[r] = v;
     }
-    schur_.solve(mu_.data());
+    w.schur_.solve(w.mu_.data());
     for (int r = 0; r < nc; ++r)
-      for (int a = 0; a < nf; ++a) qdd[a] -= W_[r][a] * mu_[r];
+      for (int a = 0; a < nf; ++a) qdd[a] -= w.W_[r][a] * w.mu_[r];
   }
-  chol_.back_solve(qdd.data());
+  w.chol_.back_solve(qdd.data());
   for (int a = 0; a < nf; ++a) {
     ydot[a] = y[nf + a];
     ydot[nf + a] = qdd[a];
@@ -145,7 +156,7 @@ DynamicsStatus ConstrainedDynamics::derivatives(double t, const double* y, doubl
   return DynamicsStatus::ok;
 }
 
-DynamicsStatus ConstrainedDynamics::jacobian(double t, const double* y, double* J) const {
+DynamicsStatus ConstrainedDynamics::jacobian(DynamicsWorkspace& w, double t, const double* y, double* J) const {
   const int n = system_.n_coords(), nf = n_free(), nc = system_.n_constraints(), size = state_size();
   std::fill(J, J + size * size, 0.0);
   Eigen::MatrixXd dQ = Eigen::MatrixXd::Zero(n, size);  // d Q / d y (z rows)
@@ -164,8 +175,8 @@ DynamicsStatus ConstrainedDynamics::jacobian(double t, const double* y, double* 
       CoordVector& Q = side ? Qm : Qp;
       std::vector<double>& rate = side ? sm : sp;
       Q.setZero();
-      if (moves_kinematics) evaluate(t, yp.data());
-      ForceContext c{t, q_.data(), qd_.data(), &k_, nullptr};
+      if (moves_kinematics) evaluate(w, t, yp.data());
+      ForceContext c{t, w.q_.data(), w.qd_.data(), &w.k_, nullptr};
       for (std::size_t e : elements) {
         c.state = forces_[e]->state_size() ? yp.data() + internal_offset_[e] : nullptr;
         forces_[e]->apply(c, Q.data(), nullptr);
@@ -181,15 +192,15 @@ DynamicsStatus ConstrainedDynamics::jacobian(double t, const double* y, double* 
 
   // The solve at y (kinematics, factorizations, A, mu), then the analytic elements' dQ.
   std::vector<double> ydot(size);
-  DynamicsStatus status = derivatives(t, y, ydot.data());
+  DynamicsStatus status = derivatives(w, t, y, ydot.data());
   if (status != DynamicsStatus::ok) return status;
   CoordMatrix dQq = CoordMatrix::Zero(n, n), dQqd = CoordMatrix::Zero(n, n);
-  ForceContext c{t, q_.data(), qd_.data(), &k_, nullptr, &dk_};
+  ForceContext c{t, w.q_.data(), w.qd_.data(), &w.k_, nullptr, &w.dk_};
   CoordVector A(n), B(n);
-  for (int a = 0; a < nf; ++a) A[free_[a]] = qdd_[a];
-  for (std::size_t b = 0; b < prescribed_.coords.size(); ++b) A[prescribed_.coords[b]] = pqdd_[b];
-  B = A + 2 * stab_.alpha * qd_.head(n);
-  system_.evaluate_derivatives(q_.data(), qd_.data(), A.data(), B.data(), mu_.data(), dk_);
+  for (int a = 0; a < nf; ++a) A[free_[a]] = w.qdd_[a];
+  for (std::size_t b = 0; b < prescribed_.coords.size(); ++b) A[prescribed_.coords[b]] = w.pqdd_[b];
+  B = A + 2 * stab_.alpha * w.qd_.head(n);
+  system_.evaluate_derivatives(w.q_.data(), w.qd_.data(), A.data(), B.data(), w.mu_.data(), w.dk_);
   for (std::size_t e = 0; e < forces_.size(); ++e) {
     const int ns = forces_[e]->state_size();
     if (ns == 0) {
@@ -223,11 +234,11 @@ DynamicsStatus ConstrainedDynamics::jacobian(double t, const double* y, double* 
     for (int i = 0; i < n; ++i) dQ(i, a) += dQq(i, free_[a]), dQ(i, nf + a) += dQqd(i, free_[a]);
 
   // Copy what the assembly needs before the differencing moves the kinematics workspace.
-  const CoordMatrix dMa = dk_.dMa, dh_dq = dk_.dh_dq, dh_dqd = dk_.dh_dqd, dN = dk_.dN, dPm = dk_.dPhimu;
-  const ConstraintMatrix Phi = k_.Phi, dPhib = dk_.dPhib, dcb_dq = dk_.dcb_dq, dcb_dqd = dk_.dcb_dqd;
+  const CoordMatrix dMa = w.dk_.dMa, dh_dq = w.dk_.dh_dq, dh_dqd = w.dk_.dh_dqd, dN = w.dk_.dN, dPm = w.dk_.dPhimu;
+  const ConstraintMatrix Phi = w.k_.Phi, dPhib = w.dk_.dPhib, dcb_dq = w.dk_.dcb_dq, dcb_dqd = w.dk_.dcb_dqd;
   if (!numeric.empty()) {
     for (int col = 0; col < 2 * nf; ++col) differenced(numeric, col);
-    evaluate(t, y);  // back at y: the internal-state columns and the caller use it
+    evaluate(w, t, y);  // back at y: the internal-state columns and the caller use it
     for (std::size_t e : numeric)
       for (int k = 0; k < forces_[e]->state_size(); ++k) differenced({e}, internal_offset_[e] + k);
   }
@@ -249,15 +260,15 @@ DynamicsStatus ConstrainedDynamics::jacobian(double t, const double* y, double* 
     }
   }
   Eigen::MatrixXd dA = R1;  // column-major: each column is one solve
-  for (int col = 0; col < size; ++col) chol_.solve(dA.col(col).data());
+  for (int col = 0; col < size; ++col) w.chol_.solve(dA.col(col).data());
   if (nc > 0) {
     Eigen::MatrixXd MinvPhiT(nf, nc);  // M_ff^-1 Phi_f' = L'^-1 W
     for (int r = 0; r < nc; ++r) {
-      for (int a = 0; a < nf; ++a) MinvPhiT(a, r) = W_[r][a];
-      chol_.back_solve(MinvPhiT.col(r).data());
+      for (int a = 0; a < nf; ++a) MinvPhiT(a, r) = w.W_[r][a];
+      w.chol_.back_solve(MinvPhiT.col(r).data());
     }
-    Eigen::MatrixXd dmu = Phif_ * dA - R2;
-    for (int col = 0; col < size; ++col) schur_.solve(dmu.col(col).data());
+    Eigen::MatrixXd dmu = w.Phif_ * dA - R2;
+    for (int col = 0; col < size; ++col) w.schur_.solve(dmu.col(col).data());
     dA -= MinvPhiT * dmu;
   }
   for (int a = 0; a < nf; ++a) {
@@ -270,7 +281,7 @@ DynamicsStatus ConstrainedDynamics::jacobian(double t, const double* y, double* 
   return DynamicsStatus::ok;
 }
 
-bool ConstrainedDynamics::project(double t, double* y, double tolerance, const std::vector<int>& movable) const {
+bool ConstrainedDynamics::project(DynamicsWorkspace& w, double t, double* y, double tolerance, const std::vector<int>& movable) const {
   const int n = system_.n_coords(), nf = n_free(), nc = system_.n_constraints();
   if (nc == 0) return true;
   int cols[kMaxCoords];  // positions in y (0..nf) that may move; no allocation (called every step)
@@ -282,24 +293,24 @@ bool ConstrainedDynamics::project(double t, double* y, double tolerance, const s
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxConstraints, kMaxCoords> A(nc, m);
   bool converged = false;
   for (int it = 0; it < 30; ++it) {
-    full_state(t, y, q_.data(), qd_.data());
-    system_.constraint(q_.data(), xi, Phi);
+    full_state(w, t, y, w.q_.data(), w.qd_.data());
+    system_.constraint(w.q_.data(), xi, Phi);
     for (int r = 0; r < nc; ++r)
       for (int a = 0; a < m; ++a) A(r, a) = Phi(r, free_[cols[a]]);
     if (xi.lpNorm<Eigen::Infinity>() < tolerance) {
-      converged = true;  // q_, qd_ and A are at the final positions
+      converged = true;  // q, qd (in w) and A are at the final positions
       break;
     }
     // Minimum-norm Gauss-Newton step: dq = -A' (A A')^-1 xi.
-    const ConstraintVector w = (A * A.transpose()).ldlt().solve(xi);
-    const CoordVector dq = -A.transpose() * w;
+    const ConstraintVector step = (A * A.transpose()).ldlt().solve(xi);
+    const CoordVector dq = -A.transpose() * step;
     for (int a = 0; a < m; ++a) y[cols[a]] += dq[a];
   }
   if (!converged) return false;
   // Velocities: remove the component that violates Phi qd = 0 (Phi at the projected positions).
-  const ConstraintVector violation = Phi * qd_.head(n);
-  const ConstraintVector w = (A * A.transpose()).ldlt().solve(violation);
-  const CoordVector dqd = -A.transpose() * w;
+  const ConstraintVector violation = Phi * w.qd_.head(n);
+  const ConstraintVector step = (A * A.transpose()).ldlt().solve(violation);
+  const CoordVector dqd = -A.transpose() * step;
   for (int a = 0; a < m; ++a) y[nf + cols[a]] += dqd[a];
   return true;
 }
@@ -319,20 +330,20 @@ std::vector<std::string> ConstrainedDynamics::output_names() const {
   return names;
 }
 
-void ConstrainedDynamics::outputs(double t, const double* y, double* out) const {
-  evaluate(t, y);
+void ConstrainedDynamics::outputs(DynamicsWorkspace& w, double t, const double* y, double* out) const {
+  evaluate(w, t, y);
   const int nj = system_.n_joints();
-  for (int j = 0; j < nj; ++j) out[j] = k_.theta[j], out[nj + j] = k_.theta_rate[j];
+  for (int j = 0; j < nj; ++j) out[j] = w.k_.theta[j], out[nj + j] = w.k_.theta_rate[j];
   double* o = out + 2 * nj;
   CoordVector Q(system_.n_coords());
   Q.setZero();
-  ForceContext c{t, q_.data(), qd_.data(), &k_, nullptr};
+  ForceContext c{t, w.q_.data(), w.qd_.data(), &w.k_, nullptr};
   for (std::size_t e = 0; e < forces_.size(); ++e) {
     c.state = forces_[e]->state_size() ? y + internal_offset_[e] : nullptr;
     forces_[e]->apply(c, Q.data(), o);
     o += forces_[e]->output_names().size();
   }
-  *o = system_.n_constraints() ? k_.xi.norm() : 0.0;
+  *o = system_.n_constraints() ? w.k_.xi.norm() : 0.0;
 }
 
 }  // namespace gait

@@ -61,6 +61,41 @@ struct StabilisationOptions {
 
 enum class DynamicsStatus { ok = 0, singular_constraint, non_finite };
 
+class ConstrainedDynamics;
+
+// What one evaluation of a ConstrainedDynamics writes (MuJoCo's mjData beside its mjModel): the
+// kinematics, the factorizations the Jacobian reuses after the right-hand side, and the prescribed
+// motion at the last time asked for. The dynamics itself is immutable, so one model serves any
+// number of threads, each with a workspace of its own. Every evaluation overwrites what it reads
+// (the drive cache is keyed by t, and the motion is a function of t alone), so which workspace an
+// evaluation gets does not change a bit of its result.
+class DynamicsWorkspace {
+ public:
+  explicit DynamicsWorkspace(const ConstrainedDynamics& dynamics);
+  // The kinematics of the latest evaluation.
+  const Kinematics& kinematics() const { return k_; }
+
+ private:
+  friend class ConstrainedDynamics;
+  Kinematics k_;
+  KinematicsDerivatives dk_;
+  CoordVector q_, qd_, Q_, pqdd_;
+  // CVODE evaluates the right-hand side, the projection and the event functions several times at
+  // one t (Newton iterations), and the drive's Fourier series is a sizeable part of one evaluation.
+  double drive_t_ = std::numeric_limits<double>::quiet_NaN();
+  double drive_q_[kMaxCoords], drive_qd_[kMaxCoords], drive_qdd_[kMaxCoords];
+  // The latest derivatives() solve, reused by jacobian().
+  SmallCholesky<kMaxCoords> chol_;         // of M_ff
+  SmallCholesky<kMaxConstraints> schur_;   // of S = Phi_f M_ff^-1 Phi_f'
+  double Mff_[kMaxCoords * kMaxCoords];    // M_ff (row stride n_free) when coordinates are prescribed
+  double W_[kMaxConstraints][kMaxCoords];  // L^-1 Phi_f' by columns (M_ff = L L')
+  ConstraintMatrix Phif_;
+  CoordVector qdd_;
+  ConstraintVector mu_;
+};
+
+// The model: the system, its force elements, the prescribed motion and the stabilisation.
+// Immutable and thread-safe; every evaluation writes into the caller's DynamicsWorkspace.
 class ConstrainedDynamics {
  public:
   ConstrainedDynamics(const MultibodySystem& system, ForceList forces, PrescribedMotion prescribed = {},
@@ -73,52 +108,46 @@ class ConstrainedDynamics {
   const std::vector<int>& prescribed_coords() const { return prescribed_.coords; }
   int n_internal() const { return n_internal_; }
   int state_size() const { return 2 * n_free() + n_internal_; }
+  // The point Jacobians the force elements read (the workspace computes only these).
+  const std::vector<int>& jacobian_points() const { return jacobian_points_; }
+  DynamicsWorkspace workspace() const { return DynamicsWorkspace(*this); }
 
-  // Full q, qd (n each) at time t from the state y; qdd_p (prescribed count) may be null.
+  // Full q, qd (n each) at time t from the state y; qdd_p (prescribed count) may be null. The
+  // first form keeps the prescribed motion at t in w for the next call at the same t.
+  void full_state(DynamicsWorkspace& w, double t, const double* y, double* q, double* qd, double* qdd_p = nullptr) const;
   void full_state(double t, const double* y, double* q, double* qd, double* qdd_p = nullptr) const;
-  // dy/dt. Not thread-safe (one workspace per instance); copies are independent.
-  DynamicsStatus derivatives(double t, const double* y, double* ydot) const;
+  // dy/dt.
+  DynamicsStatus derivatives(DynamicsWorkspace& w, double t, const double* y, double* ydot) const;
   // d(dy/dt)/dy (state_size() squared, row-major: J[i * size + j] = d ydot_i / d y_j), analytic
-  // (see the header comment). Not thread-safe, like derivatives().
-  DynamicsStatus jacobian(double t, const double* y, double* J) const;
+  // (see the header comment).
+  DynamicsStatus jacobian(DynamicsWorkspace& w, double t, const double* y, double* J) const;
   // Projects y onto xi = 0 and Phi qd = 0 by moving the free coordinates (`movable`: indices
   // into z that may move; empty = all free). Returns false if Gauss-Newton does not converge.
-  bool project(double t, double* y, double tolerance, const std::vector<int>& movable = {}) const;
+  bool project(DynamicsWorkspace& w, double t, double* y, double tolerance, const std::vector<int>& movable = {}) const;
   // Initial internal states of the force elements into y.
   void initial_internal_state(double* y) const;
 
   // Reported quantities at a state: joint angles, force outputs, |xi|, Lagrange multipliers.
   std::vector<std::string> output_names() const;
-  void outputs(double t, const double* y, double* out) const;
-  // Everything the right-hand side needs at (t, y); the reference stays valid until the next call.
-  const Kinematics& evaluate(double t, const double* y) const;
-  // Only the point positions at (t, y) (npt x 2), for event functions; valid until the next call.
-  const std::vector<double>& point_positions(double t, const double* y) const;
+  void outputs(DynamicsWorkspace& w, double t, const double* y, double* out) const;
+  // Everything the right-hand side needs at (t, y); the reference (into w) stays valid until w's
+  // next evaluation.
+  const Kinematics& evaluate(DynamicsWorkspace& w, double t, const double* y) const;
+  // Only the point positions at (t, y) (npt x 2), for event functions; valid until w's next evaluation.
+  const std::vector<double>& point_positions(DynamicsWorkspace& w, double t, const double* y) const;
 
  private:
+  // Scatters y and the prescribed values (q, qd, qdd_p) over z.
+  void scatter(const double* y, const double* drive_q, const double* drive_qd, const double* drive_qdd, double* q,
+               double* qd, double* qdd_p) const;
   const MultibodySystem& system_;
   ForceList forces_;
   PrescribedMotion prescribed_;
   StabilisationOptions stab_;
   std::vector<int> free_;
   std::vector<int> internal_offset_;  // (forces) first internal state of each element in y
+  std::vector<int> jacobian_points_;
   int n_internal_ = 0;
-  mutable Kinematics k_;
-  mutable KinematicsDerivatives dk_;
-  mutable CoordVector q_, qd_, Q_, pq_, pqd_, pqdd_;
-  // The prescribed motion at the last time asked for: CVODE evaluates the right-hand side, the
-  // projection and the event functions several times at one t (Newton iterations), and the
-  // drive's Fourier series is a sizeable part of one evaluation.
-  mutable double drive_t_ = std::numeric_limits<double>::quiet_NaN();
-  mutable double drive_q_[kMaxCoords], drive_qd_[kMaxCoords], drive_qdd_[kMaxCoords];
-  // The last derivatives() solve, reused by jacobian().
-  mutable SmallCholesky<kMaxCoords> chol_;         // of M_ff
-  mutable SmallCholesky<kMaxConstraints> schur_;   // of S = Phi_f M_ff^-1 Phi_f'
-  mutable double Mff_[kMaxCoords * kMaxCoords];    // M_ff (row stride n_free) when coordinates are prescribed
-  mutable double W_[kMaxConstraints][kMaxCoords];  // L^-1 Phi_f' by columns (M_ff = L L')
-  mutable ConstraintMatrix Phif_;
-  mutable CoordVector qdd_;
-  mutable ConstraintVector mu_;
 };
 
 }  // namespace gait

@@ -22,7 +22,8 @@ double straight_leg_depth(const MultibodySystem& sys, double a2, bool sole = fal
   y[sys.coord("b2")] = a2 + ankle_neutral;  // ankle angle b2 - a22 at neutral
   if (!assemble(dyn, 0, y.data(), 1e-13))
     throw std::runtime_error("the knee mechanism does not assemble for a straight leg at thigh angle " + std::to_string(a2));
-  const Kinematics& k = dyn.evaluate(0, y.data());
+  DynamicsWorkspace work(dyn);
+  const Kinematics& k = dyn.evaluate(work, 0, y.data());
   const int ankle = sys.point("ankle2"), heel = sys.point("heel2"), toe = sys.point("toe2");
   if (!sole) return 1.0 - k.r[2 * ankle + 1];
   return 1.0 - std::min(k.r[2 * heel + 1], k.r[2 * toe + 1]);

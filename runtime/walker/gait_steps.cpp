@@ -39,7 +39,8 @@ GaitSteps detect_steps(const CoupledGaitModel& model, const SimulationResult& ru
                        double t0, const WalkSettings& settings) {
   const double min_swing_time = settings.min_swing_time, min_stride_length = settings.min_stride_length;
   const MultibodySystem& sys = model.system();
-  const Kinematics& k = model.dynamics().evaluate(t0, y0.data());
+  DynamicsWorkspace work(model.dynamics());
+  const Kinematics& k = model.dynamics().evaluate(work, t0, y0.data());
   const int cx = run.trajectory.rows.empty() ? -1 : run.trajectory.column("x");
   auto hip_x = [&](double t) { return cx < 0 ? kNaN : hip_x_at(run.trajectory, cx, t); };
   // How far point p is ahead of the hip at event time t (NaN without a row at t).

@@ -35,14 +35,10 @@ const PoincareOptions& checked(const PoincareOptions& o) {
   check_range("Poincare velocity_scale [s]", o.velocity_scale, 1e-6, 10.0);
   return o;
 }
-
-std::shared_ptr<const ModelPool<CoupledGaitModel>> model_pool(const CoupledGaitOptions& options) {
-  return std::make_shared<const ModelPool<CoupledGaitModel>>(
-      [options] { return std::make_unique<CoupledGaitModel>(options); });
-}
 }  // namespace
 
-PoincareMap::PoincareMap(PoincareOptions options) : options_(checked(options)), models_(model_pool(options_.model)) {}
+PoincareMap::PoincareMap(PoincareOptions options)
+    : options_(checked(options)), model_(std::make_shared<const CoupledGaitModel>(options_.model)) {}
 
 Eigen::VectorXd PoincareMap::scales() const {
   Eigen::VectorXd s(10);
@@ -69,8 +65,9 @@ StrikeRun next_prosthetic_heel_strike(const CoupledGaitModel& model, const std::
   StrikeRun r;
   const MultibodySystem& sys = model.system();
   const int heel2 = sys.point("heel2"), toe2 = sys.point("toe2");
+  DynamicsWorkspace work(model.dynamics());
   const auto height = [&](const SimulationResult& run, int point) {
-    return model.dynamics().evaluate(run.t_end, run.y_end.data()).r[2 * point + 1];
+    return model.dynamics().evaluate(work, run.t_end, run.y_end.data()).r[2 * point + 1];
   };
   // A run's failure as the map's outcome; true when the run ended without reaching its target.
   const auto failed = [&](const SimulationResult& run, const std::string& phase) {
@@ -125,8 +122,7 @@ MapResult PoincareMap::operator()(const Eq18Vector& eta) const {
       r.message = "non-finite eta";
       return r;
     }
-  const auto lease = models_->lease();
-  const CoupledGaitModel& model = *lease;
+  const CoupledGaitModel& model = *model_;
   const Completion start = complete_eq18(model, eta);
   if (!start.ok) {
     r.message = "completion failed: " + start.message;
@@ -159,9 +155,8 @@ const std::vector<std::string> kSectionRates = {"x", "y", "a1", "a2", "a11", "b1
 }  // namespace
 
 StrideStateMap::StrideStateMap(PoincareOptions options)
-    : options_(checked(options)), models_(model_pool(options_.model)) {
-  const auto lease = models_->lease();  // the first model, built here: bad options fail at construction
-  const CoupledGaitModel& model = *lease;
+    : options_(checked(options)), model_(std::make_shared<const CoupledGaitModel>(options_.model)) {
+  const CoupledGaitModel& model = *model_;
   const int nf = model.dynamics().n_free();
   for (const auto& c : kSectionPositions) names_.push_back(c), y_of_s_.push_back(model.y_index(c));
   for (const auto& c : kSectionRates) names_.push_back("d" + c), y_of_s_.push_back(nf + model.y_index(c));
@@ -190,11 +185,7 @@ Eigen::VectorXd StrideStateMap::coordinates(const std::vector<double>& y) const 
 }
 
 bool StrideStateMap::state(const Eigen::VectorXd& s, std::vector<double>& y, std::string* why) const {
-  return state(*models_->lease(), s, y, why);
-}
-
-bool StrideStateMap::state(const CoupledGaitModel& model, const Eigen::VectorXd& s, std::vector<double>& y,
-                           std::string* why) const {
+  const CoupledGaitModel& model = *model_;
   const auto fail = [&](const std::string& m) {
     if (why) *why = m;
     return false;
@@ -210,14 +201,16 @@ bool StrideStateMap::state(const CoupledGaitModel& model, const Eigen::VectorXd&
   if (!assemble(dyn, 0, y.data(), 1e-13))
     return fail("the four-bar does not close at a2 = " + std::to_string(s[1]) + ", a22 = " + std::to_string(s[4]));
   const int heel2 = sys.point("heel2");
-  const Kinematics& k = dyn.evaluate(0, y.data());
+  DynamicsWorkspace work(dyn);
+  const Kinematics& k = dyn.evaluate(work, 0, y.data());
   if (!on_assembly_branch(sys, y.data())) return fail("the four-bar closed on the crossed assembly");
   // heel2 height = y + (terms without y): one exact shift puts the heel on the ground.
   y[model.y_index("y")] -= k.r[2 * heel2 + 1];
   return true;
 }
 
-StateMapResult StrideStateMap::simulate(const CoupledGaitModel& model, const std::vector<double>& y0) const {
+StateMapResult StrideStateMap::simulate(const std::vector<double>& y0) const {
+  const CoupledGaitModel& model = *model_;
   StateMapResult r;
   const StrikeRun strike = next_prosthetic_heel_strike(model, y0, options_);
   r.outcome = strike.outcome;
@@ -233,23 +226,19 @@ StateMapResult StrideStateMap::simulate(const CoupledGaitModel& model, const std
 
 StateMapResult StrideStateMap::operator()(const Eigen::VectorXd& s) const {
   StateMapResult r;
-  const auto lease = models_->lease();
-  const CoupledGaitModel& model = *lease;
   std::vector<double> y0;
-  if (!state(model, s, y0, &r.message)) return r;
-  return simulate(model, y0);
+  if (!state(s, y0, &r.message)) return r;
+  return simulate(y0);
 }
 
 StateMapResult StrideStateMap::from_eq18(const Eq18Vector& eta) const {
   StateMapResult r;
-  const auto lease = models_->lease();
-  const CoupledGaitModel& model = *lease;
-  const Completion start = complete_eq18(model, eta);
+  const Completion start = complete_eq18(*model_, eta);
   if (!start.ok) {
     r.message = "completion failed: " + start.message;
     return r;
   }
-  return simulate(model, start.y);
+  return simulate(start.y);
 }
 
 double StrideStateMap::cost(const Eigen::VectorXd& s) const {

@@ -26,7 +26,6 @@
 #include "runtime/walker/coupled_gait.hpp"
 #include "runtime/walker/eq18_completion.hpp"
 #include "runtime/walker/walk_driver.hpp"
-#include "runtime/walker/model_pool.hpp"
 
 namespace gait {
 
@@ -53,7 +52,7 @@ struct MapResult {
 class PoincareMap {
  public:
   explicit PoincareMap(PoincareOptions options = {});
-  // Thread-safe: every evaluation leases a model of its own from the map's pool.
+  // Thread-safe: the evaluations share one immutable model (each simulation has its own workspace).
   MapResult operator()(const Eq18Vector& eta) const;
   double cost(const Eq18Vector& eta) const;  // f of Eq. (17), scaled; failure_cost on failure
   Eigen::VectorXd scales() const;             // S's diagonal (10)
@@ -61,8 +60,8 @@ class PoincareMap {
 
  private:
   PoincareOptions options_;
-  // The models the evaluations lease (shared by copies of the map: all are built from options_.model).
-  std::shared_ptr<const ModelPool<CoupledGaitModel>> models_;
+  // Built once from options_.model (copies of the map share it).
+  std::shared_ptr<const CoupledGaitModel> model_;
 };
 
 // ---- the full-state stride map ---------------------------------------------------------------
@@ -116,11 +115,9 @@ class StrideStateMap {
   const PoincareOptions& options() const { return options_; }
 
  private:
-  StateMapResult simulate(const CoupledGaitModel& model, const std::vector<double>& y0) const;
-  // state() with a model the caller already built (one model per map evaluation).
-  bool state(const CoupledGaitModel& model, const Eigen::VectorXd& s, std::vector<double>& y, std::string* why) const;
+  StateMapResult simulate(const std::vector<double>& y0) const;
   PoincareOptions options_;
-  std::shared_ptr<const ModelPool<CoupledGaitModel>> models_;  // as PoincareMap's
+  std::shared_ptr<const CoupledGaitModel> model_;  // as PoincareMap's
   std::vector<std::string> names_;
   std::vector<int> y_of_s_;   // y index of each section coordinate
   int n_positions_ = 0, n_rates_ = 0;
