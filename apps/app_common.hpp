@@ -50,9 +50,9 @@ inline void add_experiment_options(CLI::App& app, ProsthesisExperimentOptions& o
   app.add_option("--events-method", o.events_method,
                  "which heel strikes of the events file count: grf_20N (force plate, default) or kinematic");
   app.add_option("--harmonics", o.harmonics, "Fourier harmonics of the drive");
-  app.add_option("--hip-y-scale", o.hip_y_scale, "factor on the vertical hip excursion (paper FIGURE 6: 1.06)");
-  app.add_option("--thigh-scale", o.thigh_scale, "factor on the thigh motion excursion");
-  app.add_option("--hip-y-offset", o.hip_y_offset, "hip height offset [m] (default: from the data)");
+  app.add_option("--hip-y-scale", o.drive.hip_y_scale, "factor on the vertical hip excursion (paper FIGURE 6: 1.06)");
+  app.add_option("--thigh-scale", o.drive.thigh_scale, "factor on the thigh motion excursion");
+  app.add_option("--hip-y-offset", o.drive.hip_y_offset, "hip height offset [m] (default: from the data)");
   app.add_option("--leg-length-scale", o.leg_length_scale, "socket and pylon length factor (default: from the data)");
 }
 

@@ -64,7 +64,7 @@ void write_history(const std::string& stem, const std::string& title, const std:
 int main(int argc, char** argv) {
   CLI::App app{"Find and judge a periodic gait of the coupled model (PSO + Ceres + eigenvalues)"};
   gait::PsoOptions pso;
-  pso.threads = 0;
+  pso.run.threads = 0;
   std::string out = "out/gait", params, cpg_file = "cpg_human.yaml", start_file, start_state_file;
   int max_strides = 200, settle = 8, refine_iterations = 30;
   double cpg_phase = -1, hydraulic_k = 0, hydraulic_c = -1;
@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
   app.add_option("--c1", pso.c1, "PSO cognitive coefficient");
   app.add_option("--c2", pso.c2, "PSO social coefficient");
   app.add_option("--seed", pso.seed, "random seed (same seed, same result, any thread count)");
-  app.add_option("--threads", pso.threads, "threads (0: all cores)");
+  app.add_option("--threads", pso.run.threads, "threads (0: all cores)");
   app.add_option("--max-strides", max_strides, "cap of the long run from the fixed point");
   app.add_flag("--central", central, "central differences for the Jacobian of P");
   app.add_option("--params", params, "parameter folder");

@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
                "Levenberg-Marquardt's Jacobian from CVODES forward sensitivities (one run) instead of forward differences");
   bool no_profiles = false;
   app.add_flag("--no-profiles", no_profiles, "skip the 95 % profile intervals (standard errors only)");
-  app.add_option("--threads", fit.threads, "threads for the simulations (0: all cores)");
+  app.add_option("--threads", fit.run.threads, "threads for the simulations (0: all cores)");
   app.add_option("--out", out, "output folder");
   bool fresh = false;
   app.add_flag("--fresh", fresh, "start afresh: ignore and replace <out>/fit_journal.csv (a journal of another configuration is replaced anyway)");
@@ -148,12 +148,7 @@ int main(int argc, char** argv) {
       held_out = std::make_unique<gait::ProsthesisExperiment>(o);
       std::fprintf(stderr, "fit_knee: validation on %s\n", held_out->describe().c_str());
     }
-    // k and c start at half their file values unless given: a start the fit must work from.
-    for (const auto& [alias, given] : {std::pair{"k", k_start}, std::pair{"c", c_start}}) {
-      const gait::TunableParameter t = fitted.front()->tunable(alias);
-      if (given) fit.start[alias] = *given;
-      else if (!fit.start.count(t.name)) fit.start[alias] = 0.5 * t.value;  // --start by the file's name wins
-    }
+    gait::set_knee_start(*fitted.front(), k_start, c_start, fit);  // --start by the file's name wins
     // A start value for a parameter that is not free would be ignored silently.
     for (const auto& s : fit.start) {
       if (s.first == "k" || s.first == "c") continue;  // --k-start, --c-start always have a value
@@ -240,7 +235,7 @@ int main(int argc, char** argv) {
     j["matching"] = {{"description", fitted.front()->describe()},
                      {"hip_y_offset_m", fitted.front()->hip_y_offset()},
                      {"leg_length_scale", fitted.front()->leg_length_scale()},
-                     {"hip_y_scale", options.hip_y_scale},
+                     {"hip_y_scale", options.drive.hip_y_scale},
                      {"cycles_per_evaluation", fit.cycles}};
     j["model"] = options.model;
     if (options.model == "prosthesis") j["paper"] = {{"k_N_per_m", 20400}, {"c_over_k_s", 0.05}};

@@ -150,7 +150,7 @@ int main(int argc, char** argv) {
         break;
       }
       GaitStabilityOptions go;
-      go.threads = threads;
+      go.run.threads = threads;
       const GaitStability g = refine_and_judge(F, settled.s, go);
       if (g.fixed.status == FixedPointStatus::interrupted) break;
       std::vector<double> y;

@@ -202,8 +202,8 @@ nlohmann::json point_json(const SweepPoint& p) {
   nlohmann::json j;
   j["k_N_per_m"] = p.parameters.k;
   j["c_N_s_per_m"] = p.parameters.c;
-  j["hip_y_scale"] = p.parameters.hip_y_scale;
-  j["thigh_scale"] = p.parameters.thigh_scale;
+  j["hip_y_scale"] = p.parameters.drive.hip_y_scale;
+  j["thigh_scale"] = p.parameters.drive.thigh_scale;
   j["hip_y_offset_m"] = p.hip_y_offset;
   j["outcome"] = gait::outcome_name(p.outcome);
   j["period"] = p.period;
@@ -297,7 +297,7 @@ nlohmann::json write_timeseries(const gait::PeriodSweep& sweep, const SeriesSpec
   const std::string csv_path = out + "/timeseries_" + spec.label + ".csv";
   std::ostringstream note;
   note << sweep.base_experiment().describe() << "; point " << spec.text << ": k = " << par.k << " " << s.stiffness_unit
-       << ", c = " << par.c << " " << s.damping_unit << ", hip_y_scale " << par.hip_y_scale << ", thigh_scale " << par.thigh_scale << ", hip_y_offset "
+       << ", c = " << par.c << " " << s.damping_unit << ", hip_y_scale " << par.drive.hip_y_scale << ", thigh_scale " << par.drive.thigh_scale << ", hip_y_offset "
        << pt.hip_y_offset << " m; outcome " << gait::outcome_name(pt.outcome) << ", detected period " << pt.period << " (spread " << pt.spread << ")";
   gait::write_csv_metadata(csv_path, {{"note", note.str()},
                                       {"is_section", "rows with is_section = 1 are the stroboscopic samples t = (j + " +
@@ -402,9 +402,9 @@ int main(int argc, char** argv) {
     {
       gait::InterruptGuard guard;
       gait::SweepRunOptions ro;
-      ro.threads = n_threads;
+      ro.run.threads = n_threads;
       ro.overwrite = overwrite;
-      ro.progress = true;
+      ro.run.progress = true;
       result = sweep.run(out + "/sweep.csv", ro);
     }
     const auto& oc = result.outcome;

@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
   app.add_option("--runs", cmaes.islands, "independent CMA-ES runs (one per thread)");
   app.add_option("--sigma", cmaes.sigma0, "initial step as a fraction of each parameter's range");
   app.add_option("--seed", cmaes.seed, "seed of the first run (run i: seed + i)");
-  app.add_option("--threads", cmaes.threads, "threads (0: all cores; the result does not depend on it)");
+  app.add_option("--threads", cmaes.run.threads, "threads (0: all cores; the result does not depend on it)");
   app.add_option("--params", params, "parameter folder (gait_search.yaml, gait_search_space.yaml, gait_quality.yaml, ...)");
   app.add_option("--cpg", cpg_file, "base CPG file: a name in the parameter folder or a path (the constants not searched over, and the start's)");
   app.add_option("--start", start_file, "Eq. (18) start {\"eta\": [...], \"cpg_phase\": p} (default params/walk_best_eta.json)");
@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "search_gait: resuming: %zu evaluations in %s\n", journal.resumed(), journal.path().c_str());
     std::fprintf(stderr, "search_gait: %d free parameters, %d run(s) x %d generations x %d, %d strides per evaluation, on %s\n",
                  problem.dimension(), cmaes.islands, cmaes.generations, cmaes.population, settings.strides,
-                 workers_description(std::min<unsigned>(resolve_thread_count(cmaes.threads), cmaes.islands)).c_str());
+                 workers_description(std::min<unsigned>(resolve_thread_count(cmaes.run.threads), cmaes.islands)).c_str());
     const auto t0 = std::chrono::steady_clock::now();
     const CmaesResult r = minimize_cmaes(
         [&](const std::vector<double>& x, std::vector<double>& extra) {

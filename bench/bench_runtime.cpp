@@ -171,7 +171,7 @@ BENCHMARK(BM_TenProsthesisCycles)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)
 // sensitivities; same run.
 void BM_KneeFit(benchmark::State& state) {
   KneeFitOptions o;
-  o.progress = false;
+  o.run.progress = false;
   o.profiles = false;
   if (state.range(0)) o.free = {"k", "c", "cylinder_lower_offset"};
   o.sensitivities = state.range(1) != 0;
@@ -187,7 +187,7 @@ BENCHMARK(BM_KneeFit)->Args({0, 0})->Args({0, 1})->Args({1, 0})->Args({1, 1})->U
 // The k, c fit with its uncertainty: profile intervals on both sides of both parameters.
 void BM_KneeFitWithProfiles(benchmark::State& state) {
   KneeFitOptions o;
-  o.progress = false;
+  o.run.progress = false;
   KneeFitResult r;
   for (auto _ : state) r = fit_knee(experiment(), o);
   state.counters["simulations"] = r.simulations;

@@ -49,9 +49,9 @@ void BM_KSweep(benchmark::State& state) {
   const std::filesystem::path file =
       std::filesystem::temp_directory_path() / ("gait_bench_sweep_" + std::to_string(::getpid()) + ".csv");
   gait::SweepRunOptions o;
-  o.threads = threads;
+  o.run.threads = threads;
   o.overwrite = true;
-  o.stop = [] { return false; };
+  o.run.stop = [] { return false; };
   double best = 1e300, best_cpu = 0;
   for (auto _ : state) {
     std::filesystem::remove(file);

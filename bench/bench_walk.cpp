@@ -149,7 +149,7 @@ void BM_Swarm(benchmark::State& state) {
   PsoOptions o;
   o.particles = static_cast<int>(state.range(0));
   o.iterations = static_cast<int>(state.range(1));
-  o.threads = static_cast<unsigned>(state.range(2));
+  o.run.threads = static_cast<unsigned>(state.range(2));
   PsoResult r;
   for (auto _ : state) r = minimize_pso([&](const Eigen::VectorXd& x) { return P.cost(to_eta(x)); }, lo, hi, o);
   state.counters["best_cost"] = r.best_cost;

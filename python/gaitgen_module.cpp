@@ -144,17 +144,19 @@ std::string text_or_empty(const std::optional<std::string>& s) { return s ? *s :
 gait::ProsthesisExperimentOptions experiment_options(const std::optional<std::string>& data, const std::optional<std::string>& events,
                                                      const std::optional<std::string>& subject, const std::optional<std::string>& params,
                                                      int cycle, int harmonics, double hip_y_scale, double thigh_scale,
-                                                     std::optional<double> hip_y_offset, std::optional<double> leg_length_scale, const std::string& events_method) {
+                                                     std::optional<double> hip_y_offset, std::optional<double> leg_length_scale, const std::string& events_method,
+                                                     const std::string& model) {
   gait::ProsthesisExperimentOptions o;
+  o.model = model;
   o.gait_csv = text_or_empty(data);
   o.events_csv = text_or_empty(events);
   o.subject_file = text_or_empty(subject);
   o.params_dir = text_or_empty(params);
   o.cycle = cycle;
   o.harmonics = harmonics;
-  o.hip_y_scale = hip_y_scale;
-  o.thigh_scale = thigh_scale;
-  o.hip_y_offset = hip_y_offset.value_or(NAN);
+  o.drive.hip_y_scale = hip_y_scale;
+  o.drive.thigh_scale = thigh_scale;
+  o.drive.hip_y_offset = hip_y_offset.value_or(NAN);
   o.leg_length_scale = leg_length_scale.value_or(NAN);
   o.events_method = events_method;
   return o;
@@ -193,10 +195,10 @@ py::dict simulate_prosthesis(std::optional<double> k, std::optional<double> c, i
                              std::optional<std::string> data, std::optional<std::string> events,
                              std::optional<std::string> subject, std::optional<std::string> params, int cycle, int harmonics,
                              double hip_y_scale, double thigh_scale, std::optional<double> hip_y_offset,
-                             std::optional<double> leg_length_scale, const std::string& events_method) {
+                             std::optional<double> leg_length_scale, const std::string& events_method, const std::string& model) {
   if (cycles < 1) throw gait::ParameterError("cycles must be at least 1");
   const auto options = experiment_options(data, events, subject, params, cycle, harmonics, hip_y_scale, thigh_scale,
-                                          hip_y_offset, leg_length_scale, events_method);
+                                          hip_y_offset, leg_length_scale, events_method, model);
   double kk = 0, cc = 0;
   auto result = interruptible([&] {
     auto e = std::make_shared<const gait::ProsthesisExperiment>(options);
@@ -219,22 +221,23 @@ py::dict fitted_parameters(const gait::KneeFitResult& f) {
   return d;
 }
 
-py::dict fit_knee(const std::vector<std::string>& free, bool sensitivities, double k_start, double c_start, int cycles, int grid_points, unsigned threads, bool progress,
+py::dict fit_knee(const std::vector<std::string>& free, bool sensitivities, std::optional<double> k_start, std::optional<double> c_start, int cycles, int grid_points, unsigned threads, bool progress,
                   std::optional<std::string> journal, std::optional<std::string> data, std::optional<std::string> events,
                   std::optional<std::string> subject, std::optional<std::string> params, int cycle, int harmonics,
                   double hip_y_scale, double thigh_scale, std::optional<double> hip_y_offset,
-                  std::optional<double> leg_length_scale, const std::string& events_method) {
+                  std::optional<double> leg_length_scale, const std::string& events_method, const std::string& model) {
   const auto options = experiment_options(data, events, subject, params, cycle, harmonics, hip_y_scale, thigh_scale,
-                                          hip_y_offset, leg_length_scale, events_method);
+                                          hip_y_offset, leg_length_scale, events_method, model);
   gait::KneeFitOptions fo;
   fo.free = free;
   fo.sensitivities = sensitivities;
-  fo.start = {{"k", k_start}, {"c", c_start}};
+  fo.start.clear();
   fo.cycles = cycles, fo.grid_points = grid_points;
-  fo.threads = threads, fo.progress = progress;
+  fo.run.threads = threads, fo.run.progress = progress;
   fo.journal_path = text_or_empty(journal);
   auto result = interruptible([&] {
     auto e = std::make_shared<const gait::ProsthesisExperiment>(options);
+    gait::set_knee_start(*e, k_start, c_start, fo);
     return std::make_pair(e, gait::fit_knee(*e, fo));
   });
   const gait::KneeFitResult& f = result.second;
@@ -249,14 +252,15 @@ py::dict period_sweep(const std::string& param, double start, double stop, int p
                       std::optional<double> c, int cycles, int transient, int output_per_cycle, unsigned threads,
                       std::optional<std::string> data, std::optional<std::string> events, std::optional<std::string> subject,
                       std::optional<std::string> params, int cycle, int harmonics, double hip_y_scale, double thigh_scale,
-                      std::optional<double> hip_y_offset, std::optional<double> leg_length_scale, const std::string& events_method) {
+                      std::optional<double> hip_y_offset, std::optional<double> leg_length_scale, const std::string& events_method,
+                      const std::string& model) {
   gait::PeriodSweepSettings s;
   s.axis = {gait::parse_sweep_parameter(param), start, stop, points};
   s.k = k.value_or(NAN), s.c_over_k = c_over_k, s.c = c.value_or(NAN);  // k: the parameter folder's unless given
   s.cycles = cycles, s.transient = transient, s.output_per_cycle = output_per_cycle;
   s.validate();
   const auto options = experiment_options(data, events, subject, params, cycle, harmonics, hip_y_scale, thigh_scale,
-                                          hip_y_offset, leg_length_scale, events_method);
+                                          hip_y_offset, leg_length_scale, events_method, model);
   const std::vector<gait::SweepPoint> result = interruptible([&] {
     const gait::PeriodSweep sweep(options, s);
     gait::ProgressReporter line("period_sweep: point", static_cast<std::size_t>(sweep.size()));
@@ -282,14 +286,15 @@ py::dict period_sweep(const std::string& param, double start, double stop, int p
 py::dict walk(int strides, std::optional<std::string> state_file, std::optional<std::vector<double>> eta,
               std::optional<std::string> eta_file, bool paper_g, std::optional<double> cpg_phase,
               std::optional<std::string> params, const std::string& cpg, std::optional<double> k, std::optional<double> c,
-              bool healthy_joint_limits) {
+              bool healthy_joint_limits, const std::string& model) {
   if (strides < 1) throw gait::ParameterError("strides must be at least 1");
   gait::CoupledGaitOptions mo;
+  mo.prosthesis_model = model;
   mo.params_dir = text_or_empty(params);
   mo.cpg_file = cpg;
   mo.healthy_joint_limits = healthy_joint_limits;
-  if (k) mo.hydraulic_stiffness = gait::check_range("k [N/m]", *k, 1.0, 1e7);
-  if (c) mo.hydraulic_damping = gait::check_range("c [N s/m]", *c, 0.0, 1e6);
+  if (k) mo.hydraulic_stiffness = gait::check_range("k (four-bar: [N/m])", *k, 1e-6, 1e7);
+  if (c) mo.hydraulic_damping = gait::check_range("c (four-bar: [N s/m])", *c, 0.0, 1e6);
   gait::WalkStartOptions so;
   if (eta) {
     if (eta->size() != 10) throw gait::ParameterError("eta must have 10 numbers (Eq. 18), got " + std::to_string(eta->size()));
@@ -347,13 +352,15 @@ PYBIND11_MODULE(gaitgen, m) {
         "output_per_cycle"_a = 400, "data"_a = py::none(), "events"_a = py::none(), "subject"_a = py::none(),
         "params"_a = py::none(), "cycle"_a = 2, "harmonics"_a = 8, "hip_y_scale"_a = 1.0, "thigh_scale"_a = 1.0,
         "hip_y_offset"_a = py::none(), "leg_length_scale"_a = py::none(), "events_method"_a = "grf_20N",
+        "model"_a = "prosthesis",
         "The prosthesis driven by the measured hip motion (prosthesis_sim): k, c default to the parameter folder's "
         "prosthesis.yaml. Returns the knee angle of the last cycle against the measured one (rad), the RMS (deg), the "
         "stroboscopic section, the trajectory (dict of arrays) and the outcome.");
-  m.def("fit_knee", &fit_knee, "free"_a = std::vector<std::string>{"k", "c"}, "sensitivities"_a = false, "k_start"_a = 10200.0, "c_start"_a = 510.0, "cycles"_a = 6, "grid_points"_a = 5,
+  m.def("fit_knee", &fit_knee, "free"_a = std::vector<std::string>{"k", "c"}, "sensitivities"_a = false, "k_start"_a = py::none(), "c_start"_a = py::none(), "cycles"_a = 6, "grid_points"_a = 5,
         "threads"_a = 0, "progress"_a = false, "journal"_a = py::none(), "data"_a = py::none(), "events"_a = py::none(),
         "subject"_a = py::none(), "params"_a = py::none(), "cycle"_a = 2, "harmonics"_a = 8, "hip_y_scale"_a = 1.0,
         "thigh_scale"_a = 1.0, "hip_y_offset"_a = py::none(), "leg_length_scale"_a = py::none(), "events_method"_a = "grf_20N",
+        "model"_a = "prosthesis",
         "Fits the free parameters (default k, c; any name with a fit_range in prosthesis.yaml) to the measured knee "
         "angle (fit_knee): k, c, standard errors, per free parameter its value, standard error, 95 % profile interval, "
         "at_bound and verdict ('parameters'), RMS (deg), the cost history and the best run (as simulate_prosthesis "
@@ -363,11 +370,12 @@ PYBIND11_MODULE(gaitgen, m) {
         "output_per_cycle"_a = 100, "threads"_a = 0, "data"_a = py::none(), "events"_a = py::none(),
         "subject"_a = py::none(), "params"_a = py::none(), "cycle"_a = 2, "harmonics"_a = 8, "hip_y_scale"_a = 1.0,
         "thigh_scale"_a = 1.0, "hip_y_offset"_a = py::none(), "leg_length_scale"_a = py::none(), "events_method"_a = "grf_20N",
+        "model"_a = "prosthesis",
         "A sweep of the driven prosthesis over one parameter (period_sweep --param --from --to --points): per point "
         "the value, the detected period (0: none), its spread, the knee RMS and the outcome.");
   m.def("walk", &walk, "strides"_a = 10, "state_file"_a = py::none(), "eta"_a = py::none(), "eta_file"_a = py::none(),
         "paper_g"_a = false, "cpg_phase"_a = py::none(), "params"_a = py::none(), "cpg"_a = "cpg_human.yaml",
-        "k"_a = py::none(), "c"_a = py::none(), "healthy_joint_limits"_a = true,
+        "k"_a = py::none(), "c"_a = py::none(), "healthy_joint_limits"_a = true, "model"_a = "prosthesis",
         "The coupled walker (walk): from the human-like periodic gait by default. Returns the outcome, the strides "
         "(times, lengths), the steps, the trajectory (dict of arrays) and the integrator statistics.");
 }

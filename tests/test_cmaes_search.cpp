@@ -28,7 +28,7 @@ const std::vector<double> kLower = {-1, -1, -1, -1}, kUpper = {2, 2, 2, 2}, kSta
 
 CmaesResult run(const std::string& journal_path, unsigned threads, int generations) {
   CmaesOptions o;
-  o.islands = 2, o.population = 8, o.generations = generations, o.threads = threads, o.seed = 7;
+  o.islands = 2, o.population = 8, o.generations = generations, o.run.threads = threads, o.seed = 7;
   ResumableResults journal(journal_path, "test", cmaes_journal_columns(4, {"n"}), false, 8);
   return minimize_cmaes(ellipsoid, kLower, kUpper, kStart, o, journal, 1);
 }
@@ -102,7 +102,7 @@ TEST(GaitSearch, SmallSearchIsDeterministicAndResumes) {
   o.islands = 2, o.population = 5, o.generations = 1, o.sigma0 = 0.05, o.seed = 3;
   gait_test::TempDir dir("gait_search");
   auto search = [&](const std::string& name, unsigned threads, int generations) {
-    o.threads = threads, o.generations = generations;
+    o.run.threads = threads, o.generations = generations;
     ResumableResults journal(dir.path().string() + "/" + name, "small", cmaes_journal_columns(problem.dimension(), {"n"}), false, 5);
     return minimize_cmaes(cost, problem.lower(), problem.upper(), problem.start(), o, journal, 1);
   };

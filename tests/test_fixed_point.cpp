@@ -86,7 +86,7 @@ TEST(FixedPoint, ScalingDoesNotMoveTheFixedPoint) {
   gait::FixedPointOptions o;
   o.scales = Eigen::Vector4d(0.1, 0.1, 10.0, 10.0);
   o.steps = Eigen::Vector4d(1e-5, 1e-5, 1e-4, 1e-4);
-  o.threads = 2;
+  o.run.threads = 2;
   gait::FixedPointResult r = gait::refine_fixed_point(aff.map(), Eigen::VectorXd::Zero(4), o);
   EXPECT_EQ(r.status, gait::FixedPointStatus::converged) << r.message;
   EXPECT_LT((r.x - aff.fixed_point()).norm(), 1e-8);
@@ -282,6 +282,20 @@ TEST(FixedPoint, ExceptionsAndInterruptsEndTheSolve) {
   EXPECT_EQ(r.status, gait::FixedPointStatus::interrupted) << r.message;
   EXPECT_TRUE(r.x.allFinite());
   gait::clear_interrupt();
+}
+
+// RunOptions::stop ends the refinement as an interrupt does, with the process flag untouched.
+TEST(FixedPoint, TheRunOptionsStopPredicateEndsTheSolve) {
+  Oscillator osc;
+  gait::PointMap P = [&](const Eigen::VectorXd& x, Eigen::VectorXd& px) {
+    px = osc.flow(x);
+    return true;
+  };
+  gait::FixedPointOptions o;
+  o.run.stop = [] { return true; };
+  const gait::FixedPointResult r = gait::refine_fixed_point(P, Eigen::Vector2d(1.0, -1.0), o);
+  EXPECT_EQ(r.status, gait::FixedPointStatus::interrupted) << r.message;
+  EXPECT_FALSE(gait::interrupted());
 }
 
 TEST(FixedPoint, EigenAnalysisChecksItsInput) {

@@ -532,9 +532,9 @@ TEST(HipDrive, OptionsScaleAndOffset) {
   const GaitCycle c = bundled_cycle2();
   const HipDrive base(c);
   HipDriveOptions opt;
-  opt.hip_y_scale = 1.06;
-  opt.thigh_scale = 0.9;
-  opt.hip_y_offset = 0.075;
+  opt.drive.hip_y_scale = 1.06;
+  opt.drive.thigh_scale = 0.9;
+  opt.drive.hip_y_offset = 0.075;
   const HipDrive mod(c, opt);
   EXPECT_NEAR(mod.y.mean_over_period(), base.y.mean_over_period() - 0.075, 1e-12);
   for (double t : {0.1, 0.5, 0.9}) {

@@ -59,8 +59,8 @@ struct KnownMap {
 
 GaitStabilityOptions quiet() {
   GaitStabilityOptions o;
-  o.progress = false;
-  o.threads = 1;
+  o.run.progress = false;
+  o.run.threads = 1;
   return o;
 }
 

@@ -30,7 +30,7 @@ TEST(Headline, KneeRmsAtThePapersStiffnessAndDamping) {
 TEST(Headline, KneeFitOnTheBundledRecord) {
   const ProsthesisExperiment experiment{ProsthesisExperimentOptions{}};
   KneeFitOptions options;  // the app's defaults: start 10200, 510, 5 x 5 grid
-  options.progress = false;
+  options.run.progress = false;
   const KneeFitResult fit = fit_knee(experiment, options);
   ASSERT_TRUE(fit.converged) << fit.report;
   EXPECT_NEAR(fit.rms_deg, 8.64, 0.05);
@@ -57,7 +57,7 @@ TEST(Headline, KneeFitWithTheLowerMountOnTheBundledRecord) {
   KneeFitOptions options;
   options.free = {"k", "c", "cylinder_lower_offset"};
   options.profiles = false;  // the standard errors suffice here; the intervals are tested on synthetic data
-  options.progress = false;
+  options.run.progress = false;
   const KneeFitResult fit = fit_knee({&experiment}, options, {}, &validation);
   ASSERT_TRUE(fit.converged) << fit.report;
   EXPECT_NEAR(fit.rms_deg, 1.39, 0.05);
@@ -115,7 +115,7 @@ TEST(Headline, HumanLikeGaitIsAStableFixedPointOfTheStrideMap) {
   EXPECT_NEAR(next.stride_time, 1.1955, 5e-4);
   EXPECT_NEAR(next.hip_advance, 1.145, 5e-4);
   GaitStabilityOptions o;
-  o.progress = false;
+  o.run.progress = false;
   o.refine_iterations = 0;  // judge the committed point itself
   const GaitStability g = refine_and_judge(F, s, o);
   ASSERT_TRUE(g.jacobian.ok) << g.jacobian.message;

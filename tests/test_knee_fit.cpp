@@ -62,7 +62,7 @@ TEST(KneeFit, RecoversStiffnessDampingAndTheLowerMountWithIntervalsHoldingThem) 
   options.free = {"k", "c", "cylinder_lower_offset"};
   options.cycles = 3;
   options.grid_points = 3;
-  options.progress = false;
+  options.run.progress = false;
   const std::vector<double> truth = {15500, 1380, 0.017};
   const ProsthesisRun run = experiment.simulate(
       {{"hydraulic_stiffness", truth[0]}, {"hydraulic_damping", truth[1]}, {"cylinder_lower_offset", truth[2]}},
@@ -108,7 +108,7 @@ TEST(KneeFit, ADampingEndingOnItsBoundIsNotIdentifiedAndSaysWhy) {
   options.start = {{"c", 3000}};
   options.cycles = 3;
   options.grid_points = 3;
-  options.progress = false;
+  options.run.progress = false;
   const ProsthesisRun truth = bundled.simulate(20400, 1020, options.cycles, 200);
   ASSERT_TRUE(truth.ok()) << truth.sim.message;
   const KneeFitResult fit = fit_knee(experiment, options, truth.knee_model);
@@ -140,7 +140,7 @@ TEST(KneeFit, AnIntervalEndAtAJumpOfTheResponseIsMarked) {
   options.free = {"c"};
   options.start = {{"c", 240}};
   options.grid_points = 0;
-  options.progress = false;
+  options.run.progress = false;
   const KneeFitResult fit = fit_knee(experiment, options);
   const FittedParameter& c = fit.parameters.at(0);
   EXPECT_TRUE(c.identified) << c.verdict;
@@ -163,7 +163,7 @@ TEST(KneeFit, FitsSeveralCyclesTogetherAndReportsAHeldOutOne) {
   options.cycles = 3;
   options.grid_points = 0;
   options.profiles = false;
-  options.progress = false;
+  options.run.progress = false;
   const KneeFitResult joint = fit_knee({&one, &two}, options);
   ASSERT_EQ(joint.rms_per_cycle.size(), 2u);
   const double n1 = one.cycle().t.size(), n2 = two.cycle().t.size();
@@ -255,7 +255,7 @@ TEST(KneeFit, SensitivityAndDifferenceJacobiansReachTheSameFit) {
   const ProsthesisExperiment experiment(ProsthesisExperimentOptions{});
   KneeFitOptions options;
   options.cycles = 4;
-  options.progress = false;
+  options.run.progress = false;
   options.profiles = false;
   const ProsthesisRun truth = experiment.simulate(20400, 1020, options.cycles, 200);
   ASSERT_TRUE(truth.ok()) << truth.sim.message;
@@ -273,7 +273,7 @@ TEST(KneeFit, SensitivityAndDifferenceJacobiansReachTheSameFit) {
 TEST(KneeFit, RefusesAFreeParameterWithoutAFitRangeOrUnknown) {
   const ProsthesisExperiment experiment(ProsthesisExperimentOptions{});
   KneeFitOptions options;
-  options.progress = false;
+  options.run.progress = false;
   options.free = {"knee_stop_stiffness"};
   try {
     fit_knee(experiment, options);
@@ -292,7 +292,7 @@ TEST(KneeFit, RecoversKnownStiffnessAndDampingFromNoisyKneeAngles) {
   const ProsthesisExperiment experiment(ProsthesisExperimentOptions{});
   KneeFitOptions options;
   options.cycles = 4;
-  options.progress = false;
+  options.run.progress = false;
   options.profiles = false;  // the intervals: RecoversStiffnessDampingAndTheLowerMount...
   // Synthetic "measurement": the model at k = 20400 N/m, c = 1020 N s/m plus 0.5 deg noise.
   const ProsthesisRun truth = experiment.simulate(20400, 1020, options.cycles, 200);
@@ -326,7 +326,7 @@ TEST(KneeFit, InterruptedFitResumesFromItsJournalToTheSameResult) {
   KneeFitOptions options;
   options.cycles = 3;
   options.grid_points = 3;
-  options.progress = false;
+  options.run.progress = false;
   options.profiles = false;  // resuming the profiles: Resume.FitKneeRerunReusesItsJournal (the app)
   const KneeFitResult reference = fit_knee(experiment, options);
   ASSERT_FALSE(reference.interrupted);

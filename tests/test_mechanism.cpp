@@ -149,7 +149,7 @@ TEST(Mechanism, TheSingleAxisKneeFollowsTheMeasuredKneeOnceFitted) {
   // Fitted from near its minimum (fit_knee's profile finds it from the default start), the knee
   // follows the record's within a few degrees.
   KneeFitOptions fit;
-  fit.progress = false;
+  fit.run.progress = false;
   fit.profiles = false;
   fit.landscape_points = 0;
   fit.start = {{"k", 0.62}, {"c", 0.33}};

@@ -58,8 +58,8 @@ const std::string& reference_file() {
     const fs::path dir = fs::temp_directory_path() / ("gait_period_sweep_ref_" + std::to_string(::getpid()));
     fs::create_directories(dir);
     gait::SweepRunOptions o;
-    o.threads = 1;
-    o.stop = [] { return false; };
+    o.run.threads = 1;
+    o.run.stop = [] { return false; };
     const gait::SweepRunResult r = small_sweep().run((dir / "sweep.csv").string(), o);
     EXPECT_EQ(r.outcome.status, gait::Outcome::completed);
     EXPECT_EQ(r.outcome.computed, 4u);
@@ -73,8 +73,8 @@ const std::string& reference_file() {
 TEST(PeriodSweep, ResultsAreByteIdenticalAcrossThreadCounts) {
   TempDir tmp;
   gait::SweepRunOptions o;
-  o.threads = 2;
-  o.stop = [] { return false; };
+  o.run.threads = 2;
+  o.run.stop = [] { return false; };
   const gait::SweepRunResult r = small_sweep().run(tmp.file("sweep.csv"), o);
   EXPECT_EQ(r.outcome.status, gait::Outcome::completed);
   EXPECT_EQ(r.outcome.computed, 4u);
@@ -112,7 +112,7 @@ TEST(PeriodSweep, InterruptedSweepResumesToTheSameFileWithoutRecomputing) {
   std::vector<long> first;
   {
     gait::SweepRunOptions o;
-    o.threads = 1;  // exactly 2 points are in the file when the stop is seen
+    o.run.threads = 1;  // exactly 2 points are in the file when the stop is seen
     o.on_point = [&](const gait::SweepPoint& p) {
       first.push_back(p.index);
       if (first.size() == 2) gait::request_interrupt();
@@ -132,7 +132,7 @@ TEST(PeriodSweep, InterruptedSweepResumesToTheSameFileWithoutRecomputing) {
   gait::clear_interrupt();
   std::vector<long> second;
   gait::SweepRunOptions o;
-  o.threads = 2;
+  o.run.threads = 2;
   o.on_point = [&](const gait::SweepPoint& p) { second.push_back(p.index); };
   const gait::SweepRunResult r = small_sweep().run(path, o);
   EXPECT_EQ(r.outcome.status, gait::Outcome::completed);
@@ -163,7 +163,7 @@ TEST(PeriodSweep, OtherSettingsRefuseTheFileUnlessOverwriting) {
   const gait::PeriodSweep sweep({}, other);
   EXPECT_NE(sweep.fingerprint(), small_sweep().fingerprint());
   gait::SweepRunOptions o;
-  o.stop = [] { return true; };  // nothing needs to run for this check
+  o.run.stop = [] { return true; };  // nothing needs to run for this check
   EXPECT_THROW(sweep.run(path, o), gait::ResultsFileError);
   EXPECT_EQ(slurp(path), reference_file());
   o.overwrite = true;
@@ -199,8 +199,8 @@ TEST(PeriodSweep, AFailedSimulationIsARecordedPoint) {
   const gait::PeriodSweep sweep(eo, s);
   EXPECT_NE(sweep.fingerprint(), small_sweep().fingerprint());  // the input files are part of it
   gait::SweepRunOptions o;
-  o.threads = 2;
-  o.stop = [] { return false; };
+  o.run.threads = 2;
+  o.run.stop = [] { return false; };
   const gait::SweepRunResult r = sweep.run(tmp.file("sweep.csv"), o);
   EXPECT_EQ(r.outcome.status, gait::Outcome::completed);
   ASSERT_EQ(r.points.size(), 2u);
@@ -272,11 +272,11 @@ TEST(PeriodSweep, DriveExperimentsAreCachedPerValue) {
   EXPECT_EQ(e0.get(), &sweep.base_experiment());
   EXPECT_NE(e1.get(), e0.get());
   EXPECT_EQ(sweep.experiment(sweep.parameters(1)).get(), e1.get());
-  EXPECT_EQ(e1->options().hip_y_scale, 1.06);
+  EXPECT_EQ(e1->options().drive.hip_y_scale, 1.06);
   // The offset follows the scaled drive (step b) unless it is fixed.
   EXPECT_NE(e1->hip_y_offset(), e0->hip_y_offset());
   gait::ProsthesisExperimentOptions fixed;
-  fixed.hip_y_offset = e0->hip_y_offset();
+  fixed.drive.hip_y_offset = e0->hip_y_offset();
   const gait::PeriodSweep sweep_fixed(fixed, s);
   EXPECT_EQ(sweep_fixed.experiment(sweep_fixed.parameters(1))->hip_y_offset(), e0->hip_y_offset());
 }

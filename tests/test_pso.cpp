@@ -65,11 +65,11 @@ TEST(Pso, SameSeedSameResultForAnyThreadCount) {
   gait::PsoOptions o;
   o.iterations = 100;
   o.seed = 42;
-  o.threads = 1;
+  o.run.threads = 1;
   gait::PsoResult one = gait::minimize_pso(rosenbrock, box(-5), box(5), o);
-  o.threads = 2;
+  o.run.threads = 2;
   gait::PsoResult two = gait::minimize_pso(rosenbrock, box(-5), box(5), o);
-  o.threads = 0;
+  o.run.threads = 0;
   gait::PsoResult all = gait::minimize_pso(rosenbrock, box(-5), box(5), o);
   EXPECT_TRUE(identical(one, two));
   EXPECT_TRUE(identical(one, all));
@@ -95,7 +95,7 @@ TEST(Pso, NonFiniteCostsNeverReachTheResult) {
   };
   gait::PsoOptions o;
   o.iterations = 100;
-  o.threads = 2;
+  o.run.threads = 2;
   gait::PsoResult r = gait::minimize_pso(f, box(-3, 4), box(3, 4), o);
   EXPECT_TRUE(std::isfinite(r.best_cost));
   EXPECT_LT(r.best_cost, 1e-4);
@@ -166,6 +166,24 @@ TEST(Pso, CallbackAndInterruptStopTheSwarm) {
   gait::clear_interrupt();
 }
 
+// The run options' stop predicate (RunOptions::stop, here not the process-wide Ctrl-C flag) ends
+// the swarm like an interrupt, between iterations, without touching gait::interrupted().
+TEST(Pso, TheRunOptionsStopPredicateEndsTheSwarm) {
+  gait::PsoOptions o;
+  o.particles = 10;
+  std::atomic<int> calls{0};
+  o.run.stop = [&] { return calls.load() >= 25; };  // during iteration 2 (evaluations 20..29)
+  const gait::PsoResult r = gait::minimize_pso(
+      [&](const Eigen::VectorXd& x) {
+        ++calls;
+        return sphere(x);
+      },
+      box(-1), box(1), o);
+  EXPECT_EQ(r.status, gait::Outcome::interrupted);
+  EXPECT_EQ(r.iterations_done, 1);
+  EXPECT_FALSE(gait::interrupted());
+}
+
 TEST(Pso, ResumesFromJournalToTheSameResult) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("gait_pso_journal_" + std::to_string(::getpid()));
@@ -189,7 +207,7 @@ TEST(Pso, ResumesFromJournalToTheSameResult) {
   {
     gait::ResumableResults journal_file(path, fp, columns, false, o.particles);
     gait::PsoJournal journal = gait::pso_journal(journal_file);
-    o.threads = 2;
+    o.run.threads = 2;
     gait::PsoResult partial = gait::minimize_pso(counted, box(-5), box(5), o, {}, &journal);
     EXPECT_EQ(partial.status, gait::Outcome::interrupted);
     EXPECT_EQ(partial.iterations_done, 2);
@@ -201,7 +219,7 @@ TEST(Pso, ResumesFromJournalToTheSameResult) {
     gait::ResumableResults journal_file(path, fp, columns, false, o.particles);
     EXPECT_EQ(journal_file.resumed(), static_cast<std::size_t>(first));
     gait::PsoJournal journal = gait::pso_journal(journal_file);
-    o.threads = 1;
+    o.run.threads = 1;
     gait::PsoResult resumed = gait::minimize_pso(counted, box(-5), box(5), o, {}, &journal);
     EXPECT_EQ(resumed.status, gait::Outcome::completed);
     EXPECT_TRUE(identical(resumed, reference));

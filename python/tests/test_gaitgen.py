@@ -85,6 +85,22 @@ def test_simulate_prosthesis_matches_prosthesis_sim(tmp_path):
     assert set(("t", "a22", "knee2")) <= set(run["trajectory"])
 
 
+def test_model_selects_the_prosthesis_description(tmp_path):
+    """model= is the apps' --model: the single-axis knee, driven, as prosthesis_sim gives it; its k, c
+    default to params/prosthesis_single_axis.yaml; the walker takes it too; an unknown name is bad input."""
+    cli = run_app("prosthesis_sim", "--model", "prosthesis_single_axis", "--cycles", "2", "--out", "out", cwd=tmp_path)
+    assert cli.returncode == 0, cli.stderr
+    rows = read_csv(tmp_path / "out" / "knee.csv")
+    run = gaitgen.simulate_prosthesis(cycles=2, model="prosthesis_single_axis")
+    assert (run["k"], run["c"]) == (20, 1)  # N m/rad, N m s/rad
+    assert "thA" not in run["trajectory"]
+    np.testing.assert_allclose(np.degrees(run["knee_model"]), [float(r["knee_model_deg"]) for r in rows], rtol=0, atol=1e-9)
+    w = gaitgen.walk(strides=1, model="prosthesis_single_axis")
+    assert "thA" not in w["trajectory"] and "knee2" in w["trajectory"]
+    with pytest.raises(gaitgen.BadInput, match="prosthesis_single_axis"):
+        gaitgen.simulate_prosthesis(cycles=1, model="no_such_knee")
+
+
 def test_simulate_prosthesis_takes_k_and_c_from_the_parameter_folder():
     run = gaitgen.simulate_prosthesis(cycles=1)
     assert (run["k"], run["c"]) == (20400, 1020)  # params/prosthesis.yaml

@@ -146,7 +146,7 @@ CmaesResult minimize_cmaes(const std::function<double(const std::vector<double>&
     note_best();
     pagmo::cmaes algorithm(1, -1, -1, -1, -1, o.sigma0, 1e-12, 1e-12, /*memory=*/true, /*force_bounds=*/true, seed);
     for (int g = 1; g <= o.generations; ++g) {
-      if (interrupted()) {
+      if (o.run.stopped()) {
         status[island] = Outcome::interrupted;
         return;
       }
@@ -184,7 +184,7 @@ CmaesResult minimize_cmaes(const std::function<double(const std::vector<double>&
   };
   try {
     distributed_for(
-        islands, std::min<unsigned>(resolve_thread_count(o.threads), o.islands),
+        islands, std::min<unsigned>(resolve_thread_count(o.run.threads), o.islands),
         [&](long island) -> std::optional<std::string> {
           run_island(static_cast<std::size_t>(island));
           BytePacker b;

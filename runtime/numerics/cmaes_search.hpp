@@ -28,7 +28,7 @@ struct CmaesOptions {
   double sigma0 = 0.15;        // initial step, as a fraction of each parameter's range
   double start_spread = 0.02;  // the initial population: the start and normal points this far around it (unit cube)
   unsigned seed = 1;
-  unsigned threads = 0;        // 0: all cores (never more than islands)
+  RunOptions run;              // threads: 0 = all cores (never more than islands); stop: Ctrl-C
 };
 
 struct CmaesResult {

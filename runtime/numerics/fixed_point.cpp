@@ -232,11 +232,12 @@ class FixedPointCost : public ceres::CostFunction {
 // goal (Ceres' own tolerances are relative and would go on polishing numerical noise).
 class AbortCallback : public ceres::IterationCallback {
  public:
-  AbortCallback(const FixedPointCost& cost, double residual_tolerance, const std::function<void(int, double)>& report)
-      : cost_(cost), tolerance_(residual_tolerance), report_(report) {}
+  AbortCallback(const FixedPointCost& cost, double residual_tolerance, const std::function<void(int, double)>& report,
+                const RunOptions& run)
+      : cost_(cost), tolerance_(residual_tolerance), report_(report), run_(run) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& it) override {
     if (report_ && it.iteration > 0) report_(it.iteration, std::sqrt(2 * it.cost));
-    if (cost_.error() || interrupted()) return ceres::SOLVER_ABORT;
+    if (cost_.error() || run_.stopped()) return ceres::SOLVER_ABORT;
     // Ceres' cost is |r|^2 / 2 at the current (last accepted) point.
     if (std::sqrt(2 * it.cost) <= tolerance_) return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     return ceres::SOLVER_CONTINUE;
@@ -246,6 +247,7 @@ class AbortCallback : public ceres::IterationCallback {
   const FixedPointCost& cost_;
   double tolerance_;
   const std::function<void(int, double)>& report_;
+  const RunOptions& run_;
 };
 
 }  // namespace
@@ -340,12 +342,11 @@ FixedPointResult refine_fixed_point(const PointMap& P, const Eigen::VectorXd& x0
     result.wall_seconds = seconds();
     return result;
   }
-  if (result.scaled_residual_norm <= o.residual_tolerance || o.max_iterations == 0 ||
-      interrupted()) {
+  if (result.scaled_residual_norm <= o.residual_tolerance || o.max_iterations == 0 || o.run.stopped()) {
     result.status =
         result.scaled_residual_norm <= o.residual_tolerance
             ? FixedPointStatus::converged
-            : (interrupted() ? FixedPointStatus::interrupted : FixedPointStatus::not_converged);
+            : (o.run.stopped() ? FixedPointStatus::interrupted : FixedPointStatus::not_converged);
     result.message = "no iteration needed or allowed";
     result.map_evaluations = map.calls;
     result.wall_seconds = seconds();
@@ -353,10 +354,10 @@ FixedPointResult refine_fixed_point(const PointMap& P, const Eigen::VectorXd& x0
   }
 
   std::vector<double> x(x0.data(), x0.data() + n);
-  auto* cost = new FixedPointCost(map, scales, steps, o.scheme, o.threads);
+  auto* cost = new FixedPointCost(map, scales, steps, o.scheme, o.run.threads);
   ceres::Problem problem;  // takes ownership of cost
   problem.AddResidualBlock(cost, nullptr, x.data());
-  AbortCallback abort(*cost, o.residual_tolerance, o.on_iteration);
+  AbortCallback abort(*cost, o.residual_tolerance, o.on_iteration, o.run);
 
   ceres::Solver::Options so;
   so.minimizer_type = ceres::TRUST_REGION;
@@ -391,7 +392,7 @@ FixedPointResult refine_fixed_point(const PointMap& P, const Eigen::VectorXd& x0
   }
   if (result.scaled_residual_norm <= o.residual_tolerance)
     result.status = FixedPointStatus::converged;
-  else if (interrupted())
+  else if (o.run.stopped())
     result.status = FixedPointStatus::interrupted;
   else
     result.status = FixedPointStatus::not_converged;

@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "runtime/support/run_options.hpp"
+
 namespace gait {
 
 // Writes P(x) into px (resized by the map as needed) and returns true, or returns false when P is
@@ -72,7 +74,7 @@ struct FixedPointOptions {
   double parameter_tolerance = 1e-14;
   int max_consecutive_failures = 20;  // failed map evaluations in a row before giving up (each
                                       // one shrinks the Levenberg-Marquardt trust region)
-  unsigned threads = 1;               // Jacobian evaluations in parallel; 0 = all cores
+  RunOptions run{1};                  // Jacobian evaluations in parallel (0 = all cores); stop: Ctrl-C
   bool verbose = false;               // Ceres' per-iteration progress on stdout
   // Called after every Levenberg-Marquardt iteration with its number (from 1) and the scaled
   // residual |r| at the current point (progress lines; empty: nothing).

@@ -110,7 +110,7 @@ PsoResult minimize_pso(const PsoObjective& f, const Eigen::VectorXd& lo, const E
     bool complete = false;
     try {
       complete = distributed_for(
-          todo, o.threads,
+          todo, o.run.threads,
           [&](long i) -> std::optional<std::string> {
             BytePacker b;
             b.put(f(x[i]));
@@ -122,7 +122,7 @@ PsoResult minimize_pso(const PsoObjective& f, const Eigen::VectorXd& lo, const E
             if (journal && journal->record) journal->record(journal_index(i), x[i], c);
             cost[i] = c;
           },
-          [] { return interrupted(); });
+          o.run.stop);
     } catch (...) {
       if (journal && journal->flush) journal->flush();  // keep what was evaluated
       throw;
@@ -172,7 +172,7 @@ PsoResult minimize_pso(const PsoObjective& f, const Eigen::VectorXd& lo, const E
   if (!report(0)) return finish(Outcome::interrupted);
 
   for (int it = 1; it <= o.iterations; ++it) {
-    if (agreed_by_root(interrupted())) return finish(Outcome::interrupted);
+    if (agreed_by_root(o.run.stopped())) return finish(Outcome::interrupted);
     // Eq. (19), all random numbers drawn here on the calling thread.
     for (int i = 0; i < P; ++i) {
       for (Eigen::Index j = 0; j < d; ++j) {

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "runtime/support/interrupt.hpp"
+#include "runtime/support/run_options.hpp"
 
 namespace gait {
 
@@ -41,7 +42,7 @@ struct PsoOptions {
   double velocity_clamp = 0.2;  // |v_j| <= velocity_clamp * (hi_j - lo_j); 0 = no clamp
   bool clamp_positions = true;  // keep particles in the box (the velocity component hitting a
                                 // wall is zeroed); false lets them fly and evaluates them outside
-  unsigned threads = 1;         // objective evaluations in parallel; 0 = all cores
+  RunOptions run{1};            // objective evaluations in parallel (0 = all cores); stop: Ctrl-C
   double failure_cost = 1e300;  // replaces NaN/inf costs, so results never hold NaN
 };
 

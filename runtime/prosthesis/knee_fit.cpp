@@ -91,7 +91,7 @@ class KneeRuns {
       for (std::size_t i = values.size() + 1; i < f.size(); ++i) knee.push_back(std::stod(f[i]));
       return knee;
     }
-    if (interrupted()) return std::nullopt;
+    if (o_.run.stopped()) return std::nullopt;
     ParameterValues named;
     for (std::size_t i = 0; i < values.size(); ++i) named.push_back({free_[i].t.name, values[i]});
     std::vector<double> knee;
@@ -120,7 +120,7 @@ class KneeRuns {
   // same numbers). nullopt if a simulation failed or the fit was interrupted.
   std::optional<std::pair<std::vector<double>, std::vector<std::vector<double>>>> knee_and_jacobian(
       const std::vector<double>& u) {
-    if (interrupted()) return std::nullopt;
+    if (o_.run.stopped()) return std::nullopt;
     ParameterValues named, steps;
     std::vector<double> chain;  // d value / d u
     for (std::size_t i = 0; i < u.size(); ++i) {
@@ -279,10 +279,10 @@ class KneeCost : public ceres::CostFunction {
 // is that of the whole budget; Levenberg-Marquardt usually stops earlier).
 class Progress : public ceres::IterationCallback {
  public:
-  Progress(bool print, int max_iterations, const std::vector<FreeParameter>& free, const std::vector<double>& u,
+  Progress(const RunOptions& run, int max_iterations, const std::vector<FreeParameter>& free, const std::vector<double>& u,
            std::vector<double>& history, std::vector<std::vector<double>>& path)
-      : free_(free), u_(u), history_(history), path_(path),
-        line_(print ? std::make_unique<ProgressReporter>("fit: iteration", max_iterations) : nullptr) {}
+      : run_(run), free_(free), u_(u), history_(history), path_(path),
+        line_(run.progress ? std::make_unique<ProgressReporter>("fit: iteration", max_iterations) : nullptr) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
     history_.push_back(s.cost);
     std::vector<double> values;
@@ -293,10 +293,11 @@ class Progress : public ceres::IterationCallback {
       std::snprintf(detail, sizeof detail, "cost %.6g", s.cost);
       line_->advance(1, detail);
     }
-    return interrupted() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
+    return run_.stopped() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
   }
 
  private:
+  const RunOptions& run_;
   const std::vector<FreeParameter>& free_;
   const std::vector<double>& u_;  // the parameter blocks (updated every iteration)
   std::vector<double>& history_;
@@ -365,6 +366,15 @@ ParameterValues KneeFitResult::values() const {
   ParameterValues v;
   for (const FittedParameter& p : parameters) v.push_back({p.name, p.value});
   return v;
+}
+
+void set_knee_start(const ProsthesisExperiment& experiment, std::optional<double> k, std::optional<double> c,
+                    KneeFitOptions& options) {
+  for (const auto& [alias, given] : {std::pair{"k", k}, std::pair{"c", c}}) {
+    const TunableParameter t = experiment.tunable(alias);
+    if (given) options.start[alias] = *given;
+    else if (!options.start.count(t.name)) options.start[alias] = 0.5 * t.value;
+  }
 }
 
 KneeFitResult fit_knee(const ProsthesisExperiment& experiment, const KneeFitOptions& options, std::vector<double> target) {
@@ -456,15 +466,15 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
       return knee ? sum_of_squares(*knee, target) : static_cast<double>(INFINITY);
     };
     std::unique_ptr<ProgressReporter> grid_line =
-        o.progress ? std::make_unique<ProgressReporter>("fit: start grid", grid_runs) : nullptr;
-    const std::vector<double> costs = parallel_map<double>(grid_runs, o.threads, [&](std::size_t idx) {
+        o.run.progress ? std::make_unique<ProgressReporter>("fit: start grid", grid_runs) : nullptr;
+    const std::vector<double> costs = parallel_map<double>(grid_runs, o.run.threads, [&](std::size_t idx) {
       const double cost = sse(static_cast<long>(idx), grid_u(static_cast<long>(idx)));
       if (grid_line) grid_line->advance();
       return cost;
     });
     grid_line.reset();
     double best = sse(grid_runs, u);
-    if (interrupted()) return stop_interrupted();
+    if (o.run.stopped()) return stop_interrupted();
     std::vector<double> best_u = u;
     for (long idx = 0; idx < grid_runs; ++idx)
       if (costs[idx] < best) {
@@ -472,7 +482,7 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
         best_u = grid_u(idx);
       }
     u = best_u;
-    if (o.progress) {
+    if (o.run.progress) {
       std::string at;
       for (int i = 0; i < grid_dims; ++i) at += (i ? ", " : "") + free[i].t.name + " = " + number(free[i].value(u[i]), free[i].t.unit);
       std::fprintf(stderr, "fit: grid of %ld simulations, best start %s\n", grid_runs, at.c_str());
@@ -481,11 +491,11 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
 
   // The refinement.
   long next_index = grid_runs + 1;
-  KneeCost cost_function(runs, &next_index, free, o, target, o.threads);
+  KneeCost cost_function(runs, &next_index, free, o, target, o.run.threads);
   std::vector<double> live_u;
-  Progress progress(o.progress, o.max_iterations, free, live_u, result.cost_history, result.path);
+  Progress progress(o.run, o.max_iterations, free, live_u, result.cost_history, result.path);
   const Solved fit = solve(cost_function, free, u, std::vector<bool>(p, false), o.max_iterations, &progress, &live_u);
-  if (interrupted()) return stop_interrupted();
+  if (o.run.stopped()) return stop_interrupted();
   u = fit.u;
   const double cost = fit.cost;
   result.report = fit.summary.BriefReport();
@@ -555,14 +565,14 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
     const double threshold = cost + kProfileRise * s2;
     const long side_stride = 10000000;  // simulation numbers of one side: [side_stride (1 + side), ...)
     std::unique_ptr<ProgressReporter> line =
-        o.progress ? std::make_unique<ProgressReporter>("fit: profile intervals, side", 2 * p) : nullptr;
+        o.run.progress ? std::make_unique<ProgressReporter>("fit: profile intervals, side", 2 * p) : nullptr;
     struct SideEnd {
       double end = NAN;
       bool jump = false;  // the crossing is a jump of the cost (another branch of the response)
       double lowest_cost = INFINITY;  // the lowest profile cost met on the way, and where
       std::vector<double> lowest_u;
     };
-    const std::vector<SideEnd> ends = parallel_map<SideEnd>(2 * p, o.threads, [&](std::size_t side) -> SideEnd {
+    const std::vector<SideEnd> ends = parallel_map<SideEnd>(2 * p, o.run.threads, [&](std::size_t side) -> SideEnd {
       const int i = static_cast<int>(side / 2);
       const double d = side % 2 ? 1.0 : -1.0;
       long index = side_stride * static_cast<long>(side + 1);
@@ -598,7 +608,7 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
       double step = std::isfinite(se_u[i]) && se_u[i] > 0 ? se_u[i] : 0.02 * width;
       step = std::max(step, 1e-4 * width);
       double t_in = 0, c_in = cost, t_out = NAN, c_out = NAN;
-      for (int k = 0; k < 12 && !interrupted(); ++k) {
+      for (int k = 0; k < 12 && !o.run.stopped(); ++k) {
         const double t = std::min(step, room);
         std::vector<double> refitted;
         const double c = profile(t, refitted);
@@ -611,7 +621,7 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
         step *= 2;
       }
       if (std::isnan(t_out)) return finish(NAN);
-      for (int k = 0; k < 3 && !interrupted(); ++k) {  // bisection of the crossing
+      for (int k = 0; k < 3 && !o.run.stopped(); ++k) {  // bisection of the crossing
         const double t = 0.5 * (t_in + t_out);
         std::vector<double> refitted;
         const double c = profile(t, refitted);
@@ -629,7 +639,7 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
       return finish(free[i].value(u[i] + d * t_end));
     });
     line.reset();
-    if (interrupted()) return stop_interrupted();
+    if (o.run.stopped()) return stop_interrupted();
     for (int i = 0; i < p; ++i) {
       result.parameters[i].interval_lower = ends[2 * i].end;
       result.parameters[i].interval_upper = ends[2 * i + 1].end;
@@ -701,8 +711,8 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
     };
     const std::vector<double> ua = axis(a), ub = axis(b);
     const long base = 10000000L * (2 * p + 1);
-    std::unique_ptr<ProgressReporter> line = o.progress ? std::make_unique<ProgressReporter>("fit: landscape", np * np) : nullptr;
-    const std::vector<double> rms = parallel_map<double>(np * np, o.threads, [&](std::size_t cell) {
+    std::unique_ptr<ProgressReporter> line = o.run.progress ? std::make_unique<ProgressReporter>("fit: landscape", np * np) : nullptr;
+    const std::vector<double> rms = parallel_map<double>(np * np, o.run.threads, [&](std::size_t cell) {
       std::vector<double> x = u;
       x[a] = ua[cell % np], x[b] = ub[cell / np];
       const auto knee = runs.knee_at_u(base + static_cast<long>(cell), x);
@@ -710,7 +720,7 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
       return knee ? std::sqrt(sum_of_squares(*knee, target) / n) * 180 / M_PI : static_cast<double>(NAN);
     });
     line.reset();
-    if (interrupted()) return stop_interrupted();
+    if (o.run.stopped()) return stop_interrupted();
     result.landscape.x = a, result.landscape.y = b;
     for (int k = 0; k < np; ++k) {
       result.landscape.xs.push_back(free[a].value(ua[k]));

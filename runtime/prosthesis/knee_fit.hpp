@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "runtime/prosthesis/prosthesis_experiment.hpp"
+#include "runtime/support/run_options.hpp"
 
 namespace gait {
 
@@ -44,8 +45,7 @@ struct KneeFitOptions {
   // (ProsthesisExperiment::simulate_with_derivatives, one run per Jacobian) instead of forward
   // differences of 1 + p runs.
   bool sensitivities = false;
-  unsigned threads = 0;           // 0 = all cores
-  bool progress = true;
+  RunOptions run{0, true};        // all cores, progress lines; stop: Ctrl-C (then interrupted)
   // The knee response is not a convex function of (k, c): Levenberg-Marquardt from a poor start
   // can stop in a local minimum (seen: from half the true values it stops at k = 0.7 k_true,
   // c = 8.7 c_true), and with the cylinder's lower mount free it stops at an offset of -3 mm
@@ -129,5 +129,12 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
 // One measured cycle.
 KneeFitResult fit_knee(const ProsthesisExperiment& experiment, const KneeFitOptions& options,
                        std::vector<double> target = {});
+
+// The users' start of the knee's k and c (fit_knee app, Python fit_knee): the given value, else
+// half the value in the experiment's parameter file (a start the fit must work from), unless
+// options.start already names the constant by its file name. Any model: k and c are the
+// description's knee_fit constants.
+void set_knee_start(const ProsthesisExperiment& experiment, std::optional<double> k, std::optional<double> c,
+                    KneeFitOptions& options);
 
 }  // namespace gait

@@ -53,7 +53,7 @@ std::string clean_message(std::string s) {
 }
 
 std::string key_of(const PointParameters& p) {
-  return format_field(p.hip_y_scale) + "|" + format_field(p.thigh_scale) + "|" + format_field(p.hip_y_offset);
+  return format_field(p.drive.hip_y_scale) + "|" + format_field(p.drive.thigh_scale) + "|" + format_field(p.drive.hip_y_offset);
 }
 
 
@@ -90,18 +90,16 @@ void PeriodSweep::grid(long index, int& i1, int& i2, double& value1, double& val
 PointParameters PeriodSweep::parameters(const std::vector<std::pair<SweepParameter, double>>& overrides) const {
   double k = settings_.k, c_fixed = settings_.c, ratio = settings_.c_over_k;
   PointParameters p;
-  p.hip_y_scale = experiment_options_.hip_y_scale;
-  p.thigh_scale = experiment_options_.thigh_scale;
-  p.hip_y_offset = experiment_options_.hip_y_offset;
+  p.drive = experiment_options_.drive;
   bool c_given = false, ratio_given = false;
   for (const auto& [param, v] : overrides) {
     switch (param) {
       case SweepParameter::k: k = v; break;
       case SweepParameter::c: c_fixed = v, c_given = true; break;
       case SweepParameter::c_over_k: ratio = v, ratio_given = true; break;
-      case SweepParameter::hip_y_scale: p.hip_y_scale = v; break;
-      case SweepParameter::thigh_scale: p.thigh_scale = v; break;
-      case SweepParameter::hip_y_offset: p.hip_y_offset = v; break;
+      case SweepParameter::hip_y_scale: p.drive.hip_y_scale = v; break;
+      case SweepParameter::thigh_scale: p.drive.thigh_scale = v; break;
+      case SweepParameter::hip_y_offset: p.drive.hip_y_offset = v; break;
     }
   }
   if (c_given && ratio_given) throw ParameterError("c and c/k cannot both be given for one point");
@@ -123,7 +121,7 @@ PointParameters PeriodSweep::parameters(long index) const {
 std::shared_ptr<const ProsthesisExperiment> PeriodSweep::experiment(const PointParameters& p) const {
   const ProsthesisExperimentOptions& b = experiment_options_;
   const auto same = [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };
-  if (same(p.hip_y_scale, b.hip_y_scale) && same(p.thigh_scale, b.thigh_scale) && same(p.hip_y_offset, b.hip_y_offset))
+  if (same(p.drive.hip_y_scale, b.drive.hip_y_scale) && same(p.drive.thigh_scale, b.drive.thigh_scale) && same(p.drive.hip_y_offset, b.drive.hip_y_offset))
     return base_;
   std::shared_ptr<CacheEntry> entry;
   {
@@ -136,9 +134,7 @@ std::shared_ptr<const ProsthesisExperiment> PeriodSweep::experiment(const PointP
   std::call_once(entry->once, [&] {
     try {
       ProsthesisExperimentOptions o = b;
-      o.hip_y_scale = p.hip_y_scale;
-      o.thigh_scale = p.thigh_scale;
-      o.hip_y_offset = p.hip_y_offset;
+      o.drive = p.drive;
       entry->experiment = std::make_shared<const ProsthesisExperiment>(o);
     } catch (...) {
       entry->error = std::current_exception();
@@ -152,7 +148,7 @@ SweepPoint PeriodSweep::make_point(const PointParameters& p, ProsthesisRun* keep
   const PeriodSweepSettings& s = settings_;
   SweepPoint pt;
   pt.parameters = p;
-  pt.hip_y_offset = p.hip_y_offset;
+  pt.hip_y_offset = p.drive.hip_y_offset;
   pt.spreads.assign(s.period.max_period, INFINITY);
   for (int q = 0; q < s.n_samples(); ++q) {
     pt.cycle.push_back(s.transient + q);
@@ -247,8 +243,8 @@ std::vector<std::string> PeriodSweep::fields(const SweepPoint& pt) const {
                                 format_field(pt.value2),
                                 format_field(pt.parameters.k),
                                 format_field(pt.parameters.c),
-                                format_field(pt.parameters.hip_y_scale),
-                                format_field(pt.parameters.thigh_scale),
+                                format_field(pt.parameters.drive.hip_y_scale),
+                                format_field(pt.parameters.drive.thigh_scale),
                                 format_field(pt.hip_y_offset),
                                 outcome_name(pt.outcome),
                                 format_field(pt.t_end),
@@ -277,10 +273,10 @@ SweepPoint PeriodSweep::parse(long index, const std::vector<std::string>& f) con
   pt.value2 = num(3);
   pt.parameters.k = num(4);
   pt.parameters.c = num(5);
-  pt.parameters.hip_y_scale = num(6);
-  pt.parameters.thigh_scale = num(7);
+  pt.parameters.drive.hip_y_scale = num(6);
+  pt.parameters.drive.thigh_scale = num(7);
   pt.hip_y_offset = num(8);
-  pt.parameters.hip_y_offset = parameters(index).hip_y_offset;
+  pt.parameters.drive.hip_y_offset = parameters(index).drive.hip_y_offset;
   const std::optional<Outcome> outcome = parse_outcome(f[9]);
   if (!outcome) throw ResultsFileError("sweep point " + std::to_string(index) + ": unknown outcome '" + f[9] + "'");
   pt.outcome = *outcome;
@@ -309,13 +305,10 @@ SweepRunResult PeriodSweep::run(const std::string& path, const SweepRunOptions& 
   ResumableResults results(path, fingerprint(), columns(), options.overwrite);
   SweepRunResult out;
   ResumableRunOptions run;
-  run.threads = options.threads;
-  run.stop = options.stop;
-  if (options.progress) {
-    run.progress_label = "period sweep";
-    run.progress.force = true;
-    if (::isatty(STDERR_FILENO) != 1) run.progress.interval_seconds = 10;
-  }
+  run.run = options.run;
+  run.progress_label = "period sweep";
+  run.progress_style.force = true;
+  if (::isatty(STDERR_FILENO) != 1) run.progress_style.interval_seconds = 10;
   if (options.on_point)
     run.on_record = [&](long index, const std::vector<std::string>& f) { options.on_point(parse(index, f)); };
   out.outcome = run_resumable(

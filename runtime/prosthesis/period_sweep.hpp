@@ -55,8 +55,8 @@ namespace gait {
 
 // The physical parameters of one point.
 struct PointParameters {
-  double k = 0, c = 0, hip_y_scale = 1, thigh_scale = 1;
-  double hip_y_offset = NAN;  // m; NaN = from the data (the actual value is in SweepPoint)
+  double k = 0, c = 0;
+  DriveChanges drive;  // hip offset NaN = from the data (the actual value is in SweepPoint)
 };
 
 // One evaluated (or read back) sweep point.
@@ -80,10 +80,10 @@ struct SweepPoint {
 };
 
 struct SweepRunOptions {
-  unsigned threads = 0;        // 0 = all cores
+  // All cores; progress: a line on stderr (terminal: in place; else one line per ~10 s); stop:
+  // no new points once true.
+  RunOptions run;
   bool overwrite = false;      // replace a results file of another configuration
-  bool progress = false;       // progress line on stderr (terminal: in place; else one line per ~10 s)
-  std::function<bool()> stop = interrupted;  // stop scheduling new points once true
   // Called (from worker threads, serialised) after each newly computed point was recorded.
   std::function<void(const SweepPoint&)> on_point;
 };

@@ -41,8 +41,8 @@ ProsthesisExperiment::ProsthesisExperiment(const ProsthesisExperimentOptions& op
   if (options_.gait_csv.empty()) options_.gait_csv = default_gait_csv_path();
   if (options_.events_csv.empty()) options_.events_csv = default_gait_events_path();
   if (options_.subject_file.empty()) options_.subject_file = std::string(GAIT_SOURCE_DIR) + "/data/gait_primary.subject.yaml";
-  check_range("--hip-y-scale", options_.hip_y_scale, 0.0, 3.0);
-  check_range("--thigh-scale", options_.thigh_scale, 0.0, 3.0);
+  check_range("--hip-y-scale", options_.drive.hip_y_scale, 0.0, 3.0);
+  check_range("--thigh-scale", options_.drive.thigh_scale, 0.0, 3.0);
   check_range("--harmonics", options_.harmonics, 1, 40);
   const ParameterSet subject = ParameterSet::load(options_.subject_file);
   const ModelDescriptor* description = &prosthesis_model(options_.model);
@@ -78,9 +78,9 @@ ProsthesisExperiment::ProsthesisExperiment(const ProsthesisExperimentOptions& op
   // (b) hip offset: deepest straight-leg, flat-foot sole penetration over stance = target.
   HipDriveOptions drive_options;
   drive_options.harmonics = options_.harmonics;
-  drive_options.hip_y_scale = options_.hip_y_scale;
-  drive_options.thigh_scale = options_.thigh_scale;
-  if (std::isnan(options_.hip_y_offset)) {
+  drive_options.drive = options_.drive;
+  if (std::isnan(options_.drive.hip_y_offset)) {
+    drive_options.drive.hip_y_offset = 0;
     const HipDrive unshifted(cycle_, drive_options);
     const double stance_end = cycle_.toe_off > 0 ? cycle_.toe_off : 0.6 * cycle_.period();
     const double penetration = subject.get_nonnegative("stance_penetration", "m");
@@ -100,9 +100,9 @@ ProsthesisExperiment::ProsthesisExperiment(const ProsthesisExperimentOptions& op
     stance_clearance_ = {min_clearance, max_clearance};
     hip_y_offset_ = 0.5 * (min_clearance + max_clearance) + penetration;
   } else {
-    hip_y_offset_ = check_range("--hip-y-offset [m]", options_.hip_y_offset, -0.5, 0.5);
+    hip_y_offset_ = check_range("--hip-y-offset [m]", options_.drive.hip_y_offset, -0.5, 0.5);
   }
-  drive_options.hip_y_offset = hip_y_offset_;
+  drive_options.drive.hip_y_offset = hip_y_offset_;
   drive_ = std::make_unique<HipDrive>(cycle_, drive_options);
 }
 
@@ -110,7 +110,7 @@ std::string ProsthesisExperiment::describe() const {
   std::ostringstream os;
   os.precision(5);
   os << "cycle " << options_.cycle << " of " << cycle_.describe() << ", T = " << period() << " s, " << options_.harmonics
-     << " harmonics, hip_y_scale " << options_.hip_y_scale << ", thigh_scale " << options_.thigh_scale
+     << " harmonics, hip_y_scale " << options_.drive.hip_y_scale << ", thigh_scale " << options_.drive.thigh_scale
      << ", leg_length_scale " << leg_scale_ << ", hip_y_offset " << hip_y_offset_ * 1000 << " mm";
   if (stance_clearance_.second > stance_clearance_.first)
     os << " (straight-leg clearance over stance " << stance_clearance_.first * 1000 << " to "

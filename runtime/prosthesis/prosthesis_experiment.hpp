@@ -40,9 +40,7 @@ struct ProsthesisExperimentOptions {
   int cycle = 2;                  // heel strike to heel strike, by the events of events_method
   std::string events_method = "grf_20N";  // the events file's method: grf_20N (force plate) or kinematic
   int harmonics = 8;              // Fourier harmonics of the drive
-  double hip_y_scale = 1.0;       // vertical hip excursion factor (FIGURE 6: 1.06)
-  double thigh_scale = 1.0;       // thigh motion excursion factor
-  double hip_y_offset = NAN;      // m; NaN: from the data (step b)
+  DriveChanges drive;             // hip and thigh excursion factors; hip offset NaN: from the data (step b)
   double leg_length_scale = NAN;  // 1; NaN: from the data (step a)
 };
 

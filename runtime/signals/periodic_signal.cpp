@@ -172,22 +172,22 @@ namespace {
 
 HipDriveOptions checked(const HipDriveOptions& o) {
   check_range("hip drive harmonics", o.harmonics, 1, 200);
-  check_range("hip_y_scale", o.hip_y_scale, 0.0, 10.0);
-  check_range("thigh_scale", o.thigh_scale, 0.0, 10.0);
-  check_range("hip_y_offset [m]", o.hip_y_offset, -1.0, 1.0);
+  check_range("hip_y_scale", o.drive.hip_y_scale, 0.0, 10.0);
+  check_range("thigh_scale", o.drive.thigh_scale, 0.0, 10.0);
+  check_range("hip_y_offset [m]", o.drive.hip_y_offset, -1.0, 1.0);
   return o;
 }
 
 PeriodicSignal fit_hip_y(const GaitCycle& cycle, const HipDriveOptions& o) {
   PeriodicSignal y = fit_cycle_column(cycle, "hip_y", o.harmonics);
-  y.scale_about_mean(o.hip_y_scale);
-  y.add_constant(-o.hip_y_offset);
+  y.scale_about_mean(o.drive.hip_y_scale);
+  y.add_constant(-o.drive.hip_y_offset);
   return y;
 }
 
 PeriodicSignal fit_thigh(const GaitCycle& cycle, const HipDriveOptions& o) {
   PeriodicSignal a2 = fit_cycle_column(cycle, "thigh_angle", o.harmonics);
-  a2.scale_about_mean(o.thigh_scale);
+  a2.scale_about_mean(o.drive.thigh_scale);
   return a2;
 }
 

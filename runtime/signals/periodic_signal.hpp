@@ -9,6 +9,7 @@
 //
 // with the linear trend v t only for x, whose forward progression makes it non-periodic.
 #pragma once
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -82,13 +83,21 @@ double rms_error(const PeriodicSignal& signal, const std::vector<double>& t,
 PeriodicSignal fit_cycle_column(const GaitCycle& cycle, const std::string& column, int harmonics,
                                 bool with_trend = false);
 
-struct HipDriveOptions {
-  int harmonics = 8;         // H per coordinate; on cycle 2: hip_y 0.24 mm, thigh 0.06 deg RMS
+// The changes to the measured drive that the period-doubling analyses make (FIGURE 6: a 6 %
+// larger vertical hip excursion), declared once: HipDriveOptions, ProsthesisExperimentOptions and
+// a sweep point (PointParameters) each carry one.
+struct DriveChanges {
   double hip_y_scale = 1.0;  // factor on the vertical hip excursion about its mean (FIGURE 6: 1.06)
   double thigh_scale = 1.0;  // factor on the thigh angle excursion about its mean
   // m, subtracted from the measured hip marker height: the marker height includes the ankle's
   // height above the sole while the model's foot is a rod through the ankle (MODEL.md item 1b).
-  double hip_y_offset = 0.0;
+  // NaN: from the data (ProsthesisExperiment's model matching, step b); HipDrive needs a number.
+  double hip_y_offset = NAN;
+};
+
+struct HipDriveOptions {
+  int harmonics = 8;  // H per coordinate; on cycle 2: hip_y 0.24 mm, thigh 0.06 deg RMS
+  DriveChanges drive{1.0, 1.0, 0.0};  // no change, no offset
 };
 
 // The prescribed motion of the isolated prosthesis (MODEL.md item 1): hip position (x, y) and

@@ -273,8 +273,9 @@ SweepOutcome run_resumable(
     const std::function<std::optional<std::vector<std::string>>(long index)>& evaluate,
     const std::function<bool()>& stop, const std::string& progress_label) {
   ResumableRunOptions options;
-  options.threads = n_threads;
-  options.stop = stop;
+  options.run.threads = n_threads;
+  options.run.stop = stop;
+  options.run.progress = !progress_label.empty();
   options.progress_label = progress_label;
   return run_resumable(results, n_points, evaluate, options);
 }
@@ -293,8 +294,8 @@ SweepOutcome run_resumable(
       todo.push_back(i);
   }
   std::unique_ptr<ProgressReporter> progress;
-  if (!options.progress_label.empty() && !todo.empty() && is_output_process())
-    progress = std::make_unique<ProgressReporter>(options.progress_label, todo.size(), options.progress);
+  if (options.run.progress && !todo.empty() && is_output_process())
+    progress = std::make_unique<ProgressReporter>(options.progress_label, todo.size(), options.progress_style);
 
   // A point travels as 'r' + its fields joined by commas (no field holds a comma), an abandoned
   // one as 'a'; rank 0 records it and keeps the line for the other ranks.
@@ -302,7 +303,7 @@ SweepOutcome run_resumable(
   std::int64_t computed = 0, discarded = 0;
   try {
     distributed_for(
-        todo, options.threads,
+        todo, options.run.threads,
         [&](long index) -> std::optional<std::string> {
           std::optional<std::vector<std::string>> f = evaluate(index);
           return f ? "r" + join_fields(*f) : std::string("a");
@@ -322,7 +323,7 @@ SweepOutcome run_resumable(
           if (progress) progress->advance();
           if (options.on_record) options.on_record(index, fields);
         },
-        options.stop);
+        options.run.stop);
   } catch (...) {
     results.flush();
     throw;

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "runtime/support/interrupt.hpp"
+#include "runtime/support/run_options.hpp"
 #include "runtime/support/parallel_map.hpp"
 
 namespace gait {
@@ -128,10 +129,11 @@ SweepOutcome run_resumable(
     const std::function<bool()>& stop = interrupted, const std::string& progress_label = "");
 
 struct ResumableRunOptions {
-  unsigned threads = 0;                      // one process: 0 = all cores
-  std::function<bool()> stop = interrupted;  // stop scheduling new points once true
-  std::string progress_label;                // non-empty: a progress line over the points to do
-  ProgressReporter::Options progress;        // its options
+  // Threads of one process (0 = all cores); stop: no new points once true; progress: a line
+  // labelled progress_label over the points to do, in progress_style.
+  RunOptions run;
+  std::string progress_label = "points";
+  ProgressReporter::Options progress_style;
   // Called after each newly computed point was recorded (on rank 0, one call at a time).
   std::function<void(long index, const std::vector<std::string>& fields)> on_record;
 };

@@ -51,7 +51,7 @@ void run_swarm(const GaitFinderOptions& o, const PoincareMap& P, GaitFinderResul
   r.swarm_seconds = std::chrono::duration<double>(clock::now() - t0).count();
   std::fprintf(stderr, "find_gait: swarm: %ld evaluations (%ld read from the journal) in %.1f s on %s\n",
                r.swarm.evaluations, r.swarm.reused, r.swarm_seconds,
-               workers_description(resolve_thread_count(pso.threads)).c_str());
+               workers_description(resolve_thread_count(pso.run.threads)).c_str());
   // The paper's unscaled |P(eta) - eta| at the swarm's best, for comparison with f_min = 1.448.
   r.at_swarm_best = P(to_eta(r.swarm.best_x));
   r.unscaled_cost = r.at_swarm_best.ok() ? (to_vector(r.at_swarm_best.eta_next) - r.swarm.best_x).norm() : NAN;
@@ -83,7 +83,7 @@ GaitFinderResult find_periodic_gait(const GaitFinderOptions& o) {
   if (o.start_eta) r.candidates.push_back({o.start_label, settle(F, F.from_eq18(*o.start_eta), o.settle, "start")});
   if (!o.start_state.empty())
     r.candidates.push_back({o.start_state_label, settle(F, F.coordinates(o.start_state), o.settle, "start state")});
-  if (interrupted()) {
+  if (o.swarm.run.stopped()) {
     r.outcome = Outcome::interrupted;
     return r;
   }
@@ -100,7 +100,8 @@ GaitFinderResult find_periodic_gait(const GaitFinderOptions& o) {
 
   // 3. Ceres refinement of F(s) = s; 4. stability: the Jacobian of F there and its eigenvalues.
   GaitStabilityOptions go;
-  go.threads = o.swarm.threads;
+  go.run.threads = o.swarm.run.threads;
+  go.run.stop = o.swarm.run.stop;
   go.refine_iterations = o.refine_iterations;
   go.central = o.central;
   r.stability = refine_and_judge(F, r.candidates[r.best].settled.s, go);

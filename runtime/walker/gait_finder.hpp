@@ -23,7 +23,9 @@ namespace gait {
 
 struct GaitFinderOptions {
   PoincareOptions map;                 // the model (parameter folder, prosthesis, k, c, CPG, walk settings)
-  PsoOptions swarm;                    // particles 0: no swarm (then a start is needed)
+  // particles 0: no swarm (then a start is needed). Its run options (threads, stop) serve the
+  // whole pipeline: the refinement's and the stability analysis' map evaluations too.
+  PsoOptions swarm;
   std::string journal_path;            // the swarm's journal (swarm_journal.csv)
   std::string journal_fingerprint;     // what the journal must have been written for
   std::optional<Eq18Vector> start_eta; // an Eq. (18) start, iterated `settle` times

@@ -82,7 +82,7 @@ GaitStability refine_and_judge(const SectionMap& F, const Eigen::VectorXd& start
   const PointMap map = [&](const Eigen::VectorXd& x, Eigen::VectorXd& px) {
     const StateMapResult r = F.map(x);
     if (!r.ok()) {
-      if (o.progress) {
+      if (o.run.progress) {
         std::lock_guard<std::mutex> lock(log_mutex);
         std::fprintf(stderr, "stride map failed (%s): %s\n", outcome_name(r.outcome), r.message.c_str());
       }
@@ -95,11 +95,12 @@ GaitStability refine_and_judge(const SectionMap& F, const Eigen::VectorXd& start
   fp.scales = F.scales.cwiseInverse();  // r = S (F - s): angles in rad, rates in units of 10 rad/s
   fp.scheme = DifferenceScheme::forward;
   fp.steps = F.perturbations;           // Eq. (20)
-  fp.threads = o.threads;
+  fp.run.threads = o.run.threads;
+  fp.run.stop = o.run.stop;
   fp.residual_tolerance = o.residual_tolerance;
   fp.max_iterations = o.refine_iterations;
   std::unique_ptr<ProgressReporter> refine_line =
-      o.progress && o.refine_iterations > 0 ? std::make_unique<ProgressReporter>("refinement: iteration", o.refine_iterations) : nullptr;
+      o.run.progress && o.refine_iterations > 0 ? std::make_unique<ProgressReporter>("refinement: iteration", o.refine_iterations) : nullptr;
   if (refine_line)
     fp.on_iteration = [&](int, double residual) {
       char detail[64];
@@ -108,7 +109,7 @@ GaitStability refine_and_judge(const SectionMap& F, const Eigen::VectorXd& start
     };
   g.fixed = refine_fixed_point(map, start, fp);
   refine_line.reset();
-  if (o.progress)
+  if (o.run.progress)
     std::fprintf(stderr, "refinement: %s, scaled residual %.3g after %d iterations, %ld map evaluations, %.1f s\n",
                  g.fixed.message.c_str(), g.fixed.scaled_residual_norm, g.fixed.iterations, g.fixed.map_evaluations,
                  g.fixed.wall_seconds);
@@ -120,19 +121,19 @@ GaitStability refine_and_judge(const SectionMap& F, const Eigen::VectorXd& start
   // that column instead of the whole analysis; the columns are reported (backward_components).
   const long columns = F.perturbations.size();
   std::unique_ptr<ProgressReporter> jacobian_line =
-      o.progress ? std::make_unique<ProgressReporter>("stability Jacobian: stride", (o.central ? 2 * columns : columns) + 1) : nullptr;
+      o.run.progress ? std::make_unique<ProgressReporter>("stability Jacobian: stride", (o.central ? 2 * columns : columns) + 1) : nullptr;
   const PointMap counted = [&](const Eigen::VectorXd& x, Eigen::VectorXd& px) {
     const bool ok = map(x, px);
     if (jacobian_line) jacobian_line->advance();
     return ok;
   };
   g.jacobian = map_jacobian(counted, g.fixed_point, F.perturbations,
-                            o.central ? DifferenceScheme::central : DifferenceScheme::forward, o.threads,
+                            o.central ? DifferenceScheme::central : DifferenceScheme::forward, o.run.threads,
                             /*backward_on_failure=*/true);
   jacobian_line.reset();
   g.jacobian_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (g.jacobian.ok) g.eigen = analyse_eigenvalues(g.jacobian.J);
-  if (o.progress)
+  if (o.run.progress)
     std::fprintf(stderr, "stability: %s (%zu backward columns), largest |eigenvalue| %.4g\n",
                  g.jacobian.ok ? "Jacobian ok" : g.jacobian.message.c_str(), g.jacobian.backward_components.size(),
                  g.eigen.largest_modulus);

@@ -52,11 +52,10 @@ SettleResult settle(const StrideStateMap& F, const Eigen::VectorXd& start, int i
 SettleResult settle(const StrideStateMap& F, const StateMapResult& start, int iterates, const std::string& label = "");
 
 struct GaitStabilityOptions {
-  unsigned threads = 0;           // map evaluations in parallel (0: all cores)
+  RunOptions run{0, true};        // map evaluations in parallel (0: all cores); progress lines on stderr (and failed map evaluations)
   int refine_iterations = 30;     // Levenberg-Marquardt iterations
   double residual_tolerance = 1e-8;  // on |S (F(s) - s)|
   bool central = false;           // central differences for the stability Jacobian
-  bool progress = true;           // lines on stderr (and failed map evaluations)
 };
 struct GaitStability {
   FixedPointResult fixed;         // the refinement
