@@ -34,30 +34,31 @@ DynamicsWorkspace::DynamicsWorkspace(const ConstrainedDynamics& dynamics) {
   pqdd_.setZero(static_cast<int>(dynamics.prescribed_coords().size()));
 }
 
-void ConstrainedDynamics::scatter(const double* y, const double* drive_q, const double* drive_qd,
-                                  const double* drive_qdd, double* q, double* qd, double* qdd_p) const {
+void ConstrainedDynamics::full_state(PrescribedValues& drive, double t, const double* y, double* q, double* qd,
+                                     double* qdd_p) const {
   const int nf = n_free();
   for (int i = 0; i < nf; ++i) q[free_[i]] = y[i], qd[free_[i]] = y[nf + i];
-  for (std::size_t i = 0; i < prescribed_.coords.size(); ++i) {
-    q[prescribed_.coords[i]] = drive_q[i];
-    qd[prescribed_.coords[i]] = drive_qd[i];
-    if (qdd_p) qdd_p[i] = drive_qdd[i];
+  const int np = static_cast<int>(prescribed_.coords.size());
+  if (np == 0) return;
+  if (!(t == drive.t)) {  // the motion is a function of t alone: same t, same values
+    prescribed_.motion(t, drive.q, drive.qd, drive.qdd);
+    drive.t = t;
+  }
+  for (int i = 0; i < np; ++i) {
+    q[prescribed_.coords[i]] = drive.q[i];
+    qd[prescribed_.coords[i]] = drive.qd[i];
+    if (qdd_p) qdd_p[i] = drive.qdd[i];
   }
 }
 
 void ConstrainedDynamics::full_state(DynamicsWorkspace& w, double t, const double* y, double* q, double* qd,
                                      double* qdd_p) const {
-  if (!prescribed_.coords.empty() && !(t == w.drive_t_)) {  // the motion is a function of t alone
-    prescribed_.motion(t, w.drive_q_, w.drive_qd_, w.drive_qdd_);
-    w.drive_t_ = t;
-  }
-  scatter(y, w.drive_q_, w.drive_qd_, w.drive_qdd_, q, qd, qdd_p);
+  full_state(w.drive_, t, y, q, qd, qdd_p);
 }
 
 void ConstrainedDynamics::full_state(double t, const double* y, double* q, double* qd, double* qdd_p) const {
-  double drive_q[kMaxCoords], drive_qd[kMaxCoords], drive_qdd[kMaxCoords];
-  if (!prescribed_.coords.empty()) prescribed_.motion(t, drive_q, drive_qd, drive_qdd);
-  scatter(y, drive_q, drive_qd, drive_qdd, q, qd, qdd_p);
+  PrescribedValues drive;
+  full_state(drive, t, y, q, qd, qdd_p);
 }
 
 const Kinematics& ConstrainedDynamics::evaluate(DynamicsWorkspace& w, double t, const double* y) const {

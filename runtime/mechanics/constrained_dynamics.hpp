@@ -63,6 +63,12 @@ enum class DynamicsStatus { ok = 0, singular_constraint, non_finite };
 
 class ConstrainedDynamics;
 
+// The prescribed coordinates' values at time t (NaN: none yet).
+struct PrescribedValues {
+  double t = std::numeric_limits<double>::quiet_NaN();
+  double q[kMaxCoords], qd[kMaxCoords], qdd[kMaxCoords];
+};
+
 // What one evaluation of a ConstrainedDynamics writes (MuJoCo's mjData beside its mjModel): the
 // kinematics, the factorizations the Jacobian reuses after the right-hand side, and the prescribed
 // motion at the last time asked for. The dynamics itself is immutable, so one model serves any
@@ -82,8 +88,7 @@ class DynamicsWorkspace {
   CoordVector q_, qd_, Q_, pqdd_;
   // CVODE evaluates the right-hand side, the projection and the event functions several times at
   // one t (Newton iterations), and the drive's Fourier series is a sizeable part of one evaluation.
-  double drive_t_ = std::numeric_limits<double>::quiet_NaN();
-  double drive_q_[kMaxCoords], drive_qd_[kMaxCoords], drive_qdd_[kMaxCoords];
+  PrescribedValues drive_;
   // The latest derivatives() solve, reused by jacobian().
   SmallCholesky<kMaxCoords> chol_;         // of M_ff
   SmallCholesky<kMaxConstraints> schur_;   // of S = Phi_f M_ff^-1 Phi_f'
@@ -137,9 +142,8 @@ class ConstrainedDynamics {
   const std::vector<double>& point_positions(DynamicsWorkspace& w, double t, const double* y) const;
 
  private:
-  // Scatters y and the prescribed values (q, qd, qdd_p) over z.
-  void scatter(const double* y, const double* drive_q, const double* drive_qd, const double* drive_qdd, double* q,
-               double* qd, double* qdd_p) const;
+  // full_state with the prescribed values at t kept in (or taken from) `drive`.
+  void full_state(PrescribedValues& drive, double t, const double* y, double* q, double* qd, double* qdd_p) const;
   const MultibodySystem& system_;
   ForceList forces_;
   PrescribedMotion prescribed_;
