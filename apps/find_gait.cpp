@@ -207,7 +207,7 @@ int main(int argc, char** argv) {
                                  {"message", c.settled.message}});
     j["refinement"] = {{"map", "full-state stride map F (46 section coordinates, CPG carried)"},
                        {"from", best->source}, {"status", fixed.message},
-                       {"converged", fixed.status == gait::FixedPointStatus::converged},
+                       {"converged", fixed.converged},
                        {"scaled_residual_norm", fixed.scaled_residual_norm}, {"residual_norm", fixed.residual_norm},
                        {"iterations", fixed.iterations}, {"map_evaluations", fixed.map_evaluations},
                        {"wall_seconds", fixed.wall_seconds}, {"section_names", section_names},
@@ -234,9 +234,9 @@ int main(int argc, char** argv) {
                 "%d iterations (%s); largest |eigenvalue| %.4g (paper 5.94); the continuous model walks %d strides from the "
                 "fixed point (%s)\n",
                 swarm.best_cost, unscaled, best->source.c_str(), fixed.scaled_residual_norm, fixed.iterations,
-                fixed.status == gait::FixedPointStatus::converged ? "converged" : "not converged", eig.largest_modulus,
+                fixed.converged ? "converged" : "not converged", eig.largest_modulus,
                 strides, long_run_end.c_str());
-    if (fixed.status != gait::FixedPointStatus::converged) return static_cast<int>(gait::exit_error);
+    if (!fixed.converged) return static_cast<int>(gait::exit_error);
     return 0;
   });
 }

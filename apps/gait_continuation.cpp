@@ -152,7 +152,7 @@ int main(int argc, char** argv) {
       GaitStabilityOptions go;
       go.run.threads = threads;
       const GaitStability g = refine_and_judge(F, settled.s, go);
-      if (g.fixed.status == FixedPointStatus::interrupted) break;
+      if (g.fixed.outcome == Outcome::interrupted) break;
       std::vector<double> y;
       std::string why;
       WalkResult walk;

@@ -59,7 +59,7 @@ TEST(FixedPoint, AffineMapFixedPointAndEigenvalues) {
   Eigen::VectorXd x0 = xs + Eigen::Vector4d(1.0, -2.0, 0.5, 3.0);
 
   gait::FixedPointResult r = gait::refine_fixed_point(aff.map(), x0);
-  EXPECT_EQ(r.status, gait::FixedPointStatus::converged) << r.message;
+  EXPECT_TRUE(r.converged) << r.message;
   EXPECT_LT((r.x - xs).norm(), 1e-8);
   EXPECT_LT(r.residual_norm, 1e-9);
   EXPECT_EQ(r.failed_evaluations, 0);
@@ -88,7 +88,7 @@ TEST(FixedPoint, ScalingDoesNotMoveTheFixedPoint) {
   o.steps = Eigen::Vector4d(1e-5, 1e-5, 1e-4, 1e-4);
   o.run.threads = 2;
   gait::FixedPointResult r = gait::refine_fixed_point(aff.map(), Eigen::VectorXd::Zero(4), o);
-  EXPECT_EQ(r.status, gait::FixedPointStatus::converged) << r.message;
+  EXPECT_TRUE(r.converged) << r.message;
   EXPECT_LT((r.x - aff.fixed_point()).norm(), 1e-8);
   EXPECT_NEAR(r.scaled_residual_norm, r.residual.cwiseQuotient(o.scales).norm(), 1e-300);
 }
@@ -137,7 +137,7 @@ TEST(FixedPoint, DrivenOscillatorStroboscopicMap) {
   gait::FixedPointOptions o;
   o.steps = Eigen::Vector2d(1e-5, 1e-4);  // position, velocity (paper Eq. 20)
   gait::FixedPointResult r = gait::refine_fixed_point(P, Eigen::Vector2d(1.0, -1.0), o);
-  EXPECT_EQ(r.status, gait::FixedPointStatus::converged) << r.message;
+  EXPECT_TRUE(r.converged) << r.message;
   const Eigen::Vector2d xs = osc.steady_state();
   EXPECT_LT((r.x - xs).norm(), 1e-8) << r.x.transpose() << " vs " << xs.transpose();
   EXPECT_LT(r.residual_norm, 1e-9);
@@ -173,7 +173,7 @@ struct Fragile {
 TEST(FixedPoint, FailingEvaluationsShrinkTheStepNotPoisonTheSolve) {
   Fragile fr;
   gait::FixedPointResult r = gait::refine_fixed_point(fr.map(), Eigen::Vector2d(3.5, 0.4));
-  EXPECT_EQ(r.status, gait::FixedPointStatus::converged) << r.message;
+  EXPECT_TRUE(r.converged) << r.message;
   EXPECT_LT((r.x - Eigen::Vector2d(1, -2)).norm(), 1e-8);
   EXPECT_GT(fr.failures.load(), 0);  // the failure region was actually hit
   EXPECT_EQ(r.failed_evaluations, fr.failures.load());
@@ -183,11 +183,12 @@ TEST(FixedPoint, FailingEvaluationsShrinkTheStepNotPoisonTheSolve) {
 TEST(FixedPoint, FailureAtTheStartIsReportedNotNaN) {
   Fragile fr;
   gait::FixedPointResult r = gait::refine_fixed_point(fr.map(), Eigen::Vector2d(10, 0));
-  EXPECT_EQ(r.status, gait::FixedPointStatus::map_failed);
+  EXPECT_EQ(r.outcome, gait::Outcome::invalid_start);
   EXPECT_EQ(r.x, Eigen::Vector2d(10, 0));
   EXPECT_TRUE(std::isinf(r.residual_norm));
   EXPECT_EQ(r.residual.size(), 0);
-  EXPECT_STREQ(gait::to_string(r.status), "map failed");
+  EXPECT_FALSE(r.converged);
+  EXPECT_STREQ(gait::outcome_name(r.outcome), "invalid_start");
 
   // Maps that "succeed" with NaN or the wrong size are failures too.
   gait::PointMap nan_map = [](const Eigen::VectorXd& x, Eigen::VectorXd& px) {
@@ -195,14 +196,14 @@ TEST(FixedPoint, FailureAtTheStartIsReportedNotNaN) {
     px[0] = std::nan("");
     return true;
   };
-  EXPECT_EQ(gait::refine_fixed_point(nan_map, Eigen::Vector2d(0, 0)).status,
-            gait::FixedPointStatus::map_failed);
+  EXPECT_EQ(gait::refine_fixed_point(nan_map, Eigen::Vector2d(0, 0)).outcome,
+            gait::Outcome::invalid_start);
   gait::PointMap short_map = [](const Eigen::VectorXd&, Eigen::VectorXd& px) {
     px = Eigen::VectorXd::Zero(1);
     return true;
   };
-  EXPECT_EQ(gait::refine_fixed_point(short_map, Eigen::Vector2d(0, 0)).status,
-            gait::FixedPointStatus::map_failed);
+  EXPECT_EQ(gait::refine_fixed_point(short_map, Eigen::Vector2d(0, 0)).outcome,
+            gait::Outcome::invalid_start);
 }
 
 TEST(FixedPoint, JacobianNextToTheFailureRegionFails) {
@@ -257,7 +258,7 @@ TEST(FixedPoint, PerturbedFailuresNearTheFixedPointDoNotEndTheRefinement) {
   o.steps = Eigen::Vector2d(h, h);
   o.residual_tolerance = 1e-12;
   const gait::FixedPointResult r = gait::refine_fixed_point(map, Eigen::Vector2d(1.3, -1.8), o);
-  EXPECT_EQ(r.status, gait::FixedPointStatus::converged) << r.message;
+  EXPECT_TRUE(r.converged) << r.message;
   EXPECT_LT((r.x - Eigen::Vector2d(1, -2)).norm(), 1e-11);
   EXPECT_GT(slab_hits.load(), 0) << "the slabs were never hit: the test does not test the fallback";
   EXPECT_FALSE(gait::map_jacobian(map, Eigen::Vector2d(1 + 0.2 * h, -2), o.steps, o.scheme).ok);
@@ -279,7 +280,7 @@ TEST(FixedPoint, ExceptionsAndInterruptsEndTheSolve) {
     return true;
   };
   gait::FixedPointResult r = gait::refine_fixed_point(P, Eigen::Vector2d(1.0, -1.0));
-  EXPECT_EQ(r.status, gait::FixedPointStatus::interrupted) << r.message;
+  EXPECT_EQ(r.outcome, gait::Outcome::interrupted) << r.message;
   EXPECT_TRUE(r.x.allFinite());
   gait::clear_interrupt();
 }
@@ -294,7 +295,7 @@ TEST(FixedPoint, TheRunOptionsStopPredicateEndsTheSolve) {
   gait::FixedPointOptions o;
   o.run.stop = [] { return true; };
   const gait::FixedPointResult r = gait::refine_fixed_point(P, Eigen::Vector2d(1.0, -1.0), o);
-  EXPECT_EQ(r.status, gait::FixedPointStatus::interrupted) << r.message;
+  EXPECT_EQ(r.outcome, gait::Outcome::interrupted) << r.message;
   EXPECT_FALSE(gait::interrupted());
 }
 

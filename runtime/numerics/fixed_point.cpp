@@ -280,19 +280,6 @@ EigenAnalysis analyse_eigenvalues(const Eigen::MatrixXd& J) {
   return r;
 }
 
-const char* to_string(FixedPointStatus status) {
-  switch (status) {
-    case FixedPointStatus::converged:
-      return "converged";
-    case FixedPointStatus::not_converged:
-      return "not converged";
-    case FixedPointStatus::map_failed:
-      return "map failed";
-    case FixedPointStatus::interrupted:
-      return "interrupted";
-  }
-  return "?";
-}
 
 FixedPointResult refine_fixed_point(const PointMap& P, const Eigen::VectorXd& x0,
                                     const FixedPointOptions& o) {
@@ -335,7 +322,7 @@ FixedPointResult refine_fixed_point(const PointMap& P, const Eigen::VectorXd& x0
   };
 
   if (!measure(x0)) {
-    result.status = FixedPointStatus::map_failed;
+    result.outcome = Outcome::invalid_start;
     result.message = "the map failed at the initial point";
     result.map_evaluations = map.calls;
     result.failed_evaluations = map.failures;
@@ -343,10 +330,8 @@ FixedPointResult refine_fixed_point(const PointMap& P, const Eigen::VectorXd& x0
     return result;
   }
   if (result.scaled_residual_norm <= o.residual_tolerance || o.max_iterations == 0 || o.run.stopped()) {
-    result.status =
-        result.scaled_residual_norm <= o.residual_tolerance
-            ? FixedPointStatus::converged
-            : (o.run.stopped() ? FixedPointStatus::interrupted : FixedPointStatus::not_converged);
+    result.converged = result.scaled_residual_norm <= o.residual_tolerance;
+    result.outcome = !result.converged && o.run.stopped() ? Outcome::interrupted : Outcome::completed;
     result.message = "no iteration needed or allowed";
     result.map_evaluations = map.calls;
     result.wall_seconds = seconds();
@@ -390,12 +375,8 @@ FixedPointResult refine_fixed_point(const PointMap& P, const Eigen::VectorXd& x0
     measure(x0);
     result.message += " (the map failed at the final point; reporting the initial one)";
   }
-  if (result.scaled_residual_norm <= o.residual_tolerance)
-    result.status = FixedPointStatus::converged;
-  else if (o.run.stopped())
-    result.status = FixedPointStatus::interrupted;
-  else
-    result.status = FixedPointStatus::not_converged;
+  result.converged = result.scaled_residual_norm <= o.residual_tolerance;
+  result.outcome = !result.converged && o.run.stopped() ? Outcome::interrupted : Outcome::completed;
   result.map_evaluations = map.calls;
   result.failed_evaluations = map.failures;
   result.wall_seconds = seconds();

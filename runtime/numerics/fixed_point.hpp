@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "runtime/support/outcome.hpp"
 #include "runtime/support/run_options.hpp"
 
 namespace gait {
@@ -81,16 +82,12 @@ struct FixedPointOptions {
   std::function<void(int iteration, double scaled_residual)> on_iteration;
 };
 
-enum class FixedPointStatus {
-  converged,      // |r(x*)| <= residual_tolerance
-  not_converged,  // Ceres stopped (iterations, stagnation at a non-zero minimum, ...) above it
-  map_failed,     // P failed at x0, so there was nothing to refine
-  interrupted     // gait::interrupted() became true during the refinement
-};
-const char* to_string(FixedPointStatus status);
-
 struct FixedPointResult {
-  FixedPointStatus status = FixedPointStatus::map_failed;
+  // How the refinement ended (outcome.hpp): completed (Ceres ran to its end, converged or not),
+  // invalid_start (P failed at x0, so there was nothing to refine) or interrupted (the run
+  // options' stop predicate became true).
+  Outcome outcome = Outcome::invalid_start;
+  bool converged = false;           // |r(x*)| <= residual_tolerance (also when interrupted after reaching it)
   Eigen::VectorXd x;                // best point found (x0 if P failed there)
   Eigen::VectorXd residual;         // P(x) - x, unscaled; empty if P failed at x
   double residual_norm = 0;         // |P(x) - x|_2, unscaled (Eq. 17's f); +inf if P failed at x

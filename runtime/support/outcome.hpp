@@ -1,5 +1,6 @@
 // How a run ended: one family for every kind of run (a simulation, a walk, a Poincare-map
-// evaluation, a swarm, a search, a sweep point). Each run uses the members that can happen to it;
+// evaluation, a swarm, a fixed-point refinement, a search, a sweep point). Each run uses the
+// members that can happen to it (whether a refinement converged is its result, not its outcome);
 // outcome_name() is the word the outputs (CSV, JSON, the console) write, and parse_outcome() reads
 // it back (resumed sweeps).
 #pragma once

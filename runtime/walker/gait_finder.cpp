@@ -105,7 +105,7 @@ GaitFinderResult find_periodic_gait(const GaitFinderOptions& o) {
   go.refine_iterations = o.refine_iterations;
   go.central = o.central;
   r.stability = refine_and_judge(F, r.candidates[r.best].settled.s, go);
-  if (r.stability.fixed.status == FixedPointStatus::interrupted) {
+  if (r.stability.fixed.outcome == Outcome::interrupted) {
     r.outcome = Outcome::interrupted;
     return r;
   }

@@ -114,7 +114,7 @@ GaitStability refine_and_judge(const SectionMap& F, const Eigen::VectorXd& start
                  g.fixed.message.c_str(), g.fixed.scaled_residual_norm, g.fixed.iterations, g.fixed.map_evaluations,
                  g.fixed.wall_seconds);
   g.fixed_point = g.fixed.x.size() ? g.fixed.x : start;
-  if (g.fixed.status == FixedPointStatus::interrupted) return g;
+  if (g.fixed.outcome == Outcome::interrupted) return g;
   const auto t0 = std::chrono::steady_clock::now();
   // A perturbed stride that CVODE gives up on (seen a few times: "too much work" while the healthy
   // heel alone carries the body late in the prosthetic swing) costs a backward difference for

@@ -63,7 +63,7 @@ struct GaitStability {
   MapJacobian jacobian;           // of F at fixed_point
   EigenAnalysis eigen;            // of jacobian.J (empty if the Jacobian failed)
   double jacobian_seconds = 0;
-  bool converged() const { return fixed.status == FixedPointStatus::converged; }
+  bool converged() const { return fixed.converged; }
 };
 GaitStability refine_and_judge(const SectionMap& F, const Eigen::VectorXd& start, const GaitStabilityOptions& options);
 GaitStability refine_and_judge(const StrideStateMap& F, const Eigen::VectorXd& start, const GaitStabilityOptions& options);
