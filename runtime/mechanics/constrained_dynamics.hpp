@@ -78,8 +78,6 @@ struct PrescribedValues {
 class DynamicsWorkspace {
  public:
   explicit DynamicsWorkspace(const ConstrainedDynamics& dynamics);
-  // The kinematics of the latest evaluation.
-  const Kinematics& kinematics() const { return k_; }
 
  private:
   friend class ConstrainedDynamics;
@@ -115,7 +113,6 @@ class ConstrainedDynamics {
   int state_size() const { return 2 * n_free() + n_internal_; }
   // The point Jacobians the force elements read (the workspace computes only these).
   const std::vector<int>& jacobian_points() const { return jacobian_points_; }
-  DynamicsWorkspace workspace() const { return DynamicsWorkspace(*this); }
 
   // Full q, qd (n each) at time t from the state y; qdd_p (prescribed count) may be null. The
   // first form keeps the prescribed motion at t in w for the next call at the same t.
