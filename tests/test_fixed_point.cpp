@@ -126,14 +126,18 @@ struct Oscillator {
     cd lambda(-zeta * w, w * std::sqrt(1 - zeta * zeta));
     return {std::exp(lambda * period()), std::exp(std::conj(lambda) * period())};
   }
+  // The stroboscopic map x -> flow(x) (this oscillator must outlive it).
+  gait::PointMap map() const {
+    return [this](const Eigen::VectorXd& x, Eigen::VectorXd& px) {
+      px = flow(x);
+      return true;
+    };
+  }
 };
 
 TEST(FixedPoint, DrivenOscillatorStroboscopicMap) {
   Oscillator osc;
-  gait::PointMap P = [&](const Eigen::VectorXd& x, Eigen::VectorXd& px) {
-    px = osc.flow(x);
-    return true;
-  };
+  const gait::PointMap P = osc.map();
   gait::FixedPointOptions o;
   o.steps = Eigen::Vector2d(1e-5, 1e-4);  // position, velocity (paper Eq. 20)
   gait::FixedPointResult r = gait::refine_fixed_point(P, Eigen::Vector2d(1.0, -1.0), o);
@@ -288,10 +292,7 @@ TEST(FixedPoint, ExceptionsAndInterruptsEndTheSolve) {
 // RunOptions::stop ends the refinement as an interrupt does, with the process flag untouched.
 TEST(FixedPoint, TheRunOptionsStopPredicateEndsTheSolve) {
   Oscillator osc;
-  gait::PointMap P = [&](const Eigen::VectorXd& x, Eigen::VectorXd& px) {
-    px = osc.flow(x);
-    return true;
-  };
+  const gait::PointMap P = osc.map();
   gait::FixedPointOptions o;
   o.run.stop = [] { return true; };
   const gait::FixedPointResult r = gait::refine_fixed_point(P, Eigen::Vector2d(1.0, -1.0), o);

@@ -321,6 +321,11 @@ FixedPointResult refine_fixed_point(const PointMap& P, const Eigen::VectorXd& x0
     return true;
   };
 
+  // Converged at the goal; otherwise interrupted when the stop predicate asked, else completed.
+  const auto judge = [&] {
+    result.converged = result.scaled_residual_norm <= o.residual_tolerance;
+    result.outcome = !result.converged && o.run.stopped() ? Outcome::interrupted : Outcome::completed;
+  };
   if (!measure(x0)) {
     result.outcome = Outcome::invalid_start;
     result.message = "the map failed at the initial point";
@@ -330,8 +335,7 @@ FixedPointResult refine_fixed_point(const PointMap& P, const Eigen::VectorXd& x0
     return result;
   }
   if (result.scaled_residual_norm <= o.residual_tolerance || o.max_iterations == 0 || o.run.stopped()) {
-    result.converged = result.scaled_residual_norm <= o.residual_tolerance;
-    result.outcome = !result.converged && o.run.stopped() ? Outcome::interrupted : Outcome::completed;
+    judge();
     result.message = "no iteration needed or allowed";
     result.map_evaluations = map.calls;
     result.wall_seconds = seconds();
@@ -375,8 +379,7 @@ FixedPointResult refine_fixed_point(const PointMap& P, const Eigen::VectorXd& x0
     measure(x0);
     result.message += " (the map failed at the final point; reporting the initial one)";
   }
-  result.converged = result.scaled_residual_norm <= o.residual_tolerance;
-  result.outcome = !result.converged && o.run.stopped() ? Outcome::interrupted : Outcome::completed;
+  judge();
   result.map_evaluations = map.calls;
   result.failed_evaluations = map.failures;
   result.wall_seconds = seconds();

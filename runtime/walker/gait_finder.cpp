@@ -114,7 +114,7 @@ GaitFinderResult find_periodic_gait(const GaitFinderOptions& o) {
   std::string why;
   if (!F.state(r.stability.fixed_point, r.fixed_point_state, &why))
     throw std::runtime_error("fixed point off the section: " + why);
-  r.model = std::make_shared<const CoupledGaitModel>(o.map.model);
+  r.model = P.model();  // o.map's model, already built
   const CoupledGaitModel& model = *r.model;
   ProgressReporter long_run_line("long run: stride", static_cast<std::size_t>(o.max_strides));
   r.long_run = simulate_walk(model, r.fixed_point_state, o.max_strides, model.walk_settings(), [&](const WalkProgress& p) {

@@ -57,6 +57,8 @@ class PoincareMap {
   double cost(const Eq18Vector& eta) const;  // f of Eq. (17), scaled; failure_cost on failure
   Eigen::VectorXd scales() const;             // S's diagonal (10)
   const PoincareOptions& options() const { return options_; }
+  // The model the map simulates (built from options().model), for walks with the same model.
+  const std::shared_ptr<const CoupledGaitModel>& model() const { return model_; }
 
  private:
   PoincareOptions options_;
