@@ -85,12 +85,16 @@ void BM_CoupledStride(benchmark::State& state) {
     total.rhs_evals += r.stats.rhs_evals;
     total.jac_evals += r.stats.jac_evals;
     total.root_evals += r.stats.root_evals;
+    total.newton_iters += r.stats.newton_iters;
+    total.linear_setups += r.stats.linear_setups;
     ++runs;
   }
   state.counters["cvode_steps_per_stride"] = static_cast<double>(total.steps) / runs;
   state.counters["rhs_evals_per_stride"] = static_cast<double>(total.rhs_evals) / runs;
   state.counters["jac_evals_per_stride"] = static_cast<double>(total.jac_evals) / runs;
   state.counters["root_evals_per_stride"] = static_cast<double>(total.root_evals) / runs;
+  state.counters["newton_iters_per_stride"] = static_cast<double>(total.newton_iters) / runs;
+  state.counters["linear_setups_per_stride"] = static_cast<double>(total.linear_setups) / runs;
   state.counters["stride_time_s"] = T;
   state.counters["stride_completed"] = stride ? 1 : 0;
   state.counters["run_ok"] = ok ? 1 : 0;

@@ -47,5 +47,9 @@ target_link_libraries(gait_prosthesis PUBLIC Ceres::ceres)
 # "handmade aligned" blocks; the file that owns the cmaes object keeps libpagmo's setting.
 set_source_files_properties(numerics/cmaes_search.cpp PROPERTIES COMPILE_DEFINITIONS EIGEN_MALLOC_ALREADY_ALIGNED=1)
 
+# The files with GAIT_ISA_CLONES loops (runtime/support/isa_clones.hpp): no multiply-add contraction
+# in their AVX2 and AVX-512 clones, so that they round as the baseline does.
+set_source_files_properties(integration/fast_nvector.cpp integration/eigen_linear_solver.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+
 add_library(gait_runtime INTERFACE)
 target_link_libraries(gait_runtime INTERFACE gait_presentation)

@@ -7,6 +7,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -121,6 +122,68 @@ TEST(EigenLinearSolver, KinematicRowsAndAutonomousStatesAreEliminatedAndGiveTheF
     N_VDestroy(x);
     N_VDestroy(b);
   }
+}
+
+// The reference the solver must equal bit for bit: Eigen's partial-pivoting LU of a, then one
+// column at a time, forward through L and backward through U, multiplying by the pivots'
+// reciprocals.
+Eigen::VectorXd one_column_at_a_time(const Eigen::MatrixXd& a, const Eigen::VectorXd& b) {
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(a);
+  const Eigen::MatrixXd& LU = lu.matrixLU();
+  const Eigen::VectorXd inverse_pivots = LU.diagonal().cwiseInverse();
+  const int n = static_cast<int>(a.rows());
+  Eigen::VectorXd x = lu.permutationP() * b;
+  for (int j = 0; j < n; ++j)
+    for (int i = j + 1; i < n; ++i) x[i] -= LU(i, j) * x[j];
+  for (int j = n - 1; j >= 0; --j) {
+    x[j] *= inverse_pivots[j];
+    for (int i = 0; i < j; ++i) x[i] -= LU(i, j) * x[j];
+  }
+  return x;
+}
+
+// The substitutions go four columns per pass, and the reduced system's right-hand side is a plain
+// loop instead of Eigen's gemv: both must round exactly as the textbook order does, or every
+// trajectory would move by round-off. Sizes 1..45 cover every remainder of the four-column passes.
+TEST(EigenLinearSolver, SolutionsHaveTheBitsOfOneColumnAtATime) {
+  Sundials s;
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int n = 1; n <= 45; ++n)
+    for (int k : {0, n / 4}) {
+      if (k > 0 && 2 * k > n) continue;
+      SUNMatrix A = make_newton_matrix(n, s.ctx);
+      const double gamma = 2.9e-3;
+      fill_newton_matrix(A, n, k, gamma, rng);
+      Eigen::Map<const Eigen::MatrixXd> a(SUNDenseMatrix_Data(A), n, n);
+      N_Vector x = N_VNew_Serial(n, s.ctx), b = N_VNew_Serial(n, s.ctx);
+      Eigen::Map<Eigen::VectorXd> xv(NV_DATA_S(x), n), bv(NV_DATA_S(b), n);
+      for (int i = 0; i < n; ++i) bv[i] = u(rng);
+      SUNLinearSolver solver = make_eigen_dense_solver(n, s.ctx, k);
+      SUNLinSolInitialize(solver);
+      ASSERT_EQ(SUNLinSolSetup(solver, A), SUNLS_SUCCESS);
+      ASSERT_EQ(SUNLinSolSolve(solver, A, x, b, 0.0), SUNLS_SUCCESS);
+      Eigen::VectorXd expected(n);
+      if (k == 0) {
+        ASSERT_EQ(eigen_solver_factorization(solver), Factorization::full);
+        expected = one_column_at_a_time(a, bv);
+      } else {  // dq = b_q + gamma dqd, [A_v + gamma A_q, A_s] (dqd, ds) = b - A_q b_q (Eigen's gemv)
+        ASSERT_EQ(eigen_solver_factorization(solver), Factorization::reduced) << "n " << n;
+        const int m = n - k;
+        const Eigen::MatrixXd coupling = a.bottomLeftCorner(m, k);
+        Eigen::MatrixXd reduced = a.bottomRightCorner(m, m);
+        reduced.leftCols(k) += gamma * coupling;
+        Eigen::VectorXd rhs(m);
+        rhs.noalias() = bv.tail(m) - coupling * bv.head(k);
+        expected.tail(m) = one_column_at_a_time(reduced, rhs);
+        expected.head(k) = bv.head(k) + gamma * expected.segment(k, k);
+      }
+      for (int i = 0; i < n; ++i) EXPECT_EQ(xv[i], expected[i]) << "n " << n << ", k " << k << ", row " << i;
+      SUNLinSolFree(solver);
+      SUNMatDestroy(A);
+      N_VDestroy(x);
+      N_VDestroy(b);
+    }
 }
 
 TEST(EigenLinearSolver, WithoutTheKinematicStructureTheFullLuIsUsed) {

@@ -1,5 +1,7 @@
 #include "runtime/integration/eigen_linear_solver.hpp"
 
+#include "runtime/support/isa_clones.hpp"
+
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <Eigen/Dense>
@@ -54,24 +56,72 @@ Content* content(SUNLinearSolver S) { return static_cast<Content*>(S->content); 
 // and size-generic, and at the walker's 16 and 26 unknowns, called once per Newton iteration,
 // they were about 10 % of a stride (perf); a division per row, each waiting for the last, then
 // set the pace of the back substitution.
-void lu_solve(const LuFactors& f, double* x, double* __restrict work) {
-  const Eigen::PartialPivLU<Eigen::MatrixXd>& lu = f.lu;
-  const Eigen::VectorXd& inverse_pivots = f.inverse_pivots;
-  const int n = static_cast<int>(lu.rows());
-  const auto& to = lu.permutationP().indices();  // (P b)[to[i]] = b[i]
+//
+// Four columns per pass: every entry still subtracts the columns' terms one by one in column
+// order, so the roundings, and the bits, are those of one column at a time. But the four
+// solution entries that start the pass stay in registers, and each pass reads and writes `work`
+// once instead of four times. One column per pass, each solution entry was loaded right after
+// the previous column's vector store had written it, and perf put most of the substitutions'
+// time on those loads (a store-to-load forwarding stall per column). In every instruction set
+// (isa_clones.hpp: no reduction, no contraction).
+GAIT_ISA_CLONES void substitute(int n, const int* to, const double* __restrict LU, const double* __restrict inverse_pivots,
+                                double* x, double* __restrict work) {
   for (int i = 0; i < n; ++i) work[to[i]] = x[i];
-  const double* __restrict LU = lu.matrixLU().data();
-  for (int j = 0; j < n; ++j) {  // L unit lower triangular
-    const double wj = work[j];
-    const double* __restrict column = LU + static_cast<std::size_t>(j) * n;
-    for (int i = j + 1; i < n; ++i) work[i] -= column[i] * wj;
+  auto column = [LU, n](int j) { return LU + static_cast<std::size_t>(j) * n; };
+  int j = 0;
+  for (; j + 4 <= n; j += 4) {  // L unit lower triangular: columns j .. j+3
+    const double *__restrict c0 = column(j), *__restrict c1 = column(j + 1), *__restrict c2 = column(j + 2),
+                 *__restrict c3 = column(j + 3);
+    const double w0 = work[j];
+    const double w1 = work[j + 1] - c0[j + 1] * w0;
+    const double w2 = (work[j + 2] - c0[j + 2] * w0) - c1[j + 2] * w1;
+    const double w3 = ((work[j + 3] - c0[j + 3] * w0) - c1[j + 3] * w1) - c2[j + 3] * w2;
+    work[j + 1] = w1, work[j + 2] = w2, work[j + 3] = w3;
+    for (int i = j + 4; i < n; ++i) work[i] = (((work[i] - c0[i] * w0) - c1[i] * w1) - c2[i] * w2) - c3[i] * w3;
   }
-  for (int j = n - 1; j >= 0; --j) {  // U upper triangular
-    const double* __restrict column = LU + static_cast<std::size_t>(j) * n;
+  for (; j < n; ++j) {
+    const double wj = work[j];
+    const double* __restrict c = column(j);
+    for (int i = j + 1; i < n; ++i) work[i] -= c[i] * wj;
+  }
+  j = n - 1;
+  for (; j >= 3; j -= 4) {  // U upper triangular: columns j .. j-3
+    const double *__restrict c0 = column(j), *__restrict c1 = column(j - 1), *__restrict c2 = column(j - 2),
+                 *__restrict c3 = column(j - 3);
+    const double w0 = work[j] * inverse_pivots[j];
+    const double w1 = (work[j - 1] - c0[j - 1] * w0) * inverse_pivots[j - 1];
+    const double w2 = ((work[j - 2] - c0[j - 2] * w0) - c1[j - 2] * w1) * inverse_pivots[j - 2];
+    const double w3 = (((work[j - 3] - c0[j - 3] * w0) - c1[j - 3] * w1) - c2[j - 3] * w2) * inverse_pivots[j - 3];
+    work[j] = w0, work[j - 1] = w1, work[j - 2] = w2, work[j - 3] = w3;
+    for (int i = 0; i < j - 3; ++i) work[i] = (((work[i] - c0[i] * w0) - c1[i] * w1) - c2[i] * w2) - c3[i] * w3;
+  }
+  for (; j >= 0; --j) {
+    const double* __restrict c = column(j);
     const double wj = work[j] *= inverse_pivots[j];
-    for (int i = 0; i < j; ++i) work[i] -= column[i] * wj;
+    for (int i = 0; i < j; ++i) work[i] -= c[i] * wj;
   }
   for (int i = 0; i < n; ++i) x[i] = work[i];
+}
+
+// res <- res - A x for the column-major rows x cols matrix A, in the order of Eigen's gemv
+// (general_matrix_vector_product, which `res.noalias() -= A * x` calls): each entry's products
+// summed from zero in column order, then subtracted from res; so the same bits. `sum` holds rows
+// entries. A plain loop in every instruction set (isa_clones.hpp), where Eigen's size-generic
+// kernel, at 42 x 10 and 26 x 16, was 3 % of a stride.
+GAIT_ISA_CLONES void subtract_product(int rows, int cols, const double* __restrict A, const double* __restrict x,
+                                      double* __restrict res, double* __restrict sum) {
+  for (int i = 0; i < rows; ++i) sum[i] = 0.0;
+  for (int j = 0; j < cols; ++j) {
+    const double* __restrict column = A + static_cast<std::size_t>(j) * rows;
+    const double xj = x[j];
+    for (int i = 0; i < rows; ++i) sum[i] = sum[i] + column[i] * xj;
+  }
+  for (int i = 0; i < rows; ++i) res[i] = res[i] - sum[i];
+}
+
+void lu_solve(const LuFactors& f, double* x, double* __restrict work) {
+  substitute(static_cast<int>(f.lu.rows()), f.lu.permutationP().indices().data(), f.lu.matrixLU().data(),
+             f.inverse_pivots.data(), x, work);
 }
 
 SUNLinearSolver_Type get_type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
@@ -209,7 +259,8 @@ int solve(SUNLinearSolver S, SUNMatrix /*A*/, N_Vector x, N_Vector b, realtype /
     xv = bv;  // x and b may alias
     lu_solve(c->full, xv.data(), work);
   } else {
-    c->rhs.noalias() = bv.tail(m) - c->coupling * bv.head(k);
+    c->rhs = bv.tail(m);
+    subtract_product(m, k, c->coupling.data(), bv.data(), c->rhs.data(), work);
     if (c->used == Factorization::reduced) {
       lu_solve(c->reduced, c->rhs.data(), work);
       xv.tail(m) = c->rhs;  // x and b may alias: b_q is read below, before x_q
@@ -220,7 +271,7 @@ int solve(SUNLinearSolver S, SUNMatrix /*A*/, N_Vector x, N_Vector b, realtype /
       c->rest_rhs.resize(m - nc);
       c->rest_rhs.head(b) = c->rhs.head(b);
       c->rest_rhs.tail(tail) = c->rhs.tail(tail);
-      c->rest_rhs.noalias() -= c->rest_closed * c->closed_x;
+      subtract_product(m - nc, nc, c->rest_closed.data(), c->closed_x.data(), c->rest_rhs.data(), work);
       lu_solve(c->rest_lu, c->rest_rhs.data(), work);
       xv.segment(k, b) = c->rest_rhs.head(b);
       xv.segment(k + b, nc) = c->closed_x;

@@ -2,6 +2,8 @@
 
 #include <nvector/nvector_serial.h>
 
+#include "runtime/support/isa_clones.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -11,12 +13,13 @@ namespace {
 // Every operation below states, per element, the arithmetic of the serial vector's operation it
 // replaces (SUNDIALS 6.4 nvector_serial: special cases of N_VLinearSum and N_VScale pick
 // different but exact-equivalent forms; where a form is not equivalent, e.g. c (x + y) against
-// c x + c y, it is reproduced).
+// c x + c y, it is reproduced). The long element-wise loops are compiled for every instruction
+// set (GAIT_ISA_CLONES: no reduction, no contraction, so every clone gives the same bits).
 
 sunindextype length(N_Vector v) { return NV_LENGTH_S(v); }
 double* data(N_Vector v) { return NV_DATA_S(v); }
 
-void linear_sum(double a, N_Vector x, double b, N_Vector y, N_Vector z) {  // z = a x + b y
+GAIT_ISA_CLONES void linear_sum(double a, N_Vector x, double b, N_Vector y, N_Vector z) {  // z = a x + b y
   const sunindextype n = length(x);
   double *xd = data(x), *yd = data(y), *zd = data(z);
   // Forms that differ in rounding from a x + b y: c (x + y) for a == b, c (x - y) for a == -b
@@ -37,19 +40,19 @@ void linear_sum(double a, N_Vector x, double b, N_Vector y, N_Vector z) {  // z 
 
 void set_constant(double c, N_Vector z) { std::fill_n(data(z), length(z), c); }
 
-void product(N_Vector x, N_Vector y, N_Vector z) {
+GAIT_ISA_CLONES void product(N_Vector x, N_Vector y, N_Vector z) {
   const sunindextype n = length(x);
   double *xd = data(x), *yd = data(y), *zd = data(z);
   for (sunindextype i = 0; i < n; ++i) zd[i] = xd[i] * yd[i];
 }
 
-void quotient(N_Vector x, N_Vector y, N_Vector z) {
+GAIT_ISA_CLONES void quotient(N_Vector x, N_Vector y, N_Vector z) {
   const sunindextype n = length(x);
   double *xd = data(x), *yd = data(y), *zd = data(z);
   for (sunindextype i = 0; i < n; ++i) zd[i] = xd[i] / yd[i];
 }
 
-void scale(double c, N_Vector x, N_Vector z) {
+GAIT_ISA_CLONES void scale(double c, N_Vector x, N_Vector z) {
   const sunindextype n = length(x);
   double *xd = data(x), *zd = data(z);
   for (sunindextype i = 0; i < n; ++i) zd[i] = c * xd[i];
@@ -182,7 +185,7 @@ double min_quotient(N_Vector num, N_Vector denom) {
 
 // Fused operations, per element as SUNDIALS' generic definitions: z = c0 X0, then z += ci Xi in
 // order (N_VScale then N_VLinearSum(ci, Xi, 1, z, z)).
-int linear_combination(int count, realtype* c, N_Vector* X, N_Vector z) {
+GAIT_ISA_CLONES int linear_combination(int count, realtype* c, N_Vector* X, N_Vector z) {
   if (count < 1) return -1;
   const sunindextype n = length(z);
   double* zd = data(z);

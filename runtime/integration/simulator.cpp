@@ -379,6 +379,7 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
     CVodeGetNumNonlinSolvIters(mem, &v), s.newton_iters += v;
     CVodeGetNumErrTestFails(mem, &v), s.error_test_fails += v;
     CVodeGetNumNonlinSolvConvFails(mem, &v), s.newton_conv_fails += v;
+    CVodeGetNumLinSolvSetups(mem, &v), s.linear_setups += v;
     CVodeGetNumGEvals(mem, &v), s.root_evals += v;
   };
   bool after_root = false;

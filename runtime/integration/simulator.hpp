@@ -58,6 +58,7 @@ struct IntegratorStats {
   long steps = 0, rhs_evals = 0, jac_evals = 0, newton_iters = 0, error_test_fails = 0, root_evals = 0;
   long jac_rhs_evals = 0;  // right-hand sides spent on difference-quotient Jacobians (0 when analytic)
   long newton_conv_fails = 0;  // nonlinear (Newton) convergence failures, each one shrinks the step
+  long linear_setups = 0;      // factorizations of the Newton matrix (CVODE's lsetup calls)
   long root_restarts = 0;      // restarts after "root found at and very near t" (Simulator::run)
   const char* linear_solver = "";  // the Newton systems' solver: "eigen_lu" or "sundials_dense"
 };

@@ -46,6 +46,7 @@ WalkResult simulate_walk(const CoupledGaitModel& model, const std::vector<double
     m.stats.newton_iters += r.stats.newton_iters;
     m.stats.error_test_fails += r.stats.error_test_fails;
     m.stats.newton_conv_fails += r.stats.newton_conv_fails;
+    m.stats.linear_setups += r.stats.linear_setups;
     m.stats.root_evals += r.stats.root_evals;
     m.stats.jac_rhs_evals += r.stats.jac_rhs_evals;
     m.stats.root_restarts += r.stats.root_restarts;
