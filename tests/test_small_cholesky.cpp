@@ -47,6 +47,42 @@ TEST(SmallCholesky, SolvesLikeEigenOnRandomSpdMatrices) {
     }
 }
 
+// The substitutions go four columns (rows of L') per pass; each entry must still be rounded as in
+// the textbook loops, one column at a time, or every trajectory would move by round-off. Sizes
+// 1..16 cover every remainder of the passes.
+TEST(SmallCholesky, SubstitutionsHaveTheBitsOfOneColumnAtATime) {
+  std::mt19937 rng(3);
+  for (int n = 1; n <= 16; ++n)
+    for (int trial = 0; trial < 5; ++trial) {
+      const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> a = random_spd(n, rng);
+      SmallCholesky<16> chol;
+      ASSERT_TRUE(chol.factor(n, a.data(), n));
+      // The reference factor: the textbook algorithm again (its pivots must equal chol's).
+      Eigen::MatrixXd L = Eigen::MatrixXd::Zero(n, n);
+      for (int j = 0; j < n; ++j) {
+        for (int i = j; i < n; ++i) {
+          double s = a(i, j);
+          for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k);
+          L(i, j) = i == j ? std::sqrt(s) : s * (1 / L(j, j));
+        }
+      }
+      for (int i = 0; i < n; ++i) ASSERT_EQ(chol.diagonal(i), L(i, i)) << "the factor itself is the textbook one";
+      Eigen::VectorXd b = Eigen::VectorXd::Random(n), x = b, expected = b;
+      chol.forward_solve(x.data());
+      for (int k = 0; k < n; ++k) {
+        const double xk = expected[k] *= 1 / L(k, k);
+        for (int i = k + 1; i < n; ++i) expected[i] -= L(i, k) * xk;
+      }
+      for (int i = 0; i < n; ++i) EXPECT_EQ(x[i], expected[i]) << "forward, n " << n << ", row " << i;
+      chol.back_solve(x.data());
+      for (int i = n - 1; i >= 0; --i) {
+        const double xi = expected[i] *= 1 / L(i, i);
+        for (int k = 0; k < i; ++k) expected[k] -= L(i, k) * xi;
+      }
+      for (int i = 0; i < n; ++i) EXPECT_EQ(x[i], expected[i]) << "back, n " << n << ", row " << i;
+    }
+}
+
 TEST(SmallCholesky, RefusesMatricesThatAreNotPositiveDefinite) {
   SmallCholesky<4> chol;
   const double indefinite[4] = {1, 2, 2, 1};  // eigenvalues 3, -1

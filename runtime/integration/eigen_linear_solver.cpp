@@ -105,16 +105,24 @@ GAIT_ISA_CLONES void substitute(int n, const int* to, const double* __restrict L
 
 // res <- res - A x for the column-major rows x cols matrix A, in the order of Eigen's gemv
 // (general_matrix_vector_product, which `res.noalias() -= A * x` calls): each entry's products
-// summed from zero in column order, then subtracted from res; so the same bits. `sum` holds rows
-// entries. A plain loop in every instruction set (isa_clones.hpp), where Eigen's size-generic
-// kernel, at 42 x 10 and 26 x 16, was 3 % of a stride.
+// summed from zero in column order, then subtracted from res; so the same bits. Four columns per
+// pass over `sum` (rows entries), as in the substitutions, in every instruction set
+// (isa_clones.hpp). Eigen's size-generic kernel, at 42 x 10 and 26 x 16, was 3 % of a stride.
 GAIT_ISA_CLONES void subtract_product(int rows, int cols, const double* __restrict A, const double* __restrict x,
                                       double* __restrict res, double* __restrict sum) {
   for (int i = 0; i < rows; ++i) sum[i] = 0.0;
-  for (int j = 0; j < cols; ++j) {
-    const double* __restrict column = A + static_cast<std::size_t>(j) * rows;
+  auto column = [A, rows](int j) { return A + static_cast<std::size_t>(j) * rows; };
+  int j = 0;
+  for (; j + 4 <= cols; j += 4) {
+    const double *__restrict c0 = column(j), *__restrict c1 = column(j + 1), *__restrict c2 = column(j + 2),
+                 *__restrict c3 = column(j + 3);
+    const double x0 = x[j], x1 = x[j + 1], x2 = x[j + 2], x3 = x[j + 3];
+    for (int i = 0; i < rows; ++i) sum[i] = (((sum[i] + c0[i] * x0) + c1[i] * x1) + c2[i] * x2) + c3[i] * x3;
+  }
+  for (; j < cols; ++j) {
+    const double* __restrict c = column(j);
     const double xj = x[j];
-    for (int i = 0; i < rows; ++i) sum[i] = sum[i] + column[i] * xj;
+    for (int i = 0; i < rows; ++i) sum[i] = sum[i] + c[i] * xj;
   }
   for (int i = 0; i < rows; ++i) res[i] = res[i] - sum[i];
 }

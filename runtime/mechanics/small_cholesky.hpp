@@ -44,16 +44,50 @@ class SmallCholesky {
   // x <- L^-1 x (forward substitution). Column by column: once x_k is final it is subtracted
   // from every later row at once, so the dependent chain is one multiply-subtract per row
   // (the row-by-row dot products chain all of theirs, and at these sizes latency is the cost).
+  // Four columns per pass, with the rounding of one at a time: every entry subtracts the four
+  // terms one by one in column order, but the four entries that start the pass stay in
+  // registers and x is read and written once per pass. (One column per pass, each entry was read
+  // right after the previous column had stored it; perf put most of the Jacobian's 52 solves on
+  // those loads.) The substitutions below are those of SmallCholeskyTest's textbook loops, bit
+  // for bit (tests/test_small_cholesky.cpp).
   void forward_solve(double* x) const {
-    for (int k = 0; k < n_; ++k) {
-      const double xk = x[k] *= inverse_diagonal_[k];
+    const double* d = inverse_diagonal_;
+    int k = 0;
+    for (; k + 4 <= n_; k += 4) {
+      const double* L1 = L_[k + 1];
+      const double* L2 = L_[k + 2];
+      const double* L3 = L_[k + 3];
+      const double w0 = x[k] * d[k];
+      const double w1 = (x[k + 1] - L1[k] * w0) * d[k + 1];
+      const double w2 = ((x[k + 2] - L2[k] * w0) - L2[k + 1] * w1) * d[k + 2];
+      const double w3 = (((x[k + 3] - L3[k] * w0) - L3[k + 1] * w1) - L3[k + 2] * w2) * d[k + 3];
+      x[k] = w0, x[k + 1] = w1, x[k + 2] = w2, x[k + 3] = w3;
+      for (int i = k + 4; i < n_; ++i) {
+        const double* Li = L_[i];
+        x[i] = (((x[i] - Li[k] * w0) - Li[k + 1] * w1) - Li[k + 2] * w2) - Li[k + 3] * w3;
+      }
+    }
+    for (; k < n_; ++k) {
+      const double xk = x[k] *= d[k];
       for (int i = k + 1; i < n_; ++i) x[i] -= L_[i][k] * xk;
     }
   }
-  // x <- L'^-1 x (back substitution), column by column of L' = row by row of L (contiguous).
+  // x <- L'^-1 x (back substitution), column by column of L' = row by row of L (contiguous),
+  // four rows per pass as above.
   void back_solve(double* x) const {
-    for (int i = n_ - 1; i >= 0; --i) {
-      const double xi = x[i] *= inverse_diagonal_[i];
+    const double* d = inverse_diagonal_;
+    int i = n_ - 1;
+    for (; i >= 3; i -= 4) {
+      const double *L0 = L_[i], *L1 = L_[i - 1], *L2 = L_[i - 2], *L3 = L_[i - 3];
+      const double w0 = x[i] * d[i];
+      const double w1 = (x[i - 1] - L0[i - 1] * w0) * d[i - 1];
+      const double w2 = ((x[i - 2] - L0[i - 2] * w0) - L1[i - 2] * w1) * d[i - 2];
+      const double w3 = (((x[i - 3] - L0[i - 3] * w0) - L1[i - 3] * w1) - L2[i - 3] * w2) * d[i - 3];
+      x[i] = w0, x[i - 1] = w1, x[i - 2] = w2, x[i - 3] = w3;
+      for (int k = 0; k < i - 3; ++k) x[k] = (((x[k] - L0[k] * w0) - L1[k] * w1) - L2[k] * w2) - L3[k] * w3;
+    }
+    for (; i >= 0; --i) {
+      const double xi = x[i] *= d[i];
       const double* Li = L_[i];
       for (int k = 0; k < i; ++k) x[k] -= Li[k] * xi;
     }
