@@ -140,16 +140,21 @@ int initialize(SUNLinearSolver S) {
 }
 
 // Rows 0..k-1 of A are exactly [I, -gamma I, 0] for one gamma (q' = qd), column-major data.
+// Every entry is compared at every set-up, so the loop has no early exit and no per-entry branch
+// (it vectorises): column j's rows are zero but at most one, row j (1) for j < k, row j - k
+// (-gamma) for k <= j < 2k. A NaN compares unequal, as it should.
 bool has_kinematic_rows(const double* A, int n, int k, double* gamma) {
   if (k == 0 || 2 * k > n) return false;
   const double g = -A[static_cast<std::size_t>(k) * n];  // A(0, k)
+  bool differs = false;
   for (int j = 0; j < n; ++j) {
     const double* col = A + static_cast<std::size_t>(j) * n;
-    for (int i = 0; i < k; ++i) {
-      const double expected = j == i ? 1.0 : (j == k + i ? -g : 0.0);
-      if (col[i] != expected) return false;
-    }
+    const int special = j < k ? j : (j < 2 * k ? j - k : -1);
+    const double expected = j < k ? 1.0 : -g;
+    for (int i = 0; i < k; ++i) differs |= (col[i] != 0.0) & (i != special);
+    if (special >= 0) differs |= col[special] != expected;
   }
+  if (differs) return false;
   *gamma = g;
   return true;
 }
