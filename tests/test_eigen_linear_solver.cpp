@@ -144,7 +144,8 @@ Eigen::VectorXd one_column_at_a_time(const Eigen::MatrixXd& a, const Eigen::Vect
 
 // The substitutions go four columns per pass, and the reduced system's right-hand side is a plain
 // loop instead of Eigen's gemv: both must round exactly as the textbook order does, or every
-// trajectory would move by round-off. Sizes 1..45 cover every remainder of the four-column passes.
+// trajectory would move by round-off. Sizes 1..45 cover every remainder of the four-column passes;
+// the unstructured matrices make the pivoting swap rows (the permutation is applied too).
 TEST(EigenLinearSolver, SolutionsHaveTheBitsOfOneColumnAtATime) {
   Sundials s;
   std::mt19937 rng(13);
@@ -155,6 +156,9 @@ TEST(EigenLinearSolver, SolutionsHaveTheBitsOfOneColumnAtATime) {
       SUNMatrix A = make_newton_matrix(n, s.ctx);
       const double gamma = 2.9e-3;
       fill_newton_matrix(A, n, k, gamma, rng);
+      if (k == 0)  // no diagonal to favour: the partial pivoting swaps rows
+        for (int j = 0; j < n; ++j)
+          for (int i = 0; i < n; ++i) SM_ELEMENT_D(A, i, j) = u(rng);
       Eigen::Map<const Eigen::MatrixXd> a(SUNDenseMatrix_Data(A), n, n);
       N_Vector x = N_VNew_Serial(n, s.ctx), b = N_VNew_Serial(n, s.ctx);
       Eigen::Map<Eigen::VectorXd> xv(NV_DATA_S(x), n), bv(NV_DATA_S(b), n);
