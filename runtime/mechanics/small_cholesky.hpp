@@ -11,6 +11,12 @@
 #pragma once
 #include <cmath>
 
+#if defined(__GNUC__) && !defined(__clang__)
+#define GAIT_SCALAR_LOOPS __attribute__((optimize("no-tree-vectorize")))
+#else
+#define GAIT_SCALAR_LOOPS
+#endif
+
 namespace gait {
 
 template <int Capacity>
@@ -18,7 +24,12 @@ class SmallCholesky {
  public:
   // Factors the n x n matrix a (row-major, row stride lda; only the lower triangle is read).
   // False when a pivot is not positive (A not positive definite) or not finite.
-  bool factor(int n, const double* a, int lda) {
+  // Not vectorised: the dot products read row entries this loop has just stored one by one, and
+  // GCC's paired loads of them waited for those single stores (a store-to-load forwarding stall);
+  // scalar loads take the stored values directly. The same operations in the same order either
+  // way (same bits): the driven prosthesis' right-hand side 511 -> 470 ns, the walker's level
+  // (bench_runtime --benchmark_filter=Rhs, alternated).
+  GAIT_SCALAR_LOOPS bool factor(int n, const double* a, int lda) {
     n_ = n;
     for (int j = 0; j < n; ++j) {
       double d = a[j * lda + j];
