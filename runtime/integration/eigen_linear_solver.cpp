@@ -1,5 +1,6 @@
 #include "runtime/integration/eigen_linear_solver.hpp"
 
+#include "runtime/support/back_substitution.hpp"
 #include "runtime/support/isa_clones.hpp"
 
 #include <sunmatrix/sunmatrix_dense.h>
@@ -57,13 +58,10 @@ Content* content(SUNLinearSolver S) { return static_cast<Content*>(S->content); 
 // they were about 10 % of a stride (perf); a division per row, each waiting for the last, then
 // set the pace of the back substitution.
 //
-// Four columns per pass: every entry still subtracts the columns' terms one by one in column
-// order, so the roundings, and the bits, are those of one column at a time. But the four
-// solution entries that start the pass stay in registers, and each pass reads and writes `work`
-// once instead of four times. One column per pass, each solution entry was loaded right after
-// the previous column's vector store had written it, and perf put most of the substitutions'
-// time on those loads (a store-to-load forwarding stall per column). In every instruction set
-// (isa_clones.hpp: no reduction, no contraction).
+// Four columns per pass, through L here and through U by back_substitute
+// (support/back_substitution.hpp, which says why): every entry still subtracts the columns' terms
+// one by one in column order, so the bits are those of one column at a time. In every
+// instruction set (isa_clones.hpp: no reduction, no contraction).
 GAIT_ISA_CLONES void substitute(int n, const int* to, const double* __restrict LU, const double* __restrict inverse_pivots,
                                 double* x, double* __restrict work) {
   for (int i = 0; i < n; ++i) work[to[i]] = x[i];
@@ -84,22 +82,7 @@ GAIT_ISA_CLONES void substitute(int n, const int* to, const double* __restrict L
     const double* __restrict c = column(j);
     for (int i = j + 1; i < n; ++i) work[i] -= c[i] * wj;
   }
-  j = n - 1;
-  for (; j >= 3; j -= 4) {  // U upper triangular: columns j .. j-3
-    const double *__restrict c0 = column(j), *__restrict c1 = column(j - 1), *__restrict c2 = column(j - 2),
-                 *__restrict c3 = column(j - 3);
-    const double w0 = work[j] * inverse_pivots[j];
-    const double w1 = (work[j - 1] - c0[j - 1] * w0) * inverse_pivots[j - 1];
-    const double w2 = ((work[j - 2] - c0[j - 2] * w0) - c1[j - 2] * w1) * inverse_pivots[j - 2];
-    const double w3 = (((work[j - 3] - c0[j - 3] * w0) - c1[j - 3] * w1) - c2[j - 3] * w2) * inverse_pivots[j - 3];
-    work[j] = w0, work[j - 1] = w1, work[j - 2] = w2, work[j - 3] = w3;
-    for (int i = 0; i < j - 3; ++i) work[i] = (((work[i] - c0[i] * w0) - c1[i] * w1) - c2[i] * w2) - c3[i] * w3;
-  }
-  for (; j >= 0; --j) {
-    const double* __restrict c = column(j);
-    const double wj = work[j] *= inverse_pivots[j];
-    for (int i = 0; i < j; ++i) work[i] -= c[i] * wj;
-  }
+  back_substitute(n, column, inverse_pivots, work);  // U upper triangular
   for (int i = 0; i < n; ++i) x[i] = work[i];
 }
 

@@ -11,6 +11,8 @@
 #pragma once
 #include <cmath>
 
+#include "runtime/support/back_substitution.hpp"
+
 #if defined(__GNUC__) && !defined(__clang__)
 #define GAIT_SCALAR_LOOPS __attribute__((optimize("no-tree-vectorize")))
 #else
@@ -84,24 +86,9 @@ class SmallCholesky {
     }
   }
   // x <- L'^-1 x (back substitution), column by column of L' = row by row of L (contiguous),
-  // four rows per pass as above.
+  // four per pass (support/back_substitution.hpp).
   void back_solve(double* x) const {
-    const double* d = inverse_diagonal_;
-    int i = n_ - 1;
-    for (; i >= 3; i -= 4) {
-      const double *L0 = L_[i], *L1 = L_[i - 1], *L2 = L_[i - 2], *L3 = L_[i - 3];
-      const double w0 = x[i] * d[i];
-      const double w1 = (x[i - 1] - L0[i - 1] * w0) * d[i - 1];
-      const double w2 = ((x[i - 2] - L0[i - 2] * w0) - L1[i - 2] * w1) * d[i - 2];
-      const double w3 = (((x[i - 3] - L0[i - 3] * w0) - L1[i - 3] * w1) - L2[i - 3] * w2) * d[i - 3];
-      x[i] = w0, x[i - 1] = w1, x[i - 2] = w2, x[i - 3] = w3;
-      for (int k = 0; k < i - 3; ++k) x[k] = (((x[k] - L0[k] * w0) - L1[k] * w1) - L2[k] * w2) - L3[k] * w3;
-    }
-    for (; i >= 0; --i) {
-      const double xi = x[i] *= d[i];
-      const double* Li = L_[i];
-      for (int k = 0; k < i; ++k) x[k] -= Li[k] * xi;
-    }
+    back_substitute(n_, [this](int i) { return L_[i]; }, inverse_diagonal_, x);
   }
   // x <- A^-1 x for one vector of size().
   void solve(double* x) const {
