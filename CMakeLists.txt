@@ -45,11 +45,24 @@ endif()
 # SUNDIALS' CMake package drags optional back-ends in; the four libraries we use are plain. CVODES
 # is CVODE with forward sensitivities (the knee fit's exact gradients): the same integrator, so the
 # project links it instead of CVODE (both define the CVode* symbols; never link the two).
-find_path(SUNDIALS_INCLUDE_DIR cvodes/cvodes.h REQUIRED)
-foreach(lib cvodes nvecserial sunmatrixdense sunlinsoldense)
-  find_library(SUNDIALS_${lib}_LIB sundials_${lib} REQUIRED)
-  list(APPEND SUNDIALS_LIBS ${SUNDIALS_${lib}_LIB})
-endforeach()
+# scripts/install_deps.sh builds CVODES from Debian's source with optimisation into deps/sundials
+# (Debian's build has none; same bits, a faster step logic): one static library that holds the
+# serial vectors and the dense matrix and solver too. Without it, or with
+# -DGAIT_SUNDIALS_ROOT=none (to compare the two), the installed libraries.
+set(GAIT_SUNDIALS_ROOT "${CMAKE_SOURCE_DIR}/deps/sundials" CACHE PATH "CVODES built by scripts/install_deps.sh")
+file(GLOB sundials_stamp "${GAIT_SUNDIALS_ROOT}/built-from-*")
+if(sundials_stamp AND EXISTS "${GAIT_SUNDIALS_ROOT}/lib/libsundials_cvodes.a")
+  set(SUNDIALS_INCLUDE_DIR "${GAIT_SUNDIALS_ROOT}/include")
+  set(SUNDIALS_LIBS "${GAIT_SUNDIALS_ROOT}/lib/libsundials_cvodes.a")
+  message(STATUS "SUNDIALS: the optimised CVODES in ${GAIT_SUNDIALS_ROOT}")
+else()
+  find_path(SUNDIALS_INCLUDE_DIR cvodes/cvodes.h REQUIRED)
+  foreach(lib cvodes nvecserial sunmatrixdense sunlinsoldense)
+    find_library(SUNDIALS_${lib}_LIB sundials_${lib} REQUIRED)
+    list(APPEND SUNDIALS_LIBS ${SUNDIALS_${lib}_LIB})
+  endforeach()
+  message(STATUS "SUNDIALS: the installed libraries (unoptimised; scripts/install_deps.sh builds a faster CVODES)")
+endif()
 
 add_subdirectory(generator)   # the code generator (GiNaC) and the model descriptions it reads
 add_subdirectory(runtime)     # simulation library: coupling, constraints, forces, CVODE, analyses
