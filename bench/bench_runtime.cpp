@@ -92,8 +92,9 @@ BENCHMARK(BM_CoupledRhs);
 // The walker's right-hand side (CoupledGaitModel: both subsystems assembled, four contacts, the
 // prosthesis' passive elements, the healthy joint limits and the CPG drive with its 32 states) at
 // the human-like gait's start (params/human_gait_start.json completed by Eq. 18), and, in the same
-// run, the generated kernels that right-hand side calls (healthy and prosthesis dynamics_terms at
-// the same state): the ratio of the two is the runtime's overhead over its kernels.
+// run, the generated kernels at the same state: healthy and prosthesis dynamics_terms (arg 0,
+// everything for every point: the yardstick of the RHS) and rhs_terms (arg 1, the same
+// with the four contact points only, which the RHS calls). RHS / kernels is the runtime's overhead.
 struct WalkerState {
   CoupledGaitModel model;
   std::vector<double> y;
@@ -122,6 +123,7 @@ BENCHMARK(BM_WalkerRhs);
 
 void BM_WalkerKernels(benchmark::State& state) {
   const WalkerState& w = walker();
+  const bool rhs_terms = state.range(0) == 1;
   const MultibodySystem& sys = w.model.system();
   const int n = sys.n_coords();
   std::vector<double> q(n), qd(n);
@@ -136,13 +138,14 @@ void BM_WalkerKernels(benchmark::State& state) {
     for (std::size_t s = 0; s < sys.subsystems().size(); ++s) {
       const Subsystem& sub = sys.subsystems()[s];
       Kinematics::Scratch& o = k.scratch[s];
-      sub.model->dynamics_terms(local_q[s].data(), local_qd[s].data(), sub.params.data(), o.M.data(), o.h.data(),
-                                o.N.data(), o.xi.data(), o.Phi.data(), o.cbias.data(), o.r.data(), o.v.data(),
-                                o.J.data(), o.l.data(), o.dl.data(), o.theta.data(), o.G.data());
+      (rhs_terms ? sub.model->rhs_terms : sub.model->dynamics_terms)(
+          local_q[s].data(), local_qd[s].data(), sub.params.data(), o.M.data(), o.h.data(), o.N.data(), o.xi.data(),
+          o.Phi.data(), o.cbias.data(), o.r.data(), o.v.data(), o.J.data(), o.l.data(), o.dl.data(), o.theta.data(),
+          o.G.data());
       benchmark::DoNotOptimize(o.M.data());
     }
 }
-BENCHMARK(BM_WalkerKernels);
+BENCHMARK(BM_WalkerKernels)->Arg(0)->Arg(1);
 
 // What one evaluation of the walker's root functions (contact and fall events) costs: the point
 // positions of both subsystems at the state (Simulator's root callback).

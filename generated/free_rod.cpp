@@ -307,6 +307,35 @@ GAIT_KERNEL void dynamics_terms(const double* q, const double* qd, const double*
   G[2] = 1.0;
 }
 
+// dynamics_terms for a right-hand side, with only the foot's ground-contact points (foot_points, in their order).
+// Writes as dynamics_terms, with r, v (0 x 2) and J (0 x 2 x 3). Operations: 0 add, 1 mul, 0 div, 0 calls (1 total).
+GAIT_KERNEL void rhs_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl, double* theta, double* G) {
+  const double th = q[coord::th];
+  const double g = p[param::g];
+  const double m_rod = p[param::m_rod];
+  const double I_rod = p[param::I_rod];
+  (void)qd;
+  M[0] = m_rod;
+  M[1] = 0.0;
+  M[2] = 0.0;
+  M[3] = 0.0;
+  M[4] = m_rod;
+  M[5] = 0.0;
+  M[6] = 0.0;
+  M[7] = 0.0;
+  M[8] = I_rod;
+  h[0] = 0.0;
+  h[1] = 0.0;
+  h[2] = 0.0;
+  N[0] = 0.0;
+  N[1] = m_rod*g;
+  N[2] = 0.0;
+  theta[0] = th;
+  G[0] = 0.0;
+  G[1] = 0.0;
+  G[2] = 1.0;
+}
+
 // derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills).
 // Writes dMa, dh_dq, dh_dqd, dN (3 x 3), dPhimu (3 x 3), dPhib, dcb_dq, dcb_dqd (0 x 3), Hr (3 x 2 x 3 x 3), Hl (0 x 3 x 3), HG (1 x 3 x 3). Operations: 0 add, 4 mul, 0 div, 1 calls (5 total).
 GAIT_KERNEL void jacobian_terms(const double* q, const double* qd, const double* a, const double* b, const double* mu, const double* p, double* dMa, double* dh_dq, double* dh_dqd, double* dN, double* dPhimu, double* dPhib, double* dcb_dq, double* dcb_dqd, double* Hr, double* Hl, double* HG) {
@@ -367,7 +396,7 @@ const ModelDescriptor descriptor = {
     constraint_names, body_names, body_subsystems,
     mass_matrix, bias_forces, gravity_forces, constraint_residual, constraint_jacobian, constraint_bias,
     point_positions, point_velocities, point_jacobians, force_lengths, force_gradients, joint_angles,
-    joint_gradients, energies, equations_of_motion, dynamics_terms, jacobian_terms,
+    joint_gradients, energies, equations_of_motion, dynamics_terms, rhs_terms, jacobian_terms,
     0, assembly_unknowns, assembly_guess, assembly_branch,
     0, passive_element_names, passive_element_laws, passive_element_targets,
     passive_element_offsets, passive_element_fields, passive_element_parameters,

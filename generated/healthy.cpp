@@ -1038,6 +1038,205 @@ GAIT_KERNEL void dynamics_terms(const double* q, const double* qd, const double*
   G[23] = 1.0;
 }
 
+// dynamics_terms for a right-hand side, with only the foot's ground-contact points (foot_points, in their order).
+// Writes as dynamics_terms, with r, v (2 x 2) and J (2 x 2 x 6). Operations: 83 add, 213 mul, 0 div, 4 calls (300 total).
+GAIT_KERNEL void rhs_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl, double* theta, double* G) {
+  const double x = q[coord::x];
+  const double y = q[coord::y];
+  const double a1 = q[coord::a1];
+  const double a2 = q[coord::a2];
+  const double a11 = q[coord::a11];
+  const double b1 = q[coord::b1];
+  const double qd_x = qd[coord::x];
+  const double qd_y = qd[coord::y];
+  const double qd_a1 = qd[coord::a1];
+  const double qd_a2 = qd[coord::a2];
+  const double qd_a11 = qd[coord::a11];
+  const double qd_b1 = qd[coord::b1];
+  const double g = p[param::g];
+  const double m_trunk = p[param::m_trunk];
+  const double l_t1 = p[param::l_t1];
+  const double m_t1 = p[param::m_t1];
+  const double c_t1 = p[param::c_t1];
+  const double I_t1 = p[param::I_t1];
+  const double l_s1 = p[param::l_s1];
+  const double m_s1 = p[param::m_s1];
+  const double c_s1 = p[param::c_s1];
+  const double I_s1 = p[param::I_s1];
+  const double l_f1 = p[param::l_f1];
+  const double r_f1 = p[param::r_f1];
+  const double m_f1 = p[param::m_f1];
+  const double I_f1 = p[param::I_f1];
+  const double m_st = p[param::m_st];
+  const double c_st = p[param::c_st];
+  const double I_st = p[param::I_st];
+  const double t0 = m_st + m_trunk + m_t1 + m_f1 + m_s1;
+  const double t4 = 1.0 - r_f1;
+  const double t17 = c_t1*c_t1;
+  const double t19 = l_t1*l_t1;
+  const double t23 = c_st*c_st;
+  const double t24 = c_s1*c_s1;
+  const double t27 = l_s1*l_s1;
+  const double t29 = qd_a2*qd_a2;
+  const double t30 = qd_a1*qd_a1;
+  const double t31 = qd_a11*qd_a11;
+  const double t33 = qd_b1*qd_b1;
+  // The sines and cosines of 4 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[4] = {a1, a2, a11, b1};
+  double sin_of[4], cos_of[4];
+  sincos_batch<4>(trig_argument, sin_of, cos_of);
+  const double c_a1 = cos_of[0];
+  const double t1 = c_a1*l_t1*m_f1 + c_a1*l_t1*m_s1 + c_t1*c_a1*m_t1;
+  const double c_a2 = cos_of[1];
+  const double t2 = c_st*m_st*c_a2;
+  const double c_a11 = cos_of[2];
+  const double t3 = m_s1*c_a11*c_s1 + m_f1*c_a11*l_s1;
+  const double s_b1 = sin_of[3];
+  const double t5 = l_f1*s_b1*t4;
+  const double t6 = l_f1*s_b1*r_f1;
+  const double t7 = t5 - t6;
+  const double t8 = 0.5*t7*m_f1;
+  const double s_a1 = sin_of[0];
+  const double t9 = c_t1*s_a1*m_t1 + s_a1*l_t1*m_s1 + s_a1*l_t1*m_f1;
+  const double s_a2 = sin_of[1];
+  const double t10 = c_st*s_a2*m_st;
+  const double s_a11 = sin_of[2];
+  const double t11 = s_a11*m_f1*l_s1 + s_a11*m_s1*c_s1;
+  const double c_b1 = cos_of[3];
+  const double t12 = l_f1*c_b1*t4;
+  const double t13 = l_f1*r_f1*c_b1;
+  const double t14 = t12 - t13;
+  const double t15 = 0.5*t14*m_f1;
+  const double t16 = c_a1*c_a1;
+  const double t18 = s_a1*s_a1;
+  const double t20 = t16*t19 + t19*t18;
+  const double t21 = (c_a1*l_t1*c_a11*c_s1 + s_a11*s_a1*l_t1*c_s1)*m_s1 + m_f1*(c_a1*l_t1*c_a11*l_s1 + s_a11*s_a1*l_t1*l_s1);
+  const double t22 = 0.5*(t14*s_a1*l_t1 - t7*c_a1*l_t1)*m_f1;
+  const double t25 = c_a11*c_a11;
+  const double t26 = s_a11*s_a11;
+  const double t28 = 0.5*(t7*c_a11*l_s1 - s_a11*t14*l_s1)*m_f1;
+  const double t32 = s_a1*l_t1*t30 + s_a11*c_s1*t31;
+  const double t34 = t33*t14 + 2.0*s_a1*l_t1*t30 + 2.0*s_a11*l_s1*t31;
+  const double t35 = c_a1*l_t1*t30 + c_a11*c_s1*t31;
+  const double t36 = t33*t7 - 2.0*c_a1*l_t1*t30 - 2.0*c_a11*l_s1*t31;
+  const double t37 = s_a11*l_s1;
+  const double t38 = s_a1*l_t1;
+  const double t39 = c_a1*l_t1;
+  const double t40 = c_a11*l_s1;
+  const double t41 = c_a1*l_t1*qd_a1;
+  const double t42 = c_a11*qd_a11*l_s1;
+  const double t43 = s_a1*l_t1*qd_a1;
+  const double t44 = s_a11*qd_a11*l_s1;
+  M[0] = t0;
+  M[1] = 0.0;
+  M[2] = t1;
+  M[3] = t2;
+  M[4] = t3;
+  M[5] = -t8;
+  M[6] = 0.0;
+  M[7] = t0;
+  M[8] = t9;
+  M[9] = t10;
+  M[10] = t11;
+  M[11] = t15;
+  M[12] = t1;
+  M[13] = t9;
+  M[14] = I_t1 + (t16*t17 + t17*t18)*m_t1 + m_f1*t20 + m_s1*t20;
+  M[15] = 0.0;
+  M[16] = t21;
+  M[17] = t22;
+  M[18] = t2;
+  M[19] = t10;
+  M[20] = 0.0;
+  M[21] = m_st*((c_a2*c_a2)*t23 + (s_a2*s_a2)*t23) + I_st;
+  M[22] = 0.0;
+  M[23] = 0.0;
+  M[24] = t3;
+  M[25] = t11;
+  M[26] = t21;
+  M[27] = 0.0;
+  M[28] = I_s1 + (t24*t25 + t24*t26)*m_s1 + (t27*t25 + t27*t26)*m_f1;
+  M[29] = -t28;
+  M[30] = -t8;
+  M[31] = t15;
+  M[32] = t22;
+  M[33] = 0.0;
+  M[34] = -t28;
+  M[35] = I_f1 + 0.25*(t7*t7 + t14*t14)*m_f1;
+  h[0] = -(c_st*s_a2*m_st*t29 + m_s1*t32 + c_t1*s_a1*m_t1*t30 + 0.5*t34*m_f1);
+  h[1] = c_t1*c_a1*m_t1*t30 + t35*m_s1 + c_st*m_st*c_a2*t29 - 0.5*t36*m_f1;
+  h[2] = -(0.5*m_f1*(c_a1*t34*l_t1 + s_a1*t36*l_t1) - (t35*s_a1*l_t1 - c_a1*l_t1*t32)*m_s1);
+  h[3] = 0.0;
+  h[4] = -(m_s1*(c_a11*c_s1*t32 - s_a11*t35*c_s1) + 0.5*m_f1*(s_a11*t36*l_s1 + t34*c_a11*l_s1));
+  h[5] = -0.25*m_f1*(t14*t36 - t7*t34);
+  N[0] = 0.0;
+  N[1] = m_s1*g + m_st*g + m_t1*g + m_trunk*g + m_f1*g;
+  N[2] = s_a1*l_t1*m_f1*g + s_a1*l_t1*m_s1*g + c_t1*s_a1*m_t1*g;
+  N[3] = c_st*s_a2*m_st*g;
+  N[4] = s_a11*m_f1*l_s1*g + s_a11*m_s1*c_s1*g;
+  N[5] = 0.5*t14*m_f1*g;
+  r[0] = t37 - t13 + t38 + x;
+  r[1] = y - t39 - t6 - t40;
+  r[2] = t12 + t37 + t38 + x;
+  r[3] = y - t39 + t5 - t40;
+  v[0] = l_f1*s_b1*qd_b1*r_f1 + t41 + t42 + qd_x;
+  v[1] = qd_y + t43 - l_f1*qd_b1*r_f1*c_b1 + t44;
+  v[2] = -(l_f1*s_b1*qd_b1*t4 - t41 - t42 - qd_x);
+  v[3] = qd_y + t43 + l_f1*qd_b1*c_b1*t4 + t44;
+  J[0] = 1.0;
+  J[1] = 0.0;
+  J[2] = t39;
+  J[3] = 0.0;
+  J[4] = t40;
+  J[5] = t6;
+  J[6] = 0.0;
+  J[7] = 1.0;
+  J[8] = t38;
+  J[9] = 0.0;
+  J[10] = t37;
+  J[11] = -t13;
+  J[12] = 1.0;
+  J[13] = 0.0;
+  J[14] = t39;
+  J[15] = 0.0;
+  J[16] = t40;
+  J[17] = -t5;
+  J[18] = 0.0;
+  J[19] = 1.0;
+  J[20] = t38;
+  J[21] = 0.0;
+  J[22] = t37;
+  J[23] = t12;
+  theta[0] = a1;
+  theta[1] = a2;
+  theta[2] = -(a11 - a1);
+  theta[3] = -(a11 - b1);
+  G[0] = 0.0;
+  G[1] = 0.0;
+  G[2] = 1.0;
+  G[3] = 0.0;
+  G[4] = 0.0;
+  G[5] = 0.0;
+  G[6] = 0.0;
+  G[7] = 0.0;
+  G[8] = 0.0;
+  G[9] = 1.0;
+  G[10] = 0.0;
+  G[11] = 0.0;
+  G[12] = 0.0;
+  G[13] = 0.0;
+  G[14] = 1.0;
+  G[15] = 0.0;
+  G[16] = -1.0;
+  G[17] = 0.0;
+  G[18] = 0.0;
+  G[19] = 0.0;
+  G[20] = 0.0;
+  G[21] = 0.0;
+  G[22] = -1.0;
+  G[23] = 1.0;
+}
+
 // derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills).
 // Writes dMa, dh_dq, dh_dqd, dN (6 x 6), dPhimu (6 x 6), dPhib, dcb_dq, dcb_dqd (0 x 6), Hr (9 x 2 x 6 x 6), Hl (0 x 6 x 6), HG (4 x 6 x 6). Operations: 84 add, 452 mul, 0 div, 4 calls (540 total).
 GAIT_KERNEL void jacobian_terms(const double* q, const double* qd, const double* a, const double* b, const double* mu, const double* p, double* dMa, double* dh_dq, double* dh_dqd, double* dN, double* dPhimu, double* dPhib, double* dcb_dq, double* dcb_dqd, double* Hr, double* Hl, double* HG) {
@@ -1242,7 +1441,7 @@ const ModelDescriptor descriptor = {
     constraint_names, body_names, body_subsystems,
     mass_matrix, bias_forces, gravity_forces, constraint_residual, constraint_jacobian, constraint_bias,
     point_positions, point_velocities, point_jacobians, force_lengths, force_gradients, joint_angles,
-    joint_gradients, energies, equations_of_motion, dynamics_terms, jacobian_terms,
+    joint_gradients, energies, equations_of_motion, dynamics_terms, rhs_terms, jacobian_terms,
     0, assembly_unknowns, assembly_guess, assembly_branch,
     2, passive_element_names, passive_element_laws, passive_element_targets,
     passive_element_offsets, passive_element_fields, passive_element_parameters,

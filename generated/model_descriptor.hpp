@@ -45,6 +45,11 @@ struct ModelDescriptor {
   void (*dynamics_terms)(const double* q, const double* qd, const double* p, double* M, double* h, double* N,
                          double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l,
                          double* dl, double* theta, double* G);
+  // The same with the points restricted to the foot's ground-contact points (foot_points, in that
+  // order): r, v (n_foot_points x 2), J (n_foot_points x 2 x n). The same bits as dynamics_terms.
+  void (*rhs_terms)(const double* q, const double* qd, const double* p, double* M, double* h, double* N,
+                    double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl,
+                    double* theta, double* G);
   // Derivatives for the analytic Jacobian of the right-hand side, for given a, b (n) and mu (nc):
   // d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq (n x n); d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd
   // (nc x n); d^2 r/dq^2 of the points (npt x 2 x n x n), of the force lengths (nf x n x n) and of

@@ -538,6 +538,72 @@ GAIT_KERNEL void dynamics_terms(const double* q, const double* qd, const double*
   G[3] = -1.0;
 }
 
+// dynamics_terms for a right-hand side, with only the foot's ground-contact points (foot_points, in their order).
+// Writes as dynamics_terms, with r, v (0 x 2) and J (0 x 2 x 4). Operations: 18 add, 88 mul, 0 div, 2 calls (108 total).
+GAIT_KERNEL void rhs_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl, double* theta, double* G) {
+  const double th1 = q[coord::th1];
+  const double th2 = q[coord::th2];
+  const double qd_th1 = qd[coord::th1];
+  const double qd_th2 = qd[coord::th2];
+  const double g = p[param::g];
+  const double l1 = p[param::l1];
+  const double l2 = p[param::l2];
+  const double m1 = p[param::m1];
+  const double m2 = p[param::m2];
+  const double I1 = p[param::I1];
+  const double I2 = p[param::I2];
+  const double t0 = m1 + m2;
+  const double t5 = l1*l1;
+  const double t8 = l2*l2;
+  const double t9 = qd_th1*qd_th1;
+  const double t10 = qd_th2*qd_th2;
+  // The sines and cosines of 2 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[2] = {th1, th2};
+  double sin_of[2], cos_of[2];
+  sincos_batch<2>(trig_argument, sin_of, cos_of);
+  const double c_th1 = cos_of[0];
+  const double t1 = l1*m2*c_th1 + 0.5*m1*l1*c_th1;
+  const double c_th2 = cos_of[1];
+  const double t2 = 0.5*l2*c_th2*m2;
+  const double s_th1 = sin_of[0];
+  const double t3 = 0.5*s_th1*m1*l1 + s_th1*l1*m2;
+  const double s_th2 = sin_of[1];
+  const double t4 = 0.5*l2*m2*s_th2;
+  const double t6 = t5*(c_th1*c_th1) + t5*(s_th1*s_th1);
+  const double t7 = 0.5*(l2*s_th1*l1*s_th2 + l2*l1*c_th2*c_th1)*m2;
+  const double t11 = l2*s_th2*t10 + 2.0*s_th1*t9*l1;
+  const double t12 = l2*c_th2*t10 + 2.0*t9*l1*c_th1;
+  M[0] = t0;
+  M[1] = 0.0;
+  M[2] = t1;
+  M[3] = t2;
+  M[4] = 0.0;
+  M[5] = t0;
+  M[6] = t3;
+  M[7] = t4;
+  M[8] = t1;
+  M[9] = t3;
+  M[10] = t6*m2 + I1 + 0.25*m1*t6;
+  M[11] = t7;
+  M[12] = t2;
+  M[13] = t4;
+  M[14] = t7;
+  M[15] = I2 + 0.25*(t8*(c_th2*c_th2) + (s_th2*s_th2)*t8)*m2;
+  h[0] = -(0.5*s_th1*m1*t9*l1 + 0.5*t11*m2);
+  h[1] = 0.5*m1*t9*l1*c_th1 + 0.5*t12*m2;
+  h[2] = -0.5*m2*(l1*t11*c_th1 - s_th1*t12*l1);
+  h[3] = -0.25*(l2*c_th2*t11 - l2*t12*s_th2)*m2;
+  N[0] = 0.0;
+  N[1] = m2*g + m1*g;
+  N[2] = 0.5*s_th1*m1*l1*g + s_th1*l1*m2*g;
+  N[3] = 0.5*l2*m2*s_th2*g;
+  theta[0] = -(th2 - th1);
+  G[0] = 0.0;
+  G[1] = 0.0;
+  G[2] = 1.0;
+  G[3] = -1.0;
+}
+
 // derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills).
 // Writes dMa, dh_dq, dh_dqd, dN (4 x 4), dPhimu (4 x 4), dPhib, dcb_dq, dcb_dqd (0 x 4), Hr (5 x 2 x 4 x 4), Hl (0 x 4 x 4), HG (1 x 4 x 4). Operations: 24 add, 189 mul, 0 div, 2 calls (215 total).
 GAIT_KERNEL void jacobian_terms(const double* q, const double* qd, const double* a, const double* b, const double* mu, const double* p, double* dMa, double* dh_dq, double* dh_dqd, double* dN, double* dPhimu, double* dPhib, double* dcb_dq, double* dcb_dqd, double* Hr, double* Hl, double* HG) {
@@ -650,7 +716,7 @@ const ModelDescriptor descriptor = {
     constraint_names, body_names, body_subsystems,
     mass_matrix, bias_forces, gravity_forces, constraint_residual, constraint_jacobian, constraint_bias,
     point_positions, point_velocities, point_jacobians, force_lengths, force_gradients, joint_angles,
-    joint_gradients, energies, equations_of_motion, dynamics_terms, jacobian_terms,
+    joint_gradients, energies, equations_of_motion, dynamics_terms, rhs_terms, jacobian_terms,
     0, assembly_unknowns, assembly_guess, assembly_branch,
     0, passive_element_names, passive_element_laws, passive_element_targets,
     passive_element_offsets, passive_element_fields, passive_element_parameters,

@@ -485,6 +485,86 @@ GAIT_KERNEL void dynamics_terms(const double* q, const double* qd, const double*
   G[4] = 1.0;
 }
 
+// dynamics_terms for a right-hand side, with only the foot's ground-contact points (foot_points, in their order).
+// Writes as dynamics_terms, with r, v (0 x 2) and J (0 x 2 x 5). Operations: 4 add, 13 mul, 0 div, 1 calls (18 total).
+GAIT_KERNEL void rhs_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl, double* theta, double* G) {
+  const double px = q[coord::px];
+  const double py = q[coord::py];
+  const double x = q[coord::x];
+  const double y = q[coord::y];
+  const double th = q[coord::th];
+  const double qd_th = qd[coord::th];
+  const double g = p[param::g];
+  const double m_rod = p[param::m_rod];
+  const double l_rod = p[param::l_rod];
+  const double I_rod = p[param::I_rod];
+  const double m_pivot = p[param::m_pivot];
+  const double t2 = qd_th*qd_th;
+  // The sines and cosines of 1 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[1] = {th};
+  double sin_of[1], cos_of[1];
+  sincos_batch<1>(trig_argument, sin_of, cos_of);
+  const double s_th = sin_of[0];
+  const double t0 = 0.5*s_th*l_rod;
+  const double c_th = cos_of[0];
+  const double t1 = 0.5*c_th*l_rod;
+  M[0] = m_pivot;
+  M[1] = 0.0;
+  M[2] = 0.0;
+  M[3] = 0.0;
+  M[4] = 0.0;
+  M[5] = 0.0;
+  M[6] = m_pivot;
+  M[7] = 0.0;
+  M[8] = 0.0;
+  M[9] = 0.0;
+  M[10] = 0.0;
+  M[11] = 0.0;
+  M[12] = m_rod;
+  M[13] = 0.0;
+  M[14] = 0.0;
+  M[15] = 0.0;
+  M[16] = 0.0;
+  M[17] = 0.0;
+  M[18] = m_rod;
+  M[19] = 0.0;
+  M[20] = 0.0;
+  M[21] = 0.0;
+  M[22] = 0.0;
+  M[23] = 0.0;
+  M[24] = I_rod;
+  h[0] = 0.0;
+  h[1] = 0.0;
+  h[2] = 0.0;
+  h[3] = 0.0;
+  h[4] = 0.0;
+  N[0] = 0.0;
+  N[1] = m_pivot*g;
+  N[2] = 0.0;
+  N[3] = m_rod*g;
+  N[4] = 0.0;
+  xi[0] = -(px - x + t0);
+  xi[1] = t1 + y - py;
+  Phi[0] = -1.0;
+  Phi[1] = 0.0;
+  Phi[2] = 1.0;
+  Phi[3] = 0.0;
+  Phi[4] = -t1;
+  Phi[5] = 0.0;
+  Phi[6] = -1.0;
+  Phi[7] = 0.0;
+  Phi[8] = 1.0;
+  Phi[9] = -t0;
+  cbias[0] = 0.5*s_th*l_rod*t2;
+  cbias[1] = -0.5*c_th*l_rod*t2;
+  theta[0] = th;
+  G[0] = 0.0;
+  G[1] = 0.0;
+  G[2] = 0.0;
+  G[3] = 0.0;
+  G[4] = 1.0;
+}
+
 // derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills).
 // Writes dMa, dh_dq, dh_dqd, dN (5 x 5), dPhimu (5 x 5), dPhib, dcb_dq, dcb_dqd (2 x 5), Hr (4 x 2 x 5 x 5), Hl (0 x 5 x 5), HG (1 x 5 x 5). Operations: 1 add, 27 mul, 0 div, 1 calls (29 total).
 GAIT_KERNEL void jacobian_terms(const double* q, const double* qd, const double* a, const double* b, const double* mu, const double* p, double* dMa, double* dh_dq, double* dh_dqd, double* dN, double* dPhimu, double* dPhib, double* dcb_dq, double* dcb_dqd, double* Hr, double* Hl, double* HG) {
@@ -552,7 +632,7 @@ const ModelDescriptor descriptor = {
     constraint_names, body_names, body_subsystems,
     mass_matrix, bias_forces, gravity_forces, constraint_residual, constraint_jacobian, constraint_bias,
     point_positions, point_velocities, point_jacobians, force_lengths, force_gradients, joint_angles,
-    joint_gradients, energies, equations_of_motion, dynamics_terms, jacobian_terms,
+    joint_gradients, energies, equations_of_motion, dynamics_terms, rhs_terms, jacobian_terms,
     0, assembly_unknowns, assembly_guess, assembly_branch,
     0, passive_element_names, passive_element_laws, passive_element_targets,
     passive_element_offsets, passive_element_fields, passive_element_parameters,

@@ -852,6 +852,161 @@ GAIT_KERNEL void dynamics_terms(const double* q, const double* qd, const double*
   G[9] = 1.0;
 }
 
+// dynamics_terms for a right-hand side, with only the foot's ground-contact points (foot_points, in their order).
+// Writes as dynamics_terms, with r, v (2 x 2) and J (2 x 2 x 5). Operations: 83 add, 206 mul, 0 div, 3 calls (292 total).
+GAIT_KERNEL void rhs_terms(const double* q, const double* qd, const double* p, double* M, double* h, double* N, double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl, double* theta, double* G) {
+  const double x = q[coord::x];
+  const double y = q[coord::y];
+  const double a2 = q[coord::a2];
+  const double a22 = q[coord::a22];
+  const double b2 = q[coord::b2];
+  const double qd_x = qd[coord::x];
+  const double qd_y = qd[coord::y];
+  const double qd_a2 = qd[coord::a2];
+  const double qd_a22 = qd[coord::a22];
+  const double qd_b2 = qd[coord::b2];
+  const double g = p[param::g];
+  const double l_t2 = p[param::l_t2];
+  const double m_t2 = p[param::m_t2];
+  const double c_t2 = p[param::c_t2];
+  const double I_t2 = p[param::I_t2];
+  const double m_knee = p[param::m_knee];
+  const double l_s2 = p[param::l_s2];
+  const double m_s2 = p[param::m_s2];
+  const double c_s2 = p[param::c_s2];
+  const double I_s2 = p[param::I_s2];
+  const double l_f2 = p[param::l_f2];
+  const double r_f2 = p[param::r_f2];
+  const double m_f2 = p[param::m_f2];
+  const double I_f2 = p[param::I_f2];
+  const double t0 = m_knee + m_s2 + m_t2 + m_f2;
+  const double t4 = 1.0 - r_f2;
+  const double t14 = l_t2*l_t2;
+  const double t18 = c_t2*c_t2;
+  const double t22 = c_s2*c_s2;
+  const double t24 = l_s2*l_s2;
+  const double t26 = qd_b2*qd_b2;
+  const double t27 = qd_a22*qd_a22;
+  const double t28 = qd_a2*qd_a2;
+  // The sines and cosines of 3 angles in one vectorisable call (trig_batch.hpp).
+  const double trig_argument[3] = {a2, a22, b2};
+  double sin_of[3], cos_of[3];
+  sincos_batch<3>(trig_argument, sin_of, cos_of);
+  const double c_a2 = cos_of[0];
+  const double t1 = m_knee*c_a2*l_t2 + m_s2*c_a2*l_t2 + m_t2*c_a2*c_t2 + m_f2*c_a2*l_t2;
+  const double c_a22 = cos_of[1];
+  const double t2 = l_s2*c_a22*m_f2 + m_s2*c_a22*c_s2;
+  const double s_b2 = sin_of[2];
+  const double t3 = l_f2*r_f2*s_b2;
+  const double t5 = l_f2*s_b2*t4;
+  const double t6 = t3 - t5;
+  const double t7 = 0.5*t6*m_f2;
+  const double s_a2 = sin_of[0];
+  const double t8 = m_knee*s_a2*l_t2 + s_a2*m_t2*c_t2 + m_s2*s_a2*l_t2 + s_a2*m_f2*l_t2;
+  const double s_a22 = sin_of[1];
+  const double t9 = m_s2*s_a22*c_s2 + l_s2*s_a22*m_f2;
+  const double c_b2 = cos_of[2];
+  const double t10 = c_b2*l_f2*r_f2;
+  const double t11 = c_b2*l_f2*t4;
+  const double t12 = t10 - t11;
+  const double t13 = 0.5*m_f2*t12;
+  const double t15 = s_a2*s_a2;
+  const double t16 = c_a2*c_a2;
+  const double t17 = t14*t15 + t16*t14;
+  const double t19 = (l_s2*s_a22*s_a2*l_t2 + l_s2*c_a22*c_a2*l_t2)*m_f2 + m_s2*(c_a22*c_a2*l_t2*c_s2 + s_a22*s_a2*l_t2*c_s2);
+  const double t20 = 0.5*(t6*c_a2*l_t2 - s_a2*l_t2*t12)*m_f2;
+  const double t21 = s_a22*s_a22;
+  const double t23 = c_a22*c_a22;
+  const double t25 = 0.5*m_f2*(t6*l_s2*c_a22 - l_s2*s_a22*t12);
+  const double t29 = t26*t12 - 2.0*l_s2*s_a22*t27 - 2.0*s_a2*l_t2*t28;
+  const double t30 = s_a22*c_s2*t27 + s_a2*l_t2*t28;
+  const double t31 = c_a2*l_t2*t28 + c_a22*c_s2*t27;
+  const double t32 = 2.0*c_a2*l_t2*t28 + 2.0*l_s2*c_a22*t27 + t6*t26;
+  const double t33 = s_a2*l_t2;
+  const double t34 = l_s2*s_a22;
+  const double t35 = l_s2*c_a22;
+  const double t36 = c_a2*l_t2;
+  const double t37 = l_s2*c_a22*qd_a22;
+  const double t38 = c_a2*l_t2*qd_a2;
+  const double t39 = s_a2*l_t2*qd_a2;
+  const double t40 = l_s2*s_a22*qd_a22;
+  M[0] = t0;
+  M[1] = 0.0;
+  M[2] = t1;
+  M[3] = t2;
+  M[4] = t7;
+  M[5] = 0.0;
+  M[6] = t0;
+  M[7] = t8;
+  M[8] = t9;
+  M[9] = -t13;
+  M[10] = t1;
+  M[11] = t8;
+  M[12] = t17*m_knee + t17*m_f2 + I_t2 + (t16*t18 + t18*t15)*m_t2 + t17*m_s2;
+  M[13] = t19;
+  M[14] = t20;
+  M[15] = t2;
+  M[16] = t9;
+  M[17] = t19;
+  M[18] = I_s2 + m_s2*(t21*t22 + t23*t22) + m_f2*(t23*t24 + t24*t21);
+  M[19] = t25;
+  M[20] = t7;
+  M[21] = -t13;
+  M[22] = t20;
+  M[23] = t25;
+  M[24] = I_f2 + 0.25*m_f2*(t6*t6 + t12*t12);
+  h[0] = 0.5*t29*m_f2 - m_s2*t30 - s_a2*m_t2*t28*c_t2 - m_knee*s_a2*l_t2*t28;
+  h[1] = m_s2*t31 + 0.5*m_f2*t32 + m_knee*c_a2*l_t2*t28 + m_t2*c_a2*t28*c_t2;
+  h[2] = 0.5*(s_a2*t32*l_t2 + t29*c_a2*l_t2)*m_f2 + m_s2*(s_a2*l_t2*t31 - t30*c_a2*l_t2);
+  h[3] = (s_a22*c_s2*t31 - t30*c_a22*c_s2)*m_s2 + 0.5*m_f2*(l_s2*s_a22*t32 + t29*l_s2*c_a22);
+  h[4] = 0.25*(t29*t6 - t32*t12)*m_f2;
+  N[0] = 0.0;
+  N[1] = m_f2*g + m_knee*g + m_t2*g + m_s2*g;
+  N[2] = m_knee*s_a2*l_t2*g + m_s2*s_a2*l_t2*g + s_a2*m_f2*l_t2*g + s_a2*m_t2*c_t2*g;
+  N[3] = m_s2*s_a22*c_s2*g + l_s2*s_a22*m_f2*g;
+  N[4] = -0.5*m_f2*t12*g;
+  r[0] = t33 - t10 + x + t34;
+  r[1] = y - t3 - t35 - t36;
+  r[2] = t33 + x + t11 + t34;
+  r[3] = y + t5 - t35 - t36;
+  v[0] = qd_b2*l_f2*r_f2*s_b2 + t37 + t38 + qd_x;
+  v[1] = qd_y - qd_b2*c_b2*l_f2*r_f2 + t39 + t40;
+  v[2] = -(qd_b2*l_f2*s_b2*t4 - t37 - t38 - qd_x);
+  v[3] = qd_y + t39 + qd_b2*c_b2*l_f2*t4 + t40;
+  J[0] = 1.0;
+  J[1] = 0.0;
+  J[2] = t36;
+  J[3] = t35;
+  J[4] = t3;
+  J[5] = 0.0;
+  J[6] = 1.0;
+  J[7] = t33;
+  J[8] = t34;
+  J[9] = -t10;
+  J[10] = 1.0;
+  J[11] = 0.0;
+  J[12] = t36;
+  J[13] = t35;
+  J[14] = -t5;
+  J[15] = 0.0;
+  J[16] = 1.0;
+  J[17] = t33;
+  J[18] = t34;
+  J[19] = t11;
+  theta[0] = a2 - a22;
+  theta[1] = -(a22 - b2);
+  G[0] = 0.0;
+  G[1] = 0.0;
+  G[2] = 1.0;
+  G[3] = -1.0;
+  G[4] = 0.0;
+  G[5] = 0.0;
+  G[6] = 0.0;
+  G[7] = 0.0;
+  G[8] = -1.0;
+  G[9] = 1.0;
+}
+
 // derivatives for the analytic Jacobian: d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq, d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd, and the second derivatives of the point positions, force lengths and joint angles; only the nonzero entries are written (the caller zero-fills).
 // Writes dMa, dh_dq, dh_dqd, dN (5 x 5), dPhimu (5 x 5), dPhib, dcb_dq, dcb_dqd (0 x 5), Hr (8 x 2 x 5 x 5), Hl (0 x 5 x 5), HG (2 x 5 x 5). Operations: 90 add, 441 mul, 0 div, 3 calls (534 total).
 GAIT_KERNEL void jacobian_terms(const double* q, const double* qd, const double* a, const double* b, const double* mu, const double* p, double* dMa, double* dh_dq, double* dh_dqd, double* dN, double* dPhimu, double* dPhib, double* dcb_dq, double* dcb_dqd, double* Hr, double* Hl, double* HG) {
@@ -1039,7 +1194,7 @@ const ModelDescriptor descriptor = {
     constraint_names, body_names, body_subsystems,
     mass_matrix, bias_forces, gravity_forces, constraint_residual, constraint_jacobian, constraint_bias,
     point_positions, point_velocities, point_jacobians, force_lengths, force_gradients, joint_angles,
-    joint_gradients, energies, equations_of_motion, dynamics_terms, jacobian_terms,
+    joint_gradients, energies, equations_of_motion, dynamics_terms, rhs_terms, jacobian_terms,
     0, assembly_unknowns, assembly_guess, assembly_branch,
     2, passive_element_names, passive_element_laws, passive_element_targets,
     passive_element_offsets, passive_element_fields, passive_element_parameters,

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -166,6 +167,39 @@ ModelReport emit_model(const Derived& d, const std::string& out_dir, const EmitO
         {"theta", fold(d.joint_angles)},
         {"G", fold(d.joint_gradients)}}},
   };
+  // A right-hand side reads the points its force elements act at, the feet's ground contacts,
+  // and no other: rhs_terms is dynamics_terms with the positions, velocities and Jacobians of the
+  // foot points alone (drawing: foot), in that order. Every output is the same expression as in
+  // dynamics_terms, so the same bits (the shared subexpressions are whole subtrees, cse.hpp).
+  {
+    std::vector<ex> contact_r, contact_v, contact_J;
+    for (const std::string& foot_point : desc.foot) {
+      const std::size_t k = static_cast<std::size_t>(std::find(points.begin(), points.end(), foot_point) - points.begin());
+      for (std::size_t e = 2 * k; e < 2 * k + 2; ++e) {
+        contact_r.push_back(d.point_positions[e]);
+        contact_v.push_back(d.point_velocities[e]);
+      }
+      for (std::size_t e = 2 * k * n; e < (2 * k + 2) * n; ++e) contact_J.push_back(d.point_jacobians[e]);
+    }
+    const std::string nfoot = std::to_string(desc.foot.size());
+    kernels.push_back({"rhs_terms",
+                       "dynamics_terms for a right-hand side, with only the foot's ground-contact points (foot_points, "
+                       "in their order)",
+                       "as dynamics_terms, with r, v (" + nfoot + " x 2) and J (" + nfoot + " x 2 x " + nn + ")", true,
+                       {{"M", fold(d.mass_matrix)},
+                        {"h", fold(d.bias_forces)},
+                        {"N", fold(d.gravity_forces)},
+                        {"xi", fold(d.constraint_residual)},
+                        {"Phi", fold(d.constraint_jacobian)},
+                        {"cbias", fold(d.constraint_bias)},
+                        {"r", fold(contact_r)},
+                        {"v", fold(contact_v)},
+                        {"J", fold(contact_J)},
+                        {"l", fold(d.force_lengths)},
+                        {"dl", fold(d.force_gradients)},
+                        {"theta", fold(d.joint_angles)},
+                        {"G", fold(d.joint_gradients)}}});
+  }
   // The derivatives the analytic Jacobian of the right-hand side needs (derivation.hpp).
   {
     const std::string np = std::to_string(points.size()), nfs = std::to_string(forces.size()),
@@ -336,7 +370,7 @@ ModelReport emit_model(const Derived& d, const std::string& out_dir, const EmitO
       << "    constraint_names, body_names, body_subsystems,\n"
       << "    mass_matrix, bias_forces, gravity_forces, constraint_residual, constraint_jacobian, constraint_bias,\n"
       << "    point_positions, point_velocities, point_jacobians, force_lengths, force_gradients, joint_angles,\n"
-      << "    joint_gradients, energies, equations_of_motion, dynamics_terms, jacobian_terms,\n"
+      << "    joint_gradients, energies, equations_of_motion, dynamics_terms, rhs_terms, jacobian_terms,\n"
       << "    " << unknowns.size() << ", assembly_unknowns, assembly_guess, assembly_branch,\n"
       << "    " << element_names.size() << ", passive_element_names, passive_element_laws, passive_element_targets,\n"
       << "    passive_element_offsets, passive_element_fields, passive_element_parameters,\n"
@@ -393,6 +427,11 @@ struct ModelDescriptor {
   void (*dynamics_terms)(const double* q, const double* qd, const double* p, double* M, double* h, double* N,
                          double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l,
                          double* dl, double* theta, double* G);
+  // The same with the points restricted to the foot's ground-contact points (foot_points, in that
+  // order): r, v (n_foot_points x 2), J (n_foot_points x 2 x n). The same bits as dynamics_terms.
+  void (*rhs_terms)(const double* q, const double* qd, const double* p, double* M, double* h, double* N,
+                    double* xi, double* Phi, double* cbias, double* r, double* v, double* J, double* l, double* dl,
+                    double* theta, double* G);
   // Derivatives for the analytic Jacobian of the right-hand side, for given a, b (n) and mu (nc):
   // d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq (n x n); d(Phi b)/dq, d(dPhi/dt qd)/dq and /dqd
   // (nc x n); d^2 r/dq^2 of the points (npt x 2 x n x n), of the force lengths (nf x n x n) and of

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "runtime/mechanics/multibody.hpp"
@@ -97,6 +98,96 @@ TEST(Coupling, SingleSubsystemFastPathsEqualTheGeneralAssembly) {
         ASSERT_EQ(df.dcb_dqd(r, i), dg.dcb_dqd(r, perm[i]));
       }
     }
+  }
+}
+
+// The right-hand side's evaluation (rhs_terms: the feet's contact points only) gives exactly the
+// full evaluation's numbers for everything a right-hand side reads, in the assembled walker and
+// in the single prosthesis' fast path, and NaN for the points it does not compute. It alternates
+// with full evaluations in one workspace, so a value left over from the other kind would show.
+TEST(Coupling, RhsEvaluationEqualsTheFullOneAtTheFeetAndMarksTheOtherPoints) {
+  const std::vector<std::string> z = {"x", "y", "a1", "a2", "a11", "b1", "a22", "thA", "thB", "b2"};
+  MultibodySystem walker({find_model("healthy"), find_model("prosthesis")}, z);
+  MultibodySystem prosthesis({find_model("prosthesis")});
+  EXPECT_FALSE(walker.rhs_terms_cover({walker.point("heel1"), walker.point("knee1")}));
+  EXPECT_FALSE(prosthesis.rhs_terms_cover({prosthesis.point("ankle2")}));
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), rate(-5, 5);
+  for (MultibodySystem* sys : {&walker, &prosthesis}) {
+    std::vector<int> feet;
+    for (const std::string& p : sys->point_names())
+      if (p == "heel1" || p == "toe1" || p == "heel2" || p == "toe2") feet.push_back(sys->point(p));
+    ASSERT_EQ(feet.size(), sys == &walker ? 4u : 2u);
+    ASSERT_TRUE(sys->rhs_terms_cover(feet));
+    Kinematics lean = sys->make_workspace(feet), full = sys->make_workspace(feet);
+    const int n = sys->n_coords();
+    for (int trial = 0; trial < 60; ++trial) {
+      std::vector<double> q(n), qd(n);
+      for (int i = 0; i < n; ++i) q[i] = angle(rng), qd[i] = rate(rng);
+      sys->evaluate(q.data(), qd.data(), full);
+      if (trial % 3 == 2) {  // a full evaluation in between, at another state
+        std::vector<double> q2(n, 0.1), qd2(n, -0.2);
+        sys->evaluate(q2.data(), qd2.data(), lean);
+      }
+      sys->evaluate_for_rhs(q.data(), qd.data(), lean);
+      ASSERT_EQ(lean.M, full.M) << "trial " << trial;
+      ASSERT_EQ(lean.h, full.h);
+      ASSERT_EQ(lean.N, full.N);
+      ASSERT_EQ(lean.Phi, full.Phi);
+      ASSERT_EQ(lean.xi, full.xi);
+      ASSERT_EQ(lean.cbias, full.cbias);
+      ASSERT_EQ(lean.l, full.l);
+      ASSERT_EQ(lean.dl, full.dl);
+      ASSERT_EQ(lean.theta, full.theta);
+      ASSERT_EQ(lean.theta_rate, full.theta_rate);
+      ASSERT_EQ(lean.G, full.G);
+      for (int p = 0; p < sys->n_points(); ++p) {
+        const bool declared = std::find(feet.begin(), feet.end(), p) != feet.end();
+        for (int d = 0; d < 2; ++d) {
+          if (declared) {
+            ASSERT_EQ(lean.r[2 * p + d], full.r[2 * p + d]) << sys->point_names()[p];
+            ASSERT_EQ(lean.v[2 * p + d], full.v[2 * p + d]) << sys->point_names()[p];
+            for (int i = 0; i < n; ++i) ASSERT_EQ(lean.J[(2 * p + d) * n + i], full.J[(2 * p + d) * n + i]);
+          } else {
+            ASSERT_TRUE(std::isnan(lean.r[2 * p + d])) << sys->point_names()[p];
+            ASSERT_TRUE(std::isnan(lean.v[2 * p + d])) << sys->point_names()[p];
+          }
+        }
+      }
+    }
+  }
+}
+
+// A derivative workspace for the contact points only (what the analytic Jacobian of the walker
+// uses), reused over a sequence of states, holds exactly the numbers of a fresh workspace for
+// every point evaluated once at each state: the assembly skips no fill that an entry needs.
+TEST(Coupling, DerivativesForTheDeclaredPointsEqualTheFullAssembly) {
+  const std::vector<std::string> z = {"x", "y", "a1", "a2", "a11", "b1", "a22", "thA", "thB", "b2"};
+  MultibodySystem walker({find_model("healthy"), find_model("prosthesis")}, z);
+  const std::vector<int> feet = {walker.point("heel1"), walker.point("toe1"), walker.point("heel2"), walker.point("toe2")};
+  KinematicsDerivatives lean = walker.make_derivative_workspace(feet);
+  const int n = walker.n_coords(), nc = walker.n_constraints();
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), rate(-5, 5);
+  for (int trial = 0; trial < 40; ++trial) {
+    std::vector<double> q(n), qd(n), a(n), b(n), mu(nc);
+    for (int i = 0; i < n; ++i) q[i] = angle(rng), qd[i] = rate(rng), a[i] = rate(rng), b[i] = rate(rng);
+    for (double& m : mu) m = rate(rng);
+    KinematicsDerivatives full = walker.make_derivative_workspace();
+    walker.evaluate_derivatives(q.data(), qd.data(), a.data(), b.data(), mu.data(), lean);
+    walker.evaluate_derivatives(q.data(), qd.data(), a.data(), b.data(), mu.data(), full);
+    ASSERT_EQ(lean.dMa, full.dMa) << "trial " << trial;
+    ASSERT_EQ(lean.dh_dq, full.dh_dq);
+    ASSERT_EQ(lean.dh_dqd, full.dh_dqd);
+    ASSERT_EQ(lean.dN, full.dN);
+    ASSERT_EQ(lean.dPhimu, full.dPhimu);
+    ASSERT_EQ(lean.dPhib, full.dPhib);
+    ASSERT_EQ(lean.dcb_dq, full.dcb_dq);
+    ASSERT_EQ(lean.dcb_dqd, full.dcb_dqd);
+    ASSERT_EQ(lean.Hl, full.Hl);
+    ASSERT_EQ(lean.HG, full.HG);
+    for (int p : feet)
+      for (int e = 2 * p * n * n; e < (2 * p + 2) * n * n; ++e) ASSERT_EQ(lean.Hr[e], full.Hr[e]) << walker.point_names()[p];
   }
 }
 

@@ -455,6 +455,52 @@ TEST_P(EveryModel, FusedDynamicsTermsEqualTheSeparateKernelsExactly) {
   }
 }
 
+// rhs_terms (what a right-hand side calls) is dynamics_terms with the points cut to the foot's
+// ground-contact points: every output the same double, the points in foot_points order.
+TEST_P(EveryModel, RhsTermsEqualDynamicsTermsAtTheFootPointsExactly) {
+  const ModelDescriptor& m = d();
+  const Vec p = defaults(m);
+  StateSampler s;
+  Vec q, qd;
+  const int n = m.n_coords, nc = m.n_constraints, nfoot = m.n_foot_points, nf = m.n_forces, nj = m.n_joints;
+  std::vector<int> foot;
+  for (int c = 0; c < nfoot; ++c) {
+    const char* const* end = m.point_names + m.n_points;
+    const char* const* it = std::find_if(m.point_names, end, [&](const char* name) { return std::string(name) == m.foot_points[c]; });
+    ASSERT_NE(it, end) << m.foot_points[c];
+    foot.push_back(static_cast<int>(it - m.point_names));
+  }
+  for (int trial = 0; trial < 200; ++trial) {
+    s.sample(m, q, qd);
+    const Eval e = evaluate(m, q, qd, p);
+    Eval f;
+    f.M = buffer(n * n), f.h = buffer(n), f.N = buffer(n), f.xi = buffer(nc), f.Phi = buffer(nc * n);
+    f.cbias = buffer(nc), f.r = buffer(2 * nfoot), f.v = buffer(2 * nfoot), f.J = buffer(2 * nfoot * n);
+    f.l = buffer(nf), f.dl = buffer(nf * n), f.theta = buffer(nj), f.G = buffer(nj * n);
+    m.rhs_terms(q.data(), qd.data(), p.data(), f.M.data(), f.h.data(), f.N.data(), f.xi.data(), f.Phi.data(),
+                f.cbias.data(), f.r.data(), f.v.data(), f.J.data(), f.l.data(), f.dl.data(), f.theta.data(), f.G.data());
+    trim(f.M, n * n), trim(f.h, n), trim(f.N, n), trim(f.xi, nc), trim(f.Phi, nc * n), trim(f.cbias, nc);
+    trim(f.l, nf), trim(f.dl, nf * n), trim(f.theta, nj), trim(f.G, nj * n);
+    ASSERT_EQ(f.M, e.M) << "trial " << trial;
+    ASSERT_EQ(f.h, e.h) << "trial " << trial;
+    ASSERT_EQ(f.N, e.N) << "trial " << trial;
+    ASSERT_EQ(f.xi, e.xi) << "trial " << trial;
+    ASSERT_EQ(f.Phi, e.Phi) << "trial " << trial;
+    ASSERT_EQ(f.cbias, e.cbias) << "trial " << trial;
+    ASSERT_EQ(f.l, e.l) << "trial " << trial;
+    ASSERT_EQ(f.dl, e.dl) << "trial " << trial;
+    ASSERT_EQ(f.theta, e.theta) << "trial " << trial;
+    ASSERT_EQ(f.G, e.G) << "trial " << trial;
+    for (int c = 0; c < nfoot; ++c)
+      for (int dim = 0; dim < 2; ++dim) {
+        const int row = 2 * foot[c] + dim, contact_row = 2 * c + dim;
+        ASSERT_EQ(f.r[contact_row], e.r[row]) << m.foot_points[c] << " trial " << trial;
+        ASSERT_EQ(f.v[contact_row], e.v[row]) << m.foot_points[c] << " trial " << trial;
+        for (int i = 0; i < n; ++i) ASSERT_EQ(f.J[contact_row * n + i], e.J[row * n + i]) << m.foot_points[c];
+      }
+  }
+}
+
 TEST_P(EveryModel, DescriptorIsConsistentAndFindable) {
   const ModelDescriptor& m = d();
   EXPECT_EQ(gait_generated::find_model(m.name), &m);

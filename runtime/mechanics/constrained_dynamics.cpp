@@ -21,13 +21,14 @@ ConstrainedDynamics::ConstrainedDynamics(const MultibodySystem& system, ForceLis
     for (int p : f->jacobian_points())
       if (std::find(jacobian_points_.begin(), jacobian_points_.end(), p) == jacobian_points_.end())
         jacobian_points_.push_back(p);
+  rhs_terms_ = system_.rhs_terms_cover(jacobian_points_);
 }
 
 DynamicsWorkspace::DynamicsWorkspace(const ConstrainedDynamics& dynamics) {
   const MultibodySystem& system = dynamics.system();
   const int n = system.n_coords();
   k_ = system.make_workspace(dynamics.jacobian_points());
-  dk_ = system.make_derivative_workspace();
+  dk_ = system.make_derivative_workspace(dynamics.jacobian_points());
   q_.setZero(n);
   qd_.setZero(n);
   Q_.setZero(n);
@@ -78,7 +79,11 @@ DynamicsStatus ConstrainedDynamics::derivatives(DynamicsWorkspace& w, double t, 
   const int np = static_cast<int>(prescribed_.coords.size());
   for (int i = 0; i < state_size(); ++i)
     if (!std::isfinite(y[i])) return DynamicsStatus::non_finite;
-  evaluate(w, t, y);
+  full_state(w, t, y, w.q_.data(), w.qd_.data(), w.pqdd_.data());
+  if (rhs_terms_)  // the points the elements read (jacobian_points) are all feet: the lean kernels
+    system_.evaluate_for_rhs(w.q_.data(), w.qd_.data(), w.k_);
+  else
+    system_.evaluate(w.q_.data(), w.qd_.data(), w.k_);
 
   // Generalized forces of every element (and the rates of their internal states).
   w.Q_.setZero();

@@ -111,7 +111,9 @@ class ConstrainedDynamics {
   const std::vector<int>& prescribed_coords() const { return prescribed_.coords; }
   int n_internal() const { return n_internal_; }
   int state_size() const { return 2 * n_free() + n_internal_; }
-  // The point Jacobians the force elements read (the workspace computes only these).
+  // The points the force elements read (ForceElement::jacobian_points): the workspace assembles
+  // only their Jacobians, and the right-hand side computes only their kinematics when they are
+  // all ground-contact points of the feet (the generated rhs_terms).
   const std::vector<int>& jacobian_points() const { return jacobian_points_; }
 
   // Full q, qd (n each) at time t from the state y; qdd_p (prescribed count) may be null. The
@@ -148,6 +150,7 @@ class ConstrainedDynamics {
   std::vector<int> free_;
   std::vector<int> internal_offset_;  // (forces) first internal state of each element in y
   std::vector<int> jacobian_points_;
+  bool rhs_terms_ = false;  // derivatives() evaluates by the subsystems' rhs_terms (MultibodySystem::rhs_terms_cover)
   int n_internal_ = 0;
 };
 

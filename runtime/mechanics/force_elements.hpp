@@ -28,8 +28,9 @@ class ForceElement {
   // reported values there.
   virtual void apply(const ForceContext& c, double* Q, double* outputs) const = 0;
   virtual std::vector<std::string> output_names() const { return {}; }
-  // The points whose Jacobian rows (Kinematics::J) this element reads, in apply() or in its
-  // Jacobian methods: the dynamics' workspace assembles only the rows its elements declare.
+  // The points whose kinematics (Kinematics::r, v and the Jacobian rows J) this element reads,
+  // in apply() or in its Jacobian methods: the dynamics' workspace assembles only the rows its
+  // elements declare, and the right-hand side may compute no other point (their r, v are NaN).
   virtual std::vector<int> jacobian_points() const { return {}; }
   virtual int state_size() const { return 0; }
   virtual void initial_state(double* /*s*/) const {}

@@ -1,6 +1,7 @@
 #include "runtime/mechanics/multibody.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace gait {
 
@@ -68,6 +69,13 @@ MultibodySystem::MultibodySystem(std::vector<const ModelDescriptor*> models, std
   for (int i = 0; single_in_order_ && i < subsystems_[0].model->n_coords; ++i)
     single_in_order_ = subsystems_[0].z_index[i] == i;
   single_in_order_ = single_in_order_ && subsystems_[0].model->n_coords == n_coords();
+  for (const Owned& o : points_) {
+    const ModelDescriptor& m = *subsystems_[o.subsystem].model;
+    int slot = -1;
+    for (int c = 0; c < m.n_foot_points; ++c)
+      if (std::string(m.foot_points[c]) == m.point_names[o.index]) slot = c;
+    foot_slot_.push_back(slot);
+  }
 }
 
 namespace {
@@ -179,9 +187,26 @@ Kinematics MultibodySystem::make_workspace(const std::vector<int>& jacobian_poin
   return k;
 }
 
+bool MultibodySystem::rhs_terms_cover(const std::vector<int>& points) const {
+  for (int p : points)
+    if (p < 0 || p >= n_points() || foot_slot_[p] < 0) return false;
+  return true;
+}
+
 void MultibodySystem::evaluate(const double* q, const double* qd, Kinematics& k) const {
+  evaluate_terms(q, qd, k, false);
+}
+
+void MultibodySystem::evaluate_for_rhs(const double* q, const double* qd, Kinematics& k) const {
+  evaluate_terms(q, qd, k, true);
+}
+
+void MultibodySystem::evaluate_terms(const double* q, const double* qd, Kinematics& k, bool for_rhs) const {
   const int n = n_coords();
-  if (single_in_order_) {  // the kernel writes every entry of k directly: no zero-fill, no scatter
+  // The rows of point p in its subsystem's kernel output: all points (dynamics_terms) in the
+  // model's order, or the foot points alone (rhs_terms).
+  auto kernel_row = [&](int p) { return for_rhs ? foot_slot_[p] : points_[p].index; };
+  if (single_in_order_ && !for_rhs) {  // the kernel writes every entry of k directly: no zero-fill, no scatter
     const Subsystem& sub = subsystems_[0];
     sub.model->dynamics_terms(q, qd, sub.params.data(), k.M.data(), k.h.data(), k.N.data(), k.xi.data(),
                               k.Phi.data(), k.cbias.data(), k.r.data(), k.v.data(), k.J.data(), k.l.data(),
@@ -189,72 +214,90 @@ void MultibodySystem::evaluate(const double* q, const double* qd, Kinematics& k)
     joint_rates(qd, k);
     return;
   }
-  // M, h and N are sums over the subsystems (mass_scatter_, vector_scatter_). Phi, J, dl and G are
-  // not: each entry belongs to one subsystem and is overwritten at every call. The entries no
-  // subsystem has keep the zeros of make_workspace, so nothing needs a zero-fill.
-  for (std::size_t s = 0; s < subsystems_.size(); ++s) {
-    const Subsystem& sub = subsystems_[s];
-    const ModelDescriptor& m = *sub.model;
-    Kinematics::Scratch& w = k.scratch[s];
-    const int ns = m.n_coords;
-    const int* z = sub.z_index.data();
-    for (int i = 0; i < ns; ++i) w.q[i] = q[z[i]], w.qd[i] = qd[z[i]];
-    // One fused kernel per subsystem (sines and cosines of each angle once, shared subexpressions).
-    m.dynamics_terms(w.q.data(), w.qd.data(), sub.params.data(), w.M.data(), w.h.data(), w.N.data(), w.xi.data(),
-                     w.Phi.data(), w.cbias.data(), w.r.data(), w.v.data(), w.J.data(), w.l.data(), w.dl.data(),
-                     w.theta.data(), w.G.data());
-    // Eq. (15): scatter M_s, h_s, N_s onto z (M_z = sum P_s' M_s P_s).
-    const Scatter& mass = mass_scatter_[s];
-    const Scatter& vec = vector_scatter_[s];
-    double* M = k.M.data();
-    for (std::size_t e = 0; e < mass.assign_to.size(); ++e) M[mass.assign_to[e]] = w.M[mass.assign_from[e]];
-    for (std::size_t e = 0; e < mass.add_to.size(); ++e) M[mass.add_to[e]] += w.M[mass.add_from[e]];
-    for (std::size_t e = 0; e < vec.assign_to.size(); ++e) {
-      k.h[vec.assign_to[e]] = w.h[vec.assign_from[e]];
-      k.N[vec.assign_to[e]] = w.N[vec.assign_from[e]];
-    }
-    for (std::size_t e = 0; e < vec.add_to.size(); ++e) {
-      k.h[vec.add_to[e]] += w.h[vec.add_from[e]];
-      k.N[vec.add_to[e]] += w.N[vec.add_from[e]];
-    }
-    const int row0 = constraint_offset_[s];
-    for (int c = 0; c < m.n_constraints; ++c) {
-      k.xi[row0 + c] = w.xi[c];
-      k.cbias[row0 + c] = w.cbias[c];
-      for (int i = 0; i < ns; ++i) k.Phi(row0 + c, z[i]) = w.Phi[c * ns + i];
+  if (single_in_order_) {  // all but the points directly; the contact points through the scratch
+    const Subsystem& sub = subsystems_[0];
+    Kinematics::Scratch& w = k.scratch[0];
+    sub.model->rhs_terms(q, qd, sub.params.data(), k.M.data(), k.h.data(), k.N.data(), k.xi.data(), k.Phi.data(),
+                         k.cbias.data(), w.r.data(), w.v.data(), w.J.data(), k.l.data(), k.dl.data(), k.theta.data(),
+                         k.G.data());
+  } else {
+    // M, h and N are sums over the subsystems (mass_scatter_, vector_scatter_). Phi, J, dl and G
+    // are not: each entry belongs to one subsystem and is overwritten at every call. The entries
+    // no subsystem has keep the zeros of make_workspace, so nothing needs a zero-fill.
+    for (std::size_t s = 0; s < subsystems_.size(); ++s) {
+      const Subsystem& sub = subsystems_[s];
+      const ModelDescriptor& m = *sub.model;
+      Kinematics::Scratch& w = k.scratch[s];
+      const int ns = m.n_coords;
+      const int* z = sub.z_index.data();
+      for (int i = 0; i < ns; ++i) w.q[i] = q[z[i]], w.qd[i] = qd[z[i]];
+      // One fused kernel per subsystem (sines and cosines of each angle once, shared subexpressions).
+      (for_rhs ? m.rhs_terms : m.dynamics_terms)(w.q.data(), w.qd.data(), sub.params.data(), w.M.data(), w.h.data(),
+                                                 w.N.data(), w.xi.data(), w.Phi.data(), w.cbias.data(), w.r.data(),
+                                                 w.v.data(), w.J.data(), w.l.data(), w.dl.data(), w.theta.data(),
+                                                 w.G.data());
+      // Eq. (15): scatter M_s, h_s, N_s onto z (M_z = sum P_s' M_s P_s).
+      const Scatter& mass = mass_scatter_[s];
+      const Scatter& vec = vector_scatter_[s];
+      double* M = k.M.data();
+      for (std::size_t e = 0; e < mass.assign_to.size(); ++e) M[mass.assign_to[e]] = w.M[mass.assign_from[e]];
+      for (std::size_t e = 0; e < mass.add_to.size(); ++e) M[mass.add_to[e]] += w.M[mass.add_from[e]];
+      for (std::size_t e = 0; e < vec.assign_to.size(); ++e) {
+        k.h[vec.assign_to[e]] = w.h[vec.assign_from[e]];
+        k.N[vec.assign_to[e]] = w.N[vec.assign_from[e]];
+      }
+      for (std::size_t e = 0; e < vec.add_to.size(); ++e) {
+        k.h[vec.add_to[e]] += w.h[vec.add_from[e]];
+        k.N[vec.add_to[e]] += w.N[vec.add_from[e]];
+      }
+      const int row0 = constraint_offset_[s];
+      for (int c = 0; c < m.n_constraints; ++c) {
+        k.xi[row0 + c] = w.xi[c];
+        k.cbias[row0 + c] = w.cbias[c];
+        for (int i = 0; i < ns; ++i) k.Phi(row0 + c, z[i]) = w.Phi[c * ns + i];
+      }
     }
   }
-  for (int p = 0; p < n_points(); ++p) {
+  if (for_rhs) std::fill(k.r.begin(), k.r.end(), std::numeric_limits<double>::quiet_NaN());
+  if (for_rhs) std::fill(k.v.begin(), k.v.end(), std::numeric_limits<double>::quiet_NaN());
+  auto copy_point = [&](int p) {
     const Owned& o = points_[p];
     const Kinematics::Scratch& w = k.scratch[o.subsystem];
+    const int row = kernel_row(p);
     for (int d = 0; d < 2; ++d) {
-      k.r[2 * p + d] = w.r[2 * o.index + d];
-      k.v[2 * p + d] = w.v[2 * o.index + d];
+      k.r[2 * p + d] = w.r[2 * row + d];
+      k.v[2 * p + d] = w.v[2 * row + d];
     }
-  }
+  };
+  if (for_rhs)
+    for (int p : k.jacobian_points) copy_point(p);
+  else
+    for (int p = 0; p < n_points(); ++p) copy_point(p);
   for (int p : k.jacobian_points) {
     const Owned& o = points_[p];
     const Kinematics::Scratch& w = k.scratch[o.subsystem];
-    const int ns = subsystems_[o.subsystem].model->n_coords;
+    const int ns = subsystems_[o.subsystem].model->n_coords, row = kernel_row(p);
     const int* z = subsystems_[o.subsystem].z_index.data();
     for (int d = 0; d < 2; ++d)
-      for (int i = 0; i < ns; ++i) k.J[(2 * p + d) * n + z[i]] = w.J[(2 * o.index + d) * ns + i];
+      for (int i = 0; i < ns; ++i) k.J[(2 * p + d) * n + z[i]] = w.J[(2 * row + d) * ns + i];
   }
-  for (int f = 0; f < n_forces(); ++f) {
-    const Owned& o = forces_[f];
-    const Kinematics::Scratch& w = k.scratch[o.subsystem];
-    const int ns = subsystems_[o.subsystem].model->n_coords;
-    const int* z = subsystems_[o.subsystem].z_index.data();
-    k.l[f] = w.l[o.index];
-    for (int i = 0; i < ns; ++i) k.dl[f * n + z[i]] = w.dl[o.index * ns + i];
-  }
-  for (int j = 0; j < n_joints(); ++j) {
-    const Owned& o = joints_[j];
-    const Kinematics::Scratch& w = k.scratch[o.subsystem];
-    const int ns = subsystems_[o.subsystem].model->n_coords;
-    const int* z = subsystems_[o.subsystem].z_index.data();
-    k.theta[j] = w.theta[o.index];
-    for (int i = 0; i < ns; ++i) k.G[j * n + z[i]] = w.G[o.index * ns + i];
+  if (!single_in_order_) {
+    for (int f = 0; f < n_forces(); ++f) {
+      const Owned& o = forces_[f];
+      const Kinematics::Scratch& w = k.scratch[o.subsystem];
+      const int ns = subsystems_[o.subsystem].model->n_coords;
+      const int* z = subsystems_[o.subsystem].z_index.data();
+      k.l[f] = w.l[o.index];
+      for (int i = 0; i < ns; ++i) k.dl[f * n + z[i]] = w.dl[o.index * ns + i];
+    }
+    for (int j = 0; j < n_joints(); ++j) {
+      const Owned& o = joints_[j];
+      const Kinematics::Scratch& w = k.scratch[o.subsystem];
+      const int ns = subsystems_[o.subsystem].model->n_coords;
+      const int* z = subsystems_[o.subsystem].z_index.data();
+      k.theta[j] = w.theta[o.index];
+      for (int i = 0; i < ns; ++i) k.G[j * n + z[i]] = w.G[o.index * ns + i];
+    }
   }
   joint_rates(qd, k);
 }
@@ -286,8 +329,17 @@ void MultibodySystem::point_positions(const double* q, Kinematics& k) const {
 }
 
 KinematicsDerivatives MultibodySystem::make_derivative_workspace() const {
+  std::vector<int> all(n_points());
+  for (int p = 0; p < n_points(); ++p) all[p] = p;
+  return make_derivative_workspace(all);
+}
+
+KinematicsDerivatives MultibodySystem::make_derivative_workspace(const std::vector<int>& hessian_points) const {
   const int n = n_coords(), nc = n_constraints_;
+  for (int p : hessian_points)
+    if (p < 0 || p >= n_points()) throw ParameterError("point index " + std::to_string(p) + " out of range");
   KinematicsDerivatives d;
+  d.hessian_points = hessian_points;
   for (CoordMatrix* m : {&d.dMa, &d.dh_dq, &d.dh_dqd, &d.dN, &d.dPhimu}) m->setZero(n, n);
   for (ConstraintMatrix* m : {&d.dPhib, &d.dcb_dq, &d.dcb_dqd}) m->setZero(nc, n);
   d.Hr.assign(2 * n_points() * n * n, 0);
@@ -323,11 +375,13 @@ void MultibodySystem::evaluate_derivatives(const double* q, const double* qd, co
                               d.Hr.data(), d.Hl.data(), d.HG.data());
     return;
   }
+  // The n x n derivatives are sums over the subsystems (the shared hip coordinates), so they start
+  // from zero. The second derivatives of the named items are not: each entry belongs to one
+  // subsystem and is overwritten below at every call, and the entries outside its coordinates
+  // keep the zeros of make_derivative_workspace. Likewise each subsystem's sparse kernel writes
+  // the same entries at every call and its scratch keeps the zeros of the others.
   for (CoordMatrix* m : {&d.dMa, &d.dh_dq, &d.dh_dqd, &d.dN, &d.dPhimu}) m->setZero();
   for (ConstraintMatrix* m : {&d.dPhib, &d.dcb_dq, &d.dcb_dqd}) m->setZero();
-  std::fill(d.Hr.begin(), d.Hr.end(), 0.0);
-  std::fill(d.Hl.begin(), d.Hl.end(), 0.0);
-  std::fill(d.HG.begin(), d.HG.end(), 0.0);
   double local_q[kMaxCoords], local_qd[kMaxCoords];
   for (std::size_t s = 0; s < subsystems_.size(); ++s) {
     const Subsystem& sub = subsystems_[s];
@@ -337,8 +391,6 @@ void MultibodySystem::evaluate_derivatives(const double* q, const double* qd, co
     const int* z = sub.z_index.data();
     for (int i = 0; i < ns; ++i) local_q[i] = q[z[i]], local_qd[i] = qd[z[i]], w.a[i] = a[z[i]], w.b[i] = b[z[i]];
     for (int c = 0; c < m.n_constraints; ++c) w.mu[c] = mu[row0 + c];
-    for (auto* v : {&w.dMa, &w.dh_dq, &w.dh_dqd, &w.dN, &w.dPhimu, &w.dPhib, &w.dcb_dq, &w.dcb_dqd, &w.Hr, &w.Hl, &w.HG})
-      std::fill(v->begin(), v->end(), 0.0);  // the kernel writes only the nonzero entries
     m.jacobian_terms(local_q, local_qd, w.a.data(), w.b.data(), w.mu.data(), sub.params.data(), w.dMa.data(),
                      w.dh_dq.data(), w.dh_dqd.data(), w.dN.data(), w.dPhimu.data(), w.dPhib.data(), w.dcb_dq.data(),
                      w.dcb_dqd.data(), w.Hr.data(), w.Hl.data(), w.HG.data());
@@ -358,10 +410,14 @@ void MultibodySystem::evaluate_derivatives(const double* q, const double* qd, co
         d.dcb_dqd(row0 + c, z[j]) = w.dcb_dqd[c * ns + j];
       }
   }
-  // Second derivatives of the named items, from the subsystem that owns each.
-  auto scatter = [&](const std::vector<Owned>& owned, int rows, const std::vector<double> KinematicsDerivatives::Scratch::*src,
-                     std::vector<double>& dst) {
-    for (std::size_t item = 0; item < owned.size(); ++item) {
+  // Second derivatives of the named items, from the subsystem that owns each: the points only
+  // those of d.hessian_points (what the force elements read), every force element and joint.
+  std::vector<int> every_force(n_forces()), every_joint(n_joints());
+  for (int f = 0; f < n_forces(); ++f) every_force[f] = f;
+  for (int j = 0; j < n_joints(); ++j) every_joint[j] = j;
+  auto scatter = [&](const std::vector<Owned>& owned, const std::vector<int>& items, int rows,
+                     const std::vector<double> KinematicsDerivatives::Scratch::*src, std::vector<double>& dst) {
+    for (int item : items) {
       const Owned& o = owned[item];
       const std::vector<double>& w = d.scratch[o.subsystem].*src;
       const int ns = subsystems_[o.subsystem].model->n_coords;
@@ -372,9 +428,9 @@ void MultibodySystem::evaluate_derivatives(const double* q, const double* qd, co
             dst[((rows * item + r) * n + z[i]) * n + z[j]] = w[((rows * o.index + r) * ns + i) * ns + j];
     }
   };
-  scatter(points_, 2, &KinematicsDerivatives::Scratch::Hr, d.Hr);
-  scatter(forces_, 1, &KinematicsDerivatives::Scratch::Hl, d.Hl);
-  scatter(joints_, 1, &KinematicsDerivatives::Scratch::HG, d.HG);
+  scatter(points_, d.hessian_points, 2, &KinematicsDerivatives::Scratch::Hr, d.Hr);
+  scatter(forces_, every_force, 1, &KinematicsDerivatives::Scratch::Hl, d.Hl);
+  scatter(joints_, every_joint, 1, &KinematicsDerivatives::Scratch::HG, d.HG);
 }
 
 void MultibodySystem::constraint(const double* q, ConstraintVector& xi, ConstraintMatrix& Phi) const {

@@ -44,6 +44,8 @@ struct Kinematics {
   ConstraintVector xi, cbias; // (nc): residual, dPhi/dt qd
   std::vector<double> r, v;   // (npt x 2) point positions and velocities
   std::vector<double> J;      // (npt x 2 x n) point Jacobians (rows of jacobian_points only; others 0)
+  // evaluate() fills r and v of every point; evaluate_for_rhs() only those of jacobian_points,
+  // the others are NaN after it.
   std::vector<double> l, dl;  // (nf), (nf x n) force-element lengths and gradients
   std::vector<double> theta, theta_rate, G;  // (nj), (nj), (nj x n) joint angles, rates, gradients
   // The points whose Jacobian rows evaluate() assembles onto z (make_workspace: all, or the ones
@@ -63,8 +65,10 @@ struct KinematicsDerivatives {
   CoordMatrix dMa, dh_dq, dh_dqd, dN, dPhimu;  // d(M a)/dq, dh/dq, dh/dqd, dN/dq, d(Phi' mu)/dq (n x n)
   ConstraintMatrix dPhib, dcb_dq, dcb_dqd;     // d(Phi b)/dq, d(dPhi/dt qd)/dq, /dqd (nc x n)
   std::vector<double> Hr;  // (npt x 2 x n x n) d J / dq of the points: [((2 p + d) n + i) n + j]
+                           // (rows of hessian_points only; a single subsystem's kernel writes all)
   std::vector<double> Hl;  // (nf x n x n) d^2 l / dq^2 of the force elements
   std::vector<double> HG;  // (nj x n x n) d^2 theta / dq^2 of the joints
+  std::vector<int> hessian_points;  // the points whose Hr rows evaluate_derivatives assembles onto z
   struct Scratch {         // per subsystem, in subsystem coordinates
     std::vector<double> a, b, mu, dMa, dh_dq, dh_dqd, dN, dPhimu, dPhib, dcb_dq, dcb_dqd, Hr, Hl, HG;
   };
@@ -110,9 +114,20 @@ class MultibodySystem {
   Kinematics make_workspace(const std::vector<int>& jacobian_points) const;
   // Fills k at (q, qd) (both n): one fused generated kernel per subsystem.
   void evaluate(const double* q, const double* qd, Kinematics& k) const;
+  // True when every point of `points` is a ground-contact point of the foot of the subsystem that
+  // owns it (ModelDescriptor::foot_points), so that the subsystems' rhs_terms kernels give them.
+  bool rhs_terms_cover(const std::vector<int>& points) const;
+  // As evaluate(), by each subsystem's rhs_terms kernel (the same bits, without the points a
+  // right-hand side does not read): the points only those of k.jacobian_points, which
+  // rhs_terms_cover must accept; the other points' r and v are NaN afterwards, so that reading
+  // a point nobody declared is a non-finite result, not a stale one.
+  void evaluate_for_rhs(const double* q, const double* qd, Kinematics& k) const;
   // Fills only k.r, the point positions at q (event functions need nothing else).
   void point_positions(const double* q, Kinematics& k) const;
+  // A derivative workspace whose Hr holds every point's second derivatives, or only those of
+  // `hessian_points` (the points the force elements read, as for make_workspace).
   KinematicsDerivatives make_derivative_workspace() const;
+  KinematicsDerivatives make_derivative_workspace(const std::vector<int>& hessian_points) const;
   // Fills d at (q, qd) for the given a, b (n) and mu (nc).
   void evaluate_derivatives(const double* q, const double* qd, const double* a, const double* b, const double* mu,
                             KinematicsDerivatives& d) const;
@@ -139,6 +154,9 @@ class MultibodySystem {
   std::vector<Scatter> mass_scatter_, vector_scatter_;
   int n_constraints_ = 0;
   bool single_in_order_ = false;  // one subsystem whose coordinates are z in order (no scatter)
+  std::vector<int> foot_slot_;    // (points) index among its subsystem's foot_points (rhs_terms rows), -1: none
+  // evaluate() and evaluate_for_rhs(): the kernel of each subsystem, then Eq. (15)'s assembly.
+  void evaluate_terms(const double* q, const double* qd, Kinematics& k, bool for_rhs) const;
   // k.theta_rate = G qd from the joint gradients already in k (z coordinates).
   void joint_rates(const double* qd, Kinematics& k) const;
 };
