@@ -25,9 +25,9 @@ const ProsthesisExperiment& experiment() {
   return e;
 }
 
-// The same experiment with SUNDIALS' installed serial vector and dense matrix
-// (solver.yaml: own_vector_arithmetic 0 in a temporary copy of the parameter folder).
-const ProsthesisExperiment& experiment_with_installed_vectors() {
+// The same experiment with SUNDIALS' own serial vector and dense matrix, those of the library the
+// build links (solver.yaml: own_vector_arithmetic 0 in a temporary copy of the parameter folder).
+const ProsthesisExperiment& experiment_with_sundials_vectors() {
   static const ProsthesisExperiment e = [] {
     namespace fs = std::filesystem;
     const fs::path dir = fs::temp_directory_path() / ("gait_bench_params_" + std::to_string(::getpid()));
@@ -156,9 +156,9 @@ void BM_WalkerPointPositions(benchmark::State& state) {
 }
 BENCHMARK(BM_WalkerPointPositions);
 
-// Arg 1: the project's vector arithmetic (the default), 0: SUNDIALS' installed one; same run.
+// Arg 1: the project's vector arithmetic (the default), 0: SUNDIALS' own; same run.
 void BM_TenProsthesisCycles(benchmark::State& state) {
-  const ProsthesisExperiment& e = state.range(0) ? experiment() : experiment_with_installed_vectors();
+  const ProsthesisExperiment& e = state.range(0) ? experiment() : experiment_with_sundials_vectors();
   ProsthesisRun run;
   for (auto _ : state) run = e.simulate(20400, 1020, 10, 100);
   state.counters["sim_s_per_wall_s"] = benchmark::Counter(10 * e.period() * state.iterations(), benchmark::Counter::kIsRate);

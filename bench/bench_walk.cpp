@@ -67,7 +67,7 @@ void BM_CoupledStride(benchmark::State& state) {
   // Args (linear solver, Jacobian, vectors), compared in one run: range(0) 0 = CVODE's own dense
   // LU (SUNLinSol_Dense), 1 = Eigen's LU (the default); range(1) 0 = CVODE's difference-quotient
   // Jacobian, 1 = the analytic one (the default); range(2) 1 = the project's vector arithmetic
-  // (the default), 0 = SUNDIALS' installed serial vector and dense matrix.
+  // (the default), 0 = SUNDIALS' own serial vector and dense matrix (of the library the build links).
   SolverOptions options = model.solver_options();
   options.eigen_linear_solver = state.range(0) != 0;
   options.analytic_jacobian = state.range(1) != 0;
@@ -100,7 +100,7 @@ void BM_CoupledStride(benchmark::State& state) {
   state.counters["run_ok"] = ok ? 1 : 0;
   state.SetLabel(std::string(options.eigen_linear_solver ? "Eigen LU, " : "SUNLinSol_Dense, ") +
                  (options.analytic_jacobian ? "analytic Jacobian, " : "difference-quotient Jacobian, ") +
-                 (options.own_vector_arithmetic ? "" : "installed SUNDIALS vectors, ") + setup.source +
+                 (options.own_vector_arithmetic ? "" : "SUNDIALS' vectors, ") + setup.source +
                  (stride ? ", first stride" : ", no stride completed: one CPG period"));
 }
 

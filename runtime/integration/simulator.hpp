@@ -31,8 +31,8 @@ struct SolverOptions {
   double newton_convergence_coefficient = 0.1;  // CVodeSetNonlinConvCoef (CVODE's default 0.1)
   bool eigen_linear_solver = true;  // Newton systems by Eigen's LU (eigen_linear_solver.hpp); false: SUNLinSol_Dense
   // State vectors and Newton matrix with the arithmetic compiled in this project
-  // (fast_nvector.hpp, make_newton_matrix); false: SUNDIALS' serial vector and dense matrix as
-  // installed (same numbers, for comparison).
+  // (fast_nvector.hpp, make_newton_matrix); false: the serial vector and dense matrix of the
+  // SUNDIALS the build links (same numbers, for comparison).
   bool own_vector_arithmetic = true;
   static SolverOptions from(const ParameterSet& set);  // params/solver.yaml
 };
