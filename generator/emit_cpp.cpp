@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cassert>
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -181,24 +182,19 @@ ModelReport emit_model(const Derived& d, const std::string& out_dir, const EmitO
       }
       for (std::size_t e = 2 * k * n; e < (2 * k + 2) * n; ++e) contact_J.push_back(d.point_jacobians[e]);
     }
+    KernelSpec rhs = kernels.back();  // dynamics_terms, its outputs in the same order
+    assert(rhs.name == "dynamics_terms");
     const std::string nfoot = std::to_string(desc.foot.size());
-    kernels.push_back({"rhs_terms",
-                       "dynamics_terms for a right-hand side, with only the foot's ground-contact points (foot_points, "
-                       "in their order)",
-                       "as dynamics_terms, with r, v (" + nfoot + " x 2) and J (" + nfoot + " x 2 x " + nn + ")", true,
-                       {{"M", fold(d.mass_matrix)},
-                        {"h", fold(d.bias_forces)},
-                        {"N", fold(d.gravity_forces)},
-                        {"xi", fold(d.constraint_residual)},
-                        {"Phi", fold(d.constraint_jacobian)},
-                        {"cbias", fold(d.constraint_bias)},
-                        {"r", fold(contact_r)},
-                        {"v", fold(contact_v)},
-                        {"J", fold(contact_J)},
-                        {"l", fold(d.force_lengths)},
-                        {"dl", fold(d.force_gradients)},
-                        {"theta", fold(d.joint_angles)},
-                        {"G", fold(d.joint_gradients)}}});
+    rhs.name = "rhs_terms";
+    rhs.doc = "dynamics_terms for a right-hand side, with only the foot's ground-contact points (foot_points, in "
+              "their order)";
+    rhs.size_doc = "as dynamics_terms, with r, v (" + nfoot + " x 2) and J (" + nfoot + " x 2 x " + nn + ")";
+    for (auto& [array, values] : rhs.outputs) {
+      if (array == "r") values = fold(contact_r);
+      if (array == "v") values = fold(contact_v);
+      if (array == "J") values = fold(contact_J);
+    }
+    kernels.push_back(rhs);
   }
   // The derivatives the analytic Jacobian of the right-hand side needs (derivation.hpp).
   {

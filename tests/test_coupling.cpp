@@ -9,13 +9,13 @@
 
 #include "runtime/mechanics/multibody.hpp"
 #include "runtime/prosthesis/prosthesis_experiment.hpp"
+#include "runtime/walker/coupled_gait.hpp"
 
 using namespace gait;
 using gait_generated::find_model;
 
 TEST(Coupling, AssembledSubsystemsEqualTheGeneratedCoupledModel) {
-  const std::vector<std::string> z = {"x", "y", "a1", "a2", "a11", "b1", "a22", "thA", "thB", "b2"};
-  MultibodySystem assembled({find_model("healthy"), find_model("prosthesis")}, z);
+  MultibodySystem assembled({find_model("healthy"), find_model("prosthesis")}, coupled_coordinate_order());
   MultibodySystem whole({find_model("coupled")});
   ASSERT_EQ(assembled.coord_names(), whole.coord_names());
   Kinematics a = assembled.make_workspace(), w = whole.make_workspace();
@@ -106,8 +106,7 @@ TEST(Coupling, SingleSubsystemFastPathsEqualTheGeneralAssembly) {
 // in the single prosthesis' fast path, and NaN for the points it does not compute. It alternates
 // with full evaluations in one workspace, so a value left over from the other kind would show.
 TEST(Coupling, RhsEvaluationEqualsTheFullOneAtTheFeetAndMarksTheOtherPoints) {
-  const std::vector<std::string> z = {"x", "y", "a1", "a2", "a11", "b1", "a22", "thA", "thB", "b2"};
-  MultibodySystem walker({find_model("healthy"), find_model("prosthesis")}, z);
+  MultibodySystem walker({find_model("healthy"), find_model("prosthesis")}, coupled_coordinate_order());
   MultibodySystem prosthesis({find_model("prosthesis")});
   EXPECT_FALSE(walker.rhs_terms_cover({walker.point("heel1"), walker.point("knee1")}));
   EXPECT_FALSE(prosthesis.rhs_terms_cover({prosthesis.point("ankle2")}));
@@ -162,8 +161,7 @@ TEST(Coupling, RhsEvaluationEqualsTheFullOneAtTheFeetAndMarksTheOtherPoints) {
 // uses), reused over a sequence of states, holds exactly the numbers of a fresh workspace for
 // every point evaluated once at each state: the assembly skips no fill that an entry needs.
 TEST(Coupling, DerivativesForTheDeclaredPointsEqualTheFullAssembly) {
-  const std::vector<std::string> z = {"x", "y", "a1", "a2", "a11", "b1", "a22", "thA", "thB", "b2"};
-  MultibodySystem walker({find_model("healthy"), find_model("prosthesis")}, z);
+  MultibodySystem walker({find_model("healthy"), find_model("prosthesis")}, coupled_coordinate_order());
   const std::vector<int> feet = {walker.point("heel1"), walker.point("toe1"), walker.point("heel2"), walker.point("toe2")};
   KinematicsDerivatives lean = walker.make_derivative_workspace(feet);
   const int n = walker.n_coords(), nc = walker.n_constraints();

@@ -137,11 +137,13 @@ void MultibodySystem::apply_parameters(const ParameterSet& set) {
           set_parameter(name, set.get(name, sub.model->param_units[k]), sub.model->param_units[k]);
 }
 
-Kinematics MultibodySystem::make_workspace() const {
+std::vector<int> MultibodySystem::every_point() const {
   std::vector<int> all(n_points());
   for (int p = 0; p < n_points(); ++p) all[p] = p;
-  return make_workspace(all);
+  return all;
 }
+
+Kinematics MultibodySystem::make_workspace() const { return make_workspace(every_point()); }
 
 Kinematics MultibodySystem::make_workspace(const std::vector<int>& jacobian_points) const {
   const int n = n_coords(), nc = n_constraints_;
@@ -258,8 +260,10 @@ void MultibodySystem::evaluate_terms(const double* q, const double* qd, Kinemati
       }
     }
   }
-  if (for_rhs) std::fill(k.r.begin(), k.r.end(), std::numeric_limits<double>::quiet_NaN());
-  if (for_rhs) std::fill(k.v.begin(), k.v.end(), std::numeric_limits<double>::quiet_NaN());
+  if (for_rhs) {  // the points rhs_terms does not compute (Kinematics::r, v)
+    std::fill(k.r.begin(), k.r.end(), std::numeric_limits<double>::quiet_NaN());
+    std::fill(k.v.begin(), k.v.end(), std::numeric_limits<double>::quiet_NaN());
+  }
   auto copy_point = [&](int p) {
     const Owned& o = points_[p];
     const Kinematics::Scratch& w = k.scratch[o.subsystem];
@@ -329,9 +333,7 @@ void MultibodySystem::point_positions(const double* q, Kinematics& k) const {
 }
 
 KinematicsDerivatives MultibodySystem::make_derivative_workspace() const {
-  std::vector<int> all(n_points());
-  for (int p = 0; p < n_points(); ++p) all[p] = p;
-  return make_derivative_workspace(all);
+  return make_derivative_workspace(every_point());
 }
 
 KinematicsDerivatives MultibodySystem::make_derivative_workspace(const std::vector<int>& hessian_points) const {
@@ -412,25 +414,20 @@ void MultibodySystem::evaluate_derivatives(const double* q, const double* qd, co
   }
   // Second derivatives of the named items, from the subsystem that owns each: the points only
   // those of d.hessian_points (what the force elements read), every force element and joint.
-  std::vector<int> every_force(n_forces()), every_joint(n_joints());
-  for (int f = 0; f < n_forces(); ++f) every_force[f] = f;
-  for (int j = 0; j < n_joints(); ++j) every_joint[j] = j;
-  auto scatter = [&](const std::vector<Owned>& owned, const std::vector<int>& items, int rows,
+  auto scatter = [&](const std::vector<Owned>& owned, int item, int rows,
                      const std::vector<double> KinematicsDerivatives::Scratch::*src, std::vector<double>& dst) {
-    for (int item : items) {
-      const Owned& o = owned[item];
-      const std::vector<double>& w = d.scratch[o.subsystem].*src;
-      const int ns = subsystems_[o.subsystem].model->n_coords;
-      const int* z = subsystems_[o.subsystem].z_index.data();
-      for (int r = 0; r < rows; ++r)
-        for (int i = 0; i < ns; ++i)
-          for (int j = 0; j < ns; ++j)
-            dst[((rows * item + r) * n + z[i]) * n + z[j]] = w[((rows * o.index + r) * ns + i) * ns + j];
-    }
+    const Owned& o = owned[item];
+    const std::vector<double>& w = d.scratch[o.subsystem].*src;
+    const int ns = subsystems_[o.subsystem].model->n_coords;
+    const int* z = subsystems_[o.subsystem].z_index.data();
+    for (int r = 0; r < rows; ++r)
+      for (int i = 0; i < ns; ++i)
+        for (int j = 0; j < ns; ++j)
+          dst[((rows * item + r) * n + z[i]) * n + z[j]] = w[((rows * o.index + r) * ns + i) * ns + j];
   };
-  scatter(points_, d.hessian_points, 2, &KinematicsDerivatives::Scratch::Hr, d.Hr);
-  scatter(forces_, every_force, 1, &KinematicsDerivatives::Scratch::Hl, d.Hl);
-  scatter(joints_, every_joint, 1, &KinematicsDerivatives::Scratch::HG, d.HG);
+  for (int p : d.hessian_points) scatter(points_, p, 2, &KinematicsDerivatives::Scratch::Hr, d.Hr);
+  for (int f = 0; f < n_forces(); ++f) scatter(forces_, f, 1, &KinematicsDerivatives::Scratch::Hl, d.Hl);
+  for (int j = 0; j < n_joints(); ++j) scatter(joints_, j, 1, &KinematicsDerivatives::Scratch::HG, d.HG);
 }
 
 void MultibodySystem::constraint(const double* q, ConstraintVector& xi, ConstraintMatrix& Phi) const {

@@ -157,6 +157,7 @@ class MultibodySystem {
   std::vector<int> foot_slot_;    // (points) index among its subsystem's foot_points (rhs_terms rows), -1: none
   // evaluate() and evaluate_for_rhs(): the kernel of each subsystem, then Eq. (15)'s assembly.
   void evaluate_terms(const double* q, const double* qd, Kinematics& k, bool for_rhs) const;
+  std::vector<int> every_point() const;  // 0 .. n_points() - 1
   // k.theta_rate = G qd from the joint gradients already in k (z coordinates).
   void joint_rates(const double* qd, Kinematics& k) const;
 };
