@@ -115,7 +115,7 @@ std::string ProsthesisExperiment::describe() const {
   if (stance_clearance_.second > stance_clearance_.first)
     os << " (straight-leg clearance over stance " << stance_clearance_.first * 1000 << " to "
        << stance_clearance_.second * 1000 << " mm)";
-  if (options_.events_method != "grf_20N") os << ", heel strikes of the '" << options_.events_method << "' events";
+  if (cycle_.event_method != kDefaultEventMethod) os << ", heel strikes of the '" << cycle_.event_method << "' events";
   return os.str();
 }
 

@@ -187,6 +187,10 @@ GaitEvents load_gait_events(const std::string& path, const std::string& method) 
     if (row[i_method] != method) continue;
     (kind == "heel_strike" ? events.heel_strikes : events.toe_offs).push_back(t);
   }
+  // The default method names the force plate's events; a file with one method only (a record
+  // imported from time-normalised strides has its own, "record") is read by that method.
+  if (events.heel_strikes.empty() && method == kDefaultEventMethod && methods.size() == 1)
+    return load_gait_events(path, *methods.begin());
   if (events.heel_strikes.empty()) {
     std::string known;
     for (const auto& m : methods) known += (known.empty() ? "" : ", ") + m;

@@ -51,10 +51,16 @@ struct GaitEvents {
   std::vector<double> toe_offs;
 };
 
+// The events method every app uses unless told otherwise: the force plate crossing 20 N.
+inline const std::string kDefaultEventMethod = "grf_20N";
+
 // Reads an events CSV with columns event,t,method (event is heel_strike or toe_off) and keeps
 // the rows of `method`. README: "grf_20N" (force plate crossing 20 N) is the reference;
-// "kinematic" lies about 40 ms earlier. DataError if the method has no heel strikes.
-GaitEvents load_gait_events(const std::string& path, const std::string& method = "grf_20N");
+// "kinematic" lies about 40 ms earlier. A file that holds a single method and not the default
+// one is read by its own method when the default is asked for (GaitEvents::method says which;
+// the importer of time-normalised strides writes "record"). DataError if the method has no
+// heel strikes.
+GaitEvents load_gait_events(const std::string& path, const std::string& method = kDefaultEventMethod);
 
 // Paths of the bundled copies under <repo>/data (compiled-in source path).
 std::string default_gait_csv_path();

@@ -29,7 +29,16 @@ ParameterSet ParameterSet::load(const std::string& path) {
     auto fail = [&](const std::string& msg) {
       throw ParameterError(path + ":" + std::to_string(line) + ": parameter '" + name + "': " + msg);
     };
-    if (!node.IsMap() || !node["value"] || !node["unit"]) fail("expected {value: <number>, unit: <unit>}");
+    if (node.IsMap() && node["text"]) {  // a word, not a number: {text: left, note: ...}
+      for (const auto& field : node) {
+        const std::string key = field.first.as<std::string>();
+        if (key != "text" && key != "note") fail("unknown field '" + key + "' of a text entry (text, note)");
+      }
+      if (!node["text"].IsScalar()) fail("text must be a single word or quoted string");
+      set.texts_[name] = {node["text"].as<std::string>(), line};
+      continue;
+    }
+    if (!node.IsMap() || !node["value"] || !node["unit"]) fail("expected {value: <number>, unit: <unit>} or {text: <word>}");
     for (const auto& field : node) {
       const std::string key = field.first.as<std::string>();
       if (key != "value" && key != "unit" && key != "note" && key != "fit_range")
@@ -70,6 +79,9 @@ std::string ParameterSet::where(const Entry& e) const {
 
 const ParameterSet::Entry& ParameterSet::entry(const std::string& name, const std::string& unit) const {
   auto it = entries_.find(name);
+  if (it == entries_.end() && texts_.count(name))
+    throw ParameterError(source_ + ":" + std::to_string(texts_.at(name).second) + ": parameter '" + name +
+                         "' is text ('" + texts_.at(name).first + "'), expected a number [" + unit + "]");
   if (it == entries_.end()) throw ParameterError(source_ + ": missing parameter '" + name + "' [" + unit + "]");
   if (it->second.unit != unit)
     throw ParameterError(where(it->second) + ": parameter '" + name + "' has unit '" + it->second.unit +
@@ -134,6 +146,12 @@ std::vector<std::string> ParameterSet::names() const {
   std::vector<std::string> out;
   for (const auto& kv : entries_) out.push_back(kv.first);
   return out;
+}
+
+const std::string& ParameterSet::text(const std::string& name) const {
+  auto it = texts_.find(name);
+  if (it == texts_.end()) throw ParameterError(source_ + ": missing text entry '" + name + "'");
+  return it->second.first;
 }
 
 std::string default_params_dir() {

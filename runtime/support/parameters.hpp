@@ -31,10 +31,13 @@ struct DataError : std::runtime_error {
 class ParameterSet {
  public:
   ParameterSet() = default;
-  // Reads a YAML mapping name -> {value, unit[, note]}. Throws ParameterError.
+  // Reads a YAML mapping name -> {value, unit[, note]} or {text[, note]}. Throws ParameterError.
   static ParameterSet load(const std::string& path);
 
   bool has(const std::string& name) const { return entries_.count(name) != 0; }
+  // Words rather than numbers (a subject's amputated side, the knee's make): `name: {text: left}`.
+  bool has_text(const std::string& name) const { return texts_.count(name) != 0; }
+  const std::string& text(const std::string& name) const;  // ParameterError naming the file if absent
   // The value of `name`, which must be stored with exactly `unit` ("1" for dimensionless).
   double get(const std::string& name, const std::string& unit) const;
   double get_positive(const std::string& name, const std::string& unit) const;      // > 0
@@ -63,6 +66,7 @@ class ParameterSet {
   std::string where(const Entry& e) const;
   std::string source_ = "<in memory>";
   std::map<std::string, Entry> entries_;
+  std::map<std::string, std::pair<std::string, int>> texts_;  // name -> (text, line)
 };
 
 // The project's params/ folder (compiled-in source path), or $GAIT_PARAMS_DIR when set.

@@ -101,7 +101,7 @@ MeasuredGait load_measured_gait(const MeasuredGaitSources& s) {
   // On a treadmill the belt's speed; overground (or with hip_x_ground) the hip's progression.
   m.speed = record.has("hip_x_ground") || co.belt_speed == 0 ? walking_speed(cycle) : co.belt_speed;
   m.body_mass = subject.get_positive("body_mass", "kg");
-  m.description = cycle.describe() + " (" + s.event_method + " heel strikes)";
+  m.description = cycle.describe() + " (" + cycle.event_method + " heel strikes)";
   m.phase = phase_grid(s.phases);
   const std::vector<double>& t = record.t();
   for (double p : m.phase) {
