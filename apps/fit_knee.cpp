@@ -223,6 +223,20 @@ int main(int argc, char** argv) {
     if (held_out)
       j["validation"] = {{"cycle", validation_cycle}, {"rms_deg", number_or_null(r.validation_rms_deg)},
                          {"outcome", r.validation.ok() ? "completed" : r.validation.sim.message}};
+    if (std::isfinite(r.nested_rms_deg))
+      j["nested_fit"] = {{"free", "k, c"}, {"rms_deg", r.nested_rms_deg},
+                         {"simulations", r.simulations_nested}};
+    {
+      const gait::ProsthesisRun& run = r.best.front();
+      const gait::KneeFeatures model = gait::knee_features(run.cycle_phase, run.knee_model),
+                               measured = gait::knee_features(run.cycle_phase, run.knee_measured);
+      const auto features = [](const gait::KneeFeatures& f) {
+        return nlohmann::json{{"stance_max_deg", f.stance_max_deg}, {"swing_peak_deg", f.swing_peak_deg},
+                              {"swing_peak_percent", f.swing_peak_percent}};
+      };
+      j["knee_features"] = {{"stance_share", gait::kKneeStanceEnd}, {"model", features(model)}, {"measured", features(measured)},
+                            {"cycle", cycles.front()}};
+    }
     j["simulations"] = r.simulations;
     j["reused_simulations"] = r.reused_simulations;
     j["iterations"] = r.iterations;

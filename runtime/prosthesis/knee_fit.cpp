@@ -377,6 +377,21 @@ void set_knee_start(const ProsthesisExperiment& experiment, std::optional<double
   }
 }
 
+KneeFeatures knee_features(const std::vector<double>& phase, const std::vector<double>& knee) {
+  if (phase.size() != knee.size() || phase.empty()) throw std::invalid_argument("knee_features: phase and knee differ in length");
+  KneeFeatures f;
+  f.stance_max_deg = -INFINITY, f.swing_peak_deg = -INFINITY;
+  for (std::size_t i = 0; i < phase.size(); ++i) {
+    const double deg = knee[i] * 180 / M_PI;
+    if (phase[i] <= kKneeStanceEnd) {
+      f.stance_max_deg = std::max(f.stance_max_deg, deg);
+    } else if (deg > f.swing_peak_deg) {
+      f.swing_peak_deg = deg, f.swing_peak_percent = 100 * phase[i];
+    }
+  }
+  return f;
+}
+
 KneeFitResult fit_knee(const ProsthesisExperiment& experiment, const KneeFitOptions& options, std::vector<double> target) {
   std::vector<std::vector<double>> targets;
   if (!target.empty()) targets.push_back(std::move(target));
@@ -445,6 +460,34 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
     return result;
   };
 
+  // A fit with more free parameters than k and c must never end worse than the nested k, c fit:
+  // that fit's optimum, the others at their starts, is a start of this one as well.
+  std::vector<std::map<std::string, double>> extra_starts = o.extra_starts;
+  const std::string k_name = experiments.front()->tunable("k").name, c_name = experiments.front()->tunable("c").name;
+  const auto is_free = [&](const std::string& name) {
+    return std::any_of(free.begin(), free.end(), [&](const FreeParameter& f) { return f.t.name == name; });
+  };
+  if (o.start_from_nested && p > 2 && is_free(k_name) && is_free(c_name)) {
+    KneeFitOptions nested = o;
+    nested.free = {k_name, c_name};
+    nested.profiles = false, nested.landscape_points = 0, nested.journal_path.clear();
+    nested.start_from_nested = false, nested.extra_starts.clear();
+    for (const FreeParameter& f : free) nested.start[f.t.name] = f.start;
+    if (o.run.progress) std::fprintf(stderr, "fit: the nested fit of %s and %s first\n", k_name.c_str(), c_name.c_str());
+    const KneeFitResult inner = fit_knee(experiments, nested, targets);
+    if (inner.interrupted) return stop_interrupted();
+    std::map<std::string, double> at;
+    for (const FittedParameter& f : inner.parameters) at[f.name] = f.value;
+    extra_starts.push_back(at);
+    result.nested_rms_deg = inner.rms_deg;
+    result.simulations_nested = inner.simulations;
+  }
+
+  const auto sse = [&](long index, const std::vector<double>& x) {
+    const auto knee = runs.knee_at_u(index, x);
+    return knee ? sum_of_squares(*knee, target) : static_cast<double>(INFINITY);
+  };
+
   // The start grid over the first two free parameters.
   const int g = o.grid_points > 1 ? o.grid_points : 0;
   const int grid_dims = std::min(3, p);
@@ -460,10 +503,6 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
       std::vector<double> x = u;
       for (int d = grid_dims - 1; d >= 0; --d, idx /= g) x[d] = free[d].u(node(free[d], static_cast<int>(idx % g)));
       return x;
-    };
-    auto sse = [&](long index, const std::vector<double>& x) {
-      const auto knee = runs.knee_at_u(index, x);
-      return knee ? sum_of_squares(*knee, target) : static_cast<double>(INFINITY);
     };
     std::unique_ptr<ProgressReporter> grid_line =
         o.run.progress ? std::make_unique<ProgressReporter>("fit: start grid", grid_runs) : nullptr;
@@ -489,8 +528,24 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
     }
   }
 
-  // The refinement.
+  // The other starts (the nested optimum): the refinement starts from the best of all, so it ends
+  // no worse than any of them (Levenberg-Marquardt accepts only steps that lower the cost).
   long next_index = grid_runs + 1;
+  if (!extra_starts.empty()) {
+    double best = sse(next_index++, u);
+    for (const auto& start : extra_starts) {
+      std::vector<double> x = u;
+      for (int i = 0; i < p; ++i) {
+        const auto it = start.find(free[i].t.name);
+        if (it != start.end()) x[i] = free[i].u(std::min(free[i].upper, std::max(free[i].lower, it->second)));
+      }
+      const double c = sse(next_index++, x);
+      if (c < best) best = c, u = x;
+    }
+    if (o.run.stopped()) return stop_interrupted();
+  }
+
+  // The refinement.
   KneeCost cost_function(runs, &next_index, free, o, target, o.run.threads);
   std::vector<double> live_u;
   Progress progress(o.run, o.max_iterations, free, live_u, result.cost_history, result.path);

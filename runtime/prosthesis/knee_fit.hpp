@@ -56,6 +56,12 @@ struct KneeFitOptions {
   // fit_range for the others. grid_points = 0 disables it.
   int grid_points = 5;
   double grid_span = 3.0;
+  // More starts for the refinement, by name (the others: their starts); the refinement begins at
+  // the best of these, the grid's best and the start.
+  std::vector<std::map<std::string, double>> extra_starts;
+  // With k, c and more free: fit k and c alone first and start from that optimum as well, so the
+  // larger fit never ends worse than its nested one (KneeFitResult::nested_rms_deg).
+  bool start_from_nested = true;
   bool profiles = true;            // compute the 95 % profile intervals (a few dozen simulations per side)
   int profile_max_iterations = 8;  // Levenberg-Marquardt iterations of each profile point's inner fit
   // n x n cost landscape over the two most correlated free parameters, the others at their fitted
@@ -108,6 +114,8 @@ struct KneeFitResult {
   // is a local minimum: the free parameters' values there, and the RMS; empty otherwise.
   std::vector<double> lower_minimum;
   double lower_minimum_rms_deg = NAN;
+  double nested_rms_deg = NAN;        // the nested k, c fit's RMS (NaN: no nested fit was run)
+  int simulations_nested = 0;         // its simulations (not in `simulations`)
   int simulations = 0, iterations = 0;
   int reused_simulations = 0;  // taken from the journal instead of simulated
   bool interrupted = false;    // stopped by gait::interrupted(); rerun with the journal to resume
@@ -119,6 +127,17 @@ struct KneeFitResult {
   ProsthesisRun validation;            // the held-out cycle's run (when one was given)
   ParameterValues values() const;      // the fitted values by name
 };
+
+// The features of a knee curve over a gait cycle that say whether a knee behaves like the
+// person's: the largest flexion in stance (0-40 % of the cycle: a passive knee aligned for stance
+// stays straight there) and the swing peak with its phase (the largest flexion after 40 %).
+struct KneeFeatures {
+  double stance_max_deg = NAN;
+  double swing_peak_deg = NAN, swing_peak_percent = NAN;
+};
+constexpr double kKneeStanceEnd = 0.40;  // cycle share counted as stance for the knee's stance flexion
+// `phase` in [0, 1] (ProsthesisRun::cycle_phase), `knee` in rad at those phases.
+KneeFeatures knee_features(const std::vector<double>& phase, const std::vector<double>& knee);
 
 // Fits to `targets` (rad, one curve per experiment, one value per sample of its cycle()); empty =
 // the measured knee angles. `validation`, when given, is simulated at the fitted values and its

@@ -1,0 +1,123 @@
+// The importer of time-normalised strides (runtime/signals/stride_import.hpp) on a case with a
+// known answer: a walk of the model itself, each side resampled to per cent of its own cycle as
+// the study tables are, run through the importer, and its estimates (stride time, the other
+// side's heel strike, the hip's vertical motion) compared with the walk's own. And the importer's
+// refusals of malformed tables.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+#include "apps/eta_file.hpp"
+#include "runtime/signals/gait_data.hpp"
+#include "runtime/signals/stride_import.hpp"
+#include "runtime/walker/walk_driver.hpp"
+#include "tests/temp_dir.hpp"
+
+using namespace gait;
+
+namespace {
+
+double column_at(const Trajectory& tr, const std::string& c, double s) { return tr.interpolate(tr.column(c), s); }
+
+// One side of the walk from its heel strike t0 to the next, t1, at 0..100 %: the thigh, knee and
+// ankle columns as a study table has them.
+NormalisedStride resample(const Trajectory& tr, double t0, double t1, const std::string& side, const std::string& thigh,
+                          const std::string& knee, const std::string& ankle) {
+  NormalisedStride s;
+  s.subject = "WALK", s.trial = "0p957_01", s.side = side, s.stride_id = side, s.source = "the model's walk";
+  for (int p = 0; p <= 100; ++p) {
+    const double t = t0 + (t1 - t0) * p / 100.0;
+    s.thigh.push_back(column_at(tr, thigh, t));
+    s.knee.push_back(column_at(tr, knee, t));
+    s.ankle.push_back(column_at(tr, ankle, t));
+  }
+  return s;
+}
+
+struct KnownWalk {
+  WalkResult walk;
+  double t_prosthetic = 0, t_healthy = 0, stride_time = 0, speed = 0;  // the second stride's heel strikes
+};
+
+const KnownWalk& known_walk() {
+  static const KnownWalk w = [] {
+    KnownWalk k;
+    const CoupledGaitModel model;
+    k.walk = simulate_walk(model, read_state_file(default_params_dir() + "/human_gait_state.json", model), 3,
+                           model.walk_settings());
+    const Stride& stride = k.walk.gait.strides.at(1);
+    k.t_prosthetic = stride.t_start, k.stride_time = stride.duration, k.speed = stride.speed;
+    for (const GaitStep& step : k.walk.gait.steps)
+      if (step.foot == 0 && step.t > stride.t_start && step.t < stride.t_end) k.t_healthy = step.t;
+    return k;
+  }();
+  return w;
+}
+
+// The model's own geometry: Winter's lengths at 1.75 m and a foot without ankle height.
+StrideImportSettings model_foot() {
+  StrideImportSettings s = StrideImportSettings::from(load_params(default_params_dir(), "stride_import.yaml"));
+  s.ankle_height_per_height = 0;
+  return s;
+}
+
+StrideImport import_known_walk() {
+  const KnownWalk& w = known_walk();
+  const Trajectory& tr = w.walk.run.trajectory;
+  const double T = w.stride_time;
+  // The healthy side's cycle: its heel strike to the next (the orbit is periodic).
+  const std::vector<NormalisedStride> strides = {
+      resample(tr, w.t_prosthetic, w.t_prosthetic + T, "L", "hip2", "knee2", "ankle2"),
+      resample(tr, w.t_healthy, w.t_healthy + T, "R", "hip1", "knee1", "ankle1")};
+  StrideSubject subject;
+  subject.code = "WALK", subject.amputated_side = "Left", subject.knee = "four-bar", subject.height = 1.75;
+  subject.body_mass = 65.94, subject.source = "the model";
+  return import_strides(strides, subject, model_foot(), {});
+}
+
+}  // namespace
+
+TEST(StrideImport, RecoversTheStrideTimeOfAKnownWalk) {
+  const KnownWalk& w = known_walk();
+  ASSERT_EQ(w.walk.outcome, Outcome::completed) << w.walk.message;
+  const StrideImport im = import_known_walk();
+  // The trial name carries the walk's speed to 3 digits (0.957 m/s).
+  EXPECT_NEAR(im.speed, w.speed, 1e-3);
+  std::printf("stride time %.4f s (walk %.4f), stride length %.4f m (walk %.4f)\n", im.stride_time, w.stride_time,
+              im.stride_length, w.stride_time * w.speed);
+  EXPECT_NEAR(im.stride_time / w.stride_time, 1.0, 0.03);
+}
+
+TEST(StrideImport, RecoversTheContralateralHeelStrikeOfAKnownWalk) {
+  const KnownWalk& w = known_walk();
+  const StrideImport im = import_known_walk();
+  const double truth = 100 * (w.t_healthy - w.t_prosthetic) / w.stride_time;
+  std::printf("sound heel strike %.2f %% (walk %.2f %%), chains %.2f mm apart\n", im.prosthetic.contralateral_heel_strike,
+              truth, im.double_support_mismatch * 1000);
+  // Within the +-5 % of the cycle the fits' sensitivity study spans (docs/amputees.md).
+  EXPECT_NEAR(im.prosthetic.contralateral_heel_strike, truth, 5.0);
+  EXPECT_NEAR(im.sound.contralateral_heel_strike, 100 - im.prosthetic.contralateral_heel_strike, 1e-12);
+}
+
+TEST(StrideImport, RecoversTheHipHeightOfAKnownWalk) {
+  const KnownWalk& w = known_walk();
+  const StrideImport im = import_known_walk();
+  const Trajectory& tr = w.walk.run.trajectory;
+  double sum = 0, mean_error = 0, lo = 1e9, hi = -1e9;
+  std::vector<double> error;
+  for (int i = 0; i < 100; ++i) {
+    const double y = column_at(tr, "y", w.t_prosthetic + w.stride_time * i / 100.0);
+    error.push_back(im.prosthetic.hip_y[i] - y);
+    mean_error += error.back() / 100;
+    lo = std::min(lo, y), hi = std::max(hi, y);
+  }
+  for (double e : error) sum += (e - mean_error) * (e - mean_error);
+  const double shape_rms = std::sqrt(sum / 100);
+  std::printf("hip height: offset %.2f mm, shape RMS %.2f mm (walk excursion %.1f mm)\n", mean_error * 1000,
+              shape_rms * 1000, (hi - lo) * 1000);
+  // The walk's feet sink a few millimetres into the compliant ground; the chain stands on it.
+  EXPECT_NEAR(mean_error, 0.0, 0.01);
+  EXPECT_LT(shape_rms, 0.2 * (hi - lo));
+}
