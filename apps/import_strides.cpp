@@ -7,8 +7,8 @@
 //   CODE_sound.csv, CODE_sound_events.csv, CODE_sound.subject.yaml   the sound side
 //   CODE_import.png                                           the reconstruction, to look at
 //
-//   import_strides --strides ../shared/data/amputee/hood2020_strides.csv \
-//                  --subjects ../shared/data/amputee/subjects.csv --subject TF19 --out out/amputees
+//   import_strides --strides data/amputee/hood2020_strides.csv --subjects data/amputee/subjects.csv \
+//                  --subject TF19 --out out/amputees
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -19,12 +19,13 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"Import time-normalised strides of a subject (both sides) as the project's gait records"};
-  std::string strides_path, subjects_path, out = "out/amputees";
+  std::string strides_path = std::string(GAIT_SOURCE_DIR) + "/data/amputee/hood2020_strides.csv";
+  std::string subjects_path = std::string(GAIT_SOURCE_DIR) + "/data/amputee/subjects.csv", out = "out/amputees";
   std::string params_dir = gait::default_params_dir();
   std::vector<std::string> codes;
   gait::StrideImportOptions options;
-  app.add_option("--strides", strides_path, "stride table (subject, TrialName, Side, VariableName, Dim, StrideID, GCpc_0..GCpc_100)")->required();
-  app.add_option("--subjects", subjects_path, "subject table (Subject Code, Mass(kg), Height(m), Amputation side, Prescribed Prosthesis Knee)")->required();
+  app.add_option("--strides", strides_path, "stride table (subject, TrialName, Side, VariableName, Dim, StrideID, GCpc_0..GCpc_100; default: the bundled data/amputee/hood2020_strides.csv)");
+  app.add_option("--subjects", subjects_path, "subject table (Subject Code, Mass(kg), Height(m), Amputation side, Prescribed Prosthesis Knee; default: the bundled data/amputee/subjects.csv)");
   app.add_option("--subject", codes, "subject code(s), comma-separated (e.g. TF19)")->required()->delimiter(',');
   app.add_option("--out", out, "output folder");
   app.add_option("--cycles", options.cycles, "cycles of the repeated stride in each record");

@@ -19,6 +19,7 @@ parameters:
   c_t2:   {value: 0.30, unit: m, kind: length, doc: "socket centre of mass from H"}
   I_t2:   {value: 0.01, unit: kg m^2, kind: inertia, doc: "socket about its centre of mass"}
   m_knee: {value: 0.9097, unit: kg, kind: mass, doc: "knee housing at the axis: the four-bar's four links (TABLE 1)"}
+  knee_alignment_offset: {value: 0.0, unit: m, kind: length, doc: "knee axis behind the socket's axis (posterior positive); the ankle stays on the axis"}
   l_s2:   {value: 0.46, unit: m, kind: length, doc: "pylon, knee axis to ankle (the straight leg as long as the four-bar's)"}
   m_s2:   {value: 0.5, unit: kg, kind: mass, doc: "pylon"}
   c_s2:   {value: 0.23, unit: m, kind: length, doc: "pylon centre of mass from the knee axis"}
@@ -29,8 +30,14 @@ parameters:
   I_f2:   {value: 0.00354, unit: kg m^2, kind: inertia, doc: "prosthetic foot about its centre of mass"}
 points:
   H:         {at: [x, y]}
-  knee2:     {from: H, length: l_t2, angle: a2}
-  ankle2:    {from: knee2, length: l_s2, angle: a22}
+  # The alignment: the knee axis sits knee_alignment_offset behind the socket's axis and the pylon
+  # brings the ankle back onto it, so the straight leg's ankle stays l_t2 + l_s2 below the hip. An
+  # axis behind the load line keeps a passive knee straight in stance (the prosthetist's bench
+  # alignment); 0 is the axis on the line.
+  knee_line: {from: H, length: l_t2, angle: a2}
+  knee2:     {from: knee_line, length: knee_alignment_offset, angle: a2 - pi/2}
+  pylon_end: {from: knee2, length: l_s2, angle: a22}
+  ankle2:    {from: pylon_end, length: knee_alignment_offset, angle: a22 + pi/2}
   heel2:     {from: ankle2, length: r_f2*l_f2, foot_angle: b2 + pi}
   toe2:      {from: ankle2, length: (1 - r_f2)*l_f2, foot_angle: b2}
   socket_com: {from: H, length: c_t2, angle: a2}

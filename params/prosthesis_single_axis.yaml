@@ -4,7 +4,8 @@
 # of the description given here overrides its value. fit_range: the bounds of fit_knee --free.
 knee_stiffness:       {value: 20,    unit: N m/rad,   fit_range: [0.5, 2000], note: "k of the rotational unit; about the four-bar cylinder's k times its moment arm squared (20400 N/m x (3 cm)^2)"}
 knee_damping:         {value: 1.0,   unit: N m s/rad, fit_range: [0.01, 200], note: "c of the rotational unit (the four-bar's c = 0.05 k, times the arm squared)"}
-knee_neutral:         {value: 0.0,   unit: rad,     note: "knee angle where the unit's spring is relaxed (full extension)"}
+knee_alignment_offset: {value: 0.0, unit: m,     fit_range: [-0.01, 0.04], note: "knee axis behind the socket's axis, posterior positive (description parameter; a prosthetist aligns it behind the load line for stance stability)"}
+knee_neutral:         {value: 0.0,   unit: rad,     fit_range: [-0.15, 0.15], note: "knee angle where the unit's spring is relaxed (full extension)"}
 knee_stop_angle:      {value: 0.0,   unit: rad,     fit_range: [-0.15, 0.10], note: "extension stop on the knee angle a2 - a22 (no hyperextension); free in a fit, it is where a marker-based knee angle reads the straight knee (Plug-in Gait reads it a few degrees negative)"}
 knee_stop_stiffness:  {value: 2000,  unit: N m/rad, note: "stiff one-sided spring of the stop (~35 N m/deg)"}
 knee_stop_damping:    {value: 20,    unit: N m s/rad, note: "stop damping c_s, ramped in over stop_damping_depth"}

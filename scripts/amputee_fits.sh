@@ -1,17 +1,18 @@
 #!/usr/bin/env bash
 # The knee fits on real prosthetic knees (docs/amputees.md): every subject of a stride table is
 # imported (import_strides), then fit_knee runs on its prosthetic side with the four-bar knee
-# (k, c; k, c and the cylinder's lower mount) and the single-axis knee (k, c; k, c and its
-# extension stop), and the k, c fits again on records imported with the stride time +-10 % and
-# the sound heel strike +-5 % of the cycle. Then scripts/amputee_table.py writes the tables.
+# (k, c; k, c and the cylinder's lower mount) and the single-axis knee (k, c; k, c and its axis'
+# alignment; k, c, alignment and the spring's neutral angle), and the k, c fits and the single-axis
+# knee's largest fit again on records imported with the stride time +-10 % and the sound heel
+# strike +-5 % of the cycle. Then scripts/amputee_table.py writes the tables.
 #
 #   scripts/amputee_fits.sh [OUT] [SUBJECT,...]      (default out/amputees, every subject of the table)
-# STRIDES, SUBJECTS: the tables (default ../shared/data/amputee/...); BUILD_DIR: the build (build).
+# STRIDES, SUBJECTS: the tables (default the bundled data/amputee/...); BUILD_DIR: the build (build).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/amputees}
-strides=${STRIDES:-../shared/data/amputee/hood2020_strides.csv}
-subjects_table=${SUBJECTS:-../shared/data/amputee/subjects.csv}
+strides=${STRIDES:-data/amputee/hood2020_strides.csv}
+subjects_table=${SUBJECTS:-data/amputee/subjects.csv}
 bin=${BUILD_DIR:-build}/apps
 codes=${2:-$(tail -n +2 "$subjects_table" | cut -d, -f1 | paste -sd, -)}
 mkdir -p "$out"
@@ -29,7 +30,9 @@ for code in ${codes//,/ }; do
   fit "$out/records" "$code" "$out/fits/$code/four_bar_kc" prosthesis k,c
   fit "$out/records" "$code" "$out/fits/$code/four_bar_kc_mount" prosthesis k,c,cylinder_lower_offset
   fit "$out/records" "$code" "$out/fits/$code/single_axis_kc" prosthesis_single_axis k,c
-  fit "$out/records" "$code" "$out/fits/$code/single_axis_kc_stop" prosthesis_single_axis k,c,knee_stop_angle
+  fit "$out/records" "$code" "$out/fits/$code/single_axis_kc_alignment" prosthesis_single_axis k,c,knee_alignment_offset
+  fit "$out/records" "$code" "$out/fits/$code/single_axis_kc_alignment_neutral" prosthesis_single_axis \
+    k,c,knee_alignment_offset,knee_neutral
   # Sensitivity to what the records lack: the stride time and the sound heel strike.
   T=$(awk -F'[:,]' '/^stride_time:/ {print $3}' "$out/records/$code.subject.yaml")
   phase=$(awk -F'[:,]' '/^contralateral_heel_strike:/ {print $3}' "$out/records/$code.subject.yaml")
@@ -43,6 +46,8 @@ for code in ${codes//,/ }; do
     "$bin/import_strides" --strides "$strides" --subjects "$subjects_table" --subject "$code" --out "$out/variants/$name" "$@" > /dev/null
     fit "$out/variants/$name" "$code" "$out/fits/$code/four_bar_kc_$name" prosthesis k,c --no-profiles
     fit "$out/variants/$name" "$code" "$out/fits/$code/single_axis_kc_$name" prosthesis_single_axis k,c --no-profiles
+    fit "$out/variants/$name" "$code" "$out/fits/$code/single_axis_kc_alignment_neutral_$name" prosthesis_single_axis \
+      k,c,knee_alignment_offset,knee_neutral --no-profiles
   done
 done
 python3 scripts/amputee_table.py "$out" > "$out/fit_table.md"

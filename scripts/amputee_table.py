@@ -14,10 +14,12 @@ import re
 import sys
 
 FITS = [("four_bar_kc", "four-bar, k c"), ("four_bar_kc_mount", "four-bar, k c mount"),
-        ("single_axis_kc", "single-axis, k c"), ("single_axis_kc_stop", "single-axis, k c stop")]
+        ("single_axis_kc", "single-axis, k c"), ("single_axis_kc_alignment", "single-axis, k c alignment"),
+        ("single_axis_kc_alignment_neutral", "single-axis, k c alignment neutral")]
 VARIANTS = ["stride_time_minus10", "stride_time_plus10", "contralateral_minus5", "contralateral_plus5"]
 SHORT = {"hydraulic_stiffness": "k", "hydraulic_damping": "c", "knee_stiffness": "k", "knee_damping": "c",
-         "cylinder_lower_offset": "mount", "knee_stop_angle": "stop"}
+         "cylinder_lower_offset": "mount", "knee_stop_angle": "stop", "knee_alignment_offset": "alignment",
+         "knee_neutral": "neutral"}
 
 
 def load(path):
@@ -70,7 +72,9 @@ def main():
                 continue
             f = j["knee_features"]
             m, x = f["model"], f["measured"]
-            values = "; ".join(value_text(n, p) for n, p in j["parameters"].items())
+            order = {"k": 0, "c": 1}
+            values = "; ".join(value_text(n, j["parameters"][n])
+                               for n in sorted(j["parameters"], key=lambda n: order.get(SHORT.get(n, n), 2)))
             nested = j.get("nested_fit")
             rms = f"{j['rms_deg']:.2f}" + (f" (nested {nested['rms_deg']:.2f})" if nested else "")
             print(f"| {code} ({info.get('knee', '?')}) | {label} | {rms} | {m['stance_max_deg']:.1f} / {x['stance_max_deg']:.1f} | "
@@ -81,14 +85,15 @@ def main():
     print()
     print("Sensitivity of the k, c fits: value at stride time -10 % / +10 % and sound heel strike -5 / +5 % of the cycle, against the fit on the estimates.")
     print()
-    print("| subject | model | k | c | RMS [deg] |")
+    print("| subject | model | k | c | RMS [deg] |")  # the k, c columns of each fit
     print("|---|---|---|---|---|")
     for code in codes:
-        for key in ("four_bar_kc", "single_axis_kc"):
+        for key in ("four_bar_kc", "single_axis_kc", "single_axis_kc_alignment_neutral"):
             base = load(os.path.join(fits_dir, code, key))
             if base is None:
                 continue
-            names = list(base["parameters"])
+            order = {"k": 0, "c": 1}
+            names = sorted(base["parameters"], key=lambda n: order.get(SHORT.get(n, n), 2))
             cells = {n: [] for n in names}
             rms = []
             for v in VARIANTS:
@@ -100,7 +105,7 @@ def main():
                     table[code]["fits"].setdefault(key, {}).setdefault("sensitivity", {})[v] = {
                         "rms_deg": j["rms_deg"], "parameters": {n: p["value"] for n, p in j["parameters"].items()}}
             fmt = lambda n: f"{base['parameters'][n]['value']:.4g} ({' / '.join(cells[n][:2])}; {' / '.join(cells[n][2:])})"
-            print(f"| {code} | {key.replace('_kc', '').replace('_', '-')} | {fmt(names[0])} | {fmt(names[1])} | "
+            print(f"| {code} | {key.replace('_kc', ', k c').replace('_', ' ')} | {fmt(names[0])} | {fmt(names[1])} | "
                   f"{base['rms_deg']:.2f} ({' / '.join(rms[:2])}; {' / '.join(rms[2:])}) |")
     with open(os.path.join(out, "fit_table.json.tmp"), "w") as f:
         json.dump(table, f, indent=2)

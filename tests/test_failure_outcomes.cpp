@@ -564,12 +564,14 @@ TEST(ParameterFiles, TheBundledFilesHoldEveryKnownNameAndNoOther) {
     const std::vector<std::string>& known = known_parameter_names(file);
     ASSERT_FALSE(known.empty()) << file;
     std::vector<std::string> names = load_params(default_params_dir(), file).names();  // throws on an unknown one
-    if (std::string(file) == "prosthesis.yaml")  // it may give description parameters too (the mount offsets)
-      names.erase(std::remove_if(names.begin(), names.end(),
-                                 [](const std::string& n) {
-                                   return n == "cylinder_upper_offset" || n == "cylinder_lower_offset";
-                                 }),
-                  names.end());
+    // A prosthesis file may give description parameters too (the four-bar's mount offsets, the
+    // single-axis knee's alignment, each with its fit_range).
+    names.erase(std::remove_if(names.begin(), names.end(),
+                               [](const std::string& n) {
+                                 return n == "cylinder_upper_offset" || n == "cylinder_lower_offset" ||
+                                        n == "knee_alignment_offset";
+                               }),
+                names.end());
     std::vector<std::string> expected = known;
     std::sort(expected.begin(), expected.end());
     EXPECT_EQ(names, expected) << file << ": the bundled file and the known names differ";

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 
 #include "apps/eta_file.hpp"
 #include "runtime/signals/gait_data.hpp"
@@ -120,4 +121,106 @@ TEST(StrideImport, RecoversTheHipHeightOfAKnownWalk) {
   // The walk's feet sink a few millimetres into the compliant ground; the chain stands on it.
   EXPECT_NEAR(mean_error, 0.0, 0.01);
   EXPECT_LT(shape_rms, 0.2 * (hi - lo));
+}
+
+namespace {
+
+const std::string kStrides = std::string(GAIT_SOURCE_DIR) + "/data/amputee/hood2020_strides.csv";
+const std::string kSubjects = std::string(GAIT_SOURCE_DIR) + "/data/amputee/subjects.csv";
+
+std::vector<std::string> lines_of(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> out;
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+// The bundled table with line `line` (1-based) passed through `edit`, written to `path`.
+std::string edited_table(const gait_test::TempDir& dir, int line, const std::function<std::string(std::string)>& edit) {
+  std::vector<std::string> lines = lines_of(kStrides);
+  lines.at(line - 1) = edit(lines.at(line - 1));
+  const std::string path = dir.path().string() + "/strides.csv";
+  std::ofstream out(path);
+  for (const auto& l : lines) out << l << "\n";
+  return path;
+}
+
+std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(StrideImport, ReadsTheStudyTableInTheProjectsConventions) {
+  const std::vector<NormalisedStride> s = read_normalised_strides(kStrides, "TF19");
+  ASSERT_EQ(s.size(), 2u);
+  const NormalisedStride& left = s[0].side == "L" ? s[0] : s[1];
+  EXPECT_EQ(left.trial, "0p8_05");
+  ASSERT_EQ(left.thigh.size(), 101u);
+  // Line 75 is TF19 L PelvisAngles Dim 2 at 0 %: 10.4151020050049 deg; line 78 HipAngles Dim 2:
+  // 28.4063549041748 deg. The thigh is hip flexion less the pelvic tilt.
+  EXPECT_NEAR(left.thigh[0] * 180 / M_PI, 28.4063549041748 - 10.4151020050049, 1e-9);
+  const StrideSubject subject = read_stride_subject(kSubjects, "TF19");
+  EXPECT_EQ(subject.amputated_side, "Left");
+  EXPECT_DOUBLE_EQ(subject.height, 1.6);
+  EXPECT_DOUBLE_EQ(subject.body_mass, 59);
+  EXPECT_DOUBLE_EQ(trial_speed("tf01_0p8_03", "x"), 0.8);
+  EXPECT_DOUBLE_EQ(trial_speed("1p25_02", "x"), 1.25);
+}
+
+TEST(StrideImport, RefusesMalformedTablesNamingTheFileLineAndColumn) {
+  gait_test::TempDir dir("stride_import");
+  EXPECT_NE(message_of([] { read_normalised_strides(kStrides, "TF99"); }).find("subjects in the file: TF01, TF07"),
+            std::string::npos);
+  EXPECT_NE(message_of([] { read_stride_subject(kSubjects, "TF99"); }).find("has no subject 'TF99'"), std::string::npos);
+  // A number that is not one: line 80 is TF19 L KneeAngles.
+  const std::string bad = edited_table(dir, 80, [](std::string l) { return l.replace(l.rfind(','), std::string::npos, ",abc"); });
+  const std::string m = message_of([&] { read_normalised_strides(bad, "TF19"); });
+  EXPECT_NE(m.find("line 80, column 'GCpc_100': 'abc' is not a number"), std::string::npos) << m;
+  // A row with a field missing.
+  const std::string short_row = edited_table(dir, 81, [](std::string l) { return l.substr(0, l.rfind(',')); });
+  EXPECT_NE(message_of([&] { read_normalised_strides(short_row, "TF19"); }).find("line 81: 106 fields, the header has 107"),
+            std::string::npos);
+  // A side without its knee row (the row renamed to another variable).
+  const std::string no_knee = edited_table(dir, 80, [](std::string l) { return l.replace(l.find("KneeAngles"), 10, "KneeMoment"); });
+  EXPECT_NE(message_of([&] { read_normalised_strides(no_knee, "TF19"); }).find("has no KneeAngles Dim 2 row"),
+            std::string::npos);
+  // A trial name without a speed.
+  EXPECT_NE(message_of([] { trial_speed("baseline_05", "f"); }).find("holds no speed"), std::string::npos);
+}
+
+TEST(StrideImport, RefusesAKneeRowThatIsNotSagittal) {
+  std::vector<NormalisedStride> strides = read_normalised_strides(kStrides, "TF19");
+  for (double& v : strides[0].knee) v = 0.1 * v;  // a frontal-plane knee: a few degrees
+  const StrideSubject subject = read_stride_subject(kSubjects, "TF19");
+  const std::string m = message_of([&] { import_strides(strides, subject, model_foot(), {}); });
+  EXPECT_NE(m.find("a sagittal knee flexes 20 deg or more in swing"), std::string::npos) << m;
+}
+
+TEST(StrideImport, WritesRecordsEveryAppReads) {
+  gait_test::TempDir dir("stride_import");
+  const StrideImportSettings settings = StrideImportSettings::from(load_params(default_params_dir(), "stride_import.yaml"));
+  const StrideImport im = import_strides(read_normalised_strides(kStrides, "TF19"), read_stride_subject(kSubjects, "TF19"),
+                                         settings, {});
+  const std::string stem = dir.path().string() + "/TF19";
+  write_imported_side(im, im.sound, stem + "_sound", 3, settings);
+  const GaitRecord record = load_gait_csv(stem + "_sound.csv");
+  EXPECT_EQ(record.rows(), 301u);
+  const GaitEvents events = load_gait_events(stem + "_sound_events.csv");  // the default method finds "record"
+  EXPECT_EQ(events.method, "record");
+  ASSERT_EQ(events.heel_strikes.size(), 4u);
+  EXPECT_NEAR(events.heel_strikes[3], 3 * im.stride_time, 1e-9);
+  const ParameterSet subject = ParameterSet::load(stem + "_sound.subject.yaml");
+  EXPECT_EQ(subject.text("side"), "sound");
+  EXPECT_EQ(subject.text("knee"), "3R80 Obk");
+  EXPECT_NEAR(subject.get("contralateral_heel_strike", "%"), 100 - im.prosthetic.contralateral_heel_strike, 1e-6);
+  // A cycle cut from it closes (the stride was made periodic) and advances at the belt speed.
+  const GaitCycle cycle = extract_cycle(record, events, 2, cycle_options_for(record, subject));
+  EXPECT_NEAR(walking_speed(cycle), 0.8, 1e-6);
+  EXPECT_NEAR(cycle.period(), im.stride_time, 1e-9);
 }
