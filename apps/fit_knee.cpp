@@ -92,12 +92,19 @@ int main(int argc, char** argv) {
   app.add_flag("--sensitivities", fit.sensitivities,
                "Levenberg-Marquardt's Jacobian from CVODES forward sensitivities (one run) instead of forward differences");
   bool no_profiles = false;
+  std::vector<double> window;
+  app.add_option("--fit-window", window,
+                 "the part of the cycle fitted, from,to in % of the cycle from heel strike (default 0,100; e.g. 60,100: "
+                 "the swing alone)")
+      ->delimiter(',')
+      ->expected(2);
   app.add_flag("--no-profiles", no_profiles, "skip the 95 % profile intervals (standard errors only)");
   app.add_option("--threads", fit.run.threads, "threads for the simulations (0: all cores)");
   app.add_option("--out", out, "output folder");
   bool fresh = false;
   app.add_flag("--fresh", fresh, "start afresh: ignore and replace <out>/fit_journal.csv (a journal of another configuration is replaced anyway)");
   CLI11_PARSE(app, argc, argv);
+  if (!window.empty()) fit.phase_window = {window[0] / 100, window[1] / 100};
   return gait::run_app([&] {
     fit.profiles = !no_profiles;
     fit.start.clear();
@@ -212,6 +219,7 @@ int main(int argc, char** argv) {
       j["se_c_N_s_per_m"] = number_or_null(r.se_c);
     }
     j["rms_deg"] = r.rms_deg;
+    j["fit_window_percent"] = {100 * fit.phase_window.first, 100 * fit.phase_window.second};
     nlohmann::json per_cycle = nlohmann::json::array();
     for (std::size_t i = 0; i < cycles.size(); ++i) per_cycle.push_back({{"cycle", cycles[i]}, {"rms_deg", r.rms_per_cycle[i]}});
     j["fitted_cycles"] = per_cycle;

@@ -50,8 +50,8 @@ struct FreeParameter {
 class KneeRuns {
  public:
   KneeRuns(const std::vector<const ProsthesisExperiment*>& e, const std::vector<FreeParameter>& free,
-           const KneeFitOptions& o, const std::vector<double>& target)
-      : e_(e), free_(free), o_(o) {
+           const KneeFitOptions& o, const std::vector<double>& target, const std::vector<char>& in_window)
+      : e_(e), free_(free), o_(o), target_(target), in_window_(in_window) {
     if (o.journal_path.empty()) return;
     std::string config = "fit_knee v2; free";
     for (const FreeParameter& f : free)
@@ -61,6 +61,8 @@ class KneeRuns {
               std::to_string(o.profile_max_iterations) + "; step " + format_field(o.relative_step) + "; grid " +
               std::to_string(o.grid_points) + " x " + format_field(o.grid_span) + "; derivatives " +
               (o.sensitivities ? "sensitivities" : "differences") + "; target";
+    if (o.phase_window != std::make_pair(0.0, 1.0))
+      config = "window " + format_field(o.phase_window.first) + " to " + format_field(o.phase_window.second) + "; " + config;
     for (double v : target) config += " " + format_field(v);
     for (const ProsthesisExperiment* x : e) config += "; " + x->fingerprint();
     std::vector<std::string> columns;
@@ -105,6 +107,7 @@ class KneeRuns {
       knee.insert(knee.end(), run.knee_model.begin(), run.knee_model.end());
     }
     count_simulation();
+    if (ok) outside_window_as_target(knee);
     if (journal_) {
       std::vector<std::string> f = given;
       f.push_back(ok ? "1" : "0");
@@ -144,6 +147,10 @@ class KneeRuns {
       for (std::size_t i = 0; i < u.size(); ++i)
         for (double v : d[i]) out.second[i].push_back(v * chain[i]);
     }
+    outside_window_as_target(out.first);
+    for (std::size_t r = 0; r < in_window_.size(); ++r)
+      if (!in_window_[r])
+        for (auto& column : out.second) column[r] = 0;
     count_simulation();
     return out;
   }
@@ -160,6 +167,12 @@ class KneeRuns {
   std::atomic<int> simulated{0}, reused{0};
 
  private:
+  // Samples outside the fitted phase window take the target's value: their residual and its
+  // derivatives are zero, so they do not count (KneeFitOptions::phase_window).
+  void outside_window_as_target(std::vector<double>& knee) const {
+    for (std::size_t r = 0; r < in_window_.size() && r < knee.size(); ++r)
+      if (!in_window_[r]) knee[r] = target_[r];
+  }
   void count_simulation() {
     const int count = ++simulated;
     if (o_.on_simulation) {
@@ -171,6 +184,8 @@ class KneeRuns {
   const std::vector<const ProsthesisExperiment*>& e_;
   const std::vector<FreeParameter>& free_;
   const KneeFitOptions& o_;
+  const std::vector<double>& target_;
+  const std::vector<char>& in_window_;
   std::unique_ptr<ResumableResults> journal_;
   std::mutex callback_mutex_;
 };
@@ -441,12 +456,27 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
     free.push_back(f);
   }
   const int p = static_cast<int>(free.size());
-  const std::size_t n = target.size();
+  // The samples inside the fitted phase window; n counts them (the residuals outside are zero).
+  check_range("start of the fitted phase window", o.phase_window.first, 0.0, 1.0);
+  check_range("end of the fitted phase window", o.phase_window.second, o.phase_window.first + 0.05, 1.0);
+  std::vector<char> in_window;
+  std::vector<std::size_t> window_count;
+  for (const ProsthesisExperiment* e : experiments) {
+    std::size_t count = 0;
+    for (double t : e->cycle().t) {
+      const double phase = t / e->cycle().period();
+      in_window.push_back(phase >= o.phase_window.first - 1e-12 && phase <= o.phase_window.second + 1e-12);
+      count += in_window.back();
+    }
+    window_count.push_back(count);
+  }
+  std::size_t n = 0;
+  for (std::size_t c : window_count) n += c;
   if (n <= static_cast<std::size_t>(p)) throw ParameterError("fit_knee: fewer knee samples than free parameters");
 
   const auto t0 = std::chrono::steady_clock::now();
   KneeFitResult result;
-  KneeRuns runs(experiments, free, o, target);
+  KneeRuns runs(experiments, free, o, target, in_window);
   std::vector<double> u(p);
   for (int i = 0; i < p; ++i) u[i] = free[i].u(free[i].start);
   const auto stop_interrupted = [&] {
@@ -791,11 +821,11 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
   const ParameterValues fitted = result.values();
   for (const ProsthesisExperiment* e : experiments) result.best.push_back(e->simulate(fitted, o.cycles));
   std::size_t begin = 0;
-  for (std::size_t end : cycle_end) {
+  for (std::size_t e = 0; e < cycle_end.size(); ++e) {
     double s = 0;
-    for (std::size_t r = begin; r < end; ++r) s += final_residuals[r] * final_residuals[r];
-    result.rms_per_cycle.push_back(std::sqrt(s / (end - begin)) * 180 / M_PI);
-    begin = end;
+    for (std::size_t r = begin; r < cycle_end[e]; ++r) s += final_residuals[r] * final_residuals[r];
+    result.rms_per_cycle.push_back(std::sqrt(s / window_count[e]) * 180 / M_PI);
+    begin = cycle_end[e];
   }
   if (validation) {
     result.validation = validation->simulate(fitted, o.cycles);

@@ -62,6 +62,10 @@ struct KneeFitOptions {
   // With k, c and more free: fit k and c alone first and start from that optimum as well, so the
   // larger fit never ends worse than its nested one (KneeFitResult::nested_rms_deg).
   bool start_from_nested = true;
+  // The part of each cycle the fit compares [fractions of the cycle from heel strike]; the default
+  // is the whole cycle. A window on stance or on swing asks what a constant k, c would be if only
+  // that part counted (a microprocessor knee changes its damping between them).
+  std::pair<double, double> phase_window{0.0, 1.0};
   bool profiles = true;            // compute the 95 % profile intervals (a few dozen simulations per side)
   int profile_max_iterations = 8;  // Levenberg-Marquardt iterations of each profile point's inner fit
   // n x n cost landscape over the two most correlated free parameters, the others at their fitted
