@@ -25,6 +25,7 @@
 
 #include "apps/app_common.hpp"
 #include "apps/eta_file.hpp"
+#include "apps/reference_options.hpp"
 #include "runtime/numerics/fixed_point.hpp"
 #include "runtime/walker/gait_finder.hpp"
 #include "runtime/walker/gait_quality.hpp"
@@ -95,6 +96,8 @@ int main(int argc, char** argv) {
                  "iterated --settle times: continuation from a neighbouring parameter value");
   app.add_option("--settle", settle, "iterations of the full-state map from --start before refining");
   app.add_option("--refine-iterations", refine_iterations, "Levenberg-Marquardt iterations of the refinement");
+  gait::ReferenceOptions reference;
+  gait::add_reference_options(app, reference);
   CLI11_PARSE(app, argc, argv);
   return gait::run_app([&] {
     gait::ensure_directory(out);
@@ -102,10 +105,13 @@ int main(int argc, char** argv) {
     if (pso.particles < 0 || (pso.particles == 0 && start_file.empty() && start_state_file.empty()))
       throw gait::ParameterError("--particles must be positive (0 only with --start or --start-state)");
     if (settle < 0) throw gait::ParameterError("--settle must be >= 0");
+    const std::string subject_file = gait::resolve_reference(reference);
+    gait::load_measured_gait(reference.reference);  // a bad reference is refused before the search
     gait::PoincareOptions map_options;
     map_options.model.params_dir = params;
     map_options.model.cpg_file = cpg_file;
     map_options.model.prosthesis_model = model_name;
+    map_options.model.body = gait::subject_body_option(subject_file, model_name, params);
     if (hydraulic_k != 0) map_options.model.hydraulic_stiffness = gait::check_range("--k", hydraulic_k, 1e-3, 1e7);
     if (hydraulic_c != -1) map_options.model.hydraulic_damping = gait::check_range("--c", hydraulic_c, 0.0, 1e6);
     gait::Eq18Vector start_eta{};
@@ -130,7 +136,8 @@ int main(int argc, char** argv) {
                              " c2=" + gait::format_field(pso.c2) + " params=" + (params.empty() ? "default" : params) +
                              " cpg=" + cpg_file + " phase=" + gait::format_field(map_options.model.walk_settings->cpg_phase) +
                              " k=" + gait::format_field(hydraulic_k) + " c=" + gait::format_field(hydraulic_c) +
-                             " inputs=" + gait::inputs_fingerprint({params.empty() ? gait::default_params_dir() : params});
+                             " inputs=" + gait::inputs_fingerprint({params.empty() ? gait::default_params_dir() : params}) +
+                             (subject_file.empty() ? "" : " model=" + model_name + " subject=" + gait::inputs_fingerprint({subject_file}));
     if (!start_file.empty()) fo.start_eta = start_eta, fo.start_label = "start " + start_file;
     if (!start_state_file.empty()) {
       fo.start_state = gait::read_state_file(start_state_file, gait::CoupledGaitModel(map_options.model));
@@ -177,8 +184,8 @@ int main(int argc, char** argv) {
     const gait::WalkResult& walk = found.long_run;
     const int strides = static_cast<int>(walk.gait.strides.size());
     const std::string long_run_end = std::string(gait::outcome_name(walk.outcome)) + (walk.message.empty() ? "" : ": " + walk.message);
-    // How human-like the gait is: the long run's last complete cycle against the bundled record.
-    const gait::GaitQuality quality = gait::report_gait_quality(model, walk, {}, out);
+    // How human-like the gait is: the long run's last complete cycle against the reference record.
+    const gait::GaitQuality quality = gait::report_gait_quality(model, walk, reference.reference, out);
     {
       nlohmann::json st;
       st["note"] = "Full state of the coupled model at the prosthetic heel strike of the fixed point (x = 0); "
@@ -225,6 +232,7 @@ int main(int argc, char** argv) {
                      {"mean_stride_time_s", walk.gait.mean_stride_time}, {"wall_seconds", walk.wall_seconds},
                      {"gait_quality", "gait_quality.json (last cycle of the long run)"},
                      {"all_quality_targets_met", quality.all_targets_met()}};
+    j["body"] = model.body() ? model.body()->to_json() : nlohmann::json("default (models/healthy.yaml, MODEL.md 'Body parameters')");
     j["paper"] = {{"f_min", 1.448}, {"largest_modulus", 5.94}, {"strides_before_fall", 5}};
     j["cost_definition"] = "swarm: f = |S (P(eta) - eta)| over Eq. (18)'s 10 numbers, S = 1 on angles [rad], 0.1 s on rates "
                            "[rad/s], CPG reset at heel strike; refinement: |S (F(s) - s)| over the 46 section coordinates, "

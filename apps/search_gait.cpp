@@ -5,6 +5,7 @@
 // swing, a speed off the data's and a walk that is not period 1 (params/gait_search.yaml).
 //
 //   search_gait --generations 150 --out docs/results/human_gait/search
+//   search_gait --reference out/amputees/TF19 --model prosthesis_single_axis ...   # both legs against a record pair
 //   search_gait --cpg <earlier out>/cpg_human.yaml --start <earlier out>/best_start.json --sigma 0.06 ...
 //   (then copy cpg_human.yaml into a parameter folder: find_gait --cpg cpg_human.yaml --start
 //   <out>/best_start.json refines the periodic gait; README "A human-like gait")
@@ -69,7 +70,9 @@ int main(int argc, char** argv) {
   CmaesOptions cmaes;
   std::string out = "out/human_gait", params, cpg_file = "cpg_walk.yaml", start_file, space_file = "gait_search_space.yaml";
   bool fresh = false;
-  MeasuredGaitSources reference;
+  ReferenceOptions reference_options;
+  MeasuredGaitSources& reference = reference_options.reference;
+  std::string model_name = "prosthesis";
   app.add_option("--generations", cmaes.generations, "CMA-ES generations per run");
   app.add_option("--population", cmaes.population, "CMA-ES population (lambda) per run");
   app.add_option("--runs", cmaes.islands, "independent CMA-ES runs (one per thread)");
@@ -82,18 +85,25 @@ int main(int argc, char** argv) {
   app.add_option("--space", space_file, "the decision vector with its bounds: a file of the parameter folder or a path (default gait_search_space.yaml)");
   app.add_option("--out", out, "output folder");
   app.add_flag("--fresh", fresh, "discard an existing journal of another configuration");
-  add_reference_options(app, reference);
+  app.add_option("--model", model_name,
+                 "prosthesis description models/<NAME>.yaml, constants <params>/<NAME>.yaml: prosthesis (four-bar knee, "
+                 "default) or prosthesis_single_axis");
+  add_reference_options(app, reference_options);
   CLI11_PARSE(app, argc, argv);
   return run_app([&] {
     InterruptGuard guard;
     const std::string dir = params.empty() ? default_params_dir() : params;
     if (start_file.empty()) start_file = dir + "/walk_best_eta.json";
+    const std::string subject_file = resolve_reference(reference_options);
     GaitSearchSettings settings = GaitSearchSettings::from_files(dir, space_file);
     settings.cpg_file = cpg_file;
+    settings.prosthesis_model = model_name;
+    settings.body = subject_body_option(subject_file, model_name, dir);
+    if (settings.body) std::fprintf(stderr, "search_gait: %s\n", settings.body->describe().c_str());
     double phase = -1;
     settings.start_eta = read_eta_file(start_file, &phase);
     if (phase != -1) settings.start_phase = check_range(start_file + ": cpg_phase", phase, 0, 0.999999);
-    reference.phases = GaitQualitySettings::from(load_params(dir, "gait_quality.yaml")).phases;
+    reference.phases = gait_quality_settings(dir, !reference.pair.empty()).phases;
     const GaitSearchProblem problem(settings, load_measured_gait(reference));
     ensure_directory(out);
 
@@ -102,7 +112,15 @@ int main(int argc, char** argv) {
         " generations=" + std::to_string(cmaes.generations) + " sigma=" + format_field(cmaes.sigma0) +
         " seed=" + std::to_string(cmaes.seed) + " cpg=" + cpg_file + " cycle=" + std::to_string(reference.cycle) +
         " events=" + reference.event_method +
-        " inputs=" + inputs_fingerprint({dir, problem.cpg_path(), space_file, start_file, reference.kinematics, reference.events, reference.forces, reference.subject});
+        " inputs=" + inputs_fingerprint({dir, problem.cpg_path(), space_file, start_file, reference.kinematics, reference.events, reference.forces, reference.subject}) +
+        (subject_file.empty() && reference.pair.empty() && model_name == "prosthesis"
+             ? ""
+             : " model=" + model_name + " subject=" + inputs_fingerprint({subject_file}) + " pair=" + reference.pair +
+                   (reference.pair.empty() ? ""
+                                           : " pair_inputs=" + inputs_fingerprint({reference.pair + ".csv", reference.pair + "_events.csv",
+                                                                                   reference.pair + ".subject.yaml", reference.pair + "_sound.csv",
+                                                                                   reference.pair + "_sound_events.csv",
+                                                                                   reference.pair + "_sound.subject.yaml"})));
     ResumableResults journal(out + "/search_journal.csv", fingerprint,
                              cmaes_journal_columns(problem.dimension(), kJournalExtra), fresh,
                              static_cast<std::size_t>(cmaes.population));
@@ -161,6 +179,8 @@ int main(int argc, char** argv) {
                            {"lower", settings.free[i].lower}, {"upper", settings.free[i].upper},
                            {"start", problem.start()[i]}, {"best", x[i]}});
     j["best_cost"] = r.best_cost;
+    j["model"] = model_name;
+    j["body"] = settings.body ? settings.body->to_json() : nlohmann::json("default (models/healthy.yaml, MODEL.md 'Body parameters')");
     j["best_run"] = r.best_island;
     j["best_walk"] = {{"outcome", gait::outcome_name(best.outcome)}, {"message", best.message}, {"strides", best.strides}, {"periodicity", best.periodicity},
                       {"all_targets_met", best.quality.all_targets_met()}};

@@ -8,6 +8,8 @@
 //   walk --eta -0.22,0.38,0.02,0.04,-0.01,-0.13,-1.9,0.63,0.62,0.14 --out out/walk
 //   walk --eta-file eta.json --out out/walk   # {"eta": [10 numbers], "cpg_phase": p} or [10 numbers]
 //   walk --state-file out/gait/fixed_point_state.json --strides 100   # a full state (find_gait's fixed point)
+//   walk --subject person.subject.yaml --strides 5   # the body of a person (height, body_mass; Winter's table)
+//   walk --reference out/amputees/TF19 --model prosthesis_single_axis   # against an amputee's record pair
 //
 // Simulates N strides (prosthetic heel strike to prosthetic heel strike) or until a fall, and
 // writes into --out: trajectory.csv (coordinates, rates, joint angles, torques, contact forces,
@@ -246,7 +248,7 @@ int main(int argc, char** argv) {
   int strides = 5;
   double cpg_phase = -1, hydraulic_k = 0, hydraulic_c = -1;
   bool quiet = false, opensim = false;
-  MeasuredGaitSources reference;
+  ReferenceOptions reference;
   add_reference_options(app, reference);
   app.add_option("--eta", eta_text, "Eq. (18) vector: a1,a2,a1-a11,a2-a22,b1 and their rates (10 numbers)");
   app.add_flag("--paper-g", paper_g, "start from the paper's optimal particle g (section 3.3) instead of the default gait");
@@ -269,6 +271,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   return run_app([&]() -> int {
     if (strides < 1) throw ParameterError("--strides must be at least 1");
+    const std::string subject_file = resolve_reference(reference);
     CoupledGaitOptions mo;
     mo.params_dir = params_dir;
     mo.prosthesis_model = model_name;
@@ -276,7 +279,9 @@ int main(int argc, char** argv) {
     mo.hydraulic_damping = hydraulic_c;
     mo.cpg_file = cpg_file;
     mo.healthy_joint_limits = !no_healthy_limits;
+    mo.body = subject_body_option(subject_file, model_name, params_dir);
     CoupledGaitModel model(mo);
+    if (model.body() && !quiet) std::fprintf(stderr, "walk: %s\n", model.body()->describe().c_str());
     WalkStartOptions so;
     if (!eta_text.empty()) so.eta = parse_eta_list(eta_text);
     so.eta_file = eta_file;
@@ -297,7 +302,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "walk: eta from %s, CPG phase %.4f (CPG period %.4f s), %d strides; completion residual %.1e m\n",
                      eta_source.c_str(), settings.cpg_phase, start.cpg_period, strides, completion_residual);
     }
-    load_measured_gait(reference);  // a bad reference is refused before the simulation
+    load_measured_gait(reference.reference);  // a bad reference is refused before the simulation
     ensure_directory(out);
 
     WalkResult w = simulate_walk(model, y0, strides, settings, [&](const WalkProgress& p) {
@@ -336,6 +341,8 @@ int main(int argc, char** argv) {
       per.push_back({{"t_start", s.t_start}, {"t_end", s.t_end}, {"duration", s.duration}, {"length", s.length}, {"speed", s.speed}});
     j["strides"] = per;
     j["t_end_s"] = w.run.t_end;
+    j["body"] = model.body() ? model.body()->to_json() : nlohmann::json("default (models/healthy.yaml, MODEL.md 'Body parameters')");
+    j["total_mass_kg"] = model.total_mass();
     j["eta"] = std::vector<double>(eta.begin(), eta.end());
     j["eta_source"] = eta_source;
     j["eta_at_end"] = [&] {
@@ -357,7 +364,7 @@ int main(int argc, char** argv) {
     write_file_atomic(out + "/summary.json", j.dump(2) + "\n");
 
     // The gait-quality report: the last complete cycle against the measured one.
-    const GaitQuality quality = report_gait_quality(model, w, reference, out);
+    const GaitQuality quality = report_gait_quality(model, w, reference.reference, out);
 
     if (gnuplot_available()) {
       write_snapshots(model, w, out + "/snapshots.png", label);

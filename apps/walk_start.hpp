@@ -38,11 +38,12 @@ struct WalkStart {
 inline WalkStart choose_walk_start(const CoupledGaitModel& model, WalkStartOptions o) {
   if (o.eta.has_value() + !o.eta_file.empty() + !o.state_file.empty() + o.paper_g > 1)
     throw ParameterError("give one of --eta, --eta-file, --state-file and --paper-g");
-  // The default start: the human-like periodic gait's full state, which is the four-bar's; another
-  // knee starts from that gait's Eq. (18) vector and CPG phase.
+  // The default start: the human-like periodic gait's full state, which is the four-bar's on the
+  // default body; another knee or a person's body starts from that gait's Eq. (18) vector and CPG
+  // phase (the completion puts the stance foot of that body on the ground).
   const std::string folder = o.params_dir.empty() ? default_params_dir() : o.params_dir;
   if (!o.eta && o.eta_file.empty() && o.state_file.empty() && !o.paper_g) {
-    if (std::string(knee_model(model.system()).name) == "prosthesis") o.state_file = folder + "/human_gait_state.json";
+    if (std::string(knee_model(model.system()).name) == "prosthesis" && !model.body()) o.state_file = folder + "/human_gait_state.json";
     else o.eta_file = folder + "/human_gait_start.json";
   }
   WalkStart s;

@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "runtime/walker/gait_quality.hpp"
+#include "tests/temp_dir.hpp"
 
 using namespace gait;
 
@@ -165,5 +168,189 @@ TEST(GaitQuality, MissingForceFileIsNamed) {
     FAIL() << "no error";
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/forces.csv"), std::string::npos) << e.what();
+  }
+}
+
+// ---- against an amputee's record pair --------------------------------------------------------
+
+namespace {
+
+// The prosthetic side of a synthetic pair (rad, phase s in [0, 1) from its own heel strike): a
+// knee that flexes to 0.05 rad at 20 % in stance (0-40 %) and peaks at 0.9 rad at 70 % in swing.
+double pair_knee(double s) {
+  return s < 0.4 ? 0.05 * std::pow(std::sin(M_PI * s / 0.4), 2) : 0.9 * std::pow(std::sin(M_PI * (s - 0.4) / 0.6), 2);
+}
+double pair_thigh(double s) { return 0.2 * std::cos(2 * M_PI * s) + 0.05; }
+double pair_ankle(double s) { return 0.05 * std::sin(2 * M_PI * s); }
+// The sound side: the able-bodied curves of synthetic_measured.
+double sound_thigh(double s) { return 0.25 * std::cos(2 * M_PI * s); }
+double sound_knee(double s) { return 0.6 - 0.5 * std::cos(2 * M_PI * s); }
+double sound_ankle(double s) { return 0.1 * std::sin(2 * M_PI * s); }
+
+// Writes DIR/CODE{,_sound}.csv, _events.csv and .subject.yaml in the importer's format: t = 0 at
+// that side's heel strike, `cycles` identical cycles of period kT, 101 samples per cycle.
+std::string write_pair(const gait_test::TempDir& dir, double contralateral, double belt_speed, int cycles = 3) {
+  const std::string stem = dir.file("TFX");
+  for (const std::string side : {"", "_sound"}) {
+    const bool sound = side == "_sound";
+    std::ofstream csv(stem + side + ".csv");
+    csv.precision(17);
+    csv << "t,hip_x,hip_y,hip_x_ground,thigh_angle,knee_angle,shank_angle,ankle_angle,foot_angle\n";
+    for (int i = 0; i <= 100 * cycles; ++i) {
+      const double t = kT * i / 100.0, s = std::fmod(i / 100.0, 1.0);
+      const double thigh = sound ? sound_thigh(s) : pair_thigh(s), knee = sound ? sound_knee(s) : pair_knee(s);
+      const double ankle = sound ? sound_ankle(s) : pair_ankle(s), shank = thigh - knee;
+      csv << t << ",0," << 0.9 << "," << belt_speed * t << "," << thigh << "," << knee << "," << shank << "," << ankle << ","
+          << shank + ankle << "\n";
+    }
+    std::ofstream events(stem + side + "_events.csv");
+    events.precision(17);
+    events << "event,t,method\n";
+    for (int k = 0; k <= cycles; ++k) {
+      events << "heel_strike," << k * kT << ",record\n";
+      if (k < cycles) events << "toe_off," << (k + 0.62) * kT << ",record\n";
+    }
+    std::ofstream subject(stem + side + ".subject.yaml");
+    subject << "height: {value: 1.70, unit: m}\nbody_mass: {value: 75, unit: kg}\n"
+            << "subject_thigh_length: {value: 0.41, unit: m}\nsubject_shank_length: {value: 0.42, unit: m}\n"
+            << "belt_speed: {value: " << belt_speed << ", unit: m/s}\nstride_time: {value: " << kT << ", unit: s}\n"
+            << "contralateral_heel_strike: {value: " << (sound ? 100 - contralateral : contralateral) << ", unit: \"%\"}\n"
+            << "stance_penetration: {value: 0.003, unit: m}\namputated_side: {text: left}\nknee: {text: 3R80}\n"
+            << "side: {text: " << (sound ? "sound" : "prosthetic") << "}\n";
+  }
+  return stem;
+}
+
+// A walk over three healthy cycles whose healthy leg is the sound side's curves plus `d_sound`
+// and whose prosthetic leg (from its own strikes, half a cycle later) is the prosthetic side's
+// plus `d_thigh`, `d_knee`, `d_ankle` (rad); one contact phase per foot.
+Trajectory synthetic_pair_walk(double d_sound, double d_thigh, double d_knee, double d_ankle, GaitSteps& steps) {
+  Trajectory tr;
+  tr.names = {"t", "x", "hip1", "knee1", "ankle1", "knee2", "heel1_normal", "toe1_normal", "heel2_normal", "toe2_normal",
+              "hip2", "ankle2"};
+  auto force = [&](double phase) { return phase < 0.6 ? kWeight * std::sin(M_PI * phase / 0.6) : 0.0; };
+  const int rows = 3600;
+  for (int i = 0; i <= rows; ++i) {
+    const double t = 3 * kT * i / rows;
+    const double s = std::fmod(t / kT, 1.0), sp = std::fmod(t / kT + 0.5, 1.0);
+    tr.rows.push_back({t, kSpeed * t, sound_thigh(s) + d_sound, sound_knee(s) + d_sound, sound_ankle(s) + d_sound,
+                       pair_knee(sp) + d_knee, 0.5 * force(s), 0.5 * force(s), 0.5 * force(sp), 0.5 * force(sp),
+                       pair_thigh(sp) + d_thigh, pair_ankle(sp) + d_ankle});
+  }
+  steps = {};
+  for (int c = 0; c <= 3; ++c) {
+    steps.steps.push_back({0, c * kT, "heel1", kSpeed * c * kT});
+    if (c < 3) steps.steps.push_back({1, (c + 0.5) * kT, "heel2", kSpeed * (c + 0.5) * kT});
+  }
+  return tr;
+}
+
+GaitQualitySettings pair_settings() {
+  GaitQualitySettings s = gait_quality_settings("", true);
+  s.body_weight = kWeight;
+  return s;
+}
+
+}  // namespace
+
+TEST(GaitQualityAmputee, ARecordPairIsReadSideBySide) {
+  gait_test::TempDir dir("gait_quality_pair");
+  MeasuredGaitSources sources;
+  sources.pair = write_pair(dir, 52, 1.0);
+  const MeasuredGait m = load_measured_gait(sources);
+  ASSERT_TRUE(m.amputee_pair);
+  ASSERT_EQ(m.phase.size(), 101u);
+  EXPECT_NEAR(m.period, kT, 1e-12);
+  EXPECT_NEAR(m.prosthetic_period, kT, 1e-12);
+  EXPECT_NEAR(m.belt_speed, 1.0, 1e-12);
+  EXPECT_NEAR(m.body_mass, 75, 1e-12);
+  EXPECT_NEAR(m.contralateral_heel_strike, 52, 1e-12);
+  for (std::size_t i = 0; i < m.phase.size(); ++i) {
+    const double s = std::fmod(m.phase[i] / 100.0, 1.0);
+    EXPECT_NEAR(m.thigh[i], sound_thigh(s), 1e-12);  // the sound side for the healthy leg
+    EXPECT_NEAR(m.prosthetic_knee[i], pair_knee(s), 1e-12);
+    EXPECT_NEAR(m.prosthetic_thigh[i], pair_thigh(s), 1e-12);
+  }
+  EXPECT_NE(m.description.find("TFX_sound.csv"), std::string::npos) << m.description;
+  EXPECT_NE(m.prosthetic_description.find("TFX.csv"), std::string::npos) << m.prosthetic_description;
+  EXPECT_NE(m.description.find("record heel strikes"), std::string::npos) << m.description;
+}
+
+TEST(GaitQualityAmputee, EachLegAgainstItsOwnSideGivesTheKnownAnswers) {
+  gait_test::TempDir dir("gait_quality_pair");
+  MeasuredGaitSources sources;
+  sources.pair = write_pair(dir, 52, 1.0);
+  const MeasuredGait m = load_measured_gait(sources);
+  GaitSteps steps;
+  const double d_sound = 1 * kDeg, d_thigh = 3 * kDeg, d_knee = 4 * kDeg, d_ankle = 2 * kDeg;
+  const Trajectory tr = synthetic_pair_walk(d_sound, d_thigh, d_knee, d_ankle, steps);
+  const GaitQuality q = assess_gait(tr, steps, m, pair_settings());
+  ASSERT_TRUE(q.ok) << q.message;
+  ASSERT_TRUE(q.amputee.present);
+  // A constant offset is its own RMS: each leg against its own side, from its own heel strike.
+  EXPECT_NEAR(q.thigh_rms, 1.0, 1e-6);
+  EXPECT_NEAR(q.knee_rms, 1.0, 1e-6);
+  EXPECT_NEAR(q.ankle_rms, 1.0, 1e-6);
+  EXPECT_NEAR(q.amputee.prosthetic_thigh_rms, 3.0, 1e-6);
+  EXPECT_NEAR(q.prosthetic_knee_rms, 4.0, 1e-6);
+  EXPECT_NEAR(q.amputee.prosthetic_ankle_rms, 2.0, 1e-6);
+  // Stance maximum (0-40 %): 0.05 rad at 20 %; swing peak 0.9 rad at 70 %; the model's 4 deg more.
+  EXPECT_NEAR(q.amputee.knee_stance_max_measured, 0.05 / kDeg, 1e-9);
+  EXPECT_NEAR(q.amputee.knee_stance_max_model, 0.05 / kDeg + 4, 1e-9);
+  EXPECT_NEAR(q.amputee.knee_swing_peak_measured, 0.9 / kDeg, 1e-9);
+  EXPECT_NEAR(q.amputee.knee_swing_peak_phase_measured, 70, 1e-9);
+  EXPECT_NEAR(q.amputee.knee_swing_peak_model, 0.9 / kDeg + 4, 1e-9);
+  EXPECT_NEAR(q.amputee.knee_swing_peak_phase_model, 70, 1e-6);
+  // The most extended sound thigh: -0.25 rad at 50 % (the model's 1 deg less extended).
+  EXPECT_NEAR(q.amputee.sound_thigh_min_measured, -0.25 / kDeg, 1e-9);
+  EXPECT_NEAR(q.thigh_min, -0.25 / kDeg + 1, 1e-6);
+  // Steps: the model's symmetric, the record's sound strike at 52 % of the prosthetic cycle:
+  // 0.52 T and 0.48 T, symmetry index 200 x 0.04 / 1 = 8 %.
+  EXPECT_NEAR(q.step_time_symmetry, 0.0, 1e-9);
+  EXPECT_NEAR(q.amputee.step_time_healthy_measured, 0.52 * kT, 1e-12);
+  EXPECT_NEAR(q.amputee.step_time_prosthetic_measured, 0.48 * kT, 1e-12);
+  EXPECT_NEAR(q.amputee.step_time_asymmetry_measured, 8.0, 1e-9);
+  // The amputee targets: a 4 deg knee offset puts the stance maximum at 6.9 deg, above 5 deg.
+  const nlohmann::json t = q.targets();
+  EXPECT_TRUE(t["sound_thigh_rms_deg"]["met"].get<bool>());
+  EXPECT_TRUE(t["prosthetic_thigh_rms_deg"]["met"].get<bool>());    // 3 <= 6
+  EXPECT_TRUE(t["prosthetic_knee_rms_deg"]["met"].get<bool>());     // 4 <= 6
+  EXPECT_FALSE(t["prosthetic_knee_stance_max_deg"]["met"].get<bool>());
+  EXPECT_TRUE(t["speed_m_s"]["met"].get<bool>());                   // 1.0 within 1.0 +- 0.05
+  EXPECT_FALSE(t.contains("healthy_knee_min_deg"));                 // the able-bodied targets are not the amputee's
+  EXPECT_FALSE(q.all_targets_met());
+  const nlohmann::json j = gait_quality_json(q, m);
+  EXPECT_NEAR(j["amputee"]["prosthetic_rms_deg"]["knee"].get<double>(), 4.0, 1e-6);
+  EXPECT_NEAR(j["amputee"]["step_time_asymmetry_percent"]["measured"].get<double>(), 8.0, 1e-9);
+}
+
+TEST(GaitQualityAmputee, AStraightStanceKneeAtTheBeltSpeedMeetsTheTargets) {
+  gait_test::TempDir dir("gait_quality_pair");
+  MeasuredGaitSources sources;
+  sources.pair = write_pair(dir, 50, 1.0);
+  GaitSteps steps;
+  const Trajectory tr = synthetic_pair_walk(0, 0, 0, 0, steps);
+  const GaitQuality q = assess_gait(tr, steps, load_measured_gait(sources), pair_settings());
+  ASSERT_TRUE(q.ok) << q.message;
+  EXPECT_TRUE(q.all_targets_met()) << q.targets().dump(1);
+  // The same walk against a record at 1.1 m/s misses the speed band of +- 0.05 m/s only.
+  gait_test::TempDir fast_dir("gait_quality_pair");
+  sources.pair = write_pair(fast_dir, 50, 1.1);
+  const GaitQuality fast = assess_gait(tr, steps, load_measured_gait(sources), pair_settings());
+  EXPECT_FALSE(fast.targets()["speed_m_s"]["met"].get<bool>());
+  EXPECT_TRUE(fast.targets()["prosthetic_knee_stance_max_deg"]["met"].get<bool>());
+  EXPECT_FALSE(fast.all_targets_met());
+}
+
+TEST(GaitQualityAmputee, AMissingSideIsNamed) {
+  gait_test::TempDir dir("gait_quality_pair");
+  MeasuredGaitSources sources;
+  sources.pair = write_pair(dir, 52, 1.0);
+  std::filesystem::remove(sources.pair + "_sound.csv");
+  try {
+    load_measured_gait(sources);
+    FAIL() << "no error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("TFX_sound.csv"), std::string::npos) << e.what();
   }
 }

@@ -21,29 +21,51 @@ void write_gait_quality_figures(const GaitQuality& q, const MeasuredGait& m, con
     return s;
   };
   auto panel = [&](const std::string& title, const std::string& ylabel, const std::vector<double>& model,
-                   const std::vector<double>& measured, double rms, const std::string& model_label) {
+                   const std::vector<double>& measured, double rms, const std::string& model_label,
+                   const ModelCycle& cycle, const std::string& measured_label) {
     Figure f;
     char t[256];
     std::snprintf(t, sizeof t, "%s: RMS difference %.1f deg", title.c_str(), rms);
     f.title = t;
     f.xlabel = "gait cycle [% from heel strike]";
     f.ylabel = ylabel;
-    f.series = {series("measured (" + m.description.substr(0, m.description.find(';')) + ")", m.phase, measured, kDeg, "points"),
-                series(model_label, q.healthy_cycle.phase, model, kDeg, "lines")};
+    f.series = {series("measured (" + measured_label.substr(0, measured_label.find(';')) + ")", m.phase, measured, kDeg, "points"),
+                series(model_label, cycle.phase, model, kDeg, "lines")};
     f.xrange = std::make_pair(0.0, 100.0);
     f.width = 1100;
     f.height = 360;
     return f;
   };
-  write_png(std::vector<Figure>{
-                panel("Healthy thigh angle", "thigh from vertical [deg]", q.healthy_cycle.thigh, m.thigh, q.thigh_rms,
-                      "model healthy thigh a1"),
-                panel("Healthy knee angle", "knee flexion [deg]", q.healthy_cycle.knee, m.knee, q.knee_rms,
-                      "model healthy knee a1 - a11"),
-                panel("Healthy ankle angle", "ankle dorsiflexion [deg]", q.healthy_cycle.ankle, m.ankle, q.ankle_rms,
-                      "model healthy ankle b1 - a11"),
-                panel("Prosthetic knee (from prosthetic heel strike) vs measured knee", "knee flexion [deg]",
-                      q.prosthetic_cycle.knee_prosthetic, m.knee, q.prosthetic_knee_rms, "model prosthetic knee a2 - a22")},
+  const std::string side = m.amputee_pair ? " vs the sound side" : "";
+  std::vector<Figure> panels = {
+      panel("Healthy thigh angle" + side, "thigh from vertical [deg]", q.healthy_cycle.thigh, m.thigh, q.thigh_rms,
+            "model healthy thigh a1", q.healthy_cycle, m.description),
+      panel("Healthy knee angle" + side, "knee flexion [deg]", q.healthy_cycle.knee, m.knee, q.knee_rms,
+            "model healthy knee a1 - a11", q.healthy_cycle, m.description),
+      panel("Healthy ankle angle" + side, "ankle dorsiflexion [deg]", q.healthy_cycle.ankle, m.ankle, q.ankle_rms,
+            "model healthy ankle b1 - a11", q.healthy_cycle, m.description)};
+  if (m.amputee_pair) {
+    // Each leg from its own heel strike against its own side of the pair.
+    char knee[200];
+    std::snprintf(knee, sizeof knee,
+                  "Prosthetic knee vs the prosthetic side (stance max %.1f vs %.1f deg, swing peak %.1f deg at %.0f %% vs %.1f deg at %.0f %%)",
+                  q.amputee.knee_stance_max_model, q.amputee.knee_stance_max_measured, q.amputee.knee_swing_peak_model,
+                  q.amputee.knee_swing_peak_phase_model, q.amputee.knee_swing_peak_measured,
+                  q.amputee.knee_swing_peak_phase_measured);
+    panels.push_back(panel("Prosthetic thigh vs the prosthetic side", "thigh from vertical [deg]",
+                           q.prosthetic_cycle.thigh_prosthetic, m.prosthetic_thigh, q.amputee.prosthetic_thigh_rms,
+                           "model stump thigh a2", q.prosthetic_cycle, m.prosthetic_description));
+    panels.push_back(panel(knee, "knee flexion [deg]", q.prosthetic_cycle.knee_prosthetic, m.prosthetic_knee,
+                           q.prosthetic_knee_rms, "model prosthetic knee a2 - a22", q.prosthetic_cycle, m.prosthetic_description));
+    panels.push_back(panel("Prosthetic ankle vs the prosthetic side", "ankle dorsiflexion [deg]",
+                           q.prosthetic_cycle.ankle_prosthetic, m.prosthetic_ankle, q.amputee.prosthetic_ankle_rms,
+                           "model prosthetic ankle b2 - a22", q.prosthetic_cycle, m.prosthetic_description));
+  } else {
+    panels.push_back(panel("Prosthetic knee (from prosthetic heel strike) vs measured knee", "knee flexion [deg]",
+                           q.prosthetic_cycle.knee_prosthetic, m.knee, q.prosthetic_knee_rms, "model prosthetic knee a2 - a22",
+                           q.prosthetic_cycle, m.description));
+  }
+  write_png(panels,
             stem + "_angles.png");
   Figure f;
   char t[256];
@@ -64,8 +86,8 @@ void write_gait_quality_figures(const GaitQuality& q, const MeasuredGait& m, con
 
 GaitQuality report_gait_quality(const CoupledGaitModel& model, const WalkResult& walk, MeasuredGaitSources sources,
                                 const std::string& out_dir) {
-  GaitQualitySettings settings = GaitQualitySettings::from(load_params(model.params_dir(), "gait_quality.yaml"));
-  settings.body_weight = model.total_mass() * model.gravity();
+  GaitQualitySettings settings = gait_quality_settings(model.params_dir(), !sources.pair.empty());
+  settings.body_weight = model.total_mass() * model.gravity();  // the model's body (a person's with --subject)
   sources.phases = settings.phases;
   const MeasuredGait measured = load_measured_gait(sources);
   const GaitQuality q = assess_gait(walk.run.trajectory, walk.gait, measured, settings);

@@ -44,6 +44,13 @@ CoupledGaitModel::CoupledGaitModel(const CoupledGaitOptions& o) {
 
   const ParameterSet prosthesis = load_params(params_dir_, o.prosthesis_model + ".yaml");
   system_->apply_parameters(prosthesis);  // its description parameters (the cylinder's mounts), as the driven prosthesis does
+  if (o.body) {
+    if (o.body->prosthesis_model != o.prosthesis_model)
+      throw ParameterError("the body of " + o.body->subject.source + " was fitted on the prosthesis '" +
+                           o.body->prosthesis_model + "', not on '" + o.prosthesis_model + "'");
+    o.body->apply(*system_);
+    body_ = o.body;
+  }
   ForceList forces = ground_contacts(*system_, coupled_contact_points(), contact_);
   for (auto& f : prosthesis_passive_elements(*system_, prosthesis, o.hydraulic_stiffness, o.hydraulic_damping))
     forces.push_back(f);
@@ -72,18 +79,7 @@ void CoupledGaitModel::set_cpg_initial_state(const std::vector<double>& s) {
   drive_->set_initial_state(s);
 }
 
-double CoupledGaitModel::total_mass() const {
-  double m = 0;
-  std::vector<std::string> seen;
-  for (const auto& sub : system_->subsystems())
-    for (int k = 0; k < sub.model->n_params; ++k) {
-      if (std::string(sub.model->param_units[k]) != "kg") continue;
-      if (std::find(seen.begin(), seen.end(), sub.model->param_names[k]) != seen.end()) continue;
-      seen.push_back(sub.model->param_names[k]);
-      m += sub.params[k];
-    }
-  return m;
-}
+double CoupledGaitModel::total_mass() const { return body_mass_of(*system_); }
 
 int CoupledGaitModel::y_index(const std::string& coord) const {
   const int z = system_->coord(coord);

@@ -20,6 +20,7 @@
 #include "runtime/mechanics/constrained_dynamics.hpp"
 #include "runtime/control/cpg_drive.hpp"
 #include "runtime/integration/simulator.hpp"
+#include "runtime/walker/subject_body.hpp"
 
 namespace gait {
 
@@ -66,6 +67,9 @@ struct CoupledGaitOptions {
   std::shared_ptr<const WalkSettings> walk_settings;
   // Integrator settings instead of <params_dir>/solver.yaml (e.g. the fixed-point tolerances).
   std::shared_ptr<const SolverOptions> solver_options;
+  // The body of a person (runtime/walker/subject_body.hpp, --subject), fitted on the prosthesis
+  // description `prosthesis_model`; null: the descriptions' default body (MODEL.md "Body parameters").
+  std::shared_ptr<const SubjectBody> body;
   // Additional force elements built on the system (e.g. JointSprings holding a standing posture).
   std::function<ForceList(const MultibodySystem&)> extra_forces;
 };
@@ -88,6 +92,8 @@ class CoupledGaitModel {
   const WalkSettings& walk_settings() const { return walk_; }
   SolverOptions solver_options() const { return solver_; }
   std::string params_dir() const { return params_dir_; }
+  // The person's body the model was built with; null for the default body.
+  const SubjectBody* body() const { return body_.get(); }
 
   // Sum of the body masses of both subsystems (model parameters) and gravity.
   double total_mass() const;
@@ -100,6 +106,7 @@ class CoupledGaitModel {
  private:
   std::string params_dir_;
   std::unique_ptr<MultibodySystem> system_;
+  std::shared_ptr<const SubjectBody> body_;
   std::shared_ptr<CpgJointDrive> drive_;
   std::unique_ptr<ConstrainedDynamics> dynamics_;
   ContactParameters contact_;

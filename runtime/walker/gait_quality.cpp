@@ -86,16 +86,20 @@ constexpr double kPlateContactThreshold = 20;  // N, the grf_20N events of the b
 
 }  // namespace
 
-MeasuredGait load_measured_gait(const MeasuredGaitSources& s) {
+namespace {
+
+// One side's cycle on the phase grid: the fields of MeasuredGait without forces; the subject file
+// and the cycle for the caller.
+MeasuredGait load_side(const MeasuredGaitSources& s, ParameterSet& subject, GaitCycle& cycle) {
   const GaitRecord record = load_gait_csv(s.kinematics);
   std::string subject_file = s.subject;
   if (subject_file.empty()) {
     const std::string& k = s.kinematics;
     subject_file = (k.size() > 4 && k.substr(k.size() - 4) == ".csv" ? k.substr(0, k.size() - 4) : k) + ".subject.yaml";
   }
-  const ParameterSet subject = ParameterSet::load(subject_file);
+  subject = ParameterSet::load(subject_file);
   const CycleOptions co = cycle_options_for(record, subject);
-  const GaitCycle cycle = extract_cycle(record, load_gait_events(s.events, s.event_method), s.cycle, co);
+  cycle = extract_cycle(record, load_gait_events(s.events, s.event_method), s.cycle, co);
   MeasuredGait m;
   m.period = cycle.period();
   // On a treadmill the belt's speed; overground (or with hip_x_ground) the hip's progression.
@@ -112,6 +116,44 @@ MeasuredGait load_measured_gait(const MeasuredGaitSources& s) {
   }
   m.vertical_force.assign(m.phase.size(), kNaN);
   m.stance_share = kNaN;
+  return m;
+}
+
+}  // namespace
+
+MeasuredGaitSources record_pair_side(const MeasuredGaitSources& pair, const std::string& side) {
+  MeasuredGaitSources s = pair;
+  s.pair.clear();
+  s.kinematics = pair.pair + side + ".csv";
+  s.events = pair.pair + side + "_events.csv";
+  s.subject = pair.pair + side + ".subject.yaml";
+  s.forces.clear();
+  return s;
+}
+
+MeasuredGait load_measured_gait(const MeasuredGaitSources& s) {
+  ParameterSet subject;
+  GaitCycle cycle;
+  if (!s.pair.empty()) {
+    // The sound side in the fields the healthy leg is compared with, the prosthetic side beside it.
+    ParameterSet prosthetic_subject;
+    MeasuredGait m = load_side(record_pair_side(s, "_sound"), subject, cycle);
+    const MeasuredGait p = load_side(record_pair_side(s, ""), prosthetic_subject, cycle);
+    m.amputee_pair = true;
+    m.description = "sound side " + m.description;
+    m.prosthetic_description = "prosthetic side " + p.description;
+    m.prosthetic_period = p.period;
+    m.prosthetic_thigh = p.thigh, m.prosthetic_knee = p.knee, m.prosthetic_ankle = p.ankle;
+    m.body_mass = p.body_mass;
+    m.belt_speed = prosthetic_subject.get_positive("belt_speed", "m/s");
+    const double c = prosthetic_subject.get("contralateral_heel_strike", "%");
+    if (!(c > 0 && c < 100))
+      throw ParameterError(prosthetic_subject.where("contralateral_heel_strike") +
+                           ": contralateral_heel_strike must lie between 0 and 100 % of the cycle");
+    m.contralateral_heel_strike = c;
+    return m;
+  }
+  MeasuredGait m = load_side(s, subject, cycle);
   if (!s.forces.empty()) {
     const GaitRecord plate = load_record_csv(s.forces, {"grf_y"});
     if (plate.t().front() > cycle.t_start || plate.t().back() < cycle.t_end)
@@ -146,10 +188,34 @@ GaitQualitySettings GaitQualitySettings::from(const ParameterSet& p) {
   return s;
 }
 
+GaitQualitySettings::Amputee GaitQualitySettings::Amputee::from(const ParameterSet& p) {
+  Amputee a;
+  a.thigh_rms_max = p.get_positive("target_sound_thigh_rms", "deg");
+  a.knee_rms_max = p.get_positive("target_sound_knee_rms", "deg");
+  a.ankle_rms_max = p.get_positive("target_sound_ankle_rms", "deg");
+  a.prosthetic_thigh_rms_max = p.get_positive("target_prosthetic_thigh_rms", "deg");
+  a.prosthetic_knee_rms_max = p.get_positive("target_prosthetic_knee_rms", "deg");
+  a.prosthetic_knee_stance_max = p.get("target_prosthetic_knee_stance_max", "deg");
+  a.stance_window = p.get_positive("prosthetic_stance_window", "%");
+  if (!(a.stance_window < 100)) throw ParameterError(p.where("prosthetic_stance_window") + ": must be below 100 %");
+  a.speed_tolerance = p.get_positive("target_speed_tolerance", "m/s");
+  a.grf_peak_max = p.get_positive("target_grf_peak", "body weights");
+  a.contact_phases = static_cast<int>(p.get_positive("target_contact_phases", "1"));
+  return a;
+}
+
+GaitQualitySettings gait_quality_settings(const std::string& params_dir, bool amputee_pair) {
+  const std::string dir = params_dir.empty() ? default_params_dir() : params_dir;
+  GaitQualitySettings s = GaitQualitySettings::from(load_params(dir, "gait_quality.yaml"));
+  if (amputee_pair) s.amputee = GaitQualitySettings::Amputee::from(load_params(dir, "gait_quality_amputee.yaml"));
+  return s;
+}
+
 GaitQuality assess_gait(const Trajectory& tr, const GaitSteps& steps, const MeasuredGait& measured,
                         const GaitQualitySettings& settings) {
   GaitQuality q;
   q.settings = settings;
+  q.amputee.present = measured.amputee_pair;  // judged by the amputee targets, also when no cycle is complete
   if (!(settings.body_weight > 0)) throw ParameterError("gait quality: body weight must be positive");
   // The last two successive healthy strikes inside the trajectory with a prosthetic strike
   // between them (the healthy cycle), and the last two prosthetic strikes (the prosthetic cycle).
@@ -172,8 +238,11 @@ GaitQuality assess_gait(const Trajectory& tr, const GaitSteps& steps, const Meas
             c_ankle = tr.column("ankle1"), c_knee2 = tr.column("knee2"), ch1 = tr.column("heel1_normal"),
             ct1 = tr.column("toe1_normal"), ch2 = tr.column("heel2_normal"), ct2 = tr.column("toe2_normal");
   const double bw = settings.body_weight;
+  const bool pair = measured.amputee_pair;
+  // The prosthetic thigh and ankle (columns hip2, ankle2) only against a record pair.
+  const int c_thigh2 = pair ? tr.column("hip2") : c_thigh, c_ankle2 = pair ? tr.column("ankle2") : c_ankle;
   auto resample = [&](ModelCycle& m, double t0, double t1) {
-    const Window w = window(tr, t0, t1, {c_thigh, c_knee, c_ankle, c_knee2, ch1, ct1, ch2, ct2});
+    const Window w = window(tr, t0, t1, {c_thigh, c_knee, c_ankle, c_knee2, ch1, ct1, ch2, ct2, c_thigh2, c_ankle2});
     m.t_start = t0, m.t_end = t1;
     m.phase = phase_grid(settings.phases);
     for (double p : m.phase) {
@@ -184,6 +253,10 @@ GaitQuality assess_gait(const Trajectory& tr, const GaitSteps& steps, const Meas
       m.knee_prosthetic.push_back(interpolate_at(w.t, w.columns[3], at));
       m.force_healthy.push_back((interpolate_at(w.t, w.columns[4], at) + interpolate_at(w.t, w.columns[5], at)) / bw);
       m.force_prosthetic.push_back((interpolate_at(w.t, w.columns[6], at) + interpolate_at(w.t, w.columns[7], at)) / bw);
+      if (pair) {
+        m.thigh_prosthetic.push_back(interpolate_at(w.t, w.columns[8], at));
+        m.ankle_prosthetic.push_back(interpolate_at(w.t, w.columns[9], at));
+      }
     }
     return w;
   };
@@ -204,7 +277,38 @@ GaitQuality assess_gait(const Trajectory& tr, const GaitSteps& steps, const Meas
     q.prosthetic_knee_peak = *std::max_element(wp.columns[3].begin(), wp.columns[3].end()) * kDeg;
     q.force_peak_prosthetic = *std::max_element(fp.begin(), fp.end()) / bw;
     q.contact_phases_prosthetic = contact_phases(fp, settings.contact_threshold);
-    q.prosthetic_knee_rms = rms_difference(q.prosthetic_cycle.knee_prosthetic, measured.knee) * kDeg;
+    q.prosthetic_knee_rms = rms_difference(q.prosthetic_cycle.knee_prosthetic, pair ? measured.prosthetic_knee : measured.knee) * kDeg;
+    if (pair) {
+      // The prosthetic knee's stance maximum and swing peak, from every row of its cycle (model)
+      // and from the phase grid (measured, the record's samples).
+      GaitQuality::Amputee& a = q.amputee;
+      const double t0 = p_prev->t, period = p_last->t - p_prev->t;
+      a.knee_stance_max_model = -std::numeric_limits<double>::infinity();
+      a.knee_swing_peak_model = -std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < wp.t.size(); ++i) {
+        const double phase = 100.0 * (wp.t[i] - t0) / period, knee = wp.columns[3][i] * kDeg;
+        if (phase <= settings.amputee.stance_window) a.knee_stance_max_model = std::max(a.knee_stance_max_model, knee);
+        if (knee > a.knee_swing_peak_model) a.knee_swing_peak_model = knee, a.knee_swing_peak_phase_model = phase;
+      }
+      a.knee_stance_max_measured = -std::numeric_limits<double>::infinity();
+      a.knee_swing_peak_measured = -std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < measured.phase.size(); ++i) {
+        const double phase = measured.phase[i], knee = measured.prosthetic_knee[i] * kDeg;
+        if (phase <= settings.amputee.stance_window) a.knee_stance_max_measured = std::max(a.knee_stance_max_measured, knee);
+        if (knee > a.knee_swing_peak_measured) a.knee_swing_peak_measured = knee, a.knee_swing_peak_phase_measured = phase;
+      }
+      a.prosthetic_thigh_rms = rms_difference(q.prosthetic_cycle.thigh_prosthetic, measured.prosthetic_thigh) * kDeg;
+      a.prosthetic_ankle_rms = rms_difference(q.prosthetic_cycle.ankle_prosthetic, measured.prosthetic_ankle) * kDeg;
+      a.sound_thigh_min_measured = *std::min_element(measured.thigh.begin(), measured.thigh.end()) * kDeg;
+      // The record's steps from the sound heel strike at c % of the prosthetic cycle: the step
+      // that ends with the sound foot's strike lasts c % of it, the one ending with the
+      // prosthetic foot's the rest.
+      const double c = measured.contralateral_heel_strike / 100.0;
+      a.step_time_healthy_measured = c * measured.prosthetic_period;
+      a.step_time_prosthetic_measured = (1 - c) * measured.prosthetic_period;
+      a.step_time_asymmetry_measured = symmetry_index(a.step_time_healthy_measured, a.step_time_prosthetic_measured);
+      a.belt_speed = measured.belt_speed;
+    }
   } else {
     q.message = "no complete prosthetic cycle in the walk";
     return q;
@@ -241,6 +345,26 @@ nlohmann::json GaitQuality::targets() const {
   auto lower = [&](const char* name, double value, double bound) {
     t[name] = {{"value", value}, {"at_least", bound}, {"met", ok && value >= bound}};
   };
+  auto phases = [&](const char* name, int value, int target) {
+    t[name] = {{"value", value}, {"equal_to", target}, {"met", ok && value == target}};
+  };
+  if (amputee.present) {
+    // Against an amputee's record pair (params/gait_quality_amputee.yaml).
+    const GaitQualitySettings::Amputee& a = s.amputee;
+    upper("sound_thigh_rms_deg", thigh_rms, a.thigh_rms_max);
+    upper("sound_knee_rms_deg", knee_rms, a.knee_rms_max);
+    upper("sound_ankle_rms_deg", ankle_rms, a.ankle_rms_max);
+    upper("prosthetic_thigh_rms_deg", amputee.prosthetic_thigh_rms, a.prosthetic_thigh_rms_max);
+    upper("prosthetic_knee_rms_deg", prosthetic_knee_rms, a.prosthetic_knee_rms_max);
+    upper("prosthetic_knee_stance_max_deg", amputee.knee_stance_max_model, a.prosthetic_knee_stance_max);
+    upper("grf_peak_healthy_bw", force_peak_healthy, a.grf_peak_max);
+    upper("grf_peak_prosthetic_bw", force_peak_prosthetic, a.grf_peak_max);
+    phases("contact_phases_healthy", contact_phases_healthy, a.contact_phases);
+    phases("contact_phases_prosthetic", contact_phases_prosthetic, a.contact_phases);
+    const double lo = amputee.belt_speed - a.speed_tolerance, hi = amputee.belt_speed + a.speed_tolerance;
+    t["speed_m_s"] = {{"value", speed}, {"between", {lo, hi}}, {"met", ok && speed >= lo && speed <= hi}};
+    return t;
+  }
   upper("thigh_rms_deg", thigh_rms, s.thigh_rms_max);
   upper("knee_rms_deg", knee_rms, s.knee_rms_max);
   upper("ankle_rms_deg", ankle_rms, s.ankle_rms_max);
@@ -249,10 +373,8 @@ nlohmann::json GaitQuality::targets() const {
   upper("grf_peak_healthy_bw", force_peak_healthy, s.grf_peak_max);
   upper("grf_peak_prosthetic_bw", force_peak_prosthetic, s.grf_peak_max);
   if (std::isfinite(force_rms)) upper("grf_rms_healthy_vs_plate_bw", force_rms, s.grf_rms_max);
-  t["contact_phases_healthy"] = {{"value", contact_phases_healthy}, {"equal_to", s.contact_phases},
-                                 {"met", ok && contact_phases_healthy == s.contact_phases}};
-  t["contact_phases_prosthetic"] = {{"value", contact_phases_prosthetic}, {"equal_to", s.contact_phases},
-                                    {"met", ok && contact_phases_prosthetic == s.contact_phases}};
+  phases("contact_phases_healthy", contact_phases_healthy, s.contact_phases);
+  phases("contact_phases_prosthetic", contact_phases_prosthetic, s.contact_phases);
   if (std::isfinite(stance_share_measured)) {
     const double tol = s.stance_share_tolerance;
     t["stance_share_healthy_percent"] = {{"value", stance_share_healthy}, {"within", {stance_share_measured - tol, stance_share_measured + tol}},
@@ -299,6 +421,29 @@ nlohmann::json gait_quality_json(const GaitQuality& q, const MeasuredGait& m) {
   j["speed_m_s"] = q.speed;
   j["stride_time_s"] = q.stride_time;
   j["stride_length_m"] = q.stride_length;
+  if (q.amputee.present) {
+    const GaitQuality::Amputee& a = q.amputee;
+    j["reference"]["prosthetic_side"] = {{"description", m.prosthetic_description}, {"period_s", m.prosthetic_period},
+                                         {"belt_speed_m_s", m.belt_speed},
+                                         {"contralateral_heel_strike_percent", m.contralateral_heel_strike}};
+    j["amputee"] = {
+        {"note", "healthy leg from its heel strike vs the sound side, prosthetic leg from its heel strike vs the prosthetic "
+                 "side; angles_deg.thigh_rms, knee_rms, ankle_rms are the healthy leg's vs the sound side"},
+        {"sound_rms_deg", {{"thigh", q.thigh_rms}, {"knee", q.knee_rms}, {"ankle", q.ankle_rms}}},
+        {"prosthetic_rms_deg", {{"thigh", a.prosthetic_thigh_rms}, {"knee", q.prosthetic_knee_rms}, {"ankle", a.prosthetic_ankle_rms}}},
+        {"prosthetic_knee_stance_max_deg", {{"model", a.knee_stance_max_model}, {"measured", a.knee_stance_max_measured},
+                                            {"window_percent", {0.0, q.settings.amputee.stance_window}}}},
+        {"prosthetic_knee_swing_peak", {{"model_deg", a.knee_swing_peak_model}, {"model_phase_percent", a.knee_swing_peak_phase_model},
+                                        {"measured_deg", a.knee_swing_peak_measured},
+                                        {"measured_phase_percent", a.knee_swing_peak_phase_measured}}},
+        {"sound_thigh_most_extended_deg", {{"model", q.thigh_min}, {"measured", a.sound_thigh_min_measured}}},
+        {"step_time_asymmetry_percent",
+         {{"model", q.step_time_symmetry}, {"measured", a.step_time_asymmetry_measured},
+          {"definition", "200 |t_sound - t_prosthetic| / (t_sound + t_prosthetic), the step ending with each foot's strike; "
+                         "measured from contralateral_heel_strike"}}},
+        {"step_times_s", {{"model_healthy", q.step_time_healthy}, {"model_prosthetic", q.step_time_prosthetic},
+                          {"measured_sound", a.step_time_healthy_measured}, {"measured_prosthetic", a.step_time_prosthetic_measured}}}};
+  }
   j["targets"] = q.targets();
   j["all_targets_met"] = q.all_targets_met();
   auto deg = [](const std::vector<double>& v) {
@@ -314,6 +459,14 @@ nlohmann::json gait_quality_json(const GaitQuality& q, const MeasuredGait& m) {
                  {"model_force_prosthetic_bw", q.prosthetic_cycle.force_prosthetic},
                  {"measured_thigh_deg", deg(m.thigh)}, {"measured_knee_deg", deg(m.knee)},
                  {"measured_ankle_deg", deg(m.ankle)}, {"measured_force_bw", m.vertical_force}};
+  if (q.amputee.present) {
+    j["curves"]["prosthetic_phase_percent"] = q.prosthetic_cycle.phase;
+    j["curves"]["model_prosthetic_thigh_deg"] = deg(q.prosthetic_cycle.thigh_prosthetic);
+    j["curves"]["model_prosthetic_ankle_deg"] = deg(q.prosthetic_cycle.ankle_prosthetic);
+    j["curves"]["measured_prosthetic_thigh_deg"] = deg(m.prosthetic_thigh);
+    j["curves"]["measured_prosthetic_knee_deg"] = deg(m.prosthetic_knee);
+    j["curves"]["measured_prosthetic_ankle_deg"] = deg(m.prosthetic_ankle);
+  }
   return j;
 }
 

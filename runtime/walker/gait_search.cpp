@@ -106,7 +106,13 @@ GaitSearchProblem::GaitSearchProblem(GaitSearchSettings settings, MeasuredGait m
   base_cpg_ = ParameterSet::load(cpg_path());
   base_contact_ = load_params(params_dir_, "contact.yaml");
   walk_ = WalkSettings::from(load_params(params_dir_, "walk.yaml"));
-  quality_ = GaitQualitySettings::from(load_params(params_dir_, "gait_quality.yaml"));
+  quality_ = gait_quality_settings(params_dir_, measured_.amputee_pair);
+  if (measured_.amputee_pair) {
+    const ParameterSet p = load_params(params_dir_, "gait_search_amputee.yaml");
+    settings_.w_prosthetic_thigh = p.get_nonnegative("weight_prosthetic_thigh", "1");
+    settings_.w_prosthetic_knee = p.get_nonnegative("weight_prosthetic_knee", "1");
+    settings_.w_knee_stance = p.get_nonnegative("weight_prosthetic_knee_stance", "1");
+  }
   const CoupledGaitModel model(model_options(start()));
   quality_.body_weight = model.total_mass() * model.gravity();
   for (const auto& f : settings_.free) {  // names and units exist
@@ -166,6 +172,8 @@ CoupledGaitOptions GaitSearchProblem::model_options(const std::vector<double>& x
   }
   CoupledGaitOptions o;
   o.params_dir = params_dir_;
+  o.prosthesis_model = settings_.prosthesis_model;
+  o.body = settings_.body;
   o.cpg_parameters = cpg;
   o.contact_parameters = contact;
   WalkSettings w = walk_;
@@ -180,13 +188,25 @@ double GaitSearchProblem::cost(const GaitQuality& q, const WalkResult& walk, dou
   if (walk.outcome != Outcome::completed || !q.ok)
     return s.fall_cost + s.fall_cost_per_stride * std::max(0, s.strides - walked);
   const GaitQualitySettings& t = quality_;
-  double c = q.thigh_rms / t.thigh_rms_max + q.knee_rms / t.knee_rms_max + q.ankle_rms / t.ankle_rms_max;
+  const bool pair = measured_.amputee_pair;
+  const GaitQualitySettings::Amputee& a = t.amputee;
+  double c = pair ? q.thigh_rms / a.thigh_rms_max + q.knee_rms / a.knee_rms_max + q.ankle_rms / a.ankle_rms_max
+                  : q.thigh_rms / t.thigh_rms_max + q.knee_rms / t.knee_rms_max + q.ankle_rms / t.ankle_rms_max;
+  if (pair) {
+    // Both legs tracked, each against its own side, and the passive knee straight in stance.
+    c += s.w_prosthetic_thigh * q.amputee.prosthetic_thigh_rms / a.prosthetic_thigh_rms_max;
+    c += s.w_prosthetic_knee * q.prosthetic_knee_rms / a.prosthetic_knee_rms_max;
+    c += s.w_knee_stance * std::max(0.0, q.amputee.knee_stance_max_model - a.prosthetic_knee_stance_max);
+  }
   if (std::isfinite(q.force_rms)) c += s.w_force * q.force_rms / t.grf_rms_max;
-  c += s.w_peak * (std::max(0.0, q.force_peak_healthy - t.grf_peak_max) + std::max(0.0, q.force_peak_prosthetic - t.grf_peak_max)) / 0.1;
-  c += s.w_phase * (std::abs(q.contact_phases_healthy - t.contact_phases) + std::abs(q.contact_phases_prosthetic - t.contact_phases));
+  const double peak = pair ? a.grf_peak_max : t.grf_peak_max;
+  const int phases = pair ? a.contact_phases : t.contact_phases;
+  c += s.w_peak * (std::max(0.0, q.force_peak_healthy - peak) + std::max(0.0, q.force_peak_prosthetic - peak)) / 0.1;
+  c += s.w_phase * (std::abs(q.contact_phases_healthy - phases) + std::abs(q.contact_phases_prosthetic - phases));
   c += s.w_hyper * std::max(0.0, t.healthy_knee_min - q.healthy_knee_min);
   c += s.w_swing * std::max(0.0, t.prosthetic_knee_peak_min - q.prosthetic_knee_peak) / 5.0;
-  const double speed_mid = 0.5 * (t.speed_min + t.speed_max), speed_half = 0.5 * (t.speed_max - t.speed_min);
+  const double speed_mid = pair ? measured_.belt_speed : 0.5 * (t.speed_min + t.speed_max);
+  const double speed_half = pair ? a.speed_tolerance : 0.5 * (t.speed_max - t.speed_min);
   c += s.w_speed * std::pow((q.speed - speed_mid) / speed_half, 2);
   c += s.w_periodic * periodicity;
   if (std::isfinite(q.stance_share_measured))

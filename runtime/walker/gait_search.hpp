@@ -14,12 +14,25 @@
 //        + w_periodic * |S (s_last - s_previous)|                            (period 1)
 //        + w_stance * sum_feet |stance share - measured| / 5 %                (no dragging foot)
 //
+// Against an amputee's record pair (MeasuredGait::amputee_pair) the tracking is of both legs,
+// each from its own heel strike, with the bounds of params/gait_quality_amputee.yaml and the
+// weights of params/gait_search_amputee.yaml:
+//
+//   cost = sound thigh_rms / 5 deg + sound knee_rms / 8 deg + sound ankle_rms / 6 deg
+//        + w_prosthetic_thigh * prosthetic thigh_rms / 6 deg
+//        + w_prosthetic_knee * prosthetic knee_rms / 6 deg
+//        + w_knee_stance * max(0, prosthetic knee stance maximum - 5 deg) / 1 deg   (a straight stance knee)
+//        + the penalties above (impacts with the amputee file's peak bound, bouncing, hyperextension,
+//          swing), the speed term about the record's belt speed with half-width target_speed_tolerance,
+//          periodicity (the stance-share term needs a force plate, which a pair has not).
+//
 // with the bounds of params/gait_quality.yaml and the weights of params/gait_search.yaml; a walk
 // that falls, stalls or fails costs fall_cost + fall_cost_per_stride x the strides it missed.
 // s are the Eq. (18) numbers at the last two prosthetic strikes, scaled like the Poincare map's
 // cost (1 on angles, 0.1 s on rates). Evaluations are independent and deterministic (no shared
 // mutable state), so they may run on any number of threads with the same results.
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -53,6 +66,11 @@ struct GaitSearchSettings {
   // Weights of the cost (see the header comment).
   double w_force = 0.5, w_peak = 1, w_phase = 1, w_hyper = 1, w_swing = 1, w_speed = 1, w_periodic = 1, w_stance = 0;
   double fall_cost = 50, fall_cost_per_stride = 10;
+  // Against a record pair (params/gait_search_amputee.yaml, read by GaitSearchProblem then).
+  double w_prosthetic_thigh = 1, w_prosthetic_knee = 1, w_knee_stance = 1;
+  // The prosthesis description (models/<name>.yaml) and the person's body (null: the default body).
+  std::string prosthesis_model = "prosthesis";
+  std::shared_ptr<const SubjectBody> body;
   // <params_dir>/gait_search.yaml (weights, evaluation settings) and gait_search_space.yaml (the
   // free parameters: a list `free` of {name, unit, lower, upper}); the start is the caller's.
   static GaitSearchSettings from_files(const std::string& params_dir, const std::string& space_file = "gait_search_space.yaml");
