@@ -386,7 +386,18 @@ int main(int argc, char** argv) {
                   quality.prosthetic_knee_peak, quality.force_peak_healthy, quality.force_peak_prosthetic, quality.force_rms,
                   quality.contact_phases_healthy, quality.contact_phases_prosthetic, quality.speed,
                   quality.all_targets_met() ? "all targets met" : "targets missed (gait_quality.json)");
-    else
+    if (quality.ok && quality.amputee.present) {
+      const GaitQuality::Amputee& a = quality.amputee;
+      std::printf("walk: against the record pair: sound side thigh %.1f, knee %.1f, ankle %.1f deg RMS; prosthetic side "
+                  "thigh %.1f, knee %.1f, ankle %.1f deg RMS; prosthetic knee stance max %.1f (measured %.1f) deg, swing peak "
+                  "%.1f deg at %.0f %% (measured %.1f at %.0f %%); sound thigh most extended %.1f (measured %.1f) deg; "
+                  "step-time asymmetry %.1f (measured %.1f) %%\n",
+                  quality.thigh_rms, quality.knee_rms, quality.ankle_rms, a.prosthetic_thigh_rms, quality.prosthetic_knee_rms,
+                  a.prosthetic_ankle_rms, a.knee_stance_max_model, a.knee_stance_max_measured, a.knee_swing_peak_model,
+                  a.knee_swing_peak_phase_model, a.knee_swing_peak_measured, a.knee_swing_peak_phase_measured,
+                  quality.thigh_min, a.sound_thigh_min_measured, quality.step_time_symmetry, a.step_time_asymmetry_measured);
+    }
+    if (!quality.ok)
       std::printf("walk: no gait-quality report: %s\n", quality.message.c_str());
     if (!w.message.empty()) std::fprintf(stderr, "walk: %s\n", w.message.c_str());
     if (done) return static_cast<int>(exit_ok);

@@ -1,5 +1,6 @@
 #include "runtime/presentation/walker_figures.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -69,15 +70,21 @@ void write_gait_quality_figures(const GaitQuality& q, const MeasuredGait& m, con
             stem + "_angles.png");
   Figure f;
   char t[256];
-  std::snprintf(t, sizeof t, "Vertical ground reaction force: peaks %.2f (healthy) and %.2f (prosthetic) body weights; "
-                "healthy vs plate RMS %.2f BW", q.force_peak_healthy, q.force_peak_prosthetic, q.force_rms);
+  if (std::isfinite(q.force_rms))
+    std::snprintf(t, sizeof t, "Vertical ground reaction force: peaks %.2f (healthy) and %.2f (prosthetic) body weights; "
+                  "healthy vs plate RMS %.2f BW", q.force_peak_healthy, q.force_peak_prosthetic, q.force_rms);
+  else
+    std::snprintf(t, sizeof t, "Vertical ground reaction force: peaks %.2f (healthy) and %.2f (prosthetic) body weights "
+                  "(no force plate in the reference)", q.force_peak_healthy, q.force_peak_prosthetic);
   f.title = t;
   f.xlabel = "gait cycle of each foot [% from its heel strike]";
   f.ylabel = "vertical force [body weights]";
-  f.series = {series("force plate, measured right foot", m.phase, m.vertical_force, 1.0, "points"),
-              series("model healthy foot (heel + toe)", q.healthy_cycle.phase, q.healthy_cycle.force_healthy, 1.0, "lines"),
+  f.series = {series("model healthy foot (heel + toe)", q.healthy_cycle.phase, q.healthy_cycle.force_healthy, 1.0, "lines"),
               series("model prosthetic foot (heel + toe)", q.prosthetic_cycle.phase, q.prosthetic_cycle.force_prosthetic, 1.0,
                      "lines")};
+  // The plate's force when the reference has one (a record pair has none).
+  if (std::any_of(m.vertical_force.begin(), m.vertical_force.end(), [](double v) { return std::isfinite(v); }))
+    f.series.insert(f.series.begin(), series("force plate, measured right foot", m.phase, m.vertical_force, 1.0, "points"));
   f.xrange = std::make_pair(0.0, 100.0);
   f.width = 1100;
   f.height = 500;

@@ -216,6 +216,26 @@ GaitQuality assess_gait(const Trajectory& tr, const GaitSteps& steps, const Meas
   GaitQuality q;
   q.settings = settings;
   q.amputee.present = measured.amputee_pair;  // judged by the amputee targets, also when no cycle is complete
+  if (measured.amputee_pair) {
+    // The record's side of the comparison, from the phase grid (the record's samples).
+    GaitQuality::Amputee& a = q.amputee;
+    a.knee_stance_max_measured = -std::numeric_limits<double>::infinity();
+    a.knee_swing_peak_measured = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < measured.phase.size(); ++i) {
+      const double phase = measured.phase[i], knee = measured.prosthetic_knee[i] * kDeg;
+      if (phase <= settings.amputee.stance_window) a.knee_stance_max_measured = std::max(a.knee_stance_max_measured, knee);
+      if (knee > a.knee_swing_peak_measured) a.knee_swing_peak_measured = knee, a.knee_swing_peak_phase_measured = phase;
+    }
+    a.sound_thigh_min_measured = *std::min_element(measured.thigh.begin(), measured.thigh.end()) * kDeg;
+    // The record's steps from the sound heel strike at c % of the prosthetic cycle: the step that
+    // ends with the sound foot's strike lasts c % of it, the one ending with the prosthetic foot's
+    // the rest.
+    const double c = measured.contralateral_heel_strike / 100.0;
+    a.step_time_healthy_measured = c * measured.prosthetic_period;
+    a.step_time_prosthetic_measured = (1 - c) * measured.prosthetic_period;
+    a.step_time_asymmetry_measured = symmetry_index(a.step_time_healthy_measured, a.step_time_prosthetic_measured);
+    a.belt_speed = measured.belt_speed;
+  }
   if (!(settings.body_weight > 0)) throw ParameterError("gait quality: body weight must be positive");
   // The last two successive healthy strikes inside the trajectory with a prosthetic strike
   // between them (the healthy cycle), and the last two prosthetic strikes (the prosthetic cycle).
@@ -279,8 +299,7 @@ GaitQuality assess_gait(const Trajectory& tr, const GaitSteps& steps, const Meas
     q.contact_phases_prosthetic = contact_phases(fp, settings.contact_threshold);
     q.prosthetic_knee_rms = rms_difference(q.prosthetic_cycle.knee_prosthetic, pair ? measured.prosthetic_knee : measured.knee) * kDeg;
     if (pair) {
-      // The prosthetic knee's stance maximum and swing peak, from every row of its cycle (model)
-      // and from the phase grid (measured, the record's samples).
+      // The prosthetic knee's stance maximum and swing peak, from every row of its cycle.
       GaitQuality::Amputee& a = q.amputee;
       const double t0 = p_prev->t, period = p_last->t - p_prev->t;
       a.knee_stance_max_model = -std::numeric_limits<double>::infinity();
@@ -290,24 +309,8 @@ GaitQuality assess_gait(const Trajectory& tr, const GaitSteps& steps, const Meas
         if (phase <= settings.amputee.stance_window) a.knee_stance_max_model = std::max(a.knee_stance_max_model, knee);
         if (knee > a.knee_swing_peak_model) a.knee_swing_peak_model = knee, a.knee_swing_peak_phase_model = phase;
       }
-      a.knee_stance_max_measured = -std::numeric_limits<double>::infinity();
-      a.knee_swing_peak_measured = -std::numeric_limits<double>::infinity();
-      for (std::size_t i = 0; i < measured.phase.size(); ++i) {
-        const double phase = measured.phase[i], knee = measured.prosthetic_knee[i] * kDeg;
-        if (phase <= settings.amputee.stance_window) a.knee_stance_max_measured = std::max(a.knee_stance_max_measured, knee);
-        if (knee > a.knee_swing_peak_measured) a.knee_swing_peak_measured = knee, a.knee_swing_peak_phase_measured = phase;
-      }
       a.prosthetic_thigh_rms = rms_difference(q.prosthetic_cycle.thigh_prosthetic, measured.prosthetic_thigh) * kDeg;
       a.prosthetic_ankle_rms = rms_difference(q.prosthetic_cycle.ankle_prosthetic, measured.prosthetic_ankle) * kDeg;
-      a.sound_thigh_min_measured = *std::min_element(measured.thigh.begin(), measured.thigh.end()) * kDeg;
-      // The record's steps from the sound heel strike at c % of the prosthetic cycle: the step
-      // that ends with the sound foot's strike lasts c % of it, the one ending with the
-      // prosthetic foot's the rest.
-      const double c = measured.contralateral_heel_strike / 100.0;
-      a.step_time_healthy_measured = c * measured.prosthetic_period;
-      a.step_time_prosthetic_measured = (1 - c) * measured.prosthetic_period;
-      a.step_time_asymmetry_measured = symmetry_index(a.step_time_healthy_measured, a.step_time_prosthetic_measured);
-      a.belt_speed = measured.belt_speed;
     }
   } else {
     q.message = "no complete prosthetic cycle in the walk";
