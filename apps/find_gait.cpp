@@ -11,7 +11,9 @@
 // --start adds a second candidate: an Eq. (18) state (for example the walker's best start) from
 // which P is iterated --settle times; an attracting fixed point pulls these iterates in, and the
 // refinement starts from whichever of the swarm's best and the settled point has the lower cost.
-// --particles 0 skips the swarm (then --start is required).
+// --particles 0 skips the swarm (then --start is required). --subject FILE builds the model with
+// a person's body (runtime/walker/subject_body.hpp), --reference DIR/CODE judges the long run
+// against an amputee's record pair (apps/reference_options.hpp).
 //
 // Writes <out>/report.json, convergence.csv/png (swarm), settle.csv/png (the iterates from
 // --start), eigenvalues.png, fixed_point_state.json (for walk --state-file), gait_quality.json and
