@@ -9,6 +9,7 @@
 //   --reference DIR/CODE      an amputee's record pair (DIR/CODE.csv and DIR/CODE_sound.csv with their
 //                             events and subject files); the person defaults to DIR/CODE.subject.yaml
 //   --reference-subject FILE  the reference record's subject file only (body_mass, belt_speed)
+//   --default-body            the descriptions' default body, also with --reference
 #pragma once
 #include <CLI/CLI.hpp>
 
@@ -24,6 +25,7 @@ struct ReferenceOptions {
   MeasuredGaitSources reference;
   std::string subject;            // --subject: the person
   std::string reference_subject;  // --reference-subject
+  bool default_body = false;      // --default-body
   CLI::Option *data = nullptr, *events = nullptr, *forces = nullptr;
 };
 
@@ -40,6 +42,9 @@ inline void add_reference_options(CLI::App& app, ReferenceOptions& o) {
                  "(params/anthropometry.yaml), and it is the reference record's subject file unless the reference names its own");
   app.add_option("--reference-subject", o.reference_subject,
                  "the reference record's subject file only (body_mass, belt_speed; default: --subject, else <data stem>.subject.yaml)");
+  app.add_flag("--default-body", o.default_body,
+               "the descriptions' default body (MODEL.md 'Body parameters') also with --reference, e.g. the default gait "
+               "against an amputee's record pair");
   app.add_option("--event-method", o.reference.event_method, "events method that delimits the measured cycle");
   app.add_option("--cycle", o.reference.cycle, "measured cycle number (1-based)");
 }
@@ -47,11 +52,13 @@ inline void add_reference_options(CLI::App& app, ReferenceOptions& o) {
 // After parsing: the reference's files, and the subject file of the person (empty: the default
 // body). ParameterError for contradicting options.
 inline std::string resolve_reference(ReferenceOptions& o) {
+  if (o.default_body && !o.subject.empty()) throw ParameterError("give --subject or --default-body, not both");
   if (!o.reference.pair.empty()) {
     if (o.data->count() || o.events->count() || o.forces->count() || !o.reference_subject.empty())
       throw ParameterError("--reference " + o.reference.pair +
                            " names its own record, events and subject files: give it without --data, --events, --forces and "
                            "--reference-subject");
+    if (o.default_body) return "";
     return o.subject.empty() ? o.reference.pair + ".subject.yaml" : o.subject;
   }
   o.reference.subject = !o.reference_subject.empty() ? o.reference_subject : o.subject;

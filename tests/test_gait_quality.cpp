@@ -2,7 +2,10 @@
 // and on the bundled measured record.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -353,4 +356,49 @@ TEST(GaitQualityAmputee, AMissingSideIsNamed) {
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("TFX_sound.csv"), std::string::npos) << e.what();
   }
+}
+
+namespace {
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+// Runs build/apps/walk with `args`; its exit status.
+int run_walk(const std::string& args, const std::string& log) {
+  const int raw = std::system((std::string(GAIT_BINARY_DIR) + "/apps/walk --quiet " + args + " > " + log + " 2>&1").c_str());
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+}  // namespace
+
+TEST(GaitQualityAmputee, WalkAgainstAPairTakesThePersonsBodyAndItsWeight) {
+  gait_test::TempDir dir("gait_quality_pair");
+  const std::string stem = write_pair(dir, 52, 1.0);
+  // The person defaults to DIR/CODE.subject.yaml (1.70 m, 75 kg): the model's total mass is 75 kg
+  // and the report's body weight is that model's (a walk that ends early still writes it).
+  const int status = run_walk("--strides 2 --reference " + stem + " --out " + dir.file("scaled"), dir.file("log"));
+  ASSERT_TRUE(status == 0 || status == 3) << status;
+  const nlohmann::json summary = read_json(dir.file("scaled/summary.json"));
+  EXPECT_NEAR(summary["total_mass_kg"].get<double>(), 75.0, 1e-9);
+  EXPECT_NEAR(summary["body"]["height_m"].get<double>(), 1.70, 1e-12);
+  EXPECT_EQ(summary["body"]["subject_file"].get<std::string>(), stem + ".subject.yaml");
+  const nlohmann::json quality = read_json(dir.file("scaled/gait_quality.json"));
+  EXPECT_NEAR(quality["vertical_force_bw"]["body_weight_N"].get<double>(), 75.0 * 9.81, 1e-9);
+  EXPECT_TRUE(quality["targets"].contains("prosthetic_knee_stance_max_deg"));
+  EXPECT_NEAR(quality["amputee"]["step_time_asymmetry_percent"]["measured"].get<double>(), 8.0, 1e-9);
+  // --default-body keeps the descriptions' body against the same pair.
+  ASSERT_EQ(run_walk("--strides 2 --default-body --reference " + stem + " --out " + dir.file("default"), dir.file("log")), 0);
+  const nlohmann::json default_summary = read_json(dir.file("default/summary.json"));
+  EXPECT_TRUE(default_summary["body"].is_string());
+  EXPECT_NEAR(default_summary["total_mass_kg"].get<double>(), 65.9397, 1e-9);
+  // A pair names its own files: --data beside it is refused (exit status 2).
+  EXPECT_EQ(run_walk("--strides 1 --reference " + stem + " --data " + GAIT_SOURCE_DIR + "/data/gait_primary.csv --out " +
+                         dir.file("bad"),
+                     dir.file("log")),
+            2);
+  std::ifstream log(dir.file("log"));
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("names its own"), std::string::npos) << text;
 }
