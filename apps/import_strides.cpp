@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   return gait::run_app([&] {
     const gait::StrideImportSettings settings =
-        gait::StrideImportSettings::from(gait::load_params(params_dir, "stride_import.yaml"));
+        gait::StrideImportSettings::load(params_dir);
     gait::ensure_directory(out);
     for (const std::string& code : codes) {
       std::vector<std::string> notes;

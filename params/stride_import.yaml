@@ -1,9 +1,6 @@
 # Constants of the import of time-normalised strides (apps/import_strides, runtime/signals/stride_import.hpp).
-# Segment lengths from height: D. A. Winter, Biomechanics and Motor Control of Human Movement, 4th ed.
-# (Wiley 2009), Table 4.1 (after Drillis & Contini); the model's default body is this table at 1.75 m.
-thigh_length_per_height:  {value: 0.245, unit: "1", note: "greater trochanter to knee, Winter Table 4.1"}
-shank_length_per_height:  {value: 0.246, unit: "1", note: "knee to ankle, Winter Table 4.1"}
-foot_length_per_height:   {value: 0.152, unit: "1", note: "heel to toe, Winter Table 4.1"}
+# The segment lengths per height are the subject scaling's (anthropometry.yaml: D. A. Winter,
+# Biomechanics and Motor Control of Human Movement, 4th ed., Wiley 2009, Table 4.1).
 ankle_height_per_height:  {value: 0.039, unit: "1", note: "ankle above the sole, Winter Table 4.1 (the model's foot has none; the reconstruction's sole does)"}
 heel_share:               {value: 0.25,  unit: "1", note: "heel-to-ankle share of the foot length, the model's r_f (models/healthy.yaml)"}
 hip_harmonics:            {value: 8,     unit: "1", note: "Fourier harmonics of the reconstructed hip height and forward position (the drive's own count)"}

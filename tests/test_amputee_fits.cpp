@@ -18,7 +18,7 @@ const std::string kStrides = std::string(GAIT_SOURCE_DIR) + "/data/amputee/hood2
 const std::string kSubjects = std::string(GAIT_SOURCE_DIR) + "/data/amputee/subjects.csv";
 
 StrideImportSettings settings() {
-  return StrideImportSettings::from(load_params(default_params_dir(), "stride_import.yaml"));
+  return StrideImportSettings::load(default_params_dir());
 }
 
 // The prosthetic side of an import as a record in `dir` and the experiment that it drives.

@@ -59,7 +59,7 @@ const KnownWalk& known_walk() {
 
 // The model's own geometry: Winter's lengths at 1.75 m and a foot without ankle height.
 StrideImportSettings model_foot() {
-  StrideImportSettings s = StrideImportSettings::from(load_params(default_params_dir(), "stride_import.yaml"));
+  StrideImportSettings s = StrideImportSettings::load(default_params_dir());
   s.ankle_height_per_height = 0;
   return s;
 }
@@ -204,7 +204,7 @@ TEST(StrideImport, RefusesAKneeRowThatIsNotSagittal) {
 
 TEST(StrideImport, WritesRecordsEveryAppReads) {
   gait_test::TempDir dir("stride_import");
-  const StrideImportSettings settings = StrideImportSettings::from(load_params(default_params_dir(), "stride_import.yaml"));
+  const StrideImportSettings settings = StrideImportSettings::load(default_params_dir());
   const StrideImport im = import_strides(read_normalised_strides(kStrides, "TF19"), read_stride_subject(kSubjects, "TF19"),
                                          settings, {});
   const std::string stem = dir.path().string() + "/TF19";

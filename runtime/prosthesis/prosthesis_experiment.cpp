@@ -1,6 +1,7 @@
 #include "runtime/prosthesis/prosthesis_experiment.hpp"
 
 #include "runtime/mechanics/assembly.hpp"
+#include "runtime/mechanics/leg_length.hpp"
 #include "runtime/support/resumable_results.hpp"
 
 #include <cmath>
@@ -9,32 +10,6 @@
 
 namespace gait {
 
-namespace {
-
-// Straight-leg (knee angle 0) depth below the hip of the ankle (`sole` false) or of the lowest of
-// heel and toe with the foot at the ankle's neutral angle (`sole` true), closure solved.
-double straight_leg_depth(const MultibodySystem& sys, double a2, bool sole = false, double ankle_neutral = 0) {
-  ConstrainedDynamics dyn(sys, {});
-  std::vector<double> y(dyn.state_size(), 0.0);
-  y[sys.coord("y")] = 1.0;
-  y[sys.coord("a2")] = a2;
-  y[sys.coord("a22")] = a2;
-  y[sys.coord("b2")] = a2 + ankle_neutral;  // ankle angle b2 - a22 at neutral
-  if (!assemble(dyn, 0, y.data(), 1e-13))
-    throw std::runtime_error("the knee mechanism does not assemble for a straight leg at thigh angle " + std::to_string(a2));
-  DynamicsWorkspace work(dyn);
-  const Kinematics& k = dyn.evaluate(work, 0, y.data());
-  const int ankle = sys.point("ankle2"), heel = sys.point("heel2"), toe = sys.point("toe2");
-  if (!sole) return 1.0 - k.r[2 * ankle + 1];
-  return 1.0 - std::min(k.r[2 * heel + 1], k.r[2 * toe + 1]);
-}
-
-void scale_leg(MultibodySystem& sys, double f, const std::vector<double>& base) {
-  const char* names[] = {"l_t2", "c_t2", "l_s2", "c_s2"};
-  for (int i = 0; i < 4; ++i) sys.set_parameter(names[i], base[i] * f, "m");
-}
-
-}  // namespace
 
 ProsthesisExperiment::ProsthesisExperiment(const ProsthesisExperimentOptions& options) : options_(options) {
   if (options_.params_dir.empty()) options_.params_dir = default_params_dir();
@@ -56,23 +31,15 @@ ProsthesisExperiment::ProsthesisExperiment(const ProsthesisExperimentOptions& op
 
   // (a) leg length: one factor on socket and pylon so the straight leg matches thigh + shank.
   system_ = std::make_unique<MultibodySystem>(std::vector<const ModelDescriptor*>{description});
-  const std::vector<double> base = {system_->parameter("l_t2"), system_->parameter("c_t2"), system_->parameter("l_s2"),
-                                    system_->parameter("c_s2")};
   if (std::isnan(options_.leg_length_scale)) {
     const double target = subject.get_positive("subject_thigh_length", "m") + subject.get_positive("subject_shank_length", "m");
-    double f = 1.0;
-    for (int it = 0; it < 8; ++it) {  // depth is affine in f (the linkage is not scaled)
-      scale_leg(*system_, f, base);
-      const double d1 = straight_leg_depth(*system_, 0.0);
-      scale_leg(*system_, f + 1e-3, base);
-      const double d2 = straight_leg_depth(*system_, 0.0);
-      f += (target - d1) / ((d2 - d1) / 1e-3);
-    }
-    leg_scale_ = f;
+    leg_scale_ = match_prosthetic_leg_length(*system_, target);
   } else {
+    std::array<double, 4> base{};
+    for (std::size_t i = 0; i < base.size(); ++i) base[i] = system_->parameter(prosthetic_leg_length_parameters()[i]);
     leg_scale_ = check_range("--leg-length-scale", options_.leg_length_scale, 0.5, 1.5);
+    scale_prosthetic_leg(*system_, leg_scale_, base);
   }
-  scale_leg(*system_, leg_scale_, base);
   system_->apply_parameters(prosthesis_params_);
 
   // (b) hip offset: deepest straight-leg, flat-foot sole penetration over stance = target.

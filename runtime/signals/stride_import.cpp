@@ -247,11 +247,11 @@ StrideSubject read_stride_subject(const std::string& path, const std::string& co
   throw DataError("'" + path + "' has no subject '" + code + "' (subjects: " + known + ")");
 }
 
-StrideImportSettings StrideImportSettings::from(const ParameterSet& p) {
+StrideImportSettings StrideImportSettings::from(const ParameterSet& p, const ParameterSet& anthropometry) {
   StrideImportSettings s;
-  s.thigh_per_height = p.get_positive("thigh_length_per_height", "1");
-  s.shank_per_height = p.get_positive("shank_length_per_height", "1");
-  s.foot_per_height = p.get_positive("foot_length_per_height", "1");
+  s.thigh_per_height = anthropometry.get_positive("thigh_length_fraction", "1");
+  s.shank_per_height = anthropometry.get_positive("shank_length_fraction", "1");
+  s.foot_per_height = anthropometry.get_positive("foot_length_fraction", "1");
   s.ankle_height_per_height = p.get_nonnegative("ankle_height_per_height", "1");
   s.heel_share = check_range(p.where("heel_share") + ": heel_share", p.get("heel_share", "1"), 0.0, 1.0);
   s.hip_harmonics = static_cast<int>(check_range(p.where("hip_harmonics") + ": hip_harmonics",
@@ -262,6 +262,10 @@ StrideImportSettings StrideImportSettings::from(const ParameterSet& p) {
     throw ParameterError(p.where("contralateral_search_min") + ": the search range of the contralateral heel strike must satisfy 0 < min < max < 100 %");
   s.stance_penetration = p.get_nonnegative("stance_penetration", "m");
   return s;
+}
+
+StrideImportSettings StrideImportSettings::load(const std::string& params_dir) {
+  return from(load_params(params_dir, "stride_import.yaml"), load_params(params_dir, "anthropometry.yaml"));
 }
 
 StrideImport import_strides(const std::vector<NormalisedStride>& strides, const StrideSubject& subject,

@@ -56,7 +56,8 @@ StrideSubject read_stride_subject(const std::string& path, const std::string& co
 // DataError naming `where` when the name holds no speed.
 double trial_speed(const std::string& trial, const std::string& where);
 
-// The constants of the reconstruction (params/stride_import.yaml, with their sources).
+// The constants of the reconstruction: the segment lengths per height of the subject scaling
+// (params/anthropometry.yaml, Winter 2009 Table 4.1) and the import's own (params/stride_import.yaml).
 struct StrideImportSettings {
   double thigh_per_height = 0.245, shank_per_height = 0.246;  // segment length / height (Winter Table 4.1)
   double foot_per_height = 0.152, ankle_height_per_height = 0.039;
@@ -64,7 +65,9 @@ struct StrideImportSettings {
   int hip_harmonics = 8;               // Fourier harmonics of the reconstructed hip motion
   double contralateral_min = 30, contralateral_max = 70;  // %, where the other heel strike is sought
   double stance_penetration = 0.003;   // m, written to the subject file (ProsthesisExperiment step b)
-  static StrideImportSettings from(const ParameterSet& set);
+  static StrideImportSettings from(const ParameterSet& import, const ParameterSet& anthropometry);
+  // <params_dir>/stride_import.yaml and anthropometry.yaml.
+  static StrideImportSettings load(const std::string& params_dir);
 };
 
 struct StrideImportOptions {
