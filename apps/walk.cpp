@@ -36,6 +36,7 @@
 #include "apps/app_common.hpp"
 #include "apps/eta_file.hpp"
 #include "apps/walk_start.hpp"
+#include "runtime/walker/named_gait.hpp"
 #include "apps/reference_options.hpp"
 #include "runtime/support/atomic_file.hpp"
 #include "runtime/support/csv_metadata.hpp"
@@ -268,9 +269,21 @@ int main(int argc, char** argv) {
   app.add_option("--c", hydraulic_c, "knee damping (four-bar: hydraulic c [N s/m]; default: the constants file's)");
   app.add_flag("--quiet", quiet, "no progress on stderr");
   add_opensim_option(app, opensim);
+  std::string gait_name;
+  app.add_option("--gait", gait_name,
+                 "a named gait of params/gaits (human: the default; amputee_tf19: TF19's): its model, parameter folder, "
+                 "CPG, periodic state and reference record, each unless given");
   CLI11_PARSE(app, argc, argv);
   return run_app([&]() -> int {
     if (strides < 1) throw ParameterError("--strides must be at least 1");
+    if (!gait_name.empty()) {
+      const NamedGait g = load_named_gait(gait_name);
+      if (!app.count("--model")) model_name = g.model;
+      if (!app.count("--params")) params_dir = g.params_dir;
+      if (!app.count("--cpg")) cpg_file = g.cpg_file;
+      if (!app.count("--state-file") && eta_text.empty() && eta_file.empty() && !paper_g) state_file = g.state_file;
+      if (reference.reference.pair.empty() && !reference.data->count() && !g.reference.empty()) reference.reference.pair = g.reference;
+    }
     const std::string subject_file = resolve_reference(reference);
     CoupledGaitOptions mo;
     mo.params_dir = params_dir;

@@ -1299,12 +1299,12 @@ const char* const constraint_names[] = {nullptr};
 const char* const body_names[] = {"socket", "knee_housing", "pylon", "prosthetic_foot"};
 const char* const body_subsystems[] = {"prosthesis", "prosthesis", "prosthesis", "prosthesis"};
 const char* const assembly_unknowns[] = {nullptr};
-const char* const passive_element_names[] = {"knee2_hydraulic", "ankle2_spring"};
-const char* const passive_element_laws[] = {"joint_spring", "joint_spring"};
-const char* const passive_element_targets[] = {"knee2", "ankle2"};
-const int passive_element_offsets[] = {0, 7, 15};
-const char* const passive_element_fields[] = {"stiffness", "damping", "neutral", "lower", "stop_stiffness", "stop_damping", "stop_damping_depth", "stiffness", "damping", "neutral", "lower", "upper", "stop_stiffness", "stop_damping", "stop_damping_depth"};
-const char* const passive_element_parameters[] = {"knee_stiffness", "knee_damping", "knee_neutral", "knee_stop_angle", "knee_stop_stiffness", "knee_stop_damping", "stop_damping_depth", "ankle_stiffness", "ankle_damping", "ankle_neutral", "ankle_range_lower", "ankle_range_upper", "ankle_stop_stiffness", "ankle_stop_damping", "stop_damping_depth"};
+const char* const passive_element_names[] = {"knee2_hydraulic", "knee2_stance_control", "ankle2_spring"};
+const char* const passive_element_laws[] = {"joint_spring", "weight_activated_damper", "joint_spring"};
+const char* const passive_element_targets[] = {"knee2", "knee2", "ankle2"};
+const int passive_element_offsets[] = {0, 7, 10, 18};
+const char* const passive_element_fields[] = {"stiffness", "damping", "neutral", "lower", "stop_stiffness", "stop_damping", "stop_damping_depth", "damping", "engage_depth", "load_point", "stiffness", "damping", "neutral", "lower", "upper", "stop_stiffness", "stop_damping", "stop_damping_depth"};
+const char* const passive_element_parameters[] = {"knee_stiffness", "knee_damping", "knee_neutral", "knee_stop_angle", "knee_stop_stiffness", "knee_stop_damping", "stop_damping_depth", "stance_damping", "stance_engage_depth", "heel2", "ankle_stiffness", "ankle_damping", "ankle_neutral", "ankle_range_lower", "ankle_range_upper", "ankle_stop_stiffness", "ankle_stop_damping", "stop_damping_depth"};
 const char* const segment_points[] = {"H", "knee2", "knee2", "ankle2", "heel2", "toe2"};
 const char* const foot_points[] = {"heel2", "toe2"};
 }  // namespace
@@ -1318,7 +1318,7 @@ const ModelDescriptor descriptor = {
     point_positions, point_velocities, point_jacobians, force_lengths, force_gradients, joint_angles,
     joint_gradients, energies, equations_of_motion, dynamics_terms, rhs_terms, jacobian_terms,
     0, assembly_unknowns, assembly_guess, assembly_branch,
-    2, passive_element_names, passive_element_laws, passive_element_targets,
+    3, passive_element_names, passive_element_laws, passive_element_targets,
     passive_element_offsets, passive_element_fields, passive_element_parameters,
     3, segment_points, 2, foot_points, "knee_stiffness", "knee_damping"};
 

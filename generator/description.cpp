@@ -286,6 +286,9 @@ void validate(const Description& d) {
       for (const auto& c : e.constants) given = given || c.first == field;
       if (!given) fail(e.file, e.line, what + ": law " + e.law + " needs '" + field + "'");
     }
+    for (const auto& c : e.constants)
+      if (c.first == "load_point" && std::none_of(d.points.begin(), d.points.end(), [&](const Point& p) { return p.name == c.second; }))
+        fail(e.file, e.line, what + ": load_point '" + c.second + "' is not a point of the description");
   }
   if (d.coordinates.empty()) throw DescriptionError(d.source + ":1: no coordinates declared");
   if (d.bodies.empty()) throw DescriptionError(d.source + ":1: no bodies declared");
@@ -575,6 +578,9 @@ const std::vector<PassiveLaw>& passive_laws() {
       {"linear_spring_damper", "element", {"stiffness", "damping", "rest_length"}, {}},
       {"joint_spring", "joint", {},
        {"stiffness", "damping", "neutral", "lower", "upper", "stop_stiffness", "stop_damping", "stop_damping_depth"}},
+      // load_point names a point of the description (the heel whose load closes the valve), the
+      // others constants of the parameter file.
+      {"weight_activated_damper", "joint", {"damping", "engage_depth", "load_point"}, {}},
   };
   return laws;
 }

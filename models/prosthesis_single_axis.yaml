@@ -52,11 +52,16 @@ joints:
   knee2: {angle: a2 - a22}
   ankle2: {angle: b2 - a22}
 # Constants in params/prosthesis_single_axis.yaml: the knee's rotational hydraulic unit,
-# tau = -k (theta - theta_0) - c dtheta/dt, with its extension stop, and the passive foot.
+# tau = -k (theta - theta_0) - c dtheta/dt, with its extension stop, its weight-activated stance
+# control, and the passive foot.
 passive_elements:
   knee2_hydraulic: {law: joint_spring, joint: knee2, stiffness: knee_stiffness, damping: knee_damping,
                     neutral: knee_neutral, lower: knee_stop_angle, stop_stiffness: knee_stop_stiffness,
                     stop_damping: knee_stop_damping, stop_damping_depth: stop_damping_depth}
+  # Weight-activated stance control (a 3R80-type knee): flexion damping while the heel bears weight;
+  # stance_damping 0 (the default constants) is a knee without it.
+  knee2_stance_control: {law: weight_activated_damper, joint: knee2, damping: stance_damping,
+                         engage_depth: stance_engage_depth, load_point: heel2}
   ankle2_spring: {law: joint_spring, joint: ankle2, stiffness: ankle_stiffness, damping: ankle_damping,
                   neutral: ankle_neutral, lower: ankle_range_lower, upper: ankle_range_upper,
                   stop_stiffness: ankle_stop_stiffness, stop_damping: ankle_stop_damping,

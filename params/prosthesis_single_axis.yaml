@@ -9,6 +9,8 @@ knee_neutral:         {value: 0.0,   unit: rad,     fit_range: [-0.15, 0.15], no
 knee_stop_angle:      {value: 0.0,   unit: rad,     fit_range: [-0.15, 0.10], note: "extension stop on the knee angle a2 - a22 (no hyperextension); free in a fit, it is where a marker-based knee angle reads the straight knee (Plug-in Gait reads it a few degrees negative)"}
 knee_stop_stiffness:  {value: 2000,  unit: N m/rad, note: "stiff one-sided spring of the stop (~35 N m/deg)"}
 knee_stop_damping:    {value: 20,    unit: N m s/rad, note: "stop damping c_s, ramped in over stop_damping_depth"}
+stance_damping:       {value: 0.0,   unit: N m s/rad, fit_range: [0, 2000], note: "weight-activated stance control: extra knee damping while the heel bears weight (3R80-type knees); 0: none"}
+stance_engage_depth:  {value: 0.001, unit: m,       note: "h: the stance control is half closed at 2 h of heel penetration (under load), 98 % at 4 h, open at touch"}
 ankle_stiffness:      {value: 300,   unit: N m/rad, fit_range: [0, 2000], note: "passive foot about the ankle (MODEL.md: about 300 N m/rad; 0 = the paper's free foot)"}
 ankle_damping:        {value: 2,     unit: N m s/rad, fit_range: [0, 50], note: "MODEL.md default"}
 ankle_neutral:        {value: 0.0,   unit: rad,     note: "foot perpendicular to the pylon (ankle angle b2 - a22 = 0)"}

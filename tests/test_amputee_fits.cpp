@@ -121,3 +121,30 @@ TEST(AmputeeFits, ALargerFitNeverEndsWorseThanItsNestedFit) {
   EXPECT_GT(alone.rms_deg, nested_start.nested_rms_deg);  // the failure this guards against
   EXPECT_LE(nested_start.rms_deg, nested_start.nested_rms_deg + 1e-9);
 }
+
+// A fit over part of the cycle counts that part alone: the knee curve at known k, c with its
+// first half replaced by nonsense is fitted over the second half and gives back k and c, with
+// the RMS and the standard errors over the window's samples.
+TEST(AmputeeFits, AFitOverAWindowOfTheCycleCountsThatWindowAlone) {
+  const ProsthesisExperiment experiment(ProsthesisExperimentOptions{});
+  KneeFitOptions options;
+  options.cycles = 4;
+  options.profiles = false;
+  options.run.progress = false;
+  options.phase_window = {0.5, 1.0};
+  const double k = 15000, c = 900;
+  const ProsthesisRun run = experiment.simulate(k, c, options.cycles, 200);
+  ASSERT_TRUE(run.ok()) << run.sim.message;
+  std::vector<double> target = run.knee_model;
+  int outside = 0;
+  for (std::size_t i = 0; i < target.size(); ++i)
+    if (run.cycle_phase[i] < 0.5 - 1e-9) target[i] += 0.5, ++outside;  // rad: 29 deg off
+  ASSERT_GT(outside, 20);
+  const KneeFitResult fit = fit_knee(experiment, options, target);
+  ASSERT_TRUE(fit.converged) << fit.report;
+  EXPECT_NEAR(fit.k / k, 1.0, 0.01);
+  EXPECT_NEAR(fit.c / c, 1.0, 0.01);
+  EXPECT_LT(fit.rms_deg, 0.01);
+  options.phase_window = {0.0, 1.0};  // the whole cycle sees the nonsense
+  EXPECT_GT(fit_knee(experiment, options, target).rms_deg, 5.0);
+}

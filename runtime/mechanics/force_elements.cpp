@@ -209,6 +209,24 @@ void JointSpring::apply(const ForceContext& c, double* Q, double* outputs) const
   if (outputs) outputs[0] = tau;
 }
 
+WeightActivatedDamper::WeightActivatedDamper(const MultibodySystem& system, const std::string& joint,
+                                             const std::string& load_point, double damping, double engage_depth)
+    : name_(joint), joint_(system.joint(joint)), point_(system.point(load_point)), n_(system.n_coords()),
+      damping_(damping), depth_(engage_depth) {
+  if (!(damping_ >= 0)) throw ParameterError("joint '" + joint + "': stance damping must be >= 0");
+  if (!(depth_ > 0)) throw ParameterError("joint '" + joint + "': stance engage depth must be > 0");
+}
+
+double WeightActivatedDamper::engagement(double height) const { return 0.5 * (1 - std::tanh(height / depth_ + 2)); }
+
+void WeightActivatedDamper::apply(const ForceContext& c, double* Q, double* outputs) const {
+  const Kinematics& k = *c.k;
+  const double tau = -damping_ * engagement(k.r[2 * point_ + 1]) * k.theta_rate[joint_];
+  const double* G = &k.G[joint_ * n_];
+  for (int i = 0; i < n_; ++i) Q[i] += tau * G[i];
+  if (outputs) outputs[0] = tau;
+}
+
 namespace {
 
 // The constants of passive element e of `model`, by law field (passive_element_fields).
@@ -262,6 +280,10 @@ std::shared_ptr<const ForceElement> bind_passive_element(const MultibodySystem& 
     }
     return std::make_shared<JointSpring>(system, target, j);
   }
+  if (law == "weight_activated_damper")  // the load point is a point of the description, not a constant
+    return std::make_shared<WeightActivatedDamper>(system, target, e.entry("load_point"),
+                                                   e.get("damping", "N m s/rad", S::nonnegative, 0),
+                                                   e.get("engage_depth", "m", S::positive, 0));
   throw ParameterError(std::string(e.model.source) + ": passive element '" + e.name() + "' has the unknown law '" +
                        law + "'");
 }

@@ -131,6 +131,32 @@ class JointSpring : public ForceElement {
   JointSpringParameters p_;
 };
 
+// Weight-activated stance control (the rotary hydraulic knee of the Ottobock 3R80 and its kind:
+// MODEL.md is silent, the paper's knee has none): loading the prosthesis through the heel closes
+// the unit's flexion valve, so the knee resists flexing while the heel bears weight and swings
+// freely once the load has rolled onto the forefoot. Here an extra damping on the joint,
+//   tau = -c_s w(y) dtheta/dt,  w(y) = (1 - tanh(y / h + 2)) / 2,
+// with y the height of the load point (the prosthetic heel) and h the engage depth: the valve is
+// half closed when the heel has sunk 2 h into the compliant ground (under load: the body weight
+// presses it about 6 mm in at the contact's 1e5 N/m), 98 % at 4 h, and open (below 2 %) at touch
+// and in the air, where the exponential tail leaves no drag on the swing. c_s = 0 is no stance
+// control.
+class WeightActivatedDamper : public ForceElement {
+ public:
+  WeightActivatedDamper(const MultibodySystem& system, const std::string& joint, const std::string& load_point,
+                        double damping, double engage_depth);
+  void apply(const ForceContext& c, double* Q, double* outputs) const override;
+  std::vector<std::string> output_names() const override { return {name_ + "_stance_torque"}; }
+  std::vector<int> jacobian_points() const override { return {point_}; }
+  // w(y): how far the valve is closed at load-point height y [m].
+  double engagement(double height) const;
+
+ private:
+  std::string name_;
+  int joint_, point_, n_;
+  double damping_, depth_;
+};
+
 // The passive elements a description declares (its passive_elements section, in order): each
 // bound to its force law (linear_spring_damper: HydraulicCylinder; joint_spring: JointSpring) on
 // its force element or joint, with its constants read from `constants` under the names the

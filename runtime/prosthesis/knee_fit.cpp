@@ -456,7 +456,7 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
     free.push_back(f);
   }
   const int p = static_cast<int>(free.size());
-  // The samples inside the fitted phase window; n counts them (the residuals outside are zero).
+  // The samples inside the fitted phase window.
   check_range("start of the fitted phase window", o.phase_window.first, 0.0, 1.0);
   check_range("end of the fitted phase window", o.phase_window.second, o.phase_window.first + 0.05, 1.0);
   std::vector<char> in_window;
@@ -470,9 +470,10 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
     }
     window_count.push_back(count);
   }
-  std::size_t n = 0;
-  for (std::size_t c : window_count) n += c;
-  if (n <= static_cast<std::size_t>(p)) throw ParameterError("fit_knee: fewer knee samples than free parameters");
+  const std::size_t n = target.size();  // residuals (those outside the window are zero)
+  std::size_t n_fit = 0;                  // the samples that count
+  for (std::size_t c : window_count) n_fit += c;
+  if (n_fit <= static_cast<std::size_t>(p)) throw ParameterError("fit_knee: fewer knee samples (in the fitted window) than free parameters");
 
   const auto t0 = std::chrono::steady_clock::now();
   KneeFitResult result;
@@ -595,7 +596,7 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
   }
 
   // Standard errors and correlations: s^2 (J'J)^-1 over the parameters not at a bound.
-  const double s2 = 2 * cost / static_cast<double>(n - p);
+  const double s2 = 2 * cost / static_cast<double>(n_fit - p);
   std::vector<double> se_u(p, NAN);
   std::vector<double> final_residuals(n, NAN);  // at the fit (the curves Ceres simulated there)
   result.correlation.assign(p, std::vector<double>(p, NAN));
@@ -739,7 +740,7 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
         lowest = e.lowest_cost;
         result.lower_minimum.clear();
         for (int i = 0; i < p; ++i) result.lower_minimum.push_back(free[i].value(e.lowest_u[i]));
-        result.lower_minimum_rms_deg = std::sqrt(2 * e.lowest_cost / n) * 180 / M_PI;
+        result.lower_minimum_rms_deg = std::sqrt(2 * e.lowest_cost / n_fit) * 180 / M_PI;
       }
   }
 
@@ -802,7 +803,7 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
       x[a] = ua[cell % np], x[b] = ub[cell / np];
       const auto knee = runs.knee_at_u(base + static_cast<long>(cell), x);
       if (line) line->advance();
-      return knee ? std::sqrt(sum_of_squares(*knee, target) / n) * 180 / M_PI : static_cast<double>(NAN);
+      return knee ? std::sqrt(sum_of_squares(*knee, target) / n_fit) * 180 / M_PI : static_cast<double>(NAN);
     });
     line.reset();
     if (o.run.stopped()) return stop_interrupted();
@@ -838,7 +839,7 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
     if (r.name == c.name) result.c = r.value, result.se_c = r.std_error;
   }
   result.c_over_k = result.c / result.k;
-  result.rms_deg = std::sqrt(2 * cost / n) * 180 / M_PI;
+  result.rms_deg = std::sqrt(2 * cost / n_fit) * 180 / M_PI;
   result.simulations = runs.simulated.load() + static_cast<int>(experiments.size()) + (validation ? 1 : 0);
   result.reused_simulations = runs.reused.load();
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -73,7 +73,8 @@ const std::vector<std::string>& known_parameter_names(const std::string& file) {
       if (model.n_passive_elements == 0) continue;
       std::vector<std::string>& list = table[constants_file(model)];
       for (int i = 0; i < model.passive_element_offsets[model.n_passive_elements]; ++i)
-        if (std::find(list.begin(), list.end(), model.passive_element_parameters[i]) == list.end())
+        if (std::string(model.passive_element_fields[i]) != "load_point" &&  // a point, not a constant
+            std::find(list.begin(), list.end(), model.passive_element_parameters[i]) == list.end())
           list.push_back(model.passive_element_parameters[i]);
     }
     return table;
