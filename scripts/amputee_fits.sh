@@ -2,7 +2,8 @@
 # The knee fits on real prosthetic knees (docs/amputees.md): every subject of a stride table is
 # imported (import_strides), then fit_knee runs on its prosthetic side with the four-bar knee
 # (k, c; k, c and the cylinder's lower mount) and the single-axis knee (k, c; k, c and its axis'
-# alignment; k, c, alignment and the spring's neutral angle), and the k, c fits and the single-axis
+# alignment; k, c, alignment and the spring's neutral angle; k, c on stance and on swing alone),
+# and the k, c fits and the single-axis
 # knee's largest fit again on records imported with the stride time +-10 % and the sound heel
 # strike +-5 % of the cycle. Then scripts/amputee_table.py writes the tables.
 #
@@ -33,6 +34,9 @@ for code in ${codes//,/ }; do
   fit "$out/records" "$code" "$out/fits/$code/single_axis_kc_alignment" prosthesis_single_axis k,c,knee_alignment_offset
   fit "$out/records" "$code" "$out/fits/$code/single_axis_kc_alignment_neutral" prosthesis_single_axis \
     k,c,knee_alignment_offset,knee_neutral
+  # Stance and swing alone: does one constant k, c serve both (a microprocessor knee changes it)?
+  fit "$out/records" "$code" "$out/fits/$code/single_axis_kc_window_0_50" prosthesis_single_axis k,c --fit-window 0,50
+  fit "$out/records" "$code" "$out/fits/$code/single_axis_kc_window_55_100" prosthesis_single_axis k,c --fit-window 55,100
   # Sensitivity to what the records lack: the stride time and the sound heel strike.
   T=$(awk -F'[:,]' '/^stride_time:/ {print $3}' "$out/records/$code.subject.yaml")
   phase=$(awk -F'[:,]' '/^contralateral_heel_strike:/ {print $3}' "$out/records/$code.subject.yaml")

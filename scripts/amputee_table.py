@@ -107,6 +107,36 @@ def main():
             fmt = lambda n: f"{base['parameters'][n]['value']:.4g} ({' / '.join(cells[n][:2])}; {' / '.join(cells[n][2:])})"
             print(f"| {code} | {key.replace('_kc', ', k c').replace('_', ' ')} | {fmt(names[0])} | {fmt(names[1])} | "
                   f"{base['rms_deg']:.2f} ({' / '.join(rms[:2])}; {' / '.join(rms[2:])}) |")
+    print()
+    print("The single-axis knee's k, c fitted to stance (0-50 % of the cycle) and to swing (55-100 %) alone, with 95 % intervals: "
+          "where they do not overlap, no constant k, c follows both.")
+    print()
+    print("| subject (knee) | stance: k [N m/rad] | stance: c [N m s/rad] | stance RMS [deg] | swing: k | swing: c | swing RMS [deg] | one k, c for both? |")
+    print("|---|---|---|---|---|---|---|---|")
+
+    def interval(p):
+        iv = p.get("interval_95") or {}
+        lo, hi = iv.get("lower"), iv.get("upper")
+        return (lo if lo is not None else float("-inf")), (hi if hi is not None else float("inf"))
+
+    def cell(p):
+        lo, hi = interval(p)
+        fmt = lambda v: "open" if abs(v) == float("inf") else f"{v:.3g}"
+        return f"{p['value']:.3g} [{fmt(lo)}, {fmt(hi)}]"
+
+    for code in codes:
+        st = load(os.path.join(fits_dir, code, "single_axis_kc_window_0_50"))
+        sw = load(os.path.join(fits_dir, code, "single_axis_kc_window_55_100"))
+        if st is None or sw is None:
+            continue
+        k_name, c_name = "knee_stiffness", "knee_damping"
+        overlap = all(max(interval(st["parameters"][n])[0], interval(sw["parameters"][n])[0]) <=
+                      min(interval(st["parameters"][n])[1], interval(sw["parameters"][n])[1]) for n in (k_name, c_name))
+        print(f"| {code} ({table[code]['knee']}) | {cell(st['parameters'][k_name])} | {cell(st['parameters'][c_name])} | {st['rms_deg']:.2f} | "
+              f"{cell(sw['parameters'][k_name])} | {cell(sw['parameters'][c_name])} | {sw['rms_deg']:.2f} | {'yes' if overlap else 'no'} |")
+        table[code]["windows"] = {"stance_0_50": {n: st["parameters"][n]["value"] for n in (k_name, c_name)},
+                                  "swing_55_100": {n: sw["parameters"][n]["value"] for n in (k_name, c_name)},
+                                  "intervals_overlap": overlap}
     with open(os.path.join(out, "fit_table.json.tmp"), "w") as f:
         json.dump(table, f, indent=2)
     os.replace(os.path.join(out, "fit_table.json.tmp"), os.path.join(out, "fit_table.json"))

@@ -120,6 +120,28 @@ TEST(GaitQuality, AnOffsetBouncesAndImpactsAreMeasuredAsSuch) {
   EXPECT_FALSE(q.all_targets_met());
 }
 
+// A healthy foot that touches down twice per stride (a light touch, a lift, the strike): the step
+// detection reports two healthy steps between prosthetic strikes; the healthy cycle is still the
+// whole stride from the first of them, and the bounce is a second contact phase in it.
+TEST(GaitQuality, AHealthyFootTouchingDownTwiceKeepsTheWholeStrideAsItsCycle) {
+  GaitSteps steps;
+  const Trajectory tr = synthetic_walk(0.0, 1, 1.0, steps);
+  // The second touch at 0.054 T after each healthy strike (the synthetic bounce lifts at 0.05 T).
+  std::vector<GaitStep> with_touch;
+  for (const GaitStep& s : steps.steps) {
+    with_touch.push_back(s);
+    if (s.foot == 0 && s.t < 2.9 * kT) with_touch.push_back({0, s.t + 0.054 * kT, "heel1", kSpeed * (s.t + 0.054 * kT)});
+  }
+  steps.steps = with_touch;
+  const GaitQuality q = assess_gait(tr, steps, synthetic_measured(), settings());
+  ASSERT_TRUE(q.ok) << q.message;
+  EXPECT_NEAR(q.healthy_cycle.t_start, 2 * kT, 1e-12);
+  EXPECT_NEAR(q.healthy_cycle.t_end, 3 * kT, 1e-12);
+  EXPECT_NEAR(q.stride_time, kT, 1e-9);
+  EXPECT_LT(q.thigh_rms, 0.05);  // the curves are compared over the whole stride
+  EXPECT_EQ(q.contact_phases_healthy, 2);
+}
+
 TEST(GaitQuality, AsymmetricStepsGiveTheSymmetryIndex) {
   GaitSteps steps;
   Trajectory tr = synthetic_walk(0.0, 0, 1.0, steps);

@@ -237,12 +237,19 @@ GaitQuality assess_gait(const Trajectory& tr, const GaitSteps& steps, const Meas
     a.belt_speed = measured.belt_speed;
   }
   if (!(settings.body_weight > 0)) throw ParameterError("gait quality: body weight must be positive");
-  // The last two successive healthy strikes inside the trajectory with a prosthetic strike
-  // between them (the healthy cycle), and the last two prosthetic strikes (the prosthetic cycle).
+  // The healthy cycle: the last two healthy strikes inside the trajectory that each come first
+  // after a prosthetic strike, with a prosthetic strike between them, so that the cycle is a whole
+  // stride even when the healthy foot touches down twice in it (the second touch is then a second
+  // contact phase of the cycle, not the start of a short one); and the last two prosthetic strikes
+  // (the prosthetic cycle).
   const double t_last = tr.rows.empty() ? -1 : tr.rows.back()[0];
   std::vector<const GaitStep*> healthy, prosthetic;
-  for (const auto& s : steps.steps)
-    if (s.t <= t_last) (s.foot == 0 ? healthy : prosthetic).push_back(&s);
+  bool after_prosthetic = false;
+  for (const auto& s : steps.steps) {
+    if (s.t > t_last) continue;
+    if (s.foot == 1) prosthetic.push_back(&s), after_prosthetic = true;
+    else if (after_prosthetic || healthy.empty()) healthy.push_back(&s), after_prosthetic = false;
+  }
   const GaitStep *h0 = nullptr, *h1 = nullptr, *p_mid = nullptr;
   for (std::size_t i = healthy.size(); i-- > 1 && !h0;)
     for (const GaitStep* p : prosthetic)
