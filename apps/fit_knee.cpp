@@ -263,7 +263,10 @@ int main(int argc, char** argv) {
     if (options.model == "prosthesis") j["paper"] = {{"k_N_per_m", 20400}, {"c_over_k_s", 0.05}};
     gait::write_file_atomic(out + "/fit.json", j.dump(2) + "\n");
 
-    std::string label = "fit:";
+    std::string label = fit.phase_window == std::make_pair(0.0, 1.0)
+                            ? std::string("fit:")
+                            : "fit over " + std::to_string(static_cast<int>(std::lround(100 * fit.phase_window.first))) + "-" +
+                                  std::to_string(static_cast<int>(std::lround(100 * fit.phase_window.second))) + " %:";
     for (const gait::FittedParameter& p : r.parameters) {
       char v[96];
       std::snprintf(v, sizeof v, " %s = %.4g %s", p.name.c_str(), p.value, p.unit.c_str());

@@ -28,9 +28,12 @@ NamedGait load_named_gait(const std::string& name) {
     throw ParameterError("--gait '" + name + "' is not a named gait of " + gaits_dir() + " (known: " + list + ")");
   }
   const ParameterSet p = ParameterSet::load(gaits_dir() + "/" + name + ".yaml");
+  // Relative to the repository: as written when run from its root (so reports name the files as
+  // the gait file does), else from the compiled-in source path.
   const auto path = [&](const std::string& key) {
     const std::string v = p.text(key);
-    return v.empty() || v[0] == '/' ? v : std::string(GAIT_SOURCE_DIR) + "/" + v;
+    if (v.empty() || v[0] == '/' || std::filesystem::exists(v) || std::filesystem::exists(v + ".csv")) return v;
+    return std::string(GAIT_SOURCE_DIR) + "/" + v;
   };
   NamedGait g;
   g.name = name, g.source = p.source();

@@ -1,6 +1,6 @@
 // Named gaits: a committed periodic gait of the coupled model and everything it was found with,
 // so that `walk --gait NAME` (and find_gait) runs it without a list of options. Each is a file
-// params/gaits/<NAME>.yaml of text entries (paths relative to the repository):
+// params/gaits/<NAME>.yaml of text entries (paths relative to the repository; a record pair by its stem DIR/CODE):
 //
 //   model:     {text: prosthesis_single_axis}       # the prosthesis description
 //   params:    {text: docs/results/amputee_tf19/params}   # the parameter folder
