@@ -114,7 +114,7 @@ TEST(Mechanism, TheSingleAxisKneeHasNoClosureAndOneHydraulicUnitOnTheKneeAngle) 
   const ModelDescriptor& model = knee_model(sys);
   EXPECT_STREQ(model.knee_stiffness, "knee_stiffness");
   const ForceList forces = prosthesis_passive_elements(sys, p, 15.0, 0.8);  // k, c override the file
-  ASSERT_EQ(forces.size(), 2u);
+  ASSERT_EQ(forces.size(), 3u);  // the knee's unit, its weight-activated stance control, the ankle
   // In flexion, away from the stop: tau = -k theta - c dtheta/dt on the knee angle a2 - a22, so
   // Q = tau d theta/dq = (0, 0, tau, -tau, 0) plus the ankle's spring on b2 - a22.
   const int n = sys.n_coords();
@@ -128,6 +128,15 @@ TEST(Mechanism, TheSingleAxisKneeHasNoClosureAndOneHydraulicUnitOnTheKneeAngle) 
   EXPECT_NEAR(Q[sys.coord("a22")], -tau, 1e-12);
   EXPECT_EQ(Q[sys.coord("x")], 0.0);
   EXPECT_EQ(Q[sys.coord("b2")], 0.0);
+  // The stance control, at the file's stance_damping 0, adds nothing; with damping it closes as
+  // the heel sinks: half at 2 h, 98 % at 4 h, under 2 % at touch (its law's constants).
+  const std::vector<double> Q_stance = generalized_forces(sys, {forces[1]}, q, qd);
+  for (double v : Q_stance) EXPECT_EQ(v, 0.0);
+  const WeightActivatedDamper valve(sys, "knee2", "heel2", 500.0, 0.001);
+  EXPECT_NEAR(valve.engagement(-0.002), 0.5, 1e-12);
+  EXPECT_NEAR(valve.engagement(-0.004), 0.5 * (1 + std::tanh(2.0)), 1e-12);
+  EXPECT_LT(valve.engagement(0.0), 0.02);
+  EXPECT_LT(valve.engagement(0.01), 1e-8);  // in the air: no drag on the swing
   // Its stick figure is the description's drawing: socket, pylon, foot.
   const StickFigure figure(sys);
   ASSERT_EQ(figure.limbs().size(), 1u);
