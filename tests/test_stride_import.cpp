@@ -190,6 +190,24 @@ TEST(StrideImport, RefusesMalformedTablesNamingTheFileLineAndColumn) {
   const std::string no_knee = edited_table(dir, 80, [](std::string l) { return l.replace(l.find("KneeAngles"), 10, "KneeMoment"); });
   EXPECT_NE(message_of([&] { read_normalised_strides(no_knee, "TF19"); }).find("has no KneeAngles Dim 2 row"),
             std::string::npos);
+  // Missing samples: two inside the cycle are interpolated (and noted), one at its start is refused.
+  const std::string gap = edited_table(dir, 80, [](std::string l) {
+    for (int k = 0; k < 50; ++k) l = l.substr(0, l.rfind(','));  // keep GCpc_0..GCpc_50
+    std::string tail;
+    for (int p = 51; p <= 100; ++p) tail += p == 60 || p == 61 ? ",NaN" : ",1.0";
+    return l + tail;
+  });
+  std::vector<std::string> notes;
+  const std::vector<NormalisedStride> filled = read_normalised_strides(gap, "TF19", &notes);
+  const NormalisedStride& left = filled[0].side == "L" ? filled[0] : filled[1];
+  EXPECT_NEAR(left.knee[60] * 180 / M_PI, 1.0, 1e-9);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("2 missing samples filled"), std::string::npos) << notes[0];
+  const std::string at_start = edited_table(dir, 80, [](std::string l) {
+    const std::size_t seventh = [&] { std::size_t p = 0; for (int k = 0; k < 6; ++k) p = l.find(',', p) + 1; return p; }();
+    return l.substr(0, seventh) + "NaN" + l.substr(l.find(',', seventh));
+  });
+  EXPECT_NE(message_of([&] { read_normalised_strides(at_start, "TF19"); }).find("at an end of the cycle"), std::string::npos);
   // A trial name without a speed.
   EXPECT_NE(message_of([] { trial_speed("baseline_05", "f"); }).find("holds no speed"), std::string::npos);
 }

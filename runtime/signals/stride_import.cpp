@@ -126,6 +126,30 @@ double contralateral_mismatch(const LegGeometry& g, const SideAngles& prosthetic
   return count ? std::sqrt(sum / count) : NAN;
 }
 
+// Missing samples of a stride (empty, NaN or NA fields) filled by linear interpolation between
+// their neighbours, as a marker gap is; a gap longer than kMaxGap samples, or one at an end of the
+// cycle, is a DataError naming the file and line (there is nothing to interpolate from).
+constexpr int kMaxGap = 5;
+void fill_gaps(std::vector<double>& v, const std::vector<int>& missing, const std::string& path, int line,
+               std::vector<std::string>* notes) {
+  if (missing.empty()) return;
+  for (std::size_t a = 0; a < missing.size();) {
+    std::size_t b = a;
+    while (b + 1 < missing.size() && missing[b + 1] == missing[b] + 1) ++b;
+    const int first = missing[a], last = missing[b];
+    if (first == 0 || last == kSamples || last - first + 1 > kMaxGap)
+      throw DataError(where(path, line) + ": " + std::to_string(last - first + 1) + " missing samples at GCpc_" +
+                      std::to_string(first) + (first == 0 || last == kSamples ? " (at an end of the cycle)" : "") +
+                      "; at most " + std::to_string(kMaxGap) + " inside the cycle are interpolated");
+    for (int p = first; p <= last; ++p)
+      v[p] = v[first - 1] + (v[last + 1] - v[first - 1]) * (p - first + 1) / (last - first + 2);
+    a = b + 1;
+  }
+  if (notes)
+    notes->push_back(where(path, line) + ": " + std::to_string(missing.size()) +
+                     " missing samples filled by linear interpolation");
+}
+
 }  // namespace
 
 double trial_speed(const std::string& trial, const std::string& where) {
@@ -176,7 +200,17 @@ std::vector<NormalisedStride> read_normalised_strides(const std::string& path, c
       throw DataError(where(path, line) + ": " + variable + " Dim 2 of " + code + " side " + side + " stride " +
                       rows.stride_id + " appears twice");
     std::vector<double>& v = rows.degrees[variable];
-    for (int p = 0; p <= kSamples; ++p) v.push_back(parse_number(row[i_phase[p]], path, line, "GCpc_" + std::to_string(p)));
+    std::vector<int> missing;
+    for (int p = 0; p <= kSamples; ++p) {
+      const std::string& field = row[i_phase[p]];
+      if (field.empty() || field == "NaN" || field == "nan" || field == "NA") {
+        missing.push_back(p);
+        v.push_back(NAN);
+      } else {
+        v.push_back(parse_number(field, path, line, "GCpc_" + std::to_string(p)));
+      }
+    }
+    fill_gaps(v, missing, path, line, notes);
     rows.lines.push_back(line);
   }
   if (sides.empty()) {
@@ -232,6 +266,8 @@ StrideSubject read_stride_subject(const std::string& path, const std::string& co
     s.body_mass = parse_number(row[i_mass], path, line, "Mass(kg)");
     s.height = parse_number(row[i_height], path, line, "Height(m)");
     s.amputated_side = row[i_side];
+    if (s.amputated_side == "L" || s.amputated_side == "left") s.amputated_side = "Left";
+    if (s.amputated_side == "R" || s.amputated_side == "right") s.amputated_side = "Right";
     if (s.amputated_side != "Left" && s.amputated_side != "Right")
       throw DataError(where(path, line, "Amputation side") + ": '" + s.amputated_side + "' is neither Left nor Right");
     s.knee = row[i_knee];

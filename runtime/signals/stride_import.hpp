@@ -46,7 +46,8 @@ struct StrideSubject {
 // subject, TrialName, Side, VariableName, Dim, StrideID, GCpc_0 ... GCpc_100; degrees), one per
 // side: thigh = HipAngles - PelvisAngles, knee = KneeAngles, ankle = AnkleAngles, all Dim 2
 // (sagittal: checked on the knee's swing peak). A side with several strides takes its first and
-// says so in `notes`. DataError naming the file, line and column for anything malformed, and
+// says so in `notes`; up to 5 successive missing samples (empty, NaN or NA) inside the cycle are
+// interpolated linearly, also noted, more or at an end of the cycle are refused. DataError naming the file, line and column for anything malformed, and
 // listing the subjects of the file when `code` is not among them.
 std::vector<NormalisedStride> read_normalised_strides(const std::string& path, const std::string& code,
                                                       std::vector<std::string>* notes = nullptr);
