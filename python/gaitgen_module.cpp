@@ -23,7 +23,9 @@
 #include <string>
 #include <vector>
 
+#include "apps/reference_options.hpp"
 #include "apps/walk_start.hpp"
+#include "runtime/walker/named_gait.hpp"
 #include "runtime/signals/gait_data.hpp"
 #include "runtime/support/interrupt.hpp"
 #include "runtime/mechanics/kernel_evaluation.hpp"
@@ -286,12 +288,22 @@ py::dict period_sweep(const std::string& param, double start, double stop, int p
 py::dict walk(int strides, std::optional<std::string> state_file, std::optional<std::vector<double>> eta,
               std::optional<std::string> eta_file, bool paper_g, std::optional<double> cpg_phase,
               std::optional<std::string> params, const std::string& cpg, std::optional<double> k, std::optional<double> c,
-              bool healthy_joint_limits, const std::string& model) {
+              bool healthy_joint_limits, const std::string& model, std::optional<std::string> subject,
+              std::optional<std::string> gait_name) {
   if (strides < 1) throw gait::ParameterError("strides must be at least 1");
   gait::CoupledGaitOptions mo;
   mo.prosthesis_model = model;
   mo.params_dir = text_or_empty(params);
   mo.cpg_file = cpg;
+  std::string subject_file = text_or_empty(subject);
+  if (gait_name) {  // a named gait (walk --gait): its model, folder, CPG, start and person
+    const gait::NamedGait g = gait::load_named_gait(*gait_name);
+    mo.prosthesis_model = g.model, mo.cpg_file = g.cpg_file;
+    if (!params) mo.params_dir = g.params_dir;
+    if (!state_file && !eta && !eta_file && !paper_g) state_file = g.state_file;
+    if (!subject && !g.reference.empty()) subject_file = g.reference + ".subject.yaml";
+  }
+  mo.body = gait::subject_body_option(subject_file, mo.prosthesis_model, mo.params_dir);
   mo.healthy_joint_limits = healthy_joint_limits;
   if (k) mo.hydraulic_stiffness = gait::check_range("k (four-bar: [N/m])", *k, 1e-6, 1e7);
   if (c) mo.hydraulic_damping = gait::check_range("c (four-bar: [N s/m])", *c, 0.0, 1e6);
@@ -376,6 +388,9 @@ PYBIND11_MODULE(gaitgen, m) {
   m.def("walk", &walk, "strides"_a = 10, "state_file"_a = py::none(), "eta"_a = py::none(), "eta_file"_a = py::none(),
         "paper_g"_a = false, "cpg_phase"_a = py::none(), "params"_a = py::none(), "cpg"_a = "cpg_human.yaml",
         "k"_a = py::none(), "c"_a = py::none(), "healthy_joint_limits"_a = true, "model"_a = "prosthesis",
-        "The coupled walker (walk): from the human-like periodic gait by default. Returns the outcome, the strides "
+        "subject"_a = py::none(), "gait"_a = py::none(),
+        "The coupled walker (walk): from the human-like periodic gait by default; subject: a person's file (height, "
+        "body_mass: the body scaled, walk --subject); gait: a named gait of params/gaits (walk --gait, e.g. "
+        "'amputee_tf19'), whose model, folder, CPG, start and person replace the defaults. Returns the outcome, the strides "
         "(times, lengths), the steps, the trajectory (dict of arrays) and the integrator statistics.");
 }

@@ -161,6 +161,17 @@ def test_walk_matches_the_app(tmp_path):
     assert len(w["trajectory"]["t"]) > 100
 
 
+def test_walk_a_named_gait_matches_the_app(tmp_path):
+    cli = run_app("walk", "--gait", "amputee_tf19", "--strides", "2", "--quiet", "--out", "walk", cwd=tmp_path)
+    assert cli.returncode == 0, cli.stderr
+    summary = json.loads((tmp_path / "walk" / "summary.json").read_text())
+    w = gaitgen.walk(strides=2, gait="amputee_tf19")
+    assert w["outcome"] == "completed" and w["strides"] == 2
+    assert w["mean_stride_time"] == pytest.approx(summary["stride_time_s"], rel=1e-12)
+    with pytest.raises(gaitgen.BadInput, match="not a named gait"):
+        gaitgen.walk(gait="nobody")
+
+
 def test_walk_bad_input_raises():
     with pytest.raises(gaitgen.BadInput, match="give one of"):
         gaitgen.walk(paper_g=True, eta=[0.0] * 10)
