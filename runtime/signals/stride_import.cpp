@@ -304,9 +304,13 @@ StrideImportSettings StrideImportSettings::load(const std::string& params_dir) {
   return from(load_params(params_dir, "stride_import.yaml"), load_params(params_dir, "anthropometry.yaml"));
 }
 
-StrideImport import_strides(const std::vector<NormalisedStride>& strides, const StrideSubject& subject,
-                            const StrideImportSettings& settings, const StrideImportOptions& options) {
-  check_range("--cycles", options.cycles, 1, 1000);
+namespace {
+
+// The stride of each side, the prosthetic one by the subject's amputated side, each checked to be
+// sagittal: Dim 2 is the sagittal plane if the knee flexes in swing (the README infers it from the
+// ranges); a knee row of another plane has no such peak.
+std::pair<const NormalisedStride*, const NormalisedStride*> prosthetic_and_sound(
+    const std::vector<NormalisedStride>& strides, const StrideSubject& subject) {
   const std::string prosthetic_side = subject.amputated_side == "Left" ? "L" : "R";
   const NormalisedStride* prosthetic = nullptr;
   const NormalisedStride* sound = nullptr;
@@ -315,14 +319,96 @@ StrideImport import_strides(const std::vector<NormalisedStride>& strides, const 
     throw DataError(subject.code + ": needs a stride of each side (prosthetic side " + prosthetic_side + ", from " +
                     subject.source + ")");
   for (const NormalisedStride* s : {prosthetic, sound}) {
-    // Dim 2 is the sagittal plane if the knee flexes in swing (the README infers it from the
-    // ranges): a knee row of another plane has no such peak.
     const double peak = *std::max_element(s->knee.begin() + 50, s->knee.begin() + 91) / kDegToRad;
     if (peak < 20)
       throw DataError(s->source + ": KneeAngles Dim 2 of " + s->subject + " side " + s->side + " peaks at " +
                       format(peak, 3) + " deg in 50-90 % of the cycle; a sagittal knee flexes 20 deg or more in swing");
   }
+  return {prosthetic, sound};
+}
 
+// The sound heel strike in the prosthetic cycle [%]: where the double supports have both feet on
+// the ground, i.e. both chains equally deep (searched on a 0.05 % grid), unless given.
+double contralateral_heel_strike(const LegGeometry& leg, const SideAngles& prosthetic, const SideAngles& sound,
+                                 double to_p, double to_s, const StrideImportSettings& settings, double given,
+                                 const std::string& code) {
+  double phase = given;
+  if (std::isnan(phase)) {
+    double best = INFINITY;
+    for (int j = static_cast<int>(std::ceil(settings.contralateral_min * 20));
+         j <= static_cast<int>(std::floor(settings.contralateral_max * 20)); ++j) {
+      const double m = contralateral_mismatch(leg, prosthetic, sound, to_p, to_s, j / 20.0);
+      if (m < best) best = m, phase = j / 20.0;
+    }
+    if (!std::isfinite(best))
+      throw DataError(code + ": no sound heel strike in " + format(settings.contralateral_min) + "-" +
+                      format(settings.contralateral_max) + " % of the prosthetic cycle leaves a double support (toe-offs at " +
+                      format(to_p, 3) + " and " + format(to_s, 3) + " %)");
+  }
+  check_range("contralateral heel strike [% of the prosthetic cycle]", phase, 1.0, 99.0);
+  return phase;
+}
+
+// Over the prosthetic cycle on a 0.1 % grid: the hip is as high as the standing leg reaches and
+// advances by as much as that foot's lowest point retreats in the hip's frame (in double support,
+// both legs stand: the mean; a phase where neither stands, the leg nearer its stance). Fills the
+// import's grid (phase, both chains' depths, the hip height) and returns the progress [m] at each
+// grid point and the cycle's end.
+std::vector<double> reconstruct_hip(const LegGeometry& leg, const SideAngles& prosthetic, const SideAngles& sound,
+                                    double phase, StrideImport& im) {
+  const double to_p = im.prosthetic.toe_off, to_s = im.sound.toe_off;
+  const int n = kSamples * kSubsteps;
+  std::vector<double> progress(n + 1, 0.0);
+  const auto retreat = [&](const SideAngles& side, const LegPose& now, double next_phase) {
+    const LegPose next = side.pose(leg, next_phase);
+    return now.toe_lowest ? now.x_toe - next.x_toe : now.x_heel - next.x_heel;
+  };
+  for (int j = 0; j < n; ++j) {
+    const double a = static_cast<double>(j) / kSubsteps, b = static_cast<double>(j + 1) / kSubsteps;
+    const LegPose pp = prosthetic.pose(leg, a), sp = sound.pose(leg, a - phase);
+    bool p_stands = in_stance(a, 0, to_p), s_stands = in_stance(a, phase, to_s);
+    if (!p_stands && !s_stands) (pp.depth >= sp.depth ? p_stands : s_stands) = true;
+    const double weight = p_stands && s_stands ? 0.5 : 1.0;
+    im.grid_phase.push_back(a);
+    im.hip_height_raw.push_back(weight * ((p_stands ? pp.depth : 0) + (s_stands ? sp.depth : 0)));
+    progress[j + 1] = progress[j] + weight * ((p_stands ? retreat(prosthetic, pp, b) : 0) +
+                                              (s_stands ? retreat(sound, sp, b - phase) : 0));
+    im.depth_prosthetic.push_back(pp.depth);
+    im.depth_sound.push_back(sp.depth);
+  }
+  return progress;
+}
+
+// Smooth, periodic hip motion on each side's 1 % samples: Fourier series over the stride. The
+// forward position is the kinematic progress scaled to the belt's advance per stride (v T; the
+// same when T is estimated), less the mean progression.
+void smooth_hip(const std::vector<double>& progress, int harmonics, StrideImport& im) {
+  const int n = kSamples * kSubsteps;
+  const double T = im.stride_time, advance = im.speed * T;
+  std::vector<double> t(n), ahead(n);
+  for (int j = 0; j < n; ++j) {
+    t[j] = im.grid_phase[j] / kSamples * T;
+    ahead[j] = progress[j] * advance / im.stride_length - advance * im.grid_phase[j] / kSamples;
+  }
+  const PeriodicSignal y = PeriodicSignal::fit(t, im.hip_height_raw, T, harmonics, false, im.subject.code + " hip height");
+  const PeriodicSignal x = PeriodicSignal::fit(t, ahead, T, harmonics, false, im.subject.code + " hip progress");
+  for (ImportedSide* side : {&im.prosthetic, &im.sound}) {
+    // The sound cycle starts at its own strike, contralateral_heel_strike % into the prosthetic one.
+    const double shift = side == &im.prosthetic ? 0.0 : im.prosthetic.contralateral_heel_strike;
+    for (int i = 0; i < kSamples; ++i) {
+      const double at = std::fmod(i + shift, kSamples) / kSamples * T;
+      side->hip_y.push_back(y.value(at));
+      side->hip_x.push_back(x.value(at));
+    }
+  }
+}
+
+}  // namespace
+
+StrideImport import_strides(const std::vector<NormalisedStride>& strides, const StrideSubject& subject,
+                            const StrideImportSettings& settings, const StrideImportOptions& options) {
+  check_range("--cycles", options.cycles, 1, 1000);
+  const auto [prosthetic, sound] = prosthetic_and_sound(strides, subject);
   StrideImport im;
   im.subject = subject;
   im.speed = std::isnan(options.speed) ? trial_speed(prosthetic->trial, prosthetic->source) : options.speed;
@@ -347,24 +433,9 @@ StrideImport import_strides(const std::vector<NormalisedStride>& strides, const 
   im.prosthetic.toe_off = kinematic_toe_off(leg, p_angles);
   im.sound.toe_off = kinematic_toe_off(leg, s_angles);
   const double to_p = im.prosthetic.toe_off, to_s = im.sound.toe_off;
-
-  // The sound heel strike in the prosthetic cycle: where the double supports have both feet on
-  // the ground, i.e. both chains equally deep.
-  double phase = options.contralateral_phase;
-  im.contralateral_estimated = std::isnan(phase);
-  if (im.contralateral_estimated) {
-    double best = INFINITY;
-    for (int j = static_cast<int>(std::ceil(settings.contralateral_min * 20));
-         j <= static_cast<int>(std::floor(settings.contralateral_max * 20)); ++j) {
-      const double m = contralateral_mismatch(leg, p_angles, s_angles, to_p, to_s, j / 20.0);
-      if (m < best) best = m, phase = j / 20.0;
-    }
-    if (!std::isfinite(best))
-      throw DataError(subject.code + ": no sound heel strike in " + format(settings.contralateral_min) + "-" +
-                      format(settings.contralateral_max) + " % of the prosthetic cycle leaves a double support (toe-offs at " +
-                      format(to_p, 3) + " and " + format(to_s, 3) + " %)");
-  }
-  check_range("contralateral heel strike [% of the prosthetic cycle]", phase, 1.0, 99.0);
+  im.contralateral_estimated = std::isnan(options.contralateral_phase);
+  const double phase = contralateral_heel_strike(leg, p_angles, s_angles, to_p, to_s, settings,
+                                                 options.contralateral_phase, subject.code);
   im.double_support_mismatch = contralateral_mismatch(leg, p_angles, s_angles, to_p, to_s, phase);
   if (std::isnan(im.double_support_mismatch))
     throw ParameterError(subject.code + ": with the sound heel strike at " + format(phase, 4) +
@@ -373,57 +444,15 @@ StrideImport import_strides(const std::vector<NormalisedStride>& strides, const 
   im.prosthetic.contralateral_heel_strike = phase;
   im.sound.contralateral_heel_strike = kSamples - phase;
 
-  // Over the prosthetic cycle on a 0.1 % grid: the hip is as high as the standing leg reaches and
-  // advances by as much as that foot's lowest point retreats in the hip's frame (in double
-  // support, both legs stand: the mean; a phase where neither stands, the leg nearer its stance).
-  const int n = kSamples * kSubsteps;
-  std::vector<double> grid_phase(n), hip_height(n), progress(n + 1, 0.0);
-  for (int j = 0; j < n; ++j) {
-    const double a = static_cast<double>(j) / kSubsteps, b = static_cast<double>(j + 1) / kSubsteps;
-    const LegPose pp = p_angles.pose(leg, a), sp = s_angles.pose(leg, a - phase);
-    const auto retreat = [&](const SideAngles& side, const LegPose& now, double next_phase) {
-      const LegPose next = side.pose(leg, next_phase);
-      return now.toe_lowest ? now.x_toe - next.x_toe : now.x_heel - next.x_heel;
-    };
-    bool p_stands = in_stance(a, 0, to_p), s_stands = in_stance(a, phase, to_s);
-    if (!p_stands && !s_stands) (pp.depth >= sp.depth ? p_stands : s_stands) = true;
-    const double weight = p_stands && s_stands ? 0.5 : 1.0;
-    grid_phase[j] = a;
-    hip_height[j] = weight * ((p_stands ? pp.depth : 0) + (s_stands ? sp.depth : 0));
-    progress[j + 1] = progress[j] + weight * ((p_stands ? retreat(p_angles, pp, b) : 0) +
-                                              (s_stands ? retreat(s_angles, sp, b - phase) : 0));
-    im.depth_prosthetic.push_back(pp.depth);
-    im.depth_sound.push_back(sp.depth);
-  }
-  im.grid_phase = grid_phase;
-  im.hip_height_raw = hip_height;
-  im.stride_length = progress[n];
+  const std::vector<double> progress = reconstruct_hip(leg, p_angles, s_angles, phase, im);
+  im.stride_length = progress.back();
   if (!(im.stride_length > 0.05))
     throw DataError(subject.code + ": the kinematic stride length is " + format(im.stride_length, 3) +
                     " m; the strides do not describe forward walking with these segment lengths");
   im.stride_time_estimated = std::isnan(options.stride_time);
   im.stride_time = im.stride_time_estimated ? im.stride_length / im.speed : options.stride_time;
   check_range("stride time [s]", im.stride_time, 0.3, 5.0);
-
-  // Smooth, periodic hip motion: Fourier series over the stride. The forward position is the
-  // kinematic progress scaled to the belt's advance per stride (v T; the same when T is estimated),
-  // less the mean progression.
-  const double T = im.stride_time, advance = im.speed * T;
-  std::vector<double> t(n), ahead(n);
-  for (int j = 0; j < n; ++j) {
-    t[j] = grid_phase[j] / kSamples * T;
-    ahead[j] = progress[j] * advance / im.stride_length - advance * grid_phase[j] / kSamples;
-  }
-  const PeriodicSignal y = PeriodicSignal::fit(t, hip_height, T, settings.hip_harmonics, false, subject.code + " hip height");
-  const PeriodicSignal x = PeriodicSignal::fit(t, ahead, T, settings.hip_harmonics, false, subject.code + " hip progress");
-  for (ImportedSide* side : {&im.prosthetic, &im.sound}) {
-    const double shift = side == &im.prosthetic ? 0.0 : phase;  // the sound cycle starts at its strike
-    for (int i = 0; i < kSamples; ++i) {
-      const double at = std::fmod(i + shift, kSamples) / kSamples * T;
-      side->hip_y.push_back(y.value(at));
-      side->hip_x.push_back(x.value(at));
-    }
-  }
+  smooth_hip(progress, settings.hip_harmonics, im);
   return im;
 }
 
