@@ -233,7 +233,7 @@ std::string write_pair(const gait_test::TempDir& dir, double contralateral, doub
     events << "event,t,method\n";
     for (int k = 0; k <= cycles; ++k) {
       events << "heel_strike," << k * kT << ",record\n";
-      if (k < cycles) events << "toe_off," << (k + 0.62) * kT << ",record\n";
+      if (k < cycles) events << "toe_off," << (k + (sound ? 0.62 : 0.60)) * kT << ",record\n";
     }
     std::ofstream subject(stem + side + ".subject.yaml");
     subject << "height: {value: 1.70, unit: m}\nbody_mass: {value: 75, unit: kg}\n"
@@ -290,6 +290,9 @@ TEST(GaitQualityAmputee, ARecordPairIsReadSideBySide) {
   EXPECT_NEAR(m.belt_speed, 1.0, 1e-12);
   EXPECT_NEAR(m.body_mass, 75, 1e-12);
   EXPECT_NEAR(m.contralateral_heel_strike, 52, 1e-12);
+  // Each side's stance share from its own events' toe-off (no force plate in a pair).
+  EXPECT_NEAR(m.stance_share, 62, 1e-9);
+  EXPECT_NEAR(m.prosthetic_stance_share, 60, 1e-9);
   for (std::size_t i = 0; i < m.phase.size(); ++i) {
     const double s = std::fmod(m.phase[i] / 100.0, 1.0);
     EXPECT_NEAR(m.thigh[i], sound_thigh(s), 1e-12);  // the sound side for the healthy leg

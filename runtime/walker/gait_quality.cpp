@@ -137,7 +137,8 @@ MeasuredGait load_measured_gait(const MeasuredGaitSources& s) {
   if (!s.pair.empty()) {
     // The sound side in the fields the healthy leg is compared with, the prosthetic side beside it.
     ParameterSet prosthetic_subject;
-    MeasuredGait m = load_side(record_pair_side(s, "_sound"), subject, cycle);
+    GaitCycle sound_cycle;
+    MeasuredGait m = load_side(record_pair_side(s, "_sound"), subject, sound_cycle);
     const MeasuredGait p = load_side(record_pair_side(s, ""), prosthetic_subject, cycle);
     m.amputee_pair = true;
     m.description = "sound side " + m.description;
@@ -151,6 +152,11 @@ MeasuredGait load_measured_gait(const MeasuredGaitSources& s) {
       throw ParameterError(prosthetic_subject.where("contralateral_heel_strike") +
                            ": contralateral_heel_strike must lie between 0 and 100 % of the cycle");
     m.contralateral_heel_strike = c;
+    // Without a force plate, each side's stance share is its events' toe-off (the importer's
+    // kinematic one) over its cycle, the closest a record pair comes to it.
+    const auto share = [](const GaitCycle& side) { return side.toe_off > 0 ? 100 * side.toe_off / side.period() : kNaN; };
+    m.stance_share = share(sound_cycle);
+    m.prosthetic_stance_share = share(cycle);
     return m;
   }
   MeasuredGait m = load_side(s, subject, cycle);
@@ -331,6 +337,7 @@ GaitQuality assess_gait(const Trajectory& tr, const GaitSteps& steps, const Meas
   q.stance_share_healthy = stance_share(q.healthy_cycle.force_healthy, settings.contact_threshold / bw);
   q.stance_share_prosthetic = stance_share(q.prosthetic_cycle.force_prosthetic, settings.contact_threshold / bw);
   q.stance_share_measured = measured.stance_share;
+  q.stance_share_measured_prosthetic = measured.amputee_pair ? measured.prosthetic_stance_share : measured.stance_share;
 
   auto hip_x = [&](double t) { return tr.interpolate(cx, t); };
   q.stride_time = h1->t - h0->t;
@@ -373,6 +380,7 @@ nlohmann::json GaitQuality::targets() const {
     phases("contact_phases_prosthetic", contact_phases_prosthetic, a.contact_phases);
     const double lo = amputee.belt_speed - a.speed_tolerance, hi = amputee.belt_speed + a.speed_tolerance;
     t["speed_m_s"] = {{"value", speed}, {"between", {lo, hi}}, {"met", ok && speed >= lo && speed <= hi}};
+    stance_share_targets(t, ok, s.stance_share_tolerance);
     return t;
   }
   upper("thigh_rms_deg", thigh_rms, s.thigh_rms_max);
@@ -385,16 +393,20 @@ nlohmann::json GaitQuality::targets() const {
   if (std::isfinite(force_rms)) upper("grf_rms_healthy_vs_plate_bw", force_rms, s.grf_rms_max);
   phases("contact_phases_healthy", contact_phases_healthy, s.contact_phases);
   phases("contact_phases_prosthetic", contact_phases_prosthetic, s.contact_phases);
-  if (std::isfinite(stance_share_measured)) {
-    const double tol = s.stance_share_tolerance;
-    t["stance_share_healthy_percent"] = {{"value", stance_share_healthy}, {"within", {stance_share_measured - tol, stance_share_measured + tol}},
-                                         {"met", ok && std::abs(stance_share_healthy - stance_share_measured) <= tol}};
-    t["stance_share_prosthetic_percent"] = {{"value", stance_share_prosthetic}, {"within", {stance_share_measured - tol, stance_share_measured + tol}},
-                                            {"met", ok && std::abs(stance_share_prosthetic - stance_share_measured) <= tol}};
-  }
+  stance_share_targets(t, ok, s.stance_share_tolerance);
   t["speed_m_s"] = {{"value", speed}, {"between", {s.speed_min, s.speed_max}},
                     {"met", ok && speed >= s.speed_min && speed <= s.speed_max}};
   return t;
+}
+
+void GaitQuality::stance_share_targets(nlohmann::json& t, bool ok, double tol) const {
+  // Each foot's stance share against its measured one (no foot dragging through swing).
+  const auto within = [&](const char* name, double value, double measured) {
+    if (!std::isfinite(measured)) return;
+    t[name] = {{"value", value}, {"within", {measured - tol, measured + tol}}, {"met", ok && std::abs(value - measured) <= tol}};
+  };
+  within("stance_share_healthy_percent", stance_share_healthy, stance_share_measured);
+  within("stance_share_prosthetic_percent", stance_share_prosthetic, stance_share_measured_prosthetic);
 }
 
 bool GaitQuality::all_targets_met() const {
@@ -423,7 +435,8 @@ nlohmann::json gait_quality_json(const GaitQuality& q, const MeasuredGait& m) {
                                    {"threshold_N", q.settings.contact_threshold}};
   auto finite = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
   j["stance_share_percent"] = {{"healthy", finite(q.stance_share_healthy)}, {"prosthetic", finite(q.stance_share_prosthetic)},
-                               {"measured", finite(q.stance_share_measured)}};
+                               {"measured", finite(q.stance_share_measured)},
+                               {"measured_prosthetic", finite(q.stance_share_measured_prosthetic)}};
   j["steps"] = {{"healthy", {{"time_s", q.step_time_healthy}, {"length_m", q.step_length_healthy}}},
                 {"prosthetic", {{"time_s", q.step_time_prosthetic}, {"length_m", q.step_length_prosthetic}}},
                 {"symmetry_index_time_percent", q.step_time_symmetry},

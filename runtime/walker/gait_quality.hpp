@@ -56,6 +56,9 @@ struct MeasuredGait {
   // The sound side's heel strike in % of the prosthetic side's cycle (its subject file's
   // contralateral_heel_strike).
   double contralateral_heel_strike = 0;
+  // The prosthetic side's stance share [%]: its events' toe-off over its cycle (the importer's
+  // kinematic toe-off); stance_share above is then the sound side's, from its own events.
+  double prosthetic_stance_share = NAN;
 };
 struct MeasuredGaitSources {
   std::string kinematics = default_gait_csv_path();
@@ -128,6 +131,8 @@ struct GaitQuality {
   int contact_phases_healthy = 0, contact_phases_prosthetic = 0;
   // % of each foot's cycle with its force above the contact threshold (measured: the force plate's)
   double stance_share_healthy = 0, stance_share_prosthetic = 0, stance_share_measured = 0;
+  // The prosthetic foot's measured share when it has its own (a record pair), else stance_share_measured.
+  double stance_share_measured_prosthetic = 0;
   double step_time_healthy = 0, step_time_prosthetic = 0;     // s (the step that ends with that foot's strike)
   double step_length_healthy = 0, step_length_prosthetic = 0; // m, hip progress over the step
   double step_time_symmetry = 0, step_length_symmetry = 0;    // %, 200 |a - b| / (a + b)
@@ -147,6 +152,7 @@ struct GaitQuality {
   } amputee;
   // Each target of the settings: name -> {value, bound, met}.
   nlohmann::json targets() const;
+  void stance_share_targets(nlohmann::json& t, bool ok, double tolerance) const;
   bool all_targets_met() const;
   GaitQualitySettings settings;
 };

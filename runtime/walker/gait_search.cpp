@@ -210,8 +210,9 @@ double GaitSearchProblem::cost(const GaitQuality& q, const WalkResult& walk, dou
   c += s.w_speed * std::pow((q.speed - speed_mid) / speed_half, 2);
   c += s.w_periodic * periodicity;
   if (std::isfinite(q.stance_share_measured))
-    c += s.w_stance * (std::abs(q.stance_share_healthy - q.stance_share_measured) +
-                       std::abs(q.stance_share_prosthetic - q.stance_share_measured)) / t.stance_share_tolerance;
+    c += s.w_stance * std::abs(q.stance_share_healthy - q.stance_share_measured) / t.stance_share_tolerance;
+  if (std::isfinite(q.stance_share_measured_prosthetic))
+    c += s.w_stance * std::abs(q.stance_share_prosthetic - q.stance_share_measured_prosthetic) / t.stance_share_tolerance;
   return c;
 }
 
