@@ -137,6 +137,14 @@ TEST(Mechanism, TheSingleAxisKneeHasNoClosureAndOneHydraulicUnitOnTheKneeAngle) 
   EXPECT_NEAR(valve.engagement(-0.004), 0.5 * (1 + std::tanh(2.0)), 1e-12);
   EXPECT_LT(valve.engagement(0.0), 0.02);
   EXPECT_LT(valve.engagement(0.01), 1e-8);  // in the air: no drag on the swing
+  // A straight, upright leg with the flat foot's heel 2 mm into the ground: half closed, the
+  // torque resists the knee's rate, tau = -c_s / 2 * dtheta/dt on a2 - a22.
+  std::vector<double> q_stance(n, 0.0), qd_stance(n, 0.0);
+  q_stance[sys.coord("y")] = sys.parameter("l_t2") + sys.parameter("l_s2") - 0.002;
+  qd_stance[sys.coord("a2")] = 0.5, qd_stance[sys.coord("a22")] = -0.5;  // flexing at 1 rad/s
+  const std::vector<double> Q_valve = generalized_forces(sys, {std::make_shared<WeightActivatedDamper>(valve)}, q_stance, qd_stance);
+  EXPECT_NEAR(Q_valve[sys.coord("a2")], -250.0, 1e-9);
+  EXPECT_NEAR(Q_valve[sys.coord("a22")], 250.0, 1e-9);
   // Its stick figure is the description's drawing: socket, pylon, foot.
   const StickFigure figure(sys);
   ASSERT_EQ(figure.limbs().size(), 1u);
