@@ -214,7 +214,8 @@ double sound_ankle(double s) { return 0.1 * std::sin(2 * M_PI * s); }
 
 // Writes DIR/CODE{,_sound}.csv, _events.csv and .subject.yaml in the importer's format: t = 0 at
 // that side's heel strike, `cycles` identical cycles of period kT, 101 samples per cycle.
-std::string write_pair(const gait_test::TempDir& dir, double contralateral, double belt_speed, int cycles = 3) {
+std::string write_pair(const gait_test::TempDir& dir, double contralateral, double belt_speed, int cycles = 3,
+                       double sound_toe_off = 0.62) {
   const std::string stem = dir.file("TFX");
   for (const std::string side : {"", "_sound"}) {
     const bool sound = side == "_sound";
@@ -233,7 +234,7 @@ std::string write_pair(const gait_test::TempDir& dir, double contralateral, doub
     events << "event,t,method\n";
     for (int k = 0; k <= cycles; ++k) {
       events << "heel_strike," << k * kT << ",record\n";
-      if (k < cycles) events << "toe_off," << (k + (sound ? 0.62 : 0.60)) * kT << ",record\n";
+      if (k < cycles) events << "toe_off," << (k + (sound ? sound_toe_off : 0.60)) * kT << ",record\n";
     }
     std::ofstream subject(stem + side + ".subject.yaml");
     subject << "height: {value: 1.70, unit: m}\nbody_mass: {value: 75, unit: kg}\n"
@@ -361,6 +362,13 @@ TEST(GaitQualityAmputee, AStraightStanceKneeAtTheBeltSpeedMeetsTheTargets) {
   const GaitQuality q = assess_gait(tr, steps, load_measured_gait(sources), pair_settings());
   ASSERT_TRUE(q.ok) << q.message;
   EXPECT_TRUE(q.all_targets_met()) << q.targets().dump(1);
+  // A sound side that stands to 75 % of its cycle: the healthy foot's 58 % misses it by more than
+  // the tolerance, the prosthetic foot still meets its side's 60 %.
+  gait_test::TempDir long_stance_dir("gait_quality_pair");
+  sources.pair = write_pair(long_stance_dir, 50, 1.0, 3, 0.75);
+  const nlohmann::json long_stance = assess_gait(tr, steps, load_measured_gait(sources), pair_settings()).targets();
+  EXPECT_FALSE(long_stance["stance_share_healthy_percent"]["met"].get<bool>()) << long_stance.dump(1);
+  EXPECT_TRUE(long_stance["stance_share_prosthetic_percent"]["met"].get<bool>());
   // The same walk against a record at 1.1 m/s misses the speed band of +- 0.05 m/s only.
   gait_test::TempDir fast_dir("gait_quality_pair");
   sources.pair = write_pair(fast_dir, 50, 1.1);
