@@ -50,7 +50,8 @@ struct FreeParameter {
 class KneeRuns {
  public:
   KneeRuns(const std::vector<const ProsthesisExperiment*>& e, const std::vector<FreeParameter>& free,
-           const KneeFitOptions& o, const std::vector<double>& target, const std::vector<char>& in_window)
+           const KneeFitOptions& o, const std::vector<double>& target, const std::vector<char>& in_window,
+           bool from_nested)
       : e_(e), free_(free), o_(o), target_(target), in_window_(in_window) {
     if (o.journal_path.empty()) return;
     std::string config = "fit_knee v2; free";
@@ -63,6 +64,7 @@ class KneeRuns {
               (o.sensitivities ? "sensitivities" : "differences") + "; target";
     if (o.phase_window != std::make_pair(0.0, 1.0))
       config = "window " + format_field(o.phase_window.first) + " to " + format_field(o.phase_window.second) + "; " + config;
+    if (from_nested) config = "also from the nested k, c optimum; " + config;  // its run takes a number
     for (double v : target) config += " " + format_field(v);
     for (const ProsthesisExperiment* x : e) config += "; " + x->fingerprint();
     std::vector<std::string> columns;
@@ -475,9 +477,17 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
   for (std::size_t c : window_count) n_fit += c;
   if (n_fit <= static_cast<std::size_t>(p)) throw ParameterError("fit_knee: fewer knee samples (in the fitted window) than free parameters");
 
+  // A fit with more free parameters than k and c must never end worse than the nested k, c fit:
+  // that fit's optimum, the others at their starts, is a start of this one as well.
+  const std::string k_name = experiments.front()->tunable("k").name, c_name = experiments.front()->tunable("c").name;
+  const auto is_free = [&](const std::string& name) {
+    return std::any_of(free.begin(), free.end(), [&](const FreeParameter& f) { return f.t.name == name; });
+  };
+  const bool from_nested = o.start_from_nested && p > 2 && is_free(k_name) && is_free(c_name);
+
   const auto t0 = std::chrono::steady_clock::now();
   KneeFitResult result;
-  KneeRuns runs(experiments, free, o, target, in_window);
+  KneeRuns runs(experiments, free, o, target, in_window, from_nested);
   std::vector<double> u(p);
   for (int i = 0; i < p; ++i) u[i] = free[i].u(free[i].start);
   const auto stop_interrupted = [&] {
@@ -491,25 +501,17 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
     return result;
   };
 
-  // A fit with more free parameters than k and c must never end worse than the nested k, c fit:
-  // that fit's optimum, the others at their starts, is a start of this one as well.
-  std::vector<std::map<std::string, double>> extra_starts = o.extra_starts;
-  const std::string k_name = experiments.front()->tunable("k").name, c_name = experiments.front()->tunable("c").name;
-  const auto is_free = [&](const std::string& name) {
-    return std::any_of(free.begin(), free.end(), [&](const FreeParameter& f) { return f.t.name == name; });
-  };
-  if (o.start_from_nested && p > 2 && is_free(k_name) && is_free(c_name)) {
+  std::map<std::string, double> nested_optimum;  // by name; empty: no nested fit
+  if (from_nested) {
     KneeFitOptions nested = o;
     nested.free = {k_name, c_name};
     nested.profiles = false, nested.landscape_points = 0, nested.journal_path.clear();
-    nested.start_from_nested = false, nested.extra_starts.clear();
+    nested.start_from_nested = false;
     for (const FreeParameter& f : free) nested.start[f.t.name] = f.start;
     if (o.run.progress) std::fprintf(stderr, "fit: the nested fit of %s and %s first\n", k_name.c_str(), c_name.c_str());
     const KneeFitResult inner = fit_knee(experiments, nested, targets);
     if (inner.interrupted) return stop_interrupted();
-    std::map<std::string, double> at;
-    for (const FittedParameter& f : inner.parameters) at[f.name] = f.value;
-    extra_starts.push_back(at);
+    for (const FittedParameter& f : inner.parameters) nested_optimum[f.name] = f.value;
     result.nested_rms_deg = inner.rms_deg;
     result.simulations_nested = inner.simulations;
   }
@@ -520,6 +522,7 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
   };
 
   // The start grid over the first two free parameters.
+  double start_cost = NAN;  // of u, once known (the grid's best)
   const int g = o.grid_points > 1 ? o.grid_points : 0;
   const int grid_dims = std::min(3, p);
   long grid_runs = g > 1 ? 1 : 0;
@@ -552,6 +555,7 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
         best_u = grid_u(idx);
       }
     u = best_u;
+    start_cost = best;
     if (o.run.progress) {
       std::string at;
       for (int i = 0; i < grid_dims; ++i) at += (i ? ", " : "") + free[i].t.name + " = " + number(free[i].value(u[i]), free[i].t.unit);
@@ -559,20 +563,17 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
     }
   }
 
-  // The other starts (the nested optimum): the refinement starts from the best of all, so it ends
-  // no worse than any of them (Levenberg-Marquardt accepts only steps that lower the cost).
+  // The nested optimum as the other start: the refinement starts from the better one, so it ends
+  // no worse than either (Levenberg-Marquardt accepts only steps that lower the cost).
   long next_index = grid_runs + 1;
-  if (!extra_starts.empty()) {
-    double best = sse(next_index++, u);
-    for (const auto& start : extra_starts) {
-      std::vector<double> x = u;
-      for (int i = 0; i < p; ++i) {
-        const auto it = start.find(free[i].t.name);
-        if (it != start.end()) x[i] = free[i].u(std::min(free[i].upper, std::max(free[i].lower, it->second)));
-      }
-      const double c = sse(next_index++, x);
-      if (c < best) best = c, u = x;
+  if (!nested_optimum.empty()) {
+    if (std::isnan(start_cost)) start_cost = sse(next_index++, u);
+    std::vector<double> x = u;
+    for (int i = 0; i < p; ++i) {
+      const auto it = nested_optimum.find(free[i].t.name);
+      if (it != nested_optimum.end()) x[i] = free[i].u(std::min(free[i].upper, std::max(free[i].lower, it->second)));
     }
+    if (sse(next_index++, x) < start_cost) u = x;
     if (o.run.stopped()) return stop_interrupted();
   }
 

@@ -56,9 +56,6 @@ struct KneeFitOptions {
   // fit_range for the others. grid_points = 0 disables it.
   int grid_points = 5;
   double grid_span = 3.0;
-  // More starts for the refinement, by name (the others: their starts); the refinement begins at
-  // the best of these, the grid's best and the start.
-  std::vector<std::map<std::string, double>> extra_starts;
   // With k, c and more free: fit k and c alone first and start from that optimum as well, so the
   // larger fit never ends worse than its nested one (KneeFitResult::nested_rms_deg).
   bool start_from_nested = true;
