@@ -21,6 +21,7 @@
 #include "apps/app_common.hpp"
 #include "runtime/support/interrupt.hpp"
 #include "runtime/prosthesis/knee_fit.hpp"
+#include "runtime/signals/knee_features.hpp"
 #include "runtime/presentation/plot.hpp"
 #include "runtime/support/resumable_results.hpp"
 
@@ -236,11 +237,11 @@ int main(int argc, char** argv) {
                          {"simulations", r.simulations_nested}};
     {
       const gait::ProsthesisRun& run = r.best.front();
-      const gait::KneeFeatures model = gait::knee_features(run.cycle_phase, run.knee_model),
-                               measured = gait::knee_features(run.cycle_phase, run.knee_measured);
+      const gait::KneeFeatures model = gait::knee_features(run.cycle_phase, run.knee_model, gait::kKneeStanceEnd),
+                               measured = gait::knee_features(run.cycle_phase, run.knee_measured, gait::kKneeStanceEnd);
       const auto features = [](const gait::KneeFeatures& f) {
         return nlohmann::json{{"stance_max_deg", f.stance_max_deg}, {"swing_peak_deg", f.swing_peak_deg},
-                              {"swing_peak_percent", f.swing_peak_percent}};
+                              {"swing_peak_percent", 100 * f.swing_peak_phase}};
       };
       j["knee_features"] = {{"stance_share", gait::kKneeStanceEnd}, {"model", features(model)}, {"measured", features(measured)},
                             {"cycle", cycles.front()}};

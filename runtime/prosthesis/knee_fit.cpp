@@ -394,21 +394,6 @@ void set_knee_start(const ProsthesisExperiment& experiment, std::optional<double
   }
 }
 
-KneeFeatures knee_features(const std::vector<double>& phase, const std::vector<double>& knee) {
-  if (phase.size() != knee.size() || phase.empty()) throw std::invalid_argument("knee_features: phase and knee differ in length");
-  KneeFeatures f;
-  f.stance_max_deg = -INFINITY, f.swing_peak_deg = -INFINITY;
-  for (std::size_t i = 0; i < phase.size(); ++i) {
-    const double deg = knee[i] * 180 / M_PI;
-    if (phase[i] <= kKneeStanceEnd) {
-      f.stance_max_deg = std::max(f.stance_max_deg, deg);
-    } else if (deg > f.swing_peak_deg) {
-      f.swing_peak_deg = deg, f.swing_peak_percent = 100 * phase[i];
-    }
-  }
-  return f;
-}
-
 KneeFitResult fit_knee(const ProsthesisExperiment& experiment, const KneeFitOptions& options, std::vector<double> target) {
   std::vector<std::vector<double>> targets;
   if (!target.empty()) targets.push_back(std::move(target));

@@ -129,16 +129,9 @@ struct KneeFitResult {
   ParameterValues values() const;      // the fitted values by name
 };
 
-// The features of a knee curve over a gait cycle that say whether a knee behaves like the
-// person's: the largest flexion in stance (0-40 % of the cycle: a passive knee aligned for stance
-// stays straight there) and the swing peak with its phase (the largest flexion after 40 %).
-struct KneeFeatures {
-  double stance_max_deg = NAN;
-  double swing_peak_deg = NAN, swing_peak_percent = NAN;
-};
-constexpr double kKneeStanceEnd = 0.40;  // cycle share counted as stance for the knee's stance flexion
-// `phase` in [0, 1] (ProsthesisRun::cycle_phase), `knee` in rad at those phases.
-KneeFeatures knee_features(const std::vector<double>& phase, const std::vector<double>& knee);
+// The share of the cycle counted as stance for a fitted knee's stance flexion (fit.json's
+// knee_features, runtime/signals/knee_features.hpp).
+constexpr double kKneeStanceEnd = 0.40;
 
 // Fits to `targets` (rad, one curve per experiment, one value per sample of its cycle()); empty =
 // the measured knee angles. `validation`, when given, is simulated at the fitted values and its

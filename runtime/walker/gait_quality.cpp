@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "runtime/signals/knee_features.hpp"
 #include "runtime/support/atomic_file.hpp"
 
 namespace gait {
@@ -225,13 +226,9 @@ GaitQuality assess_gait(const Trajectory& tr, const GaitSteps& steps, const Meas
   if (measured.amputee_pair) {
     // The record's side of the comparison, from the phase grid (the record's samples).
     GaitQuality::Amputee& a = q.amputee;
-    a.knee_stance_max_measured = -std::numeric_limits<double>::infinity();
-    a.knee_swing_peak_measured = -std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < measured.phase.size(); ++i) {
-      const double phase = measured.phase[i], knee = measured.prosthetic_knee[i] * kDeg;
-      if (phase <= settings.amputee.stance_window) a.knee_stance_max_measured = std::max(a.knee_stance_max_measured, knee);
-      if (knee > a.knee_swing_peak_measured) a.knee_swing_peak_measured = knee, a.knee_swing_peak_phase_measured = phase;
-    }
+    const KneeFeatures knee = knee_features(measured.phase, measured.prosthetic_knee, settings.amputee.stance_window);
+    a.knee_stance_max_measured = knee.stance_max_deg;
+    a.knee_swing_peak_measured = knee.swing_peak_deg, a.knee_swing_peak_phase_measured = knee.swing_peak_phase;
     a.sound_thigh_min_measured = *std::min_element(measured.thigh.begin(), measured.thigh.end()) * kDeg;
     // The record's steps from the sound heel strike at c % of the prosthetic cycle: the step that
     // ends with the sound foot's strike lasts c % of it, the one ending with the prosthetic foot's
@@ -315,13 +312,11 @@ GaitQuality assess_gait(const Trajectory& tr, const GaitSteps& steps, const Meas
       // The prosthetic knee's stance maximum and swing peak, from every row of its cycle.
       GaitQuality::Amputee& a = q.amputee;
       const double t0 = p_prev->t, period = p_last->t - p_prev->t;
-      a.knee_stance_max_model = -std::numeric_limits<double>::infinity();
-      a.knee_swing_peak_model = -std::numeric_limits<double>::infinity();
-      for (std::size_t i = 0; i < wp.t.size(); ++i) {
-        const double phase = 100.0 * (wp.t[i] - t0) / period, knee = wp.columns[3][i] * kDeg;
-        if (phase <= settings.amputee.stance_window) a.knee_stance_max_model = std::max(a.knee_stance_max_model, knee);
-        if (knee > a.knee_swing_peak_model) a.knee_swing_peak_model = knee, a.knee_swing_peak_phase_model = phase;
-      }
+      std::vector<double> phase;
+      for (double t : wp.t) phase.push_back(100.0 * (t - t0) / period);
+      const KneeFeatures knee = knee_features(phase, wp.columns[3], settings.amputee.stance_window);
+      a.knee_stance_max_model = knee.stance_max_deg;
+      a.knee_swing_peak_model = knee.swing_peak_deg, a.knee_swing_peak_phase_model = knee.swing_peak_phase;
       a.prosthetic_thigh_rms = rms_difference(q.prosthetic_cycle.thigh_prosthetic, measured.prosthetic_thigh) * kDeg;
       a.prosthetic_ankle_rms = rms_difference(q.prosthetic_cycle.ankle_prosthetic, measured.prosthetic_ankle) * kDeg;
     }
