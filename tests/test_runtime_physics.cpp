@@ -243,6 +243,255 @@ TEST(FourBar, FreeSwingKeepsClosureAndMatchesSmallOscillationPeriod) {
   EXPECT_NEAR(period / expected_period, 1.0, 0.01) << "measured " << period << " s, hand-computed " << expected_period << " s";
 }
 
+// ---- The knee's force laws from physics: the hydraulic cylinder of the four-bar knee (Eqs. 7-8,
+// F = -k (l - l0) - c dl/dt along B-D, Q = F dl/dq) and the single-axis knee's rotational unit
+// (tau = -k (theta - theta0) - c dtheta/dt). In free flight no ground and no stop acts, so the
+// law is the only non-conservative force: with c = 0 the mechanism conserves T + V plus the
+// spring's stored energy, with c > 0 it loses exactly the integral of c (dl/dt)^2.
+
+namespace {
+
+// The energy ledger of one knee law, computed from the kinematics alone (not from the law's
+// force): its output is the spring's stored energy 1/2 k (x - x0)^2, and its one internal state
+// integrates the dissipated power c (dx/dt)^2, where x is the cylinder's length (Kinematics::l)
+// or the joint's angle (Kinematics::theta). It adds no force.
+class KneeLawLedger : public ForceElement {
+ public:
+  enum class Coordinate { line_length, joint_angle };
+  KneeLawLedger(Coordinate kind, int index, int n, double stiffness, double damping, double rest)
+      : kind_(kind), index_(index), n_(n), k_(stiffness), c_(damping), rest_(rest) {}
+  void apply(const ForceContext& c, double*, double* outputs) const override {
+    if (!outputs) return;
+    const double stretch = value(c) - rest_;
+    outputs[0] = 0.5 * k_ * stretch * stretch;
+    outputs[1] = c.state[0];
+  }
+  std::vector<std::string> output_names() const override { return {"stored_energy", "dissipated_energy"}; }
+  int state_size() const override { return 1; }
+  void initial_state(double* s) const override { s[0] = 0; }
+  void state_derivatives(const ForceContext& c, double* ds) const override {
+    const double r = rate(c);
+    ds[0] = c_ * r * r;
+  }
+
+ private:
+  double value(const ForceContext& c) const {
+    return kind_ == Coordinate::line_length ? c.k->l[index_] : c.k->theta[index_];
+  }
+  double rate(const ForceContext& c) const {
+    if (kind_ == Coordinate::joint_angle) return c.k->theta_rate[index_];
+    double r = 0;
+    for (int i = 0; i < n_; ++i) r += c.k->dl[index_ * n_ + i] * c.qd[i];
+    return r;
+  }
+  Coordinate kind_;
+  int index_, n_;
+  double k_, c_, rest_;
+};
+
+// Runs the free mechanism from y0 for 3 s and checks its energy balance,
+//   T + V + stored(t) + dissipated(t) = T0 + V0 + stored(0),
+// to 1e-6 of the energy scale; returns the largest stored and the final dissipated energy,
+// relative to that scale, so that a caller can check the law did work at all.
+std::pair<double, double> expect_energy_balance(const ConstrainedDynamics& dyn, const std::vector<double>& y0) {
+  const MultibodySystem& sys = dyn.system();
+  const int n = sys.n_coords();
+  Simulator sim(dyn, tight_solver());
+  const SimulationResult r = sim.run(0, y0, 3.0, 0.01);
+  EXPECT_TRUE(r.ok()) << r.message;
+  const int stored = r.trajectory.column("stored_energy"), dissipated = r.trajectory.column("dissipated_energy");
+  auto balance = [&](const std::vector<double>& row) {
+    double T, V;
+    sys.energies(&row[1], &row[1 + n], T, V);
+    return T + V + row[stored] + row[dissipated];
+  };
+  const auto& first = r.trajectory.rows.front();
+  double T0, V0;
+  sys.energies(&first[1], &first[1 + n], T0, V0);
+  const double scale = T0 + std::abs(V0) + first[stored];
+  const double e0 = balance(first);
+  double worst = 0, most_stored = 0;
+  for (const auto& row : r.trajectory.rows) {
+    worst = std::max(worst, std::abs(balance(row) - e0));
+    most_stored = std::max(most_stored, row[stored]);
+  }
+  EXPECT_LT(worst / scale, 1e-6) << "energy balance off by " << worst << " J against scale " << scale << " J";
+  return {most_stored / scale, r.trajectory.rows.back()[dissipated] / scale};
+}
+
+// The free four-bar prosthesis thrown spinning, its knee flexed to 0.3 rad with the cylinder's
+// rest length at 0.6 rad (away from the linkage's lock at full extension).
+struct FreeFourBar {
+  MultibodySystem sys{{find_model("prosthesis")}};
+  double rest_length = 0;
+  std::vector<double> y0;
+  FreeFourBar() {
+    ConstrainedDynamics bare(sys, {});
+    DynamicsWorkspace work(bare);
+    const std::vector<double> rest_pose = closed_prosthesis_state(bare, 1.0, 0.0, -0.6);
+    rest_length = bare.evaluate(work, 0, rest_pose.data()).l[sys.force("hydraulic_cylinder")];
+  }
+  ConstrainedDynamics dynamics(double k, double c) {
+    ConstrainedDynamics dyn(sys, {std::make_shared<HydraulicCylinder>(sys, "hydraulic_cylinder", k, c, rest_length),
+                                  std::make_shared<KneeLawLedger>(KneeLawLedger::Coordinate::line_length,
+                                                                  sys.force("hydraulic_cylinder"), sys.n_coords(), k,
+                                                                  c, rest_length)});
+    DynamicsWorkspace work(dyn);
+    y0 = closed_prosthesis_state(dyn, 1.0, 0.3, 0.0);
+    const int nf = dyn.n_free();
+    y0[nf + sys.coord("x")] = 0.5;
+    y0[nf + sys.coord("y")] = 2.0;
+    y0[nf + sys.coord("a2")] = 1.0;
+    y0[nf + sys.coord("a22")] = 1.0;
+    EXPECT_TRUE(dyn.project(work, 0, y0.data(), 1e-13));
+    return dyn;
+  }
+};
+
+}  // namespace
+
+TEST(KneeLaw, TheFourBarsCylinderWithoutDampingConservesTheMechanismsAndItsSpringsEnergy) {
+  FreeFourBar bar;
+  const ConstrainedDynamics dyn = bar.dynamics(20400, 0);  // params/prosthesis.yaml's k
+  const auto [stored, dissipated] = expect_energy_balance(dyn, bar.y0);
+  EXPECT_GT(stored, 0.02) << "the spring stores energy: the test exercises the law";
+  EXPECT_EQ(dissipated, 0);
+}
+
+TEST(KneeLaw, TheFourBarsCylinderDissipatesTheIntegralOfCTimesItsRateSquared) {
+  FreeFourBar bar;
+  const ConstrainedDynamics dyn = bar.dynamics(20400, 1020);  // params/prosthesis.yaml's k and c
+  const auto [stored, dissipated] = expect_energy_balance(dyn, bar.y0);
+  EXPECT_GT(dissipated, 0.02) << "the damper takes out a measurable share of the energy";
+}
+
+namespace {
+
+// The four-bar's closure solved by hand (MODEL.md "Prosthetic knee geometry"): with the socket
+// at a2 = 0 and the pylon at a22 = -theta, C = D + w with w = l_CD u(a22 + pi + gamma2), and
+// |C - B| = l_BC fixes the link AD's angle thA: with P = A + w - B,
+//   |P + l_AD u(thA)|^2 = l_BC^2  ->  P . u(thA) = (l_BC^2 - |P|^2 - l_AD^2) / (2 l_AD),
+// and P . u(thA) = |P| sin(thA - phi), phi = atan2(P_y, P_x). The cylinder runs from B to D.
+double hand_cylinder_length(const MultibodySystem& sys, double theta, double branch_near) {
+  auto u = [](double a) { return Eigen::Vector2d(std::sin(a), -std::cos(a)); };
+  const double a2 = 0, a22 = -theta;
+  const Eigen::Vector2d A = sys.parameter("l_t2") * u(a2);
+  const Eigen::Vector2d B = A + sys.parameter("l_AB") * u(a2 - sys.parameter("gamma1"));
+  const Eigen::Vector2d w = sys.parameter("l_CD") * u(a22 + M_PI + sys.parameter("gamma2"));
+  const double l_AD = sys.parameter("l_AD"), l_BC = sys.parameter("l_BC");
+  const Eigen::Vector2d P = A + w - B;
+  const double s = (l_BC * l_BC - P.squaredNorm() - l_AD * l_AD) / (2 * l_AD * P.norm());
+  const double phi = std::atan2(P.y(), P.x());
+  double thA = phi + std::asin(s);
+  const double other = phi + M_PI - std::asin(s);
+  auto wrap = [](double a) { return std::remainder(a, 2 * M_PI); };
+  if (std::abs(wrap(other - branch_near)) < std::abs(wrap(thA - branch_near))) thA = other;
+  return (A + l_AD * u(thA) - B).norm();
+}
+
+}  // namespace
+
+TEST(KneeLaw, TheFourBarsStaticKneeTorqueIsTheCylinderForceTimesItsArmByHand) {
+  // At rest (qd = 0) the cylinder's generalized force along the knee's one degree of freedom of
+  // the closed linkage, Q . dq/dtheta, is the knee torque F dl/dtheta of virtual work, with F =
+  // -k (l - l0) and l(theta) from the hand-solved closure.
+  MultibodySystem sys({find_model("prosthesis")});
+  ConstrainedDynamics dyn(sys, {});
+  DynamicsWorkspace work(dyn);
+  const int n = sys.n_coords();
+  const double k = 20400, l0 = 0.16879, theta = 0.5, h = 1e-6;
+  auto pose = [&](double knee) {
+    const std::vector<double> y = closed_prosthesis_state(dyn, 1.0, 0.0, -knee);
+    std::vector<double> q(n), qd(n);
+    dyn.full_state(0, y.data(), q.data(), qd.data());
+    return q;
+  };
+  const std::vector<double> q = pose(theta), zero(n, 0.0);
+  Kinematics kin = sys.make_workspace();
+  sys.evaluate(q.data(), zero.data(), kin);
+  const HydraulicCylinder cylinder(sys, "hydraulic_cylinder", k, 1020, l0);
+  std::vector<double> Q(n, 0.0), out(2);
+  const ForceContext context{0, q.data(), zero.data(), &kin};
+  cylinder.apply(context, Q.data(), out.data());
+  const std::vector<double> plus = pose(theta + h), minus = pose(theta - h);
+  double torque = 0;
+  for (int i = 0; i < n; ++i) torque += Q[i] * (plus[i] - minus[i]) / (2 * h);
+
+  const double thA = q[sys.coord("thA")];
+  const double l = hand_cylinder_length(sys, theta, thA);
+  const double arm = (hand_cylinder_length(sys, theta + h, thA) - hand_cylinder_length(sys, theta - h, thA)) / (2 * h);
+  EXPECT_NEAR(out[0], l, 1e-12) << "the cylinder's length, model against hand";
+  EXPECT_NEAR(out[1], -k * (l - l0), 1e-8) << "the static force, Eq. (7)";
+  ASSERT_GT(std::abs(arm), 1e-3) << "a moment arm to check";
+  EXPECT_NEAR(torque / (-k * (l - l0) * arm), 1.0, 1e-6)
+      << "knee torque " << torque << " N m, hand F dl/dtheta " << -k * (l - l0) * arm << " N m (arm " << arm << " m/rad)";
+}
+
+namespace {
+
+// The free single-axis prosthesis thrown spinning, knee flexed 0.3 rad, the unit's neutral at
+// 0.6 rad; its extension stop is left out (infinite range), so the unit alone acts on the knee.
+struct FreeSingleAxis {
+  MultibodySystem sys{{find_model("prosthesis_single_axis")}};
+  double neutral = 0.6;
+  std::vector<double> y0;
+  ConstrainedDynamics dynamics(double k, double c) {
+    JointSpringParameters unit;
+    unit.stiffness = k, unit.damping = c, unit.neutral = neutral;
+    ConstrainedDynamics dyn(sys, {std::make_shared<JointSpring>(sys, "knee2", unit),
+                                  std::make_shared<KneeLawLedger>(KneeLawLedger::Coordinate::joint_angle,
+                                                                  sys.joint("knee2"), sys.n_coords(), k, c, neutral)});
+    y0.assign(dyn.state_size(), 0.0);
+    const int nf = dyn.n_free();
+    y0[sys.coord("y")] = 1.0;
+    y0[sys.coord("a2")] = 0.3;  // knee = a2 - a22 = 0.3
+    y0[nf + sys.coord("x")] = 0.5;
+    y0[nf + sys.coord("y")] = 2.0;
+    y0[nf + sys.coord("a2")] = 1.0;
+    y0[nf + sys.coord("a22")] = -2.0;
+    return dyn;
+  }
+};
+
+}  // namespace
+
+TEST(KneeLaw, TheSingleAxisUnitWithoutDampingConservesTheMechanismsAndItsSpringsEnergy) {
+  FreeSingleAxis knee;
+  const ConstrainedDynamics dyn = knee.dynamics(81.5, 0);  // TF19's fitted k (docs/amputees.md)
+  const auto [stored, dissipated] = expect_energy_balance(dyn, knee.y0);
+  EXPECT_GT(stored, 0.02);
+  EXPECT_EQ(dissipated, 0);
+}
+
+TEST(KneeLaw, TheSingleAxisUnitDissipatesTheIntegralOfCTimesTheKneeRateSquared) {
+  FreeSingleAxis knee;
+  const ConstrainedDynamics dyn = knee.dynamics(81.5, 1.0);
+  const auto [stored, dissipated] = expect_energy_balance(dyn, knee.y0);
+  EXPECT_GT(dissipated, 0.02);
+}
+
+TEST(KneeLaw, TheSingleAxisStaticKneeTorqueIsMinusKTimesTheFlexionPastNeutral) {
+  // Flexion positive (MODEL.md): at rest, the unit's generalized force along the knee angle
+  // theta = a2 - a22 (a2 held, a22 = a2 - theta) is -k (theta - theta0): it extends a knee flexed
+  // past its neutral.
+  MultibodySystem sys({find_model("prosthesis_single_axis")});
+  const int n = sys.n_coords();
+  const double k = 81.5, neutral = -0.0387, theta = 0.4;
+  JointSpringParameters unit;
+  unit.stiffness = k, unit.damping = 6.81, unit.neutral = neutral;
+  const JointSpring spring(sys, "knee2", unit);
+  std::vector<double> q(n, 0.0), qd(n, 0.0), Q(n, 0.0), out(1);
+  q[sys.coord("y")] = 1.0, q[sys.coord("a2")] = 0.2, q[sys.coord("a22")] = 0.2 - theta;
+  Kinematics kin = sys.make_workspace();
+  sys.evaluate(q.data(), qd.data(), kin);
+  const ForceContext context{0, q.data(), qd.data(), &kin};
+  spring.apply(context, Q.data(), out.data());
+  const double torque = -Q[sys.coord("a22")];  // dq/dtheta = -e_a22
+  EXPECT_NEAR(torque, -k * (theta - neutral), 1e-10);
+  EXPECT_NEAR(out[0], -k * (theta - neutral), 1e-10);
+  EXPECT_NEAR(Q[sys.coord("a2")], -k * (theta - neutral), 1e-10) << "the reaction on the socket";
+}
+
 TEST(Events, HeelStrikeLocatedToANanosecond) {
   // A rod in free fall (no contact) hits y = 0 with its lower end at t* = sqrt(2 h / g).
   MultibodySystem sys({find_model("free_rod")});
