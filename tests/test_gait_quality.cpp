@@ -85,6 +85,7 @@ TEST(GaitQuality, IdenticalCurvesGiveZeroDifferencesAndTheKnownGaitNumbers) {
   EXPECT_LT(q.thigh_rms, 0.05);
   EXPECT_LT(q.knee_rms, 0.05);
   EXPECT_LT(q.ankle_rms, 0.05);
+  EXPECT_LT(q.prosthetic_knee_rms, 0.05);  // from its own strikes, against the measured knee
   EXPECT_LT(q.force_rms, 2e-3);
   EXPECT_NEAR(q.force_peak_healthy, 1.0, 1e-4);
   EXPECT_NEAR(q.force_peak_prosthetic, 1.0, 1e-4);
@@ -109,10 +110,19 @@ TEST(GaitQuality, AnOffsetBouncesAndImpactsAreMeasuredAsSuch) {
   EXPECT_NEAR(q.thigh_rms, 2.0, 1e-6);  // a constant offset is its own RMS
   EXPECT_NEAR(q.knee_rms, 2.0, 1e-6);
   EXPECT_NEAR(q.ankle_rms, 2.0, 1e-6);
+  EXPECT_NEAR(q.prosthetic_knee_rms, 2.0, 1e-6);
   EXPECT_EQ(q.contact_phases_healthy, 3);  // two bounces: three contact intervals
   EXPECT_EQ(q.contact_phases_prosthetic, 3);
   EXPECT_NEAR(q.force_peak_healthy, 1.8, 1e-3);
-  EXPECT_GT(q.force_rms, 0.3);
+  // The force RMS by hand on the 1 % grid: the model's 1.8 f (zero at the bounces' grid points
+  // 5 % and 10 %) against the plate's f, f = sin(pi s / 0.6) in stance.
+  double sum = 0;
+  for (int i = 0; i <= 100; ++i) {
+    const double s = i / 100.0, f = s < 0.6 ? std::sin(M_PI * s / 0.6) : 0.0;
+    const double model = (i == 5 || i == 10) ? 0.0 : 1.8 * f;
+    sum += (model - f) * (model - f);
+  }
+  EXPECT_NEAR(q.force_rms, std::sqrt(sum / 101), 1e-5);
   const nlohmann::json t = q.targets();
   EXPECT_TRUE(t["thigh_rms_deg"]["met"].get<bool>());   // 2 <= 5
   EXPECT_FALSE(t["grf_peak_healthy_bw"]["met"].get<bool>());
@@ -140,6 +150,77 @@ TEST(GaitQuality, AHealthyFootTouchingDownTwiceKeepsTheWholeStrideAsItsCycle) {
   EXPECT_NEAR(q.stride_time, kT, 1e-9);
   EXPECT_LT(q.thigh_rms, 0.05);  // the curves are compared over the whole stride
   EXPECT_EQ(q.contact_phases_healthy, 2);
+}
+
+// The stance share of a half-sine load W sin(pi s / 0.6) over s < 0.6 by hand: above the
+// threshold F while sin > F / W, i.e. 60 % less (120 / pi) asin(F / W) %. On a 0.1 % grid the
+// report resolves it to a grid interval at each end.
+double half_sine_stance_share(double weight, double threshold) {
+  return 60.0 - 120.0 / M_PI * std::asin(threshold / weight);
+}
+
+TEST(GaitQuality, TheModelFeetsStanceShareOfAHalfSineLoadIsTheAnalyticOne) {
+  GaitSteps steps;
+  const Trajectory tr = synthetic_walk(0.0, 0, 1.0, steps);
+  GaitQualitySettings s = settings();
+  s.phases = 1001;
+  const GaitQuality q = assess_gait(tr, steps, synthetic_measured(1001), s);
+  ASSERT_TRUE(q.ok) << q.message;
+  const double expected = half_sine_stance_share(kWeight, s.contact_threshold);
+  EXPECT_NEAR(q.stance_share_healthy, expected, 0.2);
+  EXPECT_NEAR(q.stance_share_prosthetic, expected, 0.2);
+  // A foot loaded at 5 times the weight stands longer: the threshold is crossed sooner.
+  const Trajectory heavy = synthetic_walk(0.0, 0, 5.0, steps);
+  const GaitQuality h = assess_gait(heavy, steps, synthetic_measured(1001), s);
+  EXPECT_NEAR(h.stance_share_healthy, half_sine_stance_share(5 * kWeight, s.contact_threshold), 0.2);
+  EXPECT_GT(h.stance_share_healthy, q.stance_share_healthy + 0.3);
+}
+
+TEST(GaitQuality, TheForcePlatesStanceShareOfAHalfSineLoadIsTheAnalyticOne) {
+  // A record whose plate carries the half-sine in each cycle's first 60 %.
+  gait_test::TempDir dir("stance_share");
+  const std::string stem = dir.file("plate");
+  const double mass = 70, weight = mass * 9.81;
+  {
+    std::ofstream csv(stem + ".csv"), events(stem + "_events.csv"), plate(stem + "_forces.csv");
+    std::ofstream subject(stem + ".subject.yaml");
+    csv.precision(17), events.precision(17), plate.precision(17);
+    csv << "t,hip_x,hip_y,thigh_angle,knee_angle,ankle_angle\n";
+    plate << "t,grf_y\n";
+    for (int i = 0; i <= 3000; ++i) {
+      const double t = 3 * kT * i / 3000, s = std::fmod(i / 1000.0, 1.0);
+      csv << t << "," << kSpeed * t << ",0.9," << 0.25 * std::cos(2 * M_PI * s) << ","
+          << 0.6 - 0.5 * std::cos(2 * M_PI * s) << "," << 0.1 * std::sin(2 * M_PI * s) << "\n";
+      plate << t << "," << (s < 0.6 ? weight * std::sin(M_PI * s / 0.6) : 0.0) << "\n";
+    }
+    events << "event,t,method\n";
+    for (int c = 0; c <= 3; ++c) events << "heel_strike," << c * kT << ",grf_20N\n";
+    subject << "body_mass: {value: " << mass << ", unit: kg}\nheight: {value: 1.75, unit: m}\nbelt_speed: {value: 0, unit: m/s}\n";
+  }
+  MeasuredGaitSources src;
+  src.kinematics = stem + ".csv", src.events = stem + "_events.csv", src.forces = stem + "_forces.csv";
+  src.cycle = 2, src.phases = 1001;
+  const MeasuredGait m = load_measured_gait(src);
+  EXPECT_NEAR(m.period, kT, 1e-9);
+  EXPECT_NEAR(m.stance_share, half_sine_stance_share(weight, 20), 0.2);
+}
+
+// A stance that begins just before the heel-strike event (the foot loads 3 % of a cycle early)
+// runs across the cycle's end into its start: around the cycle it is one contact phase, not two.
+TEST(GaitQuality, AStanceAcrossTheCycleBoundaryIsOneContactPhase) {
+  GaitSteps steps;
+  Trajectory tr = synthetic_walk(0.0, 0, 1.0, steps);
+  const int t = tr.column("t"), heel = tr.column("heel1_normal"), toe = tr.column("toe1_normal");
+  for (auto& row : tr.rows) {
+    const double s = std::fmod(row[t] / kT + 0.03, 1.0), f = s < 0.6 ? kWeight * std::sin(M_PI * s / 0.6) : 0.0;
+    row[heel] = 0.3 * f, row[toe] = 0.7 * f;
+  }
+  const GaitQuality q = assess_gait(tr, steps, synthetic_measured(), settings());
+  ASSERT_TRUE(q.ok) << q.message;
+  ASSERT_GT(q.healthy_cycle.force_healthy.front(), 0.05) << "the foot is loaded at the cycle's start";
+  ASSERT_GT(q.healthy_cycle.force_healthy[99], 0.05) << "and at its end";
+  EXPECT_EQ(q.contact_phases_healthy, 1);
+  EXPECT_TRUE(q.targets()["contact_phases_healthy"]["met"].get<bool>());
 }
 
 TEST(GaitQuality, AsymmetricStepsGiveTheSymmetryIndex) {

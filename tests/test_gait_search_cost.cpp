@@ -69,3 +69,31 @@ TEST(GaitSearchCost, TheAbleBodiedCostHasNoProstheticSideTerms) {
   q.amputee.knee_stance_max_model = 20;
   EXPECT_NEAR(p.cost(q, walk, 0.0), base, 1e-12);
 }
+
+// Every term of the able-bodied cost at once, each computed by hand from the weights and the
+// bounds the files state (params/gait_search.yaml, params/gait_quality.yaml).
+TEST(GaitSearchCost, EveryAbleBodiedTermOnAHandBuiltQualityGivesTheHandComputedCost) {
+  GaitSearchSettings settings = GaitSearchSettings::from_files(default_params_dir());
+  MeasuredGait m;
+  m.stance_share = 65;
+  const GaitSearchProblem p(settings, m);
+  WalkResult walk;
+  walk.outcome = Outcome::completed;
+  GaitQuality q = good_gait(1.07);  // the speed band's upper end: one half-width off its centre
+  q.force_rms = 0.3;                                                // weight_force 0.5, per 0.2 BW
+  q.force_peak_healthy = 1.7, q.force_peak_prosthetic = 1.55;      // per 0.1 BW above 1.5
+  q.contact_phases_healthy = 3, q.contact_phases_prosthetic = 2;   // per phase beyond 1
+  q.healthy_knee_min = -5;                                         // per deg below -2
+  q.prosthetic_knee_peak = 35;                                     // per 5 deg below 45
+  q.stance_share_measured = q.stance_share_measured_prosthetic = 65;
+  q.stance_share_healthy = 70, q.stance_share_prosthetic = 55;     // per 5 % off 65 %
+  const double periodicity = 0.2;                                  // weight_periodicity 5
+  const double tracking = 2.0 / 5 + 4.0 / 8 + 3.0 / 6;
+  const double hand = tracking + 0.5 * 0.3 / 0.2 + (0.2 + 0.05) / 0.1 + (2 + 1) + 3.0 + 10.0 / 5 + 1.0 + 5 * 0.2 +
+                      (5.0 + 10.0) / 5;
+  EXPECT_NEAR(p.cost(q, walk, periodicity), hand, 1e-9);
+  // A walk that falls after two of the six strides costs the fall and the strides it missed.
+  walk.outcome = Outcome::fall;
+  walk.gait.strides.resize(2);
+  EXPECT_NEAR(p.cost(q, walk, periodicity), 50 + 10 * 4, 1e-12);
+}
