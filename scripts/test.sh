@@ -3,4 +3,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh
-ctest --test-dir "${BUILD_DIR:-build}" --output-on-failure -j "$(nproc)" --timeout 900
+build_dir=$(cd "${BUILD_DIR:-build}" && pwd)
+# The JUnit file lets .ci/run check which tests skipped (.ci/check_skips.py).
+ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)" --timeout 900 --output-junit "$build_dir/ctest-junit.xml"

@@ -38,4 +38,10 @@ if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check_mpi_apps.sh ${CMAKE_BINARY_DIR} ${MPIEXEC_EXECUTABLE})
   set_tests_properties(Mpi.DistributionContractOnThreeRanks Mpi.AppsMatchTheirThreadedRuns
                        PROPERTIES ENVIRONMENT "${gait_mpi_env}" TIMEOUT 900 RUN_SERIAL TRUE)
+else()
+  # Without MPI the two tests above do not exist; this one says so, as a skip that .ci/run refuses
+  # in the main build (.ci/skips_main.txt does not list it; the sanitizer build has no MPI by design).
+  add_test(NAME Mpi.Available
+           COMMAND sh -c "echo 'skipped: MPI not found or disabled (libopenmpi-dev, GAIT_MPI=ON, not the sanitizer build): the MPI tests are not built'; exit 77")
+  set_tests_properties(Mpi.Available PROPERTIES SKIP_RETURN_CODE 77)
 endif()

@@ -6,9 +6,10 @@
 #      swarm_journal.csv, the swarm's best and the Jacobian's eigenvalues in report.json;
 #   3. search_gait's CMA-ES (3 runs x 1 generation x 5) on 3 ranks: search_journal.csv,
 #      convergence.csv and the best walk in report.json;
-#   4. a sweep whose rank 2 is killed (SIGKILL) after some points were recorded: the launcher ends
-#      the job, the file holds complete lines only, and rerunning the command under MPI completes
-#      the same file as the threaded run, computing only the missing points.
+#   4. a sweep whose rank 2 (a worker), then one whose rank 0 (the writer) is killed (SIGKILL) after
+#      some points were recorded: the launcher ends the job, the file holds complete lines only,
+#      and rerunning the command under MPI completes the same file as the threaded run, computing
+#      only the missing points.
 # usage: check_mpi_apps.sh <build dir> <mpirun>
 set -Eeuo pipefail
 # Open MPI starts ranks as root only when told to (CI runs as root).
@@ -34,13 +35,20 @@ echo "sweep: sweep.csv and summary.json identical on 3 ranks and 2 threads (16 p
 
 # 2. The swarm and the Jacobian of find_gait (no refinement iterations, a one-stride long run).
 gait=("$build/apps/find_gait" --particles 8 --iterations 2 --seed 3 --refine-iterations 0 --max-strides 1)
-"${gait[@]}" --threads 2 --out "$tmp/gait_threads" > /dev/null 2> "$tmp/gait_threads.log" || true
-on_ranks "${gait[@]}" --out "$tmp/gait_mpi" > /dev/null 2> "$tmp/gait_mpi.log" || true
+# Without refinement iterations the swarm's best is no fixed point: find_gait exits 1 ("not
+# converged", apps/find_gait.cpp), under threads and under MPI alike; any other status is a failure.
+status_threads=0 status_mpi=0
+"${gait[@]}" --threads 2 --out "$tmp/gait_threads" > /dev/null 2> "$tmp/gait_threads.log" || status_threads=$?
+on_ranks "${gait[@]}" --out "$tmp/gait_mpi" > /dev/null 2> "$tmp/gait_mpi.log" || status_mpi=$?
+[ "$status_threads" = 1 ] || { cat "$tmp/gait_threads.log" >&2; fail "find_gait on 2 threads exited $status_threads, not 1 (not converged)"; }
+[ "$status_mpi" = 1 ] || { cat "$tmp/gait_mpi.log" >&2; fail "find_gait on 3 ranks exited $status_mpi, not 1 (not converged)"; }
 grep -q "3 MPI ranks" "$tmp/gait_mpi.log" || { cat "$tmp/gait_mpi.log" >&2; fail "find_gait's log does not say 3 MPI ranks served it"; }
 cmp "$tmp/gait_threads/swarm_journal.csv" "$tmp/gait_mpi/swarm_journal.csv" || fail "swarm_journal.csv differs"
 /usr/bin/python3 - "$tmp/gait_threads/report.json" "$tmp/gait_mpi/report.json" <<'PY' || fail "report.json differs in the swarm or the stability"
 import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:3])
+if a["refinement"]["converged"] or b["refinement"]["converged"]:
+    sys.exit("the exit status 1 is not the documented 'not converged': refinement.converged is true")
 for part, keys in (("swarm", ("best_cost", "best_eta", "history", "evaluations")),
                    ("stability", ("eigenvalues_re_im", "largest_modulus", "map_evaluations")),
                    ("refinement", ("fixed_point", "scaled_residual_norm"))):
@@ -66,31 +74,37 @@ for k in ("best_cost", "best_run", "best_walk", "evaluations", "free", "start_co
 print(f"search_gait: journal ({a['evaluations']} evaluations), convergence and best walk identical on 3 ranks and 2 threads")
 PY
 
-# 4. A killed rank, then a rerun.
+# 4. A killed rank (2, a worker; then 0, the rank that writes the file), then a rerun.
 long_sweep=("$build/apps/period_sweep" --param hip_y_offset --from 0.060 --to 0.090 --points 30 --k 14000 --no-figures)
 "${long_sweep[@]}" --threads 2 --out "$tmp/long_threads" > /dev/null 2> /dev/null
-on_ranks "${long_sweep[@]}" --out "$tmp/long_mpi" > /dev/null 2> /dev/null &
-launcher=$!
-csv="$tmp/long_mpi/sweep.csv"
-for _ in $(seq 600); do  # until 6 points are recorded (at most 60 s)
-  [ -f "$csv" ] && [ "$(wc -l < "$csv")" -gt 6 ] && break
-  sleep 0.1
-done
-victim=""
-for pid in $(pgrep -f "$tmp/long_mpi" || true); do
-  if tr '\0' '\n' < "/proc/$pid/environ" 2>/dev/null | grep -qx 'OMPI_COMM_WORLD_RANK=2'; then victim=$pid; fi
-done
-[ -n "$victim" ] || fail "no rank 2 process found to kill"
-kill -9 "$victim"
-if wait "$launcher"; then fail "the launcher reported success although rank 2 was killed"; fi
-done_before=$(($(wc -l < "$csv") - 1))
-[ "$done_before" -lt 30 ] || fail "the killed run finished every point; nothing left to resume"
-# Complete lines only, each one of the threaded run's.
-while IFS= read -r line; do
-  grep -qxF -- "$line" "$tmp/long_threads/sweep.csv" || fail "a line of the interrupted file is not the threaded run's: $line"
-done < "$csv"
-on_ranks "${long_sweep[@]}" --out "$tmp/long_mpi" > /dev/null 2> "$tmp/resume.log"
-grep -q "resumed from" "$tmp/resume.log" || fail "the rerun did not resume"
-grep -q "$done_before resumed" "$tmp/resume.log" || { cat "$tmp/resume.log" >&2; fail "the rerun did not resume the $done_before points on file"; }
-cmp "$tmp/long_threads/sweep.csv" "$csv" || fail "the resumed file differs from the threaded run's"
-echo "killed rank 2 after $done_before of 30 points; the rerun completed the same file as 2 threads"
+kill_and_resume() {
+  local rank=$1 out="$tmp/long_mpi_$1"
+  on_ranks "${long_sweep[@]}" --out "$out" > /dev/null 2> /dev/null &
+  local launcher=$!
+  local csv="$out/sweep.csv"
+  for _ in $(seq 600); do  # until 6 points are recorded (at most 60 s)
+    [ -f "$csv" ] && [ "$(wc -l < "$csv")" -gt 6 ] && break
+    sleep 0.1
+  done
+  local victim=""
+  for pid in $(pgrep -f "$out" || true); do
+    if tr '\0' '\n' < "/proc/$pid/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=$rank"; then victim=$pid; fi
+  done
+  [ -n "$victim" ] || fail "no rank $rank process found to kill"
+  kill -9 "$victim"
+  if wait "$launcher"; then fail "the launcher reported success although rank $rank was killed"; fi
+  local done_before=$(($(wc -l < "$csv") - 1))
+  [ "$done_before" -lt 30 ] || fail "the run with rank $rank killed finished every point; nothing left to resume"
+  # Complete lines only, each one of the threaded run's.
+  while IFS= read -r line; do
+    grep -qxF -- "$line" "$tmp/long_threads/sweep.csv" || fail "a line of the file left by killing rank $rank is not the threaded run's: $line"
+  done < "$csv"
+  [ -z "$(tail -c 1 "$csv")" ] || fail "the file left by killing rank $rank ends in a partial line"
+  on_ranks "${long_sweep[@]}" --out "$out" > /dev/null 2> "$tmp/resume_$rank.log"
+  grep -q "resumed from" "$tmp/resume_$rank.log" || fail "the rerun after killing rank $rank did not resume"
+  grep -q "$done_before resumed" "$tmp/resume_$rank.log" || { cat "$tmp/resume_$rank.log" >&2; fail "the rerun did not resume the $done_before points on file"; }
+  cmp "$tmp/long_threads/sweep.csv" "$csv" || fail "the resumed file differs from the threaded run's (rank $rank killed)"
+  echo "killed rank $rank after $done_before of 30 points; the rerun completed the same file as 2 threads"
+}
+kill_and_resume 2
+kill_and_resume 0
