@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "apps/eta_file.hpp"
 #include "runtime/walker/gait_stability.hpp"
@@ -121,4 +122,56 @@ TEST(Headline, HumanLikeGaitIsAStableFixedPointOfTheStrideMap) {
   ASSERT_TRUE(g.jacobian.ok) << g.jacobian.message;
   EXPECT_NEAR(g.eigen.largest_modulus, 0.251, 0.005);
   EXPECT_TRUE(g.eigen.stable);
+  // The Jacobian's forward differences of Eq. (20) are in their plateau: halving or doubling every
+  // perturbation moves the largest multiplier by less than the 1e-3 it is stated to.
+  for (double factor : {0.5, 2.0}) {
+    SectionMap scaled = section_map(F);
+    scaled.perturbations *= factor;
+    const GaitStability h = refine_and_judge(scaled, s, o);
+    ASSERT_TRUE(h.jacobian.ok) << h.jacobian.message;
+    EXPECT_LT(std::abs(h.eigen.largest_modulus - g.eigen.largest_modulus), 1e-3)
+        << "perturbations x " << factor << ": " << h.eigen.largest_modulus << " against " << g.eigen.largest_modulus;
+  }
+}
+
+// An independent route to the leading multiplier, without the stability Jacobian: the stride map
+// iterated from the committed fixed point plus a perturbation. Once the faster modes (moduli 0.14
+// and below) have died out, the scaled deviations d_n = S (s_n - s*) follow the leading complex
+// pair r e^{+-i w} alone, d_{n+2} = a d_{n+1} + b d_n with a = 2 r cos w and b = -r^2 exactly; a
+// least-squares fit of (a, b) over strides 3-8 gives r. It must match the committed |lambda_1|
+// (docs/results/gait_search/report.json) to 0.03.
+TEST(Headline, APerturbationOfTheHumanLikeGaitDecaysAtItsLargestMultiplier) {
+  const std::string folder = std::string(GAIT_SOURCE_DIR) + "/docs/results/gait_search/";
+  PoincareOptions map_options;
+  map_options.model.walk_settings =
+      std::make_shared<const WalkSettings>(CoupledGaitModel(map_options.model).walk_settings());
+  const StrideStateMap F(fixed_point_map_options(map_options));
+  const Eigen::VectorXd fixed = F.coordinates(read_state_file(folder + "fixed_point_state.json", CoupledGaitModel(map_options.model)));
+  const double committed = nlohmann::json::parse(std::ifstream(folder + "report.json"))["stability"]["largest_modulus"].get<double>();
+  const Eigen::VectorXd S = F.scales();
+  // 1e-3 in the scaled norm per coordinate, signs alternating: every mode is excited, and eight
+  // strides later (0.25^8 ~ 2e-5) the deviation is still far above the point's 3e-9 residual.
+  Eigen::VectorXd s = fixed;
+  for (int i = 0; i < s.size(); ++i) s[i] += (i % 2 ? -1e-3 : 1e-3) / S[i];
+  std::vector<Eigen::VectorXd> d;
+  for (int n = 0; n <= 8; ++n) {
+    d.push_back((s - fixed).cwiseProduct(S));
+    if (n == 8) break;
+    const StateMapResult next = F(s);
+    ASSERT_TRUE(next.ok()) << "stride " << n + 1 << ": " << next.message;
+    s = next.s_next;
+  }
+  const int m = static_cast<int>(fixed.size());
+  Eigen::MatrixXd A(m * 4, 2);
+  Eigen::VectorXd rhs(m * 4);
+  for (int k = 0; k < 4; ++k) {  // d_{n+2} from d_{n+1}, d_n for n = 3..6
+    A.block(k * m, 0, m, 1) = d[k + 4], A.block(k * m, 1, m, 1) = d[k + 3];
+    rhs.segment(k * m, m) = d[k + 5];
+  }
+  const Eigen::Vector2d ab = A.colPivHouseholderQr().solve(rhs);
+  ASSERT_LT(ab[1], 0) << "the leading pair is complex: b = -r^2 < 0";
+  const double r = std::sqrt(-ab[1]);
+  const double per_stride = std::pow(d[8].norm() / d[1].norm(), 1.0 / 7);
+  EXPECT_NEAR(r, committed, 0.03) << "recurrence fit over strides 3-8: r = " << r << ", committed |lambda_1| = "
+                                  << committed << " (mean decay of |d| per stride over strides 1-8: " << per_stride << ")";
 }
