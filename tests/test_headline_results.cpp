@@ -25,17 +25,19 @@ TEST(Headline, KneeRmsAtThePapersStiffnessAndDamping) {
 }
 
 // README "Fitting k and c": `fit_knee --k-start 10200 --c-start 510` on the bundled record gives
-// k = 10870 +- 430 N/m, c at the low end of its range (not identified: below 100 N s/m), RMS
-// 8.64 deg. The README states that round-off moves k by about one standard error and c between 1
-// and ~30 N s/m; the RMS moves in the third digit.
+// k = 10760 +- 290 N/m with the 95 % profile interval 10390-10900 N/m, c not identified (at the low
+// end of its range), RMS 8.66 deg. The fit sits at a cliff of the knee response (the interval's
+// upper end is a jump to another branch), so round-off moves k by about a standard error: k is
+// held to the stated 95 % interval, not to its digits; the RMS moves in the third digit.
 TEST(Headline, KneeFitOnTheBundledRecord) {
   const ProsthesisExperiment experiment{ProsthesisExperimentOptions{}};
   KneeFitOptions options;  // the app's defaults: start 10200, 510, 5 x 5 grid
   options.run.progress = false;
   const KneeFitResult fit = fit_knee(experiment, options);
   ASSERT_TRUE(fit.converged) << fit.report;
-  EXPECT_NEAR(fit.rms_deg, 8.64, 0.05);
-  EXPECT_NEAR(fit.k, 10870, 430);
+  EXPECT_NEAR(fit.rms_deg, 8.66, 0.02);
+  EXPECT_GE(fit.k, 10390);
+  EXPECT_LE(fit.k, 10900);
   EXPECT_LT(fit.c, 100);
   // README: k is identified (its 95 % profile interval holds it), c is not: its profile stays
   // within the threshold down to the bound of its range.

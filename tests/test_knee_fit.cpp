@@ -213,14 +213,18 @@ TEST(KneeFit, ARecordWithItsGroundFrameHipNeedsNoBeltSpeed) {
 }
 
 // CVODES forward sensitivities of the knee curve against central differences of whole
-// simulations, for a stiffness, a damping and a mount position.
+// simulations, for a stiffness, a damping and a mount position, over the fit's 6 cycles and in
+// the max norm per parameter (an aggregate L2 norm could hide an error near a contact event).
 TEST(KneeFit, KneeSensitivitiesAgreeWithCentralDifferencesOfTheSimulation) {
   const ProsthesisExperiment experiment(ProsthesisExperimentOptions{});
   const ParameterValues at = {{"hydraulic_stiffness", 15500}, {"hydraulic_damping", 1380}, {"cylinder_lower_offset", 0.017}};
   // The fit's steps: 3e-4 of the value (k, c) or of the fit_range width (the offset, 0.08 m).
   const ParameterValues steps = {{"hydraulic_stiffness", 15500 * 3e-4}, {"hydraulic_damping", 1380 * 3e-4}, {"cylinder_lower_offset", 0.08 * 3e-4}};
-  const std::vector<double> deltas = {15500e-3, 1380e-3, 1e-4};  // central differences
-  const int cycles = 3;
+  // Central differences, Richardson-extrapolated (4 D(h/2) - D(h)) / 3 so that their own
+  // truncation error (h^4) stays below the comparison's bound at steps large enough for the
+  // simulations' round-off (the damping's differences are round-off-bound below ~10 N s/m).
+  const std::vector<double> deltas = {15500 * 3e-3, 1380 * 1e-2, 2e-4};
+  const int cycles = KneeFitOptions{}.cycles;
   std::vector<std::vector<double>> derivatives;
   const ProsthesisRun run = experiment.simulate_with_derivatives(at, steps, cycles, 200, derivatives);
   ASSERT_TRUE(run.ok()) << run.sim.message;
@@ -231,21 +235,32 @@ TEST(KneeFit, KneeSensitivitiesAgreeWithCentralDifferencesOfTheSimulation) {
     base_difference = std::max(base_difference, std::fabs(run.knee_model[j] - plain.knee_model[j]));
   EXPECT_LT(base_difference, 1e-4) << "the knee curve itself moves with the sensitivities' error control";
   for (std::size_t p = 0; p < 3; ++p) {
-    ParameterValues plus = at, minus = at;
-    plus[p].value += deltas[p];
-    minus[p].value -= deltas[p];
-    const ProsthesisRun up = experiment.simulate(plus, cycles, 200), down = experiment.simulate(minus, cycles, 200);
-    ASSERT_TRUE(up.ok() && down.ok());
-    double error = 0, norm = 0;
+    auto central_difference = [&](double h) {
+      ParameterValues plus = at, minus = at;
+      plus[p].value += h;
+      minus[p].value -= h;
+      const ProsthesisRun up = experiment.simulate(plus, cycles, 200), down = experiment.simulate(minus, cycles, 200);
+      EXPECT_TRUE(up.ok() && down.ok());
+      std::vector<double> d(up.knee_model.size());
+      for (std::size_t j = 0; j < d.size(); ++j) d[j] = (up.knee_model[j] - down.knee_model[j]) / (2 * h);
+      return d;
+    };
+    const std::vector<double> coarse = central_difference(deltas[p]), fine = central_difference(deltas[p] / 2);
+    ASSERT_EQ(fine.size(), run.knee_model.size());
+    double error = 0, norm = 0;  // max norms over the curve
+    std::size_t worst = 0;
     for (std::size_t j = 0; j < run.knee_model.size(); ++j) {
-      const double central = (up.knee_model[j] - down.knee_model[j]) / (2 * deltas[p]);
-      error += (derivatives[p][j] - central) * (derivatives[p][j] - central);
-      norm += central * central;
+      const double central = (4 * fine[j] - coarse[j]) / 3;
+      if (std::fabs(derivatives[p][j] - central) > error) error = std::fabs(derivatives[p][j] - central), worst = j;
+      norm = std::max(norm, std::fabs(central));
     }
-    std::printf("%s: |d knee/dp| = %.4g, relative difference from central differences %.3g\n", at[p].name.c_str(),
-                std::sqrt(norm), std::sqrt(error / norm));
+    std::printf("%s: max |d knee/dp| = %.4g, largest difference from central differences %.3g of it (sample %zu of %zu)\n",
+                at[p].name.c_str(), norm, error / norm, worst, run.knee_model.size());
     EXPECT_GT(norm, 0);
-    EXPECT_LT(std::sqrt(error / norm), 1e-2) << at[p].name;
+    // Measured: k 1.4e-3, c 6e-4, the mount 2.4e-3 of the largest derivative, the mount's at
+    // one sample (26 of 119, the same for every difference step: the sensitivity's own error
+    // there, not the differences'). The mount's bound is 3e-3, the others' 2e-3.
+    EXPECT_LT(error / norm, at[p].name == "cylinder_lower_offset" ? 3e-3 : 2e-3) << at[p].name;
   }
 }
 
@@ -268,6 +283,37 @@ TEST(KneeFit, SensitivityAndDifferenceJacobiansReachTheSameFit) {
   EXPECT_NEAR(sensitivities.c / differences.c, 1.0, 5e-3);
   EXPECT_NEAR(sensitivities.rms_deg, differences.rms_deg, 1e-3);
   EXPECT_NEAR(sensitivities.se_k / differences.se_k, 1.0, 0.02);
+}
+
+// The same with the cylinder's lower mount free: the three values, their standard errors and
+// their correlations agree between the two Jacobians, to the difference Jacobian's accuracy: its
+// forward step of 3e-4 of c (0.4 N s/m) is in the simulations' round-off (central differences of
+// c stop improving below a 10 N s/m step, KneeSensitivitiesAgree... above), which moves c's
+// standard error by 3.6 % and the correlations by up to 0.024 here.
+TEST(KneeFit, SensitivityAndDifferenceJacobiansReachTheSameFitWithTheMountFree) {
+  const ProsthesisExperiment experiment(ProsthesisExperimentOptions{});
+  KneeFitOptions options;
+  options.cycles = 4;
+  options.run.progress = false;
+  options.profiles = false;
+  options.free = {"k", "c", "cylinder_lower_offset"};
+  const ParameterValues truth_at = {{"hydraulic_stiffness", 15500}, {"hydraulic_damping", 1380}, {"cylinder_lower_offset", 0.017}};
+  const ProsthesisRun truth = experiment.simulate(truth_at, options.cycles, 200);
+  ASSERT_TRUE(truth.ok()) << truth.sim.message;
+  const std::vector<double> target = with_noise(truth.knee_model, 0.5, 5);
+  const KneeFitResult differences = fit_knee(experiment, options, target);
+  options.sensitivities = true;
+  const KneeFitResult sensitivities = fit_knee(experiment, options, target);
+  ASSERT_TRUE(differences.converged && sensitivities.converged) << sensitivities.report;
+  EXPECT_NEAR(sensitivities.rms_deg, differences.rms_deg, 1e-3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const FittedParameter &a = sensitivities.parameters.at(i), &b = differences.parameters.at(i);
+    // The two minima agree to a small fraction of the standard error, the errors to 5 %.
+    EXPECT_LT(std::abs(a.value - b.value), 0.05 * b.std_error) << b.name;
+    EXPECT_NEAR(a.std_error / b.std_error, 1.0, 0.05) << b.name;
+    for (std::size_t j = 0; j < 3; ++j)
+      EXPECT_NEAR(sensitivities.correlation.at(i).at(j), differences.correlation.at(i).at(j), 0.04) << b.name << " x " << j;
+  }
 }
 
 TEST(KneeFit, RefusesAFreeParameterWithoutAFitRangeOrUnknown) {
