@@ -8,6 +8,7 @@
 #include <functional>
 #include <iostream>
 
+#include "apps/command_line.hpp"
 #include "runtime/presentation/animation_page.hpp"
 #include "runtime/support/atomic_file.hpp"
 #include "runtime/support/csv_metadata.hpp"

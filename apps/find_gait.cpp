@@ -20,6 +20,8 @@
 // its figures (the long run's last cycle against the measured one) and swarm_journal.csv (every
 // evaluation, for resuming after Ctrl-C). Progress on stderr.
 #include <CLI/CLI.hpp>
+
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -66,11 +68,13 @@ void write_history(const std::string& stem, const std::string& title, const std:
 
 int main(int argc, char** argv) {
   CLI::App app{"Find and judge a periodic gait of the coupled model (PSO + Ceres + eigenvalues)"};
+  gait::use_command_line_conventions(app);
   gait::PsoOptions pso;
   pso.run.threads = 0;
   std::string out = "out/gait", params, cpg_file = "cpg_human.yaml", start_file, start_state_file;
   int max_strides = 200, settle = 8, refine_iterations = 30;
-  double cpg_phase = -1, hydraulic_k = 0, hydraulic_c = -1;
+  double cpg_phase = -1;
+  std::optional<double> hydraulic_k, hydraulic_c;  // default: the constants file's
   bool central = false;
   app.add_option("--particles", pso.particles, "swarm size (paper: 30)");
   app.add_option("--iterations", pso.iterations, "PSO iterations (paper: 30)");
@@ -100,9 +104,8 @@ int main(int argc, char** argv) {
   app.add_option("--refine-iterations", refine_iterations, "Levenberg-Marquardt iterations of the refinement");
   gait::ReferenceOptions reference;
   gait::add_reference_options(app, reference);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = gait::parse_command_line(app, argc, argv)) return *status;
   return gait::run_app([&] {
-    gait::ensure_directory(out);
     gait::InterruptGuard guard;
     if (pso.particles < 0 || (pso.particles == 0 && start_file.empty() && start_state_file.empty()))
       throw gait::ParameterError("--particles must be positive (0 only with --start or --start-state)");
@@ -114,8 +117,8 @@ int main(int argc, char** argv) {
     map_options.model.cpg_file = cpg_file;
     map_options.model.prosthesis_model = model_name;
     map_options.model.body = gait::subject_body_option(subject_file, model_name, params);
-    if (hydraulic_k != 0) map_options.model.hydraulic_stiffness = gait::check_range("--k", hydraulic_k, 1e-3, 1e7);
-    if (hydraulic_c != -1) map_options.model.hydraulic_damping = gait::check_range("--c", hydraulic_c, 0.0, 1e6);
+    if (hydraulic_k) map_options.model.hydraulic_stiffness = gait::checked_knee_stiffness("--k", *hydraulic_k);
+    if (hydraulic_c) map_options.model.hydraulic_damping = gait::checked_knee_damping("--c", *hydraulic_c);
     gait::Eq18Vector start_eta{};
     double file_phase = -1;
     if (!start_file.empty()) start_eta = gait::read_eta_file(start_file, &file_phase);
@@ -137,7 +140,7 @@ int main(int argc, char** argv) {
                              " w=" + gait::format_field(pso.inertia) + " c1=" + gait::format_field(pso.c1) +
                              " c2=" + gait::format_field(pso.c2) + " params=" + (params.empty() ? "default" : params) +
                              " cpg=" + cpg_file + " phase=" + gait::format_field(map_options.model.walk_settings->cpg_phase) +
-                             " k=" + gait::format_field(hydraulic_k) + " c=" + gait::format_field(hydraulic_c) +
+                             " k=" + gait::format_field(hydraulic_k.value_or(0)) + " c=" + gait::format_field(hydraulic_c.value_or(-1)) +
                              " inputs=" + gait::inputs_fingerprint({params.empty() ? gait::default_params_dir() : params}) +
                              (subject_file.empty() ? "" : " model=" + model_name + " subject=" + gait::inputs_fingerprint({subject_file}));
     if (!start_file.empty()) fo.start_eta = start_eta, fo.start_label = "start " + start_file;
@@ -145,6 +148,7 @@ int main(int argc, char** argv) {
       fo.start_state = gait::read_state_file(start_state_file, gait::CoupledGaitModel(map_options.model));
       fo.start_state_label = "state " + start_state_file;
     }
+    gait::ensure_directory(out);  // every input checked: a refusal writes nothing
     fo.settle = settle;
     fo.refine_iterations = refine_iterations;
     fo.central = central;

@@ -67,6 +67,7 @@ void write_landscape(const std::string& out, const gait::KneeFitResult& r) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Fit the prosthesis (hydraulic k and c, or any --free parameters) to the measured knee angle (Ceres)"};
+  gait::use_command_line_conventions(app);
   gait::ProsthesisExperimentOptions options;
   gait::KneeFitOptions fit;
   std::string out = "out/fit";
@@ -104,7 +105,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "output folder");
   bool fresh = false;
   app.add_flag("--fresh", fresh, "start afresh: ignore and replace <out>/fit_journal.csv (a journal of another configuration is replaced anyway)");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = gait::parse_command_line(app, argc, argv)) return *status;
   if (!window.empty()) fit.phase_window = {window[0] / 100, window[1] / 100};
   return gait::run_app([&] {
     fit.profiles = !no_profiles;
@@ -124,9 +125,12 @@ int main(int argc, char** argv) {
       if (!CLI::detail::lexical_cast(c, cycle)) throw gait::ParameterError("--fit-cycles: '" + c + "' is not a cycle number");
       cycles.push_back(cycle);
     }
+    const std::string cycle_option = cycles.empty() ? "--cycle" : "--fit-cycles";
     if (cycles.empty()) cycles.push_back(options.cycle);
     const int available = measured_cycles(options);
-    for (int c : cycles) gait::check_range("--fit-cycles (the record's events have " + std::to_string(available) + " cycles)", c, 1, available);
+    for (int c : cycles)
+      gait::check_range(cycle_option + " (the record's events have " + std::to_string(available) + " cycles)", c, 1, available);
+    gait::check_range("--cycles (simulated cycles per evaluation)", fit.cycles, 1, 10000);
     if (validation_cycle < 0) {  // the first cycle of the record that is not fitted
       validation_cycle = 0;
       for (int c = 1; c <= available && !validation_cycle; ++c)
@@ -136,7 +140,6 @@ int main(int argc, char** argv) {
                         validation_cycle, 1, available);
     }
 
-    gait::ensure_directory(out);
     gait::InterruptGuard guard;
     fit.journal_path = out + "/fit_journal.csv";
     fit.journal_overwrite = fresh;
@@ -164,6 +167,7 @@ int main(int argc, char** argv) {
       for (const std::string& f : fit.free) used = used || fitted.front()->tunable(f).name == fitted.front()->tunable(s.first).name;
       if (!used) throw gait::ParameterError("--start: '" + s.first + "' is not a free parameter (--free " + CLI::detail::join(fit.free) + ")");
     }
+    gait::ensure_directory(out);  // every input checked: a refusal writes nothing
     gait::KneeFitResult r;
     try {
       r = gait::fit_knee(fitted, fit, {}, held_out.get());

@@ -65,6 +65,7 @@ double stride_spread(const WalkResult& walk) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Follow the periodic gait of the coupled model through a range of the hydraulic stiffness k"};
+  gait::use_command_line_conventions(app);
   std::string k_text = "20400,18000,16000,14000,12000,10000,8000", start_state, out = "out/gait_k", params;
   double c_over_k = -1;
   int settle_iterates = 3, walk_strides = 20;
@@ -78,10 +79,10 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "threads (0: all cores)");
   app.add_option("--params", params, "parameter folder");
   app.add_option("--out", out, "output folder");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = gait::parse_command_line(app, argc, argv)) return *status;
   return run_app([&]() -> int {
     const std::vector<double> ks = parse_list(k_text, "--k");
-    for (double k : ks) check_range("--k [N/m]", k, 1.0, 1e7);
+    for (double k : ks) checked_knee_stiffness("--k [N/m]", k);
     if (c_over_k != -1) check_range("--c-over-k [s]", c_over_k, 0.0, 10.0);
     if (settle_iterates < 0 || walk_strides < 1) throw ParameterError("--settle must be >= 0 and --strides >= 1");
     PoincareOptions base;

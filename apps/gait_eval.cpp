@@ -76,16 +76,12 @@ int run(const std::string& model_name, const std::string& states_path, const std
 
 int main(int argc, char** argv) {
   CLI::App app{"gait_eval: evaluate the generated kernels of a model at given states (JSON in, JSON out)"};
+  gait::use_command_line_conventions(app);
   std::string model, states, out;
   app.add_option("--model", model, "model name (e.g. prosthesis, healthy, coupled, double_pendulum)")->required();
   app.add_option("--states", states, "JSON file: one state or a list of {\"q\": {..}, \"qd\": {..}, \"params\": {..}}")
       ->required();
   app.add_option("--out", out, "write the result here (atomically) instead of standard output");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? gait::exit_ok : gait::exit_bad_input;
-  }
+  if (const auto status = gait::parse_command_line(app, argc, argv)) return *status;
   return gait::run_app([&] { return run(model, states, out); });
 }

@@ -19,6 +19,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"Import time-normalised strides of a subject (both sides) as the project's gait records"};
+  gait::use_command_line_conventions(app);
   std::string strides_path = std::string(GAIT_SOURCE_DIR) + "/data/amputee/hood2020_strides.csv";
   std::string subjects_path = std::string(GAIT_SOURCE_DIR) + "/data/amputee/subjects.csv", out = "out/amputees";
   std::string params_dir = gait::default_params_dir();
@@ -34,7 +35,7 @@ int main(int argc, char** argv) {
                  "the sound heel strike in % of the prosthetic cycle (default: estimated)");
   app.add_option("--speed", options.speed, "belt speed [m/s] (default: from the trial name, 0p8 = 0.8 m/s)");
   app.add_option("--params", params_dir, "parameter folder with stride_import.yaml");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = gait::parse_command_line(app, argc, argv)) return *status;
   return gait::run_app([&] {
     const gait::StrideImportSettings settings =
         gait::StrideImportSettings::load(params_dir);

@@ -351,6 +351,7 @@ nlohmann::json write_timeseries(const gait::PeriodSweep& sweep, const SeriesSpec
 
 int main(int argc, char** argv) {
   CLI::App app{"Period of the driven prosthesis's response over a parameter range (paper FIGURES 5-6)"};
+  gait::use_command_line_conventions(app);
   gait::ProsthesisExperimentOptions options;
   gait::PeriodSweepSettings settings;
   std::string param = "k", param2, out = "out/period_sweep", timeseries;
@@ -382,7 +383,7 @@ int main(int argc, char** argv) {
   app.add_option("--timeseries-cycles", ts_cycles, "cycles shown in the time series");
   app.add_flag("--overwrite", overwrite, "replace a sweep.csv of another configuration");
   app.add_flag("--no-figures", no_figures, "write sweep.csv and summary.json only");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = gait::parse_command_line(app, argc, argv)) return *status;
   return gait::run_app([&] {
     settings.axis = {gait::parse_sweep_parameter(param), from, to, points};
     if (!param2.empty()) {
@@ -390,11 +391,13 @@ int main(int argc, char** argv) {
       settings.axis2 = gait::SweepAxis{gait::parse_sweep_parameter(param2), from2, to2, points2};
     }
     settings.c = c_fixed;
+    if (app.count("--k")) gait::checked_knee_stiffness("--k", settings.k);
+    if (app.count("--c")) gait::checked_knee_damping("--c", c_fixed);
     std::vector<SeriesSpec> specs;
     for (const std::string& t : split(timeseries, ',')) specs.push_back(parse_spec(t));
     gait::check_range("--timeseries-cycles", ts_cycles, 1, 1000);
+    const gait::PeriodSweep sweep(options, settings);  // checks the settings and the record
     gait::ensure_directory(out);
-    const gait::PeriodSweep sweep(options, settings);
     std::fprintf(stderr, "period_sweep: %s\nperiod_sweep: %s\n", sweep.base_experiment().describe().c_str(),
                  sweep.settings().describe().c_str());
     const unsigned n_threads = gait::resolve_thread_count(threads);

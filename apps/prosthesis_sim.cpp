@@ -23,6 +23,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"Simulate the prosthesis driven by measured hip motion and compare the knee angle"};
+  gait::use_command_line_conventions(app);
   gait::ProsthesisExperimentOptions options;
   std::optional<double> k_flag, c_flag;  // default: the parameter folder's (params/<model>.yaml)
   int cycles = 10;
@@ -38,12 +39,14 @@ int main(int argc, char** argv) {
   app.add_option("--cycles", cycles, "driving cycles to simulate");
   app.add_option("--out", out, "output folder");
   gait::add_opensim_option(app, opensim);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = gait::parse_command_line(app, argc, argv)) return *status;
   return gait::run_app([&] {
-    gait::ensure_directory(out);
+    // Every input is checked before the output folder is made: a refusal writes nothing.
+    gait::check_range("--cycles", cycles, 1, 100000);
     const gait::ProsthesisExperiment experiment(options);
-    std::fprintf(stderr, "prosthesis_sim: %s\n", experiment.describe().c_str());
     const auto [k, c] = experiment.hydraulic(k_flag, c_flag);
+    gait::ensure_directory(out);
+    std::fprintf(stderr, "prosthesis_sim: %s\n", experiment.describe().c_str());
     const std::string k_unit = experiment.tunable("k").unit, c_unit = experiment.tunable("c").unit;
     const gait::ProsthesisRun run = experiment.simulate(k, c, cycles);
     const std::string note = "prosthesis (" + options.model + ") driven by " + experiment.describe() + "; k = " +

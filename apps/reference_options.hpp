@@ -45,7 +45,8 @@ inline void add_reference_options(CLI::App& app, ReferenceOptions& o) {
   app.add_flag("--default-body", o.default_body,
                "the descriptions' default body (MODEL.md 'Body parameters') also with --reference, e.g. the default gait "
                "against an amputee's record pair");
-  app.add_option("--event-method", o.reference.event_method, "events method that delimits the measured cycle");
+  app.add_option("--events-method,--event-method", o.reference.event_method,
+                 "events method that delimits the measured cycle (the spelling of prosthesis_sim, fit_knee, period_sweep)");
   app.add_option("--cycle", o.reference.cycle, "measured cycle number (1-based)");
 }
 

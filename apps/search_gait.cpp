@@ -67,6 +67,7 @@ void write_convergence(const CmaesResult& r, int population, const std::string& 
 
 int main(int argc, char** argv) {
   CLI::App app{"Search the CPG constants and the start for a human-like periodic gait (CMA-ES)"};
+  gait::use_command_line_conventions(app);
   CmaesOptions cmaes;
   std::string out = "out/human_gait", params, cpg_file = "cpg_walk.yaml", start_file, space_file = "gait_search_space.yaml";
   bool fresh = false;
@@ -89,7 +90,7 @@ int main(int argc, char** argv) {
                  "prosthesis description models/<NAME>.yaml, constants <params>/<NAME>.yaml: prosthesis (four-bar knee, "
                  "default) or prosthesis_single_axis");
   add_reference_options(app, reference_options);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = gait::parse_command_line(app, argc, argv)) return *status;
   return run_app([&] {
     InterruptGuard guard;
     const std::string dir = params.empty() ? default_params_dir() : params;

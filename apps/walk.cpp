@@ -24,6 +24,8 @@
 // after the simulation started, the trajectory marked partial (trajectory.meta.json) when the walk ended early.
 #include <CLI/CLI.hpp>
 
+#include <optional>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -244,10 +246,12 @@ void write_steps_csv(const WalkResult& w, const std::string& path) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Simulate the coupled healthy-limb + prosthesis model walking from an Eq. (18) initial state"};
+  gait::use_command_line_conventions(app);
   std::string eta_text, eta_file, state_file, out = "out/walk", params_dir, cpg_file = "cpg_human.yaml", model_name = "prosthesis";
   bool paper_g = false, no_healthy_limits = false;
   int strides = 5;
-  double cpg_phase = -1, hydraulic_k = 0, hydraulic_c = -1;
+  double cpg_phase = -1;
+  std::optional<double> hydraulic_k, hydraulic_c;  // default: the constants file's
   bool quiet = false, opensim = false;
   ReferenceOptions reference;
   add_reference_options(app, reference);
@@ -273,7 +277,7 @@ int main(int argc, char** argv) {
   app.add_option("--gait", gait_name,
                  "a named gait of params/gaits (human: the default; amputee_tf19: TF19's): its model, parameter folder, "
                  "CPG, periodic state and reference record, each unless given");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = gait::parse_command_line(app, argc, argv)) return *status;
   return run_app([&]() -> int {
     if (strides < 1) throw ParameterError("--strides must be at least 1");
     if (!gait_name.empty()) {
@@ -288,8 +292,8 @@ int main(int argc, char** argv) {
     CoupledGaitOptions mo;
     mo.params_dir = params_dir;
     mo.prosthesis_model = model_name;
-    mo.hydraulic_stiffness = hydraulic_k;
-    mo.hydraulic_damping = hydraulic_c;
+    if (hydraulic_k) mo.hydraulic_stiffness = checked_knee_stiffness("--k", *hydraulic_k);
+    if (hydraulic_c) mo.hydraulic_damping = checked_knee_damping("--c", *hydraulic_c);
     mo.cpg_file = cpg_file;
     mo.healthy_joint_limits = !no_healthy_limits;
     mo.body = subject_body_option(subject_file, model_name, params_dir);

@@ -37,6 +37,7 @@
 #include <sstream>
 #include <string>
 
+#include "apps/command_line.hpp"
 #include "coupled.hpp"
 #include "runtime/mechanics/assembly.hpp"
 
@@ -241,9 +242,10 @@ std::string mjcf(const double* p) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Write the MJCF (MuJoCo XML) file of the coupled model from the generated parameter defaults"};
+  gait::use_command_line_conventions(app);
   std::string out = std::string(GAIT_SOURCE_DIR) + "/models/coupled.mjcf.xml";
   app.add_option("--out", out, "output file")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = gait::parse_command_line(app, argc, argv)) return *status;
   try {
     const std::string xml = mjcf(gc::descriptor.param_defaults);
     std::ofstream f(out);

@@ -12,12 +12,14 @@
 #include <filesystem>
 #include <iostream>
 
+#include "apps/command_line.hpp"
 #include "derivation.hpp"
 #include "description.hpp"
 #include "emit_cpp.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"gaitgen: symbolic derivation of planar multibody dynamics into C++ kernels"};
+  gait::use_command_line_conventions(app);
   std::vector<std::string> files;
   std::string out_dir = "generated";
   gaitgen::EmitOptions options;
@@ -28,7 +30,7 @@ int main(int argc, char** argv) {
                "substitute the default parameter values as constants (faster kernels, no runtime geometry change)");
   app.add_option("--name-suffix", options.name_suffix, "suffix for the emitted model names");
   app.add_flag("-q,--quiet", quiet, "print nothing on success");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = gait::parse_command_line(app, argc, argv)) return *status;
 
   using clock = std::chrono::steady_clock;
   try {

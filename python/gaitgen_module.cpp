@@ -305,8 +305,8 @@ py::dict walk(int strides, std::optional<std::string> state_file, std::optional<
   }
   mo.body = gait::subject_body_option(subject_file, mo.prosthesis_model, mo.params_dir);
   mo.healthy_joint_limits = healthy_joint_limits;
-  if (k) mo.hydraulic_stiffness = gait::check_range("k (four-bar: [N/m])", *k, 1e-6, 1e7);
-  if (c) mo.hydraulic_damping = gait::check_range("c (four-bar: [N s/m])", *c, 0.0, 1e6);
+  if (k) mo.hydraulic_stiffness = gait::checked_knee_stiffness("k", *k);
+  if (c) mo.hydraulic_damping = gait::checked_knee_damping("c", *c);
   gait::WalkStartOptions so;
   if (eta) {
     if (eta->size() != 10) throw gait::ParameterError("eta must have 10 numbers (Eq. 18), got " + std::to_string(eta->size()));

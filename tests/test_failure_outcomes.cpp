@@ -145,7 +145,7 @@ TEST(BadInput, NegativeStiffness) {
   TempDir dir;
   const AppRun r = run_app_cmd("prosthesis_sim", "--k -5 --cycles 1 --out out", dir);
   EXPECT_EQ(r.status, exit_bad_input) << r.err;
-  EXPECT_NE(r.err.find("stiffness k"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("knee stiffness"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("-5"), std::string::npos) << r.err;
   EXPECT_EQ(files_in(dir / "out"), 0u);
 }

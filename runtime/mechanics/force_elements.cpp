@@ -1,6 +1,8 @@
 #include "runtime/mechanics/force_elements.hpp"
 
 #include <cmath>
+#include <sstream>
+
 
 namespace gait {
 
@@ -321,6 +323,30 @@ const ModelDescriptor& knee_model(const MultibodySystem& system) {
   for (const Subsystem& s : system.subsystems())
     if (*s.model->knee_stiffness) return *s.model;
   throw ParameterError("no subsystem of the model has a knee (a description with 'knee_fit: {k: ..., c: ...}')");
+}
+
+namespace {
+constexpr double kKneeStiffnessMax = 1e7, kKneeDampingMax = 1e6;
+}  // namespace
+
+double checked_knee_stiffness(const std::string& option, double k) {
+  if (!(std::isfinite(k) && k > 0 && k <= kKneeStiffnessMax)) {
+    std::ostringstream os;
+    os << option << " = " << k << ": a knee stiffness must be above 0 and at most " << kKneeStiffnessMax
+       << " (N/m for the four-bar's cylinder, N m/rad for the single-axis knee)";
+    throw ParameterError(os.str());
+  }
+  return k;
+}
+
+double checked_knee_damping(const std::string& option, double c) {
+  if (!(std::isfinite(c) && c >= 0 && c <= kKneeDampingMax)) {
+    std::ostringstream os;
+    os << option << " = " << c << ": a knee damping must lie in [0, " << kKneeDampingMax
+       << "] (N s/m for the four-bar's cylinder, N m s/rad for the single-axis knee)";
+    throw ParameterError(os.str());
+  }
+  return c;
 }
 
 ForceList prosthesis_passive_elements(const MultibodySystem& system, const ParameterSet& p, double k, double c) {

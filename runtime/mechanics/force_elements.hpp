@@ -168,6 +168,12 @@ ForceList passive_elements(const MultibodySystem& system, const ModelDescriptor&
 const ModelDescriptor& prosthesis_model(const std::string& name);
 // The subsystem with a knee (its description's knee_fit names the constants k and c stand for).
 const ModelDescriptor& knee_model(const MultibodySystem& system);
+// The knee stiffness and damping a user gives (--k, --c of every app; k=, c= in Python), declared
+// once: finite, 0 < k <= 1e7 and 0 <= c <= 1e6 in the knee's units (the four-bar's cylinder: N/m,
+// N s/m; the single-axis unit: N m/rad, N m s/rad). Outside, a ParameterError names `option`, the
+// value and this range; inside, the value is returned.
+double checked_knee_stiffness(const std::string& option, double k);
+double checked_knee_damping(const std::string& option, double c);
 // The knee model's passive elements (params/prosthesis.yaml for the four-bar); `k`/`c` override
 // its knee_fit stiffness and damping when positive (k) or non-negative (c).
 ForceList prosthesis_passive_elements(const MultibodySystem& system, const ParameterSet& prosthesis,

@@ -405,6 +405,7 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
   if (experiments.empty()) throw ParameterError("fit_knee: no measured cycle to fit");
   if (o.free.empty()) throw ParameterError("fit_knee: no free parameter (--free)");
   check_range("--max-iterations", o.max_iterations, 0, 10000);
+  check_range("--cycles (simulated cycles per evaluation)", o.cycles, 1, 10000);
   check_range("relative finite-difference step", o.relative_step, 1e-10, 0.1);
   if (targets.empty())
     for (const ProsthesisExperiment* e : experiments) targets.push_back(e->cycle().column("knee_angle"));

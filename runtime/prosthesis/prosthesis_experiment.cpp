@@ -89,10 +89,10 @@ std::string ProsthesisExperiment::describe() const {
 std::pair<double, double> ProsthesisExperiment::hydraulic(std::optional<double> k, std::optional<double> c) const {
   const std::string file = prosthesis_params_.source();
   const TunableParameter stiffness = tunable("k"), damping = tunable("c");
-  return {check_range(k ? "knee stiffness k [" + stiffness.unit + "]" : stiffness.where + ": " + stiffness.name + " [" + stiffness.unit + "]",
-                      k ? *k : stiffness.value, 1.0, 1e7),
-          check_range(c ? "knee damping c [" + damping.unit + "]" : damping.where + ": " + damping.name + " [" + damping.unit + "]",
-                      c ? *c : damping.value, 0.0, 1e6)};
+  return {checked_knee_stiffness(k ? "k [" + stiffness.unit + "]" : stiffness.where + ": " + stiffness.name + " [" + stiffness.unit + "]",
+                                 k ? *k : stiffness.value),
+          checked_knee_damping(c ? "c [" + damping.unit + "]" : damping.where + ": " + damping.name + " [" + damping.unit + "]",
+                               c ? *c : damping.value)};
 }
 
 std::vector<double> ProsthesisExperiment::initial_state(const ConstrainedDynamics& dyn) const {
@@ -168,10 +168,9 @@ std::unique_ptr<ProsthesisExperiment::Model> ProsthesisExperiment::build(const P
   auto model = std::make_unique<Model>();
   ParameterSet passive = prosthesis_params_;
   for (const ParameterValue& v : values) {
+    // The fit_range bounds a fit (knee_fit keeps its search inside it), not what may be
+    // simulated: a physical value outside it is refused by the force element that takes it.
     const TunableParameter t = tunable(v.name);
-    if (t.fit_range)
-      check_range(t.where + ": " + t.name + " [" + t.unit + "] (its fit_range)", v.value, t.fit_range->first,
-                  t.fit_range->second);
     if (system_->has_parameter(t.name)) {
       if (!model->moved) model->moved = std::make_unique<MultibodySystem>(*system_);
       model->moved->set_parameter(t.name, v.value, t.unit);
