@@ -49,7 +49,13 @@ void write_convergence(const CmaesResult& r, int population, const std::string& 
   f.title = "Human-like gait search: best cost per generation (CMA-ES, each run from the same start)";
   f.xlabel = "evaluations of the run";
   f.ylabel = "best cost so far (runtime/walker/gait_search.hpp)";
-  f.logy = true;
+  // Log scale when the cost falls by more than a factor of 3 (a search from a poor start); a
+  // refining stage's few per cent would be a flat line on it.
+  double lowest = INFINITY, highest = 0;
+  for (const auto& run : r.history)
+    for (double c : run)
+      if (std::isfinite(c)) lowest = std::min(lowest, c), highest = std::max(highest, c);
+  f.logy = lowest > 0 && highest > 3 * lowest;
   for (std::size_t i = 0; i < r.history.size(); ++i) {
     Series s{"run " + std::to_string(i), {}, {}, "lines"};
     for (std::size_t g = 0; g < r.history[i].size(); ++g) {
