@@ -25,6 +25,15 @@ else()
   set_tests_properties(Readme.TourCommandsRun PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
+# The committed results recomputed and compared (scripts/reproduce_results.sh --check) for the fast
+# ones: the driven prosthesis, the k/c fit and TF19's committed fixed point. Not in the sanitizer
+# build: it checks results, which that build's programs compute the same way.
+if(NOT GAIT_SANITIZE)
+  add_test(NAME Results.FastOnesHoldAtTheirTolerances
+           COMMAND ${CMAKE_SOURCE_DIR}/scripts/reproduce_results.sh --check driven_prosthesis knee_fit amputee_tf19_gait)
+  set_tests_properties(Results.FastOnesHoldAtTheirTolerances PROPERTIES ENVIRONMENT "BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 600)
+endif()
+
 # Under MPI (when CMake found it): the distribution contract on 3 ranks, and the apps' results under
 # mpirun against their threaded runs, with a rank killed and the run resumed (tests/mpi/).
 if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
