@@ -11,6 +11,7 @@ packages=(
   clang libclang-rt-14-dev  # libFuzzer targets (scripts/fuzz.sh; .ci/run runs them briefly)
   libmujoco-dev  # the independent check of M, h, N against MuJoCo (bench/mujoco; a ctest test)
   python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib  # the Python module gaitgen (python/)
+  python3-yaml  # scripts/reproduce_results.py reads scripts/results.yaml
   libopenmpi-dev openmpi-bin  # the MPI back end of sweeps, swarms and Jacobians (runtime/support/distributed.hpp; mpirun tests)
   chromium  # headless, for the test that opens the animation page (walk, prosthesis_sim: animation.html)
 )
