@@ -140,3 +140,117 @@ TEST(RefineAndJudge, RefinementReachesAnUnstableFixedPointThatSettlingCannot) {
   expect_multipliers(g.eigen, f, 1e-4);
   EXPECT_FALSE(g.eigen.stable);
 }
+
+// ---- An autonomous limit cycle through the Simulator and an event-defined section -------------
+// The free rod (models/free_rod.yaml) driven by a Hopf oscillator carried as a force element's
+// internal states (u, v): u' = u (1 - r^2) - w v, v' = v (1 - r^2) + w u, whose limit cycle r = 1
+// has period T = 2 pi / w and radial multiplier exp(-2 T). The rod's x, y and angle are linear
+// spring-dampers, y pulled towards a u (gravity balanced), so the monodromy matrix is block
+// triangular: the nontrivial Floquet multipliers are exp(-2 T) and exp(lambda T) of each
+// oscillator's two roots lambda = -c / 2m +- i sqrt(k / m - (c / 2m)^2), in closed form. The
+// section is the rod's end_a reaching the ground while falling, an event of the Simulator as the
+// walker's heel strike is; the map, its refinement and its multipliers are the walker's code.
+
+#include "runtime/integration/simulator.hpp"
+#include "runtime/mechanics/constrained_dynamics.hpp"
+#include "runtime/mechanics/force_elements.hpp"
+
+namespace {
+
+struct Oscillator {
+  double mass, stiffness, damping;
+  std::complex<double> root() const {  // the upper root lambda
+    const double decay = damping / (2 * mass);
+    return {-decay, std::sqrt(stiffness / mass - decay * decay)};
+  }
+};
+
+class HopfDrivenRod : public ForceElement {
+ public:
+  HopfDrivenRod(const MultibodySystem& s, double omega, double amplitude, Oscillator x, Oscillator y, Oscillator th)
+      : x_(s.coord("x")), y_(s.coord("y")), th_(s.coord("th")), weight_(s.parameter("m_rod") * s.parameter("g")),
+        omega_(omega), amplitude_(amplitude), ox_(x), oy_(y), oth_(th) {}
+  void apply(const ForceContext& c, double* Q, double*) const override {
+    Q[x_] += -ox_.stiffness * c.q[x_] - ox_.damping * c.qd[x_];
+    Q[y_] += -oy_.stiffness * (c.q[y_] - amplitude_ * c.state[0]) - oy_.damping * c.qd[y_] + weight_;
+    Q[th_] += -oth_.stiffness * c.q[th_] - oth_.damping * c.qd[th_];
+  }
+  int state_size() const override { return 2; }
+  void initial_state(double* s) const override { s[0] = 1, s[1] = 0; }
+  void state_derivatives(const ForceContext& c, double* ds) const override {
+    const double u = c.state[0], v = c.state[1], r2 = u * u + v * v;
+    ds[0] = u * (1 - r2) - omega_ * v;
+    ds[1] = v * (1 - r2) + omega_ * u;
+  }
+
+ private:
+  int x_, y_, th_;
+  double weight_, omega_, amplitude_;
+  Oscillator ox_, oy_, oth_;
+};
+
+}  // namespace
+
+TEST(RefineAndJudge, AHopfDrivenRodsMultipliersThroughTheSimulatorAreTheClosedFormOnes) {
+  MultibodySystem sys({gait_generated::find_model("free_rod")});
+  const double omega = 2 * M_PI, period = 2 * M_PI / omega;  // T = 1 s
+  const double m = sys.parameter("m_rod"), inertia = sys.parameter("I_rod"), half = sys.parameter("l_rod") / 2;
+  const Oscillator ox{m, 20, 2 * m * std::log(1 / 0.7)}, oy{m, 100, 2 * m * std::log(1 / 0.5)},
+      oth{inertia, 30 * inertia, 2 * inertia * std::log(1 / 0.3)};
+  ConstrainedDynamics dyn(sys, {std::make_shared<HopfDrivenRod>(sys, omega, 0.03, ox, oy, oth)});
+  SolverOptions tight = SolverOptions::from(load_params(default_params_dir(), "solver.yaml"));
+  tight.relative_tolerance = 1e-11, tight.absolute_tolerance = 1e-13;
+  Simulator free_run(dyn, tight), to_section(dyn, tight);
+  EventSpec strike;
+  strike.name = "end_a strike", strike.index = sys.point("end_a"), strike.direction = -1, strike.terminal = true;
+  to_section.add_event(strike);
+  // State y = (x, y, th, dx, dy, dth, u, v); on the section end_a's height y - (l/2) sin th is 0,
+  // so the section coordinates are the state without y.
+  const int ix = sys.coord("x"), iy = sys.coord("y"), ith = sys.coord("th");
+  auto state = [&](const Eigen::VectorXd& s) {
+    std::vector<double> y(8);
+    y[ix] = s[0], y[ith] = s[1], y[iy] = half * std::sin(s[1]);
+    for (int i = 0; i < 5; ++i) y[3 + i] = s[2 + i];
+    return y;
+  };
+  auto coordinates = [&](const std::vector<double>& y) {
+    Eigen::VectorXd s(7);
+    s << y[ix], y[ith], y[3], y[4], y[5], y[6], y[7];
+    return s;
+  };
+  SectionMap F;
+  F.map = [&](const Eigen::VectorXd& s) {
+    StateMapResult r;
+    // Half a period free (the start lies on the section), then on to the next strike.
+    const SimulationResult a = free_run.run(0, state(s), 0.5 * period, 0);
+    const SimulationResult b = a.ok() ? to_section.run(a.t_end, a.y_end, 3 * period, 0) : a;
+    r.outcome = b.outcome == Outcome::terminal_event ? Outcome::completed : Outcome::solver_failure;
+    r.message = b.message;
+    if (r.ok()) r.s_next = coordinates(b.y_end), r.stride_time = b.t_end;
+    return r;
+  };
+  F.scales = Eigen::VectorXd::Ones(7);
+  F.perturbations = Eigen::VectorXd::Constant(7, 1e-6);
+  // Near the orbit: on the Hopf circle, the rod at rest at the section.
+  Eigen::VectorXd start(7);
+  start << 0.01, 0.0, 0.0, -0.1, 0.0, 1.0, 0.0;
+  const SettleResult settled = settle(F, start, 20);
+  ASSERT_TRUE(settled.message.empty()) << settled.message;
+  GaitStabilityOptions o;
+  o.run.progress = false;
+  o.run.threads = 1;
+  o.central = true;
+  const GaitStability g = refine_and_judge(F, settled.s, o);
+  ASSERT_TRUE(g.converged()) << g.fixed.message;
+  ASSERT_TRUE(g.jacobian.ok) << g.jacobian.message;
+  EXPECT_NEAR(F.map(g.fixed_point).stride_time, period, 1e-8) << "the orbit's period is the oscillator's";
+  std::vector<std::complex<double>> expected = {std::exp(-2 * period)};
+  for (const Oscillator& osc : {ox, oy, oth}) expected.push_back(std::exp(osc.root() * period)), expected.push_back(std::exp(std::conj(osc.root()) * period));
+  ASSERT_EQ(g.eigen.eigenvalues.size(), 7);
+  for (const auto& e : expected) {  // each closed-form multiplier is one of the computed ones
+    double nearest = INFINITY;
+    for (int i = 0; i < 7; ++i) nearest = std::min(nearest, std::abs(g.eigen.eigenvalues[i] - e));
+    EXPECT_LT(nearest, 1e-5) << "closed-form multiplier " << e;
+  }
+  EXPECT_NEAR(g.eigen.largest_modulus, 0.7, 1e-5);
+}
