@@ -408,3 +408,40 @@ TEST(KneeFit, InterruptedFitResumesFromItsJournalToTheSameResult) {
     EXPECT_NE(std::string(e.what()).find(journal), std::string::npos) << e.what();
   }
 }
+
+// A direction the data cannot determine: with the single-axis unit's spring removed (k = 0 in a
+// copy of its parameter file), its neutral angle acts on nothing, so the cost is exactly flat
+// along it. The fit reports it not identified, without a standard error or a correlation, and
+// still determines the damping.
+TEST(KneeFit, AParameterTheKneeDoesNotDependOnIsReportedAsAFlatDirection) {
+  const gait_test::TempDir folder("params_no_spring");
+  gait_test::copy_params(default_params_dir(), folder);
+  {  // k = 0 lies below the unit's fit_range: the copy's range starts at 0 as well
+    const std::string file = folder.file("prosthesis_single_axis.yaml");
+    std::string yaml = read_text(file);
+    const std::string from = "knee_stiffness:       {value: 20,    unit: N m/rad,   fit_range: [0.5, 2000]";
+    ASSERT_NE(yaml.find(from), std::string::npos) << "the knee_stiffness line of " << file << " changed";
+    yaml.replace(yaml.find(from), from.size(), "knee_stiffness: {value: 0, unit: N m/rad, fit_range: [0, 2000]");
+    write_text(file, yaml);
+  }
+  ProsthesisExperimentOptions eo;
+  eo.params_dir = folder.str();
+  eo.model = "prosthesis_single_axis";
+  const ProsthesisExperiment experiment(eo);
+  KneeFitOptions options;
+  options.free = {"c", "knee_neutral"};
+  options.start = {{"c", 2.0}, {"knee_neutral", 0.05}};
+  options.cycles = 4;
+  options.grid_points = 0;
+  options.profiles = false;
+  options.run.progress = false;
+  const KneeFitResult fit = fit_knee(experiment, options);
+  const FittedParameter &c = fit.parameters.at(0), &neutral = fit.parameters.at(1);
+  EXPECT_TRUE(std::isfinite(c.std_error)) << c.verdict;
+  EXPECT_TRUE(c.identified) << c.verdict;
+  EXPECT_FALSE(std::isfinite(neutral.std_error)) << neutral.verdict;
+  EXPECT_FALSE(neutral.identified);
+  EXPECT_NE(neutral.verdict.find("flat"), std::string::npos) << neutral.verdict;
+  EXPECT_FALSE(std::isfinite(fit.correlation.at(0).at(1)));
+  EXPECT_DOUBLE_EQ(neutral.value, 0.05) << "a flat direction leaves the parameter at its start";
+}

@@ -35,6 +35,8 @@ std::vector<double> with_noise(std::vector<double> curve, double phi, unsigned s
 struct Calibration {
   double mean_k = 0, sd_k = 0, mean_se_k = 0, coverage_k = 0;
   double mean_c = 0, sd_c = 0, mean_se_c = 0, coverage_c = 0;
+  double correlation_reported = 0;   // the fits' mean k-c correlation
+  double correlation_estimates = 0;  // the sample correlation of the estimates over the seeds
 };
 
 // `seeds` fits of k and c, with sensitivities, from a start 10 % off the truth (no grid: the
@@ -50,11 +52,12 @@ Calibration calibrate(double phi, int seeds) {
   options.run.progress = false;
   const ProsthesisRun truth = experiment.simulate(kTrueK, kTrueC, options.cycles, 200);
   EXPECT_TRUE(truth.ok()) << truth.sim.message;
-  std::vector<double> k, c, se_k, se_c;
+  std::vector<double> k, c, se_k, se_c, rho;
   for (int s = 0; s < seeds; ++s) {
     const KneeFitResult fit = fit_knee(experiment, options, with_noise(truth.knee_model, phi, 1000 + s));
     EXPECT_TRUE(fit.converged) << "seed " << s << ": " << fit.report;
     k.push_back(fit.k), c.push_back(fit.c), se_k.push_back(fit.se_k), se_c.push_back(fit.se_c);
+    rho.push_back(fit.correlation.at(0).at(1));
   }
   auto mean = [](const std::vector<double>& v) {
     double m = 0;
@@ -75,10 +78,16 @@ Calibration calibrate(double phi, int seeds) {
   Calibration r;
   r.mean_k = mean(k), r.sd_k = sd(k), r.mean_se_k = mean(se_k), r.coverage_k = coverage(k, se_k, kTrueK);
   r.mean_c = mean(c), r.sd_c = sd(c), r.mean_se_c = mean(se_c), r.coverage_c = coverage(c, se_c, kTrueC);
+  r.correlation_reported = mean(rho);
+  double covariance = 0;
+  for (int s = 0; s < seeds; ++s) covariance += (k[s] - r.mean_k) * (c[s] - r.mean_c);
+  r.correlation_estimates = covariance / (seeds - 1) / (r.sd_k * r.sd_c);
   std::printf("phi = %.2f, %d seeds: k mean %.1f, SD %.1f, mean SE %.1f (SD/SE %.3f), Wald coverage %.3f; "
               "c mean %.2f, SD %.2f, mean SE %.2f (SD/SE %.3f), coverage %.3f\n",
               phi, seeds, r.mean_k, r.sd_k, r.mean_se_k, r.sd_k / r.mean_se_k, r.coverage_k, r.mean_c, r.sd_c,
               r.mean_se_c, r.sd_c / r.mean_se_c, r.coverage_c);
+  std::printf("  k-c correlation: reported %.3f (mean over the fits), of the estimates %.3f\n", r.correlation_reported,
+              r.correlation_estimates);
   return r;
 }
 
@@ -94,6 +103,9 @@ TEST(KneeFitCalibration, TheStandardErrorIsTheSpreadOfTheEstimatesAndTheWaldInte
   EXPECT_LE(r.coverage_c, 0.99);
   EXPECT_LT(std::abs(r.mean_k - kTrueK), 0.5 * r.mean_se_k) << "bias of k";
   EXPECT_LT(std::abs(r.mean_c - kTrueC), 0.5 * r.mean_se_c) << "bias of c";
+  // The correlation the fit reports (from s^2 (J'J)^-1) is the correlation of its estimates over
+  // the seeds, to the sampling error of 60 seeds (about 0.13).
+  EXPECT_NEAR(r.correlation_reported, r.correlation_estimates, 0.25);
 }
 
 // Noise correlated from sample to sample (phi = 0.8 at 200 samples per cycle: about 9 samples of
