@@ -1,6 +1,12 @@
 # One GoogleTest executable per tests/test_*.cpp.
 include(GoogleTest)
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# The fit's calibration (80 fits, 20 with profiles: about 75 s of CPU) runs in the main build
+# only: it is statistics over the code paths the sanitizer build already runs in test_knee_fit,
+# and three times slower there it would take a tenth of CI's time.
+if(GAIT_SANITIZE)
+  list(REMOVE_ITEM test_sources ${CMAKE_CURRENT_SOURCE_DIR}/test_knee_fit_calibration.cpp)
+endif()
 foreach(src ${test_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})

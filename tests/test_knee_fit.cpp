@@ -71,10 +71,12 @@ TEST(KneeFit, RecoversStiffnessDampingAndTheLowerMountWithIntervalsHoldingThem) 
   const KneeFitResult fit = fit_knee(experiment, options, with_noise(run.knee_model, 0.5, 11));
   ASSERT_TRUE(fit.converged) << fit.report;
   ASSERT_EQ(fit.parameters.size(), 3u);
-  EXPECT_NEAR(fit.k / truth[0], 1.0, 0.02);
-  EXPECT_NEAR(fit.c / truth[1], 1.0, 0.05);
-  EXPECT_NEAR(fit.parameters[2].value, truth[2], 0.001);  // m
-  EXPECT_NEAR(fit.rms_deg, 0.5, 0.1);                     // the residual is the noise
+  // Each estimate within 3 of its own standard errors of the truth (the calibration test,
+  // test_knee_fit_calibration, checks that the standard error is the estimates' spread).
+  for (int i = 0; i < 3; ++i)
+    EXPECT_LT(std::abs(fit.parameters[i].value - truth[i]), 3 * fit.parameters[i].std_error)
+        << fit.parameters[i].name << " = " << fit.parameters[i].value << " +- " << fit.parameters[i].std_error;
+  EXPECT_NEAR(fit.rms_deg, 0.5, 0.1);  // the residual is the noise
   for (int i = 0; i < 3; ++i) {
     const FittedParameter& p = fit.parameters[i];
     EXPECT_TRUE(p.identified) << p.name << ": " << p.verdict;
@@ -349,8 +351,9 @@ TEST(KneeFit, RecoversKnownStiffnessAndDampingFromNoisyKneeAngles) {
   for (double& v : target) v += noise(rng);
   options.start = {{"k", 10200}, {"c", 510}};  // half of each
   const KneeFitResult fit = fit_knee(experiment, options, target);
-  EXPECT_NEAR(fit.k / 20400, 1.0, 0.02) << fit.report;
-  EXPECT_NEAR(fit.c / 1020, 1.0, 0.02) << fit.report;
+  // From half of each, the fit reaches the truth to 3 of its standard errors.
+  EXPECT_LT(std::abs(fit.k - 20400), 3 * fit.se_k) << fit.report;
+  EXPECT_LT(std::abs(fit.c - 1020), 3 * fit.se_c) << fit.report;
   EXPECT_NEAR(fit.rms_deg, 0.5, 0.15);  // the residual is the noise
   EXPECT_GT(fit.se_k, 0);
   EXPECT_GT(fit.simulations, 3);

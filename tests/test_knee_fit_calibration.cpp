@@ -37,11 +37,12 @@ struct Calibration {
   double mean_c = 0, sd_c = 0, mean_se_c = 0, coverage_c = 0;
   double correlation_reported = 0;   // the fits' mean k-c correlation
   double correlation_estimates = 0;  // the sample correlation of the estimates over the seeds
+  double profile_coverage_k = NAN, profile_coverage_c = NAN;  // over the first profiled_seeds
 };
 
 // `seeds` fits of k and c, with sensitivities, from a start 10 % off the truth (no grid: the
 // landscape's other minima are not this test's subject).
-Calibration calibrate(double phi, int seeds) {
+Calibration calibrate(double phi, int seeds, int profiled_seeds = 0) {
   const ProsthesisExperiment experiment{ProsthesisExperimentOptions{}};
   KneeFitOptions options;
   options.cycles = 4;
@@ -53,8 +54,15 @@ Calibration calibrate(double phi, int seeds) {
   const ProsthesisRun truth = experiment.simulate(kTrueK, kTrueC, options.cycles, 200);
   EXPECT_TRUE(truth.ok()) << truth.sim.message;
   std::vector<double> k, c, se_k, se_c, rho;
+  int profile_in_k = 0, profile_in_c = 0;
   for (int s = 0; s < seeds; ++s) {
+    options.profiles = s < profiled_seeds;
     const KneeFitResult fit = fit_knee(experiment, options, with_noise(truth.knee_model, phi, 1000 + s));
+    if (options.profiles) {
+      const FittedParameter &pk = fit.parameters.at(0), &pc = fit.parameters.at(1);
+      profile_in_k += pk.interval_lower <= kTrueK && kTrueK <= pk.interval_upper;
+      profile_in_c += pc.interval_lower <= kTrueC && kTrueC <= pc.interval_upper;
+    }
     EXPECT_TRUE(fit.converged) << "seed " << s << ": " << fit.report;
     k.push_back(fit.k), c.push_back(fit.c), se_k.push_back(fit.se_k), se_c.push_back(fit.se_c);
     rho.push_back(fit.correlation.at(0).at(1));
@@ -79,6 +87,10 @@ Calibration calibrate(double phi, int seeds) {
   r.mean_k = mean(k), r.sd_k = sd(k), r.mean_se_k = mean(se_k), r.coverage_k = coverage(k, se_k, kTrueK);
   r.mean_c = mean(c), r.sd_c = sd(c), r.mean_se_c = mean(se_c), r.coverage_c = coverage(c, se_c, kTrueC);
   r.correlation_reported = mean(rho);
+  if (profiled_seeds > 0) {
+    r.profile_coverage_k = static_cast<double>(profile_in_k) / profiled_seeds;
+    r.profile_coverage_c = static_cast<double>(profile_in_c) / profiled_seeds;
+  }
   double covariance = 0;
   for (int s = 0; s < seeds; ++s) covariance += (k[s] - r.mean_k) * (c[s] - r.mean_c);
   r.correlation_estimates = covariance / (seeds - 1) / (r.sd_k * r.sd_c);
@@ -88,13 +100,16 @@ Calibration calibrate(double phi, int seeds) {
               r.mean_se_c, r.sd_c / r.mean_se_c, r.coverage_c);
   std::printf("  k-c correlation: reported %.3f (mean over the fits), of the estimates %.3f\n", r.correlation_reported,
               r.correlation_estimates);
+  if (profiled_seeds > 0)
+    std::printf("  profile 95 %% intervals over the first %d seeds: coverage k %.3f, c %.3f\n", profiled_seeds,
+                r.profile_coverage_k, r.profile_coverage_c);
   return r;
 }
 
 }  // namespace
 
 TEST(KneeFitCalibration, TheStandardErrorIsTheSpreadOfTheEstimatesAndTheWaldIntervalCoversUnderWhiteNoise) {
-  const Calibration r = calibrate(0.0, 60);
+  const Calibration r = calibrate(0.0, 60, 20);
   EXPECT_NEAR(r.sd_k / r.mean_se_k, 1.0, 0.3);
   EXPECT_NEAR(r.sd_c / r.mean_se_c, 1.0, 0.3);
   EXPECT_GE(r.coverage_k, 0.85);
@@ -106,6 +121,11 @@ TEST(KneeFitCalibration, TheStandardErrorIsTheSpreadOfTheEstimatesAndTheWaldInte
   // The correlation the fit reports (from s^2 (J'J)^-1) is the correlation of its estimates over
   // the seeds, to the sampling error of 60 seeds (about 0.13).
   EXPECT_NEAR(r.correlation_reported, r.correlation_estimates, 0.25);
+  // The profile intervals (the fit's reported 95 % intervals) on the first 20 seeds.
+  EXPECT_GE(r.profile_coverage_k, 0.85);
+  EXPECT_LE(r.profile_coverage_k, 1.0);
+  EXPECT_GE(r.profile_coverage_c, 0.85);
+  EXPECT_LE(r.profile_coverage_c, 1.0);
 }
 
 // Noise correlated from sample to sample (phi = 0.8 at 200 samples per cycle: about 9 samples of
