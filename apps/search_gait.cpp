@@ -130,7 +130,7 @@ int main(int argc, char** argv) {
                                                                                    reference.pair + "_sound.subject.yaml"})));
     ResumableResults journal(out + "/search_journal.csv", fingerprint,
                              cmaes_journal_columns(problem.dimension(), kJournalExtra), fresh,
-                             static_cast<std::size_t>(cmaes.population));
+                             static_cast<std::size_t>(cmaes.population), "--fresh");
     if (journal.resumed())
       std::fprintf(stderr, "search_gait: resuming: %zu evaluations in %s\n", journal.resumed(), journal.path().c_str());
     std::fprintf(stderr, "search_gait: %d free parameters, %d run(s) x %d generations x %d, %d strides per evaluation, on %s\n",

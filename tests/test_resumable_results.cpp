@@ -400,6 +400,27 @@ TEST(ResumableResults, FingerprintOrColumnMismatchIsAnErrorNamingTheFile) {
   EXPECT_THROW(gait::ResumableResults(junk, "x", {"b"}), gait::ResultsFileError);
 }
 
+// A sweep rerun with another --cycles: one line that names the setting and the option that
+// replaces the file, not the two long fingerprints.
+TEST(ResumableResults, AFingerprintMismatchNamesTheSettingThatDiffersAndTheReplacingOption) {
+  TempDir dir;
+  const std::string path = dir.file("sweep.csv");
+  const std::string head = "period_sweep v2; sweep k from 20400 to 8000 [N/m] in 63 points; base k 20400 N/m; ";
+  const std::string tail = ", transient 30, 100 rows per cycle, section phase 0; scales 0.017453292519943295 rad";
+  { gait::ResumableResults r(path, head + "cycles 60" + tail, kColumns); }
+  try {
+    gait::ResumableResults r(path, head + "cycles 40" + tail, kColumns, false, 1, "--overwrite");
+    FAIL() << "no error on a fingerprint mismatch";
+  } catch (const gait::ResultsFileError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("'cycles 60' on file, 'cycles 40' in this run"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("rerun with --overwrite"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    EXPECT_LT(msg.size(), 300u) << msg;
+  }
+  EXPECT_EQ(gait::fingerprint_difference("a=1 b=2 c=3", "a=1 b=5 c=3"), "'b=2' on file, 'b=5' in this run");
+}
+
 TEST(ResumableResults, RecordValidatesAndFormatsDoubles) {
   TempDir dir;
   gait::ResumableResults r(dir.file("r.csv"), "fp", {"a", "b"});

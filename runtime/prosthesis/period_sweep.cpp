@@ -302,7 +302,7 @@ std::string PeriodSweep::fingerprint() const {
 
 SweepRunResult PeriodSweep::run(const std::string& path, const SweepRunOptions& options) const {
   const auto start = std::chrono::steady_clock::now();
-  ResumableResults results(path, fingerprint(), columns(), options.overwrite);
+  ResumableResults results(path, fingerprint(), columns(), options.overwrite, 1, "--overwrite");
   SweepRunResult out;
   ResumableRunOptions run;
   run.run = options.run;

@@ -87,13 +87,44 @@ std::string format_field(double value) {
   return buf;
 }
 
+namespace {
+std::vector<std::string> fingerprint_items(const std::string& text) {
+  std::vector<std::string> items;
+  std::string item;
+  for (char ch : text) {
+    if (ch == ';' || ch == ',' || ch == ' ') {
+      if (!item.empty()) items.push_back(item);
+      item.clear();
+    } else {
+      item += ch;
+    }
+  }
+  if (!item.empty()) items.push_back(item);
+  return items;
+}
+}  // namespace
+
+std::string fingerprint_difference(const std::string& on_file, const std::string& this_run) {
+  const std::vector<std::string> a = fingerprint_items(on_file), b = fingerprint_items(this_run);
+  std::size_t i = 0;
+  while (i < a.size() && i < b.size() && a[i] == b[i]) ++i;
+  auto shown = [&](const std::vector<std::string>& items) {
+    if (i >= items.size()) return std::string("(nothing)");
+    const std::string before = i > 0 && items[i - 1].find_first_of("0123456789") == std::string::npos ? items[i - 1] + " " : "";
+    std::string text = before + items[i];
+    return text.size() > 80 ? text.substr(0, 77) + "..." : text;
+  };
+  return "'" + shown(a) + "' on file, '" + shown(b) + "' in this run";
+}
+
 ResumableResults::ResumableResults(std::string path, std::string fingerprint,
                                    std::vector<std::string> columns, bool overwrite,
-                                   std::size_t flush_every)
+                                   std::size_t flush_every, std::string replace_option)
     : path_(std::move(path)),
       fingerprint_(std::move(fingerprint)),
       columns_(std::move(columns)),
-      flush_every_(flush_every) {
+      flush_every_(flush_every),
+      replace_option_(std::move(replace_option)) {
   if (fingerprint_.find_first_of("\n\r") != std::string::npos)
     throw std::invalid_argument("results file '" + path_ + "': the fingerprint must be one line");
   if (flush_every_ == 0)
@@ -123,7 +154,8 @@ ResumableResults::~ResumableResults() {
 void ResumableResults::load_existing() {
   std::ifstream in(path_);
   if (!in) throw ResultsFileError("cannot read results file '" + path_ + "'");
-  const std::string hint = " (use a new file name, or ask for the old results to be overwritten)";
+  const std::string hint = replace_option_.empty() ? " (choose another output folder, or delete the file)"
+                                                   : " (rerun with " + replace_option_ + " to replace it, or choose another output folder)";
   std::string line;
   if (!std::getline(in, line))
     throw ResultsFileError("results file '" + path_ + "' is empty" + hint);
@@ -148,9 +180,8 @@ void ResumableResults::load_existing() {
     found = (*meta)["fingerprint"].get<std::string>();
   }
   if (found != fingerprint_)
-    throw ResultsFileError("results file '" + path_ +
-                           "' belongs to another run configuration: " + "fingerprint '" + found +
-                           "', this run has '" + fingerprint_ + "'" + hint);
+    throw ResultsFileError("results file '" + path_ + "' belongs to another run configuration: " +
+                           fingerprint_difference(found, fingerprint_) + hint);
   if (line != header_line(columns_))
     throw ResultsFileError("results file '" + path_ + "' has columns '" + line + "', this run '" +
                            header_line(columns_) + "'" + hint);

@@ -48,6 +48,11 @@ std::string fingerprint_hash(std::string_view configuration_text);
 // start state refuses a resume instead of mixing results of two configurations.
 std::string inputs_fingerprint(const std::vector<std::string>& paths);
 
+// The first setting in which two fingerprints differ, as "'<on file>' on file, '<this run>' in this
+// run": the texts are compared item by item (items separated by ';', ',' or spaces), each shown
+// with the item before it, which names the setting ("cycles 60").
+std::string fingerprint_difference(const std::string& on_file, const std::string& this_run);
+
 // Formats a double so that it reads back to the same bits ("%.17g"); non-finite values are
 // written as nan, inf, -inf.
 std::string format_field(double value);
@@ -61,9 +66,10 @@ class ResumableResults {
   // file exists: same fingerprint and columns -> its points are loaded; otherwise ResultsFileError,
   // unless `overwrite` (then it is replaced). A new file is written at once with its header, so the
   // fingerprint is on disk before the first point. Throws ResultsFileError on I/O and format
-  // errors.
+  // errors; a fingerprint that differs is one line naming the first setting that differs and
+  // `replace_option`, the option of the app that replaces the file (empty: none).
   ResumableResults(std::string path, std::string fingerprint, std::vector<std::string> columns,
-                   bool overwrite = false, std::size_t flush_every = 1);
+                   bool overwrite = false, std::size_t flush_every = 1, std::string replace_option = {});
   ~ResumableResults();  // flushes pending points (errors are swallowed: call flush() to see them)
   ResumableResults(const ResumableResults&) = delete;
   ResumableResults& operator=(const ResumableResults&) = delete;
@@ -98,6 +104,7 @@ class ResumableResults {
   std::string path_, fingerprint_;
   std::vector<std::string> columns_;
   std::size_t flush_every_, pending_ = 0, resumed_ = 0;
+  std::string replace_option_;  // the option that replaces a file of another configuration (hint)
   bool metadata_written_ = false;  // the sidecar is written once per object (the fingerprint is fixed)
   mutable std::mutex mutex_;
   std::map<long, std::string> rows_;  // index -> rendered line without newline
