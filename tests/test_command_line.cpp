@@ -123,3 +123,17 @@ TEST(CommandLine, HelpExitsZeroAndShowsTheDefaults) {
   EXPECT_EQ(sim.status, 0);
   EXPECT_NE(sim.out.find("--cycles INT=10"), std::string::npos) << sim.out;
 }
+
+TEST(CommandLine, AHeelStrikeOutOfPlaceIsBlamedOnTheEventsFile) {
+  // The bundled events with the closing heel strike of cycle 2 moved from 2.5917 s to 2.70 s.
+  gait_test::TempDir dir("command_line");
+  std::ifstream in(std::string(GAIT_SOURCE_DIR) + "/data/gait_primary_events.csv");
+  std::ofstream out(dir.file("events.csv"));
+  for (std::string line; std::getline(in, line);)
+    out << (line == "heel_strike,2.591666,grf_20N" ? "heel_strike,2.70,grf_20N" : line) << "\n";
+  out.close();
+  const ProgramRun r = run("apps/prosthesis_sim", "--events events.csv --cycles 2 --out result", dir);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("events.csv': the heel strikes at 1.40358 and 2.7 s"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("result")));
+}

@@ -222,7 +222,18 @@ GaitCycle extract_cycle(const GaitRecord& record, const GaitEvents& events, int 
   }
   const double t0 = hs[cycle - 1];
   const double t1 = hs[cycle];
-  GaitCycle result = extract_cycle(record, t0, t1, options);
+  GaitCycle result;
+  try {
+    result = extract_cycle(record, t0, t1, options);
+  } catch (const DataError& e) {
+    // The record is periodic between true heel strikes; a cycle that does not close is more often
+    // a heel strike of the events file out of place than a broken record, so both are named.
+    std::ostringstream os;
+    os << "'" << events.source << "': the heel strikes at " << t0 << " and " << t1 << " s (method '" << events.method
+       << "', cycle " << cycle << ") do not delimit a gait cycle of the record: " << e.what()
+       << " (check that file's heel strikes, or the record)";
+    throw DataError(os.str());
+  }
   result.event_method = events.method;
   for (double to : events.toe_offs) {
     if (to > t0 && to < t1) {
