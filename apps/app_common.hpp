@@ -97,7 +97,7 @@ inline void write_knee_comparison(const std::string& out, const std::string& ste
   write_csv_metadata(out + "/" + stem + ".csv", {{"note", experiment.describe() + "; " + label}});
   AtomicFile csv(out + "/" + stem + ".csv");
   csv.stream() << "phase_percent,knee_model_deg,knee_measured_deg\n";
-  Series model{"model (" + label + ")", {}, {}, "lines"}, measured{"measured (" + experiment.cycle().source + ")", {}, {}, "points"};
+  Series model{"model (" + label + ")", {}, {}, "lines"}, measured{"measured (" + legend_text(experiment.cycle().describe()) + ")", {}, {}, "points"};
   for (std::size_t i = 0; i < run.cycle_phase.size(); ++i) {
     const double ph = 100 * run.cycle_phase[i], km = run.knee_model[i] * 180 / M_PI, kx = run.knee_measured[i] * 180 / M_PI;
     csv.stream() << ph << "," << km << "," << kx << "\n";
@@ -112,7 +112,7 @@ inline void write_knee_comparison(const std::string& out, const std::string& ste
   fig.xlabel = "gait cycle [% from heel strike]";
   fig.ylabel = "knee angle [deg], flexion positive";
   fig.series = {measured, model};
-  fig.key = "top left";  // the swing-flexion peak (60-75 % of the cycle) is under the top right
+  fig.key = "below";  // under the axes: the swing peak fills the top right, the stance flexion the top left
   write_png(fig, out + "/" + stem + ".png");
 }
 

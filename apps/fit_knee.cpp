@@ -274,7 +274,8 @@ int main(int argc, char** argv) {
                                   std::to_string(static_cast<int>(std::lround(100 * fit.phase_window.second))) + " %:";
     for (const gait::FittedParameter& p : r.parameters) {
       char v[96];
-      std::snprintf(v, sizeof v, " %s = %.4g %s", p.name.c_str(), p.value, p.unit.c_str());
+      std::snprintf(v, sizeof v, "%s %s = %.4g %s", &p == &r.parameters.front() ? "" : ",", p.name.c_str(), p.value,
+                    p.unit.c_str());
       label += v;
     }
     for (std::size_t i = 0; i < fitted.size(); ++i)

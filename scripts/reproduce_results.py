@@ -25,8 +25,9 @@ Tolerances (by the quantity's name in the JSON or CSV):
   periods, counts, outcomes, verdicts                 exact (a period of a point listed in the
                                                       folder's parent changes_round_off.csv may
                                                       change: it is round-off sensitive)
-  section samples and spreads of a point without a
-    period (chaotic)                                  not compared
+  period spreads (names with "spread")                0.01 (the sections' units: 1 deg, 10 deg/s)
+  a point without a period, a continuation step that
+    did not converge (chaotic)                        only its verdict (period, converged)
   every other number                                  1e-3 relative (1e-9 absolute near zero)
   wall times, solver statistics, evaluation counts,
     fingerprints, paths and free text                 not compared
@@ -77,6 +78,8 @@ def tolerance(path):
         return ("abs", 0.01)
     if "residual" in name or "cost" in name:
         return ("abs", 1e-6)
+    if "spread" in name:  # a period's scatter (units of 1 deg, 10 deg/s): round-off-level when periodic
+        return ("abs", 0.01)
     return ("rel", 1e-3)
 
 
@@ -191,7 +194,10 @@ def compare_csv(cmp, where, committed_rows, recomputed_rows, sensitive):
     for i, (a, b) in enumerate(zip(committed_rows, recomputed_rows)):
         point = (as_number(a.get("value1")), as_number(a.get("value2")))
         round_off_sensitive = point in sensitive
-        chaotic = a.get("period") is not None and as_number(a["period"]) is not None and as_number(a["period"]) < 1
+        # A point without a period, or a continuation step that did not converge: its samples,
+        # spreads and state are chaotic in round-off; only its verdict is compared.
+        chaotic = (a.get("period") is not None and as_number(a["period"]) is not None and as_number(a["period"]) < 1) or \
+            a.get("converged") == "0"
         for column, value in a.items():
             if column is None or ignored((column,)):
                 continue
@@ -202,8 +208,10 @@ def compare_csv(cmp, where, committed_rows, recomputed_rows, sensitive):
                 if not round_off_sensitive:
                     cmp.exact(label, value, other)
                 continue
-            if (chaotic or round_off_sensitive) and (column.startswith("knee_deg_j") or column.startswith("spread")
-                                                     or column.startswith("section") or column == "rms_knee_deg"):
+            if round_off_sensitive and (column.startswith("knee") or column.startswith("spread")
+                                        or column.startswith("section") or column == "rms_knee_deg"):
+                continue
+            if chaotic and column not in ("converged", "k", "c", "index", "value1", "value2", "outcome"):
                 continue
             if column.startswith("spread"):
                 if x is not None and y is not None:
@@ -317,15 +325,23 @@ def check(result, scratch):
 
 
 def update(result, out):
-    """The recomputed files replace the committed ones that exist (figures included)."""
+    """The recomputed files replace the committed ones that exist (figures included); in text files
+    the scratch folder's path becomes the committed folder's (the recorded command names it)."""
     folder = os.path.join(ROOT, result["folder"])
     replaced = 0
     for name in sorted(os.listdir(folder)):
-        fresh = os.path.join(out, name)
-        if os.path.isfile(os.path.join(folder, name)) and os.path.isfile(fresh):
-            shutil.copyfile(fresh, os.path.join(folder, name) + ".tmp")
-            os.replace(os.path.join(folder, name) + ".tmp", os.path.join(folder, name))
-            replaced += 1
+        fresh, target = os.path.join(out, name), os.path.join(folder, name)
+        if not (os.path.isfile(target) and os.path.isfile(fresh)):
+            continue
+        if name.endswith((".json", ".csv", ".md", ".txt")):
+            with open(fresh) as f:
+                text = f.read().replace(out, result["folder"])
+            with open(target + ".tmp", "w") as f:
+                f.write(text)
+        else:
+            shutil.copyfile(fresh, target + ".tmp")
+        os.replace(target + ".tmp", target)
+        replaced += 1
     print(f"  updated {replaced} files of {result['folder']}")
 
 

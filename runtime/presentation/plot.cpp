@@ -245,6 +245,23 @@ void check_axis(const std::vector<double>& v, const std::string& what, const std
 
 }  // namespace
 
+std::string legend_text(const std::string& description) {
+  std::string out;
+  std::size_t i = 0;
+  while (i < description.size()) {
+    const std::size_t open = description.find('\'', i);
+    const std::size_t close = open == std::string::npos ? open : description.find('\'', open + 1);
+    if (close == std::string::npos) {
+      out += description.substr(i);
+      break;
+    }
+    const std::string quoted = description.substr(open + 1, close - open - 1);
+    out += description.substr(i, open - i) + "'" + quoted.substr(quoted.find_last_of('/') + 1) + "'";
+    i = close + 1;
+  }
+  return out;
+}
+
 bool gnuplot_available() { return !find_gnuplot().empty(); }
 
 void write_png(const Figure& figure, const std::string& png_path) {

@@ -34,6 +34,10 @@ struct Figure {
   std::string key = "top right";  // legend position (gnuplot `set key` words), clear of the data
 };
 
+// A legend's text for a description that quotes file paths ('data/x/TF19.csv' cycle ...): each
+// quoted path reduced to its file name, so that a figure carries no folder of the machine.
+std::string legend_text(const std::string& description);
+
 // True when a gnuplot executable is on PATH.
 bool gnuplot_available();
 

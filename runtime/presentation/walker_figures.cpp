@@ -30,11 +30,13 @@ void write_gait_quality_figures(const GaitQuality& q, const MeasuredGait& m, con
     f.title = t;
     f.xlabel = "gait cycle [% from heel strike]";
     f.ylabel = ylabel;
-    f.series = {series("measured (" + measured_label.substr(0, measured_label.find(';')) + ")", m.phase, measured, kDeg, "points"),
+    f.series = {series("measured (" + legend_text(measured_label.substr(0, measured_label.find(';'))) + ")", m.phase,
+                       measured, kDeg, "points"),
                 series(model_label, cycle.phase, model, kDeg, "lines")};
     f.xrange = std::make_pair(0.0, 100.0);
+    f.key = "below";  // under the axes: the curves fill every corner of a gait cycle
     f.width = 1100;
-    f.height = 360;
+    f.height = 400;
     return f;
   };
   const std::string side = m.amputee_pair ? " vs the sound side" : "";
