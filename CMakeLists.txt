@@ -10,6 +10,16 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
 
+# Warnings on for all code (-Wall -Wextra -Wpedantic -Wshadow); the build is warning-free, and
+# GAIT_WERROR (CI, .ci/run) makes a new warning an error. The generated kernels are exempt from
+# -Wunused-parameter only (generator/CMakeLists.txt): every kernel has the same signature, and a
+# model without a loop closure or a force element leaves those arguments unused.
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
+option(GAIT_WERROR "Turn compiler warnings into errors" OFF)
+if(GAIT_WERROR)
+  add_compile_options(-Werror)
+endif()
+
 option(GAIT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 if(GAIT_SANITIZE)
   # -g1: line tables only (the sanitizers' stack traces keep file and line), which compiles the

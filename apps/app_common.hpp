@@ -34,6 +34,10 @@ inline int exit_code(Outcome o) {
     case Outcome::singular_constraint: return exit_singular;
     case Outcome::non_finite: return exit_non_finite;
     case Outcome::interrupted: return exit_interrupted;
+    case Outcome::error:
+    case Outcome::invalid_start:
+    case Outcome::stalled:
+    case Outcome::time_limit: return exit_error;
   }
   return exit_error;
 }

@@ -6,7 +6,7 @@
 // of F(s) = s and the eigenvalues of its Jacobian (runtime/walker/gait_stability.hpp), and a short
 // continuous walk from the fixed point.
 //
-//   gait_continuation --start-state docs/results/gait_search/fixed_point_state.json \
+//   gait_continuation --start-state docs/results/gait_search/fixed_point_state.json
 //       --k 20400,18000,16000,14000,12000,10000,8000 --out docs/results/gait_k
 //
 // Writes <out>/continuation.csv (one row per k, written as it is done: Ctrl-C and rerun resumes
@@ -133,7 +133,7 @@ int main(int argc, char** argv) {
       if (c_over_k != -1) o.model.hydraulic_damping = c_over_k * ks[i];
       const StrideStateMap F(fixed_point_map_options(o));
       {
-        char label[96];
+        char label[160];
         std::snprintf(label, sizeof label, "gait_continuation: k = %g N/m (%zu of %zu); this run", ks[i], i + 1, ks.size());
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
         std::fprintf(stderr, "%s\n", ProgressReporter::format_line(label, computed, to_compute, elapsed).c_str());

@@ -7,7 +7,7 @@
 //   CODE_sound.csv, CODE_sound_events.csv, CODE_sound.subject.yaml   the sound side
 //   CODE_import.png                                           the reconstruction, to look at
 //
-//   import_strides --strides data/amputee/hood2020_strides.csv --subjects data/amputee/subjects.csv \
+//   import_strides --strides data/amputee/hood2020_strides.csv --subjects data/amputee/subjects.csv
 //                  --subject TF19 --out out/amputees
 #include <CLI/CLI.hpp>
 

@@ -36,6 +36,9 @@ target_compile_options(gait_generated PRIVATE ${GAIT_KERNEL_FLAGS})
 # No fused multiply-adds in the kernels: their x86-64-v3 and baseline clones (trig_batch.hpp,
 # GAIT_KERNEL) then compute the same bits, and so does every machine.
 target_compile_options(gait_generated PRIVATE -ffp-contract=off)
+# The one warning the kernels' form makes unavoidable (CMakeLists.txt): unused arguments of the
+# common kernel signature.
+target_compile_options(gait_generated PRIVATE -Wno-unused-parameter)
 
 # Refresh the checked-in copies in the source tree.
 add_custom_target(regen
@@ -68,4 +71,4 @@ add_custom_command(
 add_library(gait_generated_folded STATIC ${folded_sources})
 target_include_directories(gait_generated_folded PUBLIC ${GAIT_GENERATED_FOLDED_DIR})
 target_link_libraries(gait_generated_folded PUBLIC gait_generated)
-target_compile_options(gait_generated_folded PRIVATE ${GAIT_KERNEL_FLAGS} -ffp-contract=off)
+target_compile_options(gait_generated_folded PRIVATE ${GAIT_KERNEL_FLAGS} -ffp-contract=off -Wno-unused-parameter)

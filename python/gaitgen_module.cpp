@@ -320,9 +320,9 @@ py::dict walk(int strides, std::optional<std::string> state_file, std::optional<
   so.cpg_phase = cpg_phase.value_or(-1);
   so.params_dir = mo.params_dir;
   const gait::WalkResult w = interruptible([&] {
-    const gait::CoupledGaitModel model(mo);
-    const gait::WalkStart start = gait::choose_walk_start(model, so);
-    return gait::simulate_walk(model, start.y0, strides, start.settings);
+    const gait::CoupledGaitModel walker(mo);
+    const gait::WalkStart start = gait::choose_walk_start(walker, so);
+    return gait::simulate_walk(walker, start.y0, strides, start.settings);
   });
   py::list steps;
   for (const auto& s : w.gait.steps)

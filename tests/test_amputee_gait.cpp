@@ -65,7 +65,9 @@ TEST(AmputeeGait, WalksWithItsCommittedQualityAgainstTF19) {
   // Every target the committed gait meets stays met (params/gait_quality_amputee.yaml).
   const nlohmann::json now = q.targets();
   for (const auto& [name, target] : committed["targets"].items())
-    if (target["met"].get<bool>()) EXPECT_TRUE(now[name]["met"].get<bool>()) << name << ": " << now[name].dump();
+    if (target["met"].get<bool>()) {
+      EXPECT_TRUE(now[name]["met"].get<bool>()) << name << ": " << now[name].dump();
+    }
   // What a passive knee aligned and locked for stance must do, whatever the search finds next.
   EXPECT_LE(q.amputee.knee_stance_max_model, settings.amputee.prosthetic_knee_stance_max);
   EXPECT_EQ(q.contact_phases_prosthetic, 1);

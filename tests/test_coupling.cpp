@@ -33,7 +33,7 @@ TEST(Coupling, AssembledSubsystemsEqualTheGeneratedCoupledModel) {
     EXPECT_LT((a.N - w.N).cwiseAbs().maxCoeff(), 1e-12 * (1 + w.N.cwiseAbs().maxCoeff()));
     EXPECT_LT((a.Phi - w.Phi).cwiseAbs().maxCoeff(), 1e-14);
     EXPECT_LT((a.cbias - w.cbias).cwiseAbs().maxCoeff(), 1e-12 * (1 + w.cbias.cwiseAbs().maxCoeff()));
-    for (const std::string& p : {"heel1", "toe1", "heel2", "toe2", "H", "D"}) {
+    for (const char* p : {"heel1", "toe1", "heel2", "toe2", "H", "D"}) {
       const int ia = assembled.point(p), iw = whole.point(p);
       for (int d = 0; d < 2; ++d) {
         EXPECT_NEAR(a.r[2 * ia + d], w.r[2 * iw + d], 1e-14);

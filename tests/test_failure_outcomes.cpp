@@ -399,7 +399,9 @@ TEST(SolverOutcome, NaNForceIsReportedNotPropagated) {
   expect_time_and_state(r);
   EXPECT_LT(r.t_end, 1.0);
   EXPECT_GE(r.t_end, 0.09);
-  if (!all_finite(r.y_end)) EXPECT_FALSE(r.ok()) << "NaN in y_end without an outcome saying so";
+  if (!all_finite(r.y_end)) {
+    EXPECT_FALSE(r.ok()) << "NaN in y_end without an outcome saying so";
+  }
   for (const auto& row : r.trajectory.rows) EXPECT_TRUE(all_finite(row)) << "NaN row recorded at t = " << row[0];
   EXPECT_NE(exit_code(r.outcome), exit_ok);
 }

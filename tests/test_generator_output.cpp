@@ -395,7 +395,7 @@ TEST_P(BadDescription, ParseThrowsWithFileLineAndProblem) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, BadDescription, ::testing::ValuesIn(bad_cases()),
-                         [](const ::testing::TestParamInfo<BadCase>& info) { return info.param.name; });
+                         [](const ::testing::TestParamInfo<BadCase>& case_info) { return case_info.param.name; });
 
 TEST(BadInput, MissingFileIsADescriptionError) {
   EXPECT_THROW(gaitgen::load_description("/nonexistent/model.yaml"), gaitgen::DescriptionError);

@@ -52,7 +52,9 @@ TEST(HumanGait, WalksWithItsCommittedQuality) {
   // Every target the committed gait meets stays met (params/gait_quality.yaml).
   const nlohmann::json now = q.targets();
   for (const auto& [name, target] : committed["targets"].items())
-    if (target["met"].get<bool>()) EXPECT_TRUE(now[name]["met"].get<bool>()) << name << ": " << now[name].dump();
+    if (target["met"].get<bool>()) {
+      EXPECT_TRUE(now[name]["met"].get<bool>()) << name << ": " << now[name].dump();
+    }
   // And these hold for the default gait whatever the search finds next: the MODEL.md essentials.
   EXPECT_EQ(q.contact_phases_healthy, 1);
   EXPECT_EQ(q.contact_phases_prosthetic, 1);

@@ -78,9 +78,9 @@ Calibration calibrate(double phi, int seeds, int profiled_seeds = 0) {
     for (double x : v) s2 += (x - m) * (x - m);
     return std::sqrt(s2 / (v.size() - 1));
   };
-  auto coverage = [](const std::vector<double>& v, const std::vector<double>& se, double truth) {
+  auto coverage = [](const std::vector<double>& v, const std::vector<double>& se, double true_value) {
     int in = 0;
-    for (std::size_t i = 0; i < v.size(); ++i) in += std::abs(v[i] - truth) <= 1.96 * se[i];
+    for (std::size_t i = 0; i < v.size(); ++i) in += std::abs(v[i] - true_value) <= 1.96 * se[i];
     return static_cast<double>(in) / v.size();
   };
   Calibration r;

@@ -61,9 +61,10 @@ TEST(Layers, EveryRuntimeFileIncludesOnlyItsLayerAndTheLayersBelow) {
     while (std::getline(in, line)) {
       ++number;
       std::smatch m;
-      if (std::regex_search(line, m, include))
+      if (std::regex_search(line, m, include)) {
         EXPECT_TRUE(allowed().at(layer).count(m[1])) << entry.path().string() << ":" << number << ": the " << layer
                                                      << " layer includes the " << m[1] << " layer";
+      }
     }
   }
   EXPECT_GT(files, 60);

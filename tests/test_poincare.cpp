@@ -125,7 +125,9 @@ TEST(StrideStateMap, TheWalkingGaitAttractsItsIterates) {
     ASSERT_TRUE(next.ok()) << "iterate " << i << ": " << next.message;
     change.push_back((next.s_next - r.s_next).cwiseProduct(F.scales()).norm());
     std::printf("iterate %d: stride %.4f s, change %.3g\n", i, next.stride_time, change.back());
-    if (i >= 4) EXPECT_NEAR(next.stride_time, 1.195, 0.02) << "iterate " << i;  // entrained once settled
+    if (i >= 4) {  // entrained once settled
+      EXPECT_NEAR(next.stride_time, 1.195, 0.02) << "iterate " << i;
+    }
     r = next;
   }
   EXPECT_LT(change.back(), change.front() / 10);

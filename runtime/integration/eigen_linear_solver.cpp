@@ -261,16 +261,16 @@ int solve(SUNLinearSolver S, SUNMatrix /*A*/, N_Vector x, N_Vector b, realtype /
       lu_solve(c->reduced, c->rhs.data(), work);
       xv.tail(m) = c->rhs;  // x and b may alias: b_q is read below, before x_q
     } else {  // block triangular: the closed internal states first, then the others
-      const int b = c->closed_begin, e = c->closed_end, nc = e - b, tail = m - e;
-      c->closed_x = c->rhs.segment(b, nc);
+      const int first = c->closed_begin, e = c->closed_end, nc = e - first, tail = m - e;
+      c->closed_x = c->rhs.segment(first, nc);
       lu_solve(c->closed_lu, c->closed_x.data(), work);
       c->rest_rhs.resize(m - nc);
-      c->rest_rhs.head(b) = c->rhs.head(b);
+      c->rest_rhs.head(first) = c->rhs.head(first);
       c->rest_rhs.tail(tail) = c->rhs.tail(tail);
       subtract_product(m - nc, nc, c->rest_closed.data(), c->closed_x.data(), c->rest_rhs.data(), work);
       lu_solve(c->rest_lu, c->rest_rhs.data(), work);
-      xv.segment(k, b) = c->rest_rhs.head(b);
-      xv.segment(k + b, nc) = c->closed_x;
+      xv.segment(k, first) = c->rest_rhs.head(first);
+      xv.segment(k + first, nc) = c->closed_x;
       xv.tail(tail) = c->rest_rhs.tail(tail);
     }
     xv.head(k) = bv.head(k) + c->gamma * xv.segment(k, k);

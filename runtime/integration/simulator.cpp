@@ -90,10 +90,10 @@ namespace {
 
 // Everything CVODE's callbacks need.
 struct CallbackData {
-  const ConstrainedDynamics* dyn;
-  DynamicsWorkspace* work;  // the run's own: the dynamics is shared, its scratch is not
-  const std::vector<EventSpec>* events;
-  const SolverOptions* opt;
+  const ConstrainedDynamics* dyn = nullptr;
+  DynamicsWorkspace* work = nullptr;  // the run's own: the dynamics is shared, its scratch is not
+  const std::vector<EventSpec>* events = nullptr;
+  const SolverOptions* opt = nullptr;
   bool events_need_points = false;  // some event watches a point height (set once per run)
   bool events_need_coords = false;  // some event watches a coordinate (set once per run)
   DynamicsStatus last_failure = DynamicsStatus::ok;  // the latest failed evaluation (kept)
@@ -245,7 +245,8 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
   DynamicsWorkspace work(dyn_);
   std::vector<DynamicsWorkspace> perturbed_work;
   for (const SensitivitySpec& spec : sensitivities) perturbed_work.emplace_back(*spec.perturbed);
-  CallbackData data{&dyn_, &work, &events_, &opt_};
+  CallbackData data;
+  data.dyn = &dyn_, data.work = &work, data.events = &events_, data.opt = &opt_;
   for (const auto& e : events_) {
     data.events_need_points = data.events_need_points || e.kind == EventSpec::Kind::point_height;
     data.events_need_coords = data.events_need_coords || e.kind == EventSpec::Kind::coordinate_value;

@@ -132,10 +132,10 @@ DynamicsStatus ConstrainedDynamics::derivatives(DynamicsWorkspace& w, double t, 
     // Schur complement S = W' W; S mu = W' z - crhs.
     double S[kMaxConstraints * kMaxConstraints];
     for (int r = 0; r < nc; ++r)
-      for (int c = 0; c < nc; ++c) {
+      for (int q = 0; q < nc; ++q) {
         double sum = 0;
-        for (int a = 0; a < nf; ++a) sum += w.W_[r][a] * w.W_[c][a];
-        S[r * nc + c] = sum;
+        for (int a = 0; a < nf; ++a) sum += w.W_[r][a] * w.W_[q][a];
+        S[r * nc + q] = sum;
       }
     // A locked linkage makes Phi_f rank-deficient: S loses positive definiteness or its smallest
     // pivot collapses relative to the largest.

@@ -480,7 +480,11 @@ KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experimen
     runs.flush();
     result.interrupted = true;
     result.parameters.clear();
-    for (const FreeParameter& f : free) result.parameters.push_back({f.t.name, f.t.unit, f.start, f.start});
+    for (const FreeParameter& f : free) {
+      FittedParameter unfitted;
+      unfitted.name = f.t.name, unfitted.unit = f.t.unit, unfitted.value = unfitted.start = f.start;
+      result.parameters.push_back(unfitted);
+    }
     result.simulations = runs.simulated.load();
     result.reused_simulations = runs.reused.load();
     result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

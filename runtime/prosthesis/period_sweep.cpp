@@ -20,10 +20,6 @@ namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
 
-bool is_drive(SweepParameter p) {
-  return p == SweepParameter::hip_y_scale || p == SweepParameter::thigh_scale || p == SweepParameter::hip_y_offset;
-}
-
 // Sample values: 10 significant digits (far below the tolerance, keeps the file small).
 std::string format_sample(double v) {
   if (!std::isfinite(v)) return format_field(v);
@@ -120,7 +116,7 @@ PointParameters PeriodSweep::parameters(long index) const {
 
 std::shared_ptr<const ProsthesisExperiment> PeriodSweep::experiment(const PointParameters& p) const {
   const ProsthesisExperimentOptions& b = experiment_options_;
-  const auto same = [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };
+  const auto same = [](double x, double y) { return x == y || (std::isnan(x) && std::isnan(y)); };
   if (same(p.drive.hip_y_scale, b.drive.hip_y_scale) && same(p.drive.thigh_scale, b.drive.thigh_scale) && same(p.drive.hip_y_offset, b.drive.hip_y_offset))
     return base_;
   std::shared_ptr<CacheEntry> entry;

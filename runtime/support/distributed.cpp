@@ -247,6 +247,7 @@ void serve_items(const std::function<std::optional<std::string>(long)>& compute)
 }
 
 struct Dispatch {
+  Dispatch(const std::vector<long>& all, const std::function<bool()>& stop_now) : items(all), stop(stop_now) {}
   const std::vector<long>& items;
   const std::function<bool()>& stop;
   std::mutex mutex;  // guards the fields below

@@ -394,11 +394,11 @@ nlohmann::json GaitQuality::targets() const {
   return t;
 }
 
-void GaitQuality::stance_share_targets(nlohmann::json& t, bool ok, double tol) const {
+void GaitQuality::stance_share_targets(nlohmann::json& t, bool cycle_ok, double tol) const {
   // Each foot's stance share against its measured one (no foot dragging through swing).
   const auto within = [&](const char* name, double value, double measured) {
     if (!std::isfinite(measured)) return;
-    t[name] = {{"value", value}, {"within", {measured - tol, measured + tol}}, {"met", ok && std::abs(value - measured) <= tol}};
+    t[name] = {{"value", value}, {"within", {measured - tol, measured + tol}}, {"met", cycle_ok && std::abs(value - measured) <= tol}};
   };
   within("stance_share_healthy_percent", stance_share_healthy, stance_share_measured);
   within("stance_share_prosthetic_percent", stance_share_prosthetic, stance_share_measured_prosthetic);

@@ -152,7 +152,7 @@ struct GaitQuality {
   } amputee;
   // Each target of the settings: name -> {value, bound, met}.
   nlohmann::json targets() const;
-  void stance_share_targets(nlohmann::json& t, bool ok, double tolerance) const;
+  void stance_share_targets(nlohmann::json& t, bool cycle_ok, double tolerance) const;
   bool all_targets_met() const;
   GaitQualitySettings settings;
 };
