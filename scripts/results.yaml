@@ -29,7 +29,7 @@ results:
     what: "README 'Periodic gait': the human-like gait's fixed point and multipliers (0.251)"
     command: build/apps/find_gait --start params/human_gait_start.json --out {out}
     folder: docs/results/gait_search
-    cost: 3 min
+    cost: 1.5 min
     compare: [report.json, fixed_point_state.json, gait_quality.json, settle.csv]
 
   - name: human_gait_walk
@@ -43,14 +43,14 @@ results:
     what: "README: the gait followed through k = 20400..12000 N/m"
     command: build/apps/gait_continuation --start-state docs/results/gait_search/fixed_point_state.json --k 20400,19000,18000,17000,16000,15500,15000,14500,14000,13000,12000 --out {out}
     folder: docs/results/gait_k
-    cost: 6 min
+    cost: 4 min
     compare: [continuation.csv]
 
   - name: amputee_fits
     what: "docs/amputees.md: the import and every fit on the five amputees, with the tables"
     command: scripts/amputee_fits.sh {out}
     folder: docs/results/amputees
-    cost: 13 min
+    cost: 15 min
     compare: [fit_table.json]
 
   - name: amputee_tf19_gait
