@@ -177,7 +177,7 @@ def sensitive_points(folder):
     if not os.path.exists(listing):
         return set()
     name = os.path.basename(folder.rstrip("/"))
-    return {(float(r["value1"]), float(r["value2"])) for r in read_csv(listing) if r["folder"] == name}
+    return {point_key(r["value1"], r["value2"]) for r in read_csv(listing) if r["folder"] == name}
 
 
 def as_number(text):
@@ -187,12 +187,20 @@ def as_number(text):
         return None
 
 
+def point_key(value1, value2):
+    """A sweep point's parameters as a set key (nan, the second value of a 1-D sweep, as None)."""
+    def norm(v):
+        x = as_number(v)
+        return None if x is None or math.isnan(x) else x
+    return (norm(value1), norm(value2))
+
+
 def compare_csv(cmp, where, committed_rows, recomputed_rows, sensitive):
     if len(committed_rows) != len(recomputed_rows):
         cmp.failures.append(f"{where}: {len(committed_rows)} rows became {len(recomputed_rows)}")
         return
     for i, (a, b) in enumerate(zip(committed_rows, recomputed_rows)):
-        point = (as_number(a.get("value1")), as_number(a.get("value2")))
+        point = point_key(a.get("value1"), a.get("value2"))
         round_off_sensitive = point in sensitive
         # A point without a period, or a continuation step that did not converge: its samples,
         # spreads and state are chaotic in round-off; only its verdict is compared.
@@ -208,7 +216,7 @@ def compare_csv(cmp, where, committed_rows, recomputed_rows, sensitive):
                 if not round_off_sensitive:
                     cmp.exact(label, value, other)
                 continue
-            if round_off_sensitive and (column.startswith("knee") or column.startswith("spread")
+            if round_off_sensitive and (column.startswith(("knee", "foot")) or column.startswith("spread")
                                         or column.startswith("section") or column == "rms_knee_deg"):
                 continue
             if chaotic and column not in ("converged", "k", "c", "index", "value1", "value2", "outcome"):
