@@ -385,7 +385,7 @@ PYBIND11_MODULE(gaitgen, m) {
         "model"_a = "prosthesis",
         "A sweep of the driven prosthesis over one parameter (period_sweep --param --from --to --points): per point "
         "the value, the detected period (0: none), its spread, the knee RMS and the outcome.");
-  m.def("walk", &walk, "strides"_a = 10, "state_file"_a = py::none(), "eta"_a = py::none(), "eta_file"_a = py::none(),
+  m.def("walk", &walk, "strides"_a = 5, "state_file"_a = py::none(), "eta"_a = py::none(), "eta_file"_a = py::none(),
         "paper_g"_a = false, "cpg_phase"_a = py::none(), "params"_a = py::none(), "cpg"_a = "cpg_human.yaml",
         "k"_a = py::none(), "c"_a = py::none(), "healthy_joint_limits"_a = true, "model"_a = "prosthesis",
         "subject"_a = py::none(), "gait"_a = py::none(),

@@ -208,3 +208,17 @@ def test_ctrl_c_stops_a_sweep_and_raises_keyboard_interrupt():
     timer.join()
     # The module stays usable afterwards.
     assert gaitgen.simulate_prosthesis(cycles=1)["outcome"] == "completed"
+
+
+def test_python_defaults_are_the_command_lines():
+    """walk(strides=...) and simulate_prosthesis(cycles=...) default to what walk and prosthesis_sim
+    --help state as their defaults (apps/command_line.hpp shows every default)."""
+    import re
+    import tempfile
+    with tempfile.TemporaryDirectory() as d:
+        walk_help = run_app("walk", "--help", cwd=d).stdout
+        sim_help = run_app("prosthesis_sim", "--help", cwd=d).stdout
+    strides = int(re.search(r"--strides INT=(\d+)", walk_help).group(1))
+    cycles = int(re.search(r"--cycles INT=(\d+)", sim_help).group(1))
+    assert f"strides: int = {strides}" in gaitgen.walk.__doc__
+    assert f"cycles: int = {cycles}" in gaitgen.simulate_prosthesis.__doc__
