@@ -22,7 +22,7 @@
 namespace gait {
 
 // Exit statuses shared by the apps (README "Exit status").
-enum ExitStatus { exit_ok = 0, exit_error = 1, exit_bad_input = 2, exit_fall = 3, exit_solver_failure = 4,
+enum ExitStatus { exit_ok = 0, exit_error = 1, exit_bad_input = kCommandLineError, exit_fall = 3, exit_solver_failure = 4,
                   exit_singular = 5, exit_non_finite = 6, exit_interrupted = 130 };
 
 inline int exit_code(Outcome o) {

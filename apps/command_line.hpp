@@ -16,7 +16,7 @@
 
 namespace gait {
 
-inline constexpr int kCommandLineError = 2;  // = exit_bad_input of apps/app_common.hpp
+inline constexpr int kCommandLineError = 2;  // bad input (apps/app_common.hpp's exit_bad_input is this)
 
 // Options added after this call show their variable's value at that point as their default.
 inline void use_command_line_conventions(CLI::App& app) { app.option_defaults()->always_capture_default(); }

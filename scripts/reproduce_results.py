@@ -84,8 +84,7 @@ def tolerance(path):
 
 
 class Comparison:
-    def __init__(self, label):
-        self.label = label
+    def __init__(self):
         self.failures = []
         self.checked = 0
         self.worst = {}  # kind -> (excess ratio, where, committed, recomputed)
@@ -284,7 +283,7 @@ def run(result, out):
     with open(log, "w") as f:
         status = subprocess.call(command, shell=True, cwd=ROOT, stdout=f, stderr=subprocess.STDOUT)
     elapsed = time.time() - start
-    if status not in (0,) and not result.get("exit_status_ok", [0]).count(status):
+    if status != 0:
         print(f"  FAIL  the command exited {status} after {elapsed:.0f} s (log: {log})")
         return False, elapsed
     return True, elapsed
@@ -293,7 +292,7 @@ def run(result, out):
 def check(result, scratch):
     out = os.path.join(scratch, result["name"])
     ok, elapsed = run(result, out)
-    cmp = Comparison(result["name"])
+    cmp = Comparison()
     if not ok:
         return False, out
     for e in result.get("expect", []):

@@ -37,6 +37,11 @@ ProgramRun run(const std::string& program, const std::string& args, const gait_t
   return r;
 }
 
+// A program, its arguments and a text its error message must hold.
+struct Case {
+  std::string program, args, expected;
+};
+
 int lines(const std::string& text) {
   int n = 0;
   for (char ch : text) n += ch == '\n';
@@ -46,9 +51,6 @@ int lines(const std::string& text) {
 }  // namespace
 
 TEST(CommandLine, AParseErrorIsExitTwoWithOneLineNamingTheOptionAndTheValue) {
-  struct Case {
-    std::string program, args, expected;  // expected: in the one line
-  };
   const std::vector<Case> cases = {
       {"apps/prosthesis_sim", "--k abc", "--k = abc"},
       {"apps/prosthesis_sim", "--cycles 2.5", "--cycles = 2.5"},
@@ -75,9 +77,6 @@ TEST(CommandLine, AParseErrorIsExitTwoWithOneLineNamingTheOptionAndTheValue) {
 }
 
 TEST(CommandLine, AnOutOfRangeKneeConstantIsRefusedWithItsRangeAndWritesNothing) {
-  struct Case {
-    std::string program, args, expected;
-  };
   const std::vector<Case> cases = {
       {"apps/walk", "--k -5 --strides 1 --out result", "--k = -5"},
       {"apps/walk", "--k 0 --strides 1 --out result", "--k = 0"},

@@ -266,20 +266,31 @@ TEST(KneeFit, KneeSensitivitiesAgreeWithCentralDifferencesOfTheSimulation) {
   }
 }
 
-// The fit with sensitivity Jacobians reaches the fit with difference Jacobians (the same minimum
-// of the same cost; the paths differ).
-TEST(KneeFit, SensitivityAndDifferenceJacobiansReachTheSameFit) {
+namespace {
+// The same noisy synthetic knee curve (the model at `truth` plus 0.5 deg noise, 4 cycles, no
+// profiles) fitted with forward-difference and with sensitivity Jacobians: {differences,
+// sensitivities}.
+std::pair<KneeFitResult, KneeFitResult> fits_both_ways(const std::vector<std::string>& free, const ParameterValues& truth) {
   const ProsthesisExperiment experiment(ProsthesisExperimentOptions{});
   KneeFitOptions options;
   options.cycles = 4;
   options.run.progress = false;
   options.profiles = false;
-  const ProsthesisRun truth = experiment.simulate(20400, 1020, options.cycles, 200);
-  ASSERT_TRUE(truth.ok()) << truth.sim.message;
-  const std::vector<double> target = with_noise(truth.knee_model, 0.5, 5);
+  options.free = free;
+  const ProsthesisRun run = experiment.simulate(truth, options.cycles, 200);
+  EXPECT_TRUE(run.ok()) << run.sim.message;
+  const std::vector<double> target = with_noise(run.knee_model, 0.5, 5);
   const KneeFitResult differences = fit_knee(experiment, options, target);
   options.sensitivities = true;
-  const KneeFitResult sensitivities = fit_knee(experiment, options, target);
+  return {differences, fit_knee(experiment, options, target)};
+}
+}  // namespace
+
+// The fit with sensitivity Jacobians reaches the fit with difference Jacobians (the same minimum
+// of the same cost; the paths differ).
+TEST(KneeFit, SensitivityAndDifferenceJacobiansReachTheSameFit) {
+  const auto [differences, sensitivities] =
+      fits_both_ways({"k", "c"}, {{"hydraulic_stiffness", 20400}, {"hydraulic_damping", 1020}});
   ASSERT_TRUE(differences.converged && sensitivities.converged) << sensitivities.report;
   EXPECT_NEAR(sensitivities.k / differences.k, 1.0, 2e-3);
   EXPECT_NEAR(sensitivities.c / differences.c, 1.0, 5e-3);
@@ -293,19 +304,9 @@ TEST(KneeFit, SensitivityAndDifferenceJacobiansReachTheSameFit) {
 // c stop improving below a 10 N s/m step, KneeSensitivitiesAgree... above), which moves c's
 // standard error by 3.6 % and the correlations by up to 0.024 here.
 TEST(KneeFit, SensitivityAndDifferenceJacobiansReachTheSameFitWithTheMountFree) {
-  const ProsthesisExperiment experiment(ProsthesisExperimentOptions{});
-  KneeFitOptions options;
-  options.cycles = 4;
-  options.run.progress = false;
-  options.profiles = false;
-  options.free = {"k", "c", "cylinder_lower_offset"};
-  const ParameterValues truth_at = {{"hydraulic_stiffness", 15500}, {"hydraulic_damping", 1380}, {"cylinder_lower_offset", 0.017}};
-  const ProsthesisRun truth = experiment.simulate(truth_at, options.cycles, 200);
-  ASSERT_TRUE(truth.ok()) << truth.sim.message;
-  const std::vector<double> target = with_noise(truth.knee_model, 0.5, 5);
-  const KneeFitResult differences = fit_knee(experiment, options, target);
-  options.sensitivities = true;
-  const KneeFitResult sensitivities = fit_knee(experiment, options, target);
+  const auto [differences, sensitivities] =
+      fits_both_ways({"k", "c", "cylinder_lower_offset"},
+                     {{"hydraulic_stiffness", 15500}, {"hydraulic_damping", 1380}, {"cylinder_lower_offset", 0.017}});
   ASSERT_TRUE(differences.converged && sensitivities.converged) << sensitivities.report;
   EXPECT_NEAR(sensitivities.rms_deg, differences.rms_deg, 1e-3);
   for (std::size_t i = 0; i < 3; ++i) {
