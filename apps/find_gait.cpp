@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
   int max_strides = 200, settle = 8, refine_iterations = 30;
   double cpg_phase = -1;
   std::optional<double> hydraulic_k, hydraulic_c;  // default: the constants file's
-  bool central = false;
+  bool central = false, difference_jacobian = false;
   app.add_option("--particles", pso.particles, "swarm size (paper: 30)");
   app.add_option("--iterations", pso.iterations, "PSO iterations (paper: 30)");
   app.add_option("--inertia", pso.inertia, "PSO inertia w");
@@ -84,7 +84,10 @@ int main(int argc, char** argv) {
   app.add_option("--seed", pso.seed, "random seed (same seed, same result, any thread count)");
   app.add_option("--threads", pso.run.threads, "threads (0: all cores)");
   app.add_option("--max-strides", max_strides, "cap of the long run from the fixed point");
-  app.add_flag("--central", central, "central differences for the Jacobian of P");
+  app.add_flag("--central", central, "central differences for the stability Jacobian (implies --difference-jacobian)");
+  app.add_flag("--difference-jacobian", difference_jacobian,
+               "the stability Jacobian by differences of the stride map (Eq. 20, 47 strides) instead of the monodromy of one "
+               "stride with forward sensitivities");
   app.add_option("--params", params, "parameter folder");
   app.add_option("--out", out, "output folder");
   app.add_option("--cpg", cpg_file, "CPG parameter file in the parameter folder (default cpg_human.yaml; cpg_walk.yaml: the earlier walking network)");
@@ -152,6 +155,7 @@ int main(int argc, char** argv) {
     fo.settle = settle;
     fo.refine_iterations = refine_iterations;
     fo.central = central;
+    fo.monodromy = !(central || difference_jacobian);
     fo.max_strides = max_strides;
     const gait::GaitFinderResult found = gait::find_periodic_gait(fo);
     if (found.outcome == gait::Outcome::interrupted) {
@@ -231,7 +235,8 @@ int main(int argc, char** argv) {
     for (int c : J.backward_components) backward.push_back(section_names[c]);
     j["stability"] = {{"jacobian_ok", J.ok}, {"message", J.message}, {"backward_difference_columns", backward}, {"eigenvalues_re_im", eigenvalues},
                       {"largest_modulus", eig.largest_modulus}, {"stable", eig.stable},
-                      {"scheme", central ? "central" : "forward"}, {"map_evaluations", J.evaluations},
+                      {"scheme", central ? "central differences" : difference_jacobian ? "forward differences" : "monodromy (forward sensitivities)"},
+                      {"map_evaluations", J.evaluations},
                       {"wall_seconds", g.jacobian_seconds}};
     j["long_run"] = {{"model", "continuous, no resets"}, {"strides", strides}, {"cap", max_strides},
                      {"ended", long_run_end}, {"mean_speed_m_s", walk.gait.mean_speed},

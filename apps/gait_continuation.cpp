@@ -69,6 +69,7 @@ int main(int argc, char** argv) {
   std::string k_text = "20400,18000,16000,14000,12000,10000,8000", start_state, out = "out/gait_k", params;
   double c_over_k = -1;
   int settle_iterates = 3, walk_strides = 20;
+  bool difference_jacobian = false;
   unsigned threads = 0;
   app.add_option("--k", k_text, "hydraulic stiffness values [N/m], comma-separated, in continuation order");
   app.add_option("--c-over-k", c_over_k, "damping c = (this) k [s] (default: c of params/prosthesis.yaml)");
@@ -77,6 +78,9 @@ int main(int argc, char** argv) {
   app.add_option("--settle", settle_iterates, "iterates of F before each refinement");
   app.add_option("--strides", walk_strides, "strides of the continuous walk from each fixed point");
   app.add_option("--threads", threads, "threads (0: all cores)");
+  app.add_flag("--difference-jacobian", difference_jacobian,
+               "each k's stability Jacobian by differences of the stride map (47 strides) instead of the monodromy of one "
+               "stride with forward sensitivities");
   app.add_option("--params", params, "parameter folder");
   app.add_option("--out", out, "output folder");
   if (const auto status = gait::parse_command_line(app, argc, argv)) return *status;
@@ -105,6 +109,7 @@ int main(int argc, char** argv) {
     for (const auto& n : F0.names()) columns.push_back("s_" + n);
     std::string fingerprint = "gait_continuation v3; k " + k_text + "; c/k " + format_field(c_over_k) + "; settle " +
                               std::to_string(settle_iterates) + "; strides " + std::to_string(walk_strides) +
+                              (difference_jacobian ? "; difference Jacobian" : "; monodromy") +
                               "; start " + start_state + "; params " + (params.empty() ? default_params_dir() : params) +
                               "; inputs " + inputs_fingerprint({start_state, params.empty() ? default_params_dir() : params});
     ResumableResults results(out + "/continuation.csv", fingerprint, columns);
@@ -152,6 +157,7 @@ int main(int argc, char** argv) {
       }
       GaitStabilityOptions go;
       go.run.threads = threads;
+      go.monodromy = !difference_jacobian;
       const GaitStability g = refine_and_judge(F, settled.s, go);
       if (g.fixed.outcome == Outcome::interrupted) break;
       std::vector<double> y;

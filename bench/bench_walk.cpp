@@ -16,7 +16,9 @@
 // fall events) and the simulated time, per stride.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
+#include <iterator>
 #include <fstream>
 #include <sstream>
 
@@ -103,6 +105,132 @@ void BM_CoupledStride(benchmark::State& state) {
                  (options.own_vector_arithmetic ? "" : "SUNDIALS' vectors, ") + setup.source +
                  (stride ? ", first stride" : ", no stride completed: one CPG period"));
 }
+
+// The speed levers of the stride, each against the settings before them (uniform absolute
+// tolerance 1e-9, the CPG's rows in the Newton matrix) and params/solver.yaml's, in one run:
+//   bench_walk --benchmark_filter=StrideLevers --benchmark_repetitions=3 --benchmark_enable_random_interleaving=true
+// Each reports the integrator's counts per stride, the stride's time over that of its own RHS
+// calls (the RHS timed in the same benchmark), and its accuracy: one stride map from the
+// committed fixed point (docs/results/gait_search) against the same settings with every
+// tolerance 1000x tighter, |S (s - s_tight)| in the map's cost norm.
+struct StrideLever {
+  const char* name;
+  void (*apply)(SolverOptions&);
+};
+void uniform_tolerances(SolverOptions& o) { o.set_uniform_tolerances(o.relative_tolerance, 1e-9); }
+const StrideLever kStrideLevers[] = {
+    {"before: abstol 1e-9 on every component, the CPG in the Newton matrix",
+     [](SolverOptions& o) { uniform_tolerances(o), o.internal_states_in_newton_matrix = true; }},
+    {"the CPG off the Newton matrix (abstol 1e-9)", [](SolverOptions& o) { uniform_tolerances(o); }},
+    {"abstol by component (params/solver.yaml), the CPG in the Newton matrix",
+     [](SolverOptions& o) { o.internal_states_in_newton_matrix = true; }},
+    {"params/solver.yaml", [](SolverOptions&) {}},
+    {"params/solver.yaml, BDF order <= 2", [](SolverOptions& o) { o.max_order = 2; }},
+    {"params/solver.yaml, BDF order <= 4", [](SolverOptions& o) { o.max_order = 4; }},
+    {"params/solver.yaml, stability limit detection", [](SolverOptions& o) { o.stability_limit_detection = true; }},
+    {"params/solver.yaml, Newton matrix set-up every 10 steps at most", [](SolverOptions& o) { o.linear_setup_max_age = 10; }},
+    {"params/solver.yaml, Jacobian every 20 steps at most", [](SolverOptions& o) { o.jacobian_max_age = 20; }},
+    {"params/solver.yaml, Newton coefficient 0.1", [](SolverOptions& o) { o.newton_convergence_coefficient = 0.1; }},
+};
+
+// |S (F(s) - F_tight(s))| of one stride from the committed fixed point with `options`.
+double stride_map_error(const SolverOptions& options) {
+  auto next = [](const SolverOptions& o) {
+    PoincareOptions po;
+    po.model.solver_options = std::make_shared<const SolverOptions>(o);
+    const StrideStateMap F(po);
+    const std::string state_file = std::string(GAIT_SOURCE_DIR) + "/docs/results/gait_search/fixed_point_state.json";
+    const StateMapResult r = F(F.coordinates(read_state_file(state_file, CoupledGaitModel(po.model))));
+    return std::make_pair(r, F.scales());
+  };
+  SolverOptions tight = options;
+  tight.relative_tolerance /= 1000, tight.absolute_tolerance /= 1000;
+  tight.rate_absolute_tolerance /= 1000, tight.internal_absolute_tolerance /= 1000;
+  const auto [a, scales] = next(options);
+  const StateMapResult b = next(tight).first;
+  return a.ok() && b.ok() ? (a.s_next - b.s_next).cwiseProduct(scales).norm() : -1;
+}
+
+void BM_StrideLevers(benchmark::State& state) {
+  const StrideLever& lever = kStrideLevers[state.range(0)];
+  CoupledGaitModel model;
+  const Setup setup = best_known();
+  WalkSettings ws = model.walk_settings();
+  if (setup.phase >= 0) ws.cpg_phase = setup.phase;
+  const std::vector<double> cpg0 = model.drive()->limit_cycle_state(ws.cpg_phase);
+  const Completion c = complete_eq18(model, setup.eta, 1e-12, cpg0);
+  if (!c.ok) {
+    state.SkipWithError(c.message.c_str());
+    return;
+  }
+  const WalkResult first = simulate_walk(model, c.y, 1, ws);
+  if (first.gait.strides.empty()) {
+    state.SkipWithError("the set-up walk completed no stride");
+    return;
+  }
+  const double T = first.gait.strides[0].duration;
+  SolverOptions options = model.solver_options();
+  lever.apply(options);
+  // The RHS at the start, timed here so that the ratio compares two times of one run.
+  DynamicsWorkspace work(model.dynamics());
+  std::vector<double> ydot(c.y.size());
+  const int rhs_calls = 20000;
+  const auto rhs_start = std::chrono::steady_clock::now();
+  for (int i = 0; i < rhs_calls; ++i) benchmark::DoNotOptimize(model.dynamics().derivatives(work, 0, c.y.data(), ydot.data()));
+  const double rhs_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - rhs_start).count() / rhs_calls;
+
+  Simulator sim(model.dynamics(), options);
+  add_gait_events(sim);
+  IntegratorStats total;
+  long runs = 0;
+  bool ok = true;
+  const auto start = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    const SimulationResult r = sim.run(0, c.y, T, 0.0);
+    benchmark::DoNotOptimize(r.y_end.data());
+    ok = ok && r.ok();
+    total.steps += r.stats.steps, total.rhs_evals += r.stats.rhs_evals, total.jac_evals += r.stats.jac_evals;
+    total.linear_setups += r.stats.linear_setups, total.error_test_fails += r.stats.error_test_fails;
+    total.newton_conv_fails += r.stats.newton_conv_fails;
+    ++runs;
+  }
+  const double stride_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / runs;
+  auto per_stride = [&](long count) { return static_cast<double>(count) / runs; };
+  state.counters["steps"] = per_stride(total.steps);
+  state.counters["rhs"] = per_stride(total.rhs_evals);
+  state.counters["jacobians"] = per_stride(total.jac_evals);
+  state.counters["setups"] = per_stride(total.linear_setups);
+  state.counters["error_fails"] = per_stride(total.error_test_fails);
+  state.counters["newton_fails"] = per_stride(total.newton_conv_fails);
+  state.counters["stride_over_rhs_time"] = stride_seconds / (rhs_seconds * per_stride(total.rhs_evals));
+  state.counters["map_error"] = stride_map_error(options);
+  state.counters["run_ok"] = ok ? 1 : 0;
+  state.SetLabel(lever.name);
+}
+BENCHMARK(BM_StrideLevers)->DenseRange(0, static_cast<int>(std::size(kStrideLevers)) - 1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// The stability Jacobian of the committed human-like gait at find_gait's fixed-point tolerances:
+// Arg 0 by differences (Eq. 20's perturbations, 47 strides on 2 threads, as find_gait), 1 the
+// monodromy of one stride with 46 forward sensitivities (StrideStateMap::monodromy). Wall time.
+void BM_StabilityJacobian(benchmark::State& state) {
+  const StrideStateMap F(fixed_point_map_options(PoincareOptions{}));
+  const std::string state_file = std::string(GAIT_SOURCE_DIR) + "/docs/results/gait_search/fixed_point_state.json";
+  const Eigen::VectorXd s = F.coordinates(read_state_file(state_file, CoupledGaitModel(F.options().model)));
+  const SectionMap map = section_map(F);
+  GaitStabilityOptions o;
+  o.run.progress = false;
+  o.run.threads = 2;
+  o.refine_iterations = 0;
+  o.monodromy = state.range(0) == 1;
+  double largest = 0;
+  for (auto _ : state) {
+    const GaitStability g = refine_and_judge(map, s, o);
+    largest = g.eigen.largest_modulus;
+  }
+  state.counters["largest_modulus"] = largest;
+  state.SetLabel(o.monodromy ? "monodromy: one stride with sensitivities" : "differences: 47 strides, 2 threads");
+}
+BENCHMARK(BM_StabilityJacobian)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
 
 // One evaluation of the paper's map P over Eq. (18)'s 10 numbers (CPG reset), from the best start.
 void BM_PoincareMap(benchmark::State& state) {

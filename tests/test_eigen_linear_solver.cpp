@@ -75,7 +75,10 @@ TEST(EigenLinearSolver, SolvesRandomSystemsLikeSunLinSolDense) {
 // A Newton matrix I - gamma J of a mechanical state (q, qd, s): rows of q are [I, -gamma I, 0].
 // With `autonomous` > 0, the first `autonomous` internal states (rows 2k..2k+autonomous) depend
 // only on each other (a CPG rhythm network without feedback); the other rows are dense.
-void fill_newton_matrix(SUNMatrix A, int n, int k, double gamma, std::mt19937& rng, int autonomous = 0) {
+// With `identity_rows`, every internal state's row is the identity's (their Jacobian rows left
+// out of the Newton matrix: SolverOptions::internal_states_in_newton_matrix = false).
+void fill_newton_matrix(SUNMatrix A, int n, int k, double gamma, std::mt19937& rng, int autonomous = 0,
+                        bool identity_rows = false) {
   std::uniform_real_distribution<double> u(-1, 1);
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
@@ -83,6 +86,7 @@ void fill_newton_matrix(SUNMatrix A, int n, int k, double gamma, std::mt19937& r
       a = i < k ? (i == j ? 1.0 : (j == k + i ? -gamma : 0.0)) : u(rng) + (i == j ? 3.0 : 0.0);
       const bool in_network = i >= 2 * k && i < 2 * k + autonomous, column_in = j >= 2 * k && j < 2 * k + autonomous;
       if (in_network && !column_in) a = 0.0;
+      if (identity_rows && i >= 2 * k) a = i == j ? 1.0 : 0.0;
     }
 }
 
@@ -93,15 +97,19 @@ TEST(EigenLinearSolver, KinematicRowsAndAutonomousStatesAreEliminatedAndGiveTheF
   struct Case {
     int n, k, autonomous;
     Factorization expected;
+    bool identity_rows = false;
   };
-  // The walker: 10 rates, 32 CPG states of which the rhythm network's 16 are autonomous.
+  // The walker: 10 rates, 32 CPG states of which the rhythm network's 16 are autonomous, or all
+  // 32 with identity rows (the CPG off the Newton matrix).
   for (const Case& c : {Case{8, 4, 0, Factorization::reduced}, Case{52, 10, 0, Factorization::reduced},
                         Case{20, 10, 0, Factorization::reduced}, Case{52, 10, 16, Factorization::block_triangular},
-                        Case{52, 10, 32, Factorization::block_triangular}, Case{13, 4, 5, Factorization::block_triangular}}) {
+                        Case{52, 10, 32, Factorization::block_triangular}, Case{13, 4, 5, Factorization::block_triangular},
+                        Case{52, 10, 0, Factorization::identity_block, true},
+                        Case{13, 4, 0, Factorization::identity_block, true}}) {
     const int n = c.n, k = c.k;
     const double gamma = 3.7e-4;
     SUNMatrix A = make_newton_matrix(n, s.ctx);
-    fill_newton_matrix(A, n, k, gamma, rng, c.autonomous);
+    fill_newton_matrix(A, n, k, gamma, rng, c.autonomous, c.identity_rows);
     N_Vector x = N_VNew_Serial(n, s.ctx), b = N_VNew_Serial(n, s.ctx);
     for (int i = 0; i < n; ++i) NV_Ith_S(b, i) = u(rng);
     SUNLinearSolver reduced = make_eigen_dense_solver(n, s.ctx, k);

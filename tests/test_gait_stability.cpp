@@ -191,66 +191,207 @@ class HopfDrivenRod : public ForceElement {
 
 }  // namespace
 
-TEST(RefineAndJudge, AHopfDrivenRodsMultipliersThroughTheSimulatorAreTheClosedFormOnes) {
-  MultibodySystem sys({gait_generated::find_model("free_rod")});
+namespace {
+
+// The rod, its Hopf drive, the section and the map, with the closed-form multipliers.
+struct HopfRod {
+  MultibodySystem sys{{gait_generated::find_model("free_rod")}};
   const double omega = 2 * M_PI, period = 2 * M_PI / omega;  // T = 1 s
   const double m = sys.parameter("m_rod"), inertia = sys.parameter("I_rod"), half = sys.parameter("l_rod") / 2;
   const Oscillator ox{m, 20, 2 * m * std::log(1 / 0.7)}, oy{m, 100, 2 * m * std::log(1 / 0.5)},
       oth{inertia, 30 * inertia, 2 * inertia * std::log(1 / 0.3)};
-  ConstrainedDynamics dyn(sys, {std::make_shared<HopfDrivenRod>(sys, omega, 0.03, ox, oy, oth)});
-  SolverOptions tight = SolverOptions::from(load_params(default_params_dir(), "solver.yaml"));
-  tight.relative_tolerance = 1e-11, tight.absolute_tolerance = 1e-13;
-  Simulator free_run(dyn, tight), to_section(dyn, tight);
+  ConstrainedDynamics dyn{sys, {std::make_shared<HopfDrivenRod>(sys, omega, 0.03, ox, oy, oth)}};
+  SolverOptions tight = [] {
+    SolverOptions o = SolverOptions::from(load_params(default_params_dir(), "solver.yaml"));
+    o.set_uniform_tolerances(1e-11, 1e-13);
+    // The Hopf states in the Newton matrix, as at the walker's fixed-point tolerances: the
+    // difference multipliers need the map smooth far below its tolerance (gait_stability.cpp).
+    o.internal_states_in_newton_matrix = true;
+    return o;
+  }();
+  Simulator free_run{dyn, tight}, to_section{dyn, tight};
   EventSpec strike;
-  strike.name = "end_a strike", strike.index = sys.point("end_a"), strike.direction = -1, strike.terminal = true;
-  to_section.add_event(strike);
+  const int ix = sys.coord("x"), iy = sys.coord("y"), ith = sys.coord("th");
+
+  HopfRod() {
+    strike.name = "end_a strike", strike.index = sys.point("end_a"), strike.direction = -1, strike.terminal = true;
+    to_section.add_event(strike);
+  }
   // State y = (x, y, th, dx, dy, dth, u, v); on the section end_a's height y - (l/2) sin th is 0,
   // so the section coordinates are the state without y.
-  const int ix = sys.coord("x"), iy = sys.coord("y"), ith = sys.coord("th");
-  auto state = [&](const Eigen::VectorXd& s) {
+  std::vector<double> state(const Eigen::VectorXd& s) const {
     std::vector<double> y(8);
     y[ix] = s[0], y[ith] = s[1], y[iy] = half * std::sin(s[1]);
     for (int i = 0; i < 5; ++i) y[3 + i] = s[2 + i];
     return y;
-  };
-  auto coordinates = [&](const std::vector<double>& y) {
+  }
+  Eigen::VectorXd coordinates(const std::vector<double>& y) const {
     Eigen::VectorXd s(7);
     s << y[ix], y[ith], y[3], y[4], y[5], y[6], y[7];
     return s;
-  };
-  SectionMap F;
-  F.map = [&](const Eigen::VectorXd& s) {
-    StateMapResult r;
-    // Half a period free (the start lies on the section), then on to the next strike.
-    const SimulationResult a = free_run.run(0, state(s), 0.5 * period, 0);
-    const SimulationResult b = a.ok() ? to_section.run(a.t_end, a.y_end, 3 * period, 0) : a;
-    r.outcome = b.outcome == Outcome::terminal_event ? Outcome::completed : Outcome::solver_failure;
-    r.message = b.message;
-    if (r.ok()) r.s_next = coordinates(b.y_end), r.stride_time = b.t_end;
-    return r;
-  };
-  F.scales = Eigen::VectorXd::Ones(7);
-  F.perturbations = Eigen::VectorXd::Constant(7, 1e-6);
-  // Near the orbit: on the Hopf circle, the rod at rest at the section.
+  }
+  // Half a period free (the start lies on the section), then on to the next strike; with
+  // start-state directions, their sensitivities carried through both runs.
+  std::pair<SimulationResult, std::vector<std::vector<double>>> stride(const Eigen::VectorXd& s,
+                                                                       std::vector<std::vector<double>> directions = {}) const {
+    auto specs = [](std::vector<std::vector<double>>& d) {
+      std::vector<SensitivitySpec> out;
+      for (auto& column : d) out.push_back(SensitivitySpec::of_start_state(std::move(column)));
+      return out;
+    };
+    SimulationResult a = free_run.run(0, state(s), 0.5 * period, 0, specs(directions));
+    if (!a.ok()) return {a, {}};
+    SimulationResult b = to_section.run(a.t_end, a.y_end, 3 * period, 0, specs(a.end_sensitivities));
+    return {b, b.end_sensitivities};
+  }
+  SectionMap section() const {
+    SectionMap F;
+    F.map = [this](const Eigen::VectorXd& s) {
+      StateMapResult r;
+      const SimulationResult b = stride(s).first;
+      r.outcome = b.outcome == Outcome::terminal_event ? Outcome::completed : Outcome::solver_failure;
+      r.message = b.message;
+      if (r.ok()) r.s_next = coordinates(b.y_end), r.stride_time = b.t_end;
+      return r;
+    };
+    F.scales = Eigen::VectorXd::Ones(7);
+    F.perturbations = Eigen::VectorXd::Constant(7, 1e-6);
+    return F;
+  }
+  // The monodromy through the section: d y0 / d s (y follows th on the section), the flow's
+  // sensitivities, the saltation at the strike, and the section coordinates' rows.
+  std::vector<std::vector<double>> start_directions(const Eigen::VectorXd& s) const {
+    std::vector<std::vector<double>> directions(7, std::vector<double>(8, 0.0));
+    const int y_of_s[7] = {ix, ith, 3, 4, 5, 6, 7};
+    for (int j = 0; j < 7; ++j) directions[j][y_of_s[j]] = 1;
+    directions[1][iy] = half * std::cos(s[1]);
+    return directions;
+  }
+  MapJacobian monodromy(const Eigen::VectorXd& s) const {
+    auto [end, columns] = stride(s, start_directions(s));
+    MapJacobian J;
+    if (end.outcome != Outcome::terminal_event || !apply_section_saltation(dyn, strike, end.t_end, end.y_end, columns)) {
+      J.message = "no strike";
+      return J;
+    }
+    J.J.resize(7, 7);
+    for (int j = 0; j < 7; ++j) J.J.col(j) = coordinates(columns[j]);
+    J.px = coordinates(end.y_end);
+    J.evaluations = 1;
+    J.ok = true;
+    return J;
+  }
+  std::vector<std::complex<double>> closed_form_multipliers() const {
+    std::vector<std::complex<double>> expected = {std::exp(-2 * period)};
+    for (const Oscillator& osc : {ox, oy, oth})
+      expected.push_back(std::exp(osc.root() * period)), expected.push_back(std::exp(std::conj(osc.root()) * period));
+    return expected;
+  }
+};
+
+void expect_closed_form(const HopfRod& rod, const GaitStability& g, double tolerance) {
+  ASSERT_EQ(g.eigen.eigenvalues.size(), 7);
+  for (const auto& e : rod.closed_form_multipliers()) {  // each closed-form multiplier is one of the computed ones
+    double nearest = INFINITY;
+    for (int i = 0; i < 7; ++i) nearest = std::min(nearest, std::abs(g.eigen.eigenvalues[i] - e));
+    EXPECT_LT(nearest, tolerance) << "closed-form multiplier " << e;
+  }
+  EXPECT_NEAR(g.eigen.largest_modulus, 0.7, tolerance);
+}
+
+// Near the orbit: on the Hopf circle, the rod at rest at the section, settled onto the orbit.
+Eigen::VectorXd settled_start(const SectionMap& F) {
   Eigen::VectorXd start(7);
   start << 0.01, 0.0, 0.0, -0.1, 0.0, 1.0, 0.0;
   const SettleResult settled = settle(F, start, 20);
-  ASSERT_TRUE(settled.message.empty()) << settled.message;
+  EXPECT_TRUE(settled.message.empty()) << settled.message;
+  return settled.s;
+}
+
+}  // namespace
+
+TEST(RefineAndJudge, AHopfDrivenRodsMultipliersThroughTheSimulatorAreTheClosedFormOnes) {
+  const HopfRod rod;
+  const SectionMap F = rod.section();  // no monodromy: by differences
   GaitStabilityOptions o;
   o.run.progress = false;
   o.run.threads = 1;
   o.central = true;
-  const GaitStability g = refine_and_judge(F, settled.s, o);
+  const GaitStability g = refine_and_judge(F, settled_start(F), o);
   ASSERT_TRUE(g.converged()) << g.fixed.message;
   ASSERT_TRUE(g.jacobian.ok) << g.jacobian.message;
-  EXPECT_NEAR(F.map(g.fixed_point).stride_time, period, 1e-8) << "the orbit's period is the oscillator's";
-  std::vector<std::complex<double>> expected = {std::exp(-2 * period)};
-  for (const Oscillator& osc : {ox, oy, oth}) expected.push_back(std::exp(osc.root() * period)), expected.push_back(std::exp(std::conj(osc.root()) * period));
-  ASSERT_EQ(g.eigen.eigenvalues.size(), 7);
-  for (const auto& e : expected) {  // each closed-form multiplier is one of the computed ones
+  EXPECT_NEAR(F.map(g.fixed_point).stride_time, rod.period, 1e-8) << "the orbit's period is the oscillator's";
+  expect_closed_form(rod, g, 1e-5);
+}
+
+// The same multipliers from one stride with forward sensitivities (start-state directions, the
+// analytic Jacobian in their right-hand side) and the section's saltation: the monodromy route
+// the walker's stability takes (StrideStateMap::monodromy), checked where the answer is known.
+TEST(Monodromy, AHopfDrivenRodsMonodromyThroughSensitivitiesHasTheClosedFormMultipliers) {
+  const HopfRod rod;
+  SectionMap F = rod.section();
+  F.jacobian = [&rod](const Eigen::VectorXd& s) { return rod.monodromy(s); };
+  GaitStabilityOptions o;
+  o.run.progress = false;
+  o.run.threads = 1;
+  const GaitStability g = refine_and_judge(F, settled_start(F), o);
+  ASSERT_TRUE(g.converged()) << g.fixed.message;
+  ASSERT_TRUE(g.jacobian.ok) << g.jacobian.message;
+  EXPECT_EQ(g.jacobian.evaluations, 1) << "one stride, not a difference Jacobian";
+  expect_closed_form(rod, g, 1e-6);
+  // Without the saltation the multiplier along the flow (1) would replace the section's: the
+  // strike time moves with the start, and the Jacobian must know it.
+  const auto columns = rod.stride(g.fixed_point, rod.start_directions(g.fixed_point)).second;
+  Eigen::MatrixXd unsalted(7, 7);
+  for (int j = 0; j < 7; ++j) unsalted.col(j) = rod.coordinates(columns[j]);
+  EXPECT_GT((unsalted - g.jacobian.J).norm(), 1e-3) << "the saltation changes the Jacobian";
+}
+
+// ---- The walker's monodromy against its difference Jacobian -----------------------------------
+#include <cstdio>
+
+#include "apps/eta_file.hpp"
+
+// At the committed human-like gait (find_gait's fixed point), the multipliers from one stride
+// with forward sensitivities (at the walker's walking tolerances) are those of the 47-stride
+// difference Jacobian (Eq. 20's perturbations) at the fixed-point tolerances.
+TEST(Monodromy, TheCommittedGaitsMultipliersAreThoseOfTheDifferenceJacobian) {
+  const StrideStateMap F(fixed_point_map_options(PoincareOptions{}));
+  const std::string state_file = std::string(GAIT_SOURCE_DIR) + "/docs/results/gait_search/fixed_point_state.json";
+  const Eigen::VectorXd s = F.coordinates(read_state_file(state_file, CoupledGaitModel(F.options().model)));
+  const StateMapJacobian monodromy = F.monodromy(s);
+  ASSERT_TRUE(monodromy.ok) << monodromy.message;
+  // The monodromy runs at the walker's walking tolerances; its sensitivities take part in the
+  // error test, so its stride steps differently from a plain one at those tolerances: the two
+  // end within the walking map's accuracy (|S ds| <= 1e-5 against 1000x tighter tolerances).
+  const StateMapResult plain = StrideStateMap(PoincareOptions{})(s);
+  ASSERT_TRUE(plain.ok()) << plain.message;
+  const double end_difference = (monodromy.value.s_next - plain.s_next).cwiseProduct(F.scales()).norm();
+  std::printf("stride with sensitivities against one without: |S ds| %.3g\n", end_difference);
+  EXPECT_LT(end_difference, 1e-5) << "the stride with sensitivities ends where the stride without them does";
+  const SectionMap map = section_map(F);
+  const PointMap point_map = [&](const Eigen::VectorXd& x, Eigen::VectorXd& px) {
+    const StateMapResult r = F(x);
+    if (r.ok()) px = r.s_next;
+    return r.ok();
+  };
+  const MapJacobian differences =
+      map_jacobian(point_map, s, map.perturbations, DifferenceScheme::forward, 0, /*backward_on_failure=*/true);
+  ASSERT_TRUE(differences.ok) << differences.message;
+  const EigenAnalysis a = analyse_eigenvalues(monodromy.J), b = analyse_eigenvalues(differences.J);
+  std::printf("largest moduli: monodromy %.6f, differences %.6f; |J_m - J_d| / |J_d| = %.3g\n", a.largest_modulus,
+              b.largest_modulus, (monodromy.J - differences.J).norm() / differences.J.norm());
+  EXPECT_NEAR(a.largest_modulus, b.largest_modulus, 1e-3);
+  // Every multiplier of modulus above 0.01 (below it the difference Jacobian's columns are at
+  // the level of the map's noise over the perturbation) has a partner within 1e-3.
+  int compared = 0;
+  for (const auto& e : a.eigenvalues) {
+    if (std::abs(e) < 0.01) continue;
     double nearest = INFINITY;
-    for (int i = 0; i < 7; ++i) nearest = std::min(nearest, std::abs(g.eigen.eigenvalues[i] - e));
-    EXPECT_LT(nearest, 1e-5) << "closed-form multiplier " << e;
+    for (const auto& f : b.eigenvalues) nearest = std::min(nearest, std::abs(e - f));
+    EXPECT_LT(nearest, 1e-3) << "monodromy multiplier " << e;
+    ++compared;
   }
-  EXPECT_NEAR(g.eigen.largest_modulus, 0.7, 1e-5);
+  std::printf("%d multipliers above 0.01 compared\n", compared);
+  EXPECT_GE(compared, 3);
 }

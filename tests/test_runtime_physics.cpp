@@ -20,8 +20,7 @@ namespace {
 
 SolverOptions tight_solver() {
   SolverOptions o = SolverOptions::from(load_params(default_params_dir(), "solver.yaml"));
-  o.relative_tolerance = 1e-10;
-  o.absolute_tolerance = 1e-12;
+  o.set_uniform_tolerances(1e-10, 1e-12);
   return o;
 }
 

@@ -41,6 +41,9 @@ struct Content {
   int closed_begin = 0, closed_end = 0;
   int setups_since_search = 0;
   bool searched = false;
+  // The closed block is exactly the identity (states whose Newton rows the simulator makes
+  // I: SolverOptions::internal_states_in_newton_matrix = false): no factorization, no solve.
+  bool closed_identity = false;
   std::vector<char> in_closed;  // search workspace
   Eigen::MatrixXd closed_block, rest_block, rest_closed;
   Eigen::VectorXd rhs, closed_x, rest_rhs, work;
@@ -226,7 +229,6 @@ int setup(SUNLinearSolver S, SUNMatrix A) {
   // apart (for the walker 16^3 + 26^3 instead of 42^3 flops). The split is checked entry by entry
   // (split_closed_states), so it is exact, never an approximation.
   if (split_closed_states(c)) {
-    c->used = Factorization::block_triangular;
     const int b = c->closed_begin, e = c->closed_end, nc = e - b, tail = m - e, nr = m - nc;
     c->closed_block = c->schur.block(b, b, nc, nc);
     c->rest_block.resize(nr, nr);  // rows and columns [0, b) and [e, m)
@@ -237,8 +239,12 @@ int setup(SUNLinearSolver S, SUNMatrix A) {
     c->rest_closed.resize(nr, nc);
     c->rest_closed.topRows(b) = c->schur.block(0, b, b, nc);
     c->rest_closed.bottomRows(tail) = c->schur.block(e, b, tail, nc);
-    const int flag = factor(c, c->closed_lu, c->closed_block, k);
-    if (flag != SUNLS_SUCCESS) return flag;
+    c->closed_identity = c->closed_block.isIdentity(0.0);  // exactly: entries 1 and 0
+    c->used = c->closed_identity ? Factorization::identity_block : Factorization::block_triangular;
+    if (!c->closed_identity) {
+      const int flag = factor(c, c->closed_lu, c->closed_block, k);
+      if (flag != SUNLS_SUCCESS) return flag;
+    }
     return factor(c, c->rest_lu, c->rest_block, k);
   }
   c->used = Factorization::reduced;
@@ -263,7 +269,7 @@ int solve(SUNLinearSolver S, SUNMatrix /*A*/, N_Vector x, N_Vector b, realtype /
     } else {  // block triangular: the closed internal states first, then the others
       const int first = c->closed_begin, e = c->closed_end, nc = e - first, tail = m - e;
       c->closed_x = c->rhs.segment(first, nc);
-      lu_solve(c->closed_lu, c->closed_x.data(), work);
+      if (!c->closed_identity) lu_solve(c->closed_lu, c->closed_x.data(), work);
       c->rest_rhs.resize(m - nc);
       c->rest_rhs.head(first) = c->rhs.head(first);
       c->rest_rhs.tail(tail) = c->rhs.tail(tail);

@@ -12,7 +12,8 @@
 // q' = qd exactly, so those rows of A are [I, -gamma I, 0]. The solver then eliminates dq = b_q +
 // gamma dqd and factors only the remaining (n - k) x (n - k) block (for the coupled model 42
 // instead of 52: about half the LU flops), and that block in two parts when it is block upper
-// triangular (eigen_solver_factorization). It checks that structure exactly at every set-up and
+// triangular (eigen_solver_factorization), or the rates' block alone when the internal states'
+// rows are the identity (the CPG off the Newton matrix). It checks that structure exactly at every set-up and
 // falls back to the full LU when it does not hold (CVODE's difference-quotient Jacobian, say),
 // so the answer never depends on the assumption.
 //
@@ -35,8 +36,10 @@ SUNLinearSolver make_eigen_dense_solver(int size, SUNContext context, int kinema
 // What the last set-up of a solver from make_eigen_dense_solver factored: the whole matrix, the
 // reduced (n - k) block, or, when some internal states depend only on each other (exact zeros
 // elsewhere in their rows: the CPG's rhythm network, which has no sensory feedback by default),
-// the reduced block in two diagonal blocks, those states first.
-enum class Factorization { full, reduced, block_triangular };
+// the reduced block in two diagonal blocks, those states first; or, when those states' rows are
+// exactly the identity (SolverOptions::internal_states_in_newton_matrix = false), the other
+// block alone.
+enum class Factorization { full, reduced, block_triangular, identity_block };
 Factorization eigen_solver_factorization(SUNLinearSolver solver);
 
 // A SUNDenseMatrix (same layout, usable by any SUNDIALS dense code) whose copy, scale-add-identity,

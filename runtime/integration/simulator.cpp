@@ -11,6 +11,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -22,7 +23,7 @@ namespace gait {
 SolverOptions SolverOptions::from(const ParameterSet& s) {
   SolverOptions o;
   o.relative_tolerance = s.get_positive("relative_tolerance", "1");
-  o.absolute_tolerance = s.get_positive("absolute_tolerance", "1");
+  o.rate_absolute_tolerance = o.internal_absolute_tolerance = o.absolute_tolerance = s.get_positive("absolute_tolerance", "1");
   o.max_step = s.get_positive("max_step", "s");
   o.max_steps = static_cast<long>(s.get_positive("max_steps", "1"));
   o.project_constraints = s.get("project_constraints", "1") != 0;
@@ -34,9 +35,29 @@ SolverOptions SolverOptions::from(const ParameterSet& s) {
   if (s.has("eigen_linear_solver")) o.eigen_linear_solver = s.get("eigen_linear_solver", "1") != 0;
   if (s.has("own_vector_arithmetic")) o.own_vector_arithmetic = s.get("own_vector_arithmetic", "1") != 0;
   if (s.has("jacobian_max_age")) o.jacobian_max_age = static_cast<long>(s.get_positive("jacobian_max_age", "1"));
+  if (s.has("internal_states_in_newton_matrix"))
+    o.internal_states_in_newton_matrix = s.get("internal_states_in_newton_matrix", "1") != 0;
   if (s.has("newton_convergence_coefficient"))
     o.newton_convergence_coefficient = s.get_positive("newton_convergence_coefficient", "1");
+  if (s.has("max_newton_iterations"))
+    o.max_newton_iterations = static_cast<int>(s.get_positive("max_newton_iterations", "1"));
+  if (s.has("max_order")) o.max_order = static_cast<int>(s.get_positive("max_order", "1"));
+  if (s.has("stability_limit_detection")) o.stability_limit_detection = s.get("stability_limit_detection", "1") != 0;
+  if (s.has("linear_setup_max_age"))
+    o.linear_setup_max_age = static_cast<long>(s.get_positive("linear_setup_max_age", "1"));
+  if (s.has("linear_setup_gamma_change"))
+    o.linear_setup_gamma_change = s.get_positive("linear_setup_gamma_change", "1");
   return o;
+}
+
+void SolverOptions::use_tolerances(const ParameterSet& s, const std::string& prefix) {
+  const auto read = [&](const std::string& key, double& value) {
+    if (s.has(prefix + "_" + key)) value = s.get_positive(prefix + "_" + key, "1");
+  };
+  read("relative_tolerance", relative_tolerance);
+  if (s.has(prefix + "_absolute_tolerance")) set_uniform_tolerances(relative_tolerance, s.get_positive(prefix + "_absolute_tolerance", "1"));
+  read("rate_absolute_tolerance", rate_absolute_tolerance);
+  read("internal_absolute_tolerance", internal_absolute_tolerance);
 }
 
 int Trajectory::column(const std::string& name) const {
@@ -102,6 +123,12 @@ struct CallbackData {
   std::vector<double> qbuf, jbuf;
   const std::vector<SensitivitySpec>* sensitivities = nullptr;
   std::vector<DynamicsWorkspace>* perturbed_work = nullptr;  // one per sensitivity
+  // The start-state sensitivities (their indices), f_y for them (row-major) and their product's
+  // operands (state size x their number).
+  std::vector<int> state_sensitivities;
+  std::vector<double> state_jacobian, state_jacobian_y;  // f_y and the state it is of
+  double state_jacobian_t = NAN;
+  Eigen::MatrixXd directions, direction_rates;
 };
 
 int rhs_callback(realtype t, N_Vector y, N_Vector ydot, void* user) {
@@ -117,17 +144,13 @@ int rhs_callback(realtype t, N_Vector y, N_Vector ydot, void* user) {
   return ++d->failures_in_a_row > 20 ? -1 : 1;
 }
 
-// CVSensRhs1Fn: sensitivity iS's right-hand side by the directional difference quotient of
-// SensitivitySpec (tmp1 holds y + h s).
-int sensitivity_rhs_callback(int /*Ns*/, realtype t, N_Vector y, N_Vector ydot, int iS, N_Vector yS, N_Vector ySdot,
-                             void* user, N_Vector tmp1, N_Vector /*tmp2*/) {
-  auto* d = static_cast<CallbackData*>(user);
+// A parameter sensitivity's right-hand side by the directional difference quotient of
+// SensitivitySpec (`moved` is scratch for y + h s).
+int parameter_sensitivity_rhs(CallbackData* d, int iS, double t, const double* y, const double* f, const double* s,
+                              double* moved, double* out) {
   const SensitivitySpec& spec = (*d->sensitivities)[iS];
   const int size = d->dyn->state_size();
-  const double *yy = N_VGetArrayPointer(y), *f = N_VGetArrayPointer(ydot), *s = N_VGetArrayPointer(yS);
-  double* moved = N_VGetArrayPointer(tmp1);
-  double* out = N_VGetArrayPointer(ySdot);
-  for (int k = 0; k < size; ++k) moved[k] = yy[k] + spec.h * s[k];
+  for (int k = 0; k < size; ++k) moved[k] = y[k] + spec.h * s[k];
   const DynamicsStatus status = spec.perturbed->derivatives((*d->perturbed_work)[iS], t, moved, out);
   if (status != DynamicsStatus::ok) {
     d->last_failure = status;
@@ -135,6 +158,50 @@ int sensitivity_rhs_callback(int /*Ns*/, realtype t, N_Vector y, N_Vector ydot, 
   }
   for (int k = 0; k < size; ++k) out[k] = (out[k] - f[k]) / spec.h;
   return 0;
+}
+
+// The start-state sensitivities (SensitivitySpec::perturbed null) all at once: f_y [s_1 .. s_m]
+// with the analytic Jacobian at y, as one matrix product (46 of them for the walker's monodromy:
+// one product instead of 46 matrix-vector loops, which were 46 % of such a stride, perf). The
+// rows of q are q' = qd, so theirs is a copy; f_y is evaluated once per state (CVODES's
+// sensitivity iterations of a step all ask at the same y).
+int state_sensitivities_rhs(CallbackData* d, double t, const double* y, N_Vector* yS, N_Vector* ySdot) {
+  const std::vector<int>& columns = d->state_sensitivities;
+  const int size = d->dyn->state_size(), m = static_cast<int>(columns.size()), nf = d->dyn->n_free();
+  if (!(t == d->state_jacobian_t) || !std::equal(y, y + size, d->state_jacobian_y.begin())) {
+    d->state_jacobian.resize(static_cast<std::size_t>(size) * size);
+    const DynamicsStatus status = d->dyn->jacobian((*d->perturbed_work)[columns[0]], t, y, d->state_jacobian.data());
+    if (status != DynamicsStatus::ok) {
+      d->last_failure = status;
+      d->state_jacobian_t = NAN;
+      return 1;  // recoverable: CVODE retries with a smaller step
+    }
+    d->state_jacobian_y.assign(y, y + size);
+    d->state_jacobian_t = t;
+  }
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const Eigen::Map<const RowMajor> J(d->state_jacobian.data(), size, size);
+  d->directions.resize(size, m);
+  for (int c = 0; c < m; ++c) d->directions.col(c) = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(yS[columns[c]]), size);
+  d->direction_rates.resize(size, m);
+  d->direction_rates.topRows(nf) = d->directions.middleRows(nf, nf);
+  d->direction_rates.bottomRows(size - nf).noalias() = J.bottomRows(size - nf) * d->directions;
+  for (int c = 0; c < m; ++c) Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(ySdot[columns[c]]), size) = d->direction_rates.col(c);
+  return 0;
+}
+
+// CVSensRhsFn: every sensitivity's right-hand side at (t, y); tmp1 is scratch.
+int sensitivity_rhs_callback(int ns, realtype t, N_Vector y, N_Vector ydot, N_Vector* yS, N_Vector* ySdot, void* user,
+                             N_Vector tmp1, N_Vector /*tmp2*/) {
+  auto* d = static_cast<CallbackData*>(user);
+  const double *yy = N_VGetArrayPointer(y), *f = N_VGetArrayPointer(ydot);
+  for (int i = 0; i < ns; ++i) {
+    if ((*d->sensitivities)[i].perturbed == nullptr) continue;
+    const int flag = parameter_sensitivity_rhs(d, i, t, yy, f, N_VGetArrayPointer(yS[i]), N_VGetArrayPointer(tmp1),
+                                               N_VGetArrayPointer(ySdot[i]));
+    if (flag != 0) return flag;
+  }
+  return d->state_sensitivities.empty() ? 0 : state_sensitivities_rhs(d, t, yy, yS, ySdot);
 }
 
 int jacobian_callback(realtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void* user, N_Vector /*tmp1*/,
@@ -147,11 +214,20 @@ int jacobian_callback(realtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void
     d->last_failure = s;
     return 1;  // recoverable: CVODE retries with a smaller step
   }
+  // Internal states kept out of the Newton matrix: their rows of J are dropped, so their rows of
+  // I - gamma J are the identity (SolverOptions::internal_states_in_newton_matrix says why).
+  if (!d->opt->internal_states_in_newton_matrix)
+    std::fill(d->jbuf.begin() + static_cast<std::ptrdiff_t>(2 * d->dyn->n_free()) * size, d->jbuf.end(), 0.0);
   for (int j = 0; j < size; ++j) {
     realtype* col = SUNDenseMatrix_Column(J, j);
     for (int i = 0; i < size; ++i) col[i] = d->jbuf[static_cast<std::size_t>(i) * size + j];
   }
   return 0;
+}
+
+// g of an event at a state: the watched point's height or coordinate, less the level.
+double event_value(const EventSpec& e, const std::vector<double>* points, const std::vector<double>& coords) {
+  return (e.kind == EventSpec::Kind::point_height ? (*points)[2 * e.index + 1] : coords[e.index]) - e.level;
 }
 
 int root_callback(realtype t, N_Vector y, realtype* g, void* user) {
@@ -163,10 +239,7 @@ int root_callback(realtype t, N_Vector y, realtype* g, void* user) {
     d->qbuf.resize(2 * n);
     d->dyn->full_state(*d->work, t, yy, d->qbuf.data(), d->qbuf.data() + n);
   }
-  for (std::size_t i = 0; i < d->events->size(); ++i) {
-    const EventSpec& e = (*d->events)[i];
-    g[i] = (e.kind == EventSpec::Kind::point_height ? (*r)[2 * e.index + 1] : d->qbuf[e.index]) - e.level;
-  }
+  for (std::size_t i = 0; i < d->events->size(); ++i) g[i] = event_value((*d->events)[i], r, d->qbuf);
   return 0;
 }
 
@@ -209,6 +282,37 @@ std::string describe_state(const ConstrainedDynamics& dyn, double t, const std::
 
 }  // namespace
 
+bool apply_section_saltation(const ConstrainedDynamics& dynamics, const EventSpec& spec, double t,
+                             const std::vector<double>& y, std::vector<std::vector<double>>& columns) {
+  const int size = dynamics.state_size(), n = dynamics.system().n_coords();
+  DynamicsWorkspace work(dynamics);
+  std::vector<double> f(size), moved(size), coords(2 * n);
+  if (dynamics.derivatives(work, t, y.data(), f.data()) != DynamicsStatus::ok) return false;
+  auto g = [&](const std::vector<double>& at) {
+    const std::vector<double>* points = spec.kind == EventSpec::Kind::point_height ? &dynamics.point_positions(work, t, at.data()) : nullptr;
+    if (spec.kind == EventSpec::Kind::coordinate_value) dynamics.full_state(work, t, at.data(), coords.data(), coords.data() + n);
+    return event_value(spec, points, coords);
+  };
+  // grad g' v by central differences along v, with a step of 1e-6 of the state's scale over |v|.
+  auto directional = [&](const std::vector<double>& v) {
+    double norm = 0, scale = 1;
+    for (int i = 0; i < size; ++i) norm = std::max(norm, std::abs(v[i])), scale = std::max(scale, std::abs(y[i]));
+    if (norm == 0) return 0.0;
+    const double h = 1e-6 * scale / norm;
+    for (int i = 0; i < size; ++i) moved[i] = y[i] + h * v[i];
+    const double up = g(moved);
+    for (int i = 0; i < size; ++i) moved[i] = y[i] - h * v[i];
+    return (up - g(moved)) / (2 * h);
+  };
+  const double rate = directional(f);  // dg/dt along the flow
+  if (!(std::abs(rate) > 0) || !std::isfinite(rate)) return false;
+  for (std::vector<double>& column : columns) {
+    const double dt = -directional(column) / rate;  // d t_event along the column
+    for (int i = 0; i < size; ++i) column[i] += f[i] * dt;
+  }
+  return true;
+}
+
 Simulator::Simulator(const ConstrainedDynamics& dynamics, SolverOptions options) : dyn_(dynamics), opt_(options) {
   SUNContext ctx = nullptr;
   if (SUNContext_Create(nullptr, &ctx) != 0) throw std::runtime_error("SUNContext_Create failed");
@@ -237,14 +341,16 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
   const int size = dyn_.state_size();
   if (static_cast<int>(y0.size()) != size) throw std::invalid_argument("initial state has the wrong size");
   const int ns = static_cast<int>(sensitivities.size());
-  for (const SensitivitySpec& spec : sensitivities)
-    if (!spec.perturbed || spec.perturbed->state_size() != size || static_cast<int>(spec.initial.size()) != size ||
-        !(spec.h != 0) || !std::isfinite(spec.h))
-      throw std::invalid_argument("a sensitivity needs a perturbed model of the same state size, d y0/dp and h != 0");
+  for (const SensitivitySpec& spec : sensitivities) {
+    if (static_cast<int>(spec.initial.size()) != size)
+      throw std::invalid_argument("a sensitivity needs d y0/dp of the state's size");
+    if (spec.perturbed && (spec.perturbed->state_size() != size || !(spec.h != 0) || !std::isfinite(spec.h)))
+      throw std::invalid_argument("a parameter sensitivity needs a perturbed model of the same state size and h != 0");
+  }
   SUNContext ctx = static_cast<SUNContext>(sun_context_);
   DynamicsWorkspace work(dyn_);
   std::vector<DynamicsWorkspace> perturbed_work;
-  for (const SensitivitySpec& spec : sensitivities) perturbed_work.emplace_back(*spec.perturbed);
+  for (const SensitivitySpec& spec : sensitivities) perturbed_work.emplace_back(spec.perturbed ? *spec.perturbed : dyn_);
   CallbackData data;
   data.dyn = &dyn_, data.work = &work, data.events = &events_, data.opt = &opt_;
   for (const auto& e : events_) {
@@ -279,13 +385,15 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
     result.trajectory.rows.push_back(row_of(dyn_, work, t, y));
     // d(row)/dp by the same difference quotient as the sensitivity right-hand side: the row of
     // the perturbed model at y + h s, less the row, over h (t stays in column 0).
+    // A start-state sensitivity moves the state alone (h: a relative step of the rows' scale).
     for (int i = 0; i < ns; ++i) {
       const SensitivitySpec& spec = sensitivities[i];
+      const double h = spec.perturbed ? spec.h : 1e-7;
       const double* s = N_VGetArrayPointer(yS[i]);
-      for (int k = 0; k < size; ++k) moved[k] = y[k] + spec.h * s[k];
-      std::vector<double> d = row_of(*spec.perturbed, perturbed_work[i], t, moved.data());
+      for (int k = 0; k < size; ++k) moved[k] = y[k] + h * s[k];
+      std::vector<double> d = row_of(spec.perturbed ? *spec.perturbed : dyn_, perturbed_work[i], t, moved.data());
       const std::vector<double>& base = result.trajectory.rows.back();
-      for (std::size_t c = 1; c < d.size(); ++c) d[c] = (d[c] - base[c]) / spec.h;
+      for (std::size_t c = 1; c < d.size(); ++c) d[c] = (d[c] - base[c]) / h;
       result.sensitivities[i].rows.push_back(std::move(d));
     }
   };
@@ -322,13 +430,25 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
   check(CVodeInit(mem, rhs_callback, t0, y), "CVodeInit");
   check(CVodeSetUserData(mem, &data), "CVodeSetUserData");
   check(CVodeSetErrHandlerFn(mem, error_handler, &data), "CVodeSetErrHandlerFn");
-  check(CVodeSStolerances(mem, opt_.relative_tolerance, opt_.absolute_tolerance), "CVodeSStolerances");
+  N_Vector absolute_tolerances = N_VClone(y);
+  for (int i = 0; i < size; ++i)
+    NV_Ith_S(absolute_tolerances, i) = i < dyn_.n_free()        ? opt_.absolute_tolerance
+                                       : i < 2 * dyn_.n_free() ? opt_.rate_absolute_tolerance
+                                                               : opt_.internal_absolute_tolerance;
+  const int tolerance_flag = CVodeSVtolerances(mem, opt_.relative_tolerance, absolute_tolerances);
+  N_VDestroy(absolute_tolerances);
+  check(tolerance_flag, "CVodeSVtolerances");
   check(CVodeSetLinearSolver(mem, LS, A), "CVodeSetLinearSolver");
   if (opt_.analytic_jacobian) check(CVodeSetJacFn(mem, jacobian_callback), "CVodeSetJacFn");
   check(CVodeSetMaxStep(mem, opt_.max_step), "CVodeSetMaxStep");
   check(CVodeSetMaxNumSteps(mem, opt_.max_steps), "CVodeSetMaxNumSteps");
   check(CVodeSetJacEvalFrequency(mem, opt_.jacobian_max_age), "CVodeSetJacEvalFrequency");
   check(CVodeSetNonlinConvCoef(mem, opt_.newton_convergence_coefficient), "CVodeSetNonlinConvCoef");
+  check(CVodeSetMaxNonlinIters(mem, opt_.max_newton_iterations), "CVodeSetMaxNonlinIters");
+  check(CVodeSetMaxOrd(mem, opt_.max_order), "CVodeSetMaxOrd");
+  check(CVodeSetStabLimDet(mem, opt_.stability_limit_detection ? SUNTRUE : SUNFALSE), "CVodeSetStabLimDet");
+  check(CVodeSetLSetupFrequency(mem, opt_.linear_setup_max_age), "CVodeSetLSetupFrequency");
+  check(CVodeSetDeltaGammaMaxLSetup(mem, opt_.linear_setup_gamma_change), "CVodeSetDeltaGammaMaxLSetup");
   if (opt_.project_constraints && dyn_.system().n_constraints() > 0) {
     check(CVodeSetProjFn(mem, projection_callback), "CVodeSetProjFn");
     check(CVodeSetProjErrEst(mem, SUNFALSE), "CVodeSetProjErrEst");
@@ -347,9 +467,11 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
     for (int i = 0; i < ns; ++i) std::copy(sensitivities[i].initial.begin(), sensitivities[i].initial.end(), N_VGetArrayPointer(yS[i]));
     data.sensitivities = &sensitivities;
     data.perturbed_work = &perturbed_work;
-    check(CVodeSensInit1(mem, ns, CV_STAGGERED, sensitivity_rhs_callback, yS), "CVodeSensInit1");
+    for (int i = 0; i < ns; ++i)
+      if (!sensitivities[i].perturbed) data.state_sensitivities.push_back(i);
+    check(CVodeSensInit(mem, ns, CV_STAGGERED, sensitivity_rhs_callback, yS), "CVodeSensInit");
     check(CVodeSensEEtolerances(mem), "CVodeSensEEtolerances");
-    check(CVodeSetSensErrCon(mem, SUNTRUE), "CVodeSetSensErrCon");
+    check(CVodeSetSensErrCon(mem, opt_.sensitivity_error_control ? SUNTRUE : SUNFALSE), "CVodeSetSensErrCon");
   }
   // The sensitivities at the state CVODE returned (t), into yS.
   auto fetch_sensitivities = [&] {
@@ -459,6 +581,8 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
   }
   result.t_end = t;
   result.y_end.assign(N_VGetArrayPointer(y), N_VGetArrayPointer(y) + size);
+  for (int i = 0; i < ns; ++i)  // yS holds the sensitivities at t (fetched after every CVode return)
+    result.end_sensitivities.emplace_back(N_VGetArrayPointer(yS[i]), N_VGetArrayPointer(yS[i]) + size);
   add_counters();
   result.stats.root_restarts = root_restarts;
   cleanup();

@@ -19,7 +19,19 @@
 namespace gait {
 
 struct SolverOptions {
+  // CVodeSVtolerances: one relative tolerance; absolute ones for the positions q (m, rad), the
+  // rates qd (m/s, rad/s) and the force elements' internal states, in that order of y.
   double relative_tolerance = 1e-7, absolute_tolerance = 1e-9;
+  double rate_absolute_tolerance = 1e-9, internal_absolute_tolerance = 1e-9;
+  // The same absolute tolerance for every component.
+  void set_uniform_tolerances(double relative, double absolute) {
+    relative_tolerance = relative;
+    absolute_tolerance = rate_absolute_tolerance = internal_absolute_tolerance = absolute;
+  }
+  // The tolerances of a named set of solver.yaml: <prefix>_relative_tolerance,
+  // <prefix>_absolute_tolerance (every component), then <prefix>_rate_absolute_tolerance and
+  // <prefix>_internal_absolute_tolerance for those components; an absent key keeps its value.
+  void use_tolerances(const ParameterSet& set, const std::string& prefix);
   double max_step = 0.005;
   long max_steps = 200000;
   bool project_constraints = true;
@@ -29,6 +41,18 @@ struct SolverOptions {
   bool analytic_jacobian = true;  // CVodeSetJacFn(ConstrainedDynamics::jacobian); false: CVODE's difference quotients
   long jacobian_max_age = 51;       // steps between Jacobian evaluations at most (CVodeSetJacEvalFrequency; CVODE's default 51)
   double newton_convergence_coefficient = 0.1;  // CVodeSetNonlinConvCoef (CVODE's default 0.1)
+  bool sensitivity_error_control = true;  // CVodeSetSensErrCon: the sensitivities in the local error test
+  int max_newton_iterations = 3;  // CVodeSetMaxNonlinIters: Newton iterations per step before a convergence failure (maxcor)
+  // false: the rows of the internal states (the CPG's oscillators) are left out of the Newton
+  // matrix, which is I there, a modified Newton iteration. Right when those states are slow
+  // against the step (the CPG's time constants are 0.18 s, a step is ~0.2 ms: gamma |J_ss| ~ 1e-2),
+  // so Newton still contracts at that rate, and cheaper: only the mechanics' rates are factored.
+  // The converged BDF solution is the same; only the iteration to it differs.
+  bool internal_states_in_newton_matrix = true;
+  int max_order = 5;                       // CVodeSetMaxOrd: the highest BDF order (CVODE's default 5)
+  bool stability_limit_detection = false;  // CVodeSetStabLimDet: BDF order cut on an oscillatory mode
+  long linear_setup_max_age = 20;          // CVodeSetLSetupFrequency: steps between Newton-matrix set-ups at most (msbp)
+  double linear_setup_gamma_change = 0.3;  // CVodeSetDeltaGammaMaxLSetup: change of gamma that forces a set-up (dgmax)
   bool eigen_linear_solver = true;  // Newton systems by Eigen's LU (eigen_linear_solver.hpp); false: SUNLinSol_Dense
   // State vectors and Newton matrix with the arithmetic compiled in this project
   // (fast_nvector.hpp, make_newton_matrix); false: the serial vector and dense matrix of the
@@ -78,15 +102,24 @@ struct Trajectory {
   void write_csv(const std::string& path, const std::string& note = "", const std::string& ended_early = "") const;
 };
 
-// Forward sensitivity of a run with respect to one parameter p (CVODES, staggered corrector, the
-// sensitivities in the error test): the same model with p moved by h, and d y0 / d p. The
-// sensitivity right-hand side is the directional difference quotient of the right-hand side,
-// f_y s + f_p = [f_perturbed(t, y + h s) - f(t, y)] / h (CVODES' own DQ method, with the
-// perturbed model standing in for its in-place parameter change).
+// Forward sensitivity of a run (CVODES, staggered corrector, the sensitivities in the error test)
+// with respect to one parameter p or to the start state:
+// - a parameter: the same model with p moved by h, and d y0 / d p. The sensitivity right-hand
+//   side is the directional difference quotient of the right-hand side, f_y s + f_p =
+//   [f_perturbed(t, y + h s) - f(t, y)] / h (CVODES' own DQ method, with the perturbed model
+//   standing in for its in-place parameter change);
+// - the start state along a direction (perturbed = nullptr, h unused): s = (d y / d y0) initial,
+//   whose right-hand side f_y s takes the analytic Jacobian (ConstrainedDynamics::jacobian, once
+//   per state for all such sensitivities). Columns of d y0 / d s give a flow's monodromy.
 struct SensitivitySpec {
   const ConstrainedDynamics* perturbed = nullptr;  // same state layout as the simulator's dynamics
   double h = 0;
   std::vector<double> initial;  // d y0 / d p (state size)
+  static SensitivitySpec of_start_state(std::vector<double> direction) {
+    SensitivitySpec s;
+    s.initial = std::move(direction);
+    return s;
+  }
 };
 
 struct SimulationResult {
@@ -98,9 +131,19 @@ struct SimulationResult {
   Trajectory trajectory;
   // One per SensitivitySpec: d(row)/dp of every trajectory row, same columns (column 0 is t).
   std::vector<Trajectory> sensitivities;
+  std::vector<std::vector<double>> end_sensitivities;  // one per SensitivitySpec: d y_end / dp at t_end
   IntegratorStats stats;
   bool ok() const { return outcome == Outcome::completed || outcome == Outcome::terminal_event; }
 };
+
+// The derivative of the state at an event with respect to the start, from that at the event's
+// time: a flow stopped on the event surface g(y) = 0 (spec: a point's height or a coordinate, less
+// its level) ends at a time that moves with the start, so d y_event = (I - f grad g' / (grad g' f))
+// d y(t) (the saltation of the section; f the right-hand side at y). Applied to each column of
+// `columns` (state size each) in place; grad g' v by central differences of g along v. False when
+// the flow is tangent to the surface there (grad g' f = 0: no transversal crossing).
+bool apply_section_saltation(const ConstrainedDynamics& dynamics, const EventSpec& spec, double t,
+                             const std::vector<double>& y, std::vector<std::vector<double>>& columns);
 
 class Simulator {
  public:

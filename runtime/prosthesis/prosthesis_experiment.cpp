@@ -263,6 +263,8 @@ std::string ProsthesisExperiment::fingerprint() const {
                           o.params_dir + "/contact.yaml", o.params_dir + "/solver.yaml"});
   const SolverOptions so = SolverOptions::from(load_params(o.params_dir, "solver.yaml"));
   const std::string solver = "rtol " + format_field(so.relative_tolerance) + ", atol " + format_field(so.absolute_tolerance) +
+                             " (rates " + format_field(so.rate_absolute_tolerance) + ", internal states " +
+                             format_field(so.internal_absolute_tolerance) + ")" +
                              ", max step " + format_field(so.max_step) + " s, max steps " + std::to_string(so.max_steps) +
                              ", projection " + (so.project_constraints ? "on " + format_field(so.projection_tolerance) : "off") +
                              ", Baumgarte " + format_field(so.stabilisation.alpha) + "/" + format_field(so.stabilisation.beta) +

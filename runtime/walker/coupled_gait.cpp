@@ -40,7 +40,13 @@ CoupledGaitModel::CoupledGaitModel(const CoupledGaitOptions& o) {
       std::vector<const ModelDescriptor*>{find_model("healthy"), &prosthesis_model(o.prosthesis_model)});
   contact_ = ContactParameters::from(o.contact_parameters ? *o.contact_parameters : load_params(params_dir_, "contact.yaml"));
   walk_ = o.walk_settings ? *o.walk_settings : WalkSettings::from(load_params(params_dir_, "walk.yaml"));
-  solver_ = o.solver_options ? *o.solver_options : SolverOptions::from(load_params(params_dir_, "solver.yaml"));
+  if (o.solver_options) {
+    solver_ = *o.solver_options;
+  } else {  // solver.yaml's settings with the walker's own tolerances (walker_*)
+    const ParameterSet solver_file = load_params(params_dir_, "solver.yaml");
+    solver_ = SolverOptions::from(solver_file);
+    solver_.use_tolerances(solver_file, "walker");
+  }
 
   const ParameterSet prosthesis = load_params(params_dir_, o.prosthesis_model + ".yaml");
   system_->apply_parameters(prosthesis);  // its description parameters (the cylinder's mounts), as the driven prosthesis does

@@ -104,6 +104,7 @@ GaitFinderResult find_periodic_gait(const GaitFinderOptions& o) {
   go.run.stop = o.swarm.run.stop;
   go.refine_iterations = o.refine_iterations;
   go.central = o.central;
+  go.monodromy = o.monodromy;
   r.stability = refine_and_judge(F, r.candidates[r.best].settled.s, go);
   if (r.stability.fixed.outcome == Outcome::interrupted) {
     r.outcome = Outcome::interrupted;

@@ -35,6 +35,7 @@ struct GaitFinderOptions {
   int settle = 0;
   int refine_iterations = 30;
   bool central = false;                // central differences for the stability Jacobian
+  bool monodromy = true;               // the stability Jacobian from one stride with sensitivities
   int max_strides = 200;               // cap of the long run
 };
 

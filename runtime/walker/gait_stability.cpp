@@ -14,13 +14,20 @@
 namespace gait {
 
 namespace {
-// The options with <prefix>_relative_tolerance and <prefix>_absolute_tolerance of solver.yaml.
+// The options with <prefix>_relative_tolerance and <prefix>_absolute_tolerance of solver.yaml, the
+// absolute one for every component: at the fixed-point tolerances the walker's rate tolerance
+// scaled down alike (3e-9) leaves 6e-8 of noise in the map, above its 1e-8 goal.
 PoincareOptions with_tolerances(PoincareOptions options, const std::string& prefix) {
   const std::string dir = options.model.params_dir.empty() ? default_params_dir() : options.model.params_dir;
   const ParameterSet solver_file = load_params(dir, "solver.yaml");
   SolverOptions o = options.model.solver_options ? *options.model.solver_options : SolverOptions::from(solver_file);
-  o.relative_tolerance = solver_file.get_positive(prefix + "_relative_tolerance", "1");
-  o.absolute_tolerance = solver_file.get_positive(prefix + "_absolute_tolerance", "1");
+  o.use_tolerances(solver_file, prefix);
+  // Differences of the map (the refinement's Jacobian, the difference stability Jacobian) need a
+  // map smooth in its start to far below its tolerance: the full Newton matrix, whose iteration
+  // ends well inside the convergence test. With the internal states off it (a modified Newton
+  // ending nearer the test's bound) the Hopf-driven rod's multipliers by central differences
+  // moved by 4e-5 (test_gait_stability, RefineAndJudge.AHopfDrivenRod...), against 1e-6 with it.
+  if (prefix == "fixed_point") o.internal_states_in_newton_matrix = true;
   options.model.solver_options = std::make_shared<const SolverOptions>(o);
   return options;
 }
@@ -30,8 +37,18 @@ PoincareOptions fixed_point_map_options(PoincareOptions options) { return with_t
 
 PoincareOptions swarm_map_options(PoincareOptions options) { return with_tolerances(options, "swarm"); }
 
-SectionMap section_map(const StrideStateMap& F) {
-  return {[&F](const Eigen::VectorXd& s) { return F(s); }, F.scales(), F.perturbations()};
+SectionMap section_map(const StrideStateMap& F, unsigned threads) {
+  const auto monodromy = [&F, threads](const Eigen::VectorXd& s) {
+    const StateMapJacobian m = F.monodromy(s, threads);
+    MapJacobian j;
+    j.ok = m.ok;
+    j.message = m.message;
+    j.evaluations = StrideStateMap::kMonodromyGroups;
+    if (m.value.ok()) j.px = m.value.s_next;
+    if (m.ok) j.J = m.J;
+    return j;
+  };
+  return {[&F](const Eigen::VectorXd& s) { return F(s); }, F.scales(), F.perturbations(), monodromy};
 }
 
 SettleResult settle(const StrideStateMap& F, const Eigen::VectorXd& start, int iterates, const std::string& label) {
@@ -39,7 +56,7 @@ SettleResult settle(const StrideStateMap& F, const Eigen::VectorXd& start, int i
 }
 
 GaitStability refine_and_judge(const StrideStateMap& F, const Eigen::VectorXd& start, const GaitStabilityOptions& o) {
-  return refine_and_judge(section_map(F), start, o);
+  return refine_and_judge(section_map(F, o.run.threads), start, o);
 }
 
 SettleResult settle(const StrideStateMap& F, const StateMapResult& start, int iterates, const std::string& label) {
@@ -75,6 +92,13 @@ SettleResult settle(const SectionMap& F, const Eigen::VectorXd& start, int itera
   }
   return out;
 }
+
+namespace {
+// The stability Jacobian by differences of F with Eq. 20's perturbations, in parallel, with a
+// progress line.
+MapJacobian difference_jacobian(const PointMap& map, const SectionMap& F, const Eigen::VectorXd& x,
+                                const GaitStabilityOptions& o);
+}  // namespace
 
 GaitStability refine_and_judge(const SectionMap& F, const Eigen::VectorXd& start, const GaitStabilityOptions& o) {
   GaitStability g;
@@ -115,28 +139,39 @@ GaitStability refine_and_judge(const SectionMap& F, const Eigen::VectorXd& start
   g.fixed_point = g.fixed.x.size() ? g.fixed.x : start;
   if (g.fixed.outcome == Outcome::interrupted) return g;
   const auto t0 = std::chrono::steady_clock::now();
+  if (o.monodromy && F.jacobian) {
+    if (o.run.progress) std::fprintf(stderr, "stability Jacobian: one stride with %ld sensitivities...\n", static_cast<long>(F.perturbations.size()));
+    g.jacobian = F.jacobian(g.fixed_point);
+  } else {
+    g.jacobian = difference_jacobian(map, F, g.fixed_point, o);
+  }
+  g.jacobian_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (g.jacobian.ok) g.eigen = analyse_eigenvalues(g.jacobian.J);
+  if (o.run.progress)
+    std::fprintf(stderr, "stability: %s (%s, %zu backward columns), largest |eigenvalue| %.4g\n",
+                 g.jacobian.ok ? "Jacobian ok" : g.jacobian.message.c_str(),
+                 o.monodromy && F.jacobian ? "monodromy" : "differences", g.jacobian.backward_components.size(),
+                 g.eigen.largest_modulus);
+  return g;
+}
+
+namespace {
+MapJacobian difference_jacobian(const PointMap& map, const SectionMap& F, const Eigen::VectorXd& x,
+                                const GaitStabilityOptions& o) {
   // A perturbed stride that CVODE gives up on (seen a few times: "too much work" while the healthy
   // heel alone carries the body late in the prosthetic swing) costs a backward difference for
   // that column instead of the whole analysis; the columns are reported (backward_components).
   const long columns = F.perturbations.size();
   std::unique_ptr<ProgressReporter> jacobian_line =
       o.run.progress ? std::make_unique<ProgressReporter>("stability Jacobian: stride", (o.central ? 2 * columns : columns) + 1) : nullptr;
-  const PointMap counted = [&](const Eigen::VectorXd& x, Eigen::VectorXd& px) {
-    const bool ok = map(x, px);
+  const PointMap counted = [&](const Eigen::VectorXd& point, Eigen::VectorXd& px) {
+    const bool ok = map(point, px);
     if (jacobian_line) jacobian_line->advance();
     return ok;
   };
-  g.jacobian = map_jacobian(counted, g.fixed_point, F.perturbations,
-                            o.central ? DifferenceScheme::central : DifferenceScheme::forward, o.run.threads,
-                            /*backward_on_failure=*/true);
-  jacobian_line.reset();
-  g.jacobian_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (g.jacobian.ok) g.eigen = analyse_eigenvalues(g.jacobian.J);
-  if (o.run.progress)
-    std::fprintf(stderr, "stability: %s (%zu backward columns), largest |eigenvalue| %.4g\n",
-                 g.jacobian.ok ? "Jacobian ok" : g.jacobian.message.c_str(), g.jacobian.backward_components.size(),
-                 g.eigen.largest_modulus);
-  return g;
+  return map_jacobian(counted, x, F.perturbations, o.central ? DifferenceScheme::central : DifferenceScheme::forward,
+                      o.run.threads, /*backward_on_failure=*/true);
 }
+}  // namespace
 
 }  // namespace gait

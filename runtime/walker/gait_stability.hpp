@@ -4,8 +4,10 @@
 //   settle:   s_{j+1} = F(s_j) from a point of G (an attracting orbit pulls the iterates in);
 //   refine:   F(s) = s by Ceres (fixed_point.hpp), residual S (F(s) - s), forward differences
 //             with the paper's perturbations (1e-5 on positions and CPG states, 1e-4 on rates);
-//   judge:    the Jacobian of F at the fixed point by finite differences and its eigenvalues
-//             (the orbit's Floquet multipliers): stable iff all moduli < 1.
+//   judge:    the Jacobian of F at the fixed point and its eigenvalues (the orbit's Floquet
+//             multipliers): stable iff all moduli < 1. The Jacobian is the monodromy matrix of
+//             one stride with forward sensitivities (StrideStateMap::monodromy) when the map has
+//             one, else (or on request) finite differences of F.
 //
 // Shared by apps/find_gait (one gait) and apps/gait_continuation (a gait followed in a parameter).
 #pragma once
@@ -35,8 +37,10 @@ struct SectionMap {
   std::function<StateMapResult(const Eigen::VectorXd&)> map;
   Eigen::VectorXd scales;
   Eigen::VectorXd perturbations;
+  // The map's Jacobian from one evaluation (the monodromy matrix); empty: by differences only.
+  std::function<MapJacobian(const Eigen::VectorXd&)> jacobian;
 };
-SectionMap section_map(const StrideStateMap& F);
+SectionMap section_map(const StrideStateMap& F, unsigned threads = 0);  // threads: of its monodromy
 
 struct SettleResult {
   Eigen::VectorXd s;             // the last point of G reached (empty if none)
@@ -56,6 +60,7 @@ struct GaitStabilityOptions {
   int refine_iterations = 30;     // Levenberg-Marquardt iterations
   double residual_tolerance = 1e-8;  // on |S (F(s) - s)|
   bool central = false;           // central differences for the stability Jacobian
+  bool monodromy = true;          // the stability Jacobian from SectionMap::jacobian when there is one
 };
 struct GaitStability {
   FixedPointResult fixed;         // the refinement

@@ -1,5 +1,7 @@
 #include "runtime/walker/poincare_map.hpp"
 
+#include "runtime/support/parallel_map.hpp"
+
 #include "runtime/mechanics/assembly.hpp"
 
 #include <cmath>
@@ -58,11 +60,29 @@ struct StrikeRun {
   double t = 0;            // s, time of the strike
   std::vector<double> y;   // state there (on G)
   double heel_height = 0;  // m, heel2 height at y
+  // With start-state directions: d y / d y0 along each, carried to the strike (each run starts
+  // from the last one's end; the flow is autonomous, so where the runs stop does not matter),
+  // before the section's saltation.
+  std::vector<std::vector<double>> directions;
 };
 
+// The section G's event: heel2 through y = 0, falling, ending the run.
+EventSpec prosthetic_heel_strike_event(const MultibodySystem& sys) {
+  return {"heel_strike:heel2", EventSpec::Kind::point_height, sys.point("heel2"), 0.0, -1, true};
+}
+
 StrikeRun next_prosthetic_heel_strike(const CoupledGaitModel& model, const std::vector<double>& y0,
-                                      const PoincareOptions& options) {
+                                      const PoincareOptions& options, const SolverOptions& solver,
+                                      std::vector<std::vector<double>> directions = {}) {
   StrikeRun r;
+  // Each run carries the directions on as start-state sensitivities.
+  const auto run_from = [&](const Simulator& sim, double t0, const std::vector<double>& y, double t_end) {
+    std::vector<SensitivitySpec> specs;
+    for (std::vector<double>& d : directions) specs.push_back(SensitivitySpec::of_start_state(std::move(d)));
+    SimulationResult run = sim.run(t0, y, t_end, 0.0, specs);
+    directions = std::move(run.end_sensitivities);
+    return run;
+  };
   const MultibodySystem& sys = model.system();
   const int heel2 = sys.point("heel2"), toe2 = sys.point("toe2");
   DynamicsWorkspace work(model.dynamics());
@@ -82,34 +102,35 @@ StrikeRun next_prosthetic_heel_strike(const CoupledGaitModel& model, const std::
     return r;
   };
   // 1. to toe-off: the first rising crossing of toe2 after min_time with heel2 already airborne;
-  Simulator to_toe_off(model.dynamics(), model.solver_options());
+  Simulator to_toe_off(model.dynamics(), solver);
   to_toe_off.add_event({"toe_off:toe2", EventSpec::Kind::point_height, toe2, kContactEventLevel, +1, true});
   to_toe_off.add_fall_event();
-  SimulationResult run = to_toe_off.run(0, y0, options.max_time, 0.0);
+  SimulationResult run = run_from(to_toe_off, 0, y0, options.max_time);
   while (true) {
     if (failed(run, "before toe-off")) return r;
     if (run.outcome != Outcome::terminal_event) return stalled("prosthetic toe-off");
     if (run.t_end >= options.min_time && height(run, heel2) > kContactEventLevel) break;
-    run = to_toe_off.run(run.t_end, run.y_end, options.max_time, 0.0);
+    run = run_from(to_toe_off, run.t_end, run.y_end, options.max_time);
   }
   // 2. through the first min_swing_time of the swing (touches there are scuffs, not strikes);
   const double swing_from = run.t_end + model.walk_settings().min_swing_time;
   if (swing_from >= options.max_time) return stalled("prosthetic heel strike");
-  Simulator swing(model.dynamics(), model.solver_options());
+  Simulator swing(model.dynamics(), solver);
   swing.add_fall_event();
-  run = swing.run(run.t_end, run.y_end, swing_from, 0.0);
+  run = run_from(swing, run.t_end, run.y_end, swing_from);
   if (failed(run, "in swing")) return r;
   // 3. to the heel strike: the downward crossing of heel2 through y = 0, which ends the run on G.
-  Simulator strike(model.dynamics(), model.solver_options());
-  strike.add_event({"heel_strike:heel2", EventSpec::Kind::point_height, heel2, 0.0, -1, true});
+  Simulator strike(model.dynamics(), solver);
+  strike.add_event(prosthetic_heel_strike_event(sys));
   strike.add_fall_event();
-  run = strike.run(run.t_end, run.y_end, options.max_time, 0.0);
+  run = run_from(strike, run.t_end, run.y_end, options.max_time);
   if (failed(run, "to heel strike")) return r;
   if (run.outcome != Outcome::terminal_event) return stalled("prosthetic heel strike");
   r.outcome = Outcome::completed;
   r.t = run.t_end;
   r.heel_height = height(run, heel2);
   r.y = std::move(run.y_end);
+  r.directions = std::move(directions);
   return r;
 }
 
@@ -128,7 +149,7 @@ MapResult PoincareMap::operator()(const Eq18Vector& eta) const {
     r.message = "completion failed: " + start.message;
     return r;
   }
-  const StrikeRun strike = next_prosthetic_heel_strike(model, start.y, options_);
+  const StrikeRun strike = next_prosthetic_heel_strike(model, start.y, options_, model.solver_options());
   r.outcome = strike.outcome;
   r.message = strike.message;
   if (strike.outcome != Outcome::completed) return r;
@@ -164,6 +185,19 @@ StrideStateMap::StrideStateMap(PoincareOptions options)
   n_rates_ = static_cast<int>(kSectionRates.size());
   const std::vector<std::string> state = model.state_names();
   for (int i = 0; i < model.dynamics().n_internal(); ++i) names_.push_back(state[2 * nf + i]), y_of_s_.push_back(2 * nf + i);
+  // The monodromy's tolerances are the walker's walking ones whatever the map's: sensitivities
+  // need no map smooth in its start, and at the committed gait they give the largest multiplier
+  // of the fixed-point tolerances to 1e-6, 3.5x faster (tests/test_gait_stability.cpp, Monodromy).
+  const ParameterSet solver_file =
+      load_params(options_.model.params_dir.empty() ? default_params_dir() : options_.model.params_dir, "solver.yaml");
+  SolverOptions walking = SolverOptions::from(solver_file);
+  walking.use_tolerances(solver_file, "walker");
+  monodromy_solver_ = model.solver_options();
+  monodromy_solver_.relative_tolerance = walking.relative_tolerance;
+  monodromy_solver_.absolute_tolerance = walking.absolute_tolerance;
+  monodromy_solver_.rate_absolute_tolerance = walking.rate_absolute_tolerance;
+  monodromy_solver_.internal_absolute_tolerance = walking.internal_absolute_tolerance;
+  monodromy_solver_.internal_states_in_newton_matrix = walking.internal_states_in_newton_matrix;
 }
 
 Eigen::VectorXd StrideStateMap::scales() const {
@@ -212,7 +246,7 @@ bool StrideStateMap::state(const Eigen::VectorXd& s, std::vector<double>& y, std
 StateMapResult StrideStateMap::simulate(const std::vector<double>& y0) const {
   const CoupledGaitModel& model = *model_;
   StateMapResult r;
-  const StrikeRun strike = next_prosthetic_heel_strike(model, y0, options_);
+  const StrikeRun strike = next_prosthetic_heel_strike(model, y0, options_, model.solver_options());
   r.outcome = strike.outcome;
   r.message = strike.message;
   if (!r.ok()) return r;
@@ -239,6 +273,66 @@ StateMapResult StrideStateMap::from_eq18(const Eq18Vector& eta) const {
     return r;
   }
   return simulate(start.y);
+}
+
+StateMapJacobian StrideStateMap::monodromy(const Eigen::VectorXd& s, unsigned threads) const {
+  StateMapJacobian m;
+  std::vector<double> y0;
+  if (!state(s, y0, &m.message)) return m;
+  // d y0 / d s: the section's state by central differences of state() (y, thA, thB and their
+  // rates follow s through the heel and closure conditions, solved to 1e-13).
+  const Eigen::VectorXd h = perturbations();
+  std::vector<std::vector<double>> directions(size());
+  for (int j = 0; j < size(); ++j) {
+    std::vector<double> up, down;
+    Eigen::VectorXd moved = s;
+    moved[j] = s[j] + h[j];
+    const bool ok_up = state(moved, up, &m.message);
+    moved[j] = s[j] - h[j];
+    if (!ok_up || !state(moved, down, &m.message)) {
+      m.message = "the section's state at " + names_[j] + " +- " + std::to_string(h[j]) + ": " + m.message;
+      return m;
+    }
+    directions[j].resize(y0.size());
+    for (std::size_t i = 0; i < y0.size(); ++i) directions[j][i] = (up[i] - down[i]) / (2 * h[j]);
+  }
+  // The directions in kMonodromyGroups fixed groups, each a stride of its own on its own thread:
+  // the same result on any number of threads.
+  const CoupledGaitModel& model = *model_;
+  const int groups = std::min(kMonodromyGroups, size());
+  std::vector<StrikeRun> strikes(groups);
+  std::vector<int> first(groups + 1);
+  for (int g = 0; g <= groups; ++g) first[g] = g * size() / groups;
+  parallel_for(groups, threads, [&](std::size_t g) {
+    std::vector<std::vector<double>> group(directions.begin() + first[g], directions.begin() + first[g + 1]);
+    strikes[g] = next_prosthetic_heel_strike(model, y0, options_, monodromy_solver_, std::move(group));
+  });
+  const StrikeRun& strike = strikes[0];
+  m.value.outcome = strike.outcome;
+  m.value.message = strike.message;
+  for (const StrikeRun& other : strikes)
+    if (other.outcome != Outcome::completed) {
+      m.message = other.message;
+      return m;
+    }
+  m.value.stride_time = strike.t;
+  m.value.heel_height = strike.heel_height;
+  m.value.hip_advance = strike.y[model.y_index("x")] - y0[model.y_index("x")];
+  m.value.s_next = coordinates(strike.y);
+  m.value.y_next = strike.y;
+  m.J.resize(size(), size());
+  for (int g = 0; g < groups; ++g) {
+    StrikeRun& run = strikes[g];
+    if (!apply_section_saltation(model.dynamics(), prosthetic_heel_strike_event(model.system()), run.t, run.y,
+                                 run.directions)) {
+      m.message = "the flow does not cross the section transversally at the heel strike";
+      return m;
+    }
+    for (int j = first[g]; j < first[g + 1]; ++j)
+      for (int i = 0; i < size(); ++i) m.J(i, j) = run.directions[j - first[g]][y_of_s_[i]];
+  }
+  m.ok = true;
+  return m;
 }
 
 double StrideStateMap::cost(const Eigen::VectorXd& s) const {

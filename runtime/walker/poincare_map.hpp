@@ -93,6 +93,15 @@ struct StateMapResult {
   bool ok() const { return outcome == Outcome::completed; }
 };
 
+// The Jacobian of the stride map at s from one stride with forward sensitivities (the monodromy
+// matrix of the flow, through the section's saltation), and the map's value there.
+struct StateMapJacobian {
+  bool ok = false;
+  Eigen::MatrixXd J;       // size() x size(), J(i, j) = d s_next_i / d s_j
+  StateMapResult value;    // F(s)
+  std::string message;     // why it failed
+};
+
 class StrideStateMap {
  public:
   explicit StrideStateMap(PoincareOptions options = {});
@@ -112,6 +121,13 @@ class StrideStateMap {
   // Onto G from an Eq. (18) start: complete_eq18 (CPG at the walk settings' phase), then
   // simulated to the first prosthetic heel strike; s_next is a point of G of the model.
   StateMapResult from_eq18(const Eq18Vector& eta) const;
+  // dF/ds at s by CVODES forward sensitivities over one stride (46 start-state directions, the
+  // analytic Jacobian in their right-hand side), with the saltation at the heel strike; the
+  // alternative to differencing F (map_jacobian), at the walker's walking tolerances (solver.yaml
+  // walker_*) whatever F's own. The directions go in kMonodromyGroups strides
+  // on up to `threads` threads (0: all cores); the result does not depend on `threads`.
+  static constexpr int kMonodromyGroups = 2;
+  StateMapJacobian monodromy(const Eigen::VectorXd& s, unsigned threads = 0) const;
   // |S (P(s) - s)| (failure_cost on failure), as PoincareMap::cost.
   double cost(const Eigen::VectorXd& s) const;
   const PoincareOptions& options() const { return options_; }
@@ -122,6 +138,7 @@ class StrideStateMap {
   std::shared_ptr<const CoupledGaitModel> model_;  // as PoincareMap's
   std::vector<std::string> names_;
   std::vector<int> y_of_s_;   // y index of each section coordinate
+  SolverOptions monodromy_solver_;  // the model's, at the walker's walking tolerances
   int n_positions_ = 0, n_rates_ = 0;
 };
 
