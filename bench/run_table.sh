@@ -14,6 +14,8 @@ echo "== kernels"; "$bench/bench_kernels" --benchmark_filter='coupled' "${aggreg
 echo "== right-hand sides"; "$bench/bench_runtime" --benchmark_filter='Rhs|Walker' "${aggregates[@]}"
 echo "== ten prosthesis cycles"; "$bench/bench_runtime" --benchmark_filter=Ten
 echo "== one stride"; "$bench/bench_walk" --benchmark_filter=CoupledStride
+echo "== the stride's levers"; "$bench/bench_walk" --benchmark_filter=StrideLevers --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true
+echo "== stability Jacobian"; "$bench/bench_walk" --benchmark_filter=StabilityJacobian
 echo "== knee fit"; "$bench/bench_runtime" --benchmark_filter=KneeFit
 echo "== swarm"; "$bench/bench_walk" --benchmark_filter=Swarm
 echo "== sweep"; "$bench/bench_sweep" --points=200

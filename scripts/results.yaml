@@ -29,21 +29,21 @@ results:
     what: "README 'Periodic gait': the human-like gait's fixed point and multipliers (0.251)"
     command: build/apps/find_gait --start params/human_gait_start.json --out {out}
     folder: docs/results/gait_search
-    cost: 1.5 min
+    cost: 30 s
     compare: [report.json, fixed_point_state.json, gait_quality.json, settle.csv]
 
   - name: human_gait_walk
     what: "README: the default gait walked 100 strides, its gait-quality report"
     command: build/apps/walk --strides 100 --out {out}
     folder: docs/results/gait_search/walk
-    cost: 10 s
+    cost: 5 s
     compare: [gait_quality.json, summary.json, steps.csv]
 
   - name: gait_k
     what: "README: the gait followed through k = 20400..12000 N/m"
     command: build/apps/gait_continuation --start-state docs/results/gait_search/fixed_point_state.json --k 20400,19000,18000,17000,16000,15500,15000,14500,14000,13000,12000 --out {out}
     folder: docs/results/gait_k
-    cost: 4 min
+    cost: 2 min
     compare: [continuation.csv]
 
   - name: amputee_fits
@@ -57,7 +57,7 @@ results:
     what: "docs/amputees.md: TF19's gait refined and judged"
     command: build/apps/find_gait --params docs/results/amputee_tf19/params --cpg cpg_tf19.yaml --model prosthesis_single_axis --reference docs/results/amputee_tf19/records/TF19 --particles 0 --start docs/results/amputee_tf19/search_stage6/best_start.json --settle 10 --max-strides 100 --out {out}
     folder: docs/results/amputee_tf19/gait
-    cost: 10 s
+    cost: 5 s
     compare: [report.json, fixed_point_state.json, gait_quality.json, settle.csv]
 
   - name: amputee_tf19_walk

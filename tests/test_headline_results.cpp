@@ -120,6 +120,7 @@ TEST(Headline, HumanLikeGaitIsAStableFixedPointOfTheStrideMap) {
   GaitStabilityOptions o;
   o.run.progress = false;
   o.refine_iterations = 0;  // judge the committed point itself
+  o.monodromy = false;      // the difference route, whose steps are checked below (the monodromy: Monodromy.*)
   const GaitStability g = refine_and_judge(F, s, o);
   ASSERT_TRUE(g.jacobian.ok) << g.jacobian.message;
   EXPECT_NEAR(g.eigen.largest_modulus, 0.251, 0.005);
