@@ -81,6 +81,34 @@ TEST(FixedPoint, AffineMapFixedPointAndEigenvalues) {
   }
 }
 
+// A Jacobian from one call (the walker's monodromy matrix) replaces the differences: with the
+// exact one the refinement needs one P call per Jacobian instead of 2n + 1, and with one off by
+// 1e-3 (the monodromy against the difference Jacobian) it still reaches the goal, more slowly.
+TEST(FixedPoint, AJacobianFromOneCallReplacesTheDifferences) {
+  const Affine aff;
+  const Eigen::VectorXd xs = aff.fixed_point(), x0 = xs + Eigen::Vector4d(1.0, -2.0, 0.5, 3.0);
+  for (const double error : {0.0, 1e-3}) {
+    int calls = 0;
+    gait::FixedPointOptions o;
+    o.jacobian = [&](const Eigen::VectorXd& x) {
+      ++calls;
+      gait::MapJacobian j;
+      j.ok = true;
+      j.J = aff.A * (1 + error) + error * Eigen::MatrixXd::Ones(4, 4);
+      j.px = aff.A * x + aff.b;
+      return j;
+    };
+    const gait::FixedPointResult r = gait::refine_fixed_point(aff.map(), x0, o);
+    EXPECT_TRUE(r.converged) << r.message;
+    EXPECT_LT((r.x - xs).norm(), 1e-8) << "Jacobian error " << error;
+    EXPECT_GE(calls, 1) << "the callback gives the Jacobian";
+    EXPECT_LT(r.map_evaluations, 2 + 2 * r.iterations + 2) << "no difference columns: one P call per evaluation";
+    if (error == 0) {
+      EXPECT_LE(r.iterations, 3) << "Newton on an affine map with its exact Jacobian";
+    }
+  }
+}
+
 TEST(FixedPoint, ScalingDoesNotMoveTheFixedPoint) {
   Affine aff;
   gait::FixedPointOptions o;

@@ -175,8 +175,9 @@ MapJacobian jacobian_impl(const PointMap& P, const Eigen::VectorXd& x, const Eig
 class FixedPointCost : public ceres::CostFunction {
  public:
   FixedPointCost(CountedMap& map, const Eigen::VectorXd& scales, const Eigen::VectorXd& steps,
-                 DifferenceScheme scheme, unsigned threads)
-      : map_(map), scales_(scales), steps_(steps), scheme_(scheme), threads_(threads) {
+                 DifferenceScheme scheme, unsigned threads,
+                 const std::function<MapJacobian(const Eigen::VectorXd&)>& jacobian)
+      : map_(map), scales_(scales), steps_(steps), scheme_(scheme), threads_(threads), jacobian_(jacobian) {
     set_num_residuals(static_cast<int>(scales.size()));
     mutable_parameter_block_sizes()->push_back(static_cast<int>(scales.size()));
   }
@@ -191,10 +192,12 @@ class FixedPointCost : public ceres::CostFunction {
         PointMap counted = [this](const Eigen::VectorXd& y, Eigen::VectorXd& py) {
           return map_(y, py);
         };
-        MapJacobian mj = jacobian_impl(counted, x, steps_, scheme_, threads_, /*mirror=*/true, &last_jacobian_);
+        MapJacobian mj = jacobian_ ? jacobian_(x)
+                                   : jacobian_impl(counted, x, steps_, scheme_, threads_, /*mirror=*/true, &last_jacobian_);
         if (!mj.ok) return false;  // Ceres rejects the point; never NaN into the solver
         last_jacobian_ = mj.J;
         px = mj.px;
+        if (jacobian_ && !map_(x, px)) return false;  // the residual from P itself, at its own accuracy
         // Ceres wants row-major d r_i / d x_j.
         Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> jac(
             jacobians[0], n, n);
@@ -222,6 +225,7 @@ class FixedPointCost : public ceres::CostFunction {
   Eigen::VectorXd scales_, steps_;
   DifferenceScheme scheme_;
   unsigned threads_;
+  const std::function<MapJacobian(const Eigen::VectorXd&)>& jacobian_;
   mutable Eigen::MatrixXd last_jacobian_;  // of the last accepted Jacobian evaluation (reuse on failure)
   mutable std::mutex error_mutex_;
   mutable std::exception_ptr error_;
@@ -343,7 +347,7 @@ FixedPointResult refine_fixed_point(const PointMap& P, const Eigen::VectorXd& x0
   }
 
   std::vector<double> x(x0.data(), x0.data() + n);
-  auto* cost = new FixedPointCost(map, scales, steps, o.scheme, o.run.threads);
+  auto* cost = new FixedPointCost(map, scales, steps, o.scheme, o.run.threads, o.jacobian);
   ceres::Problem problem;  // takes ownership of cost
   problem.AddResidualBlock(cost, nullptr, x.data());
   AbortCallback abort(*cost, o.residual_tolerance, o.on_iteration, o.run);

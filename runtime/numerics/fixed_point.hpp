@@ -67,6 +67,10 @@ struct FixedPointOptions {
   Eigen::VectorXd steps;   // Jacobian steps per component; empty = 6e-6 * max(1, |x0_j|)
                            // (~cbrt(machine epsilon), right for central differences)
   DifferenceScheme scheme = DifferenceScheme::central;
+  // The map's Jacobian at a point from one call (a monodromy matrix), used instead of differences
+  // of P with `steps` and `scheme` when set; the residual stays P's own. An approximate Jacobian
+  // slows Levenberg-Marquardt to a linear rate set by its error, not its goal.
+  std::function<MapJacobian(const Eigen::VectorXd&)> jacobian;
   int max_iterations = 50;            // Levenberg-Marquardt iterations
   double residual_tolerance = 1e-9;   // converged iff |r(x*)|_2 <= this; set it above the map's
                                       // own numerical noise (e.g. the integrator's tolerance)

@@ -119,6 +119,7 @@ GaitStability refine_and_judge(const SectionMap& F, const Eigen::VectorXd& start
   fp.scales = F.scales.cwiseInverse();  // r = S (F - s): angles in rad, rates in units of 10 rad/s
   fp.scheme = DifferenceScheme::forward;
   fp.steps = F.perturbations;           // Eq. (20)
+  if (o.monodromy && F.jacobian) fp.jacobian = F.jacobian;  // one stride with sensitivities, not 47
   fp.run = o.run;  // its threads and stop (the refinement prints nothing itself)
   fp.residual_tolerance = o.residual_tolerance;
   fp.max_iterations = o.refine_iterations;
