@@ -13,6 +13,9 @@ foreach(src ${test_sources})
   target_link_libraries(${name} PRIVATE gait_runtime gaitgen_core GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     GAIT_BINARY_DIR="${CMAKE_BINARY_DIR}" GAIT_GENERATED_DIR="${GAIT_GENERATED_DIR}")
+  if(GAIT_SANITIZE)  # tests/sanitizer_build.hpp
+    target_compile_definitions(${name} PRIVATE GAIT_SANITIZER_BUILD=1)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 if(TARGET test_generator_models)

@@ -8,6 +8,7 @@
 #include <complex>
 #include <vector>
 
+#include "tests/sanitizer_build.hpp"
 #include "runtime/walker/gait_stability.hpp"
 
 using namespace gait;
@@ -356,6 +357,7 @@ TEST(Monodromy, AHopfDrivenRodsMonodromyThroughSensitivitiesHasTheClosedFormMult
 // with forward sensitivities (at the walker's walking tolerances) are those of the 47-stride
 // difference Jacobian (Eq. 20's perturbations) at the fixed-point tolerances.
 TEST(Monodromy, TheCommittedGaitsMultipliersAreThoseOfTheDifferenceJacobian) {
+  GAIT_NUMERICS_IN_THE_MAIN_BUILD_ONLY();
   const StrideStateMap F(fixed_point_map_options(PoincareOptions{}));
   const std::string state_file = std::string(GAIT_SOURCE_DIR) + "/docs/results/gait_search/fixed_point_state.json";
   const Eigen::VectorXd s = F.coordinates(read_state_file(state_file, CoupledGaitModel(F.options().model)));

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "tests/sanitizer_build.hpp"
 #include "apps/eta_file.hpp"
 #include "runtime/walker/gait_stability.hpp"
 #include "runtime/prosthesis/knee_fit.hpp"
@@ -30,6 +31,7 @@ TEST(Headline, KneeRmsAtThePapersStiffnessAndDamping) {
 // upper end is a jump to another branch), so round-off moves k by about a standard error: k is
 // held to the stated 95 % interval, not to its digits; the RMS moves in the third digit.
 TEST(Headline, KneeFitOnTheBundledRecord) {
+  GAIT_NUMERICS_IN_THE_MAIN_BUILD_ONLY();
   const ProsthesisExperiment experiment{ProsthesisExperimentOptions{}};
   KneeFitOptions options;  // the app's defaults: start 10200, 510, 5 x 5 grid
   options.run.progress = false;
@@ -54,6 +56,7 @@ TEST(Headline, KneeFitOnTheBundledRecord) {
 // k,c,cylinder_lower_offset`) the fit moves the mount 17 mm down the pylon and the RMS falls from
 // 8.6 to 1.4 deg, with every parameter identified; the held-out cycle 1 is within 1.9 deg.
 TEST(Headline, KneeFitWithTheLowerMountOnTheBundledRecord) {
+  GAIT_NUMERICS_IN_THE_MAIN_BUILD_ONLY();
   ProsthesisExperimentOptions fitted, held_out;
   held_out.cycle = 1;
   const ProsthesisExperiment experiment{fitted}, validation{held_out};
@@ -106,6 +109,7 @@ TEST(Headline, DrivenProsthesisPeriodOneAndPeriodTwo) {
 // 2.7e-9) whose largest Floquet multiplier has modulus 0.251. The committed fixed point must still
 // be one (to the refinement's 1e-8 goal, with margin for round-off) and keep that multiplier.
 TEST(Headline, HumanLikeGaitIsAStableFixedPointOfTheStrideMap) {
+  GAIT_NUMERICS_IN_THE_MAIN_BUILD_ONLY();
   const std::string state_file = std::string(GAIT_SOURCE_DIR) + "/docs/results/gait_search/fixed_point_state.json";
   PoincareOptions map_options;  // find_gait's defaults
   map_options.model.walk_settings =
