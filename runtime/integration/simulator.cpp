@@ -268,6 +268,52 @@ void error_handler(int code, const char* module, const char* function, char* msg
   d->error_message = os.str();
 }
 
+// The integrator's settings (SolverOptions), the projection and the root functions of a run,
+// after CVodeInit; the first CVODE call that refused, if any.
+struct SettingFailure {
+  int flag = 0;
+  const char* call = "";
+};
+SettingFailure apply_settings(void* mem, const SolverOptions& opt, const ConstrainedDynamics& dyn,
+                              const std::vector<EventSpec>& events, N_Vector y, SUNLinearSolver LS, SUNMatrix A) {
+  SettingFailure failure;
+  const auto set = [&](int flag, const char* call) {
+    if (flag < 0 && failure.flag == 0) failure = {flag, call};
+  };
+  // Absolute tolerances by component: positions, rates, internal states (in that order of y).
+  const int size = dyn.state_size(), nf = dyn.n_free();
+  N_Vector absolute_tolerances = N_VClone(y);
+  for (int i = 0; i < size; ++i)
+    NV_Ith_S(absolute_tolerances, i) = i < nf       ? opt.absolute_tolerance
+                                       : i < 2 * nf ? opt.rate_absolute_tolerance
+                                                    : opt.internal_absolute_tolerance;
+  set(CVodeSVtolerances(mem, opt.relative_tolerance, absolute_tolerances), "CVodeSVtolerances");
+  N_VDestroy(absolute_tolerances);
+  set(CVodeSetLinearSolver(mem, LS, A), "CVodeSetLinearSolver");
+  if (opt.analytic_jacobian) set(CVodeSetJacFn(mem, jacobian_callback), "CVodeSetJacFn");
+  set(CVodeSetMaxStep(mem, opt.max_step), "CVodeSetMaxStep");
+  set(CVodeSetMaxNumSteps(mem, opt.max_steps), "CVodeSetMaxNumSteps");
+  set(CVodeSetJacEvalFrequency(mem, opt.jacobian_max_age), "CVodeSetJacEvalFrequency");
+  set(CVodeSetNonlinConvCoef(mem, opt.newton_convergence_coefficient), "CVodeSetNonlinConvCoef");
+  set(CVodeSetMaxNonlinIters(mem, opt.max_newton_iterations), "CVodeSetMaxNonlinIters");
+  set(CVodeSetMaxOrd(mem, opt.max_order), "CVodeSetMaxOrd");
+  set(CVodeSetStabLimDet(mem, opt.stability_limit_detection ? SUNTRUE : SUNFALSE), "CVodeSetStabLimDet");
+  set(CVodeSetLSetupFrequency(mem, opt.linear_setup_max_age), "CVodeSetLSetupFrequency");
+  set(CVodeSetDeltaGammaMaxLSetup(mem, opt.linear_setup_gamma_change), "CVodeSetDeltaGammaMaxLSetup");
+  if (opt.project_constraints && dyn.system().n_constraints() > 0) {
+    set(CVodeSetProjFn(mem, projection_callback), "CVodeSetProjFn");
+    set(CVodeSetProjErrEst(mem, SUNFALSE), "CVodeSetProjErrEst");
+  }
+  if (!events.empty()) {
+    set(CVodeRootInit(mem, static_cast<int>(events.size()), root_callback), "CVodeRootInit");
+    std::vector<int> dirs;
+    for (const auto& e : events) dirs.push_back(e.direction);
+    set(CVodeSetRootDirection(mem, dirs.data()), "CVodeSetRootDirection");
+    set(CVodeSetNoInactiveRootWarn(mem), "CVodeSetNoInactiveRootWarn");
+  }
+  return failure;
+}
+
 std::string describe_state(const ConstrainedDynamics& dyn, double t, const std::vector<double>& y) {
   const int n = dyn.system().n_coords();
   std::vector<double> q(n), qd(n);
@@ -430,36 +476,8 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
   check(CVodeInit(mem, rhs_callback, t0, y), "CVodeInit");
   check(CVodeSetUserData(mem, &data), "CVodeSetUserData");
   check(CVodeSetErrHandlerFn(mem, error_handler, &data), "CVodeSetErrHandlerFn");
-  N_Vector absolute_tolerances = N_VClone(y);
-  for (int i = 0; i < size; ++i)
-    NV_Ith_S(absolute_tolerances, i) = i < dyn_.n_free()        ? opt_.absolute_tolerance
-                                       : i < 2 * dyn_.n_free() ? opt_.rate_absolute_tolerance
-                                                               : opt_.internal_absolute_tolerance;
-  const int tolerance_flag = CVodeSVtolerances(mem, opt_.relative_tolerance, absolute_tolerances);
-  N_VDestroy(absolute_tolerances);
-  check(tolerance_flag, "CVodeSVtolerances");
-  check(CVodeSetLinearSolver(mem, LS, A), "CVodeSetLinearSolver");
-  if (opt_.analytic_jacobian) check(CVodeSetJacFn(mem, jacobian_callback), "CVodeSetJacFn");
-  check(CVodeSetMaxStep(mem, opt_.max_step), "CVodeSetMaxStep");
-  check(CVodeSetMaxNumSteps(mem, opt_.max_steps), "CVodeSetMaxNumSteps");
-  check(CVodeSetJacEvalFrequency(mem, opt_.jacobian_max_age), "CVodeSetJacEvalFrequency");
-  check(CVodeSetNonlinConvCoef(mem, opt_.newton_convergence_coefficient), "CVodeSetNonlinConvCoef");
-  check(CVodeSetMaxNonlinIters(mem, opt_.max_newton_iterations), "CVodeSetMaxNonlinIters");
-  check(CVodeSetMaxOrd(mem, opt_.max_order), "CVodeSetMaxOrd");
-  check(CVodeSetStabLimDet(mem, opt_.stability_limit_detection ? SUNTRUE : SUNFALSE), "CVodeSetStabLimDet");
-  check(CVodeSetLSetupFrequency(mem, opt_.linear_setup_max_age), "CVodeSetLSetupFrequency");
-  check(CVodeSetDeltaGammaMaxLSetup(mem, opt_.linear_setup_gamma_change), "CVodeSetDeltaGammaMaxLSetup");
-  if (opt_.project_constraints && dyn_.system().n_constraints() > 0) {
-    check(CVodeSetProjFn(mem, projection_callback), "CVodeSetProjFn");
-    check(CVodeSetProjErrEst(mem, SUNFALSE), "CVodeSetProjErrEst");
-  }
-  if (!events_.empty()) {
-    check(CVodeRootInit(mem, static_cast<int>(events_.size()), root_callback), "CVodeRootInit");
-    std::vector<int> dirs;
-    for (const auto& e : events_) dirs.push_back(e.direction);
-    check(CVodeSetRootDirection(mem, dirs.data()), "CVodeSetRootDirection");
-    check(CVodeSetNoInactiveRootWarn(mem), "CVodeSetNoInactiveRootWarn");
-  }
+  const SettingFailure failure = apply_settings(mem, opt_, dyn_, events_, y, LS, A);
+  check(failure.flag, failure.call);
 
   if (ns > 0) {
     yS = N_VCloneVectorArray(ns, y);
