@@ -49,23 +49,62 @@ Setup best_known() {
   return s;
 }
 
-void BM_CoupledStride(benchmark::State& state) {
-  CoupledGaitModel model;
-  const Setup setup = best_known();
+// The first stride from the best start: the completed start state and the stride's duration, from
+// a set-up walk (one CPG period when that walk completes no stride).
+struct FirstStride {
+  Completion start;
+  double duration = 0;
+  bool completed = false;
+};
+FirstStride first_stride(const CoupledGaitModel& model, const Setup& setup) {
+  FirstStride f;
   WalkSettings ws = model.walk_settings();
   if (setup.phase >= 0) ws.cpg_phase = setup.phase;
   double period = 0;
   const std::vector<double> cpg0 = model.drive()->limit_cycle_state(ws.cpg_phase, &period);
-  const Completion c = complete_eq18(model, setup.eta, 1e-12, cpg0);
-  if (!c.ok) {
-    state.SkipWithError(c.message.c_str());
+  f.start = complete_eq18(model, setup.eta, 1e-12, cpg0);
+  if (!f.start.ok) return f;
+  const WalkResult first = simulate_walk(model, f.start.y, 1, ws);
+  f.completed = !first.gait.strides.empty();
+  f.duration = f.completed ? first.gait.strides[0].duration : period;
+  return f;
+}
+
+// The stride integrated once per benchmark iteration: the integrator's counts summed over the
+// runs, their number, whether every run ended well, and the wall time per run.
+struct StrideRuns {
+  IntegratorStats total;
+  long runs = 0;
+  bool ok = true;
+  double seconds_per_run = 0;
+  double per_stride(long count) const { return static_cast<double>(count) / runs; }
+};
+StrideRuns run_strides(benchmark::State& state, const Simulator& sim, const FirstStride& stride) {
+  StrideRuns out;
+  IntegratorStats& t = out.total;
+  const auto start = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    const SimulationResult r = sim.run(0, stride.start.y, stride.duration, 0.0);
+    benchmark::DoNotOptimize(r.y_end.data());
+    out.ok = out.ok && r.ok();
+    const IntegratorStats& s = r.stats;
+    t.steps += s.steps, t.rhs_evals += s.rhs_evals, t.jac_evals += s.jac_evals, t.root_evals += s.root_evals;
+    t.newton_iters += s.newton_iters, t.linear_setups += s.linear_setups, t.error_test_fails += s.error_test_fails;
+    t.newton_conv_fails += s.newton_conv_fails;
+    ++out.runs;
+  }
+  out.seconds_per_run = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / out.runs;
+  return out;
+}
+
+void BM_CoupledStride(benchmark::State& state) {
+  CoupledGaitModel model;
+  const Setup setup = best_known();
+  const FirstStride stride = first_stride(model, setup);
+  if (!stride.start.ok) {
+    state.SkipWithError(stride.start.message.c_str());
     return;
   }
-  // The stride time from a set-up run (with trajectory, for the stride length check).
-  const WalkResult first = simulate_walk(model, c.y, 1, ws);
-  const bool stride = !first.gait.strides.empty();
-  const double T = stride ? first.gait.strides[0].duration : period;
-
   // Args (linear solver, Jacobian, vectors), compared in one run: range(0) 0 = CVODE's own dense
   // LU (SUNLinSol_Dense), 1 = Eigen's LU (the default); range(1) 0 = CVODE's difference-quotient
   // Jacobian, 1 = the analytic one (the default); range(2) 1 = the project's vector arithmetic
@@ -76,34 +115,20 @@ void BM_CoupledStride(benchmark::State& state) {
   options.own_vector_arithmetic = state.range(2) != 0;
   Simulator sim(model.dynamics(), options);
   add_gait_events(sim);
-  IntegratorStats total;
-  long runs = 0;
-  bool ok = true;
-  for (auto _ : state) {
-    const SimulationResult r = sim.run(0, c.y, T, 0.0);
-    benchmark::DoNotOptimize(r.y_end.data());
-    ok = ok && r.ok();
-    total.steps += r.stats.steps;
-    total.rhs_evals += r.stats.rhs_evals;
-    total.jac_evals += r.stats.jac_evals;
-    total.root_evals += r.stats.root_evals;
-    total.newton_iters += r.stats.newton_iters;
-    total.linear_setups += r.stats.linear_setups;
-    ++runs;
-  }
-  state.counters["cvode_steps_per_stride"] = static_cast<double>(total.steps) / runs;
-  state.counters["rhs_evals_per_stride"] = static_cast<double>(total.rhs_evals) / runs;
-  state.counters["jac_evals_per_stride"] = static_cast<double>(total.jac_evals) / runs;
-  state.counters["root_evals_per_stride"] = static_cast<double>(total.root_evals) / runs;
-  state.counters["newton_iters_per_stride"] = static_cast<double>(total.newton_iters) / runs;
-  state.counters["linear_setups_per_stride"] = static_cast<double>(total.linear_setups) / runs;
-  state.counters["stride_time_s"] = T;
-  state.counters["stride_completed"] = stride ? 1 : 0;
-  state.counters["run_ok"] = ok ? 1 : 0;
+  const StrideRuns r = run_strides(state, sim, stride);
+  state.counters["cvode_steps_per_stride"] = r.per_stride(r.total.steps);
+  state.counters["rhs_evals_per_stride"] = r.per_stride(r.total.rhs_evals);
+  state.counters["jac_evals_per_stride"] = r.per_stride(r.total.jac_evals);
+  state.counters["root_evals_per_stride"] = r.per_stride(r.total.root_evals);
+  state.counters["newton_iters_per_stride"] = r.per_stride(r.total.newton_iters);
+  state.counters["linear_setups_per_stride"] = r.per_stride(r.total.linear_setups);
+  state.counters["stride_time_s"] = stride.duration;
+  state.counters["stride_completed"] = stride.completed ? 1 : 0;
+  state.counters["run_ok"] = r.ok ? 1 : 0;
   state.SetLabel(std::string(options.eigen_linear_solver ? "Eigen LU, " : "SUNLinSol_Dense, ") +
                  (options.analytic_jacobian ? "analytic Jacobian, " : "difference-quotient Jacobian, ") +
                  (options.own_vector_arithmetic ? "" : "SUNDIALS' vectors, ") + setup.source +
-                 (stride ? ", first stride" : ", no stride completed: one CPG period"));
+                 (stride.completed ? ", first stride" : ", no stride completed: one CPG period"));
 }
 
 // The speed levers of the stride, each against the settings before them (uniform absolute
@@ -140,7 +165,7 @@ double stride_map_error(const SolverOptions& options) {
     po.model.solver_options = std::make_shared<const SolverOptions>(o);
     const StrideStateMap F(po);
     const std::string state_file = std::string(GAIT_SOURCE_DIR) + "/docs/results/gait_search/fixed_point_state.json";
-    const StateMapResult r = F(F.coordinates(read_state_file(state_file, CoupledGaitModel(po.model))));
+    const StateMapResult r = F(F.coordinates(read_state_file(state_file, F.model())));
     return std::make_pair(r, F.scales());
   };
   SolverOptions tight = options;
@@ -154,57 +179,34 @@ double stride_map_error(const SolverOptions& options) {
 void BM_StrideLevers(benchmark::State& state) {
   const StrideLever& lever = kStrideLevers[state.range(0)];
   CoupledGaitModel model;
-  const Setup setup = best_known();
-  WalkSettings ws = model.walk_settings();
-  if (setup.phase >= 0) ws.cpg_phase = setup.phase;
-  const std::vector<double> cpg0 = model.drive()->limit_cycle_state(ws.cpg_phase);
-  const Completion c = complete_eq18(model, setup.eta, 1e-12, cpg0);
-  if (!c.ok) {
-    state.SkipWithError(c.message.c_str());
+  const FirstStride stride = first_stride(model, best_known());
+  if (!stride.start.ok || !stride.completed) {
+    state.SkipWithError(stride.start.ok ? "the set-up walk completed no stride" : stride.start.message.c_str());
     return;
   }
-  const WalkResult first = simulate_walk(model, c.y, 1, ws);
-  if (first.gait.strides.empty()) {
-    state.SkipWithError("the set-up walk completed no stride");
-    return;
-  }
-  const double T = first.gait.strides[0].duration;
   SolverOptions options = model.solver_options();
   lever.apply(options);
   // The RHS at the start, timed here so that the ratio compares two times of one run.
   DynamicsWorkspace work(model.dynamics());
-  std::vector<double> ydot(c.y.size());
+  const std::vector<double>& y = stride.start.y;
+  std::vector<double> ydot(y.size());
   const int rhs_calls = 20000;
   const auto rhs_start = std::chrono::steady_clock::now();
-  for (int i = 0; i < rhs_calls; ++i) benchmark::DoNotOptimize(model.dynamics().derivatives(work, 0, c.y.data(), ydot.data()));
+  for (int i = 0; i < rhs_calls; ++i) benchmark::DoNotOptimize(model.dynamics().derivatives(work, 0, y.data(), ydot.data()));
   const double rhs_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - rhs_start).count() / rhs_calls;
 
   Simulator sim(model.dynamics(), options);
   add_gait_events(sim);
-  IntegratorStats total;
-  long runs = 0;
-  bool ok = true;
-  const auto start = std::chrono::steady_clock::now();
-  for (auto _ : state) {
-    const SimulationResult r = sim.run(0, c.y, T, 0.0);
-    benchmark::DoNotOptimize(r.y_end.data());
-    ok = ok && r.ok();
-    total.steps += r.stats.steps, total.rhs_evals += r.stats.rhs_evals, total.jac_evals += r.stats.jac_evals;
-    total.linear_setups += r.stats.linear_setups, total.error_test_fails += r.stats.error_test_fails;
-    total.newton_conv_fails += r.stats.newton_conv_fails;
-    ++runs;
-  }
-  const double stride_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / runs;
-  auto per_stride = [&](long count) { return static_cast<double>(count) / runs; };
-  state.counters["steps"] = per_stride(total.steps);
-  state.counters["rhs"] = per_stride(total.rhs_evals);
-  state.counters["jacobians"] = per_stride(total.jac_evals);
-  state.counters["setups"] = per_stride(total.linear_setups);
-  state.counters["error_fails"] = per_stride(total.error_test_fails);
-  state.counters["newton_fails"] = per_stride(total.newton_conv_fails);
-  state.counters["stride_over_rhs_time"] = stride_seconds / (rhs_seconds * per_stride(total.rhs_evals));
+  const StrideRuns r = run_strides(state, sim, stride);
+  state.counters["steps"] = r.per_stride(r.total.steps);
+  state.counters["rhs"] = r.per_stride(r.total.rhs_evals);
+  state.counters["jacobians"] = r.per_stride(r.total.jac_evals);
+  state.counters["setups"] = r.per_stride(r.total.linear_setups);
+  state.counters["error_fails"] = r.per_stride(r.total.error_test_fails);
+  state.counters["newton_fails"] = r.per_stride(r.total.newton_conv_fails);
+  state.counters["stride_over_rhs_time"] = r.seconds_per_run / (rhs_seconds * r.per_stride(r.total.rhs_evals));
   state.counters["map_error"] = stride_map_error(options);
-  state.counters["run_ok"] = ok ? 1 : 0;
+  state.counters["run_ok"] = r.ok ? 1 : 0;
   state.SetLabel(lever.name);
 }
 BENCHMARK(BM_StrideLevers)->DenseRange(0, static_cast<int>(std::size(kStrideLevers)) - 1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
@@ -215,7 +217,7 @@ BENCHMARK(BM_StrideLevers)->DenseRange(0, static_cast<int>(std::size(kStrideLeve
 void BM_StabilityJacobian(benchmark::State& state) {
   const StrideStateMap F(fixed_point_map_options(PoincareOptions{}));
   const std::string state_file = std::string(GAIT_SOURCE_DIR) + "/docs/results/gait_search/fixed_point_state.json";
-  const Eigen::VectorXd s = F.coordinates(read_state_file(state_file, CoupledGaitModel(F.options().model)));
+  const Eigen::VectorXd s = F.coordinates(read_state_file(state_file, F.model()));
   const SectionMap map = section_map(F);
   GaitStabilityOptions o;
   o.run.progress = false;

@@ -360,7 +360,7 @@ TEST(Monodromy, TheCommittedGaitsMultipliersAreThoseOfTheDifferenceJacobian) {
   GAIT_NUMERICS_IN_THE_MAIN_BUILD_ONLY();
   const StrideStateMap F(fixed_point_map_options(PoincareOptions{}));
   const std::string state_file = std::string(GAIT_SOURCE_DIR) + "/docs/results/gait_search/fixed_point_state.json";
-  const Eigen::VectorXd s = F.coordinates(read_state_file(state_file, CoupledGaitModel(F.options().model)));
+  const Eigen::VectorXd s = F.coordinates(read_state_file(state_file, F.model()));
   const StateMapJacobian monodromy = F.monodromy(s);
   ASSERT_TRUE(monodromy.ok) << monodromy.message;
   // The monodromy runs at the walker's walking tolerances; its sensitivities take part in the

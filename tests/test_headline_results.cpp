@@ -115,7 +115,7 @@ TEST(Headline, HumanLikeGaitIsAStableFixedPointOfTheStrideMap) {
   map_options.model.walk_settings =
       std::make_shared<const WalkSettings>(CoupledGaitModel(map_options.model).walk_settings());
   const StrideStateMap F(fixed_point_map_options(map_options));
-  const Eigen::VectorXd s = F.coordinates(read_state_file(state_file, CoupledGaitModel(map_options.model)));
+  const Eigen::VectorXd s = F.coordinates(read_state_file(state_file, F.model()));
   const StateMapResult next = F(s);
   ASSERT_TRUE(next.ok()) << next.message;
   EXPECT_LT((next.s_next - s).cwiseProduct(F.scales()).norm(), 1e-7);
@@ -153,7 +153,7 @@ TEST(Headline, APerturbationOfTheHumanLikeGaitDecaysAtItsLargestMultiplier) {
   map_options.model.walk_settings =
       std::make_shared<const WalkSettings>(CoupledGaitModel(map_options.model).walk_settings());
   const StrideStateMap F(fixed_point_map_options(map_options));
-  const Eigen::VectorXd fixed = F.coordinates(read_state_file(folder + "fixed_point_state.json", CoupledGaitModel(map_options.model)));
+  const Eigen::VectorXd fixed = F.coordinates(read_state_file(folder + "fixed_point_state.json", F.model()));
   const double committed = nlohmann::json::parse(std::ifstream(folder + "report.json"))["stability"]["largest_modulus"].get<double>();
   const Eigen::VectorXd S = F.scales();
   // 1e-3 in the scaled norm per coordinate, signs alternating: every mode is excited, and eight

@@ -43,6 +43,13 @@ struct TightParams : gait_test::TempDir {
     gait_test::copy_params(from, *this, {{"solver.yaml", thousandths}});
   }
 };
+
+// One stride map from the committed human-like gait's fixed point with `options`, and S.
+std::pair<StateMapResult, Eigen::VectorXd> committed_stride(const PoincareOptions& options) {
+  const StrideStateMap F(options);
+  const std::string state_file = std::string(GAIT_SOURCE_DIR) + "/docs/results/gait_search/fixed_point_state.json";
+  return {F(F.coordinates(read_state_file(state_file, F.model()))), F.scales()};
+}
 }  // namespace
 
 TEST(ToleranceRefinement, DrivenProsthesisKneeAngleAt1000xTighterTolerances) {
@@ -67,13 +74,10 @@ TEST(ToleranceRefinement, DrivenProsthesisKneeAngleAt1000xTighterTolerances) {
 
 TEST(ToleranceRefinement, OneWalkerStrideAt1000xTighterTolerances) {
   const TightParams tight;
-  const std::string state_file = std::string(GAIT_SOURCE_DIR) + "/docs/results/gait_search/fixed_point_state.json";
   auto stride = [&](const std::string& params_dir) {
     PoincareOptions options;
     options.model.params_dir = params_dir;
-    const StrideStateMap F(options);
-    const Eigen::VectorXd s = F.coordinates(read_state_file(state_file, CoupledGaitModel(options.model)));
-    return std::make_pair(F(s), F.scales());
+    return committed_stride(options);
   };
   const auto [production, scales] = stride("");
   const auto reference = stride(tight.str()).first;
@@ -96,17 +100,14 @@ TEST(ToleranceRefinement, OneWalkerStrideAt1000xTighterTolerances) {
 // where a stride with the full Newton matrix ends, to the integration's own accuracy (the bound
 // of the test above), at the production tolerances and at the fixed-point ones alike.
 TEST(ToleranceRefinement, TheCpgOffTheNewtonMatrixEndsTheStrideWhereTheFullMatrixDoes) {
-  const std::string state_file = std::string(GAIT_SOURCE_DIR) + "/docs/results/gait_search/fixed_point_state.json";
   for (const bool fixed_point_tolerances : {false, true}) {
     auto stride = [&](bool internal_rows) {
       PoincareOptions options = fixed_point_tolerances ? fixed_point_map_options(PoincareOptions{}) : PoincareOptions{};
       SolverOptions solver = options.model.solver_options ? *options.model.solver_options
-                                                          : CoupledGaitModel(options.model).solver_options();
+                                                          : CoupledGaitModel::walking_solver_options(default_params_dir());
       solver.internal_states_in_newton_matrix = internal_rows;
       options.model.solver_options = std::make_shared<const SolverOptions>(solver);
-      const StrideStateMap F(options);
-      const Eigen::VectorXd s = F.coordinates(read_state_file(state_file, CoupledGaitModel(options.model)));
-      return std::make_pair(F(s), F.scales());
+      return committed_stride(options);
     };
     const auto [modified, scales] = stride(false);
     const StateMapResult full = stride(true).first;

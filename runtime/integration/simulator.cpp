@@ -489,7 +489,7 @@ SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double
       if (!sensitivities[i].perturbed) data.state_sensitivities.push_back(i);
     check(CVodeSensInit(mem, ns, CV_STAGGERED, sensitivity_rhs_callback, yS), "CVodeSensInit");
     check(CVodeSensEEtolerances(mem), "CVodeSensEEtolerances");
-    check(CVodeSetSensErrCon(mem, opt_.sensitivity_error_control ? SUNTRUE : SUNFALSE), "CVodeSetSensErrCon");
+    check(CVodeSetSensErrCon(mem, SUNTRUE), "CVodeSetSensErrCon");
   }
   // The sensitivities at the state CVODE returned (t), into yS.
   auto fetch_sensitivities = [&] {

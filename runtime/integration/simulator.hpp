@@ -41,7 +41,6 @@ struct SolverOptions {
   bool analytic_jacobian = true;  // CVodeSetJacFn(ConstrainedDynamics::jacobian); false: CVODE's difference quotients
   long jacobian_max_age = 51;       // steps between Jacobian evaluations at most (CVodeSetJacEvalFrequency; CVODE's default 51)
   double newton_convergence_coefficient = 0.1;  // CVodeSetNonlinConvCoef (CVODE's default 0.1)
-  bool sensitivity_error_control = true;  // CVodeSetSensErrCon: the sensitivities in the local error test
   int max_newton_iterations = 3;  // CVodeSetMaxNonlinIters: Newton iterations per step before a convergence failure (maxcor)
   // false: the rows of the internal states (the CPG's oscillators) are left out of the Newton
   // matrix, which is I there, a modified Newton iteration. Right when those states are slow

@@ -32,6 +32,13 @@ WalkSettings WalkSettings::from(const ParameterSet& s) {
 
 // ---- the model ----------------------------------------------------------------------------------
 
+SolverOptions CoupledGaitModel::walking_solver_options(const std::string& params_dir) {
+  const ParameterSet solver_file = load_params(params_dir, "solver.yaml");
+  SolverOptions o = SolverOptions::from(solver_file);
+  o.use_tolerances(solver_file, "walker");
+  return o;
+}
+
 CoupledGaitModel::CoupledGaitModel(const CoupledGaitOptions& o) {
   params_dir_ = o.params_dir.empty() ? default_params_dir() : o.params_dir;
   // z: the healthy subsystem's coordinates, then the prosthesis' new ones (the four-bar:
@@ -40,13 +47,7 @@ CoupledGaitModel::CoupledGaitModel(const CoupledGaitOptions& o) {
       std::vector<const ModelDescriptor*>{find_model("healthy"), &prosthesis_model(o.prosthesis_model)});
   contact_ = ContactParameters::from(o.contact_parameters ? *o.contact_parameters : load_params(params_dir_, "contact.yaml"));
   walk_ = o.walk_settings ? *o.walk_settings : WalkSettings::from(load_params(params_dir_, "walk.yaml"));
-  if (o.solver_options) {
-    solver_ = *o.solver_options;
-  } else {  // solver.yaml's settings with the walker's own tolerances (walker_*)
-    const ParameterSet solver_file = load_params(params_dir_, "solver.yaml");
-    solver_ = SolverOptions::from(solver_file);
-    solver_.use_tolerances(solver_file, "walker");
-  }
+  solver_ = o.solver_options ? *o.solver_options : walking_solver_options(params_dir_);
 
   const ParameterSet prosthesis = load_params(params_dir_, o.prosthesis_model + ".yaml");
   system_->apply_parameters(prosthesis);  // its description parameters (the cylinder's mounts), as the driven prosthesis does

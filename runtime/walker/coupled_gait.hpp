@@ -91,6 +91,9 @@ class CoupledGaitModel {
   const ContactParameters& contact() const { return contact_; }
   const WalkSettings& walk_settings() const { return walk_; }
   SolverOptions solver_options() const { return solver_; }
+  // <params_dir>/solver.yaml's settings with the walker's own tolerances (walker_*): what a model
+  // built without explicit solver options integrates with.
+  static SolverOptions walking_solver_options(const std::string& params_dir);
   std::string params_dir() const { return params_dir_; }
   // The person's body the model was built with; null for the default body.
   const SubjectBody* body() const { return body_.get(); }

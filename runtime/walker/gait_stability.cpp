@@ -102,6 +102,7 @@ MapJacobian difference_jacobian(const PointMap& map, const SectionMap& F, const 
 
 GaitStability refine_and_judge(const SectionMap& F, const Eigen::VectorXd& start, const GaitStabilityOptions& o) {
   GaitStability g;
+  const bool by_monodromy = o.monodromy && static_cast<bool>(F.jacobian);  // both Jacobians from it
   std::mutex log_mutex;
   const PointMap map = [&](const Eigen::VectorXd& x, Eigen::VectorXd& px) {
     const StateMapResult r = F.map(x);
@@ -119,7 +120,7 @@ GaitStability refine_and_judge(const SectionMap& F, const Eigen::VectorXd& start
   fp.scales = F.scales.cwiseInverse();  // r = S (F - s): angles in rad, rates in units of 10 rad/s
   fp.scheme = DifferenceScheme::forward;
   fp.steps = F.perturbations;           // Eq. (20)
-  if (o.monodromy && F.jacobian) fp.jacobian = F.jacobian;  // one stride with sensitivities, not 47
+  if (by_monodromy) fp.jacobian = F.jacobian;  // one stride with sensitivities, not 47
   fp.run = o.run;  // its threads and stop (the refinement prints nothing itself)
   fp.residual_tolerance = o.residual_tolerance;
   fp.max_iterations = o.refine_iterations;
@@ -140,7 +141,7 @@ GaitStability refine_and_judge(const SectionMap& F, const Eigen::VectorXd& start
   g.fixed_point = g.fixed.x.size() ? g.fixed.x : start;
   if (g.fixed.outcome == Outcome::interrupted) return g;
   const auto t0 = std::chrono::steady_clock::now();
-  if (o.monodromy && F.jacobian) {
+  if (by_monodromy) {
     if (o.run.progress) std::fprintf(stderr, "stability Jacobian: one stride with %ld sensitivities...\n", static_cast<long>(F.perturbations.size()));
     g.jacobian = F.jacobian(g.fixed_point);
   } else {
@@ -151,7 +152,7 @@ GaitStability refine_and_judge(const SectionMap& F, const Eigen::VectorXd& start
   if (o.run.progress)
     std::fprintf(stderr, "stability: %s (%s, %zu backward columns), largest |eigenvalue| %.4g\n",
                  g.jacobian.ok ? "Jacobian ok" : g.jacobian.message.c_str(),
-                 o.monodromy && F.jacobian ? "monodromy" : "differences", g.jacobian.backward_components.size(),
+                 by_monodromy ? "monodromy" : "differences", g.jacobian.backward_components.size(),
                  g.eigen.largest_modulus);
   return g;
 }

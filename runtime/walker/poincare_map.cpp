@@ -188,10 +188,7 @@ StrideStateMap::StrideStateMap(PoincareOptions options)
   // The monodromy's tolerances are the walker's walking ones whatever the map's: sensitivities
   // need no map smooth in its start, and at the committed gait they give the largest multiplier
   // of the fixed-point tolerances to 1e-6, 3.5x faster (tests/test_gait_stability.cpp, Monodromy).
-  const ParameterSet solver_file =
-      load_params(options_.model.params_dir.empty() ? default_params_dir() : options_.model.params_dir, "solver.yaml");
-  SolverOptions walking = SolverOptions::from(solver_file);
-  walking.use_tolerances(solver_file, "walker");
+  const SolverOptions walking = CoupledGaitModel::walking_solver_options(model.params_dir());
   monodromy_solver_ = model.solver_options();
   monodromy_solver_.relative_tolerance = walking.relative_tolerance;
   monodromy_solver_.absolute_tolerance = walking.absolute_tolerance;
@@ -243,10 +240,11 @@ bool StrideStateMap::state(const Eigen::VectorXd& s, std::vector<double>& y, std
   return true;
 }
 
-StateMapResult StrideStateMap::simulate(const std::vector<double>& y0) const {
-  const CoupledGaitModel& model = *model_;
+namespace {
+// F's value from a stride from y0 that ended in `strike`.
+StateMapResult map_result(const StrideStateMap& F, const CoupledGaitModel& model, const StrikeRun& strike,
+                          const std::vector<double>& y0) {
   StateMapResult r;
-  const StrikeRun strike = next_prosthetic_heel_strike(model, y0, options_, model.solver_options());
   r.outcome = strike.outcome;
   r.message = strike.message;
   if (!r.ok()) return r;
@@ -254,8 +252,13 @@ StateMapResult StrideStateMap::simulate(const std::vector<double>& y0) const {
   r.heel_height = strike.heel_height;
   r.hip_advance = strike.y[model.y_index("x")] - y0[model.y_index("x")];
   r.y_next = strike.y;
-  r.s_next = coordinates(strike.y);
+  r.s_next = F.coordinates(strike.y);
   return r;
+}
+}  // namespace
+
+StateMapResult StrideStateMap::simulate(const std::vector<double>& y0) const {
+  return map_result(*this, *model_, next_prosthetic_heel_strike(*model_, y0, options_, model_->solver_options()), y0);
 }
 
 StateMapResult StrideStateMap::operator()(const Eigen::VectorXd& s) const {
@@ -307,19 +310,12 @@ StateMapJacobian StrideStateMap::monodromy(const Eigen::VectorXd& s, unsigned th
     std::vector<std::vector<double>> group(directions.begin() + first[g], directions.begin() + first[g + 1]);
     strikes[g] = next_prosthetic_heel_strike(model, y0, options_, monodromy_solver_, std::move(group));
   });
-  const StrikeRun& strike = strikes[0];
-  m.value.outcome = strike.outcome;
-  m.value.message = strike.message;
+  m.value = map_result(*this, model, strikes[0], y0);
   for (const StrikeRun& other : strikes)
     if (other.outcome != Outcome::completed) {
       m.message = other.message;
       return m;
     }
-  m.value.stride_time = strike.t;
-  m.value.heel_height = strike.heel_height;
-  m.value.hip_advance = strike.y[model.y_index("x")] - y0[model.y_index("x")];
-  m.value.s_next = coordinates(strike.y);
-  m.value.y_next = strike.y;
   m.J.resize(size(), size());
   for (int g = 0; g < groups; ++g) {
     StrikeRun& run = strikes[g];

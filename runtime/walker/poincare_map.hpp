@@ -131,6 +131,8 @@ class StrideStateMap {
   // |S (P(s) - s)| (failure_cost on failure), as PoincareMap::cost.
   double cost(const Eigen::VectorXd& s) const;
   const PoincareOptions& options() const { return options_; }
+  // The model the map simulates (built from options().model), e.g. to read a state file for it.
+  const CoupledGaitModel& model() const { return *model_; }
 
  private:
   StateMapResult simulate(const std::vector<double>& y0) const;
