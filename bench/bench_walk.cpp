@@ -12,8 +12,9 @@
 // four heel/toe points, fall) and no trajectory output, exactly as a Poincare-map evaluation
 // would. The stride time is the first stride of a set-up run (the CPG period if that run does
 // not complete a stride). Counters: CVODE steps, RHS evaluations (CVODE's own, not counting the
-// difference-quotient Jacobian's), Jacobian evaluations, root-function evaluations (the contact and
-// fall events) and the simulated time, per stride.
+// difference-quotient Jacobian's), Jacobian evaluations, Newton set-ups and iterations,
+// root-function evaluations (the contact and fall events), error-test and Newton failures, and the
+// simulated time, per stride.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -97,6 +98,19 @@ StrideRuns run_strides(benchmark::State& state, const Simulator& sim, const Firs
   return out;
 }
 
+// The counts per stride as the benchmark's counters.
+void report_counts(benchmark::State& state, const StrideRuns& r) {
+  state.counters["steps"] = r.per_stride(r.total.steps);
+  state.counters["rhs"] = r.per_stride(r.total.rhs_evals);
+  state.counters["jacobians"] = r.per_stride(r.total.jac_evals);
+  state.counters["setups"] = r.per_stride(r.total.linear_setups);
+  state.counters["newton_iterations"] = r.per_stride(r.total.newton_iters);
+  state.counters["roots"] = r.per_stride(r.total.root_evals);
+  state.counters["error_fails"] = r.per_stride(r.total.error_test_fails);
+  state.counters["newton_fails"] = r.per_stride(r.total.newton_conv_fails);
+  state.counters["run_ok"] = r.ok ? 1 : 0;
+}
+
 void BM_CoupledStride(benchmark::State& state) {
   CoupledGaitModel model;
   const Setup setup = best_known();
@@ -115,16 +129,9 @@ void BM_CoupledStride(benchmark::State& state) {
   options.own_vector_arithmetic = state.range(2) != 0;
   Simulator sim(model.dynamics(), options);
   add_gait_events(sim);
-  const StrideRuns r = run_strides(state, sim, stride);
-  state.counters["cvode_steps_per_stride"] = r.per_stride(r.total.steps);
-  state.counters["rhs_evals_per_stride"] = r.per_stride(r.total.rhs_evals);
-  state.counters["jac_evals_per_stride"] = r.per_stride(r.total.jac_evals);
-  state.counters["root_evals_per_stride"] = r.per_stride(r.total.root_evals);
-  state.counters["newton_iters_per_stride"] = r.per_stride(r.total.newton_iters);
-  state.counters["linear_setups_per_stride"] = r.per_stride(r.total.linear_setups);
+  report_counts(state, run_strides(state, sim, stride));
   state.counters["stride_time_s"] = stride.duration;
   state.counters["stride_completed"] = stride.completed ? 1 : 0;
-  state.counters["run_ok"] = r.ok ? 1 : 0;
   state.SetLabel(std::string(options.eigen_linear_solver ? "Eigen LU, " : "SUNLinSol_Dense, ") +
                  (options.analytic_jacobian ? "analytic Jacobian, " : "difference-quotient Jacobian, ") +
                  (options.own_vector_arithmetic ? "" : "SUNDIALS' vectors, ") + setup.source +
@@ -198,15 +205,9 @@ void BM_StrideLevers(benchmark::State& state) {
   Simulator sim(model.dynamics(), options);
   add_gait_events(sim);
   const StrideRuns r = run_strides(state, sim, stride);
-  state.counters["steps"] = r.per_stride(r.total.steps);
-  state.counters["rhs"] = r.per_stride(r.total.rhs_evals);
-  state.counters["jacobians"] = r.per_stride(r.total.jac_evals);
-  state.counters["setups"] = r.per_stride(r.total.linear_setups);
-  state.counters["error_fails"] = r.per_stride(r.total.error_test_fails);
-  state.counters["newton_fails"] = r.per_stride(r.total.newton_conv_fails);
+  report_counts(state, r);
   state.counters["stride_over_rhs_time"] = r.seconds_per_run / (rhs_seconds * r.per_stride(r.total.rhs_evals));
   state.counters["map_error"] = stride_map_error(options);
-  state.counters["run_ok"] = r.ok ? 1 : 0;
   state.SetLabel(lever.name);
 }
 BENCHMARK(BM_StrideLevers)->DenseRange(0, static_cast<int>(std::size(kStrideLevers)) - 1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
