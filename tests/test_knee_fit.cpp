@@ -1,10 +1,13 @@
 // The knee fit: recovery of known parameters (k, c and a cylinder mount) from noisy synthetic
 // knee angles with profile intervals covering them, a parameter ending on its bound, several
-// cycles and a held-out one, records without a belt speed, and the refusal of bad input.
+// cycles and a held-out one, an interval end at a jump, a local minimum told by its profile,
+// records without a belt speed, and the refusal of bad input.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -127,23 +130,32 @@ TEST(KneeFit, ADampingEndingOnItsBoundIsNotIdentifiedAndSaysWhy) {
   EXPECT_EQ(fit.k, 20400);  // not free: the file's value
 }
 
-// With the rest length at 166 mm the bundled record's fit sits at the edge of a cliff of the cost
-// (below c ~ 212 N s/m at k = 13295 N/m the knee response jumps to another branch, about 20 deg
-// RMS; README's fit_landscape.png): the profile's lower end is that jump, and it says so.
+// With the rest length at 166 mm the bundled record's k, c fit sits at the edge of a cliff of the
+// cost (below it in c the knee response jumps to another branch, about 20 deg RMS;
+// docs/prosthesis.md, fit_landscape.png): c's profile, with k fixed at that fit's value, ends at
+// that jump, and says so.
 TEST(KneeFit, AnIntervalEndAtAJumpOfTheResponseIsMarked) {
-  // c alone, k fixed at the two-parameter fit's value.
   const gait_test::TempDir folder("params_l0_166");
-  gait_test::copy_params(default_params_dir(), folder,
-                         {{"prosthesis.yaml", {{"hydraulic_rest_length", "0.166"}, {"hydraulic_stiffness", "13294.7"}}}});
+  gait_test::copy_params(default_params_dir(), folder, {{"prosthesis.yaml", {{"hydraulic_rest_length", "0.166"}}}});
   ProsthesisExperimentOptions eo;
   eo.params_dir = folder.str();
-  const ProsthesisExperiment experiment(eo);
-  KneeFitOptions options;
+  KneeFitOptions both;  // k and c from the default start, no profiles: where the cliff is
+  both.profiles = false;
+  both.run.progress = false;
+  const KneeFitResult nested = fit_knee(ProsthesisExperiment(eo), both);
+  ASSERT_TRUE(nested.converged) << nested.report;
+
+  const gait_test::TempDir at_k("params_l0_166_k");
+  char k[32];
+  std::snprintf(k, sizeof k, "%.17g", nested.k);
+  gait_test::copy_params(folder.str(), at_k, {{"prosthesis.yaml", {{"hydraulic_stiffness", k}}}});
+  eo.params_dir = at_k.str();
+  KneeFitOptions options;  // c alone
   options.free = {"c"};
   options.start = {{"c", 240}};
   options.grid_points = 0;
   options.run.progress = false;
-  const KneeFitResult fit = fit_knee(experiment, options);
+  const KneeFitResult fit = fit_knee(ProsthesisExperiment(eo), options);
   const FittedParameter& c = fit.parameters.at(0);
   EXPECT_TRUE(c.identified) << c.verdict;
   EXPECT_TRUE(c.lower_end_is_jump) << c.verdict;
@@ -151,6 +163,35 @@ TEST(KneeFit, AnIntervalEndAtAJumpOfTheResponseIsMarked) {
   EXPECT_NE(c.verdict.find("jump"), std::string::npos) << c.verdict;
   // The cliff is much nearer than the curvature puts a 95 % end (1.96 standard errors).
   EXPECT_LT(c.value - c.interval_lower, 0.5 * c.std_error) << c.verdict;
+}
+
+// A fit that stops in a local minimum is told by its profiles: the single-axis knee on the
+// bundled record, from its default start (half the file's k and c), stops at about 9.2 deg RMS,
+// and a profile refit reaches a valley below it (docs/prosthesis.md). The fit then reports the
+// lower point, calls no parameter identified, and a fit restarted there goes at least as low as
+// the cost the profile reported: the lower minimum is real, not an artefact of the profile.
+TEST(KneeFit, ALocalMinimumIsReportedWithTheLowerPointItsProfileFound) {
+  ProsthesisExperimentOptions eo;
+  eo.model = "prosthesis_single_axis";
+  const ProsthesisExperiment experiment(eo);
+  KneeFitOptions options;
+  options.run.progress = false;
+  set_knee_start(experiment, std::nullopt, std::nullopt, options);
+  const KneeFitResult fit = fit_knee(experiment, options);
+  ASSERT_EQ(fit.lower_minimum.size(), 2u) << fit.report;
+  EXPECT_LT(fit.lower_minimum_rms_deg, fit.rms_deg - 1.0) << fit.report;
+  for (const FittedParameter& p : fit.parameters) {
+    EXPECT_FALSE(p.identified) << p.name << ": " << p.verdict;
+    EXPECT_NE(p.verdict.find("local minimum"), std::string::npos) << p.verdict;
+  }
+
+  KneeFitOptions restart = options;
+  restart.start = {{"k", fit.lower_minimum[0]}, {"c", fit.lower_minimum[1]}};
+  restart.grid_points = 0;
+  restart.profiles = false;
+  const KneeFitResult there = fit_knee(experiment, restart);
+  EXPECT_LE(there.rms_deg, fit.lower_minimum_rms_deg + 1e-9) << there.report;
+  EXPECT_LT(there.rms_deg, fit.rms_deg - 1.0) << there.report;
 }
 
 // Several measured cycles fitted together: the total RMS is the samples' mean over both, and a
