@@ -65,6 +65,9 @@ if(sundials_stamp AND EXISTS "${GAIT_SUNDIALS_ROOT}/lib/libsundials_cvodes.a")
   set(SUNDIALS_INCLUDE_DIR "${GAIT_SUNDIALS_ROOT}/include")
   set(SUNDIALS_LIBS "${GAIT_SUNDIALS_ROOT}/lib/libsundials_cvodes.a")
   message(STATUS "SUNDIALS: the optimised CVODES in ${GAIT_SUNDIALS_ROOT}")
+  # Installed with the runtime (cmake/install.cmake), and linked from there by its package.
+  set(GAIT_SUNDIALS_INSTALL_INCLUDE include/gaitgen/sundials)
+  set(GAIT_SUNDIALS_INSTALL_LIBS "\${_IMPORT_PREFIX}/lib/gaitgen/libsundials_cvodes.a")
 else()
   find_path(SUNDIALS_INCLUDE_DIR cvodes/cvodes.h REQUIRED)
   foreach(lib cvodes nvecserial sunmatrixdense sunlinsoldense)
@@ -72,6 +75,8 @@ else()
     list(APPEND SUNDIALS_LIBS ${SUNDIALS_${lib}_LIB})
   endforeach()
   message(STATUS "SUNDIALS: the installed libraries (unoptimised; scripts/install_deps.sh builds a faster CVODES)")
+  set(GAIT_SUNDIALS_INSTALL_INCLUDE ${SUNDIALS_INCLUDE_DIR})
+  set(GAIT_SUNDIALS_INSTALL_LIBS ${SUNDIALS_LIBS})
 endif()
 
 add_subdirectory(generator)   # the code generator (GiNaC) and the model descriptions it reads
@@ -82,6 +87,10 @@ enable_testing()
 # (scripts/install_deps.sh installs them); without them its tests report themselves skipped.
 # Debian's interpreter, whose numpy, pytest and matplotlib the install script installs (not another
 # python3 that may come first on PATH).
+# -DPython_EXECUTABLE=v/bin/python (a virtual environment's, say) is taken as Python3_EXECUTABLE.
+if(DEFINED Python_EXECUTABLE AND NOT DEFINED Python3_EXECUTABLE)
+  set(Python3_EXECUTABLE ${Python_EXECUTABLE})
+endif()
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3)
 endif()
@@ -118,3 +127,5 @@ else()
            COMMAND sh -c "echo 'skipped: bench_mujoco is not built (needs libmujoco-dev and GAIT_BENCH=ON)'; exit 77")
   set_tests_properties(MuJoCo.AgreesWithTheGeneratedKernels PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+
+include(cmake/install.cmake)  # cmake --install build --prefix P (README "Installation")

@@ -4,6 +4,7 @@
 #pragma once
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <iostream>
@@ -95,9 +96,12 @@ inline int run_app(const std::function<int()>& body) {
   }
 }
 
-// <out>/<stem>.csv and <stem>.png: computed and measured knee angle over the last cycle.
+// <out>/<stem>.csv and <stem>.png: computed and measured knee angle over the last cycle. The title
+// gives `rms_deg` when given (a fit's own RMS for this cycle, as its report states it), else the
+// run's.
 inline void write_knee_comparison(const std::string& out, const std::string& stem, const ProsthesisRun& run,
-                                  const ProsthesisExperiment& experiment, const std::string& label) {
+                                  const ProsthesisExperiment& experiment, const std::string& label,
+                                  double rms_deg = std::nan("")) {
   write_csv_metadata(out + "/" + stem + ".csv", {{"note", experiment.describe() + "; " + label}});
   AtomicFile csv(out + "/" + stem + ".csv");
   csv.stream() << "phase_percent,knee_model_deg,knee_measured_deg\n";
@@ -111,7 +115,8 @@ inline void write_knee_comparison(const std::string& out, const std::string& ste
   csv.commit();
   Figure fig;
   char title[256];
-  std::snprintf(title, sizeof title, "Prosthetic knee angle over the gait cycle (RMS difference %.2f deg)", run.rms_deg);
+  std::snprintf(title, sizeof title, "Prosthetic knee angle over the gait cycle (RMS difference %.2f deg)",
+                std::isfinite(rms_deg) ? rms_deg : run.rms_deg);
   fig.title = title;
   fig.xlabel = "gait cycle [% from heel strike]";
   fig.ylabel = "knee angle [deg], flexion positive";

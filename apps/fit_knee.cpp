@@ -280,10 +280,10 @@ int main(int argc, char** argv) {
     }
     for (std::size_t i = 0; i < fitted.size(); ++i)
       gait::write_knee_comparison(out, i ? "fit_cycle" + std::to_string(cycles[i]) : "fit", r.best[i], *fitted[i],
-                                  label + " (cycle " + std::to_string(cycles[i]) + ")");
+                                  label + " (cycle " + std::to_string(cycles[i]) + ")", r.rms_per_cycle[i]);
     if (held_out && r.validation.ok())
       gait::write_knee_comparison(out, "validation", r.validation, *held_out,
-                                  label + " (held-out cycle " + std::to_string(validation_cycle) + ")");
+                                  label + " (held-out cycle " + std::to_string(validation_cycle) + ")", r.validation_rms_deg);
     if (!r.landscape.xs.empty()) write_landscape(out, r);
 
     for (const gait::FittedParameter& p : r.parameters) {

@@ -11,13 +11,15 @@
 //
 // Writes <out>/continuation.csv (one row per k, written as it is done: Ctrl-C and rerun resumes
 // after the last finished k, whose fixed point is in the file) and continuation.png (largest
-// eigenvalue modulus, stride time and speed against k). c stays at params/prosthesis.yaml unless
-// --c-over-k is given (the paper's prosthesis: c/k = 0.05 s).
+// eigenvalue modulus, stride time and speed against k). c stays at the knee's constants file
+// (<params>/<model>.yaml) unless --c or --c-over-k is given (the paper's prosthesis: c/k = 0.05 s).
+// --model prosthesis_single_axis follows the single-axis knee's stiffness [N m/rad] instead.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "apps/app_common.hpp"
@@ -26,6 +28,7 @@
 #include "runtime/support/parallel_map.hpp"
 #include "runtime/support/interrupt.hpp"
 #include "runtime/support/resumable_results.hpp"
+#include "runtime/support/shared_files.hpp"
 
 using namespace gait;
 
@@ -67,12 +70,18 @@ int main(int argc, char** argv) {
   CLI::App app{"Follow the periodic gait of the coupled model through a range of the hydraulic stiffness k"};
   gait::use_command_line_conventions(app);
   std::string k_text = "20400,18000,16000,14000,12000,10000,8000", start_state, out = "out/gait_k", params;
+  std::string model_name = "prosthesis";
   double c_over_k = -1;
+  std::optional<double> c_fixed;
   int settle_iterates = 3, walk_strides = 20;
   bool difference_jacobian = false;
   unsigned threads = 0;
-  app.add_option("--k", k_text, "hydraulic stiffness values [N/m], comma-separated, in continuation order");
-  app.add_option("--c-over-k", c_over_k, "damping c = (this) k [s] (default: c of params/prosthesis.yaml)");
+  app.add_option("--k", k_text, "knee stiffness values (four-bar: hydraulic k [N/m]), comma-separated, in continuation order");
+  auto* c_option = app.add_option("--c", c_fixed, "knee damping at every k (four-bar: [N s/m]; default: the constants file's)");
+  app.add_option("--c-over-k", c_over_k, "damping c = (this) k [s] (default: the constants file's c)")->excludes(c_option);
+  app.add_option("--model", model_name,
+                 "prosthesis description models/<NAME>.yaml, constants <params>/<NAME>.yaml: prosthesis (four-bar knee) or "
+                 "prosthesis_single_axis");
   app.add_option("--start-state", start_state, "fixed point of the first k's neighbour (find_gait's fixed_point_state.json)")
       ->required();
   app.add_option("--settle", settle_iterates, "iterates of F before each refinement");
@@ -86,19 +95,21 @@ int main(int argc, char** argv) {
   if (const auto status = gait::parse_command_line(app, argc, argv)) return *status;
   return run_app([&]() -> int {
     const std::vector<double> ks = parse_list(k_text, "--k");
-    for (double k : ks) checked_knee_stiffness("--k [N/m]", k);
+    for (double k : ks) checked_knee_stiffness("--k", k);
+    if (c_fixed) checked_knee_damping("--c", *c_fixed);
     if (c_over_k != -1) check_range("--c-over-k [s]", c_over_k, 0.0, 10.0);
     if (settle_iterates < 0 || walk_strides < 1) throw ParameterError("--settle must be >= 0 and --strides >= 1");
     PoincareOptions base;
     base.model.params_dir = params;
+    base.model.prosthesis_model = model_name;
+    if (c_fixed) base.model.hydraulic_damping = *c_fixed;
     const CoupledGaitModel reference(base.model);
+    const auto [knee_k, knee_c] = reference.knee_constants();  // names and units of this knee's constants
     const StrideStateMap F0(base);
     Eigen::VectorXd s = F0.coordinates(read_state_file(start_state, reference));
     bool previous_unstable = false;  // the last finished k's orbit had a multiplier outside the unit circle
     ensure_directory(out);
     InterruptGuard guard;
-    const double default_damping =
-        load_params(params.empty() ? default_params_dir() : params, "prosthesis.yaml").get_nonnegative("hydraulic_damping", "N s/m");
     // The leading multiplier's real and imaginary parts tell how stability is lost: through -1 (a
     // flip: period doubling), +1, or a complex pair (a torus).
     std::vector<std::string> columns = {"k",           "c",             "converged",      "scaled_residual",
@@ -107,10 +118,11 @@ int main(int argc, char** argv) {
                                         "backward_columns", "walk_stride_spread"};
     const int first_s = static_cast<int>(columns.size());
     for (const auto& n : F0.names()) columns.push_back("s_" + n);
-    std::string fingerprint = "gait_continuation v3; k " + k_text + "; c/k " + format_field(c_over_k) + "; settle " +
+    std::string fingerprint = "gait_continuation v4; model " + model_name + "; k " + k_text + "; c " +
+                              (c_fixed ? format_field(*c_fixed) : std::string("file")) + "; c/k " + format_field(c_over_k) + "; settle " +
                               std::to_string(settle_iterates) + "; strides " + std::to_string(walk_strides) +
                               (difference_jacobian ? "; difference Jacobian" : "; monodromy") +
-                              "; start " + start_state + "; params " + (params.empty() ? default_params_dir() : params) +
+                              "; start " + start_state + "; params " + gait::display_path(params.empty() ? default_params_dir() : params) +
                               "; inputs " + inputs_fingerprint({start_state, params.empty() ? default_params_dir() : params});
     ResumableResults results(out + "/continuation.csv", fingerprint, columns);
 
@@ -123,13 +135,13 @@ int main(int argc, char** argv) {
       if (results.done(index)) {  // resume: carry on exactly as the run that recorded this k did
         const std::vector<std::string> f = results.fields(index);
         if (std::isnan(std::stod(f[6]))) {  // the gait was lost here (no stride time): that run stopped
-          std::fprintf(stderr, "gait_continuation: k = %g N/m: the gait was lost here before; stopping\n", ks[i]);
+          std::fprintf(stderr, "gait_continuation: k = %g %s: the gait was lost here before; stopping\n", ks[i], knee_k.unit.c_str());
           break;
         }
         if (f[2] == "1")  // a converged fixed point is the next start
           for (int j = 0; j < s.size(); ++j) s[j] = std::stod(f[first_s + j]);
         previous_unstable = std::stod(f[4]) > 1;
-        std::fprintf(stderr, "gait_continuation: k = %g N/m done before\n", ks[i]);
+        std::fprintf(stderr, "gait_continuation: k = %g %s done before\n", ks[i], knee_k.unit.c_str());
         continue;
       }
       if (interrupted()) break;
@@ -139,7 +151,7 @@ int main(int argc, char** argv) {
       const StrideStateMap F(fixed_point_map_options(o));
       {
         char label[160];
-        std::snprintf(label, sizeof label, "gait_continuation: k = %g N/m (%zu of %zu); this run", ks[i], i + 1, ks.size());
+        std::snprintf(label, sizeof label, "gait_continuation: k = %g %s (%zu of %zu); this run", ks[i], knee_k.unit.c_str(), i + 1, ks.size());
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
         std::fprintf(stderr, "%s\n", ProgressReporter::format_line(label, computed, to_compute, elapsed).c_str());
       }
@@ -147,7 +159,7 @@ int main(int argc, char** argv) {
       // previous k's loss of stability, refine from its fixed point directly.
       const SettleResult settled = settle(F, s, previous_unstable ? 0 : settle_iterates, "settle");
       if (interrupted()) break;
-      std::vector<double> row = {ks[i], c_over_k != -1 ? c_over_k * ks[i] : default_damping};
+      std::vector<double> row = {ks[i], c_over_k != -1 ? c_over_k * ks[i] : knee_c.value};
       if (settled.s.size() == 0) {
         std::fprintf(stderr, "gait_continuation: at k = %g the gait is lost (%s); stopping\n", ks[i], settled.message.c_str());
         row.insert(row.end(), {0, NAN, NAN, 0, NAN, NAN, 0, NAN, NAN, NAN, 0, NAN});
@@ -177,8 +189,8 @@ int main(int argc, char** argv) {
                              static_cast<double>(g.jacobian.backward_components.size()), stride_spread(walk)});
       for (int j = 0; j < g.fixed_point.size(); ++j) row.push_back(g.fixed_point[j]);
       results.record(index, row);
-      std::fprintf(stderr, "gait_continuation: k = %g N/m: %s, leading eigenvalue %.4f%+.4fi (|.| %.4f), stride %.4f s, %zu of %d strides walked\n",
-                   ks[i], g.converged() ? "converged" : "not converged", g.jacobian.ok ? g.eigen.eigenvalues[0].real() : NAN,
+      std::fprintf(stderr, "gait_continuation: k = %g %s: %s, leading eigenvalue %.4f%+.4fi (|.| %.4f), stride %.4f s, %zu of %d strides walked\n",
+                   ks[i], knee_k.unit.c_str(), g.converged() ? "converged" : "not converged", g.jacobian.ok ? g.eigen.eigenvalues[0].real() : NAN,
                    g.jacobian.ok ? g.eigen.eigenvalues[0].imag() : NAN, g.eigen.largest_modulus, stride_time,
                    walk.gait.strides.size(), walk_strides);
       ++computed;
@@ -205,12 +217,12 @@ int main(int argc, char** argv) {
       speed.x.push_back(ks[i]), speed.y.push_back(std::stod(f[9]));
     }
     Figure a, b;
-    a.title = "Periodic gait of the coupled model against the hydraulic knee stiffness k (converged fixed points)";
-    a.xlabel = "k [N/m]";
+    a.title = "Periodic gait of the coupled model against the knee stiffness (converged fixed points)";
+    a.xlabel = knee_k.name + " [" + knee_k.unit + "]";
     a.ylabel = "largest eigenvalue modulus";
     a.series = {modulus, unit};
     a.height = 400;
-    b.xlabel = "k [N/m]";
+    b.xlabel = knee_k.name + " [" + knee_k.unit + "]";
     b.ylabel = "s, m/s";
     b.series = {stride, speed};
     b.key = "right center";  // between the stride times (about 1.2 s) and the speeds (about 1.05 m/s)

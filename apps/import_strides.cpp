@@ -16,12 +16,13 @@
 #include "apps/app_common.hpp"
 #include "runtime/presentation/import_figures.hpp"
 #include "runtime/signals/stride_import.hpp"
+#include "runtime/support/shared_files.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Import time-normalised strides of a subject (both sides) as the project's gait records"};
   gait::use_command_line_conventions(app);
-  std::string strides_path = std::string(GAIT_SOURCE_DIR) + "/data/amputee/hood2020_strides.csv";
-  std::string subjects_path = std::string(GAIT_SOURCE_DIR) + "/data/amputee/subjects.csv", out = "out/amputees";
+  std::string strides_path = gait::shared_file("data/amputee/hood2020_strides.csv");
+  std::string subjects_path = gait::shared_file("data/amputee/subjects.csv"), out = "out/amputees";
   std::string params_dir = gait::default_params_dir();
   std::vector<std::string> codes;
   gait::StrideImportOptions options;

@@ -49,8 +49,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "prosthesis_sim: %s\n", experiment.describe().c_str());
     const std::string k_unit = experiment.tunable("k").unit, c_unit = experiment.tunable("c").unit;
     const gait::ProsthesisRun run = experiment.simulate(k, c, cycles);
-    const std::string note = "prosthesis (" + options.model + ") driven by " + experiment.describe() + "; k = " +
-                             std::to_string(k) + " " + k_unit + ", c = " + std::to_string(c) + " " + c_unit;
+    char label[160];
+    std::snprintf(label, sizeof label, "k = %g %s, c = %g %s", k, k_unit.c_str(), c, c_unit.c_str());
+    const std::string note = "prosthesis (" + options.model + ") driven by " + experiment.describe() + "; " + label;
     const std::string ended_early = run.ok() ? "" : run.sim.message;
     run.sim.trajectory.write_csv(out + "/trajectory.csv", note, ended_early);
     gait::write_motion_files(experiment.system(), run.sim.trajectory, out,
@@ -61,8 +62,6 @@ int main(int argc, char** argv) {
       std::cerr << "prosthesis_sim: " << run.sim.message << "\n";
       return gait::exit_code(run.sim.outcome);
     }
-    char label[160];
-    std::snprintf(label, sizeof label, "k = %g %s, c = %g %s", k, k_unit.c_str(), c, c_unit.c_str());
     gait::write_knee_comparison(out, "knee", run, experiment, label);
     std::printf("knee angle RMS difference over the last cycle: %.3f deg (%s, %d cycles)\n", run.rms_deg, label, cycles);
     std::printf("CVODE: %ld steps, %ld RHS evaluations, %ld Jacobian evaluations over %d cycles\n",

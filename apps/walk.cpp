@@ -42,6 +42,7 @@
 #include "apps/reference_options.hpp"
 #include "runtime/support/atomic_file.hpp"
 #include "runtime/support/csv_metadata.hpp"
+#include "runtime/support/shared_files.hpp"
 #include "runtime/walker/coupled_gait.hpp"
 #include "runtime/walker/eq18_completion.hpp"
 #include "runtime/walker/walk_driver.hpp"
@@ -308,7 +309,7 @@ int main(int argc, char** argv) {
     so.params_dir = params_dir;
     const WalkStart start = choose_walk_start(model, so);
     const Eq18Vector& eta = start.eta;
-    const std::string& eta_source = start.source;
+    const std::string eta_source = gait::display_path(start.source);  // as the shared folder names it
     const WalkSettings& settings = start.settings;
     const std::vector<double>& y0 = start.y0;
     const double completion_residual = start.completion_residual;
@@ -343,7 +344,15 @@ int main(int argc, char** argv) {
     write_steps_csv(w, out + "/steps.csv");
     char label[128];
     std::snprintf(label, sizeof label, "%d of %d strides, %s", walked, strides, outcome.c_str());
-    write_motion_files(model.system(), tr, out, std::string("Coupled model walking: ") + label, note.str(), opensim);
+    const auto [knee_k, knee_c] = model.knee_constants();
+    char knee[200];
+    std::snprintf(knee, sizeof knee, "%s = %.4g %s, %s = %.4g %s", knee_k.name.c_str(), knee_k.value, knee_k.unit.c_str(),
+                  knee_c.name.c_str(), knee_c.value, knee_c.unit.c_str());
+    const std::string page_title = "Coupled model walking" + (gait_name.empty() ? std::string() : ", the " + gait_name + " gait") +
+                                   ": " + label;
+    const std::string page_note = "side 1: the healthy leg (CPG-driven), side 2: the prosthesis (" + model_name + "; " + knee +
+                                  "); start " + eta_source + "; CPG " + cpg_file;
+    write_motion_files(model.system(), tr, out, page_title, page_note, opensim);
 
     nlohmann::json j;
     j["outcome"] = outcome;

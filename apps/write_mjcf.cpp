@@ -32,7 +32,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -40,6 +39,7 @@
 #include "apps/command_line.hpp"
 #include "coupled.hpp"
 #include "runtime/mechanics/assembly.hpp"
+#include "runtime/support/atomic_file.hpp"
 
 namespace {
 
@@ -243,14 +243,11 @@ std::string mjcf(const double* p) {
 int main(int argc, char** argv) {
   CLI::App app{"Write the MJCF (MuJoCo XML) file of the coupled model from the generated parameter defaults"};
   gait::use_command_line_conventions(app);
-  std::string out = std::string(GAIT_SOURCE_DIR) + "/models/coupled.mjcf.xml";
+  std::string out = "coupled.mjcf.xml";  // the committed copy: --out models/coupled.mjcf.xml
   app.add_option("--out", out, "output file")->capture_default_str();
   if (const auto status = gait::parse_command_line(app, argc, argv)) return *status;
   try {
-    const std::string xml = mjcf(gc::descriptor.param_defaults);
-    std::ofstream f(out);
-    f << xml;
-    if (!f) throw std::runtime_error("cannot write " + out);
+    gait::write_file_atomic(out, mjcf(gc::descriptor.param_defaults));
     std::cout << "wrote " << out << "\n";
   } catch (const std::exception& e) {
     std::cerr << "write_mjcf: " << e.what() << "\n";

@@ -19,11 +19,10 @@ target_compile_definitions(fuzz_description PRIVATE GAIT_FUZZ_MODELS_DIR="${CMAK
 
 add_executable(fuzz_gait_csv fuzz_gait_csv.cpp
   ${CMAKE_SOURCE_DIR}/runtime/signals/gait_data.cpp ${CMAKE_SOURCE_DIR}/runtime/signals/csv_table.cpp
-  ${CMAKE_SOURCE_DIR}/runtime/support/parameters.cpp)
+  ${CMAKE_SOURCE_DIR}/runtime/support/parameters.cpp ${CMAKE_SOURCE_DIR}/runtime/support/shared_files.cpp)
 target_include_directories(fuzz_gait_csv PRIVATE ${CMAKE_SOURCE_DIR})
 target_include_directories(fuzz_gait_csv SYSTEM PRIVATE ${SUNDIALS_INCLUDE_DIR})
 target_link_libraries(fuzz_gait_csv PRIVATE yaml-cpp Eigen3::Eigen)
-target_compile_definitions(fuzz_gait_csv PRIVATE GAIT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 foreach(t fuzz_description fuzz_gait_csv)
   target_compile_options(${t} PRIVATE ${GAIT_FUZZ_FLAGS})

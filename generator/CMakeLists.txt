@@ -29,7 +29,7 @@ add_custom_command(
   DEPENDS gaitgen ${GAIT_MODEL_FILES}
   COMMENT "Deriving the dynamics and emitting kernels into ${GAIT_GENERATED_DIR}")
 add_library(gait_generated STATIC ${generated_sources})
-target_include_directories(gait_generated PUBLIC ${GAIT_GENERATED_DIR})
+target_include_directories(gait_generated PUBLIC $<BUILD_INTERFACE:${GAIT_GENERATED_DIR}> $<INSTALL_INTERFACE:include/gaitgen/generated>)
 # Compiler flags of the generated kernels (README "Performance": the measured effect of -march).
 set(GAIT_KERNEL_FLAGS "-O3" CACHE STRING "compile options of the generated kernels, e.g. -O3;-march=native")
 target_compile_options(gait_generated PRIVATE ${GAIT_KERNEL_FLAGS})

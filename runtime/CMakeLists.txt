@@ -28,17 +28,22 @@ set(gait_layer_deps_presentation gait_walker gait_prosthesis)
 foreach(layer ${GAIT_RUNTIME_LAYERS})
   file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
   add_library(gait_${layer} STATIC ${layer_sources})
-  target_include_directories(gait_${layer} PUBLIC ${CMAKE_SOURCE_DIR})
+  target_include_directories(gait_${layer} PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}> $<INSTALL_INTERFACE:include/gaitgen>)
   target_link_libraries(gait_${layer} PUBLIC ${gait_layer_deps_${layer}})
 endforeach()
 target_link_libraries(gait_support PUBLIC gait_generated Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
-target_compile_definitions(gait_support PUBLIC GAIT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# No path is compiled in: the runtime finds params/, data/ and models/ from its program's location
+# (runtime/support/shared_files.hpp), through the build tree's share/gaitgen link made here or an
+# install prefix's share/gaitgen.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share)
+file(CREATE_LINK ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/share/gaitgen SYMBOLIC)
 if(MPI_CXX_FOUND)
   target_link_libraries(gait_support PUBLIC MPI::MPI_CXX)
   target_compile_definitions(gait_support PUBLIC GAIT_WITH_MPI)
 endif()
-target_include_directories(gait_integration SYSTEM PUBLIC ${SUNDIALS_INCLUDE_DIR})
-target_link_libraries(gait_integration PUBLIC ${SUNDIALS_LIBS})
+target_include_directories(gait_integration SYSTEM PUBLIC $<BUILD_INTERFACE:${SUNDIALS_INCLUDE_DIR}>
+                           $<INSTALL_INTERFACE:${GAIT_SUNDIALS_INSTALL_INCLUDE}>)
+target_link_libraries(gait_integration PUBLIC "$<BUILD_INTERFACE:${SUNDIALS_LIBS}>" "$<INSTALL_INTERFACE:${GAIT_SUNDIALS_INSTALL_LIBS}>")
 target_link_libraries(gait_numerics PUBLIC Ceres::ceres Pagmo::pagmo)
 target_link_libraries(gait_prosthesis PUBLIC Ceres::ceres)
 # pagmo's cmaes holds Eigen vectors that libpagmo allocates with plain malloc (Debian's build:

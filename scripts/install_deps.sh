@@ -12,6 +12,7 @@ packages=(
   libmujoco-dev  # the independent check of M, h, N against MuJoCo (bench/mujoco; a ctest test)
   python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib  # the Python module gaitgen (python/)
   python3-yaml  # scripts/reproduce_results.py reads scripts/results.yaml
+  python3-venv  # the module installed into a virtual environment (tests/install/check_install.sh)
   libopenmpi-dev openmpi-bin  # the MPI back end of sweeps, swarms and Jacobians (runtime/support/distributed.hpp; mpirun tests)
   chromium  # headless, for the test that opens the animation page (walk, prosthesis_sim: animation.html)
 )

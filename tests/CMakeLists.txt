@@ -12,7 +12,7 @@ foreach(src ${test_sources})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE gait_runtime gaitgen_core GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
-    GAIT_BINARY_DIR="${CMAKE_BINARY_DIR}" GAIT_GENERATED_DIR="${GAIT_GENERATED_DIR}")
+    GAIT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" GAIT_BINARY_DIR="${CMAKE_BINARY_DIR}" GAIT_GENERATED_DIR="${GAIT_GENERATED_DIR}")
   if(GAIT_SANITIZE)  # tests/sanitizer_build.hpp
     target_compile_definitions(${name} PRIVATE GAIT_SANITIZER_BUILD=1)
   endif()
@@ -32,6 +32,28 @@ if(NOT GAIT_SANITIZE)
 else()
   add_test(NAME Readme.TourCommandsRun COMMAND sh -c "echo 'skipped in the sanitizer build (the tour uses the Python module)'; exit 77")
   set_tests_properties(Readme.TourCommandsRun PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+
+# No committed file names a path of a machine (scripts/check_machine_paths.py; needs git).
+find_program(GAIT_PYTHON3 NAMES python3 REQUIRED)
+add_test(NAME Repository.NoMachinePathInCommittedFiles
+         COMMAND ${GAIT_PYTHON3} ${CMAKE_SOURCE_DIR}/scripts/check_machine_paths.py ${CMAKE_SOURCE_DIR})
+
+# The installed tree: a moved prefix's programs, the CMake package from an external project, and
+# the Python module from the prefix and from a virtual environment (tests/install/check_install.sh).
+# The sanitizer build checks the code, not the packaging: there it is skipped.
+if(NOT GAIT_SANITIZE)
+  set(install_python ${GAIT_PYTHON3})
+  if(Python3_EXECUTABLE)
+    set(install_python ${Python3_EXECUTABLE})
+  endif()
+  add_test(NAME Install.RelocatablePrefixProgramsPackageAndModule
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${install_python})
+  set_tests_properties(Install.RelocatablePrefixProgramsPackageAndModule PROPERTIES TIMEOUT 600)
+else()
+  add_test(NAME Install.RelocatablePrefixProgramsPackageAndModule
+           COMMAND sh -c "echo 'skipped in the sanitizer build (it checks the packaging, which the main build installs)'; exit 77")
+  set_tests_properties(Install.RelocatablePrefixProgramsPackageAndModule PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
 # The committed results recomputed and compared (scripts/reproduce_results.sh --check) for the fast

@@ -162,7 +162,7 @@ TEST(GeneratedSources, CommittedMjcfIsWhatWriteMjcfWrites) {
                           " > /dev/null 2> " + quote((scratch / "stderr.txt").string());
   ASSERT_EQ(std::system(cmd.c_str()), 0) << read(scratch / "stderr.txt");
   EXPECT_TRUE(read(fresh) == read(kSource + "/models/coupled.mjcf.xml"))
-      << "models/coupled.mjcf.xml is stale: run build/apps/write_mjcf (then bench_mujoco --check)";
+      << "models/coupled.mjcf.xml is stale: run build/apps/write_mjcf --out models/coupled.mjcf.xml (then bench_mujoco --check)";
 }
 
 TEST(GeneratedSources, EveryFileCarriesTheGeneratedBanner) {

@@ -42,6 +42,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <map>
 #include <random>
 #include <fstream>
@@ -369,7 +370,8 @@ mjModel* load_bare(const std::string& file, char* err, int err_sz) {
   std::ostringstream out;
   for (std::string line; std::getline(in, line);)
     if (line.find("<site") == std::string::npos && line.find("<geom") == std::string::npos) out << line << '\n';
-  char tmp[] = "/tmp/bench_mujoco_XXXXXX.xml";
+  std::string name = (std::filesystem::temp_directory_path() / "bench_mujoco_XXXXXX.xml").string();
+  char* tmp = name.data();
   const int fd = mkstemps(tmp, 4);
   if (fd < 0) {
     std::snprintf(err, err_sz, "cannot create a temporary file");

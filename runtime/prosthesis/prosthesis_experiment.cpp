@@ -3,6 +3,7 @@
 #include "runtime/mechanics/assembly.hpp"
 #include "runtime/mechanics/leg_length.hpp"
 #include "runtime/support/resumable_results.hpp"
+#include "runtime/support/shared_files.hpp"
 
 #include <cmath>
 #include <optional>
@@ -15,7 +16,7 @@ ProsthesisExperiment::ProsthesisExperiment(const ProsthesisExperimentOptions& op
   if (options_.params_dir.empty()) options_.params_dir = default_params_dir();
   if (options_.gait_csv.empty()) options_.gait_csv = default_gait_csv_path();
   if (options_.events_csv.empty()) options_.events_csv = default_gait_events_path();
-  if (options_.subject_file.empty()) options_.subject_file = std::string(GAIT_SOURCE_DIR) + "/data/gait_primary.subject.yaml";
+  if (options_.subject_file.empty()) options_.subject_file = shared_file("data/gait_primary.subject.yaml");
   check_range("--hip-y-scale", options_.drive.hip_y_scale, 0.0, 3.0);
   check_range("--thigh-scale", options_.drive.thigh_scale, 0.0, 3.0);
   check_range("--harmonics", options_.harmonics, 1, 40);

@@ -10,6 +10,7 @@
 
 #include "runtime/signals/csv_table.hpp"
 #include "runtime/support/parameters.hpp"
+#include "runtime/support/shared_files.hpp"
 
 namespace gait {
 
@@ -115,12 +116,12 @@ GaitEvents load_gait_events(const std::string& path, const std::string& method) 
   return events;
 }
 
-std::string default_gait_csv_path() { return std::string(GAIT_SOURCE_DIR) + "/data/gait_primary.csv"; }
+std::string default_gait_csv_path() { return shared_file("data/gait_primary.csv"); }
 
-std::string default_gait_forces_path() { return std::string(GAIT_SOURCE_DIR) + "/data/gait_primary_extra.csv"; }
+std::string default_gait_forces_path() { return shared_file("data/gait_primary_extra.csv"); }
 
 std::string default_gait_events_path() {
-  return std::string(GAIT_SOURCE_DIR) + "/data/gait_primary_events.csv";
+  return shared_file("data/gait_primary_events.csv");
 }
 
 const std::vector<double>& GaitCycle::column(const std::string& name) const {
@@ -130,7 +131,7 @@ const std::vector<double>& GaitCycle::column(const std::string& name) const {
 }
 
 std::string GaitCycle::describe() const {
-  return "'" + source + "' cycle [" + format_time(t_start) + ", " + format_time(t_end) + "] s";
+  return "'" + display_path(source) + "' cycle [" + format_time(t_start) + ", " + format_time(t_end) + "] s";
 }
 
 CycleOptions cycle_options_for(const GaitRecord& record, const ParameterSet& subject) {

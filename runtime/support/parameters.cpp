@@ -8,6 +8,8 @@
 #include <map>
 #include <sstream>
 
+#include "runtime/support/shared_files.hpp"
+
 namespace gait {
 
 ParameterSet ParameterSet::load(const std::string& path) {
@@ -156,7 +158,7 @@ const std::string& ParameterSet::text(const std::string& name) const {
 
 std::string default_params_dir() {
   if (const char* env = std::getenv("GAIT_PARAMS_DIR")) return env;
-  return std::string(GAIT_SOURCE_DIR) + "/params";
+  return shared_file("params");
 }
 
 int ParameterSet::line(const std::string& name) const {

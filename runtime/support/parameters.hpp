@@ -69,7 +69,7 @@ class ParameterSet {
   std::map<std::string, std::pair<std::string, int>> texts_;  // name -> (text, line)
 };
 
-// The project's params/ folder (compiled-in source path), or $GAIT_PARAMS_DIR when set.
+// The shared folder's params/ (runtime/support/shared_files.hpp), or $GAIT_PARAMS_DIR when set.
 std::string default_params_dir();
 // Loads `<dir>/<file>` (this and known_parameter_names: runtime/support/parameter_folder.cpp). A file of the parameter folder that the runtime knows (contact.yaml,
 // prosthesis.yaml, solver.yaml, walk.yaml, healthy_joints.yaml, gait_quality.yaml,

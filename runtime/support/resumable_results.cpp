@@ -18,6 +18,7 @@
 #include "runtime/support/csv_metadata.hpp"
 #include "runtime/support/distributed.hpp"
 #include "runtime/support/parallel_map.hpp"
+#include "runtime/support/shared_files.hpp"
 
 namespace gait {
 namespace {
@@ -62,7 +63,8 @@ std::string inputs_fingerprint(const std::vector<std::string>& paths) {
     std::ifstream in(file, std::ios::binary);
     std::stringstream content;
     if (in) content << in.rdbuf();
-    text += file.string() + "\n" + (in ? content.str() : "<missing>") + "\n";
+    // Named as reports name it, so that the same inputs give the same fingerprint on every machine.
+    text += display_path(file.string()) + "\n" + (in ? content.str() : "<missing>") + "\n";
   };
   for (const std::string& path : paths) {
     std::error_code ec;

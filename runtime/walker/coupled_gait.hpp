@@ -97,6 +97,13 @@ class CoupledGaitModel {
   std::string params_dir() const { return params_dir_; }
   // The person's body the model was built with; null for the default body.
   const SubjectBody* body() const { return body_.get(); }
+  // The knee's stiffness and damping the model walks with (the options' or the constants file's),
+  // by their names in that file and with its units.
+  struct KneeConstant {
+    std::string name, unit;
+    double value = 0;
+  };
+  std::pair<KneeConstant, KneeConstant> knee_constants() const { return knee_constants_; }
 
   // Sum of the body masses of both subsystems (model parameters) and gravity.
   double total_mass() const;
@@ -115,6 +122,7 @@ class CoupledGaitModel {
   ContactParameters contact_;
   WalkSettings walk_;
   SolverOptions solver_;
+  std::pair<KneeConstant, KneeConstant> knee_constants_;
 };
 
 }  // namespace gait

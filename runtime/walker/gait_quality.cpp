@@ -7,6 +7,7 @@
 
 #include "runtime/signals/knee_features.hpp"
 #include "runtime/support/atomic_file.hpp"
+#include "runtime/support/shared_files.hpp"
 
 namespace gait {
 
@@ -171,7 +172,7 @@ MeasuredGait load_measured_gait(const MeasuredGaitSources& s) {
     m.stance_share = stance_share(m.vertical_force, kPlateContactThreshold / weight);
     char mass[32];
     std::snprintf(mass, sizeof mass, "%.1f", m.body_mass);
-    m.description += "; vertical force " + s.forces + " (grf_y / " + mass + " kg g)";
+    m.description += "; vertical force " + display_path(s.forces) + " (grf_y / " + mass + " kg g)";
   }
   return m;
 }

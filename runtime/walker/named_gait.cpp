@@ -4,11 +4,12 @@
 #include <filesystem>
 
 #include "runtime/support/parameters.hpp"
+#include "runtime/support/shared_files.hpp"
 
 namespace gait {
 
 namespace {
-std::string gaits_dir() { return std::string(GAIT_SOURCE_DIR) + "/params/gaits"; }
+std::string gaits_dir() { return shared_file("params/gaits"); }
 }  // namespace
 
 std::vector<std::string> named_gaits() {
@@ -28,12 +29,12 @@ NamedGait load_named_gait(const std::string& name) {
     throw ParameterError("--gait '" + name + "' is not a named gait of " + gaits_dir() + " (known: " + list + ")");
   }
   const ParameterSet p = ParameterSet::load(gaits_dir() + "/" + name + ".yaml");
-  // Relative to the repository: as written when run from its root (so reports name the files as
-  // the gait file does), else from the compiled-in source path.
+  // Relative to the shared folder (the repository's layout); reports name them so again
+  // (display_path).
   const auto path = [&](const std::string& key) {
     const std::string v = p.text(key);
-    if (v.empty() || v[0] == '/' || std::filesystem::exists(v) || std::filesystem::exists(v + ".csv")) return v;
-    return std::string(GAIT_SOURCE_DIR) + "/" + v;
+    if (v.empty() || v[0] == '/') return v;
+    return shared_file(v);
   };
   NamedGait g;
   g.name = name, g.source = p.source();
