@@ -4,10 +4,14 @@ errors, the GIL released during simulations, and Ctrl-C.
 Run by ctest (Python.Tests) with PYTHONPATH=<build>/python and GAIT_BINARY_DIR=<build>.
 """
 import csv
+import doctest
+import inspect
 import json
 import os
+import re
 import signal
 import subprocess
+import tempfile
 import threading
 
 import numpy as np
@@ -210,15 +214,221 @@ def test_ctrl_c_stops_a_sweep_and_raises_keyboard_interrupt():
     assert gaitgen.simulate_prosthesis(cycles=1)["outcome"] == "completed"
 
 
-def test_python_defaults_are_the_command_lines():
-    """walk(strides=...) and simulate_prosthesis(cycles=...) default to what walk and prosthesis_sim
-    --help state as their defaults (apps/command_line.hpp shows every default)."""
-    import re
-    import tempfile
+def app_help(app):
     with tempfile.TemporaryDirectory() as d:
-        walk_help = run_app("walk", "--help", cwd=d).stdout
-        sim_help = run_app("prosthesis_sim", "--help", cwd=d).stdout
-    strides = int(re.search(r"--strides INT=(\d+)", walk_help).group(1))
-    cycles = int(re.search(r"--cycles INT=(\d+)", sim_help).group(1))
-    assert f"strides: int = {strides}" in gaitgen.walk.__doc__
-    assert f"cycles: int = {cycles}" in gaitgen.simulate_prosthesis.__doc__
+        return run_app(app, "--help", cwd=d).stdout
+
+
+def test_python_defaults_are_the_command_lines():
+    """walk(strides=...), simulate_prosthesis(cycles=...) and every fit_knee parameter that is an
+    option of the app default to what the apps' --help states (apps/command_line.hpp shows every
+    default)."""
+    strides = int(re.search(r"--strides INT=(\d+)", app_help("walk")).group(1))
+    cycles = int(re.search(r"--cycles INT=(\d+)", app_help("prosthesis_sim")).group(1))
+    assert inspect.signature(gaitgen.walk).parameters["strides"].default == strides
+    assert inspect.signature(gaitgen.simulate_prosthesis).parameters["cycles"].default == cycles
+    fit_help = app_help("fit_knee")
+    python = inspect.signature(gaitgen.fit_knee).parameters
+    checked = set()
+    for option, value in re.findall(r"^\s+--([a-z-]+) (?:INT|UINT|FLOAT|TEXT)=(\S+)", fit_help, re.M):
+        if option == "out":
+            continue  # the app's output folder: the Python result is the return value
+        default = python[option.replace("-", "_")].default
+        if option == "fit-window":
+            assert value == "[]" and "default 0,100" in fit_help and default == (0.0, 100.0)
+        elif value.startswith("["):  # a list: [k,c], or [] (not given: None in Python)
+            assert (default or []) == ([] if value == "[]" else value[1:-1].split(",")), option
+        elif value == "nan":
+            assert default is None, option  # not given: from the data
+        else:
+            assert default == type(default)(value), option
+        checked.add(option)
+    assert {"cycles", "max-iterations", "landscape", "validation-cycle", "fit-cycles", "free", "model"} <= checked
+    assert python["profiles"].default is True and "--no-profiles" in fit_help
+    assert python["sensitivities"].default is False and python["fresh"].default is False
+
+
+def test_every_option_of_the_fit_app_is_a_parameter():
+    options = set(re.findall(r"^\s+--([a-z-]+)", app_help("fit_knee"), re.M)) - {"help", "out"}
+    python = {o.replace("-", "_").removeprefix("no_") for o in options}
+    assert python <= set(inspect.signature(gaitgen.fit_knee).parameters), python - set(inspect.signature(gaitgen.fit_knee).parameters)
+    assert {"fit_cycles", "validation_cycle", "fit_window", "profiles", "landscape", "max_iterations", "start"} <= python
+
+
+# ---- the fit's options: the app's numbers ----
+
+def test_fit_cycles_and_the_validation_cycle_are_the_apps(tmp_path):
+    """fit_cycles, validation_cycle, max_iterations, landscape, fit_window and profiles reach the same
+    fit as the app's options (a short fit: 3 simulated cycles, few iterations, no profiles)."""
+    cli = run_app("fit_knee", "--cycles", "3", "--max-iterations", "4", "--landscape", "3", "--no-profiles",
+                  "--fit-cycles", "2", "--validation-cycle", "1", "--fit-window", "10,100", "--out", "fit", cwd=tmp_path)
+    assert cli.returncode == 0, cli.stderr
+    expected = json.loads((tmp_path / "fit" / "fit.json").read_text())
+    fit = gaitgen.fit_knee(cycles=3, max_iterations=4, landscape=3, profiles=False, fit_cycles=[2], validation_cycle=1,
+                           fit_window=(10, 100))
+    assert fit["k"] == pytest.approx(expected["k_N_per_m"], rel=1e-9)
+    assert fit["rms_per_cycle"][0] == pytest.approx(expected["fitted_cycles"][0]["rms_deg"], rel=1e-9)
+    assert fit["validation_cycle"] == expected["validation"]["cycle"] == 1
+    assert fit["validation_rms_deg"] == pytest.approx(expected["validation"]["rms_deg"], rel=1e-9)
+    assert fit["validation"]["rms_deg"] == pytest.approx(fit["validation_rms_deg"], rel=1e-12)
+    assert np.isnan(fit["parameters"]["hydraulic_stiffness"]["interval_lower"])  # profiles off
+    landscape = read_csv(tmp_path / "fit" / "fit_landscape.csv")
+    assert fit["landscape"]["rms_deg"].shape == (3, 3)
+    np.testing.assert_allclose(fit["landscape"]["rms_deg"].ravel(), [float(r["rms_deg"]) for r in landscape], rtol=1e-8)
+
+    both = gaitgen.fit_knee(cycles=3, grid_points=2, max_iterations=3, landscape=0, profiles=False, fit_cycles=[1, 2])
+    assert both["fit_cycles"] == [1, 2] and both["rms_per_cycle"].shape == (2,) and len(both["best_per_cycle"]) == 2
+    assert both["validation_cycle"] == 0 and both["validation"] is None and np.isnan(both["validation_rms_deg"])
+    assert both["landscape"] is None
+    with pytest.raises(gaitgen.BadInput, match=r"^validation_cycle \(the record's events have 2 cycles\) = 3"):
+        gaitgen.fit_knee(validation_cycle=3)
+    with pytest.raises(gaitgen.BadInput, match=r"^fit_cycles .* = 0"):
+        gaitgen.fit_knee(fit_cycles=[0])
+    with pytest.raises(gaitgen.BadInput, match="start: 'ankle_damping' is not a free parameter"):
+        gaitgen.fit_knee(start={"ankle_damping": 1.0})
+
+
+# ---- the docstrings ----
+
+FUNCTIONS = ["models", "evaluate", "simulate_prosthesis", "fit_knee", "period_sweep", "walk"]
+APPS = {"evaluate": "gait_eval", "simulate_prosthesis": "prosthesis_sim", "fit_knee": "fit_knee",
+        "period_sweep": "period_sweep", "walk": "walk"}
+
+
+def sections(doc):
+    """numpydoc sections: {title: lines}, the text before the first one under ''."""
+    out, title, lines = {}, "", doc.splitlines()
+    for i, line in enumerate(lines):
+        if i + 1 < len(lines) and lines[i + 1] and set(lines[i + 1]) == {"-"} and len(lines[i + 1]) == len(line):
+            title = line
+            continue
+        if line and set(line) == {"-"}:
+            continue
+        out.setdefault(title, []).append(line)
+    return out
+
+
+def entries(lines, indent):
+    """{name: (type, description)} of numpydoc entries 'name : type' (or 'a, b : type') at `indent`."""
+    out, name = {}, None
+    for line in lines:
+        m = re.match(" " * indent + r"(\w+(?:, \w+)*) : (.+)$", line)
+        if m:
+            names = m.group(1).split(", ")
+            for n in names:
+                out[n] = [m.group(2), ""]
+            name = names
+        elif name and line.startswith(" " * (indent + 4)):
+            for n in name:
+                out[n][1] += line.strip() + " "
+        elif line.strip() and not line.startswith(" " * (indent + 4)):
+            name = None
+    return out
+
+
+@pytest.mark.parametrize("name", FUNCTIONS)
+def test_every_function_has_a_numpydoc_docstring(name):
+    f = getattr(gaitgen, name)
+    doc = inspect.getdoc(f)
+    s = sections(doc)
+    summary = [l for l in s[""] if l.strip()]
+    assert summary[0].endswith(".") and len(summary[0]) <= 79, summary[0]
+    if name in APPS:
+        assert f"``{APPS[name]}" in " ".join(summary), "the extended summary names the app it mirrors"
+    signature = inspect.signature(f)
+    documented = entries(s.get("Parameters", []), 0)
+    assert set(documented) == set(signature.parameters)
+    for p in signature.parameters.values():
+        type_, text = documented[p.name]
+        if p.default is inspect.Parameter.empty:
+            continue
+        if p.default is None:
+            assert type_.endswith("optional") and "Default" in text, p.name
+        else:
+            assert f"default {p.default!r}" in type_, (p.name, type_, p.default)
+        assert len(text) > 20, p.name
+    assert [l for l in s["Returns"] if l and not l.startswith(" ")], "the returned type"
+    raises = [l for l in s["Raises"] if l and not l.startswith(" ")]
+    assert raises == (["TypeError"] if name == "models" else ["BadInput"])
+    assert any(l.startswith(">>> ") for l in s["Examples"])
+    assert "(" in str(signature) and "->" in str(signature), "help() shows the real signature"
+
+
+def test_the_module_docstring_lists_every_function():
+    s = sections(gaitgen.__doc__)
+    assert [l for l in s[""] if l][0].endswith(".")
+    listed = [l for l in s["Routine listings"] if l and not l.startswith(" ")]
+    assert listed == FUNCTIONS + ["BadInput"]
+    assert "Examples" in s
+
+
+def returned_keys(doc):
+    return set(entries(sections(doc)["Returns"], 4))
+
+
+def test_the_documented_keys_are_the_returned_ones():
+    results = {
+        "evaluate": gaitgen.evaluate("double_pendulum"),
+        "simulate_prosthesis": gaitgen.simulate_prosthesis(cycles=1),
+        "period_sweep": gaitgen.period_sweep(start=20400, stop=14000, points=2, cycles=4, transient=2),
+        "walk": gaitgen.walk(strides=1),
+        "fit_knee": gaitgen.fit_knee(cycles=2, grid_points=0, max_iterations=1, landscape=2, profiles=False),
+    }
+    for name, result in results.items():
+        assert returned_keys(inspect.getdoc(getattr(gaitgen, name))) == set(result), name
+    best = results["fit_knee"]["best"]
+    assert set(best) == returned_keys(gaitgen.simulate_prosthesis.__doc__) - {"k", "c"}
+    assert set(results["fit_knee"]["landscape"]) == {"x", "y", "xs", "ys", "rms_deg"}
+
+
+def test_the_docstrings_examples_run():
+    finder, runner = doctest.DocTestFinder(recurse=False), doctest.DocTestRunner(optionflags=doctest.NORMALIZE_WHITESPACE)
+    tests = [t for name in FUNCTIONS for t in finder.find(getattr(gaitgen, name), name, globs={"gaitgen": gaitgen})]
+    tests += finder.find(gaitgen, "gaitgen", globs={})
+    assert len([t for t in tests if t.examples]) == len(FUNCTIONS) + 1
+    for t in tests:
+        runner.run(t)
+    assert runner.failures == 0
+
+
+# ---- errors from Python: one line, the Python names ----
+
+@pytest.mark.parametrize("call, parameter, shown", [
+    (lambda: gaitgen.fit_knee(k_start="abc"), "k_start", "'abc'"),
+    (lambda: gaitgen.walk(strides="x"), "strides", "'x'"),
+    (lambda: gaitgen.simulate_prosthesis(cycles=2.5), "cycles", "2.5"),
+    (lambda: gaitgen.period_sweep(points="4"), "points", "'4'"),
+    (lambda: gaitgen.fit_knee(fit_cycles=["a"]), "fit_cycles", "['a']"),
+    (lambda: gaitgen.evaluate("prosthesis", None, None, 3), "params", "3"),
+    (lambda: gaitgen.evaluate("prosthesis", q="abc"), "q", "'abc'"),
+    (lambda: gaitgen.fit_knee(threads=-1), "threads", "-1"),
+])
+def test_a_wrong_type_is_bad_input_naming_the_parameter(call, parameter, shown):
+    with pytest.raises(gaitgen.BadInput) as e:
+        call()
+    message = str(e.value)
+    assert "\n" not in message and re.search(rf"\b{parameter}\b", message) and shown in message, message
+
+
+def test_a_wrong_name_stays_a_type_error_in_one_line():
+    with pytest.raises(TypeError, match=r"^walk\(\): got an unexpected keyword argument 'stride'$"):
+        gaitgen.walk(stride=2)
+
+
+def test_messages_name_the_python_parameters_not_the_apps_options():
+    cases = [
+        (lambda: gaitgen.simulate_prosthesis(cycles=1, model="no_such_knee"), r"^model 'no_such_knee' is not"),
+        (lambda: gaitgen.walk(gait="nobody"), r"^gait 'nobody' is not a named gait"),
+        (lambda: gaitgen.walk(paper_g=True, eta=[0.0] * 10), r"^give one of eta, eta_file, state_file and paper_g$"),
+        (lambda: gaitgen.walk(strides=1, cpg_phase=-0.5), r"^cpg_phase must lie in"),
+        (lambda: gaitgen.simulate_prosthesis(cycles=1, hip_y_scale=5), r"^hip_y_scale = 5 is outside"),
+        (lambda: gaitgen.simulate_prosthesis(cycles=1, harmonics=0), r"^harmonics = 0 is outside"),
+        (lambda: gaitgen.fit_knee(max_iterations=-1), r"^max_iterations = -1 is outside"),
+        (lambda: gaitgen.fit_knee(free=[]), r"no free parameter \(free\)"),
+    ]
+    for call, message in cases:
+        with pytest.raises(gaitgen.BadInput, match=message) as e:
+            call()
+        assert "--" not in str(e.value)
+    cli = run_app("prosthesis_sim", "--model", "no_such_knee", cwd=SOURCE)
+    assert cli.returncode == 2 and "--model 'no_such_knee'" in cli.stderr  # the app names its option
