@@ -85,7 +85,7 @@ TEST(CommandLine, AnOutOfRangeKneeConstantIsRefusedWithItsRangeAndWritesNothing)
       {"apps/find_gait", "--k -1 --out result", "--k = -1"},
       {"apps/period_sweep", "--k -1 --out result", "--k = -1"},
       {"apps/period_sweep", "--c -1 --out result", "--c = -1"},
-      {"apps/gait_continuation", "--k 20400,-3 --start-state x.json --out result", "--k [N/m] = -3"},
+      {"apps/gait_continuation", "--k 20400,-3 --start-state x.json --out result", "--k = -3"},
       {"apps/prosthesis_sim", "--k -5 --out result", "k [N/m] = -5"},
       {"apps/fit_knee", "--cycles 0 --out result", "--cycles (simulated cycles per evaluation) = 0"},
       {"apps/fit_knee", "--cycle 9 --out result", "--cycle (the record's events have 2 cycles) = 9"},

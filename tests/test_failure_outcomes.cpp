@@ -511,10 +511,10 @@ TEST(ParameterFiles, ProsthesisSimTakesKAndCFromTheFolderAndFlagsOverrideThem) {
   const std::string params = "--params " + quote(folder.str());
   AppRun r = run_app_cmd("prosthesis_sim", params + " --cycles 1 --out out", dir);
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(motion_note(dir).find("k = 14000.000000 N/m, c = 700.000000 N s/m"), std::string::npos) << motion_note(dir);
+  EXPECT_NE(motion_note(dir).find("k = 14000 N/m, c = 700 N s/m"), std::string::npos) << motion_note(dir);
   r = run_app_cmd("prosthesis_sim", params + " --k 16000 --cycles 1 --out out", dir);
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(motion_note(dir).find("k = 16000.000000 N/m, c = 700.000000 N s/m"), std::string::npos) << motion_note(dir);
+  EXPECT_NE(motion_note(dir).find("k = 16000 N/m, c = 700 N s/m"), std::string::npos) << motion_note(dir);
 }
 
 TEST(BadInput, AnOutOfRangeFileValueNamesTheFileAndTheParameter) {
