@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "apps/command_line.hpp"
+#include "runtime/mechanics/model_loading.hpp"
 #include "runtime/presentation/animation_page.hpp"
 #include "runtime/support/atomic_file.hpp"
 #include "runtime/support/csv_metadata.hpp"
@@ -43,15 +44,27 @@ inline int exit_code(Outcome o) {
   return exit_error;
 }
 
+// --model: a built-in prosthesis (models/<NAME>.yaml built in: prosthesis, the four-bar knee, or
+// prosthesis_single_axis) or a description file of one's own, PATH.yaml, generated and compiled at
+// its first use and cached (runtime/mechanics/model_loading.hpp); its constants are
+// <params>/<NAME or stem>.yaml. --cache: where such files are compiled to.
+inline void add_prosthesis_model_options(CLI::App& app, std::string& model, const std::string& more = "") {
+  app.add_option("--model", model,
+                 "prosthesis: a built-in name (prosthesis: the four-bar knee; prosthesis_single_axis) or a description "
+                 "file PATH.yaml, compiled at its first use; constants <params>/<name or stem>.yaml" + more);
+  app.add_option_function<std::string>(
+      "--cache", [](const std::string& dir) { set_model_cache_dir(dir); },
+      "folder of the compiled --model PATH.yaml (default: $GAIT_MODEL_CACHE, else $XDG_CACHE_HOME/gaitgen, else "
+      "~/.cache/gaitgen)");
+}
+
 inline void add_experiment_options(CLI::App& app, ProsthesisExperimentOptions& o) {
   app.add_option("--data", o.gait_csv, "gait CSV (columns t, hip_x, hip_y, thigh_angle, knee_angle; default: bundled)");
   app.add_option("--events", o.events_csv, "gait events CSV (event,t,method; default: bundled)");
   app.add_option("--subject", o.subject_file,
                  "subject file (segment lengths, stance penetration; belt_speed for a treadmill record without hip_x_ground)");
   app.add_option("--params", o.params_dir, "parameter folder (default: the project's params/)");
-  app.add_option("--model", o.model,
-                 "prosthesis description models/<NAME>.yaml, constants <params>/<NAME>.yaml: prosthesis (four-bar "
-                 "knee, default) or prosthesis_single_axis");
+  add_prosthesis_model_options(app, o.model);
   app.add_option("--cycle", o.cycle, "which measured cycle drives the model (heel strike n to n+1)");
   app.add_option("--events-method", o.events_method,
                  "which heel strikes of the events file count: grf_20N (force plate, default) or kinematic");

@@ -95,9 +95,7 @@ int main(int argc, char** argv) {
                  "CPG phase the map resets to at heel strike, in [0, 1) (default: the --start file's, else params/walk.yaml)");
   app.add_option("--start", start_file, "Eq. (18) JSON file ({\"eta\": [...], \"cpg_phase\": p}) iterated --settle times as a second candidate");
   std::string model_name = "prosthesis";
-  app.add_option("--model", model_name,
-                 "prosthesis description models/<NAME>.yaml, constants <params>/<NAME>.yaml: prosthesis (four-bar "
-                 "knee, default) or prosthesis_single_axis");
+  gait::add_prosthesis_model_options(app, model_name);
   app.add_option("--k", hydraulic_k, "knee stiffness (four-bar: hydraulic k [N/m]; default: the constants file's)");
   app.add_option("--c", hydraulic_c, "knee damping (four-bar: hydraulic c [N s/m]; default: the constants file's)");
   app.add_option("--start-state", start_state_file,

@@ -79,9 +79,7 @@ int main(int argc, char** argv) {
   app.add_option("--k", k_text, "knee stiffness values (four-bar: hydraulic k [N/m]), comma-separated, in continuation order");
   auto* c_option = app.add_option("--c", c_fixed, "knee damping at every k (four-bar: [N s/m]; default: the constants file's)");
   app.add_option("--c-over-k", c_over_k, "damping c = (this) k [s] (default: the constants file's c)")->excludes(c_option);
-  app.add_option("--model", model_name,
-                 "prosthesis description models/<NAME>.yaml, constants <params>/<NAME>.yaml: prosthesis (four-bar knee) or "
-                 "prosthesis_single_axis");
+  add_prosthesis_model_options(app, model_name);
   app.add_option("--start-state", start_state, "fixed point of the first k's neighbour (find_gait's fixed_point_state.json)")
       ->required();
   app.add_option("--settle", settle_iterates, "iterates of F before each refinement");

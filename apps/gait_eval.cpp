@@ -78,7 +78,12 @@ int main(int argc, char** argv) {
   CLI::App app{"gait_eval: evaluate the generated kernels of a model at given states (JSON in, JSON out)"};
   gait::use_command_line_conventions(app);
   std::string model, states, out;
-  app.add_option("--model", model, "model name (e.g. prosthesis, healthy, coupled, double_pendulum)")->required();
+  app.add_option("--model", model,
+                 "model name (e.g. prosthesis, healthy, coupled, double_pendulum) or a description file PATH.yaml, "
+                 "compiled at its first use")->required();
+  app.add_option_function<std::string>(
+      "--cache", [](const std::string& dir) { gait::set_model_cache_dir(dir); },
+      "folder of the compiled --model PATH.yaml (default: $GAIT_MODEL_CACHE, else $XDG_CACHE_HOME/gaitgen)");
   app.add_option("--states", states, "JSON file: one state or a list of {\"q\": {..}, \"qd\": {..}, \"params\": {..}}")
       ->required();
   app.add_option("--out", out, "write the result here (atomically) instead of standard output");

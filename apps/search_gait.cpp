@@ -92,9 +92,7 @@ int main(int argc, char** argv) {
   app.add_option("--space", space_file, "the decision vector with its bounds: a file of the parameter folder or a path (default gait_search_space.yaml)");
   app.add_option("--out", out, "output folder");
   app.add_flag("--fresh", fresh, "discard an existing journal of another configuration");
-  app.add_option("--model", model_name,
-                 "prosthesis description models/<NAME>.yaml, constants <params>/<NAME>.yaml: prosthesis (four-bar knee, "
-                 "default) or prosthesis_single_axis");
+  add_prosthesis_model_options(app, model_name);
   add_reference_options(app, reference_options);
   if (const auto status = gait::parse_command_line(app, argc, argv)) return *status;
   return run_app([&] {

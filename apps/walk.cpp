@@ -267,9 +267,7 @@ int main(int argc, char** argv) {
   app.add_option("--params", params_dir, "parameter folder (default: the project's params/)");
   app.add_option("--cpg-phase", cpg_phase, "initial CPG phase in [0, 1) (default: the eta file's cpg_phase, else params/walk.yaml cpg_initial_phase)");
   app.add_option("--cpg", cpg_file, "CPG parameter file in the parameter folder (default cpg_human.yaml, the human-like gait search's; cpg_walk.yaml: the earlier walking network; cpg.yaml: fitted to the measured gait)");
-  app.add_option("--model", model_name,
-                 "prosthesis description models/<NAME>.yaml, constants <params>/<NAME>.yaml: prosthesis (four-bar "
-                 "knee, default) or prosthesis_single_axis (default start then: params/human_gait_start.json)");
+  add_prosthesis_model_options(app, model_name, " (a model other than prosthesis starts from params/human_gait_start.json)");
   app.add_option("--k", hydraulic_k, "knee stiffness (four-bar: hydraulic k [N/m]; default: the constants file's)");
   app.add_option("--c", hydraulic_c, "knee damping (four-bar: hydraulic c [N s/m]; default: the constants file's)");
   app.add_flag("--quiet", quiet, "no progress on stderr");
@@ -346,9 +344,12 @@ int main(int argc, char** argv) {
     std::snprintf(label, sizeof label, "%d of %d strides, %s", walked, strides, outcome.c_str());
     const auto [knee_k, knee_c] = model.knee_constants();
     char knee[200];
-    std::snprintf(knee, sizeof knee, "%s = %.4g %s, %s = %.4g %s", knee_k.name.c_str(), knee_k.value, knee_k.unit.c_str(),
+    std::snprintf(knee, sizeof knee, "%s = %.6g %s, %s = %.6g %s", knee_k.name.c_str(), knee_k.value, knee_k.unit.c_str(),
                   knee_c.name.c_str(), knee_c.value, knee_c.unit.c_str());
-    const std::string page_title = "Coupled model walking" + (gait_name.empty() ? std::string() : ", the " + gait_name + " gait") +
+    // Without --gait and without a start of the user's, the walk starts from the human gait's state.
+    const bool default_start = state_file.empty() && eta_text.empty() && eta_file.empty() && !paper_g && model_name == "prosthesis";
+    const std::string shown_gait = !gait_name.empty() ? gait_name : default_start ? "human" : "";
+    const std::string page_title = "Coupled model walking" + (shown_gait.empty() ? std::string() : ", the " + shown_gait + " gait") +
                                    ": " + label;
     const std::string page_note = "side 1: the healthy leg (CPG-driven), side 2: the prosthesis (" + model_name + "; " + knee +
                                   "); start " + eta_source + "; CPG " + cpg_file;

@@ -307,6 +307,32 @@ BENCHMARK(BM_Swarm)
 
 }  // namespace
 
+// Built-in kernels against the same description compiled and loaded at run time
+// (models/prosthesis.yaml as --model PATH.yaml, runtime/mechanics/model_loading.hpp): the walker's
+// RHS (range(0) 0) and one stride (range(0) 1), each with the built-in four-bar (range(1) 0) and the
+// loaded one (range(1) 1), in one run. The loaded object is compiled at the first use (cached).
+void BM_LoadedModel(benchmark::State& state) {
+  CoupledGaitOptions options;
+  if (state.range(1) == 1) options.prosthesis_model = std::string(GAIT_SOURCE_DIR) + "/models/prosthesis.yaml";
+  CoupledGaitModel model(options);
+  const FirstStride stride = first_stride(model, best_known());
+  if (!stride.start.ok) {
+    state.SkipWithError(stride.start.message.c_str());
+    return;
+  }
+  if (state.range(0) == 0) {
+    std::vector<double> ydot(stride.start.y.size());
+    DynamicsWorkspace work(model.dynamics());
+    for (auto _ : state) benchmark::DoNotOptimize(model.dynamics().derivatives(work, 0, stride.start.y.data(), ydot.data()));
+  } else {
+    Simulator sim(model.dynamics(), model.solver_options());
+    add_gait_events(sim);
+    report_counts(state, run_strides(state, sim, stride));
+  }
+  state.SetLabel(std::string(state.range(0) == 0 ? "RHS, " : "stride, ") + (state.range(1) == 1 ? "loaded" : "built in"));
+}
+BENCHMARK(BM_LoadedModel)->Args({0, 0})->Args({0, 1})->Args({1, 0})->Args({1, 1})->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+
 BENCHMARK(BM_CoupledStride)->Args({0, 1, 1})->Args({1, 1, 1})->Args({1, 0, 1})->Args({1, 1, 0})->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 BENCHMARK_MAIN();

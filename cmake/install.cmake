@@ -22,7 +22,8 @@ foreach(layer ${GAIT_RUNTIME_LAYERS})
 endforeach()
 set_target_properties(gait_runtime PROPERTIES EXPORT_NAME runtime)
 set_target_properties(gait_generated PROPERTIES EXPORT_NAME generated)
-install(TARGETS ${gait_installed_libraries} gait_runtime gait_generated EXPORT gaitgenTargets
+set_target_properties(gaitgen_core PROPERTIES EXPORT_NAME generator)  # the runtime's model loading runs it
+install(TARGETS ${gait_installed_libraries} gait_runtime gait_generated gaitgen_core EXPORT gaitgenTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/runtime DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitgen FILES_MATCHING PATTERN "*.hpp")
 install(DIRECTORY ${GAIT_GENERATED_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitgen/generated FILES_MATCHING PATTERN "*.hpp")

@@ -4,7 +4,7 @@
 # tests/test_generator_output.cpp fails when they are stale (`cmake --build build --target regen`
 # refreshes them).
 add_library(gaitgen_core STATIC description.cpp derivation.cpp cse.cpp emit_cpp.cpp)
-target_include_directories(gaitgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(gaitgen_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(gaitgen_core PUBLIC PkgConfig::GINAC yaml-cpp)
 
 add_executable(gaitgen main.cpp)

@@ -460,6 +460,11 @@ struct ModelDescriptor {
   const char* knee_damping;
 };
 
+// The layout of ModelDescriptor, for a model compiled and loaded at run time
+// (runtime/mechanics/model_loading.hpp): its object exports gaitgen_descriptor_abi(), which must
+// return this number, and gaitgen_model(), its descriptor. Raised with every change of the struct.
+constexpr int kDescriptorAbi = 1;
+
 // The models emitted together with this file (model_registry.cpp); nullptr for an unknown name.
 const ModelDescriptor* find_model(const char* name);
 extern const ModelDescriptor* const all_models[];

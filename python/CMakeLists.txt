@@ -13,7 +13,7 @@ foreach(layer ${GAIT_RUNTIME_LAYERS})
   set_property(TARGET gait_${layer} PROPERTY POSITION_INDEPENDENT_CODE ON)
   target_compile_options(gait_${layer} PRIVATE -fno-semantic-interposition)
 endforeach()
-set_property(TARGET gait_generated PROPERTY POSITION_INDEPENDENT_CODE ON)
+set_property(TARGET gait_generated gaitgen_core PROPERTY POSITION_INDEPENDENT_CODE ON)  # gaitgen_core: model loading
 target_compile_options(gait_generated PRIVATE -fno-semantic-interposition)
 
 set(gaitgen_python_env "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "GAIT_BINARY_DIR=${CMAKE_BINARY_DIR}"

@@ -35,6 +35,7 @@
 #include "runtime/signals/gait_data.hpp"
 #include "runtime/support/interrupt.hpp"
 #include "runtime/mechanics/kernel_evaluation.hpp"
+#include "runtime/mechanics/model_loading.hpp"
 #include "runtime/prosthesis/knee_fit.hpp"
 #include "runtime/support/parallel_map.hpp"
 #include "runtime/support/parameters.hpp"
@@ -450,6 +451,11 @@ py::dict walk(int strides, std::optional<std::string> state_file, std::optional<
                   "wall_seconds"_a = w.wall_seconds);
 }
 
+std::string set_model_cache(const std::string& folder) {
+  gait::set_model_cache_dir(folder);
+  return gait::model_cache_dir();
+}
+
 std::vector<std::string> models() {
   std::vector<std::string> names;
   for (int i = 0; i < gait_generated::n_models; ++i) names.push_back(gait_generated::all_models[i]->name);
@@ -541,6 +547,8 @@ Routine listings
 ----------------
 models
     The generated models' names.
+set_model_cache
+    Where description files given as ``model`` are compiled to (the apps' ``--cache``).
 evaluate
     Every generated kernel at one state (``gait_eval``).
 simulate_prosthesis
@@ -582,6 +590,37 @@ Examples
 --------
 >>> "prosthesis" in gaitgen.models()
 True
+)~";
+
+constexpr const char* kSetModelCacheDoc = R"~(Sets where description files given as ``model`` are compiled to.
+
+The apps' ``--cache`` for this process: a ``model="PATH.yaml"`` of `evaluate`, `simulate_prosthesis`,
+`fit_knee`, `period_sweep` or `walk` is a description of one's own, generated and compiled into a
+shared object at its first use and cached in this folder (keyed by the description and the
+generator's output), so that later runs and processes compile nothing.
+
+Parameters
+----------
+folder : str
+    The cache folder (made when needed). An empty string restores the default: $GAIT_MODEL_CACHE,
+    else $XDG_CACHE_HOME/gaitgen, else ~/.cache/gaitgen.
+
+Returns
+-------
+str
+    The cache folder now in use.
+
+Raises
+------
+BadInput
+    When `folder` is not a string.
+
+Examples
+--------
+>>> import tempfile
+>>> gaitgen.set_model_cache(tempfile.mkdtemp()) != ""
+True
+>>> _ = gaitgen.set_model_cache("")
 )~";
 
 constexpr const char* kEvaluateDoc = R"~(Every generated kernel of a model at one state.
@@ -1131,6 +1170,7 @@ PYBIND11_MODULE(gaitgen, m) {
   });
   const std::string experiment = kExperimentParameters;
   m.def("models", &models, kModelsDoc);
+  m.def("set_model_cache", &set_model_cache, "folder"_a, kSetModelCacheDoc);
   m.def("evaluate", &evaluate, "model"_a, "q"_a = py::none(), "qd"_a = py::none(), "params"_a = py::none(), kEvaluateDoc);
   m.def("simulate_prosthesis", &simulate_prosthesis, "k"_a = py::none(), "c"_a = py::none(), "cycles"_a = 10,
         "output_per_cycle"_a = 400, "data"_a = py::none(), "events"_a = py::none(), "subject"_a = py::none(),
@@ -1160,7 +1200,7 @@ PYBIND11_MODULE(gaitgen, m) {
   py::exec(kWrapper, scope);
   const py::object checked = scope["checked"];
   const std::pair<const char*, py::tuple> functions[] = {
-      {"models", converters(&models)}, {"evaluate", converters(&evaluate)},
+      {"models", converters(&models)}, {"set_model_cache", converters(&set_model_cache)}, {"evaluate", converters(&evaluate)},
       {"simulate_prosthesis", converters(&simulate_prosthesis)}, {"fit_knee", converters(&fit_knee)},
       {"period_sweep", converters(&period_sweep)}, {"walk", converters(&walk)}};
   for (const auto& [name, convert] : functions) m.attr(name) = checked(m.attr(name), convert, bad_input);

@@ -41,6 +41,19 @@ if(MPI_CXX_FOUND)
   target_link_libraries(gait_support PUBLIC MPI::MPI_CXX)
   target_compile_definitions(gait_support PUBLIC GAIT_WITH_MPI)
 endif()
+# A description loaded at run time (mechanics/model_loading.cpp) runs the generator in-process and
+# is compiled with this build's compiler and the built-in kernels' flags (generator/CMakeLists.txt),
+# so that its results are those of the same description built in.
+target_link_libraries(gait_mechanics PRIVATE gaitgen_core ${CMAKE_DL_LIBS})
+string(TOUPPER "${CMAKE_BUILD_TYPE}" gait_build_type)
+string(REPLACE ";" " " gait_kernel_flags "${GAIT_KERNEL_FLAGS}")
+set(gait_loaded_kernel_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${gait_build_type}} ${gait_kernel_flags} -ffp-contract=off -std=gnu++17")
+if(GAIT_SANITIZE)
+  string(APPEND gait_loaded_kernel_flags " -DGAIT_NO_KERNEL_CLONES")
+endif()
+string(STRIP "${gait_loaded_kernel_flags}" gait_loaded_kernel_flags)
+set_source_files_properties(mechanics/model_loading.cpp PROPERTIES COMPILE_DEFINITIONS
+  "GAIT_KERNEL_CXX=\"${CMAKE_CXX_COMPILER}\";GAIT_KERNEL_CXXFLAGS=\"${gait_loaded_kernel_flags}\"")
 target_include_directories(gait_integration SYSTEM PUBLIC $<BUILD_INTERFACE:${SUNDIALS_INCLUDE_DIR}>
                            $<INSTALL_INTERFACE:${GAIT_SUNDIALS_INSTALL_INCLUDE}>)
 target_link_libraries(gait_integration PUBLIC "$<BUILD_INTERFACE:${SUNDIALS_LIBS}>" "$<INSTALL_INTERFACE:${GAIT_SUNDIALS_INSTALL_LIBS}>")

@@ -54,5 +54,11 @@ for code in ${codes//,/ }; do
       k,c,knee_alignment_offset,knee_neutral --no-profiles
   done
 done
+# The figures docs/amputees.md shows, named <code>_<fit>.png beside the tables.
+for code in ${codes//,/ }; do
+  for f in four_bar_kc_mount single_axis_kc single_axis_kc_alignment_neutral; do
+    [ -f "$out/fits/$code/$f/fit.png" ] && cp "$out/fits/$code/$f/fit.png" "$out/${code}_$f.png"
+  done
+done
 python3 scripts/amputee_table.py "$out" > "$out/fit_table.md"
 echo "wrote $out/fit_table.md" >&2

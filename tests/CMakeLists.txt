@@ -7,9 +7,19 @@ file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 if(GAIT_SANITIZE)
   list(REMOVE_ITEM test_sources ${CMAKE_CURRENT_SOURCE_DIR}/test_knee_fit_calibration.cpp)
 endif()
+# GoogleTest, Eigen, nlohmann::json and the standard headers most tests use are precompiled once,
+# by the first test, and reused by the others (as the apps do, apps/CMakeLists.txt).
+set(pch_owner "")
 foreach(src ${test_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
+  if(NOT pch_owner)
+    target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <Eigen/Dense> <nlohmann/json.hpp> <string> <vector> <map>
+                              <functional> <memory> <sstream> <fstream> <filesystem> <random> <algorithm> <cmath>)
+    set(pch_owner ${name})
+  else()
+    target_precompile_headers(${name} REUSE_FROM ${pch_owner})
+  endif()
   target_link_libraries(${name} PRIVATE gait_runtime gaitgen_core GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     GAIT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" GAIT_BINARY_DIR="${CMAKE_BINARY_DIR}" GAIT_GENERATED_DIR="${GAIT_GENERATED_DIR}")

@@ -26,6 +26,7 @@
 #include "model_descriptor.hpp"
 #include "prosthesis.hpp"
 #include "prosthesis_folded.hpp"
+#include "runtime/mechanics/model_loading.hpp"
 #include "trig_batch.hpp"
 
 namespace {
@@ -224,13 +225,28 @@ TEST(DoublePendulum, MatchesClosedFormMassMatrixBiasAndGravity) {
 }
 
 // ------------------------------------------------------------------------------------------------
-// (b) every model.
+// (b) every model: the built-in ones, then a description compiled and loaded at run time
+// (tests/models/single_axis_with_strap.yaml: a new point pair and force element; its cache is the
+// build tree's, shared with test_model_loading).
+const char* const kLoadedModels[] = {"single_axis_with_strap"};
+constexpr int kNumberLoaded = 1;
+
+const ModelDescriptor& model_at(int i) {
+  if (i < gait_generated::n_models) return *gait_generated::all_models[i];
+  gait::set_model_cache_dir(std::string(GAIT_BINARY_DIR) + "/model_cache");
+  return gait::load_model_description(std::string(GAIT_SOURCE_DIR) + "/tests/models/" + kLoadedModels[i - gait_generated::n_models] + ".yaml");
+}
+
 class EveryModel : public ::testing::TestWithParam<int> {
  protected:
-  const ModelDescriptor& d() const { return *gait_generated::all_models[GetParam()]; }
+  const ModelDescriptor& d() const { return model_at(GetParam()); }
 };
 
-std::string model_name(const ::testing::TestParamInfo<int>& info) { return gait_generated::all_models[info.param]->name; }
+// (Named without loading: the names are listed when the tests are discovered, at build time.)
+std::string model_name(const ::testing::TestParamInfo<int>& info) {
+  return info.param < gait_generated::n_models ? std::string(gait_generated::all_models[info.param]->name)
+                                               : std::string("loaded_") + kLoadedModels[info.param - gait_generated::n_models];
+}
 
 TEST_P(EveryModel, MassMatrixIsSymmetricPositiveDefinite) {
   const ModelDescriptor& m = d();
@@ -503,12 +519,14 @@ TEST_P(EveryModel, RhsTermsEqualDynamicsTermsAtTheFootPointsExactly) {
 
 TEST_P(EveryModel, DescriptorIsConsistentAndFindable) {
   const ModelDescriptor& m = d();
-  EXPECT_EQ(gait_generated::find_model(m.name), &m);
+  if (GetParam() < gait_generated::n_models) {  // built in
+    EXPECT_EQ(gait_generated::find_model(m.name), &m);
+  }
   EXPECT_FALSE(m.parameters_folded);
   for (int i = 0; i < m.n_params; ++i) EXPECT_TRUE(std::isfinite(m.param_defaults[i])) << m.param_names[i];
 }
 
-INSTANTIATE_TEST_SUITE_P(Generated, EveryModel, ::testing::Range(0, gait_generated::n_models), model_name);
+INSTANTIATE_TEST_SUITE_P(Generated, EveryModel, ::testing::Range(0, gait_generated::n_models + kNumberLoaded), model_name);
 
 TEST(Registry, HoldsTheModelsOfModelMdWithTheirCoordinates) {
   EXPECT_GE(gait_generated::n_models, 4);

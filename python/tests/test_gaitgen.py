@@ -105,6 +105,23 @@ def test_model_selects_the_prosthesis_description(tmp_path):
         gaitgen.simulate_prosthesis(cycles=1, model="no_such_knee")
 
 
+def test_a_description_file_is_compiled_and_gives_the_built_in_models_bits(tmp_path, monkeypatch):
+    """model="PATH.yaml": the description compiled and loaded at run time (the apps' --model PATH.yaml);
+    a copy of the built-in single-axis description gives the built-in model's knee to the last bit."""
+    monkeypatch.setenv("GAIT_MODEL_CACHE", os.path.join(os.environ["GAIT_BINARY_DIR"], "model_cache"))
+    copy = tmp_path / "single_axis_copy.yaml"
+    with open(os.path.join(SOURCE, "models", "prosthesis_single_axis.yaml")) as f:
+        copy.write_text(f.read())  # `model: prosthesis_single_axis`: its constants file is that name's
+    built_in = gaitgen.simulate_prosthesis(model="prosthesis_single_axis", cycles=2)
+    loaded = gaitgen.simulate_prosthesis(model=str(copy), cycles=2)
+    assert loaded["outcome"] == "completed", loaded["message"]
+    assert np.array_equal(loaded["knee_model"], built_in["knee_model"])
+    r = gaitgen.evaluate(str(copy), {"a2": 0.3})
+    assert np.array_equal(r["M"], gaitgen.evaluate("prosthesis_single_axis", {"a2": 0.3})["M"])
+    with pytest.raises(gaitgen.BadInput, match="no such description file"):
+        gaitgen.simulate_prosthesis(model=str(tmp_path / "missing.yaml"), cycles=1)
+
+
 def test_simulate_prosthesis_takes_k_and_c_from_the_parameter_folder():
     run = gaitgen.simulate_prosthesis(cycles=1)
     assert (run["k"], run["c"]) == (20400, 1020)  # params/prosthesis.yaml
@@ -249,7 +266,8 @@ def test_python_defaults_are_the_command_lines():
 
 
 def test_every_option_of_the_fit_app_is_a_parameter():
-    options = set(re.findall(r"^\s+--([a-z-]+)", app_help("fit_knee"), re.M)) - {"help", "out"}
+    # --cache is process-wide in Python: gaitgen.set_model_cache
+    options = set(re.findall(r"^\s+--([a-z-]+)", app_help("fit_knee"), re.M)) - {"help", "out", "cache"}
     python = {o.replace("-", "_").removeprefix("no_") for o in options}
     assert python <= set(inspect.signature(gaitgen.fit_knee).parameters), python - set(inspect.signature(gaitgen.fit_knee).parameters)
     assert {"fit_cycles", "validation_cycle", "fit_window", "profiles", "landscape", "max_iterations", "start"} <= python
@@ -290,7 +308,7 @@ def test_fit_cycles_and_the_validation_cycle_are_the_apps(tmp_path):
 
 # ---- the docstrings ----
 
-FUNCTIONS = ["models", "evaluate", "simulate_prosthesis", "fit_knee", "period_sweep", "walk"]
+FUNCTIONS = ["models", "set_model_cache", "evaluate", "simulate_prosthesis", "fit_knee", "period_sweep", "walk"]
 APPS = {"evaluate": "gait_eval", "simulate_prosthesis": "prosthesis_sim", "fit_knee": "fit_knee",
         "period_sweep": "period_sweep", "walk": "walk"}
 

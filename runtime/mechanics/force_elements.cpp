@@ -1,7 +1,11 @@
 #include "runtime/mechanics/force_elements.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <initializer_list>
 #include <sstream>
+
+#include "runtime/mechanics/model_loading.hpp"
 
 
 namespace gait {
@@ -308,7 +312,40 @@ bool is_prosthesis_model(const ModelDescriptor* m) {
 }
 }  // namespace
 
+// The names the experiment and the walker bind a prosthesis by (docs/prosthesis.md, "What a
+// prosthesis description must name"); ParameterError listing those `model` lacks.
+void check_prosthesis_interface(const ModelDescriptor& model, const std::string& file) {
+  const auto lacks = [](const char* const* names, int n, const char* name) {
+    for (int i = 0; i < n; ++i)
+      if (std::string(names[i]) == name) return false;
+    return true;
+  };
+  std::string missing;
+  const auto require = [&](const char* kind, const char* const* names, int n, std::initializer_list<const char*> wanted) {
+    for (const char* w : wanted)
+      if (lacks(names, n, w)) missing += std::string(missing.empty() ? "" : ", ") + kind + " " + w;
+  };
+  require("coordinate", model.coord_names, model.n_coords, {"x", "y", "a2", "a22", "b2"});
+  require("point", model.point_names, model.n_points, {"H", "ankle2", "heel2", "toe2"});
+  require("joint", model.joint_names, model.n_joints, {"knee2", "ankle2"});
+  require("parameter", model.param_names, model.n_params, {"l_t2", "c_t2", "l_s2", "c_s2"});
+  if (!*model.knee_stiffness) missing += std::string(missing.empty() ? "" : ", ") + "a knee_fit section";
+  for (int b = 0; b < model.n_bodies; ++b)
+    if (std::string(model.body_subsystems[b]) != model.body_subsystems[0]) {
+      missing += std::string(missing.empty() ? "" : ", ") + "one subsystem for all bodies";
+      break;
+    }
+  if (!missing.empty())
+    throw ParameterError("--model " + file + ": model '" + model.name + "' is not a prosthesis the experiment and the "
+                         "walker can bind: it lacks " + missing + " (docs/prosthesis.md)");
+}
+
 const ModelDescriptor& prosthesis_model(const std::string& name) {
+  if (is_description_path(name)) {  // a description of the user's, compiled and loaded at run time
+    const ModelDescriptor& loaded = load_model_description(name);
+    check_prosthesis_interface(loaded, name);
+    return loaded;
+  }
   const ModelDescriptor* model = gait_generated::find_model(name.c_str());
   if (is_prosthesis_model(model)) return *model;
   std::string known;
@@ -316,7 +353,32 @@ const ModelDescriptor& prosthesis_model(const std::string& name) {
     if (is_prosthesis_model(gait_generated::all_models[m]))
       known += std::string(known.empty() ? "" : ", ") + gait_generated::all_models[m]->name;
   throw ParameterError("--model '" + name + "' is not a generated prosthesis model (a description with a knee_fit "
-                       "section); known: " + known);
+                       "section); known: " + known + ", or a description file PATH.yaml");
+}
+
+std::string prosthesis_constants_file(const std::string& params_dir, const std::string& model) {
+  const std::filesystem::path dir(params_dir);
+  if (!is_description_path(model)) return (dir / (model + ".yaml")).string();
+  // A description file: its stem's constants, else those of the model it names (a copy of
+  // models/prosthesis.yaml with another geometry keeps `model: prosthesis`, and its constants).
+  const std::string stem_file = (dir / (std::filesystem::path(model).stem().string() + ".yaml")).string();
+  std::error_code ec;
+  if (std::filesystem::exists(stem_file, ec)) return stem_file;
+  const std::string named_file = (dir / (std::string(prosthesis_model(model).name) + ".yaml")).string();
+  return std::filesystem::exists(named_file, ec) ? named_file : stem_file;
+}
+
+ParameterSet prosthesis_constants(const std::string& params_dir, const std::string& model) {
+  const std::string file = prosthesis_constants_file(params_dir, model);
+  std::error_code ec;
+  if (!is_description_path(model) || std::filesystem::exists(file, ec))
+    return load_params(params_dir, std::filesystem::path(file).filename().string());
+  // A description of the user's without a constants file (neither its stem's nor its model
+  // name's): its own parameters' defaults, among which the passive elements' constants must be.
+  const ModelDescriptor& d = prosthesis_model(model);
+  ParameterSet defaults("the parameter defaults of " + model + " (no " + file + ")");
+  for (int i = 0; i < d.n_params; ++i) defaults.set(d.param_names[i], d.param_defaults[i], d.param_units[i]);
+  return defaults;
 }
 
 const ModelDescriptor& knee_model(const MultibodySystem& system) {

@@ -163,9 +163,19 @@ class WeightActivatedDamper : public ForceElement {
 // description gives (params/<model>.yaml). A missing or out-of-range constant is a ParameterError
 // naming the file, the entry and the element.
 ForceList passive_elements(const MultibodySystem& system, const ModelDescriptor& model, const ParameterSet& constants);
-// The generated prosthesis model `name`: a description of one subsystem with a knee (its knee_fit
-// section). Throws ParameterError naming the known ones.
+// The prosthesis model `name`: a built-in generated model (a description of one subsystem with a
+// knee, its knee_fit section), or a description file PATH.yaml compiled and loaded at run time
+// (runtime/mechanics/model_loading.hpp), whose names the experiment and the walker bind to are
+// checked (a ParameterError lists the missing ones). Throws ParameterError naming the known ones.
 const ModelDescriptor& prosthesis_model(const std::string& name);
+// The constants file of prosthesis `model` in `params_dir`: <params_dir>/<name>.yaml for a
+// built-in model; for a description file <params_dir>/<its stem>.yaml, else
+// <params_dir>/<the model name it declares>.yaml (a copy of a built-in description with another
+// geometry keeps its constants), else the stem's (absent: see prosthesis_constants).
+std::string prosthesis_constants_file(const std::string& params_dir, const std::string& model);
+// Its constants (load_params); for a description file without a constants file, the
+// description's own parameter defaults.
+ParameterSet prosthesis_constants(const std::string& params_dir, const std::string& model);
 // The subsystem with a knee (its description's knee_fit names the constants k and c stand for).
 const ModelDescriptor& knee_model(const MultibodySystem& system);
 // The knee stiffness and damping a user gives (--k, --c of every app; k=, c= in Python), declared

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "runtime/mechanics/model_loading.hpp"
 #include "runtime/support/parameters.hpp"
 
 namespace gait {
@@ -64,6 +65,7 @@ std::vector<std::string> names(const char* const* list, int n) { return std::vec
 }  // namespace
 
 const ModelDescriptor& model_by_name(const std::string& name) {
+  if (is_description_path(name)) return load_model_description(name);  // compiled at its first use
   if (const ModelDescriptor* m = gait_generated::find_model(name.c_str())) return *m;
   std::string known;
   for (int i = 0; i < gait_generated::n_models; ++i) known += (i ? ", " : "") + std::string(gait_generated::all_models[i]->name);

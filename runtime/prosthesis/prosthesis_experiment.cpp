@@ -2,6 +2,7 @@
 
 #include "runtime/mechanics/assembly.hpp"
 #include "runtime/mechanics/leg_length.hpp"
+#include "runtime/mechanics/model_loading.hpp"
 #include "runtime/support/resumable_results.hpp"
 #include "runtime/support/shared_files.hpp"
 
@@ -22,7 +23,7 @@ ProsthesisExperiment::ProsthesisExperiment(const ProsthesisExperimentOptions& op
   check_range("--harmonics", options_.harmonics, 1, 40);
   const ParameterSet subject = ParameterSet::load(options_.subject_file);
   const ModelDescriptor* description = &prosthesis_model(options_.model);
-  prosthesis_params_ = load_params(options_.params_dir, options_.model + ".yaml");
+  prosthesis_params_ = prosthesis_constants(options_.params_dir, options_.model);
   contact_params_ = load_params(options_.params_dir, "contact.yaml");
   solver_params_ = load_params(options_.params_dir, "solver.yaml");
 
@@ -260,7 +261,8 @@ ProsthesisRun ProsthesisExperiment::run(const ParameterValues& values, const Par
 std::string ProsthesisExperiment::fingerprint() const {
   const ProsthesisExperimentOptions& o = options_;
   const std::string inputs =
-      inputs_fingerprint({o.gait_csv, o.events_csv, o.subject_file, o.params_dir + "/" + o.model + ".yaml",
+      inputs_fingerprint({o.gait_csv, o.events_csv, o.subject_file, prosthesis_constants_file(o.params_dir, o.model),
+                          is_description_path(o.model) ? o.model : std::string(),
                           o.params_dir + "/contact.yaml", o.params_dir + "/solver.yaml"});
   const SolverOptions so = SolverOptions::from(load_params(o.params_dir, "solver.yaml"));
   const std::string solver = "rtol " + format_field(so.relative_tolerance) + ", atol " + format_field(so.absolute_tolerance) +

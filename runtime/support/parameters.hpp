@@ -31,6 +31,8 @@ struct DataError : std::runtime_error {
 class ParameterSet {
  public:
   ParameterSet() = default;
+  // An empty set whose messages name `source` (values set in code, e.g. a description's defaults).
+  explicit ParameterSet(std::string source) : source_(std::move(source)) {}
   // Reads a YAML mapping name -> {value, unit[, note]} or {text[, note]}. Throws ParameterError.
   static ParameterSet load(const std::string& path);
 

@@ -49,7 +49,7 @@ CoupledGaitModel::CoupledGaitModel(const CoupledGaitOptions& o) {
   walk_ = o.walk_settings ? *o.walk_settings : WalkSettings::from(load_params(params_dir_, "walk.yaml"));
   solver_ = o.solver_options ? *o.solver_options : walking_solver_options(params_dir_);
 
-  const ParameterSet prosthesis = load_params(params_dir_, o.prosthesis_model + ".yaml");
+  const ParameterSet prosthesis = prosthesis_constants(params_dir_, o.prosthesis_model);
   system_->apply_parameters(prosthesis);  // its description parameters (the cylinder's mounts), as the driven prosthesis does
   if (o.body) {
     if (o.body->prosthesis_model != o.prosthesis_model)

@@ -110,7 +110,7 @@ SubjectBody scale_body(const Subject& subject, const Anthropometry& a, const std
   b.prosthesis_model = prosthesis_model_name;
   // The prosthesis as the walker builds it: its description with the constants file's overrides.
   MultibodySystem prosthesis(std::vector<const ModelDescriptor*>{&prosthesis_model(prosthesis_model_name)});
-  prosthesis.apply_parameters(load_params(dir, prosthesis_model_name + ".yaml"));
+  prosthesis.apply_parameters(prosthesis_constants(dir, prosthesis_model_name));
   b.prosthesis_mass = body_mass_of(prosthesis);
   // The intact-equivalent mass: the model's total mass is the measured body mass (header).
   const double per_kg = a.trunk_mass + a.thigh_mass + a.shank_mass + a.foot_mass + a.stump_mass / a.reference_body_mass;
