@@ -136,8 +136,28 @@ std::string style_clause(const std::string& style) {
   return "with dots";
 }
 
+// A legend entry split into rows that fit the figure's width: gnuplot drops the whole key when
+// one entry is wider than the plot ("difficulty fitting plot titles into key"), and it cannot
+// wrap one. The rows break after ", " or "; "; about 9 px per character at the 11 pt font.
+std::vector<std::string> key_rows(const std::string& label, int width_px) {
+  const std::size_t budget = static_cast<std::size_t>(std::max(40, (width_px - 160) / 9));
+  std::vector<std::string> rows;
+  std::string rest = label;
+  while (rest.size() > budget) {
+    std::size_t cut = std::string::npos;
+    for (std::size_t i = 0; i + 1 < rest.size() && i < budget; ++i)
+      if ((rest[i] == ',' || rest[i] == ';') && rest[i + 1] == ' ') cut = i + 1;
+    if (cut == std::string::npos) break;  // nothing to break at: one long row
+    rows.push_back(rest.substr(0, cut));
+    rest = "  " + rest.substr(cut + 1);
+  }
+  rows.push_back(rest);
+  return rows;
+}
+
 // The commands drawing one figure (one panel of a multiplot); data files are written to `dir`
-// as "<prefix><i>.dat".
+// as "<prefix><i>.dat". An entry too long for the width continues on rows of its own, each an
+// empty series whose sample line is not drawn.
 std::string figure_commands(const Figure& figure, const TempDir& dir, const std::string& prefix) {
   std::ostringstream gp;
   gp << "set title " << quoted(figure.title) << "\n"
@@ -162,8 +182,10 @@ std::string figure_commands(const Figure& figure, const TempDir& dir, const std:
     const Series& s = figure.series[i];
     const std::string data = dir.file(prefix + std::to_string(i) + ".dat");
     write_file_atomic(data, series_data(s));
+    const std::vector<std::string> rows = key_rows(s.label, figure.width);
     gp << (i ? ", \\\n     " : "") << quoted(data) << " using 1:2 " << style_clause(s.style)
-       << " " << (s.label.empty() ? std::string("notitle") : "title " + quoted(s.label));
+       << " " << (s.label.empty() ? std::string("notitle") : "title " + quoted(rows[0]));
+    for (std::size_t r = 1; r < rows.size(); ++r) gp << ", \\\n     NaN with lines lt -2 title " << quoted(rows[r]);
   }
   gp << "\n";
   return gp.str();
