@@ -633,7 +633,8 @@ entries of vectors and matrices over the coordinates have the unit of their coor
 Parameters
 ----------
 model : str
-    The model's name (`models` lists them), e.g. 'prosthesis', 'coupled', 'double_pendulum'
+    The model's name (`models` lists them), e.g. 'prosthesis', 'coupled', 'double_pendulum', or a
+    description file 'PATH.yaml', compiled at its first use and cached (`set_model_cache`)
     (``--model``).
 q : dict or array_like, optional
     The generalized coordinates [m or rad]: a dict by coordinate name (coordinates not named: 0) or
@@ -734,7 +735,9 @@ events_method : str, default 'grf_20N'
 model : str, default 'prosthesis'
     The prosthesis description models/<model>.yaml with its constants <params>/<model>.yaml:
     'prosthesis' (the four-bar knee with a hydraulic cylinder) or 'prosthesis_single_axis' (a
-    single-axis knee with a rotational hydraulic unit) (``--model``).
+    single-axis knee with a rotational hydraulic unit), or a description file 'PATH.yaml' of one's
+    own, compiled at its first use and cached (`set_model_cache`), with its constants
+    <params>/<stem>.yaml (``--model``).
 )~";
 
 // The keys of one run of the driven prosthesis (run_dict).
@@ -1094,8 +1097,8 @@ healthy_joint_limits : bool, default True
     The healthy knee's and ankle's stops of params/healthy_joints.yaml; False: without them
     (``--no-healthy-joint-limits``).
 model : str, default 'prosthesis'
-    The prosthesis description: 'prosthesis' (the four-bar knee) or 'prosthesis_single_axis'
-    (``--model``).
+    The prosthesis description: 'prosthesis' (the four-bar knee), 'prosthesis_single_axis', or a
+    description file 'PATH.yaml', compiled at its first use (``--model``).
 subject : str, optional
     A person's file (height [m], body_mass [kg] with the prosthesis): the body is scaled from it by
     Winter's table, params/anthropometry.yaml (``--subject``). Default None: the descriptions'
