@@ -25,7 +25,10 @@ if(GAIT_SANITIZE)
   # -g1: line tables only (the sanitizers' stack traces keep file and line), which compiles the
   # instrumented sources 25-47 % faster than full -g (coupled.cpp 27.5 -> 14.6 s, coupled_gait.cpp
   # 44.4 -> 33.9 s, one run each).
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all -g1)
+  # -O1 (after the build type's -O2, so it wins): instrumented sources compile about a third
+  # faster (knee_fit.cpp 34.9 -> 21.9 s, one run each), which outweighs the slower tests in CI's
+  # time. The kernels keep their own -O3 (GAIT_KERNEL_FLAGS, later on their command line).
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all -g1 -O1)
   add_link_options(-fsanitize=address,undefined)
   # The sanitizer build compiles the kernels once (baseline only; the clones compute the same
   # bits): instrumenting three clones of the coupled kernels took 130 s instead of 37 s per file.

@@ -39,7 +39,8 @@ build() {  # name, sources..., -- libs...
 }
 build fuzz_description fuzz/fuzz_description.cpp generator/description.cpp generator/derivation.cpp \
   generator/cse.cpp -- $(pkg-config --libs ginac yaml-cpp)
-build fuzz_gait_csv fuzz/fuzz_gait_csv.cpp runtime/signals/gait_data.cpp runtime/signals/csv_table.cpp runtime/support/parameters.cpp -- \
+build fuzz_gait_csv fuzz/fuzz_gait_csv.cpp runtime/signals/gait_data.cpp runtime/signals/csv_table.cpp runtime/support/parameters.cpp \
+  runtime/support/shared_files.cpp -- \
   $(pkg-config --libs yaml-cpp)
 
 work=${FUZZ_WORK:-$(mktemp -d "${TMPDIR:-/tmp}/gait-fuzz.XXXXXX")}

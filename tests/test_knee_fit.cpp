@@ -15,6 +15,7 @@
 #include "runtime/prosthesis/knee_fit.hpp"
 #include "runtime/support/resumable_results.hpp"
 #include "tests/params_copy.hpp"
+#include "tests/sanitizer_build.hpp"
 #include "tests/temp_dir.hpp"
 
 using namespace gait;
@@ -135,6 +136,7 @@ TEST(KneeFit, ADampingEndingOnItsBoundIsNotIdentifiedAndSaysWhy) {
 // docs/prosthesis.md, fit_landscape.png): c's profile, with k fixed at that fit's value, ends at
 // that jump, and says so.
 TEST(KneeFit, AnIntervalEndAtAJumpOfTheResponseIsMarked) {
+  GAIT_NUMERICS_IN_THE_MAIN_BUILD_ONLY();  // the profile's code runs under the sanitizers in the recovery test
   const gait_test::TempDir folder("params_l0_166");
   gait_test::copy_params(default_params_dir(), folder, {{"prosthesis.yaml", {{"hydraulic_rest_length", "0.166"}}}});
   ProsthesisExperimentOptions eo;
@@ -171,6 +173,7 @@ TEST(KneeFit, AnIntervalEndAtAJumpOfTheResponseIsMarked) {
 // lower point, calls no parameter identified, and a fit restarted there goes at least as low as
 // the cost the profile reported: the lower minimum is real, not an artefact of the profile.
 TEST(KneeFit, ALocalMinimumIsReportedWithTheLowerPointItsProfileFound) {
+  GAIT_NUMERICS_IN_THE_MAIN_BUILD_ONLY();  // as the jump test
   ProsthesisExperimentOptions eo;
   eo.model = "prosthesis_single_axis";
   const ProsthesisExperiment experiment(eo);
@@ -345,6 +348,7 @@ TEST(KneeFit, SensitivityAndDifferenceJacobiansReachTheSameFit) {
 // c stop improving below a 10 N s/m step, KneeSensitivitiesAgree... above), which moves c's
 // standard error by 3.6 % and the correlations by up to 0.024 here.
 TEST(KneeFit, SensitivityAndDifferenceJacobiansReachTheSameFitWithTheMountFree) {
+  GAIT_NUMERICS_IN_THE_MAIN_BUILD_ONLY();  // the sensitivity fit runs under the sanitizers with k, c free
   const auto [differences, sensitivities] =
       fits_both_ways({"k", "c", "cylinder_lower_offset"},
                      {{"hydraulic_stiffness", 15500}, {"hydraulic_damping", 1380}, {"cylinder_lower_offset", 0.017}});

@@ -70,8 +70,6 @@ class CpgJointDrive : public ForceElement {
 
   const MatsuokaCpg& cpg() const { return cpg_; }
   const CpgDriveOptions& options() const { return opt_; }
-  // The generated joint index (in the MultibodySystem) of each CPG joint.
-  const std::array<int, kCpgJoints>& joint_indices() const { return joint_; }
 
   // Replaces the state initial_state() returns (default: MatsuokaCpg::initial_state). Size 32.
   void set_initial_state(const std::vector<double>& s);

@@ -31,7 +31,6 @@ struct LegPose {
   double depth = 0;       // m, the sole's lowest point below the hip (the hip height if it stands)
   double x_heel = 0, x_toe = 0;  // m, ahead of the hip
   bool toe_lowest = false;
-  double x_lowest() const { return toe_lowest ? x_toe : x_heel; }
 };
 
 LegPose leg_pose(const LegGeometry& g, double thigh, double knee, double ankle) {

@@ -1,7 +1,7 @@
 // What a CSV output is, beside it: `<name>.meta.json` next to `<name>.csv`. Every CSV this project
-// writes starts with its header line (pandas.read_csv reads it without options); what used to be
-// a first '#' comment line (how the run was configured, its fingerprint, whether it ended early)
-// is this JSON sidecar. Readers of this project also accept the older files with the '#' line.
+// writes starts with its header line (pandas.read_csv reads it without options); how the run was
+// configured, its fingerprint and whether it ended early are in this JSON sidecar. Readers of
+// this project also accept files that carry them in a first '#' comment line instead.
 #pragma once
 #include <nlohmann/json.hpp>
 
