@@ -5,6 +5,7 @@
 #include <initializer_list>
 #include <sstream>
 
+#include "runtime/mechanics/kernel_evaluation.hpp"
 #include "runtime/mechanics/model_loading.hpp"
 
 
@@ -315,15 +316,10 @@ bool is_prosthesis_model(const ModelDescriptor* m) {
 // The names the experiment and the walker bind a prosthesis by (docs/prosthesis.md, "What a
 // prosthesis description must name"); ParameterError listing those `model` lacks.
 void check_prosthesis_interface(const ModelDescriptor& model, const std::string& file) {
-  const auto lacks = [](const char* const* names, int n, const char* name) {
-    for (int i = 0; i < n; ++i)
-      if (std::string(names[i]) == name) return false;
-    return true;
-  };
   std::string missing;
   const auto require = [&](const char* kind, const char* const* names, int n, std::initializer_list<const char*> wanted) {
     for (const char* w : wanted)
-      if (lacks(names, n, w)) missing += std::string(missing.empty() ? "" : ", ") + kind + " " + w;
+      if (descriptor_index(names, n, w) < 0) missing += std::string(missing.empty() ? "" : ", ") + kind + " " + w;
   };
   require("coordinate", model.coord_names, model.n_coords, {"x", "y", "a2", "a22", "b2"});
   require("point", model.point_names, model.n_points, {"H", "ankle2", "heel2", "toe2"});
@@ -411,13 +407,17 @@ double checked_knee_damping(const std::string& option, double c) {
   return c;
 }
 
+ParameterSet with_knee_constants(const ModelDescriptor& knee, const ParameterSet& p, double k, double c) {
+  ParameterSet constants = p;
+  if (k > 0) constants.set(knee.knee_stiffness, k, p.unit(knee.knee_stiffness));
+  if (c >= 0) constants.set(knee.knee_damping, c, p.unit(knee.knee_damping));
+  return constants;
+}
+
 ForceList prosthesis_passive_elements(const MultibodySystem& system, const ParameterSet& p, double k, double c) {
   const ModelDescriptor& model = knee_model(system);
   if (k <= 0 && c < 0) return passive_elements(system, model, p);
-  ParameterSet constants = p;
-  if (k > 0) constants.set(model.knee_stiffness, k, p.unit(model.knee_stiffness));
-  if (c >= 0) constants.set(model.knee_damping, c, p.unit(model.knee_damping));
-  return passive_elements(system, model, constants);
+  return passive_elements(system, model, with_knee_constants(model, p, k, c));
 }
 
 ForceList healthy_joint_limits(const MultibodySystem& system, const ParameterSet& p) {

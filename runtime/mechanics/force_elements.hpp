@@ -184,8 +184,11 @@ const ModelDescriptor& knee_model(const MultibodySystem& system);
 // value and this range; inside, the value is returned.
 double checked_knee_stiffness(const std::string& option, double k);
 double checked_knee_damping(const std::string& option, double c);
-// The knee model's passive elements (params/prosthesis.yaml for the four-bar); `k`/`c` override
-// its knee_fit stiffness and damping when positive (k) or non-negative (c).
+// `p` with the knee's knee_fit stiffness and damping replaced by `k` when positive and `c` when
+// non-negative.
+ParameterSet with_knee_constants(const ModelDescriptor& knee, const ParameterSet& p, double k, double c);
+// The knee model's passive elements (params/prosthesis.yaml for the four-bar), with `k`/`c`
+// overriding its constants as with_knee_constants does.
 ForceList prosthesis_passive_elements(const MultibodySystem& system, const ParameterSet& prosthesis,
                                       double knee_stiffness = -1, double knee_damping = -1);
 // The healthy subsystem's passive elements (the knee's extension stop and the ankle's range,

@@ -11,6 +11,12 @@ namespace gait {
 using gait_generated::ModelDescriptor;
 using nlohmann::json;
 
+int descriptor_index(const char* const* names, int n, const std::string& name) {
+  for (int i = 0; i < n; ++i)
+    if (name == names[i]) return i;
+  return -1;
+}
+
 namespace {
 
 std::string join(const char* const* names, int n) {
@@ -19,18 +25,12 @@ std::string join(const char* const* names, int n) {
   return s;
 }
 
-int index_of(const char* const* names, int n, const std::string& name) {
-  for (int i = 0; i < n; ++i)
-    if (name == names[i]) return i;
-  return -1;
-}
-
 // Fills `values` from a JSON object of name: number; `what` names the field in messages.
 void read_named(const json& obj, const std::string& where, const char* what, const char* const* names, int n,
                 std::vector<double>& values) {
   if (!obj.is_object()) throw DataError(where + ": '" + what + "' must be an object of name: number");
   for (const auto& [name, value] : obj.items()) {
-    const int i = index_of(names, n, name);
+    const int i = descriptor_index(names, n, name);
     if (i < 0)
       throw DataError(where + ": unknown " + (std::string(what) == "params" ? "parameter" : "coordinate") +
                       " '" + name + "' in '" + what + "' (the model has: " + join(names, n) + ")");

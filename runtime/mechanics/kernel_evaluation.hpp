@@ -21,6 +21,9 @@ struct KernelState {
 
 // The generated model of that name; DataError listing the known ones otherwise.
 const gait_generated::ModelDescriptor& model_by_name(const std::string& name);
+// The index of `name` in one of a descriptor's name arrays (coord_names, point_names, ...), -1 if
+// it is not there.
+int descriptor_index(const char* const* names, int n, const std::string& name);
 
 // A state {"q": {name: value}, "qd": {...}, "params": {...}}: missing coordinates and rates are 0,
 // missing parameters take the model's defaults. An unknown field or name, a non-number or a

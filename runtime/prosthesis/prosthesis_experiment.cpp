@@ -260,10 +260,10 @@ ProsthesisRun ProsthesisExperiment::run(const ParameterValues& values, const Par
 
 std::string ProsthesisExperiment::fingerprint() const {
   const ProsthesisExperimentOptions& o = options_;
-  const std::string inputs =
-      inputs_fingerprint({o.gait_csv, o.events_csv, o.subject_file, prosthesis_constants_file(o.params_dir, o.model),
-                          is_description_path(o.model) ? o.model : std::string(),
-                          o.params_dir + "/contact.yaml", o.params_dir + "/solver.yaml"});
+  std::vector<std::string> files = {o.gait_csv, o.events_csv, o.subject_file, prosthesis_constants_file(o.params_dir, o.model),
+                                    o.params_dir + "/contact.yaml", o.params_dir + "/solver.yaml"};
+  if (is_description_path(o.model)) files.push_back(o.model);  // a description loaded at run time
+  const std::string inputs = inputs_fingerprint(files);
   const SolverOptions so = SolverOptions::from(load_params(o.params_dir, "solver.yaml"));
   const std::string solver = "rtol " + format_field(so.relative_tolerance) + ", atol " + format_field(so.absolute_tolerance) +
                              " (rates " + format_field(so.rate_absolute_tolerance) + ", internal states " +

@@ -34,14 +34,14 @@ std::string find_share_dir() {
     std::error_code ec;
     if (!fs::is_directory(fs::path(env) / "params", ec))
       throw ParameterError(std::string("GAIT_SHARE_DIR = ") + env + ": no params/ folder there");
-    return fs::absolute(env).lexically_normal().string();
+    return fs::weakly_canonical(env).string();
   }
   std::string searched;
   for (const fs::path& binary : own_binaries()) {
     for (fs::path dir = binary.parent_path(); !dir.empty(); dir = dir.parent_path()) {
       const fs::path candidate = dir / "share" / "gaitgen";
       std::error_code ec;
-      if (fs::is_directory(candidate / "params", ec)) return candidate.string();
+      if (fs::is_directory(candidate / "params", ec)) return fs::weakly_canonical(candidate).string();
       if (dir == dir.root_path()) break;
     }
     searched += (searched.empty() ? "" : ", ") + binary.parent_path().string();
@@ -65,13 +65,12 @@ std::string display_path(const std::string& path) {
   std::error_code ec;
   const fs::path file = fs::weakly_canonical(path, ec);
   if (ec) return path;
-  fs::path share;
+  std::string share;
   try {
-    share = fs::weakly_canonical(share_dir(), ec);
+    share = share_dir();
   } catch (const ParameterError&) {
     return path;  // no shared folder: nothing to be relative to
   }
-  if (ec) return path;
   const fs::path relative = file.lexically_relative(share);
   if (relative.empty() || *relative.begin() == "..") return path;
   return relative.string();

@@ -16,7 +16,8 @@
 
 namespace gait {
 
-// The shared folder (absolute); ParameterError when it cannot be found, saying how to point to it.
+// The shared folder (absolute, links resolved: a build tree's is the source tree); ParameterError
+// when it cannot be found, saying how to point to it.
 const std::string& share_dir();
 // `relative` (e.g. "data/gait_primary.csv") inside the shared folder.
 std::string shared_file(const std::string& relative);

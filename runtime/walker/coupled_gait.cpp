@@ -62,12 +62,9 @@ CoupledGaitModel::CoupledGaitModel(const CoupledGaitOptions& o) {
   for (auto& f : prosthesis_passive_elements(*system_, prosthesis, o.hydraulic_stiffness, o.hydraulic_damping))
     forces.push_back(f);
   const ModelDescriptor& knee = knee_model(*system_);
-  const auto constant = [&](const char* name, double given, bool use_given) {
-    const std::string unit = prosthesis.unit(name);
-    return KneeConstant{name, unit, use_given ? given : prosthesis.get(name, unit)};
-  };
-  knee_constants_ = {constant(knee.knee_stiffness, o.hydraulic_stiffness, o.hydraulic_stiffness > 0),
-                     constant(knee.knee_damping, o.hydraulic_damping, o.hydraulic_damping >= 0)};
+  const ParameterSet walked = with_knee_constants(knee, prosthesis, o.hydraulic_stiffness, o.hydraulic_damping);
+  const auto constant = [&](const char* name) { return KneeConstant{name, walked.unit(name), walked.get(name, walked.unit(name))}; };
+  knee_constants_ = {constant(knee.knee_stiffness), constant(knee.knee_damping)};
   if (o.healthy_joint_limits)
     for (auto& f : healthy_joint_limits(*system_, load_params(params_dir_, "healthy_joints.yaml"))) forces.push_back(f);
   if (o.cpg_drive) {
