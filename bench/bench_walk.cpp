@@ -128,7 +128,7 @@ void BM_CoupledStride(benchmark::State& state) {
   options.analytic_jacobian = state.range(1) != 0;
   options.own_vector_arithmetic = state.range(2) != 0;
   Simulator sim(model.dynamics(), options);
-  add_gait_events(sim);
+  add_gait_events(sim, model);
   report_counts(state, run_strides(state, sim, stride));
   state.counters["stride_time_s"] = stride.duration;
   state.counters["stride_completed"] = stride.completed ? 1 : 0;
@@ -203,7 +203,7 @@ void BM_StrideLevers(benchmark::State& state) {
   const double rhs_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - rhs_start).count() / rhs_calls;
 
   Simulator sim(model.dynamics(), options);
-  add_gait_events(sim);
+  add_gait_events(sim, model);
   const StrideRuns r = run_strides(state, sim, stride);
   report_counts(state, r);
   state.counters["stride_over_rhs_time"] = r.seconds_per_run / (rhs_seconds * r.per_stride(r.total.rhs_evals));
@@ -326,7 +326,7 @@ void BM_LoadedModel(benchmark::State& state) {
     for (auto _ : state) benchmark::DoNotOptimize(model.dynamics().derivatives(work, 0, stride.start.y.data(), ydot.data()));
   } else {
     Simulator sim(model.dynamics(), model.solver_options());
-    add_gait_events(sim);
+    add_gait_events(sim, model);
     report_counts(state, run_strides(state, sim, stride));
   }
   state.SetLabel(std::string(state.range(0) == 0 ? "RHS, " : "stride, ") + (state.range(1) == 1 ? "loaded" : "built in"));

@@ -2,7 +2,7 @@
 # links only the layers below it, so a dependency runs one way:
 #
 #   support       parameters and parameter folders, files, CSV metadata, interrupts, the parallel
-#                 map, MPI distribution, resumable results
+#                 map, MPI distribution, resumable results and the evaluation journal
 #   mechanics     the assembled multibody system (Eq. 15), force elements, the constrained
 #                 dynamics, the assembly of a closed mechanism, kernel evaluation
 #   integration   CVODE(S): the simulator, its linear solver and vector arithmetic

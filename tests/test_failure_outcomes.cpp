@@ -412,15 +412,20 @@ TEST(SolverOutcome, FallIsReported) {
   DynamicsWorkspace work(dyn);
   std::vector<double> y0(dyn.state_size(), 0.0);
   y0[sys.coord("y")] = 1.0;
-  SolverOptions o = default_solver();
-  o.fall_hip_height = 0.5;
-  Simulator sim(dyn, o);
-  sim.add_fall_event();
+  // A stop condition that is a failure (the walker's fall, CoupledGaitModel::fall_event): the
+  // rod's height y falling through 0.5 m.
+  // A plain terminal event at the same root comes first in the list: the failure still wins.
+  Simulator sim(dyn, default_solver());
+  sim.add_event({"half_height", EventSpec::Kind::coordinate_value, sys.coord("y"), 0.5, -1, true});
+  EventSpec fall{"fall", EventSpec::Kind::coordinate_value, sys.coord("y"), 0.5, -1, true};
+  fall.failure = Outcome::fall;
+  fall.failure_message = "fall (hip below 0.5 m)";
+  sim.add_event(fall);
   const SimulationResult r = sim.run(0, y0, 2.0, 0.01);
   ASSERT_EQ(r.outcome, Outcome::fall) << outcome_name(r.outcome) << ": " << r.message;
   // Free fall from 1 m to 0.5 m: t = sqrt(2 * 0.5 / g).
   EXPECT_NEAR(r.t_end, std::sqrt(1.0 / 9.81), 1e-4);
-  EXPECT_NE(r.message.find("fall"), std::string::npos) << r.message;
+  EXPECT_EQ(r.message.rfind("fall (hip below 0.5 m) at t = ", 0), 0u) << r.message;
   expect_time_and_state(r);
   ASSERT_FALSE(r.events.empty());
   EXPECT_EQ(r.events.back().name, "fall");

@@ -55,7 +55,7 @@ TEST(Mechanism, TheFourBarsElementsFromItsDescriptionAreTheHandBuiltLawsWithTheF
   const ParameterSet p = load_params(default_params_dir(), "prosthesis.yaml");
   const ForceList bound = passive_elements(sys, *find_model("prosthesis"), p);
   ASSERT_EQ(bound.size(), 3u);
-  EXPECT_EQ(bound[0]->output_names(), (std::vector<std::string>{"cylinder_length", "cylinder_force"}));
+  EXPECT_EQ(bound[0]->output_names(), (std::vector<std::string>{"hydraulic_cylinder_length", "hydraulic_cylinder_force"}));
   EXPECT_EQ(bound[1]->output_names(), (std::vector<std::string>{"knee2_torque"}));
   EXPECT_EQ(bound[2]->output_names(), (std::vector<std::string>{"ankle2_torque"}));
   // The same laws built by hand from the file (Eqs. 7-8, the knee's extension stop, the ankle).
@@ -72,7 +72,7 @@ TEST(Mechanism, TheFourBarsElementsFromItsDescriptionAreTheHandBuiltLawsWithTheF
   ankle.stop_stiffness = p.get("ankle_stop_stiffness", "N m/rad");
   ankle.stop_damping = p.get("ankle_stop_damping", "N m s/rad");
   const ForceList by_hand = {
-      std::make_shared<HydraulicCylinder>(sys, "hydraulic_cylinder", p.get("hydraulic_stiffness", "N/m"),
+      std::make_shared<LinearSpringDamper>(sys, "hydraulic_cylinder", p.get("hydraulic_stiffness", "N/m"),
                                           p.get("hydraulic_damping", "N s/m"), p.get("hydraulic_rest_length", "m")),
       std::make_shared<JointSpring>(sys, "knee2", knee), std::make_shared<JointSpring>(sys, "ankle2", ankle)};
   // Hyperextended (-2 deg, in the stop) and flexed (40 deg), the foot past its plantarflexion limit.
@@ -220,4 +220,29 @@ TEST(Mechanism, APeriodSweepOfTheSingleAxisKneeSaysItsUnits) {
   const PeriodSweep sweep(e, s);
   EXPECT_EQ(parameter_unit(SweepParameter::k, sweep.settings()), "N m/rad");
   EXPECT_NE(sweep.settings().describe().find("c fixed 0.5 N m s/rad"), std::string::npos) << sweep.settings().describe();
+}
+
+// The contact points come from each description's drawn foot (drawing: foot, heel then toe), not
+// from names written in the runtime: the walker's four, the prosthesis' two, none for a rod.
+TEST(Mechanism, FeetAreTheDescriptionsDrawnFootPoints) {
+  const CoupledGaitModel walker;
+  const std::vector<FootPoints> walker_feet = feet(walker.system());
+  ASSERT_EQ(walker_feet.size(), 2u);
+  EXPECT_EQ(walker_feet[0].heel, "heel1");
+  EXPECT_EQ(walker_feet[0].toe, "toe1");
+  EXPECT_EQ(walker_feet[1].heel, "heel2");
+  EXPECT_EQ(walker_feet[1].toe, "toe2");
+  EXPECT_EQ(foot_contact_points(walker.system()), (std::vector<std::string>{"heel1", "toe1", "heel2", "toe2"}));
+  for (const char* knee : {"prosthesis", "prosthesis_single_axis"}) {
+    const MultibodySystem prosthesis({find_model(knee)});
+    EXPECT_EQ(foot_contact_points(prosthesis), (std::vector<std::string>{"heel2", "toe2"})) << knee;
+  }
+  const MultibodySystem rod({find_model("free_rod")});
+  EXPECT_TRUE(feet(rod).empty());
+  try {
+    foot_of(*find_model("free_rod"));
+    FAIL() << "a description without a foot gave one";
+  } catch (const ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("free_rod.yaml"), std::string::npos) << e.what();
+  }
 }

@@ -206,7 +206,7 @@ TEST(Pso, ResumesFromJournalToTheSameResult) {
   long first = 0;
   {
     gait::ResumableResults journal_file(path, fp, columns, false, o.particles);
-    gait::PsoJournal journal = gait::pso_journal(journal_file);
+    gait::EvaluationJournal journal = gait::pso_journal(journal_file);
     o.run.threads = 2;
     gait::PsoResult partial = gait::minimize_pso(counted, box(-5), box(5), o, {}, &journal);
     EXPECT_EQ(partial.status, gait::Outcome::interrupted);
@@ -218,7 +218,7 @@ TEST(Pso, ResumesFromJournalToTheSameResult) {
   {
     gait::ResumableResults journal_file(path, fp, columns, false, o.particles);
     EXPECT_EQ(journal_file.resumed(), static_cast<std::size_t>(first));
-    gait::PsoJournal journal = gait::pso_journal(journal_file);
+    gait::EvaluationJournal journal = gait::pso_journal(journal_file);
     o.run.threads = 1;
     gait::PsoResult resumed = gait::minimize_pso(counted, box(-5), box(5), o, {}, &journal);
     EXPECT_EQ(resumed.status, gait::Outcome::completed);
@@ -232,7 +232,7 @@ TEST(Pso, ResumesFromJournalToTheSameResult) {
   // The same journal under a different seed: the positions do not match, which is an error.
   {
     gait::ResumableResults journal_file(path, fp, columns, false, o.particles);
-    gait::PsoJournal journal = gait::pso_journal(journal_file);
+    gait::EvaluationJournal journal = gait::pso_journal(journal_file);
     o.seed = 8;
     EXPECT_THROW(gait::minimize_pso(rosenbrock, box(-5), box(5), o, {}, &journal),
                  gait::ResultsFileError);

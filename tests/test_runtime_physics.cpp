@@ -331,7 +331,7 @@ struct FreeFourBar {
     rest_length = bare.evaluate(work, 0, rest_pose.data()).l[sys.force("hydraulic_cylinder")];
   }
   ConstrainedDynamics dynamics(double k, double c) {
-    ConstrainedDynamics dyn(sys, {std::make_shared<HydraulicCylinder>(sys, "hydraulic_cylinder", k, c, rest_length),
+    ConstrainedDynamics dyn(sys, {std::make_shared<LinearSpringDamper>(sys, "hydraulic_cylinder", k, c, rest_length),
                                   std::make_shared<KneeLawLedger>(KneeLawLedger::Coordinate::line_length,
                                                                   sys.force("hydraulic_cylinder"), sys.n_coords(), k,
                                                                   c, rest_length)});
@@ -408,7 +408,7 @@ TEST(KneeLaw, TheFourBarsStaticKneeTorqueIsTheCylinderForceTimesItsArmByHand) {
   const std::vector<double> q = pose(theta), zero(n, 0.0);
   Kinematics kin = sys.make_workspace();
   sys.evaluate(q.data(), zero.data(), kin);
-  const HydraulicCylinder cylinder(sys, "hydraulic_cylinder", k, 1020, l0);
+  const LinearSpringDamper cylinder(sys, "hydraulic_cylinder", k, 1020, l0);
   std::vector<double> Q(n, 0.0), out(2);
   const ForceContext context{0, q.data(), zero.data(), &kin};
   cylinder.apply(context, Q.data(), out.data());

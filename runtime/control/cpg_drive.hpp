@@ -40,8 +40,8 @@ struct CpgDriveOptions {
   // Generated joint names in CPG order (hip1, hip2, knee, ankle).
   std::array<std::string, kCpgJoints> joints = {"hip1", "hip2", "knee1", "ankle1"};
   // Heel and toe points of the healthy foot (contact[0]) and the prosthetic foot (contact[1]).
-  std::array<std::string, 2> heels = {"heel1", "heel2"};
-  std::array<std::string, 2> toes = {"toe1", "toe2"};
+  // (The walker gives its descriptions' feet, runtime/mechanics/force_elements.hpp feet().)
+  std::array<std::string, 2> heels, toes;
   ContactParameters contact;          // the ground contact law (params/contact.yaml)
   double contact_force_scale = 100;   // N, F_ref of the contact flag
 };

@@ -30,7 +30,6 @@ SolverOptions SolverOptions::from(const ParameterSet& s) {
   o.projection_tolerance = s.get_positive("projection_tolerance", "m");
   o.stabilisation.alpha = s.get_nonnegative("baumgarte_alpha", "1/s");
   o.stabilisation.beta = s.get_nonnegative("baumgarte_beta", "1/s");
-  o.fall_hip_height = s.get("fall_hip_height", "m");
   if (s.has("analytic_jacobian")) o.analytic_jacobian = s.get("analytic_jacobian", "1") != 0;
   if (s.has("eigen_linear_solver")) o.eigen_linear_solver = s.get("eigen_linear_solver", "1") != 0;
   if (s.has("own_vector_arithmetic")) o.own_vector_arithmetic = s.get("own_vector_arithmetic", "1") != 0;
@@ -377,234 +376,317 @@ void Simulator::add_contact_events(const std::vector<std::string>& heels, const 
     add_event({"toe_off:" + t, EventSpec::Kind::point_height, dyn_.system().point(t), 0.0, +1, false});
 }
 
-void Simulator::add_fall_event() {
-  add_event({"fall", EventSpec::Kind::coordinate_value, dyn_.system().coord("y"), opt_.fall_hip_height, -1, true});
-}
+namespace {
 
-SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double t_end, double output_dt,
-                               const std::vector<SensitivitySpec>& sensitivities) const {
-  SimulationResult result;
-  const int size = dyn_.state_size();
-  if (static_cast<int>(y0.size()) != size) throw std::invalid_argument("initial state has the wrong size");
-  const int ns = static_cast<int>(sensitivities.size());
-  for (const SensitivitySpec& spec : sensitivities) {
-    if (static_cast<int>(spec.initial.size()) != size)
-      throw std::invalid_argument("a sensitivity needs d y0/dp of the state's size");
-    if (spec.perturbed && (spec.perturbed->state_size() != size || !(spec.h != 0) || !std::isfinite(spec.h)))
-      throw std::invalid_argument("a parameter sensitivity needs a perturbed model of the same state size and h != 0");
-  }
-  SUNContext ctx = static_cast<SUNContext>(sun_context_);
-  DynamicsWorkspace work(dyn_);
-  std::vector<DynamicsWorkspace> perturbed_work;
-  for (const SensitivitySpec& spec : sensitivities) perturbed_work.emplace_back(spec.perturbed ? *spec.perturbed : dyn_);
-  CallbackData data;
-  data.dyn = &dyn_, data.work = &work, data.events = &events_, data.opt = &opt_;
-  for (const auto& e : events_) {
-    data.events_need_points = data.events_need_points || e.kind == EventSpec::Kind::point_height;
-    data.events_need_coords = data.events_need_coords || e.kind == EventSpec::Kind::coordinate_value;
-  }
-
-  const std::vector<std::string> out_names = dyn_.output_names();
-  const int n = dyn_.system().n_coords();
-  result.trajectory.names.push_back("t");
-  for (const auto& c : dyn_.system().coord_names()) result.trajectory.names.push_back(c);
-  for (const auto& c : dyn_.system().coord_names()) result.trajectory.names.push_back("d" + c);
-  for (const auto& o : out_names) result.trajectory.names.push_back(o);
-  for (int i = 2 * dyn_.n_free(); i < size; ++i)
-    result.trajectory.names.push_back("internal" + std::to_string(i - 2 * dyn_.n_free()));
-  std::vector<double> qfull(2 * n), outs(out_names.size());
-  auto row_of = [&](const ConstrainedDynamics& dyn, DynamicsWorkspace& w, double t, const double* y) {
-    std::vector<double> row;
-    row.reserve(result.trajectory.names.size());
-    row.push_back(t);
-    dyn.full_state(w, t, y, qfull.data(), qfull.data() + n);
-    row.insert(row.end(), qfull.begin(), qfull.end());
-    dyn.outputs(w, t, y, outs.data());
-    row.insert(row.end(), outs.begin(), outs.end());
-    for (int i = 2 * dyn.n_free(); i < size; ++i) row.push_back(y[i]);
-    return row;
-  };
-  result.sensitivities.assign(ns, Trajectory{result.trajectory.names, {}});
-  N_Vector* yS = nullptr;  // the sensitivities, CVODES' (allocated below, with CVODE's memory)
-  std::vector<double> moved(size);
-  auto record = [&](double t, const double* y) {
-    result.trajectory.rows.push_back(row_of(dyn_, work, t, y));
-    // d(row)/dp by the same difference quotient as the sensitivity right-hand side: the row of
-    // the perturbed model at y + h s, less the row, over h (t stays in column 0).
-    // A start-state sensitivity moves the state alone (h: a relative step of the rows' scale).
-    for (int i = 0; i < ns; ++i) {
-      const SensitivitySpec& spec = sensitivities[i];
-      const double h = spec.perturbed ? spec.h : 1e-7;
-      const double* s = N_VGetArrayPointer(yS[i]);
-      for (int k = 0; k < size; ++k) moved[k] = y[k] + h * s[k];
-      std::vector<double> d = row_of(spec.perturbed ? *spec.perturbed : dyn_, perturbed_work[i], t, moved.data());
-      const std::vector<double>& base = result.trajectory.rows.back();
-      for (std::size_t c = 1; c < d.size(); ++c) d[c] = (d[c] - base[c]) / h;
-      result.sensitivities[i].rows.push_back(std::move(d));
-    }
-  };
-
-  // CVODE's own vectors are clones of y, and its saved Jacobian a clone of A.
-  N_Vector y = opt_.own_vector_arithmetic ? make_state_vector(size, ctx) : N_VNew_Serial(size, ctx);
-  if (y == nullptr) throw std::runtime_error("cannot allocate the CVODE state vector");
-  for (int i = 0; i < size; ++i) NV_Ith_S(y, i) = y0[i];
-  void* mem = CVodeCreate(CV_BDF, ctx);
-  SUNMatrix A = opt_.own_vector_arithmetic ? make_newton_matrix(size, ctx) : SUNDenseMatrix(size, size, ctx);
-  // The first n_free derivatives are q' = qd: the Eigen solver factors only the rest.
-  SUNLinearSolver LS = A == nullptr               ? nullptr
-                       : opt_.eigen_linear_solver ? make_eigen_dense_solver(size, ctx, dyn_.n_free())
-                                                  : SUNLinSol_Dense(y, A, ctx);
-  result.stats.linear_solver = opt_.eigen_linear_solver ? "eigen_lu" : "sundials_dense";
-  if (LS == nullptr) {
-    if (A != nullptr) SUNMatDestroy(A);
-    N_VDestroy(y);
-    throw std::runtime_error("cannot create the CVODE linear solver");
-  }
-  auto cleanup = [&] {
+// CVODE(S)'s memory, vectors, matrix and linear solver of one run, freed with it (also when a
+// set-up call fails half-way).
+struct CvodeObjects {
+  N_Vector y = nullptr;
+  void* mem = nullptr;
+  SUNMatrix A = nullptr;
+  SUNLinearSolver LS = nullptr;
+  N_Vector* yS = nullptr;  // the sensitivities, CVODES'
+  int ns = 0;              // how many
+  CvodeObjects() = default;
+  CvodeObjects(const CvodeObjects&) = delete;
+  CvodeObjects& operator=(const CvodeObjects&) = delete;
+  ~CvodeObjects() {
     if (yS) N_VDestroyVectorArray(yS, ns);
-    CVodeFree(&mem);
-    SUNLinSolFree(LS);
-    SUNMatDestroy(A);
-    N_VDestroy(y);
-  };
-  auto check = [&](int flag, const char* what) {
-    if (flag < 0) {
-      cleanup();
-      throw std::runtime_error(std::string("CVODE set-up failed in ") + what + " (flag " + std::to_string(flag) + ")");
-    }
-  };
-  check(CVodeInit(mem, rhs_callback, t0, y), "CVodeInit");
-  check(CVodeSetUserData(mem, &data), "CVodeSetUserData");
-  check(CVodeSetErrHandlerFn(mem, error_handler, &data), "CVodeSetErrHandlerFn");
-  const SettingFailure failure = apply_settings(mem, opt_, dyn_, events_, y, LS, A);
-  check(failure.flag, failure.call);
-
-  if (ns > 0) {
-    yS = N_VCloneVectorArray(ns, y);
-    if (yS == nullptr) check(-1, "N_VCloneVectorArray");
-    for (int i = 0; i < ns; ++i) std::copy(sensitivities[i].initial.begin(), sensitivities[i].initial.end(), N_VGetArrayPointer(yS[i]));
-    data.sensitivities = &sensitivities;
-    data.perturbed_work = &perturbed_work;
-    for (int i = 0; i < ns; ++i)
-      if (!sensitivities[i].perturbed) data.state_sensitivities.push_back(i);
-    check(CVodeSensInit(mem, ns, CV_STAGGERED, sensitivity_rhs_callback, yS), "CVodeSensInit");
-    check(CVodeSensEEtolerances(mem), "CVodeSensEEtolerances");
-    check(CVodeSetSensErrCon(mem, SUNTRUE), "CVodeSetSensErrCon");
+    if (mem) CVodeFree(&mem);
+    if (LS) SUNLinSolFree(LS);
+    if (A) SUNMatDestroy(A);
+    if (y) N_VDestroy(y);
   }
-  // The sensitivities at the state CVODE returned (t), into yS.
-  auto fetch_sensitivities = [&] {
-    double ts = 0;
-    if (ns > 0) check(CVodeGetSens(mem, &ts, yS), "CVodeGetSens");
-  };
-  std::vector<std::vector<double>> root_sensitivities(ns);
+};
 
-  double t = t0;
-  if (output_dt > 0) record(t, N_VGetArrayPointer(y));
-  long n_out = 1;  // outputs at t0 + k output_dt, counted to avoid accumulating round-off
-  double next_out = output_dt > 0 ? t0 + output_dt : t_end;
-  std::vector<int> roots(events_.size());
-  result.outcome = Outcome::completed;
+// One call of Simulator::run: the CVODE objects, the callbacks' data and the result being filled.
+class SimulationRun {
+ public:
+  SimulationRun(const ConstrainedDynamics& dyn, const SolverOptions& opt, const std::vector<EventSpec>& events,
+                const std::vector<SensitivitySpec>& sensitivities, SUNContext ctx, double t0, const std::vector<double>& y0)
+      : dyn_(dyn), opt_(opt), events_(events), sensitivities_(sensitivities), size_(dyn.state_size()),
+        ns_(static_cast<int>(sensitivities.size())), n_(dyn.system().n_coords()), out_names_(dyn.output_names()),
+        work_(dyn), qfull_(2 * n_), outs_(out_names_.size()), moved_(size_), t_(t0), root_time_(t0) {
+    check_inputs(y0);
+    for (const SensitivitySpec& spec : sensitivities_) perturbed_work_.emplace_back(spec.perturbed ? *spec.perturbed : dyn_);
+    data_.dyn = &dyn_, data_.work = &work_, data_.events = &events_, data_.opt = &opt_;
+    for (const auto& e : events_) {
+      data_.events_need_points = data_.events_need_points || e.kind == EventSpec::Kind::point_height;
+      data_.events_need_coords = data_.events_need_coords || e.kind == EventSpec::Kind::coordinate_value;
+    }
+    name_columns();
+    create_integrator(ctx, t0, y0);
+    if (ns_ > 0) start_sensitivities();
+  }
+  SimulationRun(const SimulationRun&) = delete;
+  SimulationRun& operator=(const SimulationRun&) = delete;
+
+  // Integrates to t_end, recording a row every output_dt (0: none) and at every event; the
+  // first terminal event ends the run.
+  SimulationResult integrate(double t_end, double output_dt) {
+    const double t0 = t_;
+    if (output_dt > 0) record(t_, state());
+    long n_out = 1;  // outputs at t0 + k output_dt, counted to avoid accumulating round-off
+    double next_out = output_dt > 0 ? t0 + output_dt : t_end;
+    result_.outcome = Outcome::completed;
+    while (t_ < t_end) {
+      // An output time the integration already stands on (a root exactly at it, then a restart
+      // there): recorded without calling CVode, which refuses tout == t0 after a (re)initialisation
+      // ("tout too close to t0", flag -27).
+      if (output_dt > 0 && next_out <= t_) {
+        record(t_, state());
+        next_out = t0 + static_cast<double>(++n_out) * output_dt;
+        continue;
+      }
+      const double target = std::min(next_out, t_end);
+      const int flag = CVode(mem_, target, y_, &t_, CV_NORMAL);
+      if (flag == CV_ILL_INPUT && after_root_ && root_restarts_ < kMaxRootRestarts) {
+        restart_at_root();
+        continue;
+      }
+      after_root_ = flag == CV_ROOT_RETURN;
+      if (flag >= 0) fetch_sensitivities();
+      if (after_root_) remember_root();
+      if (flag < 0) {
+        note_failure();
+        break;
+      }
+      if (flag == CV_ROOT_RETURN) {
+        const EventSpec* stop = note_events();
+        if (output_dt > 0) record(t_, state());
+        if (stop) {
+          end_on_event(*stop);
+          break;
+        }
+        continue;
+      }
+      if (output_dt > 0 && target == next_out) {  // CV_NORMAL returns exactly at tout
+        record(t_, state());
+        next_out = t0 + static_cast<double>(++n_out) * output_dt;
+      }
+    }
+    return finish();
+  }
+
+ private:
   // After a root return CVODE first checks that no root function is still zero just past the
   // root (cvRcheck2). Two contact events within round-off of each other (a free foot tapping:
   // heel and toe, or a touch-and-leave) fail that check with "Root found at and very near t"
   // (CV_ILL_INPUT), although the state is fine. The integration then restarts from the root's
   // state: CVodeReInit keeps every setting, and a root function that starts at zero is inactive
   // until it moves away. Bounded, so a genuinely ill-posed run still ends.
-  auto add_counters = [&] {  // CVODE's counters since the last (re)initialisation
-    long v = 0;
-    IntegratorStats& s = result.stats;
-    CVodeGetNumSteps(mem, &v), s.steps += v;
-    CVodeGetNumRhsEvals(mem, &v), s.rhs_evals += v;
-    CVodeGetNumJacEvals(mem, &v), s.jac_evals += v;
-    CVodeGetNumLinRhsEvals(mem, &v), s.jac_rhs_evals += v;
-    CVodeGetNumNonlinSolvIters(mem, &v), s.newton_iters += v;
-    CVodeGetNumErrTestFails(mem, &v), s.error_test_fails += v;
-    CVodeGetNumNonlinSolvConvFails(mem, &v), s.newton_conv_fails += v;
-    CVodeGetNumLinSolvSetups(mem, &v), s.linear_setups += v;
-    CVodeGetNumGEvals(mem, &v), s.root_evals += v;
-  };
-  bool after_root = false;
-  int root_restarts = 0;
-  constexpr int kMaxRootRestarts = 20;
-  std::vector<double> root_state;
-  double root_time = t0;
-  while (t < t_end) {
-    // An output time the integration already stands on (a root exactly at it, then a restart
-    // there): recorded without calling CVode, which refuses tout == t0 after a (re)initialisation
-    // ("tout too close to t0", flag -27).
-    if (output_dt > 0 && next_out <= t) {
-      record(t, N_VGetArrayPointer(y));
-      next_out = t0 + static_cast<double>(++n_out) * output_dt;
-      continue;
-    }
-    const double target = std::min(next_out, t_end);
-    const int flag = CVode(mem, target, y, &t, CV_NORMAL);
-    if (flag == CV_ILL_INPUT && after_root && root_restarts < kMaxRootRestarts) {
-      ++root_restarts;
-      t = root_time;
-      std::copy(root_state.begin(), root_state.end(), N_VGetArrayPointer(y));
-      add_counters();
-      check(CVodeReInit(mem, t, y), "CVodeReInit");
-      if (ns > 0) {
-        for (int i = 0; i < ns; ++i)
-          std::copy(root_sensitivities[i].begin(), root_sensitivities[i].end(), N_VGetArrayPointer(yS[i]));
-        check(CVodeSensReInit(mem, CV_STAGGERED, yS), "CVodeSensReInit");
-      }
-      after_root = false;
-      continue;
-    }
-    after_root = flag == CV_ROOT_RETURN;
-    if (flag >= 0) fetch_sensitivities();
-    if (after_root) {
-      root_time = t;
-      root_state.assign(N_VGetArrayPointer(y), N_VGetArrayPointer(y) + size);
-      for (int i = 0; i < ns; ++i)
-        root_sensitivities[i].assign(N_VGetArrayPointer(yS[i]), N_VGetArrayPointer(yS[i]) + size);
-    }
-    if (flag < 0) {
-      if (data.last_failure == DynamicsStatus::singular_constraint) result.outcome = Outcome::singular_constraint;
-      else if (data.last_failure == DynamicsStatus::non_finite) result.outcome = Outcome::non_finite;
-      else result.outcome = Outcome::solver_failure;
-      std::vector<double> ycur(N_VGetArrayPointer(y), N_VGetArrayPointer(y) + size);
-      result.message = std::string(outcome_name(result.outcome)) + " at " + describe_state(dyn_, t, ycur) +
-                       (data.error_message.empty() ? "" : "; CVODE: " + data.error_message);
-      break;
-    }
-    if (flag == CV_ROOT_RETURN) {
-      CVodeGetRootInfo(mem, roots.data());
-      bool stop = false;
-      for (std::size_t i = 0; i < events_.size(); ++i) {
-        if (roots[i] == 0) continue;
-        if (events_[i].direction != 0 && roots[i] != events_[i].direction) continue;
-        result.events.push_back({events_[i].name, t, static_cast<int>(i)});
-        if (events_[i].terminal) stop = true;
-        if (events_[i].name == "fall") result.outcome = Outcome::fall;
-      }
-      if (output_dt > 0) record(t, N_VGetArrayPointer(y));
-      if (stop) {
-        if (result.outcome != Outcome::fall) result.outcome = Outcome::terminal_event;
-        else {
-          std::vector<double> ycur(N_VGetArrayPointer(y), N_VGetArrayPointer(y) + size);
-          result.message = "fall (hip below " + std::to_string(opt_.fall_hip_height) + " m) at " +
-                           describe_state(dyn_, t, ycur);
-        }
-        break;
-      }
-      continue;
-    }
-    if (output_dt > 0 && target == next_out) {  // CV_NORMAL returns exactly at tout
-      record(t, N_VGetArrayPointer(y));
-      next_out = t0 + static_cast<double>(++n_out) * output_dt;
+  static constexpr int kMaxRootRestarts = 20;
+
+  double* state() { return N_VGetArrayPointer(y_); }
+
+  void check_inputs(const std::vector<double>& y0) const {
+    if (static_cast<int>(y0.size()) != size_) throw std::invalid_argument("initial state has the wrong size");
+    for (const SensitivitySpec& spec : sensitivities_) {
+      if (static_cast<int>(spec.initial.size()) != size_)
+        throw std::invalid_argument("a sensitivity needs d y0/dp of the state's size");
+      if (spec.perturbed && (spec.perturbed->state_size() != size_ || !(spec.h != 0) || !std::isfinite(spec.h)))
+        throw std::invalid_argument("a parameter sensitivity needs a perturbed model of the same state size and h != 0");
     }
   }
-  result.t_end = t;
-  result.y_end.assign(N_VGetArrayPointer(y), N_VGetArrayPointer(y) + size);
-  for (int i = 0; i < ns; ++i)  // yS holds the sensitivities at t (fetched after every CVode return)
-    result.end_sensitivities.emplace_back(N_VGetArrayPointer(yS[i]), N_VGetArrayPointer(yS[i]) + size);
-  add_counters();
-  result.stats.root_restarts = root_restarts;
-  cleanup();
-  return result;
+
+  // The trajectory's columns: t, q, qd, the dynamics' outputs, the internal states.
+  void name_columns() {
+    std::vector<std::string>& names = result_.trajectory.names;
+    names.push_back("t");
+    for (const auto& c : dyn_.system().coord_names()) names.push_back(c);
+    for (const auto& c : dyn_.system().coord_names()) names.push_back("d" + c);
+    for (const auto& o : out_names_) names.push_back(o);
+    for (int i = 2 * dyn_.n_free(); i < size_; ++i) names.push_back("internal" + std::to_string(i - 2 * dyn_.n_free()));
+    result_.sensitivities.assign(ns_, Trajectory{names, {}});
+  }
+
+  void check(int flag, const char* what) const {
+    if (flag < 0) throw std::runtime_error(std::string("CVODE set-up failed in ") + what + " (flag " + std::to_string(flag) + ")");
+  }
+
+  // CVODE's own vectors are clones of y, and its saved Jacobian a clone of A.
+  void create_integrator(SUNContext ctx, double t0, const std::vector<double>& y0) {
+    y_ = opt_.own_vector_arithmetic ? make_state_vector(size_, ctx) : N_VNew_Serial(size_, ctx);
+    if (y_ == nullptr) throw std::runtime_error("cannot allocate the CVODE state vector");
+    for (int i = 0; i < size_; ++i) NV_Ith_S(y_, i) = y0[i];
+    mem_ = CVodeCreate(CV_BDF, ctx);
+    A_ = opt_.own_vector_arithmetic ? make_newton_matrix(size_, ctx) : SUNDenseMatrix(size_, size_, ctx);
+    // The first n_free derivatives are q' = qd: the Eigen solver factors only the rest.
+    LS_ = A_ == nullptr               ? nullptr
+          : opt_.eigen_linear_solver ? make_eigen_dense_solver(size_, ctx, dyn_.n_free())
+                                     : SUNLinSol_Dense(y_, A_, ctx);
+    result_.stats.linear_solver = opt_.eigen_linear_solver ? "eigen_lu" : "sundials_dense";
+    if (LS_ == nullptr) throw std::runtime_error("cannot create the CVODE linear solver");
+    check(CVodeInit(mem_, rhs_callback, t0, y_), "CVodeInit");
+    check(CVodeSetUserData(mem_, &data_), "CVodeSetUserData");
+    check(CVodeSetErrHandlerFn(mem_, error_handler, &data_), "CVodeSetErrHandlerFn");
+    const SettingFailure failure = apply_settings(mem_, opt_, dyn_, events_, y_, LS_, A_);
+    check(failure.flag, failure.call);
+  }
+
+  // CVODES' forward sensitivities (staggered corrector, in the error test) from their d y0 / d p.
+  void start_sensitivities() {
+    yS_ = N_VCloneVectorArray(ns_, y_);
+    cvode_.ns = ns_;
+    if (yS_ == nullptr) check(-1, "N_VCloneVectorArray");
+    for (int i = 0; i < ns_; ++i) std::copy(sensitivities_[i].initial.begin(), sensitivities_[i].initial.end(), N_VGetArrayPointer(yS_[i]));
+    data_.sensitivities = &sensitivities_;
+    data_.perturbed_work = &perturbed_work_;
+    for (int i = 0; i < ns_; ++i)
+      if (!sensitivities_[i].perturbed) data_.state_sensitivities.push_back(i);
+    check(CVodeSensInit(mem_, ns_, CV_STAGGERED, sensitivity_rhs_callback, yS_), "CVodeSensInit");
+    check(CVodeSensEEtolerances(mem_), "CVodeSensEEtolerances");
+    check(CVodeSetSensErrCon(mem_, SUNTRUE), "CVodeSetSensErrCon");
+    root_sensitivities_.assign(ns_, {});
+  }
+
+  // The sensitivities at the state CVODE returned (t), into yS.
+  void fetch_sensitivities() {
+    double ts = 0;
+    if (ns_ > 0) check(CVodeGetSens(mem_, &ts, yS_), "CVodeGetSens");
+  }
+
+  std::vector<double> row_of(const ConstrainedDynamics& dyn, DynamicsWorkspace& w, double t, const double* y) {
+    std::vector<double> row;
+    row.reserve(result_.trajectory.names.size());
+    row.push_back(t);
+    dyn.full_state(w, t, y, qfull_.data(), qfull_.data() + n_);
+    row.insert(row.end(), qfull_.begin(), qfull_.end());
+    dyn.outputs(w, t, y, outs_.data());
+    row.insert(row.end(), outs_.begin(), outs_.end());
+    for (int i = 2 * dyn.n_free(); i < size_; ++i) row.push_back(y[i]);
+    return row;
+  }
+
+  void record(double t, const double* y) {
+    result_.trajectory.rows.push_back(row_of(dyn_, work_, t, y));
+    // d(row)/dp by the same difference quotient as the sensitivity right-hand side: the row of
+    // the perturbed model at y + h s, less the row, over h (t stays in column 0).
+    // A start-state sensitivity moves the state alone (h: a relative step of the rows' scale).
+    for (int i = 0; i < ns_; ++i) {
+      const SensitivitySpec& spec = sensitivities_[i];
+      const double h = spec.perturbed ? spec.h : 1e-7;
+      const double* s = N_VGetArrayPointer(yS_[i]);
+      for (int k = 0; k < size_; ++k) moved_[k] = y[k] + h * s[k];
+      std::vector<double> d = row_of(spec.perturbed ? *spec.perturbed : dyn_, perturbed_work_[i], t, moved_.data());
+      const std::vector<double>& base = result_.trajectory.rows.back();
+      for (std::size_t c = 1; c < d.size(); ++c) d[c] = (d[c] - base[c]) / h;
+      result_.sensitivities[i].rows.push_back(std::move(d));
+    }
+  }
+
+  void add_counters() {  // CVODE's counters since the last (re)initialisation
+    long v = 0;
+    IntegratorStats& s = result_.stats;
+    CVodeGetNumSteps(mem_, &v), s.steps += v;
+    CVodeGetNumRhsEvals(mem_, &v), s.rhs_evals += v;
+    CVodeGetNumJacEvals(mem_, &v), s.jac_evals += v;
+    CVodeGetNumLinRhsEvals(mem_, &v), s.jac_rhs_evals += v;
+    CVodeGetNumNonlinSolvIters(mem_, &v), s.newton_iters += v;
+    CVodeGetNumErrTestFails(mem_, &v), s.error_test_fails += v;
+    CVodeGetNumNonlinSolvConvFails(mem_, &v), s.newton_conv_fails += v;
+    CVodeGetNumLinSolvSetups(mem_, &v), s.linear_setups += v;
+    CVodeGetNumGEvals(mem_, &v), s.root_evals += v;
+  }
+
+  void remember_root() {
+    root_time_ = t_;
+    root_state_.assign(state(), state() + size_);
+    for (int i = 0; i < ns_; ++i)
+      root_sensitivities_[i].assign(N_VGetArrayPointer(yS_[i]), N_VGetArrayPointer(yS_[i]) + size_);
+  }
+
+  void restart_at_root() {
+    ++root_restarts_;
+    t_ = root_time_;
+    std::copy(root_state_.begin(), root_state_.end(), state());
+    add_counters();
+    check(CVodeReInit(mem_, t_, y_), "CVodeReInit");
+    if (ns_ > 0) {
+      for (int i = 0; i < ns_; ++i)
+        std::copy(root_sensitivities_[i].begin(), root_sensitivities_[i].end(), N_VGetArrayPointer(yS_[i]));
+      check(CVodeSensReInit(mem_, CV_STAGGERED, yS_), "CVodeSensReInit");
+    }
+    after_root_ = false;
+  }
+
+  // A failed CVode call: the outcome from the dynamics' last failure, and where it happened.
+  void note_failure() {
+    if (data_.last_failure == DynamicsStatus::singular_constraint) result_.outcome = Outcome::singular_constraint;
+    else if (data_.last_failure == DynamicsStatus::non_finite) result_.outcome = Outcome::non_finite;
+    else result_.outcome = Outcome::solver_failure;
+    std::vector<double> ycur(state(), state() + size_);
+    result_.message = std::string(outcome_name(result_.outcome)) + " at " + describe_state(dyn_, t_, ycur) +
+                      (data_.error_message.empty() ? "" : "; CVODE: " + data_.error_message);
+  }
+
+  // The events found at this root return, in the order of their specs; the first terminal one
+  // that is a stop condition's failure, else the first terminal one, or null.
+  const EventSpec* note_events() {
+    CVodeGetRootInfo(mem_, roots_.data());
+    const EventSpec* stop = nullptr;
+    for (std::size_t i = 0; i < events_.size(); ++i) {
+      if (roots_[i] == 0) continue;
+      if (events_[i].direction != 0 && roots_[i] != events_[i].direction) continue;
+      result_.events.push_back({events_[i].name, t_, static_cast<int>(i)});
+      if (!events_[i].terminal) continue;
+      if (!stop || (stop->failure == Outcome::completed && events_[i].failure != Outcome::completed)) stop = &events_[i];
+    }
+    return stop;
+  }
+
+  void end_on_event(const EventSpec& stop) {
+    if (stop.failure == Outcome::completed) {
+      result_.outcome = Outcome::terminal_event;
+      return;
+    }
+    result_.outcome = stop.failure;
+    std::vector<double> ycur(state(), state() + size_);
+    result_.message = stop.failure_message + " at " + describe_state(dyn_, t_, ycur);
+  }
+
+  SimulationResult finish() {
+    result_.t_end = t_;
+    result_.y_end.assign(state(), state() + size_);
+    for (int i = 0; i < ns_; ++i)  // yS holds the sensitivities at t (fetched after every CVode return)
+      result_.end_sensitivities.emplace_back(N_VGetArrayPointer(yS_[i]), N_VGetArrayPointer(yS_[i]) + size_);
+    add_counters();
+    result_.stats.root_restarts = root_restarts_;
+    return std::move(result_);
+  }
+
+  const ConstrainedDynamics& dyn_;
+  const SolverOptions& opt_;
+  const std::vector<EventSpec>& events_;
+  const std::vector<SensitivitySpec>& sensitivities_;
+  const int size_, ns_, n_;
+  const std::vector<std::string> out_names_;
+  SimulationResult result_;
+  DynamicsWorkspace work_;
+  std::vector<DynamicsWorkspace> perturbed_work_;
+  CallbackData data_;
+  std::vector<double> qfull_, outs_, moved_;
+  CvodeObjects cvode_;
+  N_Vector& y_ = cvode_.y;
+  void*& mem_ = cvode_.mem;
+  SUNMatrix& A_ = cvode_.A;
+  SUNLinearSolver& LS_ = cvode_.LS;
+  N_Vector*& yS_ = cvode_.yS;
+  std::vector<int> roots_ = std::vector<int>(events_.size());
+  double t_;
+  bool after_root_ = false;
+  int root_restarts_ = 0;
+  std::vector<double> root_state_;
+  std::vector<std::vector<double>> root_sensitivities_;
+  double root_time_;
+};
+
+}  // namespace
+
+SimulationResult Simulator::run(double t0, const std::vector<double>& y0, double t_end, double output_dt,
+                               const std::vector<SensitivitySpec>& sensitivities) const {
+  SimulationRun run(dyn_, opt_, events_, sensitivities, static_cast<SUNContext>(sun_context_), t0, y0);
+  return run.integrate(t_end, output_dt);
 }
 
 }  // namespace gait

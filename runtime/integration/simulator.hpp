@@ -7,10 +7,12 @@
 // difference-quotient Jacobian); tolerances and step limits from params/solver.yaml. After
 // each step CVODE calls the projection (CVodeSetProjFn) that puts q and qd back on xi = 0 and
 // Phi qd = 0. Root functions locate events: a named point crossing the ground (y = 0) falling
-// (heel strike) or rising (toe-off), and a fall (hip below a threshold). Every CVODE return flag
-// is checked; a failure ends the run with an Outcome, the time and the state, never an abort.
+// (heel strike) or rising (toe-off), or a coordinate crossing a level; a terminal event may be a
+// stop condition that means the run failed (the walker's fall). Every CVODE return flag is
+// checked; a failure ends the run with an Outcome, the time and the state, never an abort.
 #pragma once
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "runtime/mechanics/constrained_dynamics.hpp"
@@ -37,7 +39,6 @@ struct SolverOptions {
   bool project_constraints = true;
   double projection_tolerance = 1e-12;
   StabilisationOptions stabilisation;
-  double fall_hip_height = 0.5;
   bool analytic_jacobian = true;  // CVodeSetJacFn(ConstrainedDynamics::jacobian); false: CVODE's difference quotients
   long jacobian_max_age = 51;       // steps between Jacobian evaluations at most (CVodeSetJacEvalFrequency; CVODE's default 51)
   double newton_convergence_coefficient = 0.1;  // CVodeSetNonlinConvCoef (CVODE's default 0.1)
@@ -62,12 +63,21 @@ struct SolverOptions {
 
 struct EventSpec {
   enum class Kind { point_height, coordinate_value };
+  EventSpec() = default;
+  EventSpec(std::string name_, Kind kind_, int index_, double level_, int direction_, bool terminal_)
+      : name(std::move(name_)), kind(kind_), index(index_), level(level_), direction(direction_), terminal(terminal_) {}
   std::string name;
   Kind kind = Kind::point_height;
   int index = 0;       // point index (point_height) or z index (coordinate_value)
   double level = 0;    // the root is height/value - level = 0
   int direction = -1;  // -1 falling, +1 rising, 0 both
   bool terminal = false;
+  // A terminal event that is a failure of the run, a stop condition its user gives the simulator
+  // (the walker's fall, runtime/walker/gait_steps.hpp): the run ends with this outcome and
+  // failure_message (then " at <time and state>") instead of Outcome::terminal_event. completed:
+  // not a failure.
+  Outcome failure = Outcome::completed;
+  std::string failure_message;
 };
 
 struct Event {
@@ -155,10 +165,10 @@ class Simulator {
   const std::vector<EventSpec>& events() const { return events_; }
   // Heel-strike (falling) and toe-off (rising) events of named points.
   void add_contact_events(const std::vector<std::string>& heels, const std::vector<std::string>& toes);
-  void add_fall_event();  // hip height y below options.fall_hip_height
 
   // Integrates from (t0, y0) to t_end. Records a trajectory row every `output_dt` (0: none) and
-  // at every event. The first event whose spec is terminal ends the run (Outcome::terminal_event).
+  // at every event. The first event whose spec is terminal ends the run (Outcome::terminal_event,
+  // or the spec's failure; a failure wins over a plain terminal event found at the same root).
   // With `sensitivities`, also integrates d y / d p for each (result.sensitivities).
   SimulationResult run(double t0, const std::vector<double>& y0, double t_end, double output_dt,
                        const std::vector<SensitivitySpec>& sensitivities = {}) const;

@@ -99,15 +99,16 @@ bool GroundContact::add_jacobian(const ForceContext& c, double* dQ_dq, double* d
 
 std::vector<std::string> GroundContact::output_names() const { return {name_ + "_normal", name_ + "_friction"}; }
 
-HydraulicCylinder::HydraulicCylinder(const MultibodySystem& system, const std::string& force_element,
-                                     double stiffness, double damping, double rest_length)
-    : force_(system.force(force_element)), n_(system.n_coords()), k_(stiffness), c_(damping), l0_(rest_length) {
-  check_range("hydraulic stiffness k [N/m]", stiffness, 0, 1e9);
-  check_range("hydraulic damping c [N s/m]", damping, 0, 1e9);
-  check_range("hydraulic rest length l0 [m]", rest_length, 1e-6, 10);
+LinearSpringDamper::LinearSpringDamper(const MultibodySystem& system, const std::string& force_element,
+                                       double stiffness, double damping, double rest_length)
+    : element_(force_element), force_(system.force(force_element)), n_(system.n_coords()), k_(stiffness),
+      c_(damping), l0_(rest_length) {
+  check_range(force_element + " stiffness k [N/m]", stiffness, 0, 1e9);
+  check_range(force_element + " damping c [N s/m]", damping, 0, 1e9);
+  check_range(force_element + " rest length l0 [m]", rest_length, 1e-6, 10);
 }
 
-void HydraulicCylinder::apply(const ForceContext& c, double* Q, double* outputs) const {
+void LinearSpringDamper::apply(const ForceContext& c, double* Q, double* outputs) const {
   const Kinematics& k = *c.k;
   const double* grad = &k.dl[force_ * n_];
   double rate = 0;
@@ -120,7 +121,7 @@ void HydraulicCylinder::apply(const ForceContext& c, double* Q, double* outputs)
 // Q = F dl/dq with F = -k (l - l0) - c dl/dq . qd:
 //   dQ_i/dq_j = dF/dq_j dl_i + F d^2l/dq_i dq_j,  dF/dq_j = -k dl_j - c sum_m d^2l/dq_m dq_j qd_m,
 //   dQ_i/dqd_j = -c dl_j dl_i.
-bool HydraulicCylinder::add_jacobian(const ForceContext& c, double* dQ_dq, double* dQ_dqd) const {
+bool LinearSpringDamper::add_jacobian(const ForceContext& c, double* dQ_dq, double* dQ_dqd) const {
   const Kinematics& k = *c.k;
   const int n = n_;
   const double* grad = &k.dl[force_ * n];
@@ -266,7 +267,7 @@ std::shared_ptr<const ForceElement> bind_passive_element(const MultibodySystem& 
   const std::string target = e.model.passive_element_targets[e.element];
   using S = ElementConstants::Sign;
   if (law == "linear_spring_damper")  // Eqs. (7-8) along a force element
-    return std::make_shared<HydraulicCylinder>(system, target, e.get("stiffness", "N/m", S::positive, 0),
+    return std::make_shared<LinearSpringDamper>(system, target, e.get("stiffness", "N/m", S::positive, 0),
                                                e.get("damping", "N s/m", S::nonnegative, 0),
                                                e.get("rest_length", "m", S::positive, 0));
   if (law == "joint_spring") {
@@ -420,10 +421,31 @@ ForceList prosthesis_passive_elements(const MultibodySystem& system, const Param
   return passive_elements(system, model, with_knee_constants(model, p, k, c));
 }
 
-ForceList healthy_joint_limits(const MultibodySystem& system, const ParameterSet& p) {
+ForceList subsystem_passive_elements(const MultibodySystem& system, const std::string& model_name,
+                                     const ParameterSet& constants) {
   for (const Subsystem& s : system.subsystems())
-    if (std::string(s.model->name) == "healthy") return passive_elements(system, *s.model, p);
-  throw ParameterError("the model has no healthy subsystem");
+    if (s.model->name == model_name) return passive_elements(system, *s.model, constants);
+  throw ParameterError("the model has no " + model_name + " subsystem");
+}
+
+FootPoints foot_of(const ModelDescriptor& model) {
+  if (model.n_foot_points != 2)
+    throw ParameterError(std::string(model.source) + ": the description of '" + model.name + "' draws " +
+                         std::to_string(model.n_foot_points) + " foot points (drawing: foot), a foot needs two: heel, toe");
+  return {model.foot_points[0], model.foot_points[1]};
+}
+
+std::vector<FootPoints> feet(const MultibodySystem& system) {
+  std::vector<FootPoints> out;
+  for (const Subsystem& s : system.subsystems())
+    if (s.model->n_foot_points > 0) out.push_back(foot_of(*s.model));
+  return out;
+}
+
+std::vector<std::string> foot_contact_points(const MultibodySystem& system) {
+  std::vector<std::string> points;
+  for (const FootPoints& f : feet(system)) points.insert(points.end(), {f.heel, f.toe});
+  return points;
 }
 
 ForceList ground_contacts(const MultibodySystem& system, const std::vector<std::string>& points,

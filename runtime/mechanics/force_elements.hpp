@@ -88,16 +88,19 @@ class GroundContact : public ForceElement {
   ContactParameters p_;
 };
 
-// The hydraulic cylinder between B and D (Eqs. 7-8): F' = -k (l - l0) - c dl/dt, Q = F' dl/dq.
-class HydraulicCylinder : public ForceElement {
+// The linear_spring_damper law along a force element of length l (Eqs. 7-8; the four-bar's
+// hydraulic cylinder between B and D): F' = -k (l - l0) - c dl/dt, Q = F' dl/dq. Its outputs are
+// the element's length and force, "<element>_length" [m] and "<element>_force" [N].
+class LinearSpringDamper : public ForceElement {
  public:
-  HydraulicCylinder(const MultibodySystem& system, const std::string& force_element, double stiffness,
-                    double damping, double rest_length);
+  LinearSpringDamper(const MultibodySystem& system, const std::string& force_element, double stiffness,
+                     double damping, double rest_length);
   void apply(const ForceContext& c, double* Q, double* outputs) const override;
-  std::vector<std::string> output_names() const override { return {"cylinder_length", "cylinder_force"}; }
+  std::vector<std::string> output_names() const override { return {element_ + "_length", element_ + "_force"}; }
   bool add_jacobian(const ForceContext& c, double* dQ_dq, double* dQ_dqd) const override;
 
  private:
+  std::string element_;
   int force_, n_;
   double k_, c_, l0_;
 };
@@ -158,7 +161,7 @@ class WeightActivatedDamper : public ForceElement {
 };
 
 // The passive elements a description declares (its passive_elements section, in order): each
-// bound to its force law (linear_spring_damper: HydraulicCylinder; joint_spring: JointSpring) on
+// bound to its force law (linear_spring_damper: LinearSpringDamper; joint_spring: JointSpring) on
 // its force element or joint, with its constants read from `constants` under the names the
 // description gives (params/<model>.yaml). A missing or out-of-range constant is a ParameterError
 // naming the file, the entry and the element.
@@ -191,9 +194,23 @@ ParameterSet with_knee_constants(const ModelDescriptor& knee, const ParameterSet
 // overriding its constants as with_knee_constants does.
 ForceList prosthesis_passive_elements(const MultibodySystem& system, const ParameterSet& prosthesis,
                                       double knee_stiffness = -1, double knee_damping = -1);
-// The healthy subsystem's passive elements (the knee's extension stop and the ankle's range,
-// params/healthy_joints.yaml; MODEL.md "Healthy-limb drive: CPG").
-ForceList healthy_joint_limits(const MultibodySystem& system, const ParameterSet& healthy_joints);
+// The passive elements of the system's subsystem of model `model_name` (e.g. the healthy limb's
+// knee extension stop and ankle range, params/healthy_joints.yaml; MODEL.md "Healthy-limb drive:
+// CPG"), with their constants from `constants`. A ParameterError if there is no such subsystem.
+ForceList subsystem_passive_elements(const MultibodySystem& system, const std::string& model_name,
+                                     const ParameterSet& constants);
+// A foot's ground-contact points: its description's drawn foot (drawing: foot), heel first and
+// toe last (docs/prosthesis.md, the prosthesis interface).
+struct FootPoints {
+  std::string heel, toe;
+};
+// The foot of `model`; a ParameterError naming the description if it draws no foot of two points.
+FootPoints foot_of(const ModelDescriptor& model);
+// The feet of the system's subsystems that have one, in subsystem order (the walker: the healthy
+// foot, then the prosthetic one).
+std::vector<FootPoints> feet(const MultibodySystem& system);
+// Their points: heel, then toe of each foot, in that order.
+std::vector<std::string> foot_contact_points(const MultibodySystem& system);
 // Ground contact at each named point.
 ForceList ground_contacts(const MultibodySystem& system, const std::vector<std::string>& points,
                           const ContactParameters& params);

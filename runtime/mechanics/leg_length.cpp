@@ -26,7 +26,8 @@ double straight_leg_depth(const MultibodySystem& sys, double a2, bool sole, doub
     throw std::runtime_error("the knee mechanism does not assemble for a straight leg at thigh angle " + std::to_string(a2));
   DynamicsWorkspace work(dyn);
   const Kinematics& k = dyn.evaluate(work, 0, y.data());
-  const int ankle = sys.point("ankle2"), heel = sys.point("heel2"), toe = sys.point("toe2");
+  const FootPoints foot = feet(sys).back();  // the prosthetic foot
+  const int ankle = sys.point("ankle2"), heel = sys.point(foot.heel), toe = sys.point(foot.toe);
   if (!sole) return 1.0 - k.r[2 * ankle + 1];
   return 1.0 - std::min(k.r[2 * heel + 1], k.r[2 * toe + 1]);
 }

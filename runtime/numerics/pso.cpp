@@ -25,37 +25,15 @@ std::vector<std::string> pso_journal_columns(int dimension) {
   return c;
 }
 
-PsoJournal pso_journal(ResumableResults& results) {
-  PsoJournal j;
-  j.lookup = [&results](long index, const Eigen::VectorXd& x) -> std::optional<double> {
-    if (!results.done(index)) return std::nullopt;
-    std::vector<std::string> f = results.fields(index);
-    if (f.size() != static_cast<std::size_t>(x.size()) + 1)
-      throw ResultsFileError("PSO journal '" + results.path() + "' has " +
-                             std::to_string(f.size() - 1) + " coordinates, the swarm " +
-                             std::to_string(x.size()));
-    for (Eigen::Index k = 0; k < x.size(); ++k)
-      if (f[k + 1] != format_field(x[k]))
-        throw ResultsFileError("PSO journal '" + results.path() + "' point " +
-                               std::to_string(index) + " was recorded at another position (" +
-                               f[k + 1] + " vs " + format_field(x[k]) + " in x" +
-                               std::to_string(k) +
-                               "): the fingerprint does not cover a changed "
-                               "objective, box, seed or option");
-    return std::strtod(f[0].c_str(), nullptr);  // reads nan/inf back too
-  };
-  j.record = [&results](long index, const Eigen::VectorXd& x, double cost) {
-    std::vector<double> v{cost};
-    v.insert(v.end(), x.data(), x.data() + x.size());
-    results.record(index, v);
-  };
-  j.flush = [&results] { results.flush(); };
-  return j;
+EvaluationJournal pso_journal(ResumableResults& results) {
+  // cost, then the position: the decision vector from column 1 on.
+  return EvaluationJournal(results, 1, results.columns().size() - 1,
+                           "the fingerprint does not cover a changed objective, box, seed or option");
 }
 
-PsoResult minimize_pso(const PsoObjective& f, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
-                       const PsoOptions& o, const PsoCallback& callback,
-                       const PsoJournal* journal) {
+namespace {
+
+void check_pso_problem(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, const PsoOptions& o) {
   check_range("PSO particles", o.particles, 1, 1e7);
   check_range("PSO iterations", o.iterations, 0, 1e9);
   check_range("PSO inertia w", o.inertia, 0, 2);
@@ -74,35 +52,35 @@ PsoResult minimize_pso(const PsoObjective& f, const Eigen::VectorXd& lo, const E
                            std::to_string(lo[j]) + " is not below upper bound " +
                            std::to_string(hi[j]));
   }
+}
 
-  const int P = o.particles;
-  const Eigen::Index d = lo.size();
-  const Eigen::VectorXd range = hi - lo;
-  const Eigen::VectorXd vmax = o.velocity_clamp * range;
-  std::mt19937_64 rng(o.seed);
-
-  std::vector<Eigen::VectorXd> x(P), v(P, Eigen::VectorXd::Zero(d)), pbest(P);
-  std::vector<double> cost(P), pcost(P);
-  for (int i = 0; i < P; ++i) {
-    x[i].resize(d);
-    for (Eigen::Index j = 0; j < d; ++j) x[i][j] = lo[j] + uniform01(rng) * range[j];
+// The swarm of Eq. (19): positions, velocities, each particle's best and the swarm's best g.
+class Swarm {
+ public:
+  Swarm(const PsoObjective& f, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, const PsoOptions& o,
+        EvaluationJournal* journal)
+      : f_(f), lo_(lo), hi_(hi), o_(o), journal_(journal), P_(o.particles), d_(lo.size()), range_(hi - lo),
+        vmax_(o.velocity_clamp * range_), rng_(o.seed), x_(P_), v_(P_, Eigen::VectorXd::Zero(d_)), pbest_(P_),
+        cost_(P_), pcost_(P_) {
+    for (int i = 0; i < P_; ++i) {  // the initial swarm, uniform in the box
+      x_[i].resize(d_);
+      for (Eigen::Index j = 0; j < d_; ++j) x_[i][j] = lo_[j] + uniform01(rng_) * range_[j];
+    }
   }
-
-  PsoResult result;
-  std::atomic<long> evaluations{0}, reused{0}, failed{0};
 
   // Costs of the current positions; false if interrupted before all were known. Journaled
   // particles are not evaluated again; the others are shared out over threads or MPI ranks
-  // (runtime/support/distributed.hpp), and rank 0's costs go to every rank so that all move the swarm alike.
-  auto evaluate_swarm = [&](int iteration) {
-    auto journal_index = [&](long i) { return static_cast<long>(iteration) * P + i; };
+  // (runtime/support/distributed.hpp), and rank 0's costs go to every rank so that all move the
+  // swarm alike.
+  bool evaluate(int iteration) {
+    auto journal_index = [&](long i) { return static_cast<long>(iteration) * P_ + i; };
     std::vector<long> todo;
-    for (int i = 0; i < P; ++i) {
-      std::optional<double> c;
-      if (journal && journal->lookup) c = journal->lookup(journal_index(i), x[i]);
-      if (c) {
-        ++reused;
-        cost[i] = *c;
+    for (int i = 0; i < P_; ++i) {
+      std::optional<std::vector<std::string>> recorded;
+      if (journal_) recorded = journal_->replay(journal_index(i), std::vector<double>(x_[i].data(), x_[i].data() + d_));
+      if (recorded) {
+        ++reused_;
+        cost_[i] = std::strtod((*recorded)[0].c_str(), nullptr);  // reads nan/inf back too
       } else {
         todo.push_back(i);
       }
@@ -110,102 +88,138 @@ PsoResult minimize_pso(const PsoObjective& f, const Eigen::VectorXd& lo, const E
     bool complete = false;
     try {
       complete = distributed_for(
-          todo, o.run.threads,
+          todo, o_.run.threads,
           [&](long i) -> std::optional<std::string> {
             BytePacker b;
-            b.put(f(x[i]));
+            b.put(f_(x_[i]));
             return std::move(b.bytes());
           },
           [&](long i, std::string&& bytes) {
             const double c = ByteReader(bytes).get_double();
-            ++evaluations;
-            if (journal && journal->record) journal->record(journal_index(i), x[i], c);
-            cost[i] = c;
+            ++evaluations_;
+            if (journal_) {
+              std::vector<double> row{c};
+              row.insert(row.end(), x_[i].data(), x_[i].data() + d_);
+              journal_->record(journal_index(i), row);
+            }
+            cost_[i] = c;
           },
-          o.run.stop);
+          o_.run.stop);
     } catch (...) {
-      if (journal && journal->flush) journal->flush();  // keep what was evaluated
+      if (journal_) journal_->flush();  // keep what was evaluated
       throw;
     }
-    if (journal && journal->flush) journal->flush();
+    if (journal_) journal_->flush();
     BytePacker costs;
-    costs.put(cost);
+    costs.put(cost_);
     broadcast_from_root(costs.bytes());
-    cost = ByteReader(costs.bytes()).get_doubles();
-    for (double& c : cost)
+    cost_ = ByteReader(costs.bytes()).get_doubles();
+    for (double& c : cost_)
       if (!std::isfinite(c)) {  // Eq. (17) costs are >= 0; a failed stride must never win or poison g
-        ++failed;
-        c = o.failure_cost;
+        ++failed_;
+        c = o_.failure_cost;
       }
     return complete;
-  };
+  }
 
-  auto finish = [&](Outcome status) {
+  // After the initial swarm's costs: each particle's best is itself, g the lowest.
+  void start_bests(PsoResult& result) {
+    int best = 0;
+    for (int i = 0; i < P_; ++i) {
+      pbest_[i] = x_[i];
+      pcost_[i] = cost_[i];
+      if (cost_[i] < cost_[best]) best = i;
+    }
+    result.best_x = x_[best];
+    result.best_cost = cost_[best];
+  }
+
+  // Eq. (19), all random numbers drawn here on the calling thread.
+  void move(const Eigen::VectorXd& g) {
+    for (int i = 0; i < P_; ++i) {
+      for (Eigen::Index j = 0; j < d_; ++j) {
+        double r1 = uniform01(rng_), r2 = uniform01(rng_);
+        double vij = o_.inertia * v_[i][j] + o_.c1 * r1 * (pbest_[i][j] - x_[i][j]) + o_.c2 * r2 * (g[j] - x_[i][j]);
+        if (o_.velocity_clamp > 0) vij = std::clamp(vij, -vmax_[j], vmax_[j]);
+        double xij = x_[i][j] + vij;
+        if (o_.clamp_positions && (xij < lo_[j] || xij > hi_[j])) {
+          xij = std::clamp(xij, lo_[j], hi_[j]);
+          vij = 0;  // absorbing wall: do not keep pushing against the box
+        }
+        v_[i][j] = vij;
+        x_[i][j] = xij;
+      }
+    }
+  }
+
+  // Synchronous update in particle order: independent of evaluation order and thread count.
+  void update_bests(PsoResult& result) {
+    for (int i = 0; i < P_; ++i) {
+      if (cost_[i] < pcost_[i]) {
+        pcost_[i] = cost_[i];
+        pbest_[i] = x_[i];
+      }
+      if (cost_[i] < result.best_cost) {
+        result.best_cost = cost_[i];
+        result.best_x = x_[i];
+      }
+    }
+  }
+
+  bool report(const PsoCallback& callback, int iteration, const PsoResult& result) const {
+    if (!callback) return true;
+    PsoIteration info{iteration, result.best_cost, result.best_x, x_, cost_, evaluations_.load()};
+    return callback(info);
+  }
+
+  PsoResult& finish(PsoResult& result, Outcome status) const {
     result.status = status;
-    result.evaluations = evaluations.load();
-    result.reused = reused.load();
-    result.failed = failed.load();
+    result.evaluations = evaluations_.load();
+    result.reused = reused_.load();
+    result.failed = failed_.load();
     result.iterations_done = static_cast<int>(result.history.size()) - 1;
     return result;
-  };
-  auto report = [&](int iteration) {
-    if (!callback) return true;
-    PsoIteration info{iteration, result.best_cost, result.best_x, x, cost, evaluations.load()};
-    return callback(info);
-  };
+  }
 
-  if (!evaluate_swarm(0)) {
+ private:
+  const PsoObjective& f_;
+  const Eigen::VectorXd &lo_, &hi_;
+  const PsoOptions& o_;
+  EvaluationJournal* journal_;
+  const int P_;
+  const Eigen::Index d_;
+  const Eigen::VectorXd range_, vmax_;
+  std::mt19937_64 rng_;
+  std::vector<Eigen::VectorXd> x_, v_, pbest_;
+  std::vector<double> cost_, pcost_;
+  std::atomic<long> evaluations_{0}, reused_{0}, failed_{0};
+};
+
+}  // namespace
+
+PsoResult minimize_pso(const PsoObjective& f, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
+                       const PsoOptions& o, const PsoCallback& callback, EvaluationJournal* journal) {
+  check_pso_problem(lo, hi, o);
+  Swarm swarm(f, lo, hi, o, journal);
+  PsoResult result;
+  if (!swarm.evaluate(0)) {
     // Interrupted before the initial swarm was complete: there is no result (see the header).
     result.best_x.resize(0);
     result.best_cost = o.failure_cost;
-    return finish(Outcome::interrupted);
+    return swarm.finish(result, Outcome::interrupted);
   }
-  int best = 0;
-  for (int i = 0; i < P; ++i) {
-    pbest[i] = x[i];
-    pcost[i] = cost[i];
-    if (cost[i] < cost[best]) best = i;
-  }
-  result.best_x = x[best];
-  result.best_cost = cost[best];
+  swarm.start_bests(result);
   result.history.push_back(result.best_cost);
-  if (!report(0)) return finish(Outcome::interrupted);
-
+  if (!swarm.report(callback, 0, result)) return swarm.finish(result, Outcome::interrupted);
   for (int it = 1; it <= o.iterations; ++it) {
-    if (agreed_by_root(o.run.stopped())) return finish(Outcome::interrupted);
-    // Eq. (19), all random numbers drawn here on the calling thread.
-    for (int i = 0; i < P; ++i) {
-      for (Eigen::Index j = 0; j < d; ++j) {
-        double r1 = uniform01(rng), r2 = uniform01(rng);
-        double vij = o.inertia * v[i][j] + o.c1 * r1 * (pbest[i][j] - x[i][j]) +
-                     o.c2 * r2 * (result.best_x[j] - x[i][j]);
-        if (o.velocity_clamp > 0) vij = std::clamp(vij, -vmax[j], vmax[j]);
-        double xij = x[i][j] + vij;
-        if (o.clamp_positions && (xij < lo[j] || xij > hi[j])) {
-          xij = std::clamp(xij, lo[j], hi[j]);
-          vij = 0;  // absorbing wall: do not keep pushing against the box
-        }
-        v[i][j] = vij;
-        x[i][j] = xij;
-      }
-    }
-    if (!evaluate_swarm(it))
-      return finish(Outcome::interrupted);  // discard the partial iteration
-    // Synchronous update in particle order: independent of evaluation order and thread count.
-    for (int i = 0; i < P; ++i) {
-      if (cost[i] < pcost[i]) {
-        pcost[i] = cost[i];
-        pbest[i] = x[i];
-      }
-      if (cost[i] < result.best_cost) {
-        result.best_cost = cost[i];
-        result.best_x = x[i];
-      }
-    }
+    if (agreed_by_root(o.run.stopped())) return swarm.finish(result, Outcome::interrupted);
+    swarm.move(result.best_x);
+    if (!swarm.evaluate(it)) return swarm.finish(result, Outcome::interrupted);  // discard the partial iteration
+    swarm.update_bests(result);
     result.history.push_back(result.best_cost);
-    if (!report(it)) return finish(Outcome::interrupted);
+    if (!swarm.report(callback, it, result)) return swarm.finish(result, Outcome::interrupted);
   }
-  return finish(Outcome::completed);
+  return swarm.finish(result, Outcome::completed);
 }
 
 }  // namespace gait

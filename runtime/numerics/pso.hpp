@@ -21,12 +21,12 @@
 #include <string>
 #include <vector>
 
+#include "runtime/support/evaluation_journal.hpp"
 #include "runtime/support/interrupt.hpp"
 #include "runtime/support/run_options.hpp"
 
 namespace gait {
 
-class ResumableResults;
 
 // The cost of a point. Must be thread safe when threads != 1. Non-finite costs (a failed
 // simulation) are replaced by PsoOptions::failure_cost; exceptions propagate out of minimize_pso.
@@ -59,25 +59,18 @@ struct PsoIteration {
 // Called after every completed iteration; returning false stops the swarm (status interrupted).
 using PsoCallback = std::function<bool(const PsoIteration&)>;
 
-// Optional record of every evaluation, keyed by index = iteration * particles + particle, that
-// lets an interrupted swarm resume: because the swarm is deterministic given the costs, replaying
-// it with the recorded costs reproduces the same positions, and only missing points are
-// evaluated. lookup(index, x) returns the recorded cost or nullopt (and should verify that the
-// recorded x equals x); record(index, x, raw_cost) stores one; flush() is called after each
-// iteration and at the end. All may be called from worker threads except flush.
-struct PsoJournal {
-  std::function<std::optional<double>(long index, const Eigen::VectorXd& x)> lookup;
-  std::function<void(long index, const Eigen::VectorXd& x, double cost)> record;
-  std::function<void()> flush;
-};
+// Optional record of every evaluation (runtime/support/evaluation_journal.hpp), keyed by index =
+// iteration * particles + particle, that lets an interrupted swarm resume: because the swarm is
+// deterministic given the costs, replaying it with the recorded costs reproduces the same
+// positions, and only missing points are evaluated. A recorded position that differs from the
+// replayed one (same fingerprint, different objective, box, seed or options: the fingerprint
+// should cover all of them) is a ResultsFileError.
 
 // Columns of a journal file for a d-dimensional swarm: cost, x0, ..., x{d-1}.
 std::vector<std::string> pso_journal_columns(int dimension);
-// A journal stored in `results` (constructed with pso_journal_columns(d); not owned, must outlive
-// the swarm; pass flush_every = particles to write once per iteration). lookup throws
-// ResultsFileError if a recorded x differs from the replayed one (same fingerprint, different
-// objective, box, seed or options: the fingerprint should cover all of them).
-PsoJournal pso_journal(ResumableResults& results);
+// The swarm's journal in `results` (constructed with pso_journal_columns(d); not owned, must
+// outlive the swarm; pass flush_every = particles to write once per iteration).
+EvaluationJournal pso_journal(ResumableResults& results);
 
 // If interrupted before the initial swarm is complete there is no result: best_x is empty,
 // best_cost = failure_cost, history is empty and iterations_done = -1.
@@ -98,6 +91,6 @@ struct PsoResult {
 // returned with status interrupted. Throws ParameterError for bad options or box.
 PsoResult minimize_pso(const PsoObjective& f, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
                        const PsoOptions& options = {}, const PsoCallback& callback = {},
-                       const PsoJournal* journal = nullptr);
+                       EvaluationJournal* journal = nullptr);
 
 }  // namespace gait

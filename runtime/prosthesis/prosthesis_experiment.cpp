@@ -181,7 +181,7 @@ std::unique_ptr<ProsthesisExperiment::Model> ProsthesisExperiment::build(const P
     }
   }
   const MultibodySystem& sys = model->moved ? *model->moved : *system_;
-  ForceList forces = ground_contacts(sys, {"heel2", "toe2"}, ContactParameters::from(contact_params_));
+  ForceList forces = ground_contacts(sys, foot_contact_points(sys), ContactParameters::from(contact_params_));
   for (auto& f : prosthesis_passive_elements(sys, passive)) forces.push_back(f);
   PrescribedMotion drive;
   drive.coords = {sys.coord("x"), sys.coord("y"), sys.coord("a2")};
@@ -226,7 +226,8 @@ ProsthesisRun ProsthesisExperiment::run(const ParameterValues& values, const Par
     sensitivities.push_back(std::move(spec));
   }
   Simulator sim(dyn, SolverOptions::from(solver_params_));
-  sim.add_contact_events({"heel2"}, {"toe2"});
+  const FootPoints prosthetic_foot = feet(sim.dynamics().system()).front();
+  sim.add_contact_events({prosthetic_foot.heel}, {prosthetic_foot.toe});
 
   ProsthesisRun run;
   run.period = period();

@@ -11,10 +11,12 @@
 namespace gait {
 
 namespace {
-// The constants file of a model with passive elements: healthy_joints.yaml for the healthy limb,
-// <model>.yaml for a prosthesis.
+// The constants file of a model with passive elements: <model>.yaml for a knee (a description
+// with a knee_fit section: a prosthesis), <model>_joints.yaml for a limb whose passive elements
+// are only its joints' limits (healthy_joints.yaml).
 std::string constants_file(const gait_generated::ModelDescriptor& model) {
-  return std::string(model.name) == "healthy" ? "healthy_joints.yaml" : std::string(model.name) + ".yaml";
+  const bool knee = model.knee_stiffness[0] != '\0';
+  return std::string(model.name) + (knee ? ".yaml" : "_joints.yaml");
 }
 
 // The generated model whose passive elements' constants `file` holds, or null.

@@ -6,11 +6,6 @@ namespace gait {
 
 using gait_generated::find_model;
 
-const std::vector<std::string>& coupled_contact_points() {
-  static const std::vector<std::string> points = {"heel1", "toe1", "heel2", "toe2"};
-  return points;
-}
-
 const std::vector<std::string>& coupled_coordinate_order() {
   static const std::vector<std::string> order = {"x", "y", "a1", "a2", "a11", "b1", "a22", "thA", "thB", "b2"};
   return order;
@@ -32,6 +27,13 @@ WalkSettings WalkSettings::from(const ParameterSet& s) {
 
 // ---- the model ----------------------------------------------------------------------------------
 
+EventSpec CoupledGaitModel::fall_event() const {
+  EventSpec fall{"fall", EventSpec::Kind::coordinate_value, system_->coord("y"), fall_hip_height_, -1, true};
+  fall.failure = Outcome::fall;
+  fall.failure_message = "fall (hip below " + std::to_string(fall_hip_height_) + " m)";
+  return fall;
+}
+
 SolverOptions CoupledGaitModel::walking_solver_options(const std::string& params_dir) {
   const ParameterSet solver_file = load_params(params_dir, "solver.yaml");
   SolverOptions o = SolverOptions::from(solver_file);
@@ -48,6 +50,7 @@ CoupledGaitModel::CoupledGaitModel(const CoupledGaitOptions& o) {
   contact_ = ContactParameters::from(o.contact_parameters ? *o.contact_parameters : load_params(params_dir_, "contact.yaml"));
   walk_ = o.walk_settings ? *o.walk_settings : WalkSettings::from(load_params(params_dir_, "walk.yaml"));
   solver_ = o.solver_options ? *o.solver_options : walking_solver_options(params_dir_);
+  fall_hip_height_ = load_params(params_dir_, "solver.yaml").get("fall_hip_height", "m");
 
   const ParameterSet prosthesis = prosthesis_constants(params_dir_, o.prosthesis_model);
   system_->apply_parameters(prosthesis);  // its description parameters (the cylinder's mounts), as the driven prosthesis does
@@ -58,7 +61,7 @@ CoupledGaitModel::CoupledGaitModel(const CoupledGaitOptions& o) {
     o.body->apply(*system_);
     body_ = o.body;
   }
-  ForceList forces = ground_contacts(*system_, coupled_contact_points(), contact_);
+  ForceList forces = ground_contacts(*system_, foot_contact_points(*system_), contact_);
   for (auto& f : prosthesis_passive_elements(*system_, prosthesis, o.hydraulic_stiffness, o.hydraulic_damping))
     forces.push_back(f);
   const ModelDescriptor& knee = knee_model(*system_);
@@ -66,9 +69,13 @@ CoupledGaitModel::CoupledGaitModel(const CoupledGaitOptions& o) {
   const auto constant = [&](const char* name) { return KneeConstant{name, walked.unit(name), walked.get(name, walked.unit(name))}; };
   knee_constants_ = {constant(knee.knee_stiffness), constant(knee.knee_damping)};
   if (o.healthy_joint_limits)
-    for (auto& f : healthy_joint_limits(*system_, load_params(params_dir_, "healthy_joints.yaml"))) forces.push_back(f);
+    for (auto& f : subsystem_passive_elements(*system_, "healthy", load_params(params_dir_, "healthy_joints.yaml")))
+      forces.push_back(f);
   if (o.cpg_drive) {
     CpgDriveOptions d;
+    const std::vector<FootPoints> foot = feet(*system_);  // healthy, prosthetic
+    d.heels = {foot[0].heel, foot[1].heel};
+    d.toes = {foot[0].toe, foot[1].toe};
     d.contact = contact_;
     d.contact_force_scale = walk_.contact_force_scale;
     drive_ = std::make_shared<CpgJointDrive>(

@@ -24,9 +24,6 @@
 
 namespace gait {
 
-// The ground-contact points of both feet: heel1, toe1, heel2, toe2.
-const std::vector<std::string>& coupled_contact_points();
-
 // The coordinate order of z (Eq. 15) with the four-bar prosthesis.
 const std::vector<std::string>& coupled_coordinate_order();
 
@@ -104,6 +101,9 @@ class CoupledGaitModel {
     double value = 0;
   };
   std::pair<KneeConstant, KneeConstant> knee_constants() const { return knee_constants_; }
+  // The walker's fall, a stop condition for its simulations: the hip height y falling through
+  // fall_hip_height (params/solver.yaml) ends a run with Outcome::fall.
+  EventSpec fall_event() const;
 
   // Sum of the body masses of both subsystems (model parameters) and gravity.
   double total_mass() const;
@@ -122,6 +122,7 @@ class CoupledGaitModel {
   ContactParameters contact_;
   WalkSettings walk_;
   SolverOptions solver_;
+  double fall_hip_height_ = 0;  // m
   std::pair<KneeConstant, KneeConstant> knee_constants_;
 };
 

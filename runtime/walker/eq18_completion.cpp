@@ -57,8 +57,8 @@ void eq18_start(const MultibodySystem& sys, const Eq18Vector& eta, std::vector<d
 class GroundConstraints {
  public:
   GroundConstraints(const MultibodySystem& sys, const std::vector<int>& closure_unknowns)
-      : sys_(sys), n_(sys.n_coords()), nc_(sys.n_constraints()), toe1_(sys.point("toe1")),
-        heel2_(sys.point("heel2")), k_(sys.make_workspace()) {
+      : sys_(sys), n_(sys.n_coords()), nc_(sys.n_constraints()), toe1_(sys.point(feet(sys)[0].toe)),
+        heel2_(sys.point(feet(sys)[1].heel)), k_(sys.make_workspace()) {
     unknown_ = {sys.coord("x"), sys.coord("y"), sys.coord("b2")};
     unknown_.insert(unknown_.end(), closure_unknowns.begin(), closure_unknowns.end());
   }
@@ -135,7 +135,7 @@ bool solve_positions(GroundConstraints& g, std::vector<double>& q, const std::ve
 // The lowest contact point at the solved positions; false if it is deeper than allowed.
 bool check_penetration(const MultibodySystem& sys, const Kinematics& k, double max_penetration, Completion& out) {
   out.lowest_height = 0;
-  for (const auto& p : coupled_contact_points()) {
+  for (const auto& p : foot_contact_points(sys)) {
     const double h = k.r[2 * sys.point(p) + 1];
     if (h < out.lowest_height) out.lowest_height = h, out.lowest_point = p;
   }

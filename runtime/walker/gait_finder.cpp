@@ -24,7 +24,7 @@ void run_swarm(const GaitFinderOptions& o, const PoincareMap& P, GaitFinderResul
   paper_search_box(lo, hi);
   ResumableResults journal_file(o.journal_path, o.journal_fingerprint, pso_journal_columns(10), false,
                                 static_cast<std::size_t>(pso.particles));
-  const PsoJournal journal = pso_journal(journal_file);
+  EvaluationJournal journal = pso_journal(journal_file);
   const auto t0 = clock::now();
   // On a terminal: the particles evaluated (the initial swarm and each iteration), the best cost,
   // elapsed time and ETA.

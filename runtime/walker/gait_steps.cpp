@@ -11,13 +11,13 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
 
-void add_gait_events(Simulator& sim) {
+void add_gait_events(Simulator& sim, const CoupledGaitModel& model) {
   const MultibodySystem& sys = sim.dynamics().system();
-  for (const auto& p : coupled_contact_points()) {
+  for (const auto& p : foot_contact_points(sys)) {
     sim.add_event({"strike:" + p, EventSpec::Kind::point_height, sys.point(p), kContactEventLevel, -1, false});
     sim.add_event({"lift:" + p, EventSpec::Kind::point_height, sys.point(p), kContactEventLevel, +1, false});
   }
-  sim.add_fall_event();
+  sim.add_event(model.fall_event());
 }
 
 namespace {
@@ -54,8 +54,9 @@ GaitSteps detect_steps(const CoupledGaitModel& model, const SimulationResult& ru
     sys.evaluate(&(*it)[1], &(*it)[1 + n], kw);
     return kw.r[2 * sys.point(p)] - kw.r[2 * H];
   };
-  // Point p of foot f: 0 heel, 1 toe.
-  const std::string names[2][2] = {{"heel1", "toe1"}, {"heel2", "toe2"}};
+  // Point p of foot f (0 healthy, 1 prosthetic): 0 heel, 1 toe.
+  const std::vector<FootPoints> both_feet = feet(sys);
+  const std::string names[2][2] = {{both_feet[0].heel, both_feet[0].toe}, {both_feet[1].heel, both_feet[1].toe}};
   bool down[2][2];
   double airborne_since[2];
   for (int f = 0; f < 2; ++f) {
@@ -63,7 +64,7 @@ GaitSteps detect_steps(const CoupledGaitModel& model, const SimulationResult& ru
     airborne_since[f] = (!down[f][0] && !down[f][1]) ? t0 : kNaN;
   }
   GaitSteps g;
-  g.steps.push_back({1, t0, "heel2", hip_x(t0)});
+  g.steps.push_back({1, t0, both_feet[1].heel, hip_x(t0)});
   for (const Event& e : run.events) {
     const auto colon = e.name.find(':');
     if (colon == std::string::npos) continue;

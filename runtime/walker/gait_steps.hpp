@@ -15,8 +15,8 @@ namespace gait {
 // not on that grid, so height - level is never exactly zero; the offset is physically nil.
 constexpr double kContactEventLevel = 1e-9;
 // Adds rising and falling ground-crossing events of heel1, toe1, heel2, toe2 (names
-// "strike:<point>" and "lift:<point>", level kContactEventLevel) and the fall event.
-void add_gait_events(Simulator& sim);
+// "strike:<point>" and "lift:<point>", level kContactEventLevel) and the model's fall event.
+void add_gait_events(Simulator& sim, const CoupledGaitModel& model);
 
 struct GaitStep {
   int foot = 0;          // 0 healthy, 1 prosthetic

@@ -68,7 +68,8 @@ struct StrikeRun {
 
 // The section G's event: heel2 through y = 0, falling, ending the run.
 EventSpec prosthetic_heel_strike_event(const MultibodySystem& sys) {
-  return {"heel_strike:heel2", EventSpec::Kind::point_height, sys.point("heel2"), 0.0, -1, true};
+  const std::string heel = feet(sys)[1].heel;
+  return {"heel_strike:" + heel, EventSpec::Kind::point_height, sys.point(heel), 0.0, -1, true};
 }
 
 StrikeRun next_prosthetic_heel_strike(const CoupledGaitModel& model, const std::vector<double>& y0,
@@ -84,7 +85,8 @@ StrikeRun next_prosthetic_heel_strike(const CoupledGaitModel& model, const std::
     return run;
   };
   const MultibodySystem& sys = model.system();
-  const int heel2 = sys.point("heel2"), toe2 = sys.point("toe2");
+  const FootPoints prosthetic_foot = feet(sys)[1];
+  const int heel2 = sys.point(prosthetic_foot.heel), toe2 = sys.point(prosthetic_foot.toe);
   DynamicsWorkspace work(model.dynamics());
   const auto height = [&](const SimulationResult& run, int point) {
     return model.dynamics().evaluate(work, run.t_end, run.y_end.data()).r[2 * point + 1];
@@ -104,7 +106,7 @@ StrikeRun next_prosthetic_heel_strike(const CoupledGaitModel& model, const std::
   // 1. to toe-off: the first rising crossing of toe2 after min_time with heel2 already airborne;
   Simulator to_toe_off(model.dynamics(), solver);
   to_toe_off.add_event({"toe_off:toe2", EventSpec::Kind::point_height, toe2, kContactEventLevel, +1, true});
-  to_toe_off.add_fall_event();
+  to_toe_off.add_event(model.fall_event());
   SimulationResult run = run_from(to_toe_off, 0, y0, options.max_time);
   while (true) {
     if (failed(run, "before toe-off")) return r;
@@ -116,13 +118,13 @@ StrikeRun next_prosthetic_heel_strike(const CoupledGaitModel& model, const std::
   const double swing_from = run.t_end + model.walk_settings().min_swing_time;
   if (swing_from >= options.max_time) return stalled("prosthetic heel strike");
   Simulator swing(model.dynamics(), solver);
-  swing.add_fall_event();
+  swing.add_event(model.fall_event());
   run = run_from(swing, run.t_end, run.y_end, swing_from);
   if (failed(run, "in swing")) return r;
   // 3. to the heel strike: the downward crossing of heel2 through y = 0, which ends the run on G.
   Simulator strike(model.dynamics(), solver);
   strike.add_event(prosthetic_heel_strike_event(sys));
-  strike.add_fall_event();
+  strike.add_event(model.fall_event());
   run = run_from(strike, run.t_end, run.y_end, options.max_time);
   if (failed(run, "to heel strike")) return r;
   if (run.outcome != Outcome::terminal_event) return stalled("prosthetic heel strike");
@@ -231,7 +233,7 @@ bool StrideStateMap::state(const Eigen::VectorXd& s, std::vector<double>& y, std
   // The closure from the description's guess (the working branch), solved moving its unknowns.
   if (!assemble(dyn, 0, y.data(), 1e-13))
     return fail("the four-bar does not close at a2 = " + std::to_string(s[1]) + ", a22 = " + std::to_string(s[4]));
-  const int heel2 = sys.point("heel2");
+  const int heel2 = sys.point(feet(sys)[1].heel);
   DynamicsWorkspace work(dyn);
   const Kinematics& k = dyn.evaluate(work, 0, y.data());
   if (!on_assembly_branch(sys, y.data())) return fail("the four-bar closed on the crossed assembly");

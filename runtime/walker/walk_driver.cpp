@@ -25,7 +25,7 @@ WalkResult simulate_walk(const CoupledGaitModel& model, const std::vector<double
   const auto wall0 = std::chrono::steady_clock::now();
   const ConstrainedDynamics& dyn = model.dynamics();
   Simulator sim(dyn, model.solver_options());
-  add_gait_events(sim);
+  add_gait_events(sim, model);
   WalkResult w;
   SimulationResult& m = w.run;
   double t = 0;
