@@ -168,16 +168,15 @@ class Printer {
     return r;
   }
 
+  // The canonical node of `e` (see Ref): numbers and constants by their magnitude, the sign on
+  // the edge.
   Ref build(const ex& e) {
-    Node n;
     if (GiNaC::is_a<GiNaC::numeric>(e)) {
       const GiNaC::numeric v = GiNaC::ex_to<GiNaC::numeric>(e);
-      n.kind = Node::number;
-      n.value = GiNaC::abs(v);
-      n.text = number(n.value);
-      return {intern(n), v.is_negative()};
+      return number_ref(GiNaC::abs(v), v.is_negative());
     }
     if (GiNaC::is_a<GiNaC::symbol>(e)) {
+      Node n;
       n.kind = Node::symbol;
       n.text = GiNaC::ex_to<GiNaC::symbol>(e).get_name();
       symbols_.insert(n.text);
@@ -185,73 +184,86 @@ class Printer {
     }
     if (GiNaC::is_a<GiNaC::constant>(e)) {
       const GiNaC::numeric v = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e));
-      n.kind = Node::number;
-      n.value = GiNaC::abs(v);
-      n.text = number(n.value);
-      return {intern(n), v.is_negative()};
+      return number_ref(GiNaC::abs(v), v.is_negative());
     }
-    if (GiNaC::is_a<GiNaC::add>(e)) {
-      n.kind = Node::add;
-      for (std::size_t i = 0; i < e.nops(); ++i) n.children.push_back(canon(e.op(i)));
-      sort_refs(n.children);
-      const bool neg = n.children.front().neg;  // the first term is made positive
-      if (neg)
-        for (Ref& c : n.children) c.neg = !c.neg;
-      return {intern(n), neg};
-    }
-    if (GiNaC::is_a<GiNaC::mul>(e)) {
-      n.kind = Node::mul;
-      bool neg = false;
-      for (std::size_t i = 0; i < e.nops(); ++i) {
-        const ex f = e.op(i);
-        if (GiNaC::is_a<GiNaC::numeric>(f)) {
-          const GiNaC::numeric c = GiNaC::ex_to<GiNaC::numeric>(f);
-          neg = neg != c.is_negative();
-          n.value *= GiNaC::abs(c);
-          continue;
-        }
-        Ref r = canon(f);
-        neg = neg != r.neg;
-        r.neg = false;
-        n.children.push_back(r);
-      }
-      sort_refs(n.children);
-      if (n.value == 1 && n.children.size() == 1) return {n.children[0].node, neg};
-      if (n.children.empty()) {
-        Node num;
-        num.kind = Node::number;
-        num.value = n.value;
-        num.text = number(n.value);
-        return {intern(num), neg};
-      }
-      return {intern(n), neg};
-    }
-    if (GiNaC::is_a<GiNaC::power>(e)) {
-      n.kind = Node::power;
-      Ref base = canon(e.op(0));
-      const ex expo = e.op(1);
-      bool neg = false;
-      if (GiNaC::is_a<GiNaC::numeric>(expo)) {
-        n.numeric_exponent = true;
-        n.value = GiNaC::ex_to<GiNaC::numeric>(expo);
-        if (n.value.is_integer() && base.neg) {  // (-b)^k = (-1)^k b^k
-          neg = n.value.is_odd();
-          base.neg = false;
-        }
-        n.children.push_back(base);
-      } else {
-        n.children.push_back(base);
-        n.children.push_back(canon(expo));
-      }
-      return {intern(n), neg};
-    }
+    if (GiNaC::is_a<GiNaC::add>(e)) return build_sum(e);
+    if (GiNaC::is_a<GiNaC::mul>(e)) return build_product(e);
+    if (GiNaC::is_a<GiNaC::power>(e)) return build_power(e);
     if (GiNaC::is_a<GiNaC::function>(e)) {
+      Node n;
       n.kind = Node::function;
       n.text = GiNaC::ex_to<GiNaC::function>(e).get_name();
       for (std::size_t i = 0; i < e.nops(); ++i) n.children.push_back(canon(e.op(i)));
       return {intern(n), false};
     }
     throw std::runtime_error("code generation: unsupported expression node");
+  }
+
+  Ref number_ref(const GiNaC::numeric& magnitude, bool neg) {
+    Node n;
+    n.kind = Node::number;
+    n.value = magnitude;
+    n.text = number(magnitude);
+    return {intern(n), neg};
+  }
+
+  // A sum, its terms sorted and its sign chosen so that the first term is positive.
+  Ref build_sum(const ex& e) {
+    Node n;
+    n.kind = Node::add;
+    for (std::size_t i = 0; i < e.nops(); ++i) n.children.push_back(canon(e.op(i)));
+    sort_refs(n.children);
+    const bool neg = n.children.front().neg;
+    if (neg)
+      for (Ref& c : n.children) c.neg = !c.neg;
+    return {intern(n), neg};
+  }
+
+  // A product: the numeric factors folded into one positive coefficient, the factors' signs
+  // onto the edge, the factors sorted; a lone factor or a lone coefficient is that node itself.
+  Ref build_product(const ex& e) {
+    Node n;
+    n.kind = Node::mul;
+    bool neg = false;
+    for (std::size_t i = 0; i < e.nops(); ++i) {
+      const ex f = e.op(i);
+      if (GiNaC::is_a<GiNaC::numeric>(f)) {
+        const GiNaC::numeric c = GiNaC::ex_to<GiNaC::numeric>(f);
+        neg = neg != c.is_negative();
+        n.value *= GiNaC::abs(c);
+        continue;
+      }
+      Ref r = canon(f);
+      neg = neg != r.neg;
+      r.neg = false;
+      n.children.push_back(r);
+    }
+    sort_refs(n.children);
+    if (n.value == 1 && n.children.size() == 1) return {n.children[0].node, neg};
+    if (n.children.empty()) return number_ref(n.value, neg);
+    return {intern(n), neg};
+  }
+
+  // base^exponent; a numeric exponent is kept on the node, and (-b)^k = (-1)^k b^k for integer k.
+  Ref build_power(const ex& e) {
+    Node n;
+    n.kind = Node::power;
+    Ref base = canon(e.op(0));
+    const ex expo = e.op(1);
+    bool neg = false;
+    if (GiNaC::is_a<GiNaC::numeric>(expo)) {
+      n.numeric_exponent = true;
+      n.value = GiNaC::ex_to<GiNaC::numeric>(expo);
+      if (n.value.is_integer() && base.neg) {
+        neg = n.value.is_odd();
+        base.neg = false;
+      }
+      n.children.push_back(base);
+    } else {
+      n.children.push_back(base);
+      n.children.push_back(canon(expo));
+    }
+    return {intern(n), neg};
   }
 
   bool is_leaf(int id) const { return nodes_[id].kind == Node::number || nodes_[id].kind == Node::symbol; }

@@ -101,6 +101,19 @@ class Builder {
   ex rate_bias(const ex& e) const { return rate(rate(e)); }
 
   Derived run() {
+    derive_inertial_terms();
+    derive_constraints();
+    derive_kinematics();
+    for (const auto& u : d_.assembly) out_.assembly_guess.push_back(parse(u.guess));
+    out_.assembly_branch = d_.assembly_branch.empty() ? ex(1) : parse(d_.assembly_branch);
+    derive_jacobian_terms();
+    out_.desc = d_;
+    return out_;
+  }
+
+  // M, h = C qd and N from each body's mass at its centre of mass and, for a rigid body, its
+  // inertia about its orientation angle; the kinetic and potential energies.
+  void derive_inertial_terms() {
     const int n = out_.n;
     const ex g = table_.count("g") ? table_.at("g") : ex(0);
     out_.mass_matrix.assign(n * n, 0);
@@ -138,7 +151,10 @@ class Builder {
       for (int j = 0; j < i; ++j) out_.mass_matrix[i * n + j] = out_.mass_matrix[j * n + i];
     out_.kinetic_energy = T;
     out_.potential_energy = V;
+  }
 
+  // The loop closures and their derivatives.
+  void derive_constraints() {
     for (const auto& c : d_.constraints) {  // xi = r_a - r_b (MODEL.md: the two routes to C agree)
       const Vec2 &a = position(c.point_a), &b = position(c.point_b);
       for (const ex& e : {a.x - b.x, a.y - b.y}) {
@@ -148,7 +164,11 @@ class Builder {
       }
     }
     out_.n_constraints = static_cast<int>(out_.constraint_residual.size());
+  }
 
+  // The named points, the force elements' lengths and the joint angles, with their derivatives.
+  void derive_kinematics() {
+    const int n = out_.n;
     for (const auto& p : d_.points) {
       const Vec2& r = position(p.name);
       for (const ex& e : {r.x, r.y}) {
@@ -170,11 +190,6 @@ class Builder {
       out_.joint_angles.push_back(a);
       for (const ex& gi : gradient(a)) out_.joint_gradients.push_back(gi);
     }
-    for (const auto& u : d_.assembly) out_.assembly_guess.push_back(parse(u.guess));
-    out_.assembly_branch = d_.assembly_branch.empty() ? ex(1) : parse(d_.assembly_branch);
-    derive_jacobian_terms();
-    out_.desc = d_;
-    return out_;
   }
 
   // Everything the analytic Jacobian of the right-hand side needs (Derived, last block).

@@ -125,36 +125,42 @@ const PassiveLaw* find_passive_law(const std::string& name) {
   return nullptr;
 }
 
-// Checks every expression against the declared symbols, every point reference, that the
-// point chain reaches a root without cycles, and physical ranges of the parameters.
-void validate(const Description& d) {
-  GiNaC::symtab table;
-  std::set<std::string> names;
-  auto declare = [&](const std::string& name, const Located& where, const char* what) {
-    if (!names.insert(name).second)
-      fail(where.file, where.line, std::string(what) + " '" + name + "' clashes with another coordinate or parameter");
-    table[name] = GiNaC::symbol(name);
-  };
-  table["pi"] = GiNaC::Pi;
-  for (const auto& c : d.coordinates) declare(c.name, c, "coordinate");
-  for (const auto& p : d.parameters) declare(p.name, p, "parameter");
-  auto check_expr = [&](const std::string& text, const Located& where, const std::string& what) {
-    GiNaC::parser reader(table, /*strict=*/true);
+// The description's expressions read against its declared symbols (coordinates, parameters and
+// pi), and their values at the default parameters.
+class ExpressionReader {
+ public:
+  // Declares the coordinates and parameters: a name given twice is an error.
+  explicit ExpressionReader(const Description& d) {
+    std::set<std::string> names;
+    auto declare = [&](const std::string& name, const Located& where, const char* what) {
+      if (!names.insert(name).second)
+        fail(where.file, where.line, std::string(what) + " '" + name + "' clashes with another coordinate or parameter");
+      table_[name] = GiNaC::symbol(name);
+    };
+    table_["pi"] = GiNaC::Pi;
+    for (const auto& c : d.coordinates) declare(c.name, c, "coordinate");
+    for (const auto& p : d.parameters) declare(p.name, p, "parameter");
+    for (const auto& p : d.parameters) defaults_[table_[p.name]] = p.value;
+  }
+
+  // The expression `text`; one that does not parse is an error at `where`.
+  GiNaC::ex read(const std::string& text, const Located& where, const std::string& what) const {
+    GiNaC::parser reader(table_, /*strict=*/true);
     try {
       return reader(text);
     } catch (const std::exception& e) {
       fail(where.file, where.line, what + ": cannot read expression '" + text + "': " + e.what());
     }
-  };
-  // An expression's value at the default parameters, when it depends on parameters only.
-  GiNaC::exmap defaults;
-  for (const auto& p : d.parameters) defaults[table[p.name]] = p.value;
-  auto check_sign = [&](const std::string& text, const Located& where, const std::string& what, const char* field,
-                        bool zero_allowed) {
-    const GiNaC::ex e = check_expr(text, where, what);
+  }
+
+  // Reads `text` and, when it depends on parameters only, checks its value at the default
+  // parameters: finite, not negative, and not zero unless `zero_allowed`.
+  void check_sign(const std::string& text, const Located& where, const std::string& what, const char* field,
+                  bool zero_allowed) const {
+    const GiNaC::ex e = read(text, where, what);
     GiNaC::ex v;
     try {
-      v = GiNaC::evalf(e.subs(defaults));
+      v = GiNaC::evalf(e.subs(defaults_));
     } catch (const std::exception& ex) {
       fail(where.file, where.line, what + ": " + field + " '" + text + "' cannot be evaluated at the default parameters: " + ex.what());
     }
@@ -166,8 +172,18 @@ void validate(const Description& d) {
     if (value < 0 || (!zero_allowed && value == 0))
       fail(where.file, where.line,
            shown + (zero_allowed ? " is negative" : " must be positive") + " (at the default parameters)");
-  };
+  }
 
+  // The symbol of a declared coordinate or parameter.
+  const GiNaC::ex& symbol(const std::string& name) const { return table_.at(name); }
+
+ private:
+  GiNaC::symtab table_;
+  GiNaC::exmap defaults_;
+};
+
+// Physical ranges of the parameters by their kind.
+void check_parameter_ranges(const Description& d) {
   for (const auto& p : d.parameters) {
     if ((p.kind == "mass" || p.kind == "length") && p.value < 0)
       fail(p.file, p.line, p.kind + " parameter '" + p.name + "' = " + std::to_string(p.value) + " is negative");
@@ -175,72 +191,94 @@ void validate(const Description& d) {
       fail(p.file, p.line, "inertia parameter '" + p.name + "' = " + std::to_string(p.value) + " must be positive");
     if (!std::isfinite(p.value)) fail(p.file, p.line, "parameter '" + p.name + "' is not finite");
   }
+}
 
-  std::map<std::string, const Point*> points;
-  for (const auto& p : d.points) points[p.name] = &p;
-  auto need_point = [&](const std::string& name, const Located& where, const std::string& what) {
-    if (!points.count(name)) fail(where.file, where.line, what + ": unknown point '" + name + "'");
-  };
+// The description's points by name.
+class PointIndex {
+ public:
+  explicit PointIndex(const Description& d) {
+    for (const auto& p : d.points) points_[p.name] = &p;
+  }
+  void need(const std::string& name, const Located& where, const std::string& what) const {
+    if (!points_.count(name)) fail(where.file, where.line, what + ": unknown point '" + name + "'");
+  }
+  const Point& operator[](const std::string& name) const { return *points_.at(name); }
+
+ private:
+  std::map<std::string, const Point*> points_;
+};
+
+// Each point's expressions and the points it is built from.
+void check_points(const Description& d, const ExpressionReader& reader, const PointIndex& points) {
   for (const auto& p : d.points) {
     const std::string what = "point '" + p.name + "'";
     switch (p.kind) {
       case Point::Kind::root:
-        check_expr(p.at_x, p, what);
-        check_expr(p.at_y, p, what);
+        reader.read(p.at_x, p, what);
+        reader.read(p.at_y, p, what);
         break;
       case Point::Kind::segment:
       case Point::Kind::foot:
-        need_point(p.from, p, what);
-        check_sign(p.length, p, what, "length", /*zero_allowed=*/true);
-        check_expr(p.angle, p, what);
+        points.need(p.from, p, what);
+        reader.check_sign(p.length, p, what, "length", /*zero_allowed=*/true);
+        reader.read(p.angle, p, what);
         break;
       case Point::Kind::midpoint:
-        need_point(p.mid_a, p, what);
-        need_point(p.mid_b, p, what);
+        points.need(p.mid_a, p, what);
+        points.need(p.mid_b, p, what);
         break;
     }
   }
-  // Every chain must end at a root point: walk parents, detecting cycles.
+}
+
+// Every chain must end at a root point: walk parents, detecting cycles.
+void check_point_chains(const Description& d, const PointIndex& points) {
   std::map<std::string, int> state;  // 0 unvisited, 1 on stack, 2 done
   std::function<void(const Point&)> visit = [&](const Point& p) {
     int& s = state[p.name];
     if (s == 2) return;
     if (s == 1) fail(p.file, p.line, "point '" + p.name + "': its chain loops back on itself and never reaches a root point");
     s = 1;
-    if (p.kind == Point::Kind::segment || p.kind == Point::Kind::foot) visit(*points[p.from]);
+    if (p.kind == Point::Kind::segment || p.kind == Point::Kind::foot) visit(points[p.from]);
     if (p.kind == Point::Kind::midpoint) {
-      visit(*points[p.mid_a]);
-      visit(*points[p.mid_b]);
+      visit(points[p.mid_a]);
+      visit(points[p.mid_b]);
     }
     s = 2;
   };
   for (const auto& p : d.points) visit(p);
+}
 
+// Bodies (mass, centre of mass, orientation and inertia), then the constraints, force elements
+// and joints.
+void check_bodies_and_connections(const Description& d, const ExpressionReader& reader, const PointIndex& points) {
   std::set<std::string> seen_bodies;
   for (const auto& b : d.bodies) {
     const std::string what = "body '" + b.name + "'";
     if (!seen_bodies.insert(b.name).second) fail(b.file, b.line, "duplicate body '" + b.name + "'");
-    check_sign(b.mass, b, what, "mass", /*zero_allowed=*/false);
-    need_point(b.com, b, what);
+    reader.check_sign(b.mass, b, what, "mass", /*zero_allowed=*/false);
+    points.need(b.com, b, what);
     if (b.angle.empty() != b.inertia.empty())
       fail(b.file, b.line, what + ": a rigid body needs both 'angle' and 'inertia' (a point mass neither)");
     if (!b.angle.empty()) {
-      check_expr(b.angle, b, what);
-      check_sign(b.inertia, b, what, "inertia", /*zero_allowed=*/false);
+      reader.read(b.angle, b, what);
+      reader.check_sign(b.inertia, b, what, "inertia", /*zero_allowed=*/false);
     }
   }
   for (const auto& c : d.constraints) {
-    need_point(c.point_a, c, "constraint '" + c.name + "'");
-    need_point(c.point_b, c, "constraint '" + c.name + "'");
+    points.need(c.point_a, c, "constraint '" + c.name + "'");
+    points.need(c.point_b, c, "constraint '" + c.name + "'");
   }
   for (const auto& f : d.force_elements) {
-    need_point(f.point_a, f, "force element '" + f.name + "'");
-    need_point(f.point_b, f, "force element '" + f.name + "'");
+    points.need(f.point_a, f, "force element '" + f.name + "'");
+    points.need(f.point_b, f, "force element '" + f.name + "'");
   }
-  for (const auto& j : d.joints) check_expr(j.angle, j, "joint '" + j.name + "'");
+  for (const auto& j : d.joints) reader.read(j.angle, j, "joint '" + j.name + "'");
+}
 
-  // The mechanism: assembly unknowns are coordinates, one per closure row, each with a guess in
-  // the other coordinates; passive elements act on declared items; drawn segments join points.
+// The assembly unknowns are coordinates, one per closure row, each with a guess in the other
+// coordinates; a closed mechanism with passive elements must have them.
+void check_assembly(const Description& d, const ExpressionReader& reader) {
   std::set<std::string> coordinate_names, unknown_names;
   for (const auto& c : d.coordinates) coordinate_names.insert(c.name);
   const int closure_rows = 2 * static_cast<int>(d.constraints.size());
@@ -250,9 +288,9 @@ void validate(const Description& d) {
     if (!unknown_names.insert(u.name).second) fail(u.file, u.line, "duplicate " + what);
   }
   for (const auto& u : d.assembly) {
-    const GiNaC::ex guess = check_expr(u.guess, u, "assembly unknown '" + u.name + "'");
+    const GiNaC::ex guess = reader.read(u.guess, u, "assembly unknown '" + u.name + "'");
     for (const auto& other : d.assembly)
-      if (guess.has(table[other.name]))
+      if (guess.has(reader.symbol(other.name)))
         fail(u.file, u.line, "assembly unknown '" + u.name + "': its guess '" + u.guess + "' uses the unknown '" +
                                  other.name + "'; a guess may use only the other coordinates and parameters");
   }
@@ -260,7 +298,7 @@ void validate(const Description& d) {
     Located where;
     where.file = d.assembly.empty() ? d.source : d.assembly[0].file;
     where.line = d.assembly_branch_line;
-    check_expr(d.assembly_branch, where, "assembly branch");
+    reader.read(d.assembly_branch, where, "assembly branch");
   }
   if (!d.assembly.empty() && static_cast<int>(d.assembly.size()) != closure_rows)
     fail(d.assembly[0].file, d.assembly[0].line,
@@ -269,6 +307,11 @@ void validate(const Description& d) {
   if (d.assembly.empty() && closure_rows > 0 && !d.passive_elements.empty())
     fail(d.constraints[0].file, d.constraints[0].line,
          "a closed mechanism with passive elements needs 'assembly: {unknowns: {coordinate: guess, ...}}' to be assembled");
+}
+
+// Each passive element has a known law, acts on a declared force element or joint, and gives
+// the law's required constants; a load_point names a point.
+void check_passive_elements(const Description& d) {
   std::set<std::string> force_names, joint_names;
   for (const auto& f : d.force_elements) force_names.insert(f.name);
   for (const auto& j : d.joints) joint_names.insert(j.name);
@@ -290,6 +333,20 @@ void validate(const Description& d) {
       if (c.first == "load_point" && std::none_of(d.points.begin(), d.points.end(), [&](const Point& p) { return p.name == c.second; }))
         fail(e.file, e.line, what + ": load_point '" + c.second + "' is not a point of the description");
   }
+}
+
+// Checks every expression against the declared symbols, every point reference, that the
+// point chain reaches a root without cycles, physical ranges of the parameters, and the
+// mechanism: the assembly, the passive elements' laws and targets.
+void validate(const Description& d) {
+  const ExpressionReader reader(d);
+  check_parameter_ranges(d);
+  const PointIndex points(d);
+  check_points(d, reader, points);
+  check_point_chains(d, points);
+  check_bodies_and_connections(d, reader, points);
+  check_assembly(d, reader);
+  check_passive_elements(d);
   if (d.coordinates.empty()) throw DescriptionError(d.source + ":1: no coordinates declared");
   if (d.bodies.empty()) throw DescriptionError(d.source + ":1: no bodies declared");
 }
@@ -303,28 +360,32 @@ std::pair<std::string, std::string> two_points(const YAML::Node& node, const cha
   return {v[0].Scalar(), v[1].Scalar()};
 }
 
-// The mechanism sections: assembly, passive_elements, drawing, knee_fit.
-void parse_mechanism(const YAML::Node& root, const std::string& file, Description& d) {
-  if (const YAML::Node assembly = root["assembly"]) {
-    if (!assembly.IsMap()) fail(file, line_of(assembly), "'assembly' must be a mapping {unknowns: {coordinate: guess}}");
-    only_keys(assembly, {"unknowns", "branch"}, file, "assembly");
-    if (assembly["branch"]) {
-      d.assembly_branch = scalar(assembly, "branch", file, "assembly");
-      d.assembly_branch_line = line_of(assembly["branch"]);
-    }
-    const YAML::Node unknowns = assembly["unknowns"];
-    if (!unknowns || !unknowns.IsMap() || unknowns.size() == 0)
-      fail(file, line_of(assembly), "assembly: 'unknowns' must map each coordinate the closure fixes to its guess");
-    for (const auto& kv : unknowns) {
-      AssemblyUnknown u;
-      u.file = file;
-      u.line = line_of(kv.first);
-      u.name = kv.first.Scalar();
-      if (!kv.second.IsScalar()) fail(file, u.line, "assembly unknown '" + u.name + "': the guess must be one expression");
-      u.guess = kv.second.Scalar();
-      d.assembly.push_back(u);
-    }
+// assembly: {unknowns: {coordinate: guess, ...}, branch: expression}.
+void parse_assembly(const YAML::Node& root, const std::string& file, Description& d) {
+  const YAML::Node assembly = root["assembly"];
+  if (!assembly) return;
+  if (!assembly.IsMap()) fail(file, line_of(assembly), "'assembly' must be a mapping {unknowns: {coordinate: guess}}");
+  only_keys(assembly, {"unknowns", "branch"}, file, "assembly");
+  if (assembly["branch"]) {
+    d.assembly_branch = scalar(assembly, "branch", file, "assembly");
+    d.assembly_branch_line = line_of(assembly["branch"]);
   }
+  const YAML::Node unknowns = assembly["unknowns"];
+  if (!unknowns || !unknowns.IsMap() || unknowns.size() == 0)
+    fail(file, line_of(assembly), "assembly: 'unknowns' must map each coordinate the closure fixes to its guess");
+  for (const auto& kv : unknowns) {
+    AssemblyUnknown u;
+    u.file = file;
+    u.line = line_of(kv.first);
+    u.name = kv.first.Scalar();
+    if (!kv.second.IsScalar()) fail(file, u.line, "assembly unknown '" + u.name + "': the guess must be one expression");
+    u.guess = kv.second.Scalar();
+    d.assembly.push_back(u);
+  }
+}
+
+// passive_elements: {name: {law: ..., <target>: ..., <constant>: parameter-file name, ...}}.
+void parse_passive_elements(const YAML::Node& root, const std::string& file, Description& d) {
   for_each_named(root["passive_elements"], file, "passive_elements",
                  [&](const std::string& name, int line, const YAML::Node& n) {
                    PassiveElement e;
@@ -349,101 +410,116 @@ void parse_mechanism(const YAML::Node& root, const std::string& file, Descriptio
                    }
                    d.passive_elements.push_back(e);
                  });
-  if (const YAML::Node drawing = root["drawing"]) {
-    if (!drawing.IsMap()) fail(file, line_of(drawing), "'drawing' must be a mapping {segments: [[point, point], ...], foot: [point, ...]}");
-    only_keys(drawing, {"segments", "foot"}, file, "drawing");
-    const YAML::Node segments = drawing["segments"], foot = drawing["foot"];
-    if (!segments || !segments.IsSequence()) fail(file, line_of(drawing), "drawing: 'segments' must be a list of [point, point]");
-    if (foot) {
-      if (!foot.IsSequence()) fail(file, line_of(foot), "drawing: 'foot' must be a list of point names");
-      for (const auto& p : foot) d.foot.push_back(p.Scalar());
-    }
-    // Points are parsed before the mechanism sections, so a drawn name is checked where it is written.
-    auto need_point = [&](const YAML::Node& name) {
-      for (const auto& p : d.points)
-        if (p.name == name.Scalar()) return;
-      fail(file, line_of(name), "drawing: unknown point '" + name.Scalar() + "'");
-    };
-    if (foot)
-      for (const auto& p : foot) need_point(p);
-    for (const auto& segment : segments) {
-      if (!segment.IsSequence() || segment.size() != 2 || !segment[0].IsScalar() || !segment[1].IsScalar())
-        fail(file, line_of(segment), "drawing: each segment must be a list of two point names");
-      need_point(segment[0]);
-      need_point(segment[1]);
-      d.drawing.push_back({segment[0].Scalar(), segment[1].Scalar()});
-    }
+}
+
+// drawing: {segments: [[point, point], ...], foot: [point, ...]}.
+void parse_drawing(const YAML::Node& root, const std::string& file, Description& d) {
+  const YAML::Node drawing = root["drawing"];
+  if (!drawing) return;
+  if (!drawing.IsMap()) fail(file, line_of(drawing), "'drawing' must be a mapping {segments: [[point, point], ...], foot: [point, ...]}");
+  only_keys(drawing, {"segments", "foot"}, file, "drawing");
+  const YAML::Node segments = drawing["segments"], foot = drawing["foot"];
+  if (!segments || !segments.IsSequence()) fail(file, line_of(drawing), "drawing: 'segments' must be a list of [point, point]");
+  if (foot) {
+    if (!foot.IsSequence()) fail(file, line_of(foot), "drawing: 'foot' must be a list of point names");
+    for (const auto& p : foot) d.foot.push_back(p.Scalar());
   }
-  if (const YAML::Node knee = root["knee_fit"]) {
-    if (!knee.IsMap()) fail(file, line_of(knee), "'knee_fit' must be a mapping {k: name, c: name}");
-    only_keys(knee, {"k", "c"}, file, "knee_fit");
-    d.knee_stiffness = scalar(knee, "k", file, "knee_fit", true, line_of(knee));
-    d.knee_damping = scalar(knee, "c", file, "knee_fit", true, line_of(knee));
+  // Points are parsed before the mechanism sections, so a drawn name is checked where it is written.
+  auto need_point = [&](const YAML::Node& name) {
+    for (const auto& p : d.points)
+      if (p.name == name.Scalar()) return;
+    fail(file, line_of(name), "drawing: unknown point '" + name.Scalar() + "'");
+  };
+  if (foot)
+    for (const auto& p : foot) need_point(p);
+  for (const auto& segment : segments) {
+    if (!segment.IsSequence() || segment.size() != 2 || !segment[0].IsScalar() || !segment[1].IsScalar())
+      fail(file, line_of(segment), "drawing: each segment must be a list of two point names");
+    need_point(segment[0]);
+    need_point(segment[1]);
+    d.drawing.push_back({segment[0].Scalar(), segment[1].Scalar()});
   }
 }
 
-Description parse_one(const YAML::Node& root, const std::string& file, const std::string& base_dir) {
-  if (!root.IsMap()) fail(file, 1, "a description must be a mapping with 'model', 'coordinates', 'points', 'bodies'");
-  only_keys(root, {"model", "subsystem", "compose", "coordinates", "parameters", "points", "bodies", "constraints",
-                   "force_elements", "joints", "assembly", "passive_elements", "drawing", "knee_fit"},
-            file, "description");
-  Description d;
-  d.source = display_source(file);
-  d.model = scalar(root, "model", file, "description");
-  if (!is_identifier(d.model)) fail(file, line_of(root["model"]), "model name '" + d.model + "' is not a valid name");
+// knee_fit: {k: name, c: name}.
+void parse_knee_fit(const YAML::Node& root, const std::string& file, Description& d) {
+  const YAML::Node knee = root["knee_fit"];
+  if (!knee) return;
+  if (!knee.IsMap()) fail(file, line_of(knee), "'knee_fit' must be a mapping {k: name, c: name}");
+  only_keys(knee, {"k", "c"}, file, "knee_fit");
+  d.knee_stiffness = scalar(knee, "k", file, "knee_fit", true, line_of(knee));
+  d.knee_damping = scalar(knee, "c", file, "knee_fit", true, line_of(knee));
+}
 
-  if (const YAML::Node compose = root["compose"]) {
-    // The union of other descriptions; `coordinates` then only fixes the order.
-    if (!compose.IsSequence() || compose.size() == 0)
-      fail(file, line_of(compose), "'compose' must be a list of description files");
-    for (const auto& part_node : compose) {
-      const std::string part_path = (std::filesystem::path(base_dir) / part_node.Scalar()).string();
-      std::ifstream probe(part_path);
-      if (!probe) fail(file, line_of(part_node), "cannot open composed description '" + part_node.Scalar() + "'");
-      const Description part = load_description(part_path);
-      merge_named(d.coordinates, part.coordinates, [](const Coordinate& c) { return c.unit; }, "coordinate");
-      merge_named(d.parameters, part.parameters, [](const Parameter& p) { return std::to_string(p.value) + p.unit; },
-                  "parameter");
-      merge_named(d.points, part.points, [](const Point& p) { return p.signature(); }, "point");
-      merge_named(d.bodies, part.bodies, [](const Body& b) { return std::string("\x01") + b.file; }, "body");
-      merge_named(d.constraints, part.constraints, [](const Constraint& c) { return c.point_a + "," + c.point_b; },
-                  "constraint");
-      merge_named(d.force_elements, part.force_elements,
-                  [](const ForceElement& f) { return f.point_a + "," + f.point_b; }, "force element");
-      merge_named(d.joints, part.joints, [](const Joint& j) { return j.angle; }, "joint");
-      merge_named(d.assembly, part.assembly, [](const AssemblyUnknown& u) { return u.guess; }, "assembly unknown");
-      if (!part.assembly_branch.empty()) {
-        if (!d.assembly_branch.empty())
-          fail(part.assembly[0].file, part.assembly_branch_line, "only one composed part may have an assembly branch");
-        d.assembly_branch = part.assembly_branch, d.assembly_branch_line = part.assembly_branch_line;
-      }
-      merge_named(d.passive_elements, part.passive_elements,
-                  [](const PassiveElement& e) { return std::string("\x01") + e.file; }, "passive element");
-      for (const auto& segment : part.drawing) d.drawing.push_back(segment);
-      for (const auto& p : part.foot) d.foot.push_back(p);
-      if (d.knee_stiffness.empty()) d.knee_stiffness = part.knee_stiffness, d.knee_damping = part.knee_damping;
-      for (const auto& s : part.subsystems) d.subsystems.push_back(s);
-    }
-    if (const YAML::Node order = root["coordinates"]) {
-      if (!order.IsSequence()) fail(file, line_of(order), "'coordinates' must be a list");
-      std::vector<Coordinate> ordered;
-      for (const auto& c : order) {
-        auto it = std::find_if(d.coordinates.begin(), d.coordinates.end(),
-                               [&](const Coordinate& k) { return k.name == c.Scalar(); });
-        if (it == d.coordinates.end()) fail(file, line_of(c), "coordinate '" + c.Scalar() + "' is not in any composed part");
-        ordered.push_back(*it);
-      }
-      if (ordered.size() != d.coordinates.size())
-        fail(file, line_of(order), "'coordinates' must list every coordinate of the composed parts exactly once");
-      d.coordinates = ordered;
-    }
-    validate(d);
-    return d;
+// The mechanism sections: assembly, passive_elements, drawing, knee_fit.
+void parse_mechanism(const YAML::Node& root, const std::string& file, Description& d) {
+  parse_assembly(root, file, d);
+  parse_passive_elements(root, file, d);
+  parse_drawing(root, file, d);
+  parse_knee_fit(root, file, d);
+}
+
+// Merges the composed description `part` into `d`: same-named items must agree.
+void merge_part(Description& d, const Description& part) {
+  merge_named(d.coordinates, part.coordinates, [](const Coordinate& c) { return c.unit; }, "coordinate");
+  merge_named(d.parameters, part.parameters, [](const Parameter& p) { return std::to_string(p.value) + p.unit; },
+              "parameter");
+  merge_named(d.points, part.points, [](const Point& p) { return p.signature(); }, "point");
+  merge_named(d.bodies, part.bodies, [](const Body& b) { return std::string("\x01") + b.file; }, "body");
+  merge_named(d.constraints, part.constraints, [](const Constraint& c) { return c.point_a + "," + c.point_b; },
+              "constraint");
+  merge_named(d.force_elements, part.force_elements,
+              [](const ForceElement& f) { return f.point_a + "," + f.point_b; }, "force element");
+  merge_named(d.joints, part.joints, [](const Joint& j) { return j.angle; }, "joint");
+  merge_named(d.assembly, part.assembly, [](const AssemblyUnknown& u) { return u.guess; }, "assembly unknown");
+  if (!part.assembly_branch.empty()) {
+    if (!d.assembly_branch.empty())
+      fail(part.assembly[0].file, part.assembly_branch_line, "only one composed part may have an assembly branch");
+    d.assembly_branch = part.assembly_branch, d.assembly_branch_line = part.assembly_branch_line;
   }
+  merge_named(d.passive_elements, part.passive_elements,
+              [](const PassiveElement& e) { return std::string("\x01") + e.file; }, "passive element");
+  for (const auto& segment : part.drawing) d.drawing.push_back(segment);
+  for (const auto& p : part.foot) d.foot.push_back(p);
+  if (d.knee_stiffness.empty()) d.knee_stiffness = part.knee_stiffness, d.knee_damping = part.knee_damping;
+  for (const auto& s : part.subsystems) d.subsystems.push_back(s);
+}
 
-  const std::string subsystem = root["subsystem"] ? scalar(root, "subsystem", file, "description") : d.model;
-  d.subsystems.push_back(subsystem);
+// `coordinates: [name, ...]` of a composing description: the order of the parts' coordinates.
+void order_coordinates(const YAML::Node& root, const std::string& file, Description& d) {
+  const YAML::Node order = root["coordinates"];
+  if (!order) return;
+  if (!order.IsSequence()) fail(file, line_of(order), "'coordinates' must be a list");
+  std::vector<Coordinate> ordered;
+  for (const auto& c : order) {
+    auto it = std::find_if(d.coordinates.begin(), d.coordinates.end(),
+                           [&](const Coordinate& k) { return k.name == c.Scalar(); });
+    if (it == d.coordinates.end()) fail(file, line_of(c), "coordinate '" + c.Scalar() + "' is not in any composed part");
+    ordered.push_back(*it);
+  }
+  if (ordered.size() != d.coordinates.size())
+    fail(file, line_of(order), "'coordinates' must list every coordinate of the composed parts exactly once");
+  d.coordinates = ordered;
+}
 
+// compose: [file, ...], the union of other descriptions (relative to `base_dir`); `coordinates`
+// then only fixes the order.
+void parse_composition(const YAML::Node& root, const std::string& file, const std::string& base_dir,
+                       Description& d) {
+  const YAML::Node compose = root["compose"];
+  if (!compose.IsSequence() || compose.size() == 0)
+    fail(file, line_of(compose), "'compose' must be a list of description files");
+  for (const auto& part_node : compose) {
+    const std::string part_path = (std::filesystem::path(base_dir) / part_node.Scalar()).string();
+    std::ifstream probe(part_path);
+    if (!probe) fail(file, line_of(part_node), "cannot open composed description '" + part_node.Scalar() + "'");
+    merge_part(d, load_description(part_path));
+  }
+  order_coordinates(root, file, d);
+}
+
+// coordinates: [{name, unit, doc}, ...].
+void parse_coordinates(const YAML::Node& root, const std::string& file, Description& d) {
   const YAML::Node coords = root["coordinates"];
   if (!coords) fail(file, 1, "description: missing field 'coordinates'");
   if (!coords.IsSequence()) fail(file, line_of(coords), "'coordinates' must be a list of {name, unit}");
@@ -461,7 +537,10 @@ Description parse_one(const YAML::Node& root, const std::string& file, const std
     if (!seen.insert(k.name).second) fail(file, k.line, "duplicate coordinate '" + k.name + "'");
     d.coordinates.push_back(k);
   }
+}
 
+// parameters: {name: {value, unit, kind, doc}}; a value in degrees is converted to radians.
+void parse_parameters(const YAML::Node& root, const std::string& file, Description& d) {
   for_each_named(root["parameters"], file, "parameters", [&](const std::string& name, int line, const YAML::Node& n) {
     only_keys(n, {"value", "unit", "kind", "doc"}, file, "parameter '" + name + "'");
     Parameter p;
@@ -483,41 +562,45 @@ Description parse_one(const YAML::Node& root, const std::string& file, const std
     }
     d.parameters.push_back(p);
   });
+}
 
-  for_each_named(root["points"], file, "points", [&](const std::string& name, int line, const YAML::Node& n) {
-    Point p;
-    p.file = file;
-    p.line = line;
-    p.name = name;
-    const std::string what = "point '" + name + "'";
-    if (n["at"]) {
-      only_keys(n, {"at"}, file, what);
-      const auto xy = two_points(n, "at", file, what, line);
-      p.kind = Point::Kind::root;
-      p.at_x = xy.first;
-      p.at_y = xy.second;
-    } else if (n["midpoint"]) {
-      only_keys(n, {"midpoint"}, file, what);
-      const auto ab = two_points(n, "midpoint", file, what, line);
-      p.kind = Point::Kind::midpoint;
-      p.mid_a = ab.first;
-      p.mid_b = ab.second;
+// One entry of points: {at: [x, y]}, {midpoint: [a, b]} or {from, length, angle | foot_angle}.
+Point parse_point(const std::string& name, int line, const YAML::Node& n, const std::string& file) {
+  Point p;
+  p.file = file;
+  p.line = line;
+  p.name = name;
+  const std::string what = "point '" + name + "'";
+  if (n["at"]) {
+    only_keys(n, {"at"}, file, what);
+    const auto xy = two_points(n, "at", file, what, line);
+    p.kind = Point::Kind::root;
+    p.at_x = xy.first;
+    p.at_y = xy.second;
+  } else if (n["midpoint"]) {
+    only_keys(n, {"midpoint"}, file, what);
+    const auto ab = two_points(n, "midpoint", file, what, line);
+    p.kind = Point::Kind::midpoint;
+    p.mid_a = ab.first;
+    p.mid_b = ab.second;
+  } else {
+    only_keys(n, {"from", "length", "angle", "foot_angle"}, file, what);
+    p.from = scalar(n, "from", file, what, true, line);
+    p.length = scalar(n, "length", file, what, true, line);
+    if (n["angle"] && n["foot_angle"]) fail(file, line, what + ": give either 'angle' or 'foot_angle', not both");
+    if (n["foot_angle"]) {
+      p.kind = Point::Kind::foot;
+      p.angle = scalar(n, "foot_angle", file, what);
     } else {
-      only_keys(n, {"from", "length", "angle", "foot_angle"}, file, what);
-      p.from = scalar(n, "from", file, what, true, line);
-      p.length = scalar(n, "length", file, what, true, line);
-      if (n["angle"] && n["foot_angle"]) fail(file, line, what + ": give either 'angle' or 'foot_angle', not both");
-      if (n["foot_angle"]) {
-        p.kind = Point::Kind::foot;
-        p.angle = scalar(n, "foot_angle", file, what);
-      } else {
-        p.kind = Point::Kind::segment;
-        p.angle = scalar(n, "angle", file, what + " (one of 'at', 'midpoint' or 'from' + 'length' + 'angle')", true, line);
-      }
+      p.kind = Point::Kind::segment;
+      p.angle = scalar(n, "angle", file, what + " (one of 'at', 'midpoint' or 'from' + 'length' + 'angle')", true, line);
     }
-    d.points.push_back(p);
-  });
+  }
+  return p;
+}
 
+// bodies: {name: {mass, com, angle, inertia}}, all of the description's subsystem.
+void parse_bodies(const YAML::Node& root, const std::string& file, const std::string& subsystem, Description& d) {
   for_each_named(root["bodies"], file, "bodies", [&](const std::string& name, int line, const YAML::Node& n) {
     only_keys(n, {"mass", "com", "angle", "inertia"}, file, "body '" + name + "'");
     Body b;
@@ -531,7 +614,11 @@ Description parse_one(const YAML::Node& root, const std::string& file, const std
     b.inertia = scalar(n, "inertia", file, "body '" + name + "'", false);
     d.bodies.push_back(b);
   });
+}
 
+// constraints: {name: {coincide: [a, b]}}, force_elements: {name: {between: [a, b]}} and
+// joints: {name: {angle}}.
+void parse_connections(const YAML::Node& root, const std::string& file, Description& d) {
   for_each_named(root["constraints"], file, "constraints", [&](const std::string& name, int line, const YAML::Node& n) {
     only_keys(n, {"coincide"}, file, "constraint '" + name + "'");
     Constraint c;
@@ -563,7 +650,32 @@ Description parse_one(const YAML::Node& root, const std::string& file, const std
     j.angle = scalar(n, "angle", file, "joint '" + name + "'", true, line);
     d.joints.push_back(j);
   });
+}
 
+Description parse_one(const YAML::Node& root, const std::string& file, const std::string& base_dir) {
+  if (!root.IsMap()) fail(file, 1, "a description must be a mapping with 'model', 'coordinates', 'points', 'bodies'");
+  only_keys(root, {"model", "subsystem", "compose", "coordinates", "parameters", "points", "bodies", "constraints",
+                   "force_elements", "joints", "assembly", "passive_elements", "drawing", "knee_fit"},
+            file, "description");
+  Description d;
+  d.source = display_source(file);
+  d.model = scalar(root, "model", file, "description");
+  if (!is_identifier(d.model)) fail(file, line_of(root["model"]), "model name '" + d.model + "' is not a valid name");
+
+  if (root["compose"]) {
+    parse_composition(root, file, base_dir, d);
+    validate(d);
+    return d;
+  }
+  const std::string subsystem = root["subsystem"] ? scalar(root, "subsystem", file, "description") : d.model;
+  d.subsystems.push_back(subsystem);
+  parse_coordinates(root, file, d);
+  parse_parameters(root, file, d);
+  for_each_named(root["points"], file, "points", [&](const std::string& name, int line, const YAML::Node& n) {
+    d.points.push_back(parse_point(name, line, n, file));
+  });
+  parse_bodies(root, file, subsystem, d);
+  parse_connections(root, file, d);
   parse_mechanism(root, file, d);
   if (!root["points"]) fail(file, 1, "description: missing field 'points'");
   if (!root["bodies"]) fail(file, 1, "description: missing field 'bodies'");
