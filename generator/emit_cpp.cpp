@@ -285,8 +285,8 @@ void write_input_loads(std::ostream& src, const KernelSpec& k, const ItemNames& 
     if (used.count(pn)) src << "  const double " << pn << " = p[param::" << pn << "];\n";
 }
 
-// `(void)array;` for each argument of the common signature the kernel's code does not touch,
-// so that it compiles without unused-parameter warnings in the callers' flags.
+// `(void)array;` for each argument of the common signature that the kernel's code does not
+// read, so that the kernel compiles without an unused-parameter warning under any flags.
 void write_unused_arguments(std::ostream& src, const KernelSpec& k, const ItemNames& names,
                             const std::set<std::string>& used) {
   bool uses_q = false, uses_qdv = false, uses_p = false;
