@@ -22,6 +22,7 @@
 #include "runtime/walker/coupled_gait.hpp"
 #include "runtime/walker/gait_stability.hpp"
 #include "runtime/walker/poincare_map.hpp"
+#include "runtime/walker/walk_driver.hpp"
 
 namespace gait {
 
