@@ -377,6 +377,555 @@ std::string number(double v, const std::string& unit) {
   return b;
 }
 
+// ---- the fit's inputs ----
+
+void check_fit_options(const std::vector<const ProsthesisExperiment*>& experiments, const KneeFitOptions& o) {
+  if (experiments.empty()) throw ParameterError("fit_knee: no measured cycle to fit");
+  if (o.free.empty()) throw ParameterError("fit_knee: no free parameter (--free)");
+  check_range("--max-iterations", o.max_iterations, 0, 10000);
+  check_range("--cycles (simulated cycles per evaluation)", o.cycles, 1, 10000);
+  check_range("relative finite-difference step", o.relative_step, 1e-10, 0.1);
+}
+
+// The free parameters, their ranges (prosthesis.yaml fit_range) and starts.
+std::vector<FreeParameter> free_parameters(const ProsthesisExperiment& experiment, const KneeFitOptions& o) {
+  std::vector<FreeParameter> free;
+  for (const std::string& name : o.free) {
+    FreeParameter f;
+    f.t = experiment.tunable(name);
+    for (const FreeParameter& g : free)
+      if (g.t.name == f.t.name) throw ParameterError("fit_knee: '" + name + "' is free twice");
+    if (!f.t.fit_range)
+      throw ParameterError(f.t.where + ": " + f.t.name + " has no fit_range: give it one in the parameter folder's "
+                           "prosthesis.yaml, e.g. " + f.t.name + ": {value: " + format_field(f.t.value) + ", unit: " +
+                           f.t.unit + ", fit_range: [lower, upper]}");
+    f.lower = f.t.fit_range->first;
+    f.upper = f.t.fit_range->second;
+    f.log_scale = f.lower > 0;
+    auto given = o.start.find(name);
+    if (given == o.start.end()) given = o.start.find(f.t.name);
+    f.start = given != o.start.end() ? given->second : f.t.value;
+    check_range("start of " + f.t.name + " [" + f.t.unit + "] (its fit_range, " + f.t.where + ")", f.start, f.lower,
+                f.upper);
+    free.push_back(f);
+  }
+  return free;
+}
+
+// What the stages of one fit share: its inputs as the fit sees them (the fitted cycles' samples
+// concatenated, n in all), the free parameters (p), the simulations and the point reached. The
+// stages below fill it in the order fit_knee calls them; KneeRuns holds references into it, so it
+// stays where it was built.
+struct KneeFit {
+  KneeFit(const std::vector<const ProsthesisExperiment*>& e, const KneeFitOptions& options,
+          std::vector<std::vector<double>> cycle_targets);
+  KneeFit(const KneeFit&) = delete;
+  KneeFit& operator=(const KneeFit&) = delete;
+
+  // The sum of squared residuals of simulation `index` at x (infinite where it failed).
+  double sse(long index, const std::vector<double>& x) {
+    const auto knee = runs->knee_at_u(index, x);
+    return knee ? sum_of_squares(*knee, target) : static_cast<double>(INFINITY);
+  }
+  double rms_deg(double sum_of_squares_over_fit) const {  // RMS over the samples that count, degrees
+    return std::sqrt(sum_of_squares_over_fit / n_fit) * 180 / M_PI;
+  }
+
+  const std::vector<const ProsthesisExperiment*>& experiments;
+  const KneeFitOptions& o;
+  std::vector<std::vector<double>> targets;  // per fitted cycle, one value per sample of its cycle() [rad]
+  std::vector<double> target;                // (n) all cycles' targets, concatenated [rad]
+  std::vector<std::size_t> cycle_end;        // (cycles) end of each cycle's samples in target
+  std::vector<FreeParameter> free;           // (p)
+  int p = 0;
+  std::vector<char> in_window;               // (n) 1: the sample lies inside the fitted phase window
+  std::vector<std::size_t> window_count;     // (cycles) samples inside the window
+  std::size_t n = 0;                         // residuals (those outside the window are zero)
+  std::size_t n_fit = 0;                     // the samples that count
+  bool from_nested = false;                  // also start from the nested k, c fit's optimum
+  std::string k_name, c_name;                // the files' names of k and c
+  std::chrono::steady_clock::time_point t0;
+  std::unique_ptr<KneeRuns> runs;
+  std::vector<double> u;                     // (p) the start, then the fitted point [fitted coordinates]
+  double cost = NAN;                         // at the fit: sum r^2 / 2
+  double s2 = NAN;                           // residual variance 2 cost / (n_fit - p)
+  std::vector<double> se_u;                  // (p) standard errors in u; NaN: not defined
+  std::vector<double> final_residuals;       // (n) at the fit (the curves Ceres simulated there)
+};
+
+KneeFit::KneeFit(const std::vector<const ProsthesisExperiment*>& e, const KneeFitOptions& options,
+                 std::vector<std::vector<double>> cycle_targets)
+    : experiments(e), o(options), targets(std::move(cycle_targets)) {
+  check_fit_options(experiments, o);
+  if (targets.empty())
+    for (const ProsthesisExperiment* x : experiments) targets.push_back(x->cycle().column("knee_angle"));
+  if (targets.size() != experiments.size())
+    throw ParameterError("fit_knee: " + std::to_string(targets.size()) + " knee targets for " +
+                         std::to_string(experiments.size()) + " cycles");
+  for (std::size_t c = 0; c < experiments.size(); ++c) {
+    if (targets[c].size() != experiments[c]->cycle().t.size())
+      throw ParameterError("knee target has " + std::to_string(targets[c].size()) + " samples, the cycle has " +
+                           std::to_string(experiments[c]->cycle().t.size()));
+    target.insert(target.end(), targets[c].begin(), targets[c].end());
+    cycle_end.push_back(target.size());
+  }
+  free = free_parameters(*experiments.front(), o);
+  p = static_cast<int>(free.size());
+  // The samples inside the fitted phase window.
+  check_range("start of the fitted phase window", o.phase_window.first, 0.0, 1.0);
+  check_range("end of the fitted phase window", o.phase_window.second, o.phase_window.first + 0.05, 1.0);
+  for (const ProsthesisExperiment* x : experiments) {
+    std::size_t count = 0;
+    for (double t : x->cycle().t) {
+      const double phase = t / x->cycle().period();
+      in_window.push_back(phase >= o.phase_window.first - 1e-12 && phase <= o.phase_window.second + 1e-12);
+      count += in_window.back();
+    }
+    window_count.push_back(count);
+  }
+  n = target.size();
+  for (std::size_t c : window_count) n_fit += c;
+  if (n_fit <= static_cast<std::size_t>(p)) throw ParameterError("fit_knee: fewer knee samples (in the fitted window) than free parameters");
+  // A fit with more free parameters than k and c must never end worse than the nested k, c fit:
+  // that fit's optimum, the others at their starts, is a start of this one as well.
+  k_name = experiments.front()->tunable("k").name, c_name = experiments.front()->tunable("c").name;
+  const auto is_free = [&](const std::string& name) {
+    return std::any_of(free.begin(), free.end(), [&](const FreeParameter& f) { return f.t.name == name; });
+  };
+  from_nested = o.start_from_nested && p > 2 && is_free(k_name) && is_free(c_name);
+  t0 = std::chrono::steady_clock::now();
+  runs = std::make_unique<KneeRuns>(experiments, free, o, target, in_window, from_nested);
+  for (const FreeParameter& f : free) u.push_back(f.u(f.start));
+}
+
+// What an interrupted fit returns: the starts as its parameters, the simulations so far (journaled).
+KneeFitResult interrupted_result(KneeFit& fit, KneeFitResult& result) {
+  fit.runs->flush();
+  result.interrupted = true;
+  result.parameters.clear();
+  for (const FreeParameter& f : fit.free) {
+    FittedParameter unfitted;
+    unfitted.name = f.t.name, unfitted.unit = f.t.unit, unfitted.value = unfitted.start = f.start;
+    result.parameters.push_back(unfitted);
+  }
+  result.simulations = fit.runs->simulated.load();
+  result.reused_simulations = fit.runs->reused.load();
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - fit.t0).count();
+  return result;
+}
+
+// ---- the starts ----
+
+// The nested fit of k and c alone (the others at their starts, no journal); its optimum by name in
+// `optimum`. False: it was interrupted.
+bool fit_nested_k_c(const KneeFit& fit, KneeFitResult& result, std::map<std::string, double>& optimum) {
+  KneeFitOptions nested = fit.o;
+  nested.free = {fit.k_name, fit.c_name};
+  nested.profiles = false, nested.landscape_points = 0, nested.journal_path.clear();
+  nested.start_from_nested = false;
+  for (const FreeParameter& f : fit.free) nested.start[f.t.name] = f.start;
+  if (fit.o.run.progress)
+    std::fprintf(stderr, "fit: the nested fit of %s and %s first\n", fit.k_name.c_str(), fit.c_name.c_str());
+  const KneeFitResult inner = fit_knee(fit.experiments, nested, fit.targets);
+  if (inner.interrupted) return false;
+  for (const FittedParameter& f : inner.parameters) optimum[f.name] = f.value;
+  result.nested_rms_deg = inner.rms_deg;
+  result.simulations_nested = inner.simulations;
+  return true;
+}
+
+// The start grid's simulations: grid_points^d over the first d = min(3, p) free parameters
+// (KneeFitOptions::grid_points; 0 when it is disabled).
+long start_grid_runs(const KneeFitOptions& o, int p) {
+  const int g = o.grid_points > 1 ? o.grid_points : 0;
+  long runs = g > 1 ? 1 : 0;
+  for (int d = 0; d < std::min(3, p) && g > 1; ++d) runs *= g;
+  return runs;
+}
+
+// Grid point `index` of the start grid (the last grid parameter varies fastest), the others at u:
+// log-spaced over [start / grid_span, start * grid_span] for a log parameter, evenly over the
+// fit_range for the others.
+std::vector<double> start_grid_point(const KneeFit& fit, long index) {
+  const int g = fit.o.grid_points, dims = std::min(3, fit.p);
+  std::vector<double> x = fit.u;
+  for (int d = dims - 1; d >= 0; --d, index /= g) {
+    const FreeParameter& f = fit.free[d];
+    const int i = static_cast<int>(index % g);
+    const double v = f.log_scale ? f.start * std::pow(fit.o.grid_span, -1.0 + 2.0 * i / (g - 1))
+                                 : f.lower + (f.upper - f.lower) * i / (g - 1);
+    x[d] = f.u(std::min(f.upper, std::max(f.lower, v)));
+  }
+  return x;
+}
+
+// The start grid (in parallel, simulations 0 .. runs - 1; the start itself is simulation `runs`):
+// fit.u becomes its best point, `start_cost` its sum of squares. False: interrupted.
+bool fit_start_grid(KneeFit& fit, long runs, double& start_cost) {
+  const KneeFitOptions& o = fit.o;
+  std::unique_ptr<ProgressReporter> line = o.run.progress ? std::make_unique<ProgressReporter>("fit: start grid", runs) : nullptr;
+  const std::vector<double> costs = parallel_map<double>(runs, o.run.threads, [&](std::size_t index) {
+    const double cost = fit.sse(static_cast<long>(index), start_grid_point(fit, static_cast<long>(index)));
+    if (line) line->advance();
+    return cost;
+  });
+  line.reset();
+  double best = fit.sse(runs, fit.u);
+  if (o.run.stopped()) return false;
+  std::vector<double> best_u = fit.u;
+  for (long index = 0; index < runs; ++index)
+    if (costs[index] < best) {
+      best = costs[index];
+      best_u = start_grid_point(fit, index);
+    }
+  fit.u = best_u;
+  start_cost = best;
+  if (o.run.progress) {
+    std::string at;
+    for (int i = 0; i < std::min(3, fit.p); ++i)
+      at += (i ? ", " : "") + fit.free[i].t.name + " = " + number(fit.free[i].value(fit.u[i]), fit.free[i].t.unit);
+    std::fprintf(stderr, "fit: grid of %ld simulations, best start %s\n", runs, at.c_str());
+  }
+  return true;
+}
+
+// The nested optimum as the other start: the refinement starts from the better one, so it ends
+// no worse than either (Levenberg-Marquardt accepts only steps that lower the cost). False:
+// interrupted.
+bool start_from_nested_optimum(KneeFit& fit, const std::map<std::string, double>& optimum, long& next_index,
+                               double start_cost) {
+  if (std::isnan(start_cost)) start_cost = fit.sse(next_index++, fit.u);
+  std::vector<double> x = fit.u;
+  for (int i = 0; i < fit.p; ++i) {
+    const FreeParameter& f = fit.free[i];
+    const auto it = optimum.find(f.t.name);
+    if (it != optimum.end()) x[i] = f.u(std::min(f.upper, std::max(f.lower, it->second)));
+  }
+  if (fit.sse(next_index++, x) < start_cost) fit.u = x;
+  return !fit.o.run.stopped();
+}
+
+// ---- the refinement and its uncertainty ----
+
+// Levenberg-Marquardt from fit.u over all free parameters; fit.u and fit.cost become the fit's.
+// False: interrupted.
+bool fit_levenberg_marquardt(KneeFit& fit, KneeCost& cost_function, KneeFitResult& result) {
+  const KneeFitOptions& o = fit.o;
+  std::vector<double> live_u;
+  Progress progress(o.run, o.max_iterations, fit.free, live_u, result.cost_history, result.path);
+  const Solved s = solve(cost_function, fit.free, fit.u, std::vector<bool>(fit.p, false), o.max_iterations, &progress, &live_u);
+  if (o.run.stopped()) return false;
+  fit.u = s.u;
+  fit.cost = s.cost;
+  result.report = s.summary.BriefReport();
+  result.converged = s.summary.termination_type == ceres::CONVERGENCE;
+  result.iterations = static_cast<int>(s.summary.iterations.size()) - 1;
+  for (std::size_t i = 0; i < fit.free.size(); ++i) {
+    const FreeParameter& f = fit.free[i];
+    FittedParameter r;
+    r.name = f.t.name, r.unit = f.t.unit, r.start = f.start, r.lower = f.lower, r.upper = f.upper;
+    r.log_scale = f.log_scale;
+    r.value = f.value(fit.u[i]);
+    result.parameters.push_back(r);
+  }
+  return true;
+}
+
+// Standard errors and correlations: s^2 (J'J)^-1 over the parameters not at a bound (J from the
+// refinement's cost function at the fit; its cache holds the curves simulated there). Sets
+// fit.s2, fit.se_u, fit.final_residuals and each parameter's at_bound and std_error.
+void fit_covariance(KneeFit& fit, KneeCost& cost_function, KneeFitResult& result) {
+  const int p = fit.p;
+  const std::size_t n = fit.n;
+  fit.s2 = 2 * fit.cost / static_cast<double>(fit.n_fit - p);
+  fit.se_u.assign(p, NAN);
+  fit.final_residuals.assign(n, NAN);
+  result.correlation.assign(p, std::vector<double>(p, NAN));
+  std::vector<std::vector<double>> columns(p, std::vector<double>(n));
+  std::vector<double*> jac(p);
+  std::vector<const double*> par(p);
+  for (int i = 0; i < p; ++i) jac[i] = columns[i].data(), par[i] = &fit.u[i];
+  const bool have_jacobian = cost_function.Evaluate(par.data(), fit.final_residuals.data(), jac.data());
+  std::vector<int> inside;  // parameters not at a bound
+  for (int i = 0; i < p; ++i) {
+    const double tol = 1e-6 * (fit.free[i].u_upper() - fit.free[i].u_lower());
+    result.parameters[i].at_bound = fit.u[i] - fit.free[i].u_lower() < tol || fit.free[i].u_upper() - fit.u[i] < tol;
+    if (!result.parameters[i].at_bound) inside.push_back(i);
+  }
+  const int m = static_cast<int>(inside.size());
+  if (have_jacobian && m > 0) {
+    Eigen::MatrixXd J(n, m);
+    for (int a = 0; a < m; ++a)
+      for (std::size_t r = 0; r < n; ++r) J(r, a) = columns[inside[a]][r];
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(J.transpose() * J);
+    const Eigen::VectorXd lambda = eig.eigenvalues();
+    const Eigen::MatrixXd V = eig.eigenvectors();
+    const double largest = lambda.maxCoeff();
+    Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(m, m);
+    std::vector<bool> determined(m, largest > 0);
+    for (int k = 0; k < m; ++k) {
+      if (largest > 0 && lambda(k) > 1e-10 * largest) {
+        cov += V.col(k) * V.col(k).transpose() * (fit.s2 / lambda(k));
+      } else {
+        for (int a = 0; a < m; ++a)
+          if (V(a, k) * V(a, k) > 1e-6) determined[a] = false;  // it has a share of a flat direction
+      }
+    }
+    for (int a = 0; a < m; ++a)
+      if (determined[a]) fit.se_u[inside[a]] = std::sqrt(cov(a, a));
+    for (int a = 0; a < m; ++a)
+      for (int b = 0; b < m; ++b)
+        if (determined[a] && determined[b])
+          result.correlation[inside[a]][inside[b]] = cov(a, b) / std::sqrt(cov(a, a) * cov(b, b));
+  }
+  for (int i = 0; i < p; ++i) {
+    const FreeParameter& f = fit.free[i];
+    result.parameters[i].std_error = f.log_scale ? result.parameters[i].value * fit.se_u[i] : fit.se_u[i] * (f.upper - f.lower);
+  }
+}
+
+// ---- the profile intervals ----
+
+// Where one side of one parameter's profile crossed the threshold.
+struct ProfileSideEnd {
+  double end = NAN;               // the interval's end (parameter units); NaN: open
+  bool jump = false;              // the crossing is a jump of the cost (another branch of the response)
+  double lowest_cost = INFINITY;  // the lowest profile cost met on the way, and where
+  std::vector<double> lowest_u;
+};
+
+// The profile cost with parameter i at distance t from the fit on side d (+-1), the others
+// refitted from `others` into `refitted`; simulations numbered from `index` on.
+double profile_cost(KneeFit& fit, int i, double d, double t, const std::vector<double>& others,
+                    std::vector<double>& refitted, long& index, ProfileSideEnd& side) {
+  refitted = others;
+  refitted[i] = fit.u[i] + d * t;
+  double c = INFINITY;
+  if (fit.p == 1) {  // nothing to refit
+    if (const auto knee = fit.runs->knee_at_u(index++, refitted)) c = 0.5 * sum_of_squares(*knee, fit.target);
+  } else {
+    std::vector<bool> fixed(fit.p, false);
+    fixed[i] = true;
+    KneeCost side_cost(*fit.runs, &index, fit.free, fit.o, fit.target, 1);
+    const Solved s = solve(side_cost, fit.free, refitted, fixed, fit.o.profile_max_iterations);
+    refitted = s.u;
+    if (s.summary.IsSolutionUsable()) c = s.cost;
+  }
+  if (c < side.lowest_cost) side.lowest_cost = c, side.lowest_u = refitted;
+  return c;
+}
+
+// One side (2 i: below, 2 i + 1: above parameter i) walks away from the fit in doubling steps
+// from one standard error until the profile cost exceeds `threshold`, then bisects the crossing
+// three times; its simulations are numbered from side_stride (1 + side) on.
+ProfileSideEnd profile_side(KneeFit& fit, std::size_t side, double threshold, long side_stride) {
+  const int i = static_cast<int>(side / 2);
+  const double d = side % 2 ? 1.0 : -1.0;
+  const FreeParameter& f = fit.free[i];
+  long index = side_stride * static_cast<long>(side + 1);
+  const double bound = d > 0 ? f.u_upper() : f.u_lower();
+  const double room = std::fabs(bound - fit.u[i]);
+  const double width = f.u_upper() - f.u_lower();
+  ProfileSideEnd result;
+  if (room < 1e-6 * width) return result;  // at this bound already
+  std::vector<double> others = fit.u;      // the last inside point's refitted values
+  double step = std::isfinite(fit.se_u[i]) && fit.se_u[i] > 0 ? fit.se_u[i] : 0.02 * width;
+  step = std::max(step, 1e-4 * width);
+  double t_in = 0, c_in = fit.cost, t_out = NAN, c_out = NAN;
+  for (int k = 0; k < 12 && !fit.o.run.stopped(); ++k) {
+    const double t = std::min(step, room);
+    std::vector<double> refitted;
+    const double c = profile_cost(fit, i, d, t, others, refitted, index, result);
+    if (c > threshold) {
+      t_out = t, c_out = c;
+      break;
+    }
+    t_in = t, c_in = c, others = refitted;
+    if (t >= room) return result;  // within the threshold up to the bound: open
+    step *= 2;
+  }
+  if (std::isnan(t_out)) return result;
+  for (int k = 0; k < 3 && !fit.o.run.stopped(); ++k) {  // bisection of the crossing
+    const double t = 0.5 * (t_in + t_out);
+    std::vector<double> refitted;
+    const double c = profile_cost(fit, i, d, t, others, refitted, index, result);
+    if (c > threshold) {
+      t_out = t, c_out = c;
+    } else {
+      t_in = t, c_in = c, others = refitted;
+    }
+  }
+  const double t_end = std::isfinite(c_out) ? t_in + (t_out - t_in) * (threshold - c_in) / (c_out - c_in)
+                                            : 0.5 * (t_in + t_out);
+  // After the bisection the bracket is 1/8 of the last step: a cost still ten rises above the
+  // threshold at its outer end is a jump (the knee response changes branch), not curvature.
+  result.jump = !(c_out < threshold + 10 * (threshold - fit.cost));
+  result.end = f.value(fit.u[i] + d * t_end);
+  return result;
+}
+
+// The 95 % profile intervals: each side of each parameter walks away from the fit, the others
+// refitted at each point, until the cost has risen by kProfileRise s^2 (then bisection) or the
+// bound is reached (open side). The sides run in parallel, each serially on its own numbers.
+// False: interrupted.
+bool fit_profile_intervals(KneeFit& fit, KneeFitResult& result) {
+  const int p = fit.p;
+  const double threshold = fit.cost + kProfileRise * fit.s2;
+  const long side_stride = 10000000;  // simulation numbers of one side: [side_stride (1 + side), ...)
+  std::unique_ptr<ProgressReporter> line =
+      fit.o.run.progress ? std::make_unique<ProgressReporter>("fit: profile intervals, side", 2 * p) : nullptr;
+  const std::vector<ProfileSideEnd> ends = parallel_map<ProfileSideEnd>(2 * p, fit.o.run.threads, [&](std::size_t side) {
+    ProfileSideEnd end = profile_side(fit, side, threshold, side_stride);
+    if (line) line->advance();
+    return end;
+  });
+  line.reset();
+  if (fit.o.run.stopped()) return false;
+  for (int i = 0; i < p; ++i) {
+    result.parameters[i].interval_lower = ends[2 * i].end;
+    result.parameters[i].interval_upper = ends[2 * i + 1].end;
+    result.parameters[i].lower_end_is_jump = std::isfinite(ends[2 * i].end) && ends[2 * i].jump;
+    result.parameters[i].upper_end_is_jump = std::isfinite(ends[2 * i + 1].end) && ends[2 * i + 1].jump;
+  }
+  // A profile that went clearly below the fit's cost (by more than the interval's rise) found
+  // a better minimum: the fit is a local one, and its intervals describe that valley only.
+  double lowest = fit.cost - kProfileRise * fit.s2;
+  for (const ProfileSideEnd& e : ends)
+    if (e.lowest_cost < lowest) {
+      lowest = e.lowest_cost;
+      result.lower_minimum.clear();
+      for (int i = 0; i < p; ++i) result.lower_minimum.push_back(fit.free[i].value(e.lowest_u[i]));
+      result.lower_minimum_rms_deg = fit.rms_deg(2 * e.lowest_cost);
+    }
+  return true;
+}
+
+// ---- the verdicts ----
+
+// Parameter i's verdict in words: identified, or why not.
+std::string verdict(const KneeFitResult& result, std::size_t i, const FreeParameter& f, bool profiled) {
+  const FittedParameter& r = result.parameters[i];
+  if (!result.lower_minimum.empty())
+    return "not identified: the fit is a local minimum (a profile reached a lower cost, RMS " +
+           number(result.lower_minimum_rms_deg, "deg") + "), at " + number(result.lower_minimum[i], f.t.unit) + ")";
+  if (r.at_bound) {
+    const bool low = r.value - f.lower < f.upper - r.value;
+    return "not identified: it ends at its " + std::string(low ? "lower" : "upper") + " bound " +
+           number(low ? f.lower : f.upper, f.t.unit) + " (fit_range, " + f.t.where + ")";
+  }
+  if (!std::isfinite(r.std_error)) return "not identified: the data do not determine it (the cost is flat along it)";
+  if (profiled && (!std::isfinite(r.interval_lower) || !std::isfinite(r.interval_upper))) {
+    const bool both = !std::isfinite(r.interval_lower) && !std::isfinite(r.interval_upper);
+    return std::string("not identified ") + (both ? "on either side" : !std::isfinite(r.interval_lower) ? "below" : "above") +
+           ": the cost stays within its 95 % threshold up to the bound of its fit_range";
+  }
+  if (!profiled) return "identified by its standard error (profile intervals not computed)";
+  std::string v = "identified: 95 % interval " + number(r.interval_lower, "") + "to " + number(r.interval_upper, f.t.unit);
+  if (r.lower_end_is_jump || r.upper_end_is_jump)
+    v += std::string(" (its ") + (r.lower_end_is_jump && r.upper_end_is_jump ? "two ends are" : r.lower_end_is_jump ? "lower end is" : "upper end is") +
+         " a jump of the knee response to another branch, not the curvature of the cost: the fit sits at a cliff)";
+  return v;
+}
+
+// Each parameter's `identified` and verdict.
+void fit_verdicts(const KneeFit& fit, KneeFitResult& result) {
+  const bool profiled = fit.o.profiles;
+  for (int i = 0; i < fit.p; ++i) {
+    FittedParameter& r = result.parameters[i];
+    r.identified = std::isfinite(r.std_error) && (!profiled || (std::isfinite(r.interval_lower) && std::isfinite(r.interval_upper))) &&
+                   result.lower_minimum.empty();
+    r.verdict = verdict(result, i, fit.free[i], profiled);
+  }
+}
+
+// ---- the cost landscape ----
+
+// The landscape's np values of parameter i [fitted coordinates]: over the path, the fit +- 3
+// standard errors and a margin, within the range.
+std::vector<double> landscape_axis(const KneeFit& fit, const KneeFitResult& result, int i, int np) {
+  const FreeParameter& f = fit.free[i];
+  const double at = fit.u[i];
+  double lo = at, hi = at;
+  for (const auto& v : result.path) lo = std::min(lo, f.u(v[i])), hi = std::max(hi, f.u(v[i]));
+  const double spread = std::isfinite(fit.se_u[i]) ? 3 * fit.se_u[i] : 0.1 * (f.u_upper() - f.u_lower());
+  lo = std::min(lo, at - spread), hi = std::max(hi, at + spread);
+  const double margin = 0.1 * (hi - lo);
+  lo = std::max(f.u_lower(), lo - margin), hi = std::min(f.u_upper(), hi + margin);
+  std::vector<double> grid;
+  for (int k = 0; k < np; ++k) grid.push_back(lo + (hi - lo) * k / (np - 1));
+  return grid;
+}
+
+// The cost landscape over the two most correlated free parameters, the others at the fit (in
+// parallel, simulations numbered from 10^7 (2 p + 1) on). False: interrupted.
+bool fit_cost_landscape(KneeFit& fit, KneeFitResult& result) {
+  const int p = fit.p;
+  int a = 0, b = 1;
+  double strongest = -1;
+  for (int i = 0; i < p; ++i)
+    for (int j = i + 1; j < p; ++j)
+      if (std::isfinite(result.correlation[i][j]) && std::fabs(result.correlation[i][j]) > strongest)
+        strongest = std::fabs(result.correlation[i][j]), a = i, b = j;
+  const int np = fit.o.landscape_points;
+  const std::vector<double> ua = landscape_axis(fit, result, a, np), ub = landscape_axis(fit, result, b, np);
+  const long base = 10000000L * (2 * p + 1);
+  std::unique_ptr<ProgressReporter> line =
+      fit.o.run.progress ? std::make_unique<ProgressReporter>("fit: landscape", np * np) : nullptr;
+  const std::vector<double> rms = parallel_map<double>(np * np, fit.o.run.threads, [&](std::size_t cell) {
+    std::vector<double> x = fit.u;
+    x[a] = ua[cell % np], x[b] = ub[cell / np];
+    const auto knee = fit.runs->knee_at_u(base + static_cast<long>(cell), x);
+    if (line) line->advance();
+    return knee ? fit.rms_deg(sum_of_squares(*knee, fit.target)) : static_cast<double>(NAN);
+  });
+  line.reset();
+  if (fit.o.run.stopped()) return false;
+  result.landscape.x = a, result.landscape.y = b;
+  for (int k = 0; k < np; ++k) {
+    result.landscape.xs.push_back(fit.free[a].value(ua[k]));
+    result.landscape.ys.push_back(fit.free[b].value(ub[k]));
+  }
+  result.landscape.rms_deg.assign(np, std::vector<double>(np));
+  for (int j = 0; j < np; ++j)
+    for (int i = 0; i < np; ++i) result.landscape.rms_deg[j][i] = rms[j * np + i];
+  return true;
+}
+
+// ---- validation and report ----
+
+// The runs at the fitted values, the per-cycle RMS and the held-out cycle's run and RMS.
+void fit_validation(const KneeFit& fit, const ProsthesisExperiment* validation, KneeFitResult& result) {
+  const ParameterValues fitted = result.values();
+  for (const ProsthesisExperiment* e : fit.experiments) result.best.push_back(e->simulate(fitted, fit.o.cycles));
+  std::size_t begin = 0;
+  for (std::size_t e = 0; e < fit.cycle_end.size(); ++e) {
+    double s = 0;
+    for (std::size_t r = begin; r < fit.cycle_end[e]; ++r) s += fit.final_residuals[r] * fit.final_residuals[r];
+    result.rms_per_cycle.push_back(std::sqrt(s / fit.window_count[e]) * 180 / M_PI);
+    begin = fit.cycle_end[e];
+  }
+  if (validation) {
+    result.validation = validation->simulate(fitted, fit.o.cycles);
+    if (result.validation.ok()) result.validation_rms_deg = result.validation.rms_deg;
+  }
+}
+
+// The result's summary: the hydraulic constants (fitted or fixed), the RMS, the simulation counts
+// (the final runs included) and the wall time.
+void fit_report(const KneeFit& fit, const ProsthesisExperiment* validation, KneeFitResult& result) {
+  const TunableParameter k = fit.experiments.front()->tunable("k"), c = fit.experiments.front()->tunable("c");
+  result.k = k.value, result.c = c.value;
+  for (const FittedParameter& r : result.parameters) {
+    if (r.name == k.name) result.k = r.value, result.se_k = r.std_error;
+    if (r.name == c.name) result.c = r.value, result.se_c = r.std_error;
+  }
+  result.c_over_k = result.c / result.k;
+  result.rms_deg = fit.rms_deg(2 * fit.cost);
+  result.simulations = fit.runs->simulated.load() + static_cast<int>(fit.experiments.size()) + (validation ? 1 : 0);
+  result.reused_simulations = fit.runs->reused.load();
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - fit.t0).count();
+}
+
 }  // namespace
 
 ParameterValues KneeFitResult::values() const {
@@ -400,440 +949,28 @@ KneeFitResult fit_knee(const ProsthesisExperiment& experiment, const KneeFitOpti
   return fit_knee(std::vector<const ProsthesisExperiment*>{&experiment}, options, targets);
 }
 
+// The stages in order; each returns false when the fit was interrupted (then the result says so).
 KneeFitResult fit_knee(const std::vector<const ProsthesisExperiment*>& experiments, const KneeFitOptions& o,
                        std::vector<std::vector<double>> targets, const ProsthesisExperiment* validation) {
-  if (experiments.empty()) throw ParameterError("fit_knee: no measured cycle to fit");
-  if (o.free.empty()) throw ParameterError("fit_knee: no free parameter (--free)");
-  check_range("--max-iterations", o.max_iterations, 0, 10000);
-  check_range("--cycles (simulated cycles per evaluation)", o.cycles, 1, 10000);
-  check_range("relative finite-difference step", o.relative_step, 1e-10, 0.1);
-  if (targets.empty())
-    for (const ProsthesisExperiment* e : experiments) targets.push_back(e->cycle().column("knee_angle"));
-  if (targets.size() != experiments.size())
-    throw ParameterError("fit_knee: " + std::to_string(targets.size()) + " knee targets for " +
-                         std::to_string(experiments.size()) + " cycles");
-  std::vector<double> target;
-  std::vector<std::size_t> cycle_end;
-  for (std::size_t e = 0; e < experiments.size(); ++e) {
-    if (targets[e].size() != experiments[e]->cycle().t.size())
-      throw ParameterError("knee target has " + std::to_string(targets[e].size()) + " samples, the cycle has " +
-                           std::to_string(experiments[e]->cycle().t.size()));
-    target.insert(target.end(), targets[e].begin(), targets[e].end());
-    cycle_end.push_back(target.size());
-  }
-
-  // The free parameters, their ranges (prosthesis.yaml fit_range) and starts.
-  std::vector<FreeParameter> free;
-  for (const std::string& name : o.free) {
-    FreeParameter f;
-    f.t = experiments.front()->tunable(name);
-    for (const FreeParameter& g : free)
-      if (g.t.name == f.t.name) throw ParameterError("fit_knee: '" + name + "' is free twice");
-    if (!f.t.fit_range)
-      throw ParameterError(f.t.where + ": " + f.t.name + " has no fit_range: give it one in the parameter folder's "
-                           "prosthesis.yaml, e.g. " + f.t.name + ": {value: " + format_field(f.t.value) + ", unit: " +
-                           f.t.unit + ", fit_range: [lower, upper]}");
-    f.lower = f.t.fit_range->first;
-    f.upper = f.t.fit_range->second;
-    f.log_scale = f.lower > 0;
-    auto given = o.start.find(name);
-    if (given == o.start.end()) given = o.start.find(f.t.name);
-    f.start = given != o.start.end() ? given->second : f.t.value;
-    check_range("start of " + f.t.name + " [" + f.t.unit + "] (its fit_range, " + f.t.where + ")", f.start, f.lower,
-                f.upper);
-    free.push_back(f);
-  }
-  const int p = static_cast<int>(free.size());
-  // The samples inside the fitted phase window.
-  check_range("start of the fitted phase window", o.phase_window.first, 0.0, 1.0);
-  check_range("end of the fitted phase window", o.phase_window.second, o.phase_window.first + 0.05, 1.0);
-  std::vector<char> in_window;
-  std::vector<std::size_t> window_count;
-  for (const ProsthesisExperiment* e : experiments) {
-    std::size_t count = 0;
-    for (double t : e->cycle().t) {
-      const double phase = t / e->cycle().period();
-      in_window.push_back(phase >= o.phase_window.first - 1e-12 && phase <= o.phase_window.second + 1e-12);
-      count += in_window.back();
-    }
-    window_count.push_back(count);
-  }
-  const std::size_t n = target.size();  // residuals (those outside the window are zero)
-  std::size_t n_fit = 0;                  // the samples that count
-  for (std::size_t c : window_count) n_fit += c;
-  if (n_fit <= static_cast<std::size_t>(p)) throw ParameterError("fit_knee: fewer knee samples (in the fitted window) than free parameters");
-
-  // A fit with more free parameters than k and c must never end worse than the nested k, c fit:
-  // that fit's optimum, the others at their starts, is a start of this one as well.
-  const std::string k_name = experiments.front()->tunable("k").name, c_name = experiments.front()->tunable("c").name;
-  const auto is_free = [&](const std::string& name) {
-    return std::any_of(free.begin(), free.end(), [&](const FreeParameter& f) { return f.t.name == name; });
-  };
-  const bool from_nested = o.start_from_nested && p > 2 && is_free(k_name) && is_free(c_name);
-
-  const auto t0 = std::chrono::steady_clock::now();
+  KneeFit fit(experiments, o, std::move(targets));
   KneeFitResult result;
-  KneeRuns runs(experiments, free, o, target, in_window, from_nested);
-  std::vector<double> u(p);
-  for (int i = 0; i < p; ++i) u[i] = free[i].u(free[i].start);
-  const auto stop_interrupted = [&] {
-    runs.flush();
-    result.interrupted = true;
-    result.parameters.clear();
-    for (const FreeParameter& f : free) {
-      FittedParameter unfitted;
-      unfitted.name = f.t.name, unfitted.unit = f.t.unit, unfitted.value = unfitted.start = f.start;
-      result.parameters.push_back(unfitted);
-    }
-    result.simulations = runs.simulated.load();
-    result.reused_simulations = runs.reused.load();
-    result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return result;
-  };
-
   std::map<std::string, double> nested_optimum;  // by name; empty: no nested fit
-  if (from_nested) {
-    KneeFitOptions nested = o;
-    nested.free = {k_name, c_name};
-    nested.profiles = false, nested.landscape_points = 0, nested.journal_path.clear();
-    nested.start_from_nested = false;
-    for (const FreeParameter& f : free) nested.start[f.t.name] = f.start;
-    if (o.run.progress) std::fprintf(stderr, "fit: the nested fit of %s and %s first\n", k_name.c_str(), c_name.c_str());
-    const KneeFitResult inner = fit_knee(experiments, nested, targets);
-    if (inner.interrupted) return stop_interrupted();
-    for (const FittedParameter& f : inner.parameters) nested_optimum[f.name] = f.value;
-    result.nested_rms_deg = inner.rms_deg;
-    result.simulations_nested = inner.simulations;
-  }
-
-  const auto sse = [&](long index, const std::vector<double>& x) {
-    const auto knee = runs.knee_at_u(index, x);
-    return knee ? sum_of_squares(*knee, target) : static_cast<double>(INFINITY);
-  };
-
-  // The start grid over the first two free parameters.
-  double start_cost = NAN;  // of u, once known (the grid's best)
-  const int g = o.grid_points > 1 ? o.grid_points : 0;
-  const int grid_dims = std::min(3, p);
-  long grid_runs = g > 1 ? 1 : 0;
-  for (int d = 0; d < grid_dims && g > 1; ++d) grid_runs *= g;
-  if (g > 1) {
-    auto node = [&](const FreeParameter& f, int i) {
-      const double v = f.log_scale ? f.start * std::pow(o.grid_span, -1.0 + 2.0 * i / (g - 1))
-                                   : f.lower + (f.upper - f.lower) * i / (g - 1);
-      return std::min(f.upper, std::max(f.lower, v));
-    };
-    auto grid_u = [&](long idx) {  // the last grid parameter varies fastest
-      std::vector<double> x = u;
-      for (int d = grid_dims - 1; d >= 0; --d, idx /= g) x[d] = free[d].u(node(free[d], static_cast<int>(idx % g)));
-      return x;
-    };
-    std::unique_ptr<ProgressReporter> grid_line =
-        o.run.progress ? std::make_unique<ProgressReporter>("fit: start grid", grid_runs) : nullptr;
-    const std::vector<double> costs = parallel_map<double>(grid_runs, o.run.threads, [&](std::size_t idx) {
-      const double cost = sse(static_cast<long>(idx), grid_u(static_cast<long>(idx)));
-      if (grid_line) grid_line->advance();
-      return cost;
-    });
-    grid_line.reset();
-    double best = sse(grid_runs, u);
-    if (o.run.stopped()) return stop_interrupted();
-    std::vector<double> best_u = u;
-    for (long idx = 0; idx < grid_runs; ++idx)
-      if (costs[idx] < best) {
-        best = costs[idx];
-        best_u = grid_u(idx);
-      }
-    u = best_u;
-    start_cost = best;
-    if (o.run.progress) {
-      std::string at;
-      for (int i = 0; i < grid_dims; ++i) at += (i ? ", " : "") + free[i].t.name + " = " + number(free[i].value(u[i]), free[i].t.unit);
-      std::fprintf(stderr, "fit: grid of %ld simulations, best start %s\n", grid_runs, at.c_str());
-    }
-  }
-
-  // The nested optimum as the other start: the refinement starts from the better one, so it ends
-  // no worse than either (Levenberg-Marquardt accepts only steps that lower the cost).
-  long next_index = grid_runs + 1;
-  if (!nested_optimum.empty()) {
-    if (std::isnan(start_cost)) start_cost = sse(next_index++, u);
-    std::vector<double> x = u;
-    for (int i = 0; i < p; ++i) {
-      const auto it = nested_optimum.find(free[i].t.name);
-      if (it != nested_optimum.end()) x[i] = free[i].u(std::min(free[i].upper, std::max(free[i].lower, it->second)));
-    }
-    if (sse(next_index++, x) < start_cost) u = x;
-    if (o.run.stopped()) return stop_interrupted();
-  }
-
-  // The refinement.
-  KneeCost cost_function(runs, &next_index, free, o, target, o.run.threads);
-  std::vector<double> live_u;
-  Progress progress(o.run, o.max_iterations, free, live_u, result.cost_history, result.path);
-  const Solved fit = solve(cost_function, free, u, std::vector<bool>(p, false), o.max_iterations, &progress, &live_u);
-  if (o.run.stopped()) return stop_interrupted();
-  u = fit.u;
-  const double cost = fit.cost;
-  result.report = fit.summary.BriefReport();
-  result.converged = fit.summary.termination_type == ceres::CONVERGENCE;
-  result.iterations = static_cast<int>(fit.summary.iterations.size()) - 1;
-  for (const FreeParameter& f : free) {
-    FittedParameter r;
-    r.name = f.t.name, r.unit = f.t.unit, r.start = f.start, r.lower = f.lower, r.upper = f.upper;
-    r.log_scale = f.log_scale;
-    r.value = f.value(u[static_cast<std::size_t>(&f - free.data())]);
-    result.parameters.push_back(r);
-  }
-
-  // Standard errors and correlations: s^2 (J'J)^-1 over the parameters not at a bound.
-  const double s2 = 2 * cost / static_cast<double>(n_fit - p);
-  std::vector<double> se_u(p, NAN);
-  std::vector<double> final_residuals(n, NAN);  // at the fit (the curves Ceres simulated there)
-  result.correlation.assign(p, std::vector<double>(p, NAN));
-  {
-    std::vector<std::vector<double>> columns(p, std::vector<double>(n));
-    std::vector<double*> jac(p);
-    std::vector<const double*> par(p);
-    for (int i = 0; i < p; ++i) jac[i] = columns[i].data(), par[i] = &u[i];
-    const bool have_jacobian = cost_function.Evaluate(par.data(), final_residuals.data(), jac.data());
-    std::vector<int> inside;  // parameters not at a bound
-    for (int i = 0; i < p; ++i) {
-      const double tol = 1e-6 * (free[i].u_upper() - free[i].u_lower());
-      result.parameters[i].at_bound = u[i] - free[i].u_lower() < tol || free[i].u_upper() - u[i] < tol;
-      if (!result.parameters[i].at_bound) inside.push_back(i);
-    }
-    const int m = static_cast<int>(inside.size());
-    if (have_jacobian && m > 0) {
-      Eigen::MatrixXd J(n, m);
-      for (int a = 0; a < m; ++a)
-        for (std::size_t r = 0; r < n; ++r) J(r, a) = columns[inside[a]][r];
-      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(J.transpose() * J);
-      const Eigen::VectorXd lambda = eig.eigenvalues();
-      const Eigen::MatrixXd V = eig.eigenvectors();
-      const double largest = lambda.maxCoeff();
-      Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(m, m);
-      std::vector<bool> determined(m, largest > 0);
-      for (int k = 0; k < m; ++k) {
-        if (largest > 0 && lambda(k) > 1e-10 * largest) {
-          cov += V.col(k) * V.col(k).transpose() * (s2 / lambda(k));
-        } else {
-          for (int a = 0; a < m; ++a)
-            if (V(a, k) * V(a, k) > 1e-6) determined[a] = false;  // it has a share of a flat direction
-        }
-      }
-      for (int a = 0; a < m; ++a)
-        if (determined[a]) se_u[inside[a]] = std::sqrt(cov(a, a));
-      for (int a = 0; a < m; ++a)
-        for (int b = 0; b < m; ++b)
-          if (determined[a] && determined[b])
-            result.correlation[inside[a]][inside[b]] = cov(a, b) / std::sqrt(cov(a, a) * cov(b, b));
-    }
-    for (int i = 0; i < p; ++i) {
-      const FreeParameter& f = free[i];
-      result.parameters[i].std_error = f.log_scale ? result.parameters[i].value * se_u[i] : se_u[i] * (f.upper - f.lower);
-    }
-  }
-
-  // The 95 % profile intervals: each side of each parameter walks away from the fit, the others
-  // refitted at each point, until the cost has risen by kProfileRise s^2 (then bisection) or the
-  // bound is reached (open side). The sides run in parallel, each serially on its own numbers.
-  if (o.profiles) {
-    const double threshold = cost + kProfileRise * s2;
-    const long side_stride = 10000000;  // simulation numbers of one side: [side_stride (1 + side), ...)
-    std::unique_ptr<ProgressReporter> line =
-        o.run.progress ? std::make_unique<ProgressReporter>("fit: profile intervals, side", 2 * p) : nullptr;
-    struct SideEnd {
-      double end = NAN;
-      bool jump = false;  // the crossing is a jump of the cost (another branch of the response)
-      double lowest_cost = INFINITY;  // the lowest profile cost met on the way, and where
-      std::vector<double> lowest_u;
-    };
-    const std::vector<SideEnd> ends = parallel_map<SideEnd>(2 * p, o.run.threads, [&](std::size_t side) -> SideEnd {
-      const int i = static_cast<int>(side / 2);
-      const double d = side % 2 ? 1.0 : -1.0;
-      long index = side_stride * static_cast<long>(side + 1);
-      std::vector<bool> fixed(p, false);
-      fixed[i] = true;
-      const double bound = d > 0 ? free[i].u_upper() : free[i].u_lower();
-      const double room = std::fabs(bound - u[i]);
-      const double width = free[i].u_upper() - free[i].u_lower();
-      SideEnd result_side;
-      auto finish = [&](double v) {
-        if (line) line->advance();
-        result_side.end = v;
-        return result_side;
-      };
-      if (room < 1e-6 * width) return finish(NAN);  // at this bound already
-      std::vector<double> others = u;
-      // Profile cost at distance t from the fit, the others refitted from the last inside point.
-      auto profile = [&](double t, std::vector<double>& refitted) {
-        refitted = others;
-        refitted[i] = u[i] + d * t;
-        double c = INFINITY;
-        if (p == 1) {  // nothing to refit
-          if (const auto knee = runs.knee_at_u(index++, refitted)) c = 0.5 * sum_of_squares(*knee, target);
-        } else {
-          KneeCost side_cost(runs, &index, free, o, target, 1);
-          const Solved s = solve(side_cost, free, refitted, fixed, o.profile_max_iterations);
-          refitted = s.u;
-          if (s.summary.IsSolutionUsable()) c = s.cost;
-        }
-        if (c < result_side.lowest_cost) result_side.lowest_cost = c, result_side.lowest_u = refitted;
-        return c;
-      };
-      double step = std::isfinite(se_u[i]) && se_u[i] > 0 ? se_u[i] : 0.02 * width;
-      step = std::max(step, 1e-4 * width);
-      double t_in = 0, c_in = cost, t_out = NAN, c_out = NAN;
-      for (int k = 0; k < 12 && !o.run.stopped(); ++k) {
-        const double t = std::min(step, room);
-        std::vector<double> refitted;
-        const double c = profile(t, refitted);
-        if (c > threshold) {
-          t_out = t, c_out = c;
-          break;
-        }
-        t_in = t, c_in = c, others = refitted;
-        if (t >= room) return finish(NAN);  // within the threshold up to the bound: open
-        step *= 2;
-      }
-      if (std::isnan(t_out)) return finish(NAN);
-      for (int k = 0; k < 3 && !o.run.stopped(); ++k) {  // bisection of the crossing
-        const double t = 0.5 * (t_in + t_out);
-        std::vector<double> refitted;
-        const double c = profile(t, refitted);
-        if (c > threshold) {
-          t_out = t, c_out = c;
-        } else {
-          t_in = t, c_in = c, others = refitted;
-        }
-      }
-      const double t_end = std::isfinite(c_out) ? t_in + (t_out - t_in) * (threshold - c_in) / (c_out - c_in)
-                                                : 0.5 * (t_in + t_out);
-      // After the bisection the bracket is 1/8 of the last step: a cost still ten rises above the
-      // threshold at its outer end is a jump (the knee response changes branch), not curvature.
-      result_side.jump = !(c_out < threshold + 10 * (threshold - cost));
-      return finish(free[i].value(u[i] + d * t_end));
-    });
-    line.reset();
-    if (o.run.stopped()) return stop_interrupted();
-    for (int i = 0; i < p; ++i) {
-      result.parameters[i].interval_lower = ends[2 * i].end;
-      result.parameters[i].interval_upper = ends[2 * i + 1].end;
-      result.parameters[i].lower_end_is_jump = std::isfinite(ends[2 * i].end) && ends[2 * i].jump;
-      result.parameters[i].upper_end_is_jump = std::isfinite(ends[2 * i + 1].end) && ends[2 * i + 1].jump;
-    }
-    // A profile that went clearly below the fit's cost (by more than the interval's rise) found
-    // a better minimum: the fit is a local one, and its intervals describe that valley only.
-    double lowest = cost - kProfileRise * s2;
-    for (const SideEnd& e : ends)
-      if (e.lowest_cost < lowest) {
-        lowest = e.lowest_cost;
-        result.lower_minimum.clear();
-        for (int i = 0; i < p; ++i) result.lower_minimum.push_back(free[i].value(e.lowest_u[i]));
-        result.lower_minimum_rms_deg = std::sqrt(2 * e.lowest_cost / n_fit) * 180 / M_PI;
-      }
-  }
-
-  // Verdicts in words.
-  for (int i = 0; i < p; ++i) {
-    FittedParameter& r = result.parameters[i];
-    const FreeParameter& f = free[i];
-    const bool profiled = o.profiles;
-    r.identified = std::isfinite(r.std_error) && (!profiled || (std::isfinite(r.interval_lower) && std::isfinite(r.interval_upper))) &&
-                   result.lower_minimum.empty();
-    if (!result.lower_minimum.empty()) {
-      r.verdict = "not identified: the fit is a local minimum (a profile reached a lower cost, RMS " +
-                  number(result.lower_minimum_rms_deg, "deg") + "), at " + number(result.lower_minimum[i], f.t.unit) + ")";
-    } else if (r.at_bound) {
-      const bool low = r.value - f.lower < f.upper - r.value;
-      r.verdict = "not identified: it ends at its " + std::string(low ? "lower" : "upper") + " bound " +
-                  number(low ? f.lower : f.upper, f.t.unit) + " (fit_range, " + f.t.where + ")";
-    } else if (!std::isfinite(r.std_error)) {
-      r.verdict = "not identified: the data do not determine it (the cost is flat along it)";
-    } else if (profiled && (!std::isfinite(r.interval_lower) || !std::isfinite(r.interval_upper))) {
-      const bool both = !std::isfinite(r.interval_lower) && !std::isfinite(r.interval_upper);
-      r.verdict = std::string("not identified ") +
-                  (both ? "on either side" : !std::isfinite(r.interval_lower) ? "below" : "above") +
-                  ": the cost stays within its 95 % threshold up to the bound of its fit_range";
-    } else if (profiled) {
-      r.verdict = "identified: 95 % interval " + number(r.interval_lower, "") + "to " + number(r.interval_upper, f.t.unit);
-      if (r.lower_end_is_jump || r.upper_end_is_jump)
-        r.verdict += std::string(" (its ") + (r.lower_end_is_jump && r.upper_end_is_jump ? "two ends are" : r.lower_end_is_jump ? "lower end is" : "upper end is") +
-                     " a jump of the knee response to another branch, not the curvature of the cost: the fit sits at a cliff)";
-    } else {
-      r.verdict = "identified by its standard error (profile intervals not computed)";
-    }
-  }
-
-  // The cost landscape over the two most correlated free parameters.
-  if (o.landscape_points > 1 && p >= 2) {
-    int a = 0, b = 1;
-    double strongest = -1;
-    for (int i = 0; i < p; ++i)
-      for (int j = i + 1; j < p; ++j)
-        if (std::isfinite(result.correlation[i][j]) && std::fabs(result.correlation[i][j]) > strongest)
-          strongest = std::fabs(result.correlation[i][j]), a = i, b = j;
-    const int np = o.landscape_points;
-    auto axis = [&](int i) {  // over the path, the fit +- 3 standard errors and the interval, within the range
-      double lo = u[i], hi = u[i];
-      for (const auto& v : result.path) lo = std::min(lo, free[i].u(v[i])), hi = std::max(hi, free[i].u(v[i]));
-      const double spread = std::isfinite(se_u[i]) ? 3 * se_u[i] : 0.1 * (free[i].u_upper() - free[i].u_lower());
-      lo = std::min(lo, u[i] - spread), hi = std::max(hi, u[i] + spread);
-      const double margin = 0.1 * (hi - lo);
-      lo = std::max(free[i].u_lower(), lo - margin), hi = std::min(free[i].u_upper(), hi + margin);
-      std::vector<double> grid;
-      for (int k = 0; k < np; ++k) grid.push_back(lo + (hi - lo) * k / (np - 1));
-      return grid;
-    };
-    const std::vector<double> ua = axis(a), ub = axis(b);
-    const long base = 10000000L * (2 * p + 1);
-    std::unique_ptr<ProgressReporter> line = o.run.progress ? std::make_unique<ProgressReporter>("fit: landscape", np * np) : nullptr;
-    const std::vector<double> rms = parallel_map<double>(np * np, o.run.threads, [&](std::size_t cell) {
-      std::vector<double> x = u;
-      x[a] = ua[cell % np], x[b] = ub[cell / np];
-      const auto knee = runs.knee_at_u(base + static_cast<long>(cell), x);
-      if (line) line->advance();
-      return knee ? std::sqrt(sum_of_squares(*knee, target) / n_fit) * 180 / M_PI : static_cast<double>(NAN);
-    });
-    line.reset();
-    if (o.run.stopped()) return stop_interrupted();
-    result.landscape.x = a, result.landscape.y = b;
-    for (int k = 0; k < np; ++k) {
-      result.landscape.xs.push_back(free[a].value(ua[k]));
-      result.landscape.ys.push_back(free[b].value(ub[k]));
-    }
-    result.landscape.rms_deg.assign(np, std::vector<double>(np));
-    for (int j = 0; j < np; ++j)
-      for (int i = 0; i < np; ++i) result.landscape.rms_deg[j][i] = rms[j * np + i];
-  }
-  runs.flush();
-
-  // The runs at the fitted values, the per-cycle RMS and the held-out cycle.
-  const ParameterValues fitted = result.values();
-  for (const ProsthesisExperiment* e : experiments) result.best.push_back(e->simulate(fitted, o.cycles));
-  std::size_t begin = 0;
-  for (std::size_t e = 0; e < cycle_end.size(); ++e) {
-    double s = 0;
-    for (std::size_t r = begin; r < cycle_end[e]; ++r) s += final_residuals[r] * final_residuals[r];
-    result.rms_per_cycle.push_back(std::sqrt(s / window_count[e]) * 180 / M_PI);
-    begin = cycle_end[e];
-  }
-  if (validation) {
-    result.validation = validation->simulate(fitted, o.cycles);
-    if (result.validation.ok()) result.validation_rms_deg = result.validation.rms_deg;
-  }
-  const TunableParameter k = experiments.front()->tunable("k"), c = experiments.front()->tunable("c");
-  result.k = k.value, result.c = c.value;
-  for (const FittedParameter& r : result.parameters) {
-    if (r.name == k.name) result.k = r.value, result.se_k = r.std_error;
-    if (r.name == c.name) result.c = r.value, result.se_c = r.std_error;
-  }
-  result.c_over_k = result.c / result.k;
-  result.rms_deg = std::sqrt(2 * cost / n_fit) * 180 / M_PI;
-  result.simulations = runs.simulated.load() + static_cast<int>(experiments.size()) + (validation ? 1 : 0);
-  result.reused_simulations = runs.reused.load();
-  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (fit.from_nested && !fit_nested_k_c(fit, result, nested_optimum)) return interrupted_result(fit, result);
+  const long grid_runs = start_grid_runs(o, fit.p);
+  double start_cost = NAN;  // of fit.u, once known (the grid's best)
+  if (grid_runs > 0 && !fit_start_grid(fit, grid_runs, start_cost)) return interrupted_result(fit, result);
+  long next_index = grid_runs + 1;  // the simulations after the grid and the start
+  if (!nested_optimum.empty() && !start_from_nested_optimum(fit, nested_optimum, next_index, start_cost))
+    return interrupted_result(fit, result);
+  KneeCost cost_function(*fit.runs, &next_index, fit.free, o, fit.target, o.run.threads);
+  if (!fit_levenberg_marquardt(fit, cost_function, result)) return interrupted_result(fit, result);
+  fit_covariance(fit, cost_function, result);
+  if (o.profiles && !fit_profile_intervals(fit, result)) return interrupted_result(fit, result);
+  fit_verdicts(fit, result);
+  if (o.landscape_points > 1 && fit.p >= 2 && !fit_cost_landscape(fit, result)) return interrupted_result(fit, result);
+  fit.runs->flush();
+  fit_validation(fit, validation, result);
+  fit_report(fit, validation, result);
   return result;
 }
 
