@@ -1,6 +1,6 @@
 // What every app shares: the experiment options on the command line, the error-to-exit-status
-// mapping, the knee-angle comparison output (CSV + figure) and the files of a simulated motion
-// (animation page, OpenSim files).
+// mapping, the knee-angle comparison output (CSV + figure; runtime/presentation/knee_comparison.hpp)
+// and the files of a simulated motion (animation page, OpenSim files).
 #pragma once
 #include <CLI/CLI.hpp>
 
@@ -12,6 +12,7 @@
 #include "apps/command_line.hpp"
 #include "runtime/mechanics/model_loading.hpp"
 #include "runtime/presentation/animation_page.hpp"
+#include "runtime/presentation/knee_comparison.hpp"
 #include "runtime/support/atomic_file.hpp"
 #include "runtime/support/csv_metadata.hpp"
 #include "runtime/support/distributed.hpp"
@@ -107,35 +108,6 @@ inline int run_app(const std::function<int()>& body) {
     std::cerr << "error: " << e.what() << "\n";
     return exit_error;
   }
-}
-
-// <out>/<stem>.csv and <stem>.png: computed and measured knee angle over the last cycle. The title
-// gives `rms_deg` when given (a fit's own RMS for this cycle, as its report states it), else the
-// run's.
-inline void write_knee_comparison(const std::string& out, const std::string& stem, const ProsthesisRun& run,
-                                  const ProsthesisExperiment& experiment, const std::string& label,
-                                  double rms_deg = std::nan("")) {
-  write_csv_metadata(out + "/" + stem + ".csv", {{"note", experiment.describe() + "; " + label}});
-  AtomicFile csv(out + "/" + stem + ".csv");
-  csv.stream() << "phase_percent,knee_model_deg,knee_measured_deg\n";
-  Series model{"model (" + label + ")", {}, {}, "lines"}, measured{"measured (" + legend_text(experiment.cycle().describe()) + ")", {}, {}, "points"};
-  for (std::size_t i = 0; i < run.cycle_phase.size(); ++i) {
-    const double ph = 100 * run.cycle_phase[i], km = run.knee_model[i] * 180 / M_PI, kx = run.knee_measured[i] * 180 / M_PI;
-    csv.stream() << ph << "," << km << "," << kx << "\n";
-    model.x.push_back(ph), model.y.push_back(km);
-    measured.x.push_back(ph), measured.y.push_back(kx);
-  }
-  csv.commit();
-  Figure fig;
-  char title[256];
-  std::snprintf(title, sizeof title, "Prosthetic knee angle over the gait cycle (RMS difference %.2f deg)",
-                std::isfinite(rms_deg) ? rms_deg : run.rms_deg);
-  fig.title = title;
-  fig.xlabel = "gait cycle [% from heel strike]";
-  fig.ylabel = "knee angle [deg], flexion positive";
-  fig.series = {measured, model};
-  fig.key = "below";  // under the axes: the swing peak fills the top right, the stance flexion the top left
-  write_png(fig, out + "/" + stem + ".png");
 }
 
 }  // namespace gait
