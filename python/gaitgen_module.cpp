@@ -36,7 +36,7 @@
 #include "runtime/support/interrupt.hpp"
 #include "runtime/mechanics/kernel_evaluation.hpp"
 #include "runtime/mechanics/model_loading.hpp"
-#include "runtime/prosthesis/knee_fit.hpp"
+#include "runtime/prosthesis/knee_fit_study.hpp"
 #include "runtime/support/parallel_map.hpp"
 #include "runtime/support/parameters.hpp"
 #include "runtime/prosthesis/period_sweep.hpp"
@@ -247,32 +247,12 @@ py::dict fitted_parameters(const gait::KneeFitResult& f) {
   return d;
 }
 
-std::string join(const std::vector<std::string>& names) {
-  std::string s;
-  for (const std::string& n : names) s += (s.empty() ? "" : ",") + n;
-  return s;
-}
-
-// The number of heel-strike-to-heel-strike cycles of the record's events (as the app counts them).
-int measured_cycles(const gait::ProsthesisExperimentOptions& o) {
-  const std::string events = o.events_csv.empty() ? gait::default_gait_events_path() : o.events_csv;
-  return static_cast<int>(gait::load_gait_events(events, o.events_method).heel_strikes.size()) - 1;
-}
-
 py::object landscape_dict(const gait::KneeFitResult& f) {
   const gait::KneeFitLandscape& l = f.landscape;
   if (l.xs.empty()) return py::none();
   return py::dict("x"_a = f.parameters[l.x].name, "y"_a = f.parameters[l.y].name, "xs"_a = array(l.xs),
                   "ys"_a = array(l.ys), "rms_deg"_a = to_python(json(l.rms_deg)));
 }
-
-// The experiments of one fit: the fitted cycles' and the held-out one's (null: none).
-struct KneeFitRun {
-  std::vector<std::unique_ptr<gait::ProsthesisExperiment>> fitted;
-  std::unique_ptr<gait::ProsthesisExperiment> held_out;
-  int validation_cycle = 0;
-  gait::KneeFitResult result;
-};
 
 py::dict fit_knee(const std::vector<std::string>& free, bool sensitivities, std::optional<double> k_start,
                   std::optional<double> c_start, const std::optional<std::map<std::string, double>>& start,
@@ -294,57 +274,17 @@ py::dict fit_knee(const std::vector<std::string>& free, bool sensitivities, std:
   fo.profiles = profiles;
   fo.run.threads = thread_count(threads), fo.run.progress = progress;
   fo.journal_path = text_or_empty(journal), fo.journal_overwrite = fresh;
-  std::vector<int> fitted_cycles = fit_cycles.value_or(std::vector<int>{});
-  const std::string cycle_parameter = fitted_cycles.empty() ? "cycle" : "fit_cycles";
-  if (fitted_cycles.empty()) fitted_cycles.push_back(cycle);
-  KneeFitRun run = interruptible([&] {
-    KneeFitRun r;
-    // The measured cycles, checked as the app checks them.
-    const int available = measured_cycles(options);
-    const std::string record = " (the record's events have " + std::to_string(available) + " cycles)";
-    for (int c : fitted_cycles) gait::check_range(cycle_parameter + record, c, 1, available);
-    r.validation_cycle = validation_cycle;
-    if (validation_cycle < 0) {  // the first cycle of the record that is not fitted
-      r.validation_cycle = 0;
-      for (int c = 1; c <= available && !r.validation_cycle; ++c)
-        if (std::find(fitted_cycles.begin(), fitted_cycles.end(), c) == fitted_cycles.end()) r.validation_cycle = c;
-    } else if (validation_cycle > 0) {
-      gait::check_range("validation_cycle" + record, validation_cycle, 1, available);
-    }
-    std::vector<const gait::ProsthesisExperiment*> fitted;
-    for (int c : fitted_cycles) {
-      gait::ProsthesisExperimentOptions o = options;
-      o.cycle = c;
-      r.fitted.push_back(std::make_unique<gait::ProsthesisExperiment>(o));
-      fitted.push_back(r.fitted.back().get());
-    }
-    if (r.validation_cycle > 0) {
-      gait::ProsthesisExperimentOptions o = options;
-      o.cycle = r.validation_cycle;
-      r.held_out = std::make_unique<gait::ProsthesisExperiment>(o);
-    }
-    const gait::ProsthesisExperiment& e = *fitted.front();
-    gait::set_knee_start(e, k_start, c_start, fo);
-    // A start value for a parameter that is not free would be ignored silently.
-    for (const auto& s : fo.start) {
-      if (s.first == "k" || s.first == "c") continue;  // k_start, c_start always have a value
-      bool used = false;
-      for (const std::string& f : fo.free) used = used || e.tunable(f).name == e.tunable(s.first).name;
-      if (!used) throw gait::ParameterError("start: '" + s.first + "' is not a free parameter (free: " + join(fo.free) + ")");
-    }
-    try {
-      r.result = gait::fit_knee(fitted, fo, {}, r.held_out.get());
-    } catch (const gait::ResultsFileError& error) {
-      // A journal of another configuration: replaced, as the app replaces it, and said so.
-      std::fprintf(stderr, "fit_knee: %s\nfit_knee: starting afresh, replacing %s\n", error.what(), fo.journal_path.c_str());
-      fo.journal_overwrite = true;
-      r.result = gait::fit_knee(fitted, fo, {}, r.held_out.get());
-    }
-    return r;
+  const gait::KneeFitInputNames names{"cycle", "fit_cycles", "validation_cycle", "start", "free: "};
+  const gait::KneeFitStudy study = interruptible([&] {
+    gait::KneeFitCycles chosen = gait::fitted_knee_cycles(options, fit_cycles.value_or(std::vector<int>{}), names);
+    gait::choose_validation_cycle(chosen, validation_cycle, names);
+    gait::KneeFitStudy s = gait::knee_fit_study(options, chosen, fo, k_start, c_start, names);
+    gait::run_knee_fit(s);
+    return s;
   });
-  const gait::KneeFitResult& f = run.result;
+  const gait::KneeFitResult& f = study.result;
   py::list best;
-  for (std::size_t i = 0; i < f.best.size(); ++i) best.append(run_dict(f.best[i], *run.fitted[i]));
+  for (std::size_t i = 0; i < f.best.size(); ++i) best.append(run_dict(f.best[i], *study.fitted[i]));
   py::object lower_minimum = py::none();
   if (!f.lower_minimum.empty()) {
     py::dict values;
@@ -353,15 +293,15 @@ py::dict fit_knee(const std::vector<std::string>& free, bool sensitivities, std:
   }
   return py::dict("k"_a = f.k, "c"_a = f.c, "c_over_k"_a = f.c_over_k, "se_k"_a = f.se_k, "se_c"_a = f.se_c,
                   "parameters"_a = fitted_parameters(f), "correlation"_a = to_python(json(f.correlation)),
-                  "rms_deg"_a = f.rms_deg, "fit_cycles"_a = fitted_cycles, "rms_per_cycle"_a = array(f.rms_per_cycle),
-                  "validation_cycle"_a = run.validation_cycle, "validation_rms_deg"_a = f.validation_rms_deg,
+                  "rms_deg"_a = f.rms_deg, "fit_cycles"_a = study.cycles.fitted, "rms_per_cycle"_a = array(f.rms_per_cycle),
+                  "validation_cycle"_a = study.cycles.validation, "validation_rms_deg"_a = f.validation_rms_deg,
                   "lower_minimum"_a = lower_minimum, "lower_minimum_rms_deg"_a = f.lower_minimum_rms_deg,
                   "nested_rms_deg"_a = f.nested_rms_deg, "converged"_a = f.converged, "simulations"_a = f.simulations,
                   "reused_simulations"_a = f.reused_simulations, "iterations"_a = f.iterations,
                   "wall_seconds"_a = f.wall_seconds, "report"_a = f.report, "cost_history"_a = array(f.cost_history),
                   "path"_a = to_python(json(f.path)), "landscape"_a = landscape_dict(f), "best"_a = best[0],
                   "best_per_cycle"_a = best,
-                  "validation"_a = run.held_out ? py::object(run_dict(f.validation, *run.held_out)) : py::none());
+                  "validation"_a = study.held_out ? py::object(run_dict(f.validation, *study.held_out)) : py::none());
 }
 
 py::dict period_sweep(const std::string& param, double start, double stop, int points, std::optional<double> k, double c_over_k,
