@@ -14,34 +14,18 @@
 #include <mutex>
 #include <optional>
 
+#include "runtime/prosthesis/knee_fit_stages.hpp"
 #include "runtime/support/interrupt.hpp"
 #include "runtime/support/parallel_map.hpp"
 #include "runtime/support/resumable_results.hpp"
 
 namespace gait {
 
-namespace {
+namespace knee_fit_detail {
 
-// chi^2 with one degree of freedom at 95 %, halved: the rise of cost = sum r^2 / 2 (in units of
-// the residual variance s^2) that bounds a 95 % profile interval.
-constexpr double kProfileRise = 0.5 * 3.841458820694124;
 // Step of a parameter's value, relative to its scale (the value, or the fit_range width), in the
 // difference quotients of the sensitivity right-hand side.
 constexpr double kSensitivityStep = 3e-4;
-
-// A free parameter and its fitted coordinate u: log p for a positive fit_range, p / width
-// otherwise, so that one relative step and one trust region suit stiffnesses and offsets alike.
-struct FreeParameter {
-  TunableParameter t;
-  double lower = 0, upper = 0, start = 0;
-  bool log_scale = false;
-  double u(double value) const { return log_scale ? std::log(value) : value / (upper - lower); }
-  double value(double u) const {  // within the range also where exp(log(bound)) rounds outside it
-    return std::min(upper, std::max(lower, log_scale ? std::exp(u) : u * (upper - lower)));
-  }
-  double u_lower() const { return u(lower); }
-  double u_upper() const { return u(upper); }
-};
 
 // The fit's simulations, numbered in the (deterministic) order the fit asks for them: the grid
 // first, then the start, then 1 + p per Ceres evaluation (the base and one per free parameter),
@@ -412,47 +396,6 @@ std::vector<FreeParameter> free_parameters(const ProsthesisExperiment& experimen
   return free;
 }
 
-// What the stages of one fit share: its inputs as the fit sees them (the fitted cycles' samples
-// concatenated, n in all), the free parameters (p), the simulations and the point reached. The
-// stages below fill it in the order fit_knee calls them; KneeRuns holds references into it, so it
-// stays where it was built.
-struct KneeFit {
-  KneeFit(const std::vector<const ProsthesisExperiment*>& e, const KneeFitOptions& options,
-          std::vector<std::vector<double>> cycle_targets);
-  KneeFit(const KneeFit&) = delete;
-  KneeFit& operator=(const KneeFit&) = delete;
-
-  // The sum of squared residuals of simulation `index` at x (infinite where it failed).
-  double sse(long index, const std::vector<double>& x) {
-    const auto knee = runs->knee_at_u(index, x);
-    return knee ? sum_of_squares(*knee, target) : static_cast<double>(INFINITY);
-  }
-  double rms_deg(double sum_of_squares_over_fit) const {  // RMS over the samples that count, degrees
-    return std::sqrt(sum_of_squares_over_fit / n_fit) * 180 / M_PI;
-  }
-
-  const std::vector<const ProsthesisExperiment*>& experiments;
-  const KneeFitOptions& o;
-  std::vector<std::vector<double>> targets;  // per fitted cycle, one value per sample of its cycle() [rad]
-  std::vector<double> target;                // (n) all cycles' targets, concatenated [rad]
-  std::vector<std::size_t> cycle_end;        // (cycles) end of each cycle's samples in target
-  std::vector<FreeParameter> free;           // (p)
-  int p = 0;
-  std::vector<char> in_window;               // (n) 1: the sample lies inside the fitted phase window
-  std::vector<std::size_t> window_count;     // (cycles) samples inside the window
-  std::size_t n = 0;                         // residuals (those outside the window are zero)
-  std::size_t n_fit = 0;                     // the samples that count
-  bool from_nested = false;                  // also start from the nested k, c fit's optimum
-  std::string k_name, c_name;                // the files' names of k and c
-  std::chrono::steady_clock::time_point t0;
-  std::unique_ptr<KneeRuns> runs;
-  std::vector<double> u;                     // (p) the start, then the fitted point [fitted coordinates]
-  double cost = NAN;                         // at the fit: sum r^2 / 2
-  double s2 = NAN;                           // residual variance 2 cost / (n_fit - p)
-  std::vector<double> se_u;                  // (p) standard errors in u; NaN: not defined
-  std::vector<double> final_residuals;       // (n) at the fit (the curves Ceres simulated there)
-};
-
 KneeFit::KneeFit(const std::vector<const ProsthesisExperiment*>& e, const KneeFitOptions& options,
                  std::vector<std::vector<double>> cycle_targets)
     : experiments(e), o(options), targets(std::move(cycle_targets)) {
@@ -496,6 +439,23 @@ KneeFit::KneeFit(const std::vector<const ProsthesisExperiment*>& e, const KneeFi
   t0 = std::chrono::steady_clock::now();
   runs = std::make_unique<KneeRuns>(experiments, free, o, target, in_window, from_nested);
   for (const FreeParameter& f : free) u.push_back(f.u(f.start));
+}
+
+KneeFit::~KneeFit() = default;
+
+std::optional<std::vector<double>> KneeFit::knee_at_u(long index, const std::vector<double>& x) {
+  return runs->knee_at_u(index, x);
+}
+
+double KneeFit::sse(long index, const std::vector<double>& x) {
+  const auto knee = runs->knee_at_u(index, x);
+  return knee ? sum_of_squares(*knee, target) : static_cast<double>(INFINITY);
+}
+
+Refit KneeFit::refit(const std::vector<double>& x, const std::vector<bool>& fixed, long& index) {
+  KneeCost cost_function(*runs, &index, free, o, target, 1);
+  const Solved s = solve(cost_function, free, x, fixed, o.profile_max_iterations);
+  return {s.u, s.cost, s.summary.IsSolutionUsable()};
 }
 
 // What an interrupted fit returns: the starts as its parameters, the simulations so far (journaled).
@@ -684,213 +644,6 @@ void fit_covariance(KneeFit& fit, KneeCost& cost_function, KneeFitResult& result
   }
 }
 
-// ---- the profile intervals ----
-
-// Where one side of one parameter's profile crossed the threshold.
-struct ProfileSideEnd {
-  double end = NAN;               // the interval's end (parameter units); NaN: open
-  bool jump = false;              // the crossing is a jump of the cost (another branch of the response)
-  double lowest_cost = INFINITY;  // the lowest profile cost met on the way, and where
-  std::vector<double> lowest_u;
-};
-
-// The profile cost with parameter i at distance t from the fit on side d (+-1), the others
-// refitted from `others` into `refitted`; simulations numbered from `index` on.
-double profile_cost(KneeFit& fit, int i, double d, double t, const std::vector<double>& others,
-                    std::vector<double>& refitted, long& index, ProfileSideEnd& side) {
-  refitted = others;
-  refitted[i] = fit.u[i] + d * t;
-  double c = INFINITY;
-  if (fit.p == 1) {  // nothing to refit
-    if (const auto knee = fit.runs->knee_at_u(index++, refitted)) c = 0.5 * sum_of_squares(*knee, fit.target);
-  } else {
-    std::vector<bool> fixed(fit.p, false);
-    fixed[i] = true;
-    KneeCost side_cost(*fit.runs, &index, fit.free, fit.o, fit.target, 1);
-    const Solved s = solve(side_cost, fit.free, refitted, fixed, fit.o.profile_max_iterations);
-    refitted = s.u;
-    if (s.summary.IsSolutionUsable()) c = s.cost;
-  }
-  if (c < side.lowest_cost) side.lowest_cost = c, side.lowest_u = refitted;
-  return c;
-}
-
-// One side (2 i: below, 2 i + 1: above parameter i) walks away from the fit in doubling steps
-// from one standard error until the profile cost exceeds `threshold`, then bisects the crossing
-// three times; its simulations are numbered from side_stride (1 + side) on.
-ProfileSideEnd profile_side(KneeFit& fit, std::size_t side, double threshold, long side_stride) {
-  const int i = static_cast<int>(side / 2);
-  const double d = side % 2 ? 1.0 : -1.0;
-  const FreeParameter& f = fit.free[i];
-  long index = side_stride * static_cast<long>(side + 1);
-  const double bound = d > 0 ? f.u_upper() : f.u_lower();
-  const double room = std::fabs(bound - fit.u[i]);
-  const double width = f.u_upper() - f.u_lower();
-  ProfileSideEnd result;
-  if (room < 1e-6 * width) return result;  // at this bound already
-  std::vector<double> others = fit.u;      // the last inside point's refitted values
-  double step = std::isfinite(fit.se_u[i]) && fit.se_u[i] > 0 ? fit.se_u[i] : 0.02 * width;
-  step = std::max(step, 1e-4 * width);
-  double t_in = 0, c_in = fit.cost, t_out = NAN, c_out = NAN;
-  for (int k = 0; k < 12 && !fit.o.run.stopped(); ++k) {
-    const double t = std::min(step, room);
-    std::vector<double> refitted;
-    const double c = profile_cost(fit, i, d, t, others, refitted, index, result);
-    if (c > threshold) {
-      t_out = t, c_out = c;
-      break;
-    }
-    t_in = t, c_in = c, others = refitted;
-    if (t >= room) return result;  // within the threshold up to the bound: open
-    step *= 2;
-  }
-  if (std::isnan(t_out)) return result;
-  for (int k = 0; k < 3 && !fit.o.run.stopped(); ++k) {  // bisection of the crossing
-    const double t = 0.5 * (t_in + t_out);
-    std::vector<double> refitted;
-    const double c = profile_cost(fit, i, d, t, others, refitted, index, result);
-    if (c > threshold) {
-      t_out = t, c_out = c;
-    } else {
-      t_in = t, c_in = c, others = refitted;
-    }
-  }
-  const double t_end = std::isfinite(c_out) ? t_in + (t_out - t_in) * (threshold - c_in) / (c_out - c_in)
-                                            : 0.5 * (t_in + t_out);
-  // After the bisection the bracket is 1/8 of the last step: a cost still ten rises above the
-  // threshold at its outer end is a jump (the knee response changes branch), not curvature.
-  result.jump = !(c_out < threshold + 10 * (threshold - fit.cost));
-  result.end = f.value(fit.u[i] + d * t_end);
-  return result;
-}
-
-// The 95 % profile intervals: each side of each parameter walks away from the fit, the others
-// refitted at each point, until the cost has risen by kProfileRise s^2 (then bisection) or the
-// bound is reached (open side). The sides run in parallel, each serially on its own numbers.
-// False: interrupted.
-bool fit_profile_intervals(KneeFit& fit, KneeFitResult& result) {
-  const int p = fit.p;
-  const double threshold = fit.cost + kProfileRise * fit.s2;
-  const long side_stride = 10000000;  // simulation numbers of one side: [side_stride (1 + side), ...)
-  std::unique_ptr<ProgressReporter> line =
-      fit.o.run.progress ? std::make_unique<ProgressReporter>("fit: profile intervals, side", 2 * p) : nullptr;
-  const std::vector<ProfileSideEnd> ends = parallel_map<ProfileSideEnd>(2 * p, fit.o.run.threads, [&](std::size_t side) {
-    ProfileSideEnd end = profile_side(fit, side, threshold, side_stride);
-    if (line) line->advance();
-    return end;
-  });
-  line.reset();
-  if (fit.o.run.stopped()) return false;
-  for (int i = 0; i < p; ++i) {
-    result.parameters[i].interval_lower = ends[2 * i].end;
-    result.parameters[i].interval_upper = ends[2 * i + 1].end;
-    result.parameters[i].lower_end_is_jump = std::isfinite(ends[2 * i].end) && ends[2 * i].jump;
-    result.parameters[i].upper_end_is_jump = std::isfinite(ends[2 * i + 1].end) && ends[2 * i + 1].jump;
-  }
-  // A profile that went clearly below the fit's cost (by more than the interval's rise) found
-  // a better minimum: the fit is a local one, and its intervals describe that valley only.
-  double lowest = fit.cost - kProfileRise * fit.s2;
-  for (const ProfileSideEnd& e : ends)
-    if (e.lowest_cost < lowest) {
-      lowest = e.lowest_cost;
-      result.lower_minimum.clear();
-      for (int i = 0; i < p; ++i) result.lower_minimum.push_back(fit.free[i].value(e.lowest_u[i]));
-      result.lower_minimum_rms_deg = fit.rms_deg(2 * e.lowest_cost);
-    }
-  return true;
-}
-
-// ---- the verdicts ----
-
-// Parameter i's verdict in words: identified, or why not.
-std::string verdict(const KneeFitResult& result, std::size_t i, const FreeParameter& f, bool profiled) {
-  const FittedParameter& r = result.parameters[i];
-  if (!result.lower_minimum.empty())
-    return "not identified: the fit is a local minimum (a profile reached a lower cost, RMS " +
-           number(result.lower_minimum_rms_deg, "deg") + "), at " + number(result.lower_minimum[i], f.t.unit) + ")";
-  if (r.at_bound) {
-    const bool low = r.value - f.lower < f.upper - r.value;
-    return "not identified: it ends at its " + std::string(low ? "lower" : "upper") + " bound " +
-           number(low ? f.lower : f.upper, f.t.unit) + " (fit_range, " + f.t.where + ")";
-  }
-  if (!std::isfinite(r.std_error)) return "not identified: the data do not determine it (the cost is flat along it)";
-  if (profiled && (!std::isfinite(r.interval_lower) || !std::isfinite(r.interval_upper))) {
-    const bool both = !std::isfinite(r.interval_lower) && !std::isfinite(r.interval_upper);
-    return std::string("not identified ") + (both ? "on either side" : !std::isfinite(r.interval_lower) ? "below" : "above") +
-           ": the cost stays within its 95 % threshold up to the bound of its fit_range";
-  }
-  if (!profiled) return "identified by its standard error (profile intervals not computed)";
-  std::string v = "identified: 95 % interval " + number(r.interval_lower, "") + "to " + number(r.interval_upper, f.t.unit);
-  if (r.lower_end_is_jump || r.upper_end_is_jump)
-    v += std::string(" (its ") + (r.lower_end_is_jump && r.upper_end_is_jump ? "two ends are" : r.lower_end_is_jump ? "lower end is" : "upper end is") +
-         " a jump of the knee response to another branch, not the curvature of the cost: the fit sits at a cliff)";
-  return v;
-}
-
-// Each parameter's `identified` and verdict.
-void fit_verdicts(const KneeFit& fit, KneeFitResult& result) {
-  const bool profiled = fit.o.profiles;
-  for (int i = 0; i < fit.p; ++i) {
-    FittedParameter& r = result.parameters[i];
-    r.identified = std::isfinite(r.std_error) && (!profiled || (std::isfinite(r.interval_lower) && std::isfinite(r.interval_upper))) &&
-                   result.lower_minimum.empty();
-    r.verdict = verdict(result, i, fit.free[i], profiled);
-  }
-}
-
-// ---- the cost landscape ----
-
-// The landscape's np values of parameter i [fitted coordinates]: over the path, the fit +- 3
-// standard errors and a margin, within the range.
-std::vector<double> landscape_axis(const KneeFit& fit, const KneeFitResult& result, int i, int np) {
-  const FreeParameter& f = fit.free[i];
-  const double at = fit.u[i];
-  double lo = at, hi = at;
-  for (const auto& v : result.path) lo = std::min(lo, f.u(v[i])), hi = std::max(hi, f.u(v[i]));
-  const double spread = std::isfinite(fit.se_u[i]) ? 3 * fit.se_u[i] : 0.1 * (f.u_upper() - f.u_lower());
-  lo = std::min(lo, at - spread), hi = std::max(hi, at + spread);
-  const double margin = 0.1 * (hi - lo);
-  lo = std::max(f.u_lower(), lo - margin), hi = std::min(f.u_upper(), hi + margin);
-  std::vector<double> grid;
-  for (int k = 0; k < np; ++k) grid.push_back(lo + (hi - lo) * k / (np - 1));
-  return grid;
-}
-
-// The cost landscape over the two most correlated free parameters, the others at the fit (in
-// parallel, simulations numbered from 10^7 (2 p + 1) on). False: interrupted.
-bool fit_cost_landscape(KneeFit& fit, KneeFitResult& result) {
-  const int p = fit.p;
-  int a = 0, b = 1;
-  double strongest = -1;
-  for (int i = 0; i < p; ++i)
-    for (int j = i + 1; j < p; ++j)
-      if (std::isfinite(result.correlation[i][j]) && std::fabs(result.correlation[i][j]) > strongest)
-        strongest = std::fabs(result.correlation[i][j]), a = i, b = j;
-  const int np = fit.o.landscape_points;
-  const std::vector<double> ua = landscape_axis(fit, result, a, np), ub = landscape_axis(fit, result, b, np);
-  const long base = 10000000L * (2 * p + 1);
-  std::unique_ptr<ProgressReporter> line =
-      fit.o.run.progress ? std::make_unique<ProgressReporter>("fit: landscape", np * np) : nullptr;
-  const std::vector<double> rms = parallel_map<double>(np * np, fit.o.run.threads, [&](std::size_t cell) {
-    std::vector<double> x = fit.u;
-    x[a] = ua[cell % np], x[b] = ub[cell / np];
-    const auto knee = fit.runs->knee_at_u(base + static_cast<long>(cell), x);
-    if (line) line->advance();
-    return knee ? fit.rms_deg(sum_of_squares(*knee, fit.target)) : static_cast<double>(NAN);
-  });
-  line.reset();
-  if (fit.o.run.stopped()) return false;
-  result.landscape.x = a, result.landscape.y = b;
-  for (int k = 0; k < np; ++k) {
-    result.landscape.xs.push_back(fit.free[a].value(ua[k]));
-    result.landscape.ys.push_back(fit.free[b].value(ub[k]));
-  }
-  result.landscape.rms_deg.assign(np, std::vector<double>(np));
-  for (int j = 0; j < np; ++j)
-    for (int i = 0; i < np; ++i) result.landscape.rms_deg[j][i] = rms[j * np + i];
-  return true;
-}
-
 // ---- validation and report ----
 
 // The runs at the fitted values, the per-cycle RMS and the held-out cycle's run and RMS.
@@ -926,7 +679,9 @@ void fit_report(const KneeFit& fit, const ProsthesisExperiment* validation, Knee
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - fit.t0).count();
 }
 
-}  // namespace
+}  // namespace knee_fit_detail
+
+using namespace knee_fit_detail;
 
 ParameterValues KneeFitResult::values() const {
   ParameterValues v;
