@@ -17,6 +17,7 @@
 #include "runtime/prosthesis/knee_fit_stages.hpp"
 #include "runtime/support/interrupt.hpp"
 #include "runtime/support/parallel_map.hpp"
+#include "runtime/support/evaluation_journal.hpp"
 #include "runtime/support/resumable_results.hpp"
 
 namespace gait {
@@ -57,8 +58,10 @@ class KneeRuns {
     for (std::size_t i = 0; i < target.size(); ++i) columns.push_back("knee_" + std::to_string(i));
     // Rows are a few kB (the knee curves) and the file is rewritten on each flush: every 8 runs
     // keeps a long fit's journal writes small; an interrupted fit flushes before it returns.
-    journal_ = std::make_unique<ResumableResults>(o.journal_path, "fit_knee v2 " + fingerprint_hash(config), columns,
-                                                  o.journal_overwrite, 8);
+    journal_file_ = std::make_unique<ResumableResults>(o.journal_path, "fit_knee v2 " + fingerprint_hash(config),
+                                                       columns, o.journal_overwrite, 8);
+    // The free parameters' values lead each row: the decision vector.
+    journal_ = std::make_unique<EvaluationJournal>(*journal_file_, 0, free.size(), "delete the journal to start afresh");
   }
 
   // The knee curves of run `index` (all experiments' last cycles, concatenated) at the values of
@@ -67,16 +70,11 @@ class KneeRuns {
   std::optional<std::vector<double>> knee(long index, const std::vector<double>& values) {
     std::vector<std::string> given;
     for (double v : values) given.push_back(format_field(v));
-    if (journal_ && journal_->done(index)) {
-      const std::vector<std::string> f = journal_->fields(index);
-      for (std::size_t i = 0; i < values.size(); ++i)
-        if (f[i] != given[i])
-          throw ResultsFileError(o_.journal_path + ": run " + std::to_string(index) + " was " + free_[i].t.name + " = " +
-                                 f[i] + ", this fit asks for " + given[i] + " (delete the journal to start afresh)");
+    if (const auto f = journal_ ? journal_->replay(index, values) : std::nullopt) {
       ++reused;
-      if (f[values.size()] != "1") return std::nullopt;
+      if ((*f)[values.size()] != "1") return std::nullopt;
       std::vector<double> knee;
-      for (std::size_t i = values.size() + 1; i < f.size(); ++i) knee.push_back(std::stod(f[i]));
+      for (std::size_t i = values.size() + 1; i < f->size(); ++i) knee.push_back(std::stod((*f)[i]));
       return knee;
     }
     if (o_.run.stopped()) return std::nullopt;
@@ -98,7 +96,7 @@ class KneeRuns {
       std::vector<std::string> f = given;
       f.push_back(ok ? "1" : "0");
       for (std::size_t i = 0; i < knee.size() && ok; ++i) f.push_back(format_field(knee[i]));
-      while (f.size() < journal_->columns().size()) f.push_back("nan");
+      while (f.size() < journal_file_->columns().size()) f.push_back("nan");
       journal_->record(index, f);
     }
     if (!ok) return std::nullopt;
@@ -172,7 +170,8 @@ class KneeRuns {
   const KneeFitOptions& o_;
   const std::vector<double>& target_;
   const std::vector<char>& in_window_;
-  std::unique_ptr<ResumableResults> journal_;
+  std::unique_ptr<ResumableResults> journal_file_;
+  std::unique_ptr<EvaluationJournal> journal_;
   std::mutex callback_mutex_;
 };
 

@@ -11,6 +11,7 @@
 #include <limits>
 #include <sstream>
 
+#include "runtime/support/evaluation_journal.hpp"
 #include "runtime/support/parallel_map.hpp"
 #include "runtime/support/parameters.hpp"
 
@@ -309,8 +310,16 @@ SweepRunResult PeriodSweep::run(const std::string& path, const SweepRunOptions& 
     run.on_record = [&](long index, const std::vector<std::string>& f) { options.on_point(parse(index, f)); };
   out.outcome = run_resumable(
       results, size(), [&](long index) { return std::optional(fields(evaluate(index))); }, run);
-  for (long i : results.indices())
-    if (i < size()) out.points.push_back(parse(i, results.fields(i)));
+  // Every recorded point, replayed through the journal: its swept values (value1, value2, the
+  // decision vector) must be the grid's at its index.
+  const EvaluationJournal journal(results, 2, 2, "use --overwrite");
+  for (long i : results.indices()) {
+    if (i >= size()) continue;
+    int i1, i2;
+    double v1, v2;
+    grid(i, i1, i2, v1, v2);
+    out.points.push_back(parse(i, *journal.replay(i, {v1, v2})));
+  }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

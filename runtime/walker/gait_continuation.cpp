@@ -1,6 +1,7 @@
 #include "runtime/walker/gait_continuation.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <chrono>
 #include <cstdio>
 #include <stdexcept>
@@ -121,15 +122,16 @@ std::string continuation_fingerprint(const ContinuationOptions& options, const s
          start_state_file + "; params " + display_path(params) + "; inputs " + inputs_fingerprint({start_state_file, params});
 }
 
-JournalReplay resume_from_journal(const ResumableResults& journal, long index, const std::vector<std::string>& state_names,
-                                  ContinuationState& state, ContinuationPoint& point) {
-  if (!journal.done(index)) return JournalReplay::absent;
-  const std::vector<std::string>& columns = journal.columns();
-  const std::vector<std::string> fields = journal.fields(index);
+JournalReplay resume_from_journal(const EvaluationJournal& journal, long index, double k,
+                                  const std::vector<std::string>& state_names, ContinuationState& state,
+                                  ContinuationPoint& point) {
+  const std::optional<std::vector<std::string>> fields = journal.replay(index, {k});
+  if (!fields) return JournalReplay::absent;
+  const std::vector<std::string>& columns = journal.results().columns();
   auto value = [&](const std::string& name) {
     const auto it = std::find(columns.begin(), columns.end(), name);
-    if (it == columns.end()) throw ResultsFileError(journal.path() + ": no column " + name);
-    return std::stod(fields[static_cast<std::size_t>(it - columns.begin())]);
+    if (it == columns.end()) throw ResultsFileError(journal.results().path() + ": no column " + name);
+    return std::stod((*fields)[static_cast<std::size_t>(it - columns.begin())]);
   };
   DesignGait& g = point.gait;
   point.k = value("k"), point.c = value("c");
@@ -188,14 +190,16 @@ ContinuationResult run_continuation(const ContinuationOptions& o, const std::vec
   std::tie(result.knee_k, result.knee_c) = F0.model().knee_constants();
   const std::string& unit = result.knee_k.unit;
   ContinuationState state{F0.coordinates(start_state), false};
-  ResumableResults journal(journal_path, fingerprint, continuation_columns(F0.names()));
+  ResumableResults journal_file(journal_path, fingerprint, continuation_columns(F0.names()));
+  // Row i is k number i: k, the decision, is its first column.
+  EvaluationJournal journal(journal_file, 0, 1, "the continuation is of other knee values (use another --out folder)");
   const auto run_start = std::chrono::steady_clock::now();
   std::size_t computed = 0, to_compute = 0;
-  for (std::size_t i = 0; i < o.ks.size(); ++i) to_compute += journal.done(static_cast<long>(i)) ? 0 : 1;
+  for (std::size_t i = 0; i < o.ks.size(); ++i) to_compute += journal_file.done(static_cast<long>(i)) ? 0 : 1;
   for (std::size_t i = 0; i < o.ks.size(); ++i) {
     const long index = static_cast<long>(i);
     ContinuationPoint point;
-    const JournalReplay replay = resume_from_journal(journal, index, F0.names(), state, point);
+    const JournalReplay replay = resume_from_journal(journal, index, o.ks[i], F0.names(), state, point);
     if (replay != JournalReplay::absent) result.points.push_back(point);
     if (replay == JournalReplay::lost_before) {
       std::fprintf(stderr, "gait_continuation: k = %g %s: the gait was lost here before; stopping\n", o.ks[i], unit.c_str());

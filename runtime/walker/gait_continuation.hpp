@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "runtime/support/evaluation_journal.hpp"
 #include "runtime/support/resumable_results.hpp"
 #include "runtime/walker/coupled_gait.hpp"
 #include "runtime/walker/gait_stability.hpp"
@@ -101,12 +102,14 @@ std::vector<std::string> continuation_columns(const std::vector<std::string>& st
 std::string continuation_fingerprint(const ContinuationOptions& options, const std::string& k_list,
                                      const std::string& start_state_file);
 
-// The resume: whether k number `index` is in the journal (read by column name); if so `point` is its
-// row and `state` is as the run that recorded it left it. `lost_before`: that run lost the gait
-// there (no stride time) and stopped.
+// The resume: whether k number `index` is in the journal (read by column name; a row there of
+// another k than `k` is a ResultsFileError); if so `point` is its row and `state` is as the run
+// that recorded it left it. `lost_before`: that run lost the gait there (no stride time) and
+// stopped.
 enum class JournalReplay { absent, replayed, lost_before };
-JournalReplay resume_from_journal(const ResumableResults& journal, long index, const std::vector<std::string>& state_names,
-                                  ContinuationState& state, ContinuationPoint& point);
+JournalReplay resume_from_journal(const EvaluationJournal& journal, long index, double k,
+                                  const std::vector<std::string>& state_names, ContinuationState& state,
+                                  ContinuationPoint& point);
 
 // The continuation over options.ks from the full state `start_state`, one journal row per k in
 // `journal_path` (a rerun with the same fingerprint resumes after its last k). Stops at the first k
