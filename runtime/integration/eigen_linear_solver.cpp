@@ -93,7 +93,7 @@ GAIT_ISA_CLONES void substitute(int n, const int* to, const double* __restrict L
 // (general_matrix_vector_product, which `res.noalias() -= A * x` calls): each entry's products
 // summed from zero in column order, then subtracted from res; so the same bits. Four columns per
 // pass over `sum` (rows entries), as in the substitutions, in every instruction set
-// (isa_clones.hpp). Eigen's size-generic kernel, at 42 x 10 and 26 x 16, was 3 % of a stride.
+// (isa_clones.hpp). Eigen's size-generic kernel, at 42 x 10 and 26 x 16, costs 3 % of a stride.
 GAIT_ISA_CLONES void subtract_product(int rows, int cols, const double* __restrict A, const double* __restrict x,
                                       double* __restrict res, double* __restrict sum) {
   for (int i = 0; i < rows; ++i) sum[i] = 0.0;

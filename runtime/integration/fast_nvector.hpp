@@ -3,7 +3,7 @@
 //
 // Why: Debian's SUNDIALS 6.4.1 (libsundials-cvode6) is compiled without optimisation: its
 // N_Vector loops spill every index and pointer to the stack (objdump of N_VWSqrSumLocal_Serial),
-// and CVODE's vector arithmetic was the largest single cost of a prosthesis step
+// and with it CVODE's vector arithmetic is the largest single cost of a prosthesis step
 // (perf: libsundials_cvode 48 % of the ten-cycle simulation, most of it in nvector_serial).
 //
 // The vectors are ordinary serial vectors (same content, same N_VGetArrayPointer, N_VClone

@@ -59,9 +59,9 @@ class SmallCholesky {
   // (the row-by-row dot products chain all of theirs, and at these sizes latency is the cost).
   // Four columns per pass, with the rounding of one at a time: every entry subtracts the four
   // terms one by one in column order, but the four entries that start the pass stay in
-  // registers and x is read and written once per pass. (One column per pass, each entry was read
-  // right after the previous column had stored it; perf put most of the Jacobian's 52 solves on
-  // those loads.) The substitutions below are those of SmallCholeskyTest's textbook loops, bit
+  // registers and x is read and written once per pass, so no entry is loaded right after the
+  // previous column stored it (with one column per pass, perf puts most of the Jacobian's 52
+  // solves on those loads). The substitutions below are those of SmallCholeskyTest's textbook loops, bit
   // for bit (tests/test_small_cholesky.cpp).
   void forward_solve(double* x) const {
     const double* d = inverse_diagonal_;
@@ -100,7 +100,7 @@ class SmallCholesky {
   int n_ = 0;
   double L_[Capacity][Capacity];
   // 1 / L_ii: the substitutions multiply (a division's latency, in the chain of dependent rows,
-  // was most of a solve's time).
+  // would be most of a solve's time).
   double inverse_diagonal_[Capacity];
 };
 

@@ -10,8 +10,8 @@
 // every entry above subtracts the four terms one by one in column order. That is the sequence of
 // roundings of one column at a time, so the bits are those of the textbook loop (tests
 // SolutionsHaveTheBitsOfOneColumnAtATime, SubstitutionsHaveTheBitsOfOneColumnAtATime); but x is
-// read and written once per pass. One column per pass, each entry was loaded right after the
-// previous column had stored it (a store-to-load forwarding stall per column, most of the
+// read and written once per pass. With one column per pass each entry would be loaded right after
+// the previous column stored it (a store-to-load forwarding stall per column, most of the
 // substitutions' time by perf).
 #pragma once
 
