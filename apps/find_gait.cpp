@@ -13,7 +13,7 @@
 // refinement starts from whichever of the swarm's best and the settled point has the lower cost.
 // --particles 0 skips the swarm (then --start is required). --subject FILE builds the model with
 // a person's body (runtime/walker/subject_body.hpp), --reference DIR/CODE judges the long run
-// against an amputee's record pair (apps/reference_options.hpp).
+// against an amputee's record pair (runtime/interface/reference_options.hpp).
 //
 // Writes <out>/report.json, convergence.csv/png (swarm), settle.csv/png (the iterates from
 // --start), eigenvalues.png, fixed_point_state.json (for walk --state-file), gait_quality.json and
@@ -27,9 +27,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "apps/app_common.hpp"
-#include "apps/eta_file.hpp"
-#include "apps/reference_options.hpp"
+#include "runtime/interface/exit_status.hpp"
+#include "runtime/interface/shared_options.hpp"
+#include "runtime/presentation/plot.hpp"
+#include "runtime/support/atomic_file.hpp"
+#include "runtime/walker/eta_file.hpp"
+#include "runtime/interface/reference_options.hpp"
 #include "runtime/numerics/fixed_point.hpp"
 #include "runtime/walker/gait_finder.hpp"
 #include "runtime/walker/gait_quality.hpp"

@@ -18,7 +18,10 @@
 #include <algorithm>
 #include <optional>
 
-#include "apps/app_common.hpp"
+#include "runtime/interface/exit_status.hpp"
+#include "runtime/support/atomic_file.hpp"
+#include "runtime/interface/shared_options.hpp"
+#include "runtime/presentation/knee_comparison.hpp"
 #include "runtime/support/interrupt.hpp"
 #include "runtime/prosthesis/knee_fit.hpp"
 #include "runtime/signals/knee_features.hpp"

@@ -22,8 +22,11 @@
 #include <optional>
 #include <sstream>
 
-#include "apps/app_common.hpp"
-#include "apps/eta_file.hpp"
+#include "runtime/interface/exit_status.hpp"
+#include "runtime/support/atomic_file.hpp"
+#include "runtime/presentation/plot.hpp"
+#include "runtime/interface/shared_options.hpp"
+#include "runtime/walker/eta_file.hpp"
 #include "runtime/walker/gait_stability.hpp"
 #include "runtime/support/parallel_map.hpp"
 #include "runtime/support/interrupt.hpp"

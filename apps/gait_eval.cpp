@@ -30,7 +30,9 @@
 #include <string>
 #include <vector>
 
-#include "apps/app_common.hpp"
+#include "runtime/interface/exit_status.hpp"
+#include "runtime/support/parameters.hpp"
+#include "runtime/mechanics/model_loading.hpp"
 #include "runtime/support/atomic_file.hpp"
 #include "runtime/mechanics/kernel_evaluation.hpp"
 

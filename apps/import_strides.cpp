@@ -13,7 +13,8 @@
 
 #include <cstdio>
 
-#include "apps/app_common.hpp"
+#include "runtime/interface/exit_status.hpp"
+#include "runtime/support/atomic_file.hpp"
 #include "runtime/presentation/import_figures.hpp"
 #include "runtime/signals/stride_import.hpp"
 #include "runtime/support/shared_files.hpp"

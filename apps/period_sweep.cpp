@@ -29,7 +29,9 @@
 #include <set>
 #include <sstream>
 
-#include "apps/app_common.hpp"
+#include "runtime/interface/exit_status.hpp"
+#include "runtime/interface/shared_options.hpp"
+#include "runtime/support/distributed.hpp"
 #include "runtime/support/atomic_file.hpp"
 #include "runtime/support/csv_metadata.hpp"
 #include "runtime/support/interrupt.hpp"

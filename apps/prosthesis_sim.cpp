@@ -16,7 +16,10 @@
 #include <iostream>
 #include <optional>
 
-#include "apps/app_common.hpp"
+#include "runtime/interface/exit_status.hpp"
+#include "runtime/interface/shared_options.hpp"
+#include "runtime/presentation/knee_comparison.hpp"
+#include "runtime/presentation/motion_files.hpp"
 #include "runtime/support/atomic_file.hpp"
 #include "runtime/presentation/plot.hpp"
 #include "runtime/prosthesis/prosthesis_experiment.hpp"

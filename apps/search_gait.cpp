@@ -22,9 +22,11 @@
 #include <chrono>
 #include <cmath>
 
-#include "apps/app_common.hpp"
-#include "apps/eta_file.hpp"
-#include "apps/reference_options.hpp"
+#include "runtime/interface/exit_status.hpp"
+#include "runtime/support/distributed.hpp"
+#include "runtime/interface/shared_options.hpp"
+#include "runtime/walker/eta_file.hpp"
+#include "runtime/interface/reference_options.hpp"
 #include "runtime/support/atomic_file.hpp"
 #include "runtime/numerics/cmaes_search.hpp"
 #include "runtime/walker/gait_search.hpp"

@@ -35,11 +35,13 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "apps/app_common.hpp"
-#include "apps/eta_file.hpp"
-#include "apps/walk_start.hpp"
+#include "runtime/interface/exit_status.hpp"
+#include "runtime/interface/shared_options.hpp"
+#include "runtime/presentation/motion_files.hpp"
+#include "runtime/walker/eta_file.hpp"
+#include "runtime/walker/walk_start.hpp"
 #include "runtime/walker/named_gait.hpp"
-#include "apps/reference_options.hpp"
+#include "runtime/interface/reference_options.hpp"
 #include "runtime/support/atomic_file.hpp"
 #include "runtime/support/csv_metadata.hpp"
 #include "runtime/support/shared_files.hpp"

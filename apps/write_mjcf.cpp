@@ -36,7 +36,7 @@
 #include <sstream>
 #include <string>
 
-#include "apps/command_line.hpp"
+#include "runtime/interface/command_line.hpp"
 #include "coupled.hpp"
 #include "runtime/mechanics/assembly.hpp"
 #include "runtime/support/atomic_file.hpp"

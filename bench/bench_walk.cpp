@@ -23,7 +23,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "apps/eta_file.hpp"
+#include "runtime/walker/eta_file.hpp"
 #include "runtime/walker/coupled_gait.hpp"
 #include "runtime/walker/eq18_completion.hpp"
 #include "runtime/walker/walk_driver.hpp"

@@ -9,7 +9,7 @@ target_link_libraries(gaitgen_core PUBLIC PkgConfig::GINAC yaml-cpp)
 
 add_executable(gaitgen main.cpp)
 target_link_libraries(gaitgen PRIVATE gaitgen_core CLI11::CLI11)
-target_include_directories(gaitgen PRIVATE ${CMAKE_SOURCE_DIR})  # apps/command_line.hpp
+target_include_directories(gaitgen PRIVATE ${CMAKE_SOURCE_DIR})  # runtime/interface/command_line.hpp (header-only)
 
 set(GAIT_MODELS double_pendulum free_rod moving_pivot_pendulum moving_pivot_rod healthy prosthesis prosthesis_single_axis coupled CACHE INTERNAL "")
 set(GAIT_MODEL_DIR ${CMAKE_SOURCE_DIR}/models CACHE INTERNAL "")

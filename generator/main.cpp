@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "apps/command_line.hpp"
+#include "runtime/interface/command_line.hpp"
 #include "derivation.hpp"
 #include "description.hpp"
 #include "emit_cpp.hpp"

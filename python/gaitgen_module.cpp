@@ -29,8 +29,8 @@
 #include <string>
 #include <vector>
 
-#include "apps/reference_options.hpp"
-#include "apps/walk_start.hpp"
+#include "runtime/walker/subject_body.hpp"
+#include "runtime/walker/walk_start.hpp"
 #include "runtime/walker/named_gait.hpp"
 #include "runtime/signals/gait_data.hpp"
 #include "runtime/support/interrupt.hpp"
@@ -699,7 +699,7 @@ Examples
 )~";
 
 // The options of the driven prosthesis that simulate_prosthesis, fit_knee and period_sweep share
-// (apps/app_common.hpp's add_experiment_options).
+// (runtime/interface/shared_options.hpp's add_experiment_options).
 constexpr const char* kExperimentParameters = R"~(data : str, optional
     The measured gait record that drives the model: a CSV with the columns t [s], hip_x, hip_y
     [m], thigh_angle and knee_angle [rad] (``--data``). Default None: the bundled record,

@@ -7,8 +7,8 @@
 
 #include <cmath>
 
-#include "apps/eta_file.hpp"
-#include "apps/reference_options.hpp"
+#include "runtime/walker/eta_file.hpp"
+#include "runtime/walker/subject_body.hpp"
 #include "runtime/walker/gait_quality.hpp"
 #include "runtime/walker/gait_stability.hpp"
 #include "runtime/walker/named_gait.hpp"

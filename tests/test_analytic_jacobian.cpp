@@ -18,7 +18,7 @@
 #include <cstdio>
 #include <random>
 
-#include "apps/eta_file.hpp"
+#include "runtime/walker/eta_file.hpp"
 #include "runtime/mechanics/constrained_dynamics.hpp"
 #include "runtime/walker/coupled_gait.hpp"
 #include "runtime/walker/eq18_completion.hpp"

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "apps/eta_file.hpp"
+#include "runtime/walker/eta_file.hpp"
 #include "runtime/numerics/cmaes_search.hpp"
 #include "runtime/walker/gait_search.hpp"
 #include "temp_dir.hpp"

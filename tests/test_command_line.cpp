@@ -1,4 +1,4 @@
-// The command-line contract of every program (apps/command_line.hpp, README "Exit status"): a
+// The command-line contract of every program (runtime/interface/command_line.hpp, README "Exit status"): a
 // command line that does not parse exits 2 with one line naming the option and the value; an
 // out-of-range knee constant is refused with exit 2 and its range; a refusal writes nothing (no
 // output folder); --help exits 0 and shows the defaults.

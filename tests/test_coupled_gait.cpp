@@ -3,7 +3,7 @@
 // the CPG drive's torques against Eq. (12) computed by hand.
 #include <gtest/gtest.h>
 
-#include "apps/eta_file.hpp"
+#include "runtime/walker/eta_file.hpp"
 
 #include <cmath>
 #include <cstdio>

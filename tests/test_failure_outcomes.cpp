@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "tests/params_copy.hpp"
-#include "apps/app_common.hpp"
+#include "runtime/interface/exit_status.hpp"
 #include "runtime/mechanics/constrained_dynamics.hpp"
 #include "runtime/support/csv_metadata.hpp"
 #include "runtime/mechanics/force_elements.hpp"

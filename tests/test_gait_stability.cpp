@@ -351,7 +351,7 @@ TEST(Monodromy, AHopfDrivenRodsMonodromyThroughSensitivitiesHasTheClosedFormMult
 // ---- The walker's monodromy against its difference Jacobian -----------------------------------
 #include <cstdio>
 
-#include "apps/eta_file.hpp"
+#include "runtime/walker/eta_file.hpp"
 
 // At the committed human-like gait (find_gait's fixed point), the multipliers from one stride
 // with forward sensitivities (at the walker's walking tolerances) are those of the 47-stride

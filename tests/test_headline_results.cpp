@@ -8,7 +8,7 @@
 #include <fstream>
 
 #include "tests/sanitizer_build.hpp"
-#include "apps/eta_file.hpp"
+#include "runtime/walker/eta_file.hpp"
 #include "runtime/walker/gait_stability.hpp"
 #include "runtime/prosthesis/knee_fit.hpp"
 #include "runtime/prosthesis/period_sweep.hpp"

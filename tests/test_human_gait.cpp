@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "apps/eta_file.hpp"
+#include "runtime/walker/eta_file.hpp"
 #include "runtime/walker/gait_quality.hpp"
 #include "runtime/walker/gait_stability.hpp"
 

@@ -26,6 +26,7 @@ const std::map<std::string, std::set<std::string>>& allowed() {
         {"prosthesis", {"integration", "signals", "numerics"}},
         {"walker", {"integration", "signals", "control", "numerics"}},
         {"presentation", {"walker", "prosthesis"}},
+        {"interface", {"presentation"}},
     };
     std::map<std::string, std::set<std::string>> closure;
     for (const auto& [layer, deps] : below) {  // transitive closure of the direct dependencies

@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "apps/eta_file.hpp"
+#include "runtime/walker/eta_file.hpp"
 #include "runtime/mechanics/assembly.hpp"
 #include "runtime/walker/coupled_gait.hpp"
 #include "runtime/walker/eq18_completion.hpp"

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <thread>
 
-#include "apps/eta_file.hpp"
+#include "runtime/walker/eta_file.hpp"
 #include "runtime/walker/poincare_map.hpp"
 
 using namespace gait;

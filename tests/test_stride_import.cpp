@@ -10,7 +10,7 @@
 #include <fstream>
 #include <functional>
 
-#include "apps/eta_file.hpp"
+#include "runtime/walker/eta_file.hpp"
 #include "runtime/signals/gait_data.hpp"
 #include "runtime/signals/stride_import.hpp"
 #include "runtime/walker/walk_driver.hpp"

@@ -18,7 +18,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "apps/eta_file.hpp"
+#include "runtime/walker/eta_file.hpp"
 #include "runtime/walker/gait_stability.hpp"
 #include "runtime/walker/poincare_map.hpp"
 #include "runtime/prosthesis/prosthesis_experiment.hpp"

@@ -238,7 +238,7 @@ def app_help(app):
 
 def test_python_defaults_are_the_command_lines():
     """walk(strides=...), simulate_prosthesis(cycles=...) and every fit_knee parameter that is an
-    option of the app default to what the apps' --help states (apps/command_line.hpp shows every
+    option of the app default to what the apps' --help states (runtime/interface/command_line.hpp shows every
     default)."""
     strides = int(re.search(r"--strides INT=(\d+)", app_help("walk")).group(1))
     cycles = int(re.search(r"--cycles INT=(\d+)", app_help("prosthesis_sim")).group(1))

@@ -164,4 +164,10 @@ std::string SubjectBody::describe() const {
   return s;
 }
 
+std::shared_ptr<const SubjectBody> subject_body_option(const std::string& subject_file, const std::string& prosthesis_model,
+                                                       const std::string& params_dir) {
+  if (subject_file.empty()) return nullptr;
+  return std::make_shared<const SubjectBody>(load_subject_body(subject_file, prosthesis_model, params_dir));
+}
+
 }  // namespace gait

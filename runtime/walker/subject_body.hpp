@@ -23,6 +23,7 @@
 //     makes the prosthetic hip-to-ankle length at full extension equal the healthy one";
 //     runtime/mechanics/leg_length.hpp).
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -91,5 +92,9 @@ SubjectBody scale_body(const Subject& subject, const Anthropometry& anthropometr
 // The same from a subject file (empty params_dir: the project's params/).
 SubjectBody load_subject_body(const std::string& subject_file, const std::string& prosthesis_model,
                               const std::string& params_dir = "");
+// The body of the person of `subject_file` (the apps' --subject, the Python module's subject) on
+// the prosthesis `prosthesis_model`; null without one (the descriptions' default body).
+std::shared_ptr<const SubjectBody> subject_body_option(const std::string& subject_file, const std::string& prosthesis_model,
+                                                       const std::string& params_dir);
 
 }  // namespace gait

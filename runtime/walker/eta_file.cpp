@@ -1,21 +1,11 @@
-// Reading an Eq. (18) initial state from a JSON file (apps walk and find_gait):
-// {"eta": [10 numbers], "cpg_phase": p} (cpg_phase optional) or a bare array of 10 numbers.
-#pragma once
+#include "runtime/walker/eta_file.hpp"
+
 #include <cmath>
 #include <fstream>
-#include <nlohmann/json.hpp>
-#include <string>
-#include <vector>
-
-#include "runtime/walker/coupled_gait.hpp"
-#include "runtime/walker/eq18_completion.hpp"
-#include "runtime/walker/walk_driver.hpp"
-#include "runtime/support/parameters.hpp"
 
 namespace gait {
 
-// The JSON document in `path`; `what` ("eta file", "state file") names it in the errors.
-inline nlohmann::json read_json_file(const std::string& path, const std::string& what) {
+nlohmann::json read_json_file(const std::string& path, const std::string& what) {
   std::ifstream in(path);
   if (!in) throw ParameterError(what + ": cannot read '" + path + "'");
   nlohmann::json j;
@@ -27,8 +17,7 @@ inline nlohmann::json read_json_file(const std::string& path, const std::string&
   return j;
 }
 
-// *cpg_phase is set only when the file has one.
-inline Eq18Vector read_eta_file(const std::string& path, double* cpg_phase) {
+Eq18Vector read_eta_file(const std::string& path, double* cpg_phase) {
   nlohmann::json j = read_json_file(path, "eta file");
   if (j.is_object() && j.contains("cpg_phase")) {
     if (!j["cpg_phase"].is_number()) throw ParameterError("eta file '" + path + "': cpg_phase is not a number");
@@ -47,9 +36,7 @@ inline Eq18Vector read_eta_file(const std::string& path, double* cpg_phase) {
   return eta;
 }
 
-// A full state of the coupled model: {"names": [...], "y": [...]} (find_gait's
-// fixed_point_state.json). The names must be the model's state_names(), in order.
-inline std::vector<double> read_state_file(const std::string& path, const CoupledGaitModel& model) {
+std::vector<double> read_state_file(const std::string& path, const CoupledGaitModel& model) {
   const nlohmann::json j = read_json_file(path, "state file");
   if (!j.is_object() || !j.contains("names") || !j.contains("y") || !j["names"].is_array() || !j["y"].is_array())
     throw ParameterError("state file '" + path + "': expected {\"names\": [...], \"y\": [...]}");

@@ -7,6 +7,9 @@
 //   gait::use_command_line_conventions(app);   // before the options are added
 //   ... app.add_option(...) ...
 //   if (const auto status = gait::parse_command_line(app, argc, argv)) return *status;
+//
+// Header-only, with CLI11 its only dependency: the generator (generator/main.cpp) follows the same
+// conventions, and it builds the kernels the runtime's libraries link, so it cannot link them.
 #pragma once
 #include <CLI/CLI.hpp>
 
@@ -16,7 +19,7 @@
 
 namespace gait {
 
-inline constexpr int kCommandLineError = 2;  // bad input (apps/app_common.hpp's exit_bad_input is this)
+inline constexpr int kCommandLineError = 2;  // bad input (runtime/interface/exit_status.hpp's exit_bad_input is this)
 
 // Options added after this call show their variable's value at that point as their default.
 inline void use_command_line_conventions(CLI::App& app) { app.option_defaults()->always_capture_default(); }
