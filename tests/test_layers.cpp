@@ -1,7 +1,8 @@
 // The runtime's layers (runtime/CMakeLists.txt, README "Architecture"): a file of one layer
 // includes the headers of its own layer and of the layers below it, never of a layer above or
 // beside it. The CMake targets link the same way; this test reads every file's includes, so a
-// header-only dependency upwards (which would still link) is caught too.
+// header-only dependency upwards (which would still link) is caught too. Above the runtime, the
+// apps and the Python module include runtime headers only, never an app's or each other's.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -48,7 +49,7 @@ const std::map<std::string, std::set<std::string>>& allowed() {
 
 TEST(Layers, EveryRuntimeFileIncludesOnlyItsLayerAndTheLayersBelow) {
   const std::filesystem::path runtime = std::filesystem::path(GAIT_SOURCE_DIR) / "runtime";
-  const std::regex include(R"(#include\s+"runtime/([a-z_]+)/[a-z_]+\.hpp")");
+  const std::regex include(R"(#include\s+"runtime/([a-z_]+)/[a-z0-9_]+\.hpp")");
   int files = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(runtime)) {
     const std::string ext = entry.path().extension().string();
@@ -69,4 +70,36 @@ TEST(Layers, EveryRuntimeFileIncludesOnlyItsLayerAndTheLayersBelow) {
     }
   }
   EXPECT_GT(files, 60);
+}
+
+// apps/ and python/: every quoted include is a runtime header (runtime/<layer>/<name>.hpp of a
+// layer above) or a generated kernel header (generated/); angle-bracket includes are the system's
+// and third-party libraries'. So no app includes another app's file, and the Python module
+// includes none of the apps'.
+TEST(Layers, AppsAndThePythonModuleIncludeRuntimeHeadersOnly) {
+  const std::filesystem::path source = GAIT_SOURCE_DIR;
+  const std::regex quoted(R"re(#include\s+"([^"]+)")re");
+  const std::regex runtime_header(R"(runtime/([a-z_]+)/[a-z0-9_]+\.hpp)");
+  int files = 0;
+  for (const std::string folder : {"apps", "python"}) {
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(source / folder)) {
+      const std::string ext = entry.path().extension().string();
+      if (!entry.is_regular_file() || (ext != ".cpp" && ext != ".hpp")) continue;
+      ++files;
+      std::ifstream in(entry.path());
+      std::string line;
+      int number = 0;
+      while (std::getline(in, line)) {
+        ++number;
+        std::smatch m, layer;
+        if (!std::regex_search(line, m, quoted)) continue;
+        const std::string header = m[1];
+        const bool runtime = std::regex_match(header, layer, runtime_header) && allowed().count(layer[1]);
+        const bool generated = std::filesystem::is_regular_file(source / "generated" / header);
+        EXPECT_TRUE(runtime || generated) << entry.path().string() << ":" << number << ": includes \"" << header
+                                          << "\", neither a runtime header nor a generated one";
+      }
+    }
+  }
+  EXPECT_GT(files, 10);
 }
