@@ -43,4 +43,11 @@ inline std::optional<int> parse_command_line(CLI::App& app, int argc, char** arg
   }
 }
 
+// The command line as one line, words joined by spaces (the reports' "command").
+inline std::string command_line_text(int argc, char** argv) {
+  std::string cmd;
+  for (int i = 0; i < argc; ++i) cmd += (i ? " " : "") + std::string(argv[i]);
+  return cmd;
+}
+
 }  // namespace gait

@@ -1,5 +1,8 @@
 #include "runtime/walker/walk_start.hpp"
 
+#include <cmath>
+#include <sstream>
+
 #include "runtime/mechanics/force_elements.hpp"
 #include "runtime/support/parameters.hpp"
 #include "runtime/walker/eta_file.hpp"
@@ -40,6 +43,30 @@ WalkStart choose_walk_start(const CoupledGaitModel& model, WalkStartOptions o) {
   s.y0 = c.y;
   s.completion_residual = c.position_residual;
   return s;
+}
+
+Eq18Vector parse_eta_list(const std::string& text) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    std::size_t used = 0;
+    double x;
+    try {
+      x = std::stod(item, &used);
+    } catch (const std::exception&) {
+      throw ParameterError("--eta: '" + item + "' is not a number");
+    }
+    if (item.find_first_not_of(" \t", used) != std::string::npos) throw ParameterError("--eta: '" + item + "' is not a number");
+    v.push_back(x);
+  }
+  if (v.size() != 10) throw ParameterError("--eta needs 10 comma-separated numbers (Eq. 18), got " + std::to_string(v.size()));
+  Eq18Vector eta;
+  for (int i = 0; i < 10; ++i) {
+    if (!std::isfinite(v[i])) throw ParameterError(std::string("--eta: entry ") + eq18_names()[i] + " is not finite");
+    eta[i] = v[i];
+  }
+  return eta;
 }
 
 }  // namespace gait

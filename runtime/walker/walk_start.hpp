@@ -35,4 +35,8 @@ struct WalkStart {
 // ParameterError for contradicting or out-of-range options, or a start that does not complete.
 WalkStart choose_walk_start(const CoupledGaitModel& model, WalkStartOptions o);
 
+// The Eq. (18) vector of `text`, 10 comma-separated finite numbers (walk --eta); ParameterError
+// naming the entry otherwise.
+Eq18Vector parse_eta_list(const std::string& text);
+
 }  // namespace gait
