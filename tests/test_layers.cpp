@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <regex>
 #include <set>
@@ -45,30 +46,39 @@ const std::map<std::string, std::set<std::string>>& allowed() {
   return layers;
 }
 
+// Calls visit(file, line number, line) for every line of every .cpp and .hpp file below `root`;
+// returns the number of files.
+int for_each_source_line(const std::filesystem::path& root,
+                         const std::function<void(const std::filesystem::path&, int, const std::string&)>& visit) {
+  int files = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
+    const std::string ext = entry.path().extension().string();
+    if (!entry.is_regular_file() || (ext != ".cpp" && ext != ".hpp")) continue;
+    ++files;
+    std::ifstream in(entry.path());
+    std::string line;
+    int number = 0;
+    while (std::getline(in, line)) visit(entry.path(), ++number, line);
+  }
+  return files;
+}
+
 }  // namespace
 
 TEST(Layers, EveryRuntimeFileIncludesOnlyItsLayerAndTheLayersBelow) {
   const std::filesystem::path runtime = std::filesystem::path(GAIT_SOURCE_DIR) / "runtime";
   const std::regex include(R"(#include\s+"runtime/([a-z_]+)/[a-z0-9_]+\.hpp")");
-  int files = 0;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(runtime)) {
-    const std::string ext = entry.path().extension().string();
-    if (!entry.is_regular_file() || (ext != ".cpp" && ext != ".hpp")) continue;
-    const std::string layer = entry.path().parent_path().filename().string();
-    ASSERT_TRUE(allowed().count(layer)) << entry.path() << " is in no layer (runtime/CMakeLists.txt)";
-    ++files;
-    std::ifstream in(entry.path());
-    std::string line;
-    int number = 0;
-    while (std::getline(in, line)) {
-      ++number;
-      std::smatch m;
-      if (std::regex_search(line, m, include)) {
-        EXPECT_TRUE(allowed().at(layer).count(m[1])) << entry.path().string() << ":" << number << ": the " << layer
-                                                     << " layer includes the " << m[1] << " layer";
-      }
+  const int files = for_each_source_line(runtime, [&](const std::filesystem::path& file, int number, const std::string& line) {
+    const std::string layer = file.parent_path().filename().string();
+    if (number == 1) {
+      EXPECT_TRUE(allowed().count(layer)) << file << " is in no layer (runtime/CMakeLists.txt)";
     }
-  }
+    std::smatch m;
+    if (allowed().count(layer) && std::regex_search(line, m, include)) {
+      EXPECT_TRUE(allowed().at(layer).count(m[1])) << file.string() << ":" << number << ": the " << layer
+                                                   << " layer includes the " << m[1] << " layer";
+    }
+  });
   EXPECT_GT(files, 60);
 }
 
@@ -82,24 +92,15 @@ TEST(Layers, AppsAndThePythonModuleIncludeRuntimeHeadersOnly) {
   const std::regex runtime_header(R"(runtime/([a-z_]+)/[a-z0-9_]+\.hpp)");
   int files = 0;
   for (const std::string folder : {"apps", "python"}) {
-    for (const auto& entry : std::filesystem::recursive_directory_iterator(source / folder)) {
-      const std::string ext = entry.path().extension().string();
-      if (!entry.is_regular_file() || (ext != ".cpp" && ext != ".hpp")) continue;
-      ++files;
-      std::ifstream in(entry.path());
-      std::string line;
-      int number = 0;
-      while (std::getline(in, line)) {
-        ++number;
-        std::smatch m, layer;
-        if (!std::regex_search(line, m, quoted)) continue;
-        const std::string header = m[1];
-        const bool runtime = std::regex_match(header, layer, runtime_header) && allowed().count(layer[1]);
-        const bool generated = std::filesystem::is_regular_file(source / "generated" / header);
-        EXPECT_TRUE(runtime || generated) << entry.path().string() << ":" << number << ": includes \"" << header
-                                          << "\", neither a runtime header nor a generated one";
-      }
-    }
+    files += for_each_source_line(source / folder, [&](const std::filesystem::path& file, int number, const std::string& line) {
+      std::smatch m, layer;
+      if (!std::regex_search(line, m, quoted)) return;
+      const std::string header = m[1];
+      const bool runtime = std::regex_match(header, layer, runtime_header) && allowed().count(layer[1]);
+      const bool generated = std::filesystem::is_regular_file(source / "generated" / header);
+      EXPECT_TRUE(runtime || generated) << file.string() << ":" << number << ": includes \"" << header
+                                        << "\", neither a runtime header nor a generated one";
+    });
   }
   EXPECT_GT(files, 10);
 }

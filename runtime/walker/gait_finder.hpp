@@ -7,7 +7,8 @@
 //   3. Ceres refinement of F(s) = s from the best candidate, and 4. its stability (the Jacobian
 //      of F and its eigenvalues, gait_stability.hpp);
 //   5. the long run: the continuous model walking from the fixed point.
-// apps/find_gait writes its figures and report; this is the computation.
+// runtime/presentation/gait_finder_report.hpp writes its figures and report (apps/find_gait); this
+// is the computation.
 #pragma once
 #include <memory>
 #include <optional>
