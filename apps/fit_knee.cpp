@@ -16,9 +16,11 @@
 
 #include <optional>
 
-#include "apps/app_common.hpp"
+#include "runtime/interface/exit_status.hpp"
+#include "runtime/interface/shared_options.hpp"
 #include "runtime/presentation/knee_fit_report.hpp"
 #include "runtime/prosthesis/knee_fit_study.hpp"
+#include "runtime/support/atomic_file.hpp"
 #include "runtime/support/interrupt.hpp"
 
 namespace {

@@ -20,9 +20,11 @@
 #include <optional>
 #include <sstream>
 
-#include "apps/app_common.hpp"
-#include "apps/eta_file.hpp"
+#include "runtime/interface/exit_status.hpp"
+#include "runtime/interface/shared_options.hpp"
 #include "runtime/presentation/continuation_figure.hpp"
+#include "runtime/support/atomic_file.hpp"
+#include "runtime/walker/eta_file.hpp"
 #include "runtime/support/interrupt.hpp"
 #include "runtime/walker/gait_continuation.hpp"
 

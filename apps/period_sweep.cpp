@@ -25,9 +25,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "apps/app_common.hpp"
+#include "runtime/interface/exit_status.hpp"
+#include "runtime/interface/shared_options.hpp"
 #include "runtime/presentation/period_sweep_figures.hpp"
 #include "runtime/prosthesis/period_sweep.hpp"
+#include "runtime/support/distributed.hpp"
 #include "runtime/support/atomic_file.hpp"
 #include "runtime/support/interrupt.hpp"
 #include "runtime/support/parallel_map.hpp"

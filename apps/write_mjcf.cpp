@@ -11,7 +11,7 @@
 #include <iostream>
 #include <string>
 
-#include "apps/command_line.hpp"
+#include "runtime/interface/command_line.hpp"
 #include "coupled.hpp"
 #include "runtime/presentation/mjcf_model.hpp"
 #include "runtime/support/atomic_file.hpp"
