@@ -143,6 +143,26 @@ class ConstrainedDynamics {
  private:
   // full_state with the prescribed values at t kept in (or taken from) `drive`.
   void full_state(PrescribedValues& drive, double t, const double* y, double* q, double* qd, double* qdd_p) const;
+  // Element e's generalized force added to Q (n) and its internal state rates (if it has any)
+  // into rates + its offset, its internal states read from y + its offset.
+  void apply_element(ForceContext& c, std::size_t e, const double* y, double* Q, double* rates) const;
+  // The stages of derivatives() (the Schur-complement solve of the header comment), in the
+  // workspace: the free equations' right-hand side into qdd_, the Cholesky factor of M_ff (false:
+  // not positive definite), the closure rows (Phif_, W_, their right-hand side crhs) and the
+  // multipliers mu_.
+  void free_equation_rhs(DynamicsWorkspace& w) const;
+  bool factor_free_mass(DynamicsWorkspace& w) const;
+  void closure_rows(DynamicsWorkspace& w, double* crhs) const;
+  DynamicsStatus closure_multipliers(DynamicsWorkspace& w, const double* crhs) const;
+  // The stages of jacobian() (the differentiated saddle-point system of the header comment):
+  // the kernel's contracted derivatives at the solve's accelerations, dQ of the analytic elements,
+  // dQ of the others by central differences, and the solve for dA.
+  void acceleration_derivatives(DynamicsWorkspace& w) const;
+  void element_jacobians(DynamicsWorkspace& w, double t, const double* y, double* J, Eigen::MatrixXd& dQ,
+                         std::vector<std::size_t>& numeric) const;
+  void differenced_element_jacobians(DynamicsWorkspace& w, double t, const double* y,
+                                     const std::vector<std::size_t>& numeric, Eigen::MatrixXd& dQ, double* J) const;
+  void solve_saddle_point(DynamicsWorkspace& w, const Eigen::MatrixXd& R2, Eigen::MatrixXd& dA) const;
   const MultibodySystem& system_;
   ForceList forces_;
   PrescribedMotion prescribed_;

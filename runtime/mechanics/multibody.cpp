@@ -204,10 +204,6 @@ void MultibodySystem::evaluate_for_rhs(const double* q, const double* qd, Kinema
 }
 
 void MultibodySystem::evaluate_terms(const double* q, const double* qd, Kinematics& k, bool for_rhs) const {
-  const int n = n_coords();
-  // The rows of point p in its subsystem's kernel output: all points (dynamics_terms) in the
-  // model's order, or the foot points alone (rhs_terms).
-  auto kernel_row = [&](int p) { return for_rhs ? foot_slot_[p] : points_[p].index; };
   if (single_in_order_ && !for_rhs) {  // the kernel writes every entry of k directly: no zero-fill, no scatter
     const Subsystem& sub = subsystems_[0];
     sub.model->dynamics_terms(q, qd, sub.params.data(), k.M.data(), k.h.data(), k.N.data(), k.xi.data(),
@@ -223,43 +219,66 @@ void MultibodySystem::evaluate_terms(const double* q, const double* qd, Kinemati
                          k.cbias.data(), w.r.data(), w.v.data(), w.J.data(), k.l.data(), k.dl.data(), k.theta.data(),
                          k.G.data());
   } else {
-    // M, h and N are sums over the subsystems (mass_scatter_, vector_scatter_). Phi, J, dl and G
-    // are not: each entry belongs to one subsystem and is overwritten at every call. The entries
-    // no subsystem has keep the zeros of make_workspace, so nothing needs a zero-fill.
-    for (std::size_t s = 0; s < subsystems_.size(); ++s) {
-      const Subsystem& sub = subsystems_[s];
-      const ModelDescriptor& m = *sub.model;
-      Kinematics::Scratch& w = k.scratch[s];
-      const int ns = m.n_coords;
-      const int* z = sub.z_index.data();
-      for (int i = 0; i < ns; ++i) w.q[i] = q[z[i]], w.qd[i] = qd[z[i]];
-      // One fused kernel per subsystem (sines and cosines of each angle once, shared subexpressions).
-      (for_rhs ? m.rhs_terms : m.dynamics_terms)(w.q.data(), w.qd.data(), sub.params.data(), w.M.data(), w.h.data(),
-                                                 w.N.data(), w.xi.data(), w.Phi.data(), w.cbias.data(), w.r.data(),
-                                                 w.v.data(), w.J.data(), w.l.data(), w.dl.data(), w.theta.data(),
-                                                 w.G.data());
-      // Eq. (15): scatter M_s, h_s, N_s onto z (M_z = sum P_s' M_s P_s).
-      const Scatter& mass = mass_scatter_[s];
-      const Scatter& vec = vector_scatter_[s];
-      double* M = k.M.data();
-      for (std::size_t e = 0; e < mass.assign_to.size(); ++e) M[mass.assign_to[e]] = w.M[mass.assign_from[e]];
-      for (std::size_t e = 0; e < mass.add_to.size(); ++e) M[mass.add_to[e]] += w.M[mass.add_from[e]];
-      for (std::size_t e = 0; e < vec.assign_to.size(); ++e) {
-        k.h[vec.assign_to[e]] = w.h[vec.assign_from[e]];
-        k.N[vec.assign_to[e]] = w.N[vec.assign_from[e]];
-      }
-      for (std::size_t e = 0; e < vec.add_to.size(); ++e) {
-        k.h[vec.add_to[e]] += w.h[vec.add_from[e]];
-        k.N[vec.add_to[e]] += w.N[vec.add_from[e]];
-      }
-      const int row0 = constraint_offset_[s];
-      for (int c = 0; c < m.n_constraints; ++c) {
-        k.xi[row0 + c] = w.xi[c];
-        k.cbias[row0 + c] = w.cbias[c];
-        for (int i = 0; i < ns; ++i) k.Phi(row0 + c, z[i]) = w.Phi[c * ns + i];
-      }
-    }
+    subsystem_terms(q, qd, k, for_rhs);
   }
+  point_terms(k, for_rhs);
+  if (!single_in_order_) force_and_joint_terms(k);
+  joint_rates(qd, k);
+}
+
+void MultibodySystem::subsystem_terms(const double* q, const double* qd, Kinematics& k, bool for_rhs) const {
+  // M, h and N are sums over the subsystems (mass_scatter_, vector_scatter_). Phi, J, dl and G
+  // are not: each entry belongs to one subsystem and is overwritten at every call. The entries
+  // no subsystem has keep the zeros of make_workspace, so nothing needs a zero-fill.
+  for (std::size_t s = 0; s < subsystems_.size(); ++s) {
+    const Subsystem& sub = subsystems_[s];
+    const ModelDescriptor& m = *sub.model;
+    Kinematics::Scratch& w = k.scratch[s];
+    const int ns = m.n_coords;
+    const int* z = sub.z_index.data();
+    for (int i = 0; i < ns; ++i) w.q[i] = q[z[i]], w.qd[i] = qd[z[i]];
+    // One fused kernel per subsystem (sines and cosines of each angle once, shared subexpressions).
+    (for_rhs ? m.rhs_terms : m.dynamics_terms)(w.q.data(), w.qd.data(), sub.params.data(), w.M.data(), w.h.data(),
+                                               w.N.data(), w.xi.data(), w.Phi.data(), w.cbias.data(), w.r.data(),
+                                               w.v.data(), w.J.data(), w.l.data(), w.dl.data(), w.theta.data(),
+                                               w.G.data());
+    scatter_subsystem_terms(s, k);
+  }
+}
+
+// Eq. (15): subsystem s's M_s, h_s, N_s scattered onto z (M_z = sum P_s' M_s P_s), its
+// constraint rows (xi, cbias, Phi) placed at its offset.
+void MultibodySystem::scatter_subsystem_terms(std::size_t s, Kinematics& k) const {
+  const Subsystem& sub = subsystems_[s];
+  const ModelDescriptor& m = *sub.model;
+  const Kinematics::Scratch& w = k.scratch[s];
+  const int ns = m.n_coords;
+  const int* z = sub.z_index.data();
+  const Scatter& mass = mass_scatter_[s];
+  const Scatter& vec = vector_scatter_[s];
+  double* M = k.M.data();
+  for (std::size_t e = 0; e < mass.assign_to.size(); ++e) M[mass.assign_to[e]] = w.M[mass.assign_from[e]];
+  for (std::size_t e = 0; e < mass.add_to.size(); ++e) M[mass.add_to[e]] += w.M[mass.add_from[e]];
+  for (std::size_t e = 0; e < vec.assign_to.size(); ++e) {
+    k.h[vec.assign_to[e]] = w.h[vec.assign_from[e]];
+    k.N[vec.assign_to[e]] = w.N[vec.assign_from[e]];
+  }
+  for (std::size_t e = 0; e < vec.add_to.size(); ++e) {
+    k.h[vec.add_to[e]] += w.h[vec.add_from[e]];
+    k.N[vec.add_to[e]] += w.N[vec.add_from[e]];
+  }
+  const int row0 = constraint_offset_[s];
+  for (int c = 0; c < m.n_constraints; ++c) {
+    k.xi[row0 + c] = w.xi[c];
+    k.cbias[row0 + c] = w.cbias[c];
+    for (int i = 0; i < ns; ++i) k.Phi(row0 + c, z[i]) = w.Phi[c * ns + i];
+  }
+}
+
+// The points' r and v from their subsystems' kernel rows (every point, or for rhs_terms those of
+// k.jacobian_points and NaN for the others), and the Jacobians of k.jacobian_points onto z.
+void MultibodySystem::point_terms(Kinematics& k, bool for_rhs) const {
+  const int n = n_coords();
   if (for_rhs) {  // the points rhs_terms does not compute (Kinematics::r, v)
     std::fill(k.r.begin(), k.r.end(), std::numeric_limits<double>::quiet_NaN());
     std::fill(k.v.begin(), k.v.end(), std::numeric_limits<double>::quiet_NaN());
@@ -267,7 +286,7 @@ void MultibodySystem::evaluate_terms(const double* q, const double* qd, Kinemati
   auto copy_point = [&](int p) {
     const Owned& o = points_[p];
     const Kinematics::Scratch& w = k.scratch[o.subsystem];
-    const int row = kernel_row(p);
+    const int row = kernel_row(p, for_rhs);
     for (int d = 0; d < 2; ++d) {
       k.r[2 * p + d] = w.r[2 * row + d];
       k.v[2 * p + d] = w.v[2 * row + d];
@@ -280,30 +299,34 @@ void MultibodySystem::evaluate_terms(const double* q, const double* qd, Kinemati
   for (int p : k.jacobian_points) {
     const Owned& o = points_[p];
     const Kinematics::Scratch& w = k.scratch[o.subsystem];
-    const int ns = subsystems_[o.subsystem].model->n_coords, row = kernel_row(p);
+    const int ns = subsystems_[o.subsystem].model->n_coords, row = kernel_row(p, for_rhs);
     const int* z = subsystems_[o.subsystem].z_index.data();
     for (int d = 0; d < 2; ++d)
       for (int i = 0; i < ns; ++i) k.J[(2 * p + d) * n + z[i]] = w.J[(2 * row + d) * ns + i];
   }
-  if (!single_in_order_) {
-    for (int f = 0; f < n_forces(); ++f) {
-      const Owned& o = forces_[f];
-      const Kinematics::Scratch& w = k.scratch[o.subsystem];
-      const int ns = subsystems_[o.subsystem].model->n_coords;
-      const int* z = subsystems_[o.subsystem].z_index.data();
-      k.l[f] = w.l[o.index];
-      for (int i = 0; i < ns; ++i) k.dl[f * n + z[i]] = w.dl[o.index * ns + i];
-    }
-    for (int j = 0; j < n_joints(); ++j) {
-      const Owned& o = joints_[j];
-      const Kinematics::Scratch& w = k.scratch[o.subsystem];
-      const int ns = subsystems_[o.subsystem].model->n_coords;
-      const int* z = subsystems_[o.subsystem].z_index.data();
-      k.theta[j] = w.theta[o.index];
-      for (int i = 0; i < ns; ++i) k.G[j * n + z[i]] = w.G[o.index * ns + i];
-    }
+}
+
+// The force elements' lengths and length gradients, the joints' angles and angle gradients.
+void MultibodySystem::force_and_joint_terms(Kinematics& k) const {
+  using S = Kinematics::Scratch;
+  owned_item_terms(forces_, &S::l, &S::dl, k.l, k.dl, k);
+  owned_item_terms(joints_, &S::theta, &S::G, k.theta, k.G, k);
+}
+
+void MultibodySystem::owned_item_terms(const std::vector<Owned>& owned,
+                                       const std::vector<double> Kinematics::Scratch::*value,
+                                       const std::vector<double> Kinematics::Scratch::*gradient,
+                                       std::vector<double>& values, std::vector<double>& gradients,
+                                       const Kinematics& k) const {
+  const int n = n_coords();
+  for (std::size_t item = 0; item < owned.size(); ++item) {
+    const Owned& o = owned[item];
+    const Kinematics::Scratch& w = k.scratch[o.subsystem];
+    const int ns = subsystems_[o.subsystem].model->n_coords;
+    const int* z = subsystems_[o.subsystem].z_index.data();
+    values[item] = (w.*value)[o.index];
+    for (int i = 0; i < ns; ++i) gradients[item * n + z[i]] = (w.*gradient)[o.index * ns + i];
   }
-  joint_rates(qd, k);
 }
 
 void MultibodySystem::joint_rates(const double* qd, Kinematics& k) const {

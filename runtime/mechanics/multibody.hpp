@@ -157,6 +157,22 @@ class MultibodySystem {
   std::vector<int> foot_slot_;    // (points) index among its subsystem's foot_points (rhs_terms rows), -1: none
   // evaluate() and evaluate_for_rhs(): the kernel of each subsystem, then Eq. (15)'s assembly.
   void evaluate_terms(const double* q, const double* qd, Kinematics& k, bool for_rhs) const;
+  // Its stages: each subsystem's kernel into its scratch and Eq. (15)'s assembly of M, h, N, xi,
+  // Phi, cbias onto z (several subsystems, or one out of z's order); the points' r, v and
+  // Jacobians; the force elements' l, dl and the joints' theta, G (several subsystems).
+  void subsystem_terms(const double* q, const double* qd, Kinematics& k, bool for_rhs) const;
+  void scatter_subsystem_terms(std::size_t s, Kinematics& k) const;
+  void point_terms(Kinematics& k, bool for_rhs) const;
+  void force_and_joint_terms(Kinematics& k) const;
+  // Each owned item's value and gradient (l, dl of a force element; theta, G of a joint) from
+  // the scratch of its subsystem into values (items) and gradients (items x n, onto z). `k` is
+  // read for its scratch only.
+  void owned_item_terms(const std::vector<Owned>& owned, const std::vector<double> Kinematics::Scratch::*value,
+                        const std::vector<double> Kinematics::Scratch::*gradient, std::vector<double>& values,
+                        std::vector<double>& gradients, const Kinematics& k) const;
+  // The rows of point p in its subsystem's kernel output: all points (dynamics_terms) in the
+  // model's order, or the foot points alone (rhs_terms).
+  int kernel_row(int p, bool for_rhs) const { return for_rhs ? foot_slot_[p] : points_[p].index; }
   std::vector<int> every_point() const;  // 0 .. n_points() - 1
   // k.theta_rate = G qd from the joint gradients already in k (z coordinates).
   void joint_rates(const double* qd, Kinematics& k) const;

@@ -254,6 +254,91 @@ class AbortCallback : public ceres::IterationCallback {
   const RunOptions& run_;
 };
 
+// The refinement's residual scales and difference steps (the defaults where the options leave
+// them empty), with x0 and the options checked.
+struct RefinementScaling {
+  Eigen::VectorXd scales, steps;
+};
+RefinementScaling checked_scaling(const Eigen::VectorXd& x0, const FixedPointOptions& o) {
+  const Eigen::Index n = x0.size();
+  if (n == 0) throw std::invalid_argument("refine_fixed_point: empty initial point");
+  if (!x0.allFinite()) throw std::invalid_argument("refine_fixed_point: non-finite initial point");
+  Eigen::VectorXd scales = o.scales.size() == 0 ? Eigen::VectorXd::Ones(n) : o.scales;
+  if (scales.size() != n)
+    throw std::invalid_argument("refine_fixed_point: " + std::to_string(scales.size()) +
+                                " scales for " + std::to_string(n) + " components");
+  for (Eigen::Index i = 0; i < n; ++i)
+    check_range("fixed-point scale " + std::to_string(i), scales[i],
+                std::numeric_limits<double>::min(), 1e300);
+  Eigen::VectorXd steps = o.steps;
+  if (steps.size() == 0) steps = 6e-6 * x0.cwiseAbs().cwiseMax(1.0);
+  check_steps(x0, steps, "refine_fixed_point");
+  check_range("fixed-point max_iterations", o.max_iterations, 0, 1e6);
+  check_range("fixed-point residual_tolerance", o.residual_tolerance, 0, 1e300);
+  check_range("fixed-point max_consecutive_failures", o.max_consecutive_failures, 1, 1e6);
+  return {scales, steps};
+}
+
+// The residual of P at x into `result`, from a fresh evaluation; false (and infinite norms) where
+// P fails.
+bool measure_residual(CountedMap& map, const Eigen::VectorXd& x, const Eigen::VectorXd& scales,
+                      FixedPointResult& result) {
+  Eigen::VectorXd px;
+  if (!map(x, px)) {
+    result.residual.resize(0);
+    result.residual_norm = result.scaled_residual_norm = std::numeric_limits<double>::infinity();
+    return false;
+  }
+  result.residual = px - x;
+  result.residual_norm = result.residual.norm();
+  result.scaled_residual_norm = result.residual.cwiseQuotient(scales).norm();
+  return true;
+}
+
+// Converged at the goal; otherwise interrupted when the stop predicate asked, else completed.
+void judge(const FixedPointOptions& o, FixedPointResult& result) {
+  result.converged = result.scaled_residual_norm <= o.residual_tolerance;
+  result.outcome = !result.converged && o.run.stopped() ? Outcome::interrupted : Outcome::completed;
+}
+
+// The map's evaluation counts and the wall time since `start`.
+void record_effort(const CountedMap& map, std::chrono::steady_clock::time_point start, FixedPointResult& result) {
+  result.map_evaluations = map.calls;
+  result.failed_evaluations = map.failures;
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Levenberg-Marquardt (dense QR) on r(x) from x, which ends at Ceres' best accepted point.
+// Rethrows an exception from P.
+ceres::Solver::Summary least_squares_solve(CountedMap& map, const RefinementScaling& scaling,
+                                           const FixedPointOptions& o, std::vector<double>& x) {
+  auto* cost = new FixedPointCost(map, scaling.scales, scaling.steps, o.scheme, o.run.threads, o.jacobian);
+  ceres::Problem problem;  // takes ownership of cost
+  problem.AddResidualBlock(cost, nullptr, x.data());
+  AbortCallback abort(*cost, o.residual_tolerance, o.on_iteration, o.run);
+
+  ceres::Solver::Options so;
+  so.minimizer_type = ceres::TRUST_REGION;
+  so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = o.max_iterations;
+  so.function_tolerance = o.function_tolerance;
+  so.gradient_tolerance = o.gradient_tolerance;
+  so.parameter_tolerance = o.parameter_tolerance;
+  so.max_num_consecutive_invalid_steps = o.max_consecutive_failures;
+  so.num_threads = 1;  // parallelism is in the Jacobian's map evaluations
+  so.minimizer_progress_to_stdout = o.verbose;
+  so.logging_type = o.verbose ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
+  so.callbacks.push_back(&abort);
+  std::string invalid;
+  if (!so.IsValid(&invalid)) throw ParameterError("fixed-point Ceres options: " + invalid);
+
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  if (std::exception_ptr e = cost->error()) std::rethrow_exception(e);
+  return summary;
+}
+
 }  // namespace
 
 MapJacobian map_jacobian(const PointMap& P, const Eigen::VectorXd& x, const Eigen::VectorXd& steps,
@@ -288,105 +373,39 @@ EigenAnalysis analyse_eigenvalues(const Eigen::MatrixXd& J) {
 FixedPointResult refine_fixed_point(const PointMap& P, const Eigen::VectorXd& x0,
                                     const FixedPointOptions& o) {
   const auto start = std::chrono::steady_clock::now();
-  const Eigen::Index n = x0.size();
-  if (n == 0) throw std::invalid_argument("refine_fixed_point: empty initial point");
-  if (!x0.allFinite()) throw std::invalid_argument("refine_fixed_point: non-finite initial point");
-  Eigen::VectorXd scales = o.scales.size() == 0 ? Eigen::VectorXd::Ones(n) : o.scales;
-  if (scales.size() != n)
-    throw std::invalid_argument("refine_fixed_point: " + std::to_string(scales.size()) +
-                                " scales for " + std::to_string(n) + " components");
-  for (Eigen::Index i = 0; i < n; ++i)
-    check_range("fixed-point scale " + std::to_string(i), scales[i],
-                std::numeric_limits<double>::min(), 1e300);
-  Eigen::VectorXd steps = o.steps;
-  if (steps.size() == 0) steps = 6e-6 * x0.cwiseAbs().cwiseMax(1.0);
-  check_steps(x0, steps, "refine_fixed_point");
-  check_range("fixed-point max_iterations", o.max_iterations, 0, 1e6);
-  check_range("fixed-point residual_tolerance", o.residual_tolerance, 0, 1e300);
-  check_range("fixed-point max_consecutive_failures", o.max_consecutive_failures, 1, 1e6);
-
+  const RefinementScaling scaling = checked_scaling(x0, o);
   CountedMap map{P};
   FixedPointResult result;
   result.x = x0;
-  auto seconds = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
-  // The final (or initial) point's residual, from a fresh evaluation.
-  auto measure = [&](const Eigen::VectorXd& x) {
-    Eigen::VectorXd px;
-    if (!map(x, px)) {
-      result.residual.resize(0);
-      result.residual_norm = result.scaled_residual_norm = std::numeric_limits<double>::infinity();
-      return false;
-    }
-    result.residual = px - x;
-    result.residual_norm = result.residual.norm();
-    result.scaled_residual_norm = result.residual.cwiseQuotient(scales).norm();
-    return true;
-  };
-
-  // Converged at the goal; otherwise interrupted when the stop predicate asked, else completed.
-  const auto judge = [&] {
-    result.converged = result.scaled_residual_norm <= o.residual_tolerance;
-    result.outcome = !result.converged && o.run.stopped() ? Outcome::interrupted : Outcome::completed;
-  };
-  if (!measure(x0)) {
+  if (!measure_residual(map, x0, scaling.scales, result)) {
     result.outcome = Outcome::invalid_start;
     result.message = "the map failed at the initial point";
-    result.map_evaluations = map.calls;
-    result.failed_evaluations = map.failures;
-    result.wall_seconds = seconds();
+    record_effort(map, start, result);
     return result;
   }
   if (result.scaled_residual_norm <= o.residual_tolerance || o.max_iterations == 0 || o.run.stopped()) {
-    judge();
+    judge(o, result);
     result.message = "no iteration needed or allowed";
-    result.map_evaluations = map.calls;
-    result.wall_seconds = seconds();
+    record_effort(map, start, result);
     return result;
   }
 
+  const Eigen::Index n = x0.size();
   std::vector<double> x(x0.data(), x0.data() + n);
-  auto* cost = new FixedPointCost(map, scales, steps, o.scheme, o.run.threads, o.jacobian);
-  ceres::Problem problem;  // takes ownership of cost
-  problem.AddResidualBlock(cost, nullptr, x.data());
-  AbortCallback abort(*cost, o.residual_tolerance, o.on_iteration, o.run);
-
-  ceres::Solver::Options so;
-  so.minimizer_type = ceres::TRUST_REGION;
-  so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  so.linear_solver_type = ceres::DENSE_QR;
-  so.max_num_iterations = o.max_iterations;
-  so.function_tolerance = o.function_tolerance;
-  so.gradient_tolerance = o.gradient_tolerance;
-  so.parameter_tolerance = o.parameter_tolerance;
-  so.max_num_consecutive_invalid_steps = o.max_consecutive_failures;
-  so.num_threads = 1;  // parallelism is in the Jacobian's map evaluations
-  so.minimizer_progress_to_stdout = o.verbose;
-  so.logging_type = o.verbose ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
-  so.callbacks.push_back(&abort);
-  std::string invalid;
-  if (!so.IsValid(&invalid)) throw ParameterError("fixed-point Ceres options: " + invalid);
-
-  ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
-  if (std::exception_ptr e = cost->error()) std::rethrow_exception(e);
-
+  const ceres::Solver::Summary summary = least_squares_solve(map, scaling, o, x);
   result.iterations = std::max(0, static_cast<int>(summary.iterations.size()) - 1);
   result.message = summary.message;
   Eigen::VectorXd xs = Eigen::Map<Eigen::VectorXd>(x.data(), n);
   // Ceres returns the best accepted point; re-measure it so the reported residual is P's own.
-  if (measure(xs)) {
+  if (measure_residual(map, xs, scaling.scales, result)) {
     result.x = xs;
   } else {
     // Cannot happen for a deterministic P (accepted points were evaluated); keep x0's numbers.
-    measure(x0);
+    measure_residual(map, x0, scaling.scales, result);
     result.message += " (the map failed at the final point; reporting the initial one)";
   }
-  judge();
-  result.map_evaluations = map.calls;
-  result.failed_evaluations = map.failures;
-  result.wall_seconds = seconds();
+  judge(o, result);
+  record_effort(map, start, result);
   return result;
 }
 

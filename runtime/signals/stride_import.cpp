@@ -159,87 +159,122 @@ double trial_speed(const std::string& trial, const std::string& where) {
   return std::stod(m[1].str() + "." + m[2].str());
 }
 
-std::vector<NormalisedStride> read_normalised_strides(const std::string& path, const std::string& code,
-                                                      std::vector<std::string>* notes) {
-  const CsvTable table = read_csv_table(path);
-  const std::size_t i_subject = column_index(table, path, "subject"), i_trial = column_index(table, path, "TrialName"),
-                    i_side = column_index(table, path, "Side"), i_variable = column_index(table, path, "VariableName"),
-                    i_dim = column_index(table, path, "Dim"), i_stride = column_index(table, path, "StrideID");
-  std::vector<std::size_t> i_phase;
-  for (int p = 0; p <= kSamples; ++p) i_phase.push_back(column_index(table, path, "GCpc_" + std::to_string(p)));
+namespace {
 
-  struct Rows {
-    std::string trial, stride_id;
-    std::map<std::string, std::vector<double>> degrees;  // variable -> 101 values
-    std::vector<int> lines;
-  };
-  std::map<std::string, Rows> sides;  // L, R
-  std::vector<std::string> subjects;
+// The columns of a table of time-normalised strides.
+struct StrideColumns {
+  std::size_t subject, trial, side, variable, dim, stride;
+  std::vector<std::size_t> phase;  // GCpc_0 .. GCpc_100
+};
+StrideColumns stride_columns(const CsvTable& table, const std::string& path) {
+  StrideColumns c{column_index(table, path, "subject"),      column_index(table, path, "TrialName"),
+                  column_index(table, path, "Side"),         column_index(table, path, "VariableName"),
+                  column_index(table, path, "Dim"),          column_index(table, path, "StrideID"),
+                  {}};
+  for (int p = 0; p <= kSamples; ++p) c.phase.push_back(column_index(table, path, "GCpc_" + std::to_string(p)));
+  return c;
+}
+
+// The rows of one side's first stride.
+struct SideRows {
+  std::string trial, stride_id;
+  std::map<std::string, std::vector<double>> degrees;  // variable -> 101 values
+  std::vector<int> lines;
+};
+
+// A row's 101 samples [deg], the missing ones (empty, NaN or NA) filled by fill_gaps.
+std::vector<double> row_samples(const std::vector<std::string>& row, const StrideColumns& c, const std::string& path,
+                                int line, std::vector<std::string>* notes) {
+  std::vector<double> v;
+  std::vector<int> missing;
+  for (int p = 0; p <= kSamples; ++p) {
+    const std::string& field = row[c.phase[p]];
+    if (field.empty() || field == "NaN" || field == "nan" || field == "NA") {
+      missing.push_back(p);
+      v.push_back(NAN);
+    } else {
+      v.push_back(parse_number(field, path, line, "GCpc_" + std::to_string(p)));
+    }
+  }
+  fill_gaps(v, missing, path, line, notes);
+  return v;
+}
+
+// The sagittal (Dim 2) rows of kVariables of subject `code`'s first stride on each side (L, R);
+// every subject of the file, in order, into `subjects`.
+std::map<std::string, SideRows> sagittal_rows(const CsvTable& table, const StrideColumns& c, const std::string& path,
+                                              const std::string& code, std::vector<std::string>& subjects,
+                                              std::vector<std::string>* notes) {
+  std::map<std::string, SideRows> sides;
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
     const auto& row = table.rows[r];
     const int line = table.lines[r];
-    if (std::find(subjects.begin(), subjects.end(), row[i_subject]) == subjects.end()) subjects.push_back(row[i_subject]);
-    if (row[i_subject] != code) continue;
-    const std::string& side = row[i_side];
+    if (std::find(subjects.begin(), subjects.end(), row[c.subject]) == subjects.end()) subjects.push_back(row[c.subject]);
+    if (row[c.subject] != code) continue;
+    const std::string& side = row[c.side];
     if (side != "L" && side != "R") throw DataError(where(path, line, "Side") + ": '" + side + "' is neither L nor R");
-    const std::string& variable = row[i_variable];
+    const std::string& variable = row[c.variable];
     if (std::find_if(std::begin(kVariables), std::end(kVariables), [&](const char* v) { return variable == v; }) ==
         std::end(kVariables))
       continue;
-    if (parse_number(row[i_dim], path, line, "Dim") != 2) continue;  // Dim 2: the sagittal plane
-    Rows& rows = sides[side];
-    if (rows.stride_id.empty()) rows.trial = row[i_trial], rows.stride_id = row[i_stride];
-    if (row[i_stride] != rows.stride_id) {
+    if (parse_number(row[c.dim], path, line, "Dim") != 2) continue;  // Dim 2: the sagittal plane
+    SideRows& rows = sides[side];
+    if (rows.stride_id.empty()) rows.trial = row[c.trial], rows.stride_id = row[c.stride];
+    if (row[c.stride] != rows.stride_id) {
       if (notes)
         notes->push_back(where(path, line) + ": " + code + " side " + side + " has another stride (StrideID " +
-                         row[i_stride] + "); the first, " + rows.stride_id + ", is used");
+                         row[c.stride] + "); the first, " + rows.stride_id + ", is used");
       continue;
     }
     if (rows.degrees.count(variable))
       throw DataError(where(path, line) + ": " + variable + " Dim 2 of " + code + " side " + side + " stride " +
                       rows.stride_id + " appears twice");
-    std::vector<double>& v = rows.degrees[variable];
-    std::vector<int> missing;
-    for (int p = 0; p <= kSamples; ++p) {
-      const std::string& field = row[i_phase[p]];
-      if (field.empty() || field == "NaN" || field == "nan" || field == "NA") {
-        missing.push_back(p);
-        v.push_back(NAN);
-      } else {
-        v.push_back(parse_number(field, path, line, "GCpc_" + std::to_string(p)));
-      }
-    }
-    fill_gaps(v, missing, path, line, notes);
+    rows.degrees[variable] = row_samples(row, c, path, line, notes);
     rows.lines.push_back(line);
   }
+  return sides;
+}
+
+// One side's stride in the model's angles [rad]; DataError when a variable is missing.
+NormalisedStride side_stride(const std::string& path, const std::string& code, const std::string& side,
+                             const SideRows& rows) {
+  for (const char* variable : kVariables)
+    if (!rows.degrees.count(variable))
+      throw DataError("'" + path + "': " + code + " side " + side + " stride " + rows.stride_id + " has no " +
+                      variable + " Dim 2 row");
+  NormalisedStride s;
+  s.subject = code, s.trial = rows.trial, s.side = side, s.stride_id = rows.stride_id;
+  const auto& pelvis = rows.degrees.at("PelvisAngles");
+  const auto& hip = rows.degrees.at("HipAngles");
+  for (int p = 0; p <= kSamples; ++p) {
+    // Plug-in Gait: hip flexion is the thigh against the pelvis, pelvic tilt positive anterior,
+    // so the thigh from the vertical is hip flexion minus tilt (the data's README).
+    s.thigh.push_back((hip[p] - pelvis[p]) * kDegToRad);
+    s.knee.push_back(rows.degrees.at("KneeAngles")[p] * kDegToRad);
+    s.ankle.push_back(rows.degrees.at("AnkleAngles")[p] * kDegToRad);
+  }
+  std::ostringstream src;
+  src << path << " lines";
+  for (int l : rows.lines) src << " " << l;
+  s.source = src.str();
+  return s;
+}
+
+}  // namespace
+
+std::vector<NormalisedStride> read_normalised_strides(const std::string& path, const std::string& code,
+                                                      std::vector<std::string>* notes) {
+  const CsvTable table = read_csv_table(path);
+  const StrideColumns columns = stride_columns(table, path);
+  std::vector<std::string> subjects;
+  const std::map<std::string, SideRows> sides = sagittal_rows(table, columns, path, code, subjects, notes);
   if (sides.empty()) {
     std::string known;
     for (const auto& s : subjects) known += (known.empty() ? "" : ", ") + s;
     throw DataError("'" + path + "' has no rows of subject '" + code + "' (subjects in the file: " + known + ")");
   }
   std::vector<NormalisedStride> out;
-  for (const auto& [side, rows] : sides) {
-    for (const char* variable : kVariables)
-      if (!rows.degrees.count(variable))
-        throw DataError("'" + path + "': " + code + " side " + side + " stride " + rows.stride_id + " has no " +
-                        variable + " Dim 2 row");
-    NormalisedStride s;
-    s.subject = code, s.trial = rows.trial, s.side = side, s.stride_id = rows.stride_id;
-    const auto& pelvis = rows.degrees.at("PelvisAngles");
-    const auto& hip = rows.degrees.at("HipAngles");
-    for (int p = 0; p <= kSamples; ++p) {
-      // Plug-in Gait: hip flexion is the thigh against the pelvis, pelvic tilt positive anterior,
-      // so the thigh from the vertical is hip flexion minus tilt (the data's README).
-      s.thigh.push_back((hip[p] - pelvis[p]) * kDegToRad);
-      s.knee.push_back(rows.degrees.at("KneeAngles")[p] * kDegToRad);
-      s.ankle.push_back(rows.degrees.at("AnkleAngles")[p] * kDegToRad);
-    }
-    std::ostringstream src;
-    src << path << " lines";
-    for (int l : rows.lines) src << " " << l;
-    s.source = src.str();
-    out.push_back(std::move(s));
-  }
+  for (const auto& [side, rows] : sides) out.push_back(side_stride(path, code, side, rows));
   return out;
 }
 

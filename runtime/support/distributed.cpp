@@ -34,30 +34,6 @@ struct ReportSink {
   ~ReportSink() { g_on_report = nullptr; }
 };
 
-// An exception crossing ranks travels as its class and message.
-enum ErrorClass : std::int64_t { runtime_error_class = 0, parameter_error_class = 1, data_error_class = 2 };
-
-[[noreturn]] void throw_error(std::int64_t error_class, const std::string& message) {
-  if (error_class == parameter_error_class) throw ParameterError(message);
-  if (error_class == data_error_class) throw DataError(message);
-  throw std::runtime_error(message);
-}
-
-// The currently handled exception as (class, message).
-std::pair<std::int64_t, std::string> describe_current_exception() {
-  try {
-    throw;
-  } catch (const ParameterError& e) {
-    return {parameter_error_class, e.what()};
-  } catch (const DataError& e) {
-    return {data_error_class, e.what()};
-  } catch (const std::exception& e) {
-    return {runtime_error_class, e.what()};
-  } catch (...) {
-    return {runtime_error_class, "unknown exception"};
-  }
-}
-
 bool launched_by_mpi() {
   for (const char* variable : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
     if (std::getenv(variable)) return true;
@@ -180,6 +156,30 @@ void broadcast_from_root(std::string&) {}
 #else
 
 namespace {
+// An exception crossing ranks travels as its class and message.
+enum ErrorClass : std::int64_t { runtime_error_class = 0, parameter_error_class = 1, data_error_class = 2 };
+
+[[noreturn]] void throw_error(std::int64_t error_class, const std::string& message) {
+  if (error_class == parameter_error_class) throw ParameterError(message);
+  if (error_class == data_error_class) throw DataError(message);
+  throw std::runtime_error(message);
+}
+
+// The currently handled exception as (class, message).
+std::pair<std::int64_t, std::string> describe_current_exception() {
+  try {
+    throw;
+  } catch (const ParameterError& e) {
+    return {parameter_error_class, e.what()};
+  } catch (const DataError& e) {
+    return {data_error_class, e.what()};
+  } catch (const std::exception& e) {
+    return {runtime_error_class, e.what()};
+  } catch (...) {
+    return {runtime_error_class, "unknown exception"};
+  }
+}
+
 constexpr int work_tag = 1, result_tag = 2;
 // Message kinds, worker -> rank 0.
 constexpr std::int64_t ready_kind = 0, result_kind = 1, abandoned_kind = 2, error_kind = 3, report_kind = 4;
@@ -246,9 +246,16 @@ void serve_items(const std::function<std::optional<std::string>(long)>& compute)
   }
 }
 
+// Rank 0's side of a section: it hands out the items' positions to the workers one at a time as
+// each reports back, computes items itself on a thread of its own, and delivers every result on
+// its main thread.
 struct Dispatch {
-  Dispatch(const std::vector<long>& all, const std::function<bool()>& stop_now) : items(all), stop(stop_now) {}
+  Dispatch(const std::vector<long>& all, const std::function<std::optional<std::string>(long)>& compute_item,
+           const std::function<void(long, std::string&&)>& deliver_result, const std::function<bool()>& stop_now)
+      : items(all), compute(compute_item), deliver(deliver_result), stop(stop_now) {}
   const std::vector<long>& items;
+  const std::function<std::optional<std::string>(long)>& compute;
+  const std::function<void(long, std::string&&)>& deliver;
   const std::function<bool()>& stop;
   std::mutex mutex;  // guards the fields below
   std::size_t next = 0;
@@ -277,27 +284,23 @@ struct Dispatch {
     if (error_position >= 0 && error_position <= position) return;
     error_position = position, error_class = cls, error_message = std::move(message), error = original;
   }
-};
 
-bool root_dispatch(const std::vector<long>& items, const std::function<std::optional<std::string>(long)>& compute,
-                   const std::function<void(long, std::string&&)>& deliver, const std::function<bool()>& stop) {
-  Dispatch d{items, stop};
-  std::atomic<bool> local_finished{false};
-  std::thread local([&] {
+  // Rank 0's computing thread: items until none is left, their messages into local_results.
+  void compute_local_items(std::atomic<bool>& finished) {
     for (;;) {
-      const std::int64_t pos = d.next_position();
+      const std::int64_t pos = next_position();
       if (pos < 0) break;
-      std::exception_ptr error;
-      std::string message = evaluate_item(pos, items[static_cast<std::size_t>(pos)], compute, &error);
-      std::lock_guard<std::mutex> lock(d.mutex);
-      if (error && !d.local_error) d.local_error = error, d.local_error_position = pos;
-      d.local_results.push_back(std::move(message));
+      std::exception_ptr failure;
+      std::string message = evaluate_item(pos, items[static_cast<std::size_t>(pos)], compute, &failure);
+      std::lock_guard<std::mutex> lock(mutex);
+      if (failure && !local_error) local_error = failure, local_error_position = pos;
+      local_results.push_back(std::move(message));
     }
-    local_finished.store(true);
-  });
+    finished.store(true);
+  }
 
   // Handles one message; false for a record sent while an item runs (its rank awaits no work).
-  auto handle = [&](const std::string& message) {
+  bool handle(const std::string& message) {
     ByteReader r(message);
     const std::int64_t pos = r.get_int(), kind = r.get_int();
     if (kind == ready_kind || kind == abandoned_kind) return true;
@@ -306,7 +309,7 @@ bool root_dispatch(const std::vector<long>& items, const std::function<std::opti
         report_locally(message.substr(header_bytes));
       } catch (...) {
         const auto [cls, text] = describe_current_exception();
-        d.fail(pos, cls, text, std::current_exception());
+        fail(pos, cls, text, std::current_exception());
       }
       return false;
     }
@@ -315,10 +318,10 @@ bool root_dispatch(const std::vector<long>& items, const std::function<std::opti
       std::string text = r.get_string();
       std::exception_ptr original;  // rank 0's own failures keep their exception object
       {
-        std::lock_guard<std::mutex> lock(d.mutex);
-        if (d.local_error_position == pos) original = d.local_error;
+        std::lock_guard<std::mutex> lock(mutex);
+        if (local_error_position == pos) original = local_error;
       }
-      d.fail(pos, cls, text, original);
+      fail(pos, cls, text, original);
       return true;
     }
     try {
@@ -326,59 +329,79 @@ bool root_dispatch(const std::vector<long>& items, const std::function<std::opti
       deliver(items[static_cast<std::size_t>(pos)], message.substr(header_bytes));
     } catch (...) {
       const auto [cls, text] = describe_current_exception();
-      d.fail(pos, cls, text, std::current_exception());
+      fail(pos, cls, text, std::current_exception());
     }
     return true;
-  };
+  }
 
+  enum class Received { nothing, record, result };
+  // A worker's waiting message, if any, handled; after anything but a record the worker gets its
+  // next position, or -1, which ends it (one fewer `active`).
+  Received receive_from_worker(int& active) {
+    int flag = 0;
+    MPI_Status status;
+    MPI_Iprobe(MPI_ANY_SOURCE, result_tag, MPI_COMM_WORLD, &flag, &status);
+    if (!flag) return Received::nothing;
+    int count = 0;
+    MPI_Get_count(&status, MPI_BYTE, &count);
+    std::string message(static_cast<std::size_t>(count), '\0');
+    MPI_Recv(message.data(), count, MPI_BYTE, status.MPI_SOURCE, result_tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (!handle(message)) return Received::record;
+    const std::int64_t pos = next_position();
+    std::int64_t work[2] = {pos, pos >= 0 ? static_cast<std::int64_t>(items[static_cast<std::size_t>(pos)]) : 0};
+    MPI_Send(work, 2, MPI_INT64_T, status.MPI_SOURCE, work_tag, MPI_COMM_WORLD);
+    if (pos < 0) --active;
+    return Received::result;
+  }
+
+  // Handles the messages rank 0's computing thread has queued; false when there were none.
+  bool drain_local_results() {
+    std::deque<std::string> mine;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      mine.swap(local_results);
+    }
+    for (const std::string& m : mine) handle(m);
+    return !mine.empty();
+  }
+
+  // Tells every rank how the section ended; rethrows its first failure (by position), else
+  // returns whether it completed.
+  bool announce_end() {
+    BytePacker end;
+    end.put(static_cast<std::int64_t>(!stopped || next >= items.size()));
+    end.put(error_position);
+    end.put(error_class);
+    end.put(error_message);
+    broadcast_from_root(end.bytes());
+    if (error_position >= 0) {
+      if (error) std::rethrow_exception(error);
+      throw_error(error_class, error_message);
+    }
+    return !stopped || next >= items.size();
+  }
+};
+
+bool root_dispatch(const std::vector<long>& items, const std::function<std::optional<std::string>(long)>& compute,
+                   const std::function<void(long, std::string&&)>& deliver, const std::function<bool()>& stop) {
+  Dispatch d{items, compute, deliver, stop};
+  std::atomic<bool> local_finished{false};
+  std::thread local([&] { d.compute_local_items(local_finished); });
   int active = g_size - 1;
   bool local_joined = false;
   while (active > 0 || !local_joined) {
-    bool busy = false;
-    if (active > 0) {
-      int flag = 0;
-      MPI_Status status;
-      MPI_Iprobe(MPI_ANY_SOURCE, result_tag, MPI_COMM_WORLD, &flag, &status);
-      if (flag) {
-        int count = 0;
-        MPI_Get_count(&status, MPI_BYTE, &count);
-        std::string message(static_cast<std::size_t>(count), '\0');
-        MPI_Recv(message.data(), count, MPI_BYTE, status.MPI_SOURCE, result_tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-        busy = true;
-        if (!handle(message)) continue;  // a record: the item is still running
-        const std::int64_t pos = d.next_position();
-        std::int64_t work[2] = {pos, pos >= 0 ? static_cast<std::int64_t>(items[static_cast<std::size_t>(pos)]) : 0};
-        MPI_Send(work, 2, MPI_INT64_T, status.MPI_SOURCE, work_tag, MPI_COMM_WORLD);
-        if (pos < 0) --active;
-      }
-    }
+    const Dispatch::Received received = active > 0 ? d.receive_from_worker(active) : Dispatch::Received::nothing;
+    if (received == Dispatch::Received::record) continue;  // the item is still running
     const bool finished = local_finished.load();  // read before draining: nothing is pushed after it
-    std::deque<std::string> mine;
-    {
-      std::lock_guard<std::mutex> lock(d.mutex);
-      mine.swap(d.local_results);
-    }
-    for (const std::string& m : mine) handle(m);
-    busy = busy || !mine.empty();
+    const bool drained = d.drain_local_results();
+    const bool busy = received == Dispatch::Received::result || drained;
     if (finished && !local_joined) {  // its last result was in the drain above
       local.join();
       local_joined = true;
     }
     if (!busy) std::this_thread::sleep_for(poll_interval);
   }
-
-  // Tell every rank how the section ended.
-  BytePacker end;
-  end.put(static_cast<std::int64_t>(!d.stopped || d.next >= items.size()));
-  end.put(d.error_position);
-  end.put(d.error_class);
-  end.put(d.error_message);
-  broadcast_from_root(end.bytes());
-  if (d.error_position >= 0) {
-    if (d.error) std::rethrow_exception(d.error);
-    throw_error(d.error_class, d.error_message);
-  }
-  return !d.stopped || d.next >= items.size();
+  return d.announce_end();
 }
 }  // namespace
 

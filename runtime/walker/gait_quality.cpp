@@ -219,33 +219,39 @@ GaitQualitySettings gait_quality_settings(const std::string& params_dir, bool am
   return s;
 }
 
-GaitQuality assess_gait(const Trajectory& tr, const GaitSteps& steps, const MeasuredGait& measured,
-                        const GaitQualitySettings& settings) {
-  GaitQuality q;
-  q.settings = settings;
-  q.amputee.present = measured.amputee_pair;  // judged by the amputee targets, also when no cycle is complete
-  if (measured.amputee_pair) {
-    // The record's side of the comparison, from the phase grid (the record's samples).
-    GaitQuality::Amputee& a = q.amputee;
-    const KneeFeatures knee = knee_features(measured.phase, measured.prosthetic_knee, settings.amputee.stance_window);
-    a.knee_stance_max_measured = knee.stance_max_deg;
-    a.knee_swing_peak_measured = knee.swing_peak_deg, a.knee_swing_peak_phase_measured = knee.swing_peak_phase;
-    a.sound_thigh_min_measured = *std::min_element(measured.thigh.begin(), measured.thigh.end()) * kDeg;
-    // The record's steps from the sound heel strike at c % of the prosthetic cycle: the step that
-    // ends with the sound foot's strike lasts c % of it, the one ending with the prosthetic foot's
-    // the rest.
-    const double c = measured.contralateral_heel_strike / 100.0;
-    a.step_time_healthy_measured = c * measured.prosthetic_period;
-    a.step_time_prosthetic_measured = (1 - c) * measured.prosthetic_period;
-    a.step_time_asymmetry_measured = symmetry_index(a.step_time_healthy_measured, a.step_time_prosthetic_measured);
-    a.belt_speed = measured.belt_speed;
-  }
-  if (!(settings.body_weight > 0)) throw ParameterError("gait quality: body weight must be positive");
-  // The healthy cycle: the last two healthy strikes inside the trajectory that each come first
-  // after a prosthetic strike, with a prosthetic strike between them, so that the cycle is a whole
-  // stride even when the healthy foot touches down twice in it (the second touch is then a second
-  // contact phase of the cycle, not the start of a short one); and the last two prosthetic strikes
-  // (the prosthetic cycle).
+namespace {
+
+// The record's side of an amputee comparison, from the phase grid (the record's samples).
+void measured_amputee_features(const MeasuredGait& measured, const GaitQualitySettings& settings,
+                               GaitQuality::Amputee& a) {
+  const KneeFeatures knee = knee_features(measured.phase, measured.prosthetic_knee, settings.amputee.stance_window);
+  a.knee_stance_max_measured = knee.stance_max_deg;
+  a.knee_swing_peak_measured = knee.swing_peak_deg, a.knee_swing_peak_phase_measured = knee.swing_peak_phase;
+  a.sound_thigh_min_measured = *std::min_element(measured.thigh.begin(), measured.thigh.end()) * kDeg;
+  // The record's steps from the sound heel strike at c % of the prosthetic cycle: the step that
+  // ends with the sound foot's strike lasts c % of it, the one ending with the prosthetic foot's
+  // the rest.
+  const double c = measured.contralateral_heel_strike / 100.0;
+  a.step_time_healthy_measured = c * measured.prosthetic_period;
+  a.step_time_prosthetic_measured = (1 - c) * measured.prosthetic_period;
+  a.step_time_asymmetry_measured = symmetry_index(a.step_time_healthy_measured, a.step_time_prosthetic_measured);
+  a.belt_speed = measured.belt_speed;
+}
+
+// The strikes that bound the model's two cycles (h0 null: no complete healthy cycle; p_prev null:
+// no complete prosthetic cycle).
+struct CycleStrikes {
+  const GaitStep *h0 = nullptr, *h1 = nullptr;  // the healthy cycle
+  const GaitStep* p_mid = nullptr;              // the prosthetic strike inside it
+  const GaitStep *p_prev = nullptr, *p_last = nullptr;  // the prosthetic cycle
+};
+
+// The healthy cycle: the last two healthy strikes inside the trajectory that each come first
+// after a prosthetic strike, with a prosthetic strike between them, so that the cycle is a whole
+// stride even when the healthy foot touches down twice in it (the second touch is then a second
+// contact phase of the cycle, not the start of a short one); and the last two prosthetic strikes
+// (the prosthetic cycle).
+CycleStrikes cycle_strikes(const Trajectory& tr, const GaitSteps& steps) {
   const double t_last = tr.rows.empty() ? -1 : tr.rows.back()[0];
   std::vector<const GaitStep*> healthy, prosthetic;
   bool after_prosthetic = false;
@@ -254,78 +260,110 @@ GaitQuality assess_gait(const Trajectory& tr, const GaitSteps& steps, const Meas
     if (s.foot == 1) prosthetic.push_back(&s), after_prosthetic = true;
     else if (after_prosthetic || healthy.empty()) healthy.push_back(&s), after_prosthetic = false;
   }
-  const GaitStep *h0 = nullptr, *h1 = nullptr, *p_mid = nullptr;
-  for (std::size_t i = healthy.size(); i-- > 1 && !h0;)
+  CycleStrikes c;
+  for (std::size_t i = healthy.size(); i-- > 1 && !c.h0;)
     for (const GaitStep* p : prosthetic)
-      if (p->t > healthy[i - 1]->t && p->t < healthy[i]->t) h0 = healthy[i - 1], h1 = healthy[i], p_mid = p;
-  if (!h0) {
-    q.message = "no complete healthy gait cycle (healthy strike, prosthetic strike, healthy strike) in the walk";
-    return q;
-  }
-  const GaitStep* p_prev = prosthetic.size() >= 2 ? prosthetic[prosthetic.size() - 2] : nullptr;
-  const GaitStep* p_last = prosthetic.size() >= 2 ? prosthetic.back() : nullptr;
+      if (p->t > healthy[i - 1]->t && p->t < healthy[i]->t) c.h0 = healthy[i - 1], c.h1 = healthy[i], c.p_mid = p;
+  c.p_prev = prosthetic.size() >= 2 ? prosthetic[prosthetic.size() - 2] : nullptr;
+  c.p_last = prosthetic.size() >= 2 ? prosthetic.back() : nullptr;
+  return c;
+}
 
-  const int cx = tr.column("x"), c_thigh = tr.column("hip1"), c_knee = tr.column("knee1"),
-            c_ankle = tr.column("ankle1"), c_knee2 = tr.column("knee2"), ch1 = tr.column("heel1_normal"),
-            ct1 = tr.column("toe1_normal"), ch2 = tr.column("heel2_normal"), ct2 = tr.column("toe2_normal");
-  const double bw = settings.body_weight;
-  const bool pair = measured.amputee_pair;
+// The columns of a cycle's Window, in this order.
+enum CycleColumn {
+  thigh_column, knee_column, ankle_column, knee_prosthetic_column, heel_healthy_column, toe_healthy_column,
+  heel_prosthetic_column, toe_prosthetic_column, thigh_prosthetic_column, ankle_prosthetic_column
+};
+
+// Resamples the model's cycles from the trajectory's rows onto the phase grid.
+class CycleSampler {
+ public:
   // The prosthetic thigh and ankle (columns hip2, ankle2) only against a record pair.
-  const int c_thigh2 = pair ? tr.column("hip2") : c_thigh, c_ankle2 = pair ? tr.column("ankle2") : c_ankle;
-  auto resample = [&](ModelCycle& m, double t0, double t1) {
-    const Window w = window(tr, t0, t1, {c_thigh, c_knee, c_ankle, c_knee2, ch1, ct1, ch2, ct2, c_thigh2, c_ankle2});
+  CycleSampler(const Trajectory& tr, int phases, double body_weight, bool pair)
+      : tr_(tr), phases_(phases), bw_(body_weight), pair_(pair) {
+    const int c_thigh = tr.column("hip1"), c_knee = tr.column("knee1"), c_ankle = tr.column("ankle1"),
+              c_knee2 = tr.column("knee2"), ch1 = tr.column("heel1_normal"), ct1 = tr.column("toe1_normal"),
+              ch2 = tr.column("heel2_normal"), ct2 = tr.column("toe2_normal");
+    const int c_thigh2 = pair ? tr.column("hip2") : c_thigh, c_ankle2 = pair ? tr.column("ankle2") : c_ankle;
+    columns_ = {c_thigh, c_knee, c_ankle, c_knee2, ch1, ct1, ch2, ct2, c_thigh2, c_ankle2};
+  }
+  // The cycle from t0 to t1 into m (angles, and each foot's force in body weights); its rows.
+  Window resample(ModelCycle& m, double t0, double t1) const {
+    const Window w = window(tr_, t0, t1, columns_);
+    const auto at_grid = [&](int column, double at) { return interpolate_at(w.t, w.columns[column], at); };
     m.t_start = t0, m.t_end = t1;
-    m.phase = phase_grid(settings.phases);
+    m.phase = phase_grid(phases_);
     for (double p : m.phase) {
       const double at = t0 + p / 100.0 * (t1 - t0);
-      m.thigh.push_back(interpolate_at(w.t, w.columns[0], at));
-      m.knee.push_back(interpolate_at(w.t, w.columns[1], at));
-      m.ankle.push_back(interpolate_at(w.t, w.columns[2], at));
-      m.knee_prosthetic.push_back(interpolate_at(w.t, w.columns[3], at));
-      m.force_healthy.push_back((interpolate_at(w.t, w.columns[4], at) + interpolate_at(w.t, w.columns[5], at)) / bw);
-      m.force_prosthetic.push_back((interpolate_at(w.t, w.columns[6], at) + interpolate_at(w.t, w.columns[7], at)) / bw);
-      if (pair) {
-        m.thigh_prosthetic.push_back(interpolate_at(w.t, w.columns[8], at));
-        m.ankle_prosthetic.push_back(interpolate_at(w.t, w.columns[9], at));
+      m.thigh.push_back(at_grid(thigh_column, at));
+      m.knee.push_back(at_grid(knee_column, at));
+      m.ankle.push_back(at_grid(ankle_column, at));
+      m.knee_prosthetic.push_back(at_grid(knee_prosthetic_column, at));
+      m.force_healthy.push_back((at_grid(heel_healthy_column, at) + at_grid(toe_healthy_column, at)) / bw_);
+      m.force_prosthetic.push_back((at_grid(heel_prosthetic_column, at) + at_grid(toe_prosthetic_column, at)) / bw_);
+      if (pair_) {
+        m.thigh_prosthetic.push_back(at_grid(thigh_prosthetic_column, at));
+        m.ankle_prosthetic.push_back(at_grid(ankle_prosthetic_column, at));
       }
     }
     return w;
-  };
-  const Window wh = resample(q.healthy_cycle, h0->t, h1->t);
-  // Extremes, peaks and contact phases from every row (the grid could miss a short bounce).
-  std::vector<double> fh, fp;
-  for (std::size_t i = 0; i < wh.t.size(); ++i) fh.push_back(wh.columns[4][i] + wh.columns[5][i]);
-  q.thigh_min = *std::min_element(wh.columns[0].begin(), wh.columns[0].end()) * kDeg;
-  q.thigh_max = *std::max_element(wh.columns[0].begin(), wh.columns[0].end()) * kDeg;
-  q.healthy_knee_min = *std::min_element(wh.columns[1].begin(), wh.columns[1].end()) * kDeg;
-  q.force_peak_healthy = *std::max_element(fh.begin(), fh.end()) / bw;
-  q.contact_phases_healthy = contact_phases(fh, settings.contact_threshold);
-
-  // Prosthetic cycle: the last complete one (prosthetic strike to prosthetic strike).
-  if (p_prev) {
-    const Window wp = resample(q.prosthetic_cycle, p_prev->t, p_last->t);
-    for (std::size_t i = 0; i < wp.t.size(); ++i) fp.push_back(wp.columns[6][i] + wp.columns[7][i]);
-    q.prosthetic_knee_peak = *std::max_element(wp.columns[3].begin(), wp.columns[3].end()) * kDeg;
-    q.force_peak_prosthetic = *std::max_element(fp.begin(), fp.end()) / bw;
-    q.contact_phases_prosthetic = contact_phases(fp, settings.contact_threshold);
-    q.prosthetic_knee_rms = rms_difference(q.prosthetic_cycle.knee_prosthetic, pair ? measured.prosthetic_knee : measured.knee) * kDeg;
-    if (pair) {
-      // The prosthetic knee's stance maximum and swing peak, from every row of its cycle.
-      GaitQuality::Amputee& a = q.amputee;
-      const double t0 = p_prev->t, period = p_last->t - p_prev->t;
-      std::vector<double> phase;
-      for (double t : wp.t) phase.push_back(100.0 * (t - t0) / period);
-      const KneeFeatures knee = knee_features(phase, wp.columns[3], settings.amputee.stance_window);
-      a.knee_stance_max_model = knee.stance_max_deg;
-      a.knee_swing_peak_model = knee.swing_peak_deg, a.knee_swing_peak_phase_model = knee.swing_peak_phase;
-      a.prosthetic_thigh_rms = rms_difference(q.prosthetic_cycle.thigh_prosthetic, measured.prosthetic_thigh) * kDeg;
-      a.prosthetic_ankle_rms = rms_difference(q.prosthetic_cycle.ankle_prosthetic, measured.prosthetic_ankle) * kDeg;
-    }
-  } else {
-    q.message = "no complete prosthetic cycle in the walk";
-    return q;
   }
 
+ private:
+  const Trajectory& tr_;
+  int phases_;
+  double bw_;
+  bool pair_;
+  std::vector<int> columns_;
+};
+
+// A foot's vertical force (heel + toe normal forces) at every row of a cycle.
+std::vector<double> foot_force(const Window& w, CycleColumn heel, CycleColumn toe) {
+  std::vector<double> f;
+  for (std::size_t i = 0; i < w.t.size(); ++i) f.push_back(w.columns[heel][i] + w.columns[toe][i]);
+  return f;
+}
+
+// Extremes, peaks and contact phases of the healthy cycle from every row (the grid could miss a
+// short bounce).
+void healthy_cycle_extremes(const Window& wh, const GaitQualitySettings& settings, GaitQuality& q) {
+  const std::vector<double> fh = foot_force(wh, heel_healthy_column, toe_healthy_column);
+  const std::vector<double>& thigh = wh.columns[thigh_column];
+  const std::vector<double>& knee = wh.columns[knee_column];
+  q.thigh_min = *std::min_element(thigh.begin(), thigh.end()) * kDeg;
+  q.thigh_max = *std::max_element(thigh.begin(), thigh.end()) * kDeg;
+  q.healthy_knee_min = *std::min_element(knee.begin(), knee.end()) * kDeg;
+  q.force_peak_healthy = *std::max_element(fh.begin(), fh.end()) / settings.body_weight;
+  q.contact_phases_healthy = contact_phases(fh, settings.contact_threshold);
+}
+
+// The prosthetic cycle's knee peak, force peak and contact phases from every row, its knee against
+// the record's; against a record pair also the knee's stance maximum and swing peak and the thigh
+// and ankle against the prosthetic side's.
+void prosthetic_cycle_features(const Window& wp, const CycleStrikes& s, const MeasuredGait& measured,
+                               const GaitQualitySettings& settings, GaitQuality& q) {
+  const bool pair = measured.amputee_pair;
+  const std::vector<double> fp = foot_force(wp, heel_prosthetic_column, toe_prosthetic_column);
+  const std::vector<double>& knee = wp.columns[knee_prosthetic_column];
+  q.prosthetic_knee_peak = *std::max_element(knee.begin(), knee.end()) * kDeg;
+  q.force_peak_prosthetic = *std::max_element(fp.begin(), fp.end()) / settings.body_weight;
+  q.contact_phases_prosthetic = contact_phases(fp, settings.contact_threshold);
+  q.prosthetic_knee_rms = rms_difference(q.prosthetic_cycle.knee_prosthetic, pair ? measured.prosthetic_knee : measured.knee) * kDeg;
+  if (!pair) return;
+  GaitQuality::Amputee& a = q.amputee;
+  const double t0 = s.p_prev->t, period = s.p_last->t - s.p_prev->t;
+  std::vector<double> phase;
+  for (double t : wp.t) phase.push_back(100.0 * (t - t0) / period);
+  const KneeFeatures features = knee_features(phase, knee, settings.amputee.stance_window);
+  a.knee_stance_max_model = features.stance_max_deg;
+  a.knee_swing_peak_model = features.swing_peak_deg, a.knee_swing_peak_phase_model = features.swing_peak_phase;
+  a.prosthetic_thigh_rms = rms_difference(q.prosthetic_cycle.thigh_prosthetic, measured.prosthetic_thigh) * kDeg;
+  a.prosthetic_ankle_rms = rms_difference(q.prosthetic_cycle.ankle_prosthetic, measured.prosthetic_ankle) * kDeg;
+}
+
+// The healthy cycle's angles and force against the record, both feet's stance shares.
+void compare_with_record(const MeasuredGait& measured, const GaitQualitySettings& settings, GaitQuality& q) {
+  const double bw = settings.body_weight;
   q.thigh_rms = rms_difference(q.healthy_cycle.thigh, measured.thigh) * kDeg;
   q.knee_rms = rms_difference(q.healthy_cycle.knee, measured.knee) * kDeg;
   q.ankle_rms = rms_difference(q.healthy_cycle.ankle, measured.ankle) * kDeg;
@@ -334,17 +372,49 @@ GaitQuality assess_gait(const Trajectory& tr, const GaitSteps& steps, const Meas
   q.stance_share_prosthetic = stance_share(q.prosthetic_cycle.force_prosthetic, settings.contact_threshold / bw);
   q.stance_share_measured = measured.stance_share;
   q.stance_share_measured_prosthetic = measured.amputee_pair ? measured.prosthetic_stance_share : measured.stance_share;
+}
 
+// Stride and step times and lengths (the hip's progression, column `cx`) of the healthy cycle,
+// with the prosthetic strike inside it, and their symmetry.
+void stride_and_steps(const Trajectory& tr, int cx, const CycleStrikes& s, GaitQuality& q) {
   auto hip_x = [&](double t) { return tr.interpolate(cx, t); };
-  q.stride_time = h1->t - h0->t;
-  q.stride_length = hip_x(h1->t) - hip_x(h0->t);
+  q.stride_time = s.h1->t - s.h0->t;
+  q.stride_length = hip_x(s.h1->t) - hip_x(s.h0->t);
   q.speed = q.stride_length / q.stride_time;
-  q.step_time_prosthetic = p_mid->t - h0->t;
-  q.step_time_healthy = h1->t - p_mid->t;
-  q.step_length_prosthetic = hip_x(p_mid->t) - hip_x(h0->t);
-  q.step_length_healthy = hip_x(h1->t) - hip_x(p_mid->t);
+  q.step_time_prosthetic = s.p_mid->t - s.h0->t;
+  q.step_time_healthy = s.h1->t - s.p_mid->t;
+  q.step_length_prosthetic = hip_x(s.p_mid->t) - hip_x(s.h0->t);
+  q.step_length_healthy = hip_x(s.h1->t) - hip_x(s.p_mid->t);
   q.step_time_symmetry = symmetry_index(q.step_time_healthy, q.step_time_prosthetic);
   q.step_length_symmetry = symmetry_index(q.step_length_healthy, q.step_length_prosthetic);
+}
+
+}  // namespace
+
+GaitQuality assess_gait(const Trajectory& tr, const GaitSteps& steps, const MeasuredGait& measured,
+                        const GaitQualitySettings& settings) {
+  GaitQuality q;
+  q.settings = settings;
+  q.amputee.present = measured.amputee_pair;  // judged by the amputee targets, also when no cycle is complete
+  if (measured.amputee_pair) measured_amputee_features(measured, settings, q.amputee);
+  if (!(settings.body_weight > 0)) throw ParameterError("gait quality: body weight must be positive");
+  const CycleStrikes strikes = cycle_strikes(tr, steps);
+  if (!strikes.h0) {
+    q.message = "no complete healthy gait cycle (healthy strike, prosthetic strike, healthy strike) in the walk";
+    return q;
+  }
+  const int cx = tr.column("x");
+  const CycleSampler sampler(tr, settings.phases, settings.body_weight, measured.amputee_pair);
+  healthy_cycle_extremes(sampler.resample(q.healthy_cycle, strikes.h0->t, strikes.h1->t), settings, q);
+  // Prosthetic cycle: the last complete one (prosthetic strike to prosthetic strike).
+  if (!strikes.p_prev) {
+    q.message = "no complete prosthetic cycle in the walk";
+    return q;
+  }
+  const Window wp = sampler.resample(q.prosthetic_cycle, strikes.p_prev->t, strikes.p_last->t);
+  prosthetic_cycle_features(wp, strikes, measured, settings, q);
+  compare_with_record(measured, settings, q);
+  stride_and_steps(tr, cx, strikes, q);
   q.ok = true;
   return q;
 }
