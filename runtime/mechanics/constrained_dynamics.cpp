@@ -74,14 +74,16 @@ const std::vector<double>& ConstrainedDynamics::point_positions(DynamicsWorkspac
   return w.k_.r;
 }
 
-void ConstrainedDynamics::apply_element(ForceContext& c, std::size_t e, const double* y, double* Q, double* rates) const {
+// The right-hand side's stages are `inline` so that GCC inlines them into derivatives() (the
+// walker's hot path: ~10^4 calls per stride); only this file calls them.
+inline void ConstrainedDynamics::apply_element(ForceContext& c, std::size_t e, const double* y, double* Q, double* rates) const {
   c.state = forces_[e]->state_size() ? y + internal_offset_[e] : nullptr;
   forces_[e]->apply(c, Q, nullptr);
   if (forces_[e]->state_size()) forces_[e]->state_derivatives(c, rates + internal_offset_[e]);
 }
 
 // Right-hand side of the free equations, prescribed accelerations moved over.
-void ConstrainedDynamics::free_equation_rhs(DynamicsWorkspace& w) const {
+inline void ConstrainedDynamics::free_equation_rhs(DynamicsWorkspace& w) const {
   const int nf = n_free(), np = static_cast<int>(prescribed_.coords.size());
   CoordVector& qdd = w.qdd_;
   qdd.resize(nf);
@@ -93,7 +95,7 @@ void ConstrainedDynamics::free_equation_rhs(DynamicsWorkspace& w) const {
   }
 }
 
-bool ConstrainedDynamics::factor_free_mass(DynamicsWorkspace& w) const {
+inline bool ConstrainedDynamics::factor_free_mass(DynamicsWorkspace& w) const {
   const int nf = n_free();
   // M_ff: M itself when nothing is prescribed (free_ is then 0..n-1), else its free block.
   const double* Mff = w.k_.M.data();
@@ -105,13 +107,18 @@ bool ConstrainedDynamics::factor_free_mass(DynamicsWorkspace& w) const {
   return w.chol_.factor(nf, Mff, nf);
 }
 
-// The closure's rows: its right-hand side crhs = -dPhi/dt qd - Phi_p qdd_p - 2 alpha Phi qd -
-// beta^2 xi (nc), Phi_f, and W = L^-1 Phi_f' (M_ff = L L', already factored).
-void ConstrainedDynamics::closure_rows(DynamicsWorkspace& w, double* crhs) const {
+// The closure: its right-hand side crhs = -dPhi/dt qd - Phi_p qdd_p - 2 alpha Phi qd -
+// beta^2 xi, Phi_f and W = L^-1 Phi_f' (M_ff = L L', already factored); the multipliers from the
+// Schur complement S = W' W, S mu = W' z - crhs (z = L^-1 rhs in w.qdd_); then z - W mu in w.qdd_.
+// singular_constraint for a locked linkage.
+inline DynamicsStatus ConstrainedDynamics::closure_multipliers(DynamicsWorkspace& w) const {
   const int n = system_.n_coords(), nf = n_free(), nc = system_.n_constraints();
+  if (nc <= 0) return DynamicsStatus::ok;  // no closure: no multipliers
   const int np = static_cast<int>(prescribed_.coords.size());
+  CoordVector& qdd = w.qdd_;
   ConstraintMatrix& Phif = w.Phif_;
   Phif.resize(nc, nf);
+  double crhs[kMaxConstraints];
   for (int r = 0; r < nc; ++r) {
     double phi_qd = 0, v = -w.k_.cbias[r];
     for (int b = 0; b < n; ++b) phi_qd += w.k_.Phi(r, b) * w.qd_[b];
@@ -121,13 +128,6 @@ void ConstrainedDynamics::closure_rows(DynamicsWorkspace& w, double* crhs) const
     for (int a = 0; a < nf; ++a) w.W_[r][a] = Phif(r, a) = w.k_.Phi(r, free_[a]);
     w.chol_.forward_solve(w.W_[r]);
   }
-}
-
-// The multipliers from the Schur complement S = W' W, S mu = W' z - crhs (z = L^-1 rhs in
-// w.qdd_), and z - W mu in w.qdd_; singular_constraint for a locked linkage.
-DynamicsStatus ConstrainedDynamics::closure_multipliers(DynamicsWorkspace& w, const double* crhs) const {
-  const int nf = n_free(), nc = system_.n_constraints();
-  CoordVector& qdd = w.qdd_;
   double S[kMaxConstraints * kMaxConstraints];
   for (int r = 0; r < nc; ++r)
     for (int q = 0; q < nc; ++q) {
@@ -175,12 +175,8 @@ DynamicsStatus ConstrainedDynamics::derivatives(DynamicsWorkspace& w, double t, 
   CoordVector& qdd = w.qdd_;
   w.chol_.forward_solve(qdd.data());
   w.mu_.setZero(nc);
-  if (nc > 0) {
-    double crhs[kMaxConstraints];
-    closure_rows(w, crhs);
-    const DynamicsStatus status = closure_multipliers(w, crhs);
-    if (status != DynamicsStatus::ok) return status;
-  }
+  const DynamicsStatus status = closure_multipliers(w);
+  if (status != DynamicsStatus::ok) return status;
   w.chol_.back_solve(qdd.data());
   for (int a = 0; a < nf; ++a) {
     ydot[a] = y[nf + a];

@@ -148,12 +148,10 @@ class ConstrainedDynamics {
   void apply_element(ForceContext& c, std::size_t e, const double* y, double* Q, double* rates) const;
   // The stages of derivatives() (the Schur-complement solve of the header comment), in the
   // workspace: the free equations' right-hand side into qdd_, the Cholesky factor of M_ff (false:
-  // not positive definite), the closure rows (Phif_, W_, their right-hand side crhs) and the
-  // multipliers mu_.
+  // not positive definite), and the closure (Phif_, W_, the multipliers mu_).
   void free_equation_rhs(DynamicsWorkspace& w) const;
   bool factor_free_mass(DynamicsWorkspace& w) const;
-  void closure_rows(DynamicsWorkspace& w, double* crhs) const;
-  DynamicsStatus closure_multipliers(DynamicsWorkspace& w, const double* crhs) const;
+  DynamicsStatus closure_multipliers(DynamicsWorkspace& w) const;
   // The stages of jacobian() (the differentiated saddle-point system of the header comment):
   // the kernel's contracted derivatives at the solve's accelerations, dQ of the analytic elements,
   // dQ of the others by central differences, and the solve for dA.

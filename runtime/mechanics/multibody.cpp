@@ -226,7 +226,9 @@ void MultibodySystem::evaluate_terms(const double* q, const double* qd, Kinemati
   joint_rates(qd, k);
 }
 
-void MultibodySystem::subsystem_terms(const double* q, const double* qd, Kinematics& k, bool for_rhs) const {
+// evaluate_terms' stages are `inline` so that GCC inlines them into it (the right-hand side's
+// hot path); only this file calls them.
+inline void MultibodySystem::subsystem_terms(const double* q, const double* qd, Kinematics& k, bool for_rhs) const {
   // M, h and N are sums over the subsystems (mass_scatter_, vector_scatter_). Phi, J, dl and G
   // are not: each entry belongs to one subsystem and is overwritten at every call. The entries
   // no subsystem has keep the zeros of make_workspace, so nothing needs a zero-fill.
@@ -248,7 +250,7 @@ void MultibodySystem::subsystem_terms(const double* q, const double* qd, Kinemat
 
 // Eq. (15): subsystem s's M_s, h_s, N_s scattered onto z (M_z = sum P_s' M_s P_s), its
 // constraint rows (xi, cbias, Phi) placed at its offset.
-void MultibodySystem::scatter_subsystem_terms(std::size_t s, Kinematics& k) const {
+inline void MultibodySystem::scatter_subsystem_terms(std::size_t s, Kinematics& k) const {
   const Subsystem& sub = subsystems_[s];
   const ModelDescriptor& m = *sub.model;
   const Kinematics::Scratch& w = k.scratch[s];
@@ -277,7 +279,7 @@ void MultibodySystem::scatter_subsystem_terms(std::size_t s, Kinematics& k) cons
 
 // The points' r and v from their subsystems' kernel rows (every point, or for rhs_terms those of
 // k.jacobian_points and NaN for the others), and the Jacobians of k.jacobian_points onto z.
-void MultibodySystem::point_terms(Kinematics& k, bool for_rhs) const {
+inline void MultibodySystem::point_terms(Kinematics& k, bool for_rhs) const {
   const int n = n_coords();
   if (for_rhs) {  // the points rhs_terms does not compute (Kinematics::r, v)
     std::fill(k.r.begin(), k.r.end(), std::numeric_limits<double>::quiet_NaN());
@@ -307,13 +309,13 @@ void MultibodySystem::point_terms(Kinematics& k, bool for_rhs) const {
 }
 
 // The force elements' lengths and length gradients, the joints' angles and angle gradients.
-void MultibodySystem::force_and_joint_terms(Kinematics& k) const {
+inline void MultibodySystem::force_and_joint_terms(Kinematics& k) const {
   using S = Kinematics::Scratch;
   owned_item_terms(forces_, &S::l, &S::dl, k.l, k.dl, k);
   owned_item_terms(joints_, &S::theta, &S::G, k.theta, k.G, k);
 }
 
-void MultibodySystem::owned_item_terms(const std::vector<Owned>& owned,
+inline void MultibodySystem::owned_item_terms(const std::vector<Owned>& owned,
                                        const std::vector<double> Kinematics::Scratch::*value,
                                        const std::vector<double> Kinematics::Scratch::*gradient,
                                        std::vector<double>& values, std::vector<double>& gradients,
