@@ -44,7 +44,7 @@ struct FindGaitOptions {
   PsoOptions pso;
   std::string out = "out/gait", params, cpg_file = "cpg_human.yaml", start_file, start_state_file, model_name = "prosthesis";
   int max_strides = 200, settle = 8, refine_iterations = 30;
-  double cpg_phase = -1;
+  std::optional<double> cpg_phase;
   std::optional<double> hydraulic_k, hydraulic_c;  // default: the constants file's
   bool central = false, difference_jacobian = false;
   ReferenceOptions reference;
@@ -98,7 +98,7 @@ std::string journal_fingerprint(const FindGaitOptions& o, double cpg_phase, cons
 GaitFinderOptions gait_finder_options(FindGaitOptions& o) {
   if (o.pso.particles < 0 || (o.pso.particles == 0 && o.start_file.empty() && o.start_state_file.empty()))
     throw ParameterError("--particles must be positive (0 only with --start or --start-state)");
-  if (o.settle < 0) throw ParameterError("--settle must be >= 0");
+  kSettleIteratesRange.check("--settle", o.settle);
   const std::string subject_file = resolve_reference(o.reference);
   load_measured_gait(o.reference.reference);  // a bad reference is refused before the search
   GaitFinderOptions fo;
@@ -112,8 +112,8 @@ GaitFinderOptions gait_finder_options(FindGaitOptions& o) {
   if (!o.start_file.empty()) fo.start_eta = read_eta_file(o.start_file, &file_phase), fo.start_label = "start " + o.start_file;
   // The CPG phase of the reset at heel strike (PoincareMap: the model's walk settings).
   WalkSettings ws = CoupledGaitModel(fo.map.model).walk_settings();
-  if (o.cpg_phase != -1) ws.cpg_phase = check_range("--cpg-phase", o.cpg_phase, 0, 0.999999);
-  else if (file_phase != -1) ws.cpg_phase = check_range(o.start_file + ": cpg_phase", file_phase, 0, 0.999999);
+  if (o.cpg_phase) ws.cpg_phase = kCpgPhaseRange.check("--cpg-phase", *o.cpg_phase);
+  else if (file_phase != -1) ws.cpg_phase = kCpgPhaseRange.check(o.start_file + ": cpg_phase", file_phase);
   fo.map.model.walk_settings = std::make_shared<const WalkSettings>(ws);
   fo.swarm = o.pso;
   fo.journal_path = o.out + "/swarm_journal.csv";

@@ -98,7 +98,7 @@ int fit_knee(FitKneeArguments& a) {
   a.fit.profiles = !a.no_profiles;
   a.fit.start = parse_starts(a.starts);
   gait::KneeFitCycles cycles = gait::fitted_knee_cycles(a.experiment, parse_cycles(a.fit_cycles));
-  gait::check_range("--cycles (simulated cycles per evaluation)", a.fit.cycles, 1, 10000);
+  gait::kDrivenCyclesRange.check("--cycles (simulated cycles per evaluation)", a.fit.cycles);
   gait::choose_validation_cycle(cycles, a.validation_cycle);
   gait::InterruptGuard guard;
   a.fit.journal_path = a.out + "/fit_journal.csv";

@@ -59,11 +59,11 @@ int main(int argc, char** argv) {
   gait::use_command_line_conventions(app);
   std::string k_text = "20400,18000,16000,14000,12000,10000,8000", start_state, out = "out/gait_k";
   ContinuationOptions o;
-  std::optional<double> c_fixed;
+  std::optional<double> c_fixed, c_over_k;
   DesignGaitOptions& d = o.design;
   app.add_option("--k", k_text, "knee stiffness values (four-bar: hydraulic k [N/m]), comma-separated, in continuation order");
   auto* c_option = app.add_option("--c", c_fixed, "knee damping at every k (four-bar: [N s/m]; default: the constants file's)");
-  app.add_option("--c-over-k", o.c_over_k, "damping c = (this) k [s] (default: the constants file's c)")->excludes(c_option);
+  app.add_option("--c-over-k", c_over_k, "damping c = (this) k [s] (default: the constants file's c)")->excludes(c_option);
   add_prosthesis_model_options(app, o.base.model.prosthesis_model);
   app.add_option("--start-state", start_state, "fixed point of the first k's neighbour (find_gait's fixed_point_state.json)")
       ->required();
@@ -80,8 +80,9 @@ int main(int argc, char** argv) {
     o.ks = parse_list(k_text, "--k");
     for (double k : o.ks) checked_knee_stiffness("--k", k);
     if (c_fixed) checked_knee_damping("--c", *c_fixed);
-    if (o.c_over_k != -1) check_range("--c-over-k [s]", o.c_over_k, 0.0, 10.0);
-    if (d.settle_iterates < 0 || d.walk_strides < 1) throw ParameterError("--settle must be >= 0 and --strides >= 1");
+    if (c_over_k) o.c_over_k = kDampingOverStiffnessRange.check("--c-over-k [s]", *c_over_k);
+    kSettleIteratesRange.check("--settle", d.settle_iterates);
+    kWalkStridesRange.check("--strides", d.walk_strides);
     if (c_fixed) o.base.model.hydraulic_damping = *c_fixed;
     const std::vector<double> start = read_state_file(start_state, CoupledGaitModel(o.base.model));
     ensure_directory(out);

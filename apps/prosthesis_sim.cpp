@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
   if (const auto status = gait::parse_command_line(app, argc, argv)) return *status;
   return gait::run_app([&] {
     // Every input is checked before the output folder is made: a refusal writes nothing.
-    gait::check_range("--cycles", cycles, 1, 100000);
+    gait::kDrivenCyclesRange.check("--cycles", cycles);
     const gait::ProsthesisExperiment experiment(options);
     const auto [k, c] = experiment.hydraulic(k_flag, c_flag);
     gait::ensure_directory(out);

@@ -93,7 +93,7 @@ GaitSearchSettings search_settings(SearchGaitOptions& o, const std::string& dir,
   if (settings.body) std::fprintf(stderr, "search_gait: %s\n", settings.body->describe().c_str());
   double phase = -1;
   settings.start_eta = read_eta_file(o.start_file, &phase);
-  if (phase != -1) settings.start_phase = check_range(o.start_file + ": cpg_phase", phase, 0, 0.999999);
+  if (phase != -1) settings.start_phase = kCpgPhaseRange.check(o.start_file + ": cpg_phase", phase);
   o.reference.reference.phases = gait_quality_settings(dir, !o.reference.reference.pair.empty()).phases;
   return settings;
 }

@@ -112,7 +112,7 @@ int walk_exit_status(Outcome outcome) {
 }
 
 int run_walk(const CLI::App& app, WalkOptions& o, const std::string& command) {
-  if (o.strides < 1) throw ParameterError("--strides must be at least 1");
+  kWalkStridesRange.check("--strides", o.strides);
   apply_named_gait(app, o);
   const std::string subject_file = resolve_reference(o.reference);
   const CoupledGaitModel model(walk_model_options(o, subject_file));

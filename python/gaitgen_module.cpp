@@ -158,7 +158,7 @@ auto interruptible(Work&& work) {
 
 // A thread count from Python, where a negative one is bad input rather than a huge unsigned one.
 unsigned thread_count(int threads) {
-  return static_cast<unsigned>(gait::check_range("threads (0: all cores)", threads, 0, 1e6));
+  return static_cast<unsigned>(gait::kThreadsRange.check("threads (0: all cores)", threads));
 }
 
 std::string text_or_empty(const std::optional<std::string>& s) { return s ? *s : std::string(); }
@@ -222,7 +222,7 @@ py::dict simulate_prosthesis(std::optional<double> k, std::optional<double> c, i
                              std::optional<std::string> subject, std::optional<std::string> params, int cycle, int harmonics,
                              double hip_y_scale, double thigh_scale, std::optional<double> hip_y_offset,
                              std::optional<double> leg_length_scale, const std::string& events_method, const std::string& model) {
-  if (cycles < 1) throw gait::ParameterError("cycles must be at least 1");
+  gait::kDrivenCyclesRange.check("cycles", cycles);
   const auto options = experiment_options(data, events, subject, params, cycle, harmonics, hip_y_scale, thigh_scale,
                                           hip_y_offset, leg_length_scale, events_method, model);
   double kk = 0, cc = 0;
@@ -345,7 +345,7 @@ py::dict walk(int strides, std::optional<std::string> state_file, std::optional<
               std::optional<std::string> params, const std::string& cpg, std::optional<double> k, std::optional<double> c,
               bool healthy_joint_limits, const std::string& model, std::optional<std::string> subject,
               std::optional<std::string> gait_name) {
-  if (strides < 1) throw gait::ParameterError("strides must be at least 1");
+  gait::kWalkStridesRange.check("strides", strides);
   gait::CoupledGaitOptions mo;
   mo.prosthesis_model = model;
   mo.params_dir = text_or_empty(params);
@@ -372,7 +372,7 @@ py::dict walk(int strides, std::optional<std::string> state_file, std::optional<
   so.eta_file = text_or_empty(eta_file);
   so.state_file = text_or_empty(state_file);
   so.paper_g = paper_g;
-  so.cpg_phase = cpg_phase.value_or(-1);
+  if (cpg_phase) so.cpg_phase = gait::kCpgPhaseRange.check("cpg_phase", *cpg_phase);
   so.params_dir = mo.params_dir;
   const gait::WalkResult w = interruptible([&] {
     const gait::CoupledGaitModel walker(mo);

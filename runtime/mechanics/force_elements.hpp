@@ -186,6 +186,9 @@ const ModelDescriptor& knee_model(const MultibodySystem& system);
 // N s/m; the single-axis unit: N m/rad, N m s/rad). Outside, a ParameterError names `option`, the
 // value and this range; inside, the value is returned.
 double checked_knee_stiffness(const std::string& option, double k);
+// Damping that follows the stiffness, c = ratio k (the paper's prosthesis: 0.05 s): period_sweep
+// and gait_continuation --c-over-k.
+constexpr InputRange kDampingOverStiffnessRange{0, 10};
 double checked_knee_damping(const std::string& option, double c);
 // `p` with the knee's knee_fit stiffness and damping replaced by `k` when positive and `c` when
 // non-negative.

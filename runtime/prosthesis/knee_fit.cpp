@@ -366,7 +366,7 @@ void check_fit_options(const std::vector<const ProsthesisExperiment*>& experimen
   if (experiments.empty()) throw ParameterError("fit_knee: no measured cycle to fit");
   if (o.free.empty()) throw ParameterError("fit_knee: no free parameter (--free)");
   check_range("--max-iterations", o.max_iterations, 0, 10000);
-  check_range("--cycles (simulated cycles per evaluation)", o.cycles, 1, 10000);
+  kDrivenCyclesRange.check("--cycles (simulated cycles per evaluation)", o.cycles);
   check_range("relative finite-difference step", o.relative_step, 1e-10, 0.1);
 }
 

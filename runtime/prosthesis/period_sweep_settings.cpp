@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "runtime/mechanics/force_elements.hpp"
+#include "runtime/prosthesis/prosthesis_experiment.hpp"
 #include "runtime/support/parameters.hpp"
 #include "runtime/support/resumable_results.hpp"
 
@@ -82,9 +84,9 @@ void PeriodSweepSettings::validate() const {
     if (c1 && c2) throw ParameterError("c and c/k cannot both be swept");
   }
   if (!std::isnan(k)) check_range("base k [N/m]", k, 0, 1e7);
-  check_range("c/k [s]", c_over_k, 0, 10);
+  kDampingOverStiffnessRange.check("c/k [s]", c_over_k);
   if (!std::isnan(c)) check_range("fixed c [N s/m]", c, 0, 1e6);
-  check_range("cycles", cycles, 1, 100000);
+  kDrivenCyclesRange.check("cycles", cycles);
   check_range("transient cycles", transient, 0, cycles - 1);
   check_range("output rows per cycle", output_per_cycle, 1, 100000);
   check_range("section phase", section_phase, 0, 0.999999);

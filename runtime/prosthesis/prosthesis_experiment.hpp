@@ -77,6 +77,10 @@ struct ProsthesisRun {
   bool ok() const { return sim.ok(); }
 };
 
+// Driving cycles of one simulation: prosthesis_sim --cycles, fit_knee --cycles, period_sweep
+// --cycles, Python's cycles.
+constexpr InputRange kDrivenCyclesRange{1, 1e5};
+
 class ProsthesisExperiment {
  public:
   explicit ProsthesisExperiment(const ProsthesisExperimentOptions& options);

@@ -1,5 +1,7 @@
 #include "runtime/support/parallel_map.hpp"
 
+#include "runtime/support/run_options.hpp"
+
 #include <unistd.h>
 
 #include <cmath>
@@ -12,6 +14,7 @@
 namespace gait {
 
 unsigned resolve_thread_count(unsigned n_threads) {
+  kThreadsRange.check("threads (0: all cores)", n_threads);
   if (n_threads != 0) return n_threads;
   unsigned hw = std::thread::hardware_concurrency();
   return hw == 0 ? 1u : hw;

@@ -166,6 +166,18 @@ int ParameterSet::line(const std::string& name) const {
   return it == entries_.end() ? 0 : it->second.line;
 }
 
+double InputRange::check(const std::string& given_as, double value) const {
+  const bool inside = std::isfinite(value) && (lower_open ? value > lower : value >= lower) &&
+                      (upper_open ? value < upper : value <= upper);
+  if (!inside) {
+    std::ostringstream os;
+    os << given_as << " = " << value << " is outside the allowed range " << (lower_open ? "(" : "[") << lower << ", "
+       << upper << (upper_open ? ")" : "]");
+    throw ParameterError(os.str());
+  }
+  return value;
+}
+
 double check_range(const std::string& what, double value, double lo, double hi) {
   if (!std::isfinite(value) || value < lo || value > hi) {
     std::ostringstream os;

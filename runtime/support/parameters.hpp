@@ -86,4 +86,15 @@ const std::vector<std::string>& known_parameter_names(const std::string& file);
 // Refuses NaN/inf and values outside [lo, hi] with a message naming `what`.
 double check_range(const std::string& what, double value, double lo, double hi);
 
+// The range of one user input, declared once beside the parameter it bounds and checked wherever
+// the value comes from: a command-line flag, a Python argument, a parameter file. An end is
+// excluded when its `*_open` flag is set ([0, 1) for a phase).
+struct InputRange {
+  double lower, upper;
+  bool lower_open = false, upper_open = false;
+  // `value`, or a ParameterError "<given_as> = <value> is outside the allowed range [lower, upper]"
+  // (NaN and infinities are always outside).
+  double check(const std::string& given_as, double value) const;
+};
+
 }  // namespace gait

@@ -8,8 +8,12 @@
 #include <functional>
 
 #include "runtime/support/interrupt.hpp"
+#include "runtime/support/parameters.hpp"
 
 namespace gait {
+
+// Threads of one process (0: all cores): every --threads, Python's threads.
+constexpr InputRange kThreadsRange{0, 1e6};
 
 struct RunOptions {
   unsigned threads = 0;                      // work items in parallel; 0 = all cores

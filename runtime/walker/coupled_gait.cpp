@@ -14,7 +14,7 @@ const std::vector<std::string>& coupled_coordinate_order() {
 WalkSettings WalkSettings::from(const ParameterSet& s) {
   WalkSettings w;
   w.contact_force_scale = s.get_positive("contact_force_scale", "N");
-  w.cpg_phase = check_range(s.source() + ": parameter 'cpg_initial_phase'", s.get("cpg_initial_phase", "1"), 0, 0.999999);
+  w.cpg_phase = kCpgPhaseRange.check(s.source() + ": parameter 'cpg_initial_phase'", s.get("cpg_initial_phase", "1"));
   w.min_swing_time = s.get_nonnegative("min_swing_time", "s");
   w.min_step_reach = s.get("min_step_reach", "m");
   w.max_stride_time = s.get_positive("max_stride_time", "s");

@@ -27,6 +27,10 @@ namespace gait {
 // The coordinate order of z (Eq. 15) with the four-bar prosthesis.
 const std::vector<std::string>& coupled_coordinate_order();
 
+// The initial CPG phase, a fraction of the CPG's period ([0, 1)): walk.yaml's cpg_initial_phase,
+// --cpg-phase, an eta file's cpg_phase and Python's cpg_phase.
+constexpr InputRange kCpgPhaseRange{0, 1, false, true};
+
 struct WalkSettings {
   double contact_force_scale = 100;  // N, F_ref of the CPG contact flags
   double cpg_phase = 0.463667;        // initial CPG phase (fraction of the period after hip2's upward crossing)

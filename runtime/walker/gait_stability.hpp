@@ -48,6 +48,8 @@ struct SettleResult {
   std::vector<double> stride_times, stride_lengths;  // s, m, per iterate
   std::string message;           // why it stopped early (empty: all iterates done)
 };
+// The settle's iterates of F: find_gait --settle, gait_continuation --settle.
+constexpr InputRange kSettleIteratesRange{0, 1e4};
 // From the point of G with section coordinates `start`, `iterates` + 1 evaluations of F.
 // `label` prefixes the progress lines on stderr (empty: quiet).
 SettleResult settle(const SectionMap& F, const Eigen::VectorXd& start, int iterates, const std::string& label = "");

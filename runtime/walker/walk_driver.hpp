@@ -24,6 +24,8 @@ struct WalkResult {
 // The state y of a row of a walk's trajectory (t, coordinates, rates, outputs, internal states
 // last), e.g. the row recorded at a strike event.
 std::vector<double> state_of_row(const CoupledGaitModel& model, const std::vector<double>& row);
+// The strides of a walk: walk --strides, gait_continuation --strides, Python's strides.
+constexpr InputRange kWalkStridesRange{1, 1e6};
 // Simulates from y0 at t = 0 until `strides` strides are complete (the trajectory is cut at the
 // end of the last one), a fall, no new stride within settings.max_stride_time, settings.max_time
 // (when set), or a failure.

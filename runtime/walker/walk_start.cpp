@@ -27,9 +27,8 @@ WalkStart choose_walk_start(const CoupledGaitModel& model, WalkStartOptions o) {
   double file_phase = -1;
   if (!o.eta_file.empty()) s.eta = read_eta_file(o.eta_file, &file_phase), s.source = o.eta_file;
   s.settings = model.walk_settings();
-  if (o.cpg_phase >= 0) s.settings.cpg_phase = check_range("--cpg-phase", o.cpg_phase, 0, 0.999999);
-  else if (o.cpg_phase != -1) throw ParameterError("--cpg-phase must lie in [0, 1)");
-  else if (file_phase != -1) s.settings.cpg_phase = check_range(o.eta_file + ": cpg_phase", file_phase, 0, 0.999999);
+  if (o.cpg_phase) s.settings.cpg_phase = kCpgPhaseRange.check("--cpg-phase", *o.cpg_phase);
+  else if (file_phase != -1) s.settings.cpg_phase = kCpgPhaseRange.check(o.eta_file + ": cpg_phase", file_phase);
   const std::vector<double> cpg0 = model.drive()->limit_cycle_state(s.settings.cpg_phase, &s.cpg_period);
   if (!o.state_file.empty()) {
     s.y0 = read_state_file(o.state_file, model);

@@ -18,7 +18,7 @@ struct WalkStartOptions {
   std::string eta_file;           // {"eta": [...], "cpg_phase": p} or [10 numbers]
   std::string state_file;         // {"names": [...], "y": [...]}
   bool paper_g = false;           // the paper's optimal particle g (section 3.3)
-  double cpg_phase = -1;          // [0, 1); -1: the eta file's, else the model's walk settings
+  std::optional<double> cpg_phase;  // kCpgPhaseRange; none: the eta file's, else the model's walk settings
   std::string params_dir;         // for the default state file
 };
 
