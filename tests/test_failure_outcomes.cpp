@@ -253,6 +253,34 @@ TEST(ExitStatus, BadInputIs2AndWritesNothing) {
   EXPECT_EQ(files_in(dir / "out"), 0u);
 }
 
+// Every flag with a declared range (InputRange beside its parameter) refuses a value outside it
+// with exit status 2 and the flag's name, before any work; in particular a value that was a
+// "not given" sentinel (-1 for --cpg-phase and --c-over-k) is not taken as "use the default".
+TEST(ExitStatus, AFlagOutsideItsDeclaredRangeIs2NamingTheFlag) {
+  TempDir dir;
+  const std::string state = std::string(GAIT_SOURCE_DIR) + "/docs/results/gait_search/fixed_point_state.json";
+  struct Case {
+    std::string app, args, flag;
+  };
+  const std::vector<Case> cases = {
+      {"walk", "--cpg-phase -1 --strides 1", "--cpg-phase"},
+      {"walk", "--cpg-phase 1 --strides 1", "--cpg-phase"},
+      {"find_gait", "--cpg-phase -1", "--cpg-phase"},
+      {"find_gait", "--settle -1", "--settle"},
+      {"gait_continuation", "--start-state " + quote(state) + " --k 20400 --c-over-k -1", "--c-over-k"},
+      {"gait_continuation", "--start-state " + quote(state) + " --k 20400 --strides 0", "--strides"},
+      {"prosthesis_sim", "--cycles 0", "--cycles"},
+      {"fit_knee", "--cycles 200000", "--cycles"},
+  };
+  for (const auto& [app, args, flag] : cases) {
+    const AppRun r = run_app_cmd(app, args + " --out out", dir);
+    EXPECT_EQ(r.status, exit_bad_input) << app << " " << args << ": " << r.err;
+    EXPECT_NE(r.err.find("error: " + flag), std::string::npos) << app << " " << args << ": " << r.err;
+    EXPECT_NE(r.err.find("outside the allowed range"), std::string::npos) << app << " " << args << ": " << r.err;
+    EXPECT_EQ(files_in(dir / "out"), 0u) << app << " " << args;
+  }
+}
+
 // Exit status 5 (singular four-bar) has no path from the apps' inputs: with the knee free, the
 // linkage driven into its lock meets a turning point of a22, not a rank loss (KneeTorquedIntoLock
 // above); only a prescribed knee reaches it (KneeForcedPastLockIsSingularConstraint), whose

@@ -438,7 +438,7 @@ def test_messages_name_the_python_parameters_not_the_apps_options():
         (lambda: gaitgen.simulate_prosthesis(cycles=1, model="no_such_knee"), r"^model 'no_such_knee' is not"),
         (lambda: gaitgen.walk(gait="nobody"), r"^gait 'nobody' is not a named gait"),
         (lambda: gaitgen.walk(paper_g=True, eta=[0.0] * 10), r"^give one of eta, eta_file, state_file and paper_g$"),
-        (lambda: gaitgen.walk(strides=1, cpg_phase=-0.5), r"^cpg_phase must lie in"),
+        (lambda: gaitgen.walk(strides=1, cpg_phase=-0.5), r"^cpg_phase = -0.5 is outside the allowed range \[0, 1\)$"),
         (lambda: gaitgen.simulate_prosthesis(cycles=1, hip_y_scale=5), r"^hip_y_scale = 5 is outside"),
         (lambda: gaitgen.simulate_prosthesis(cycles=1, harmonics=0), r"^harmonics = 0 is outside"),
         (lambda: gaitgen.fit_knee(max_iterations=-1), r"^max_iterations = -1 is outside"),
