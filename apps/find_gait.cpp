@@ -45,7 +45,7 @@ struct FindGaitOptions {
   std::string out = "out/gait", params, cpg_file = "cpg_human.yaml", start_file, start_state_file, model_name = "prosthesis";
   int max_strides = 200, settle = 8, refine_iterations = 30;
   std::optional<double> cpg_phase;
-  std::optional<double> hydraulic_k, hydraulic_c;  // default: the constants file's
+  KneeConstantOptions knee;
   bool central = false, difference_jacobian = false;
   ReferenceOptions reference;
 };
@@ -71,8 +71,7 @@ void add_find_gait_options(CLI::App& app, FindGaitOptions& o) {
                  "CPG phase the map resets to at heel strike, in [0, 1) (default: the --start file's, else params/walk.yaml)");
   app.add_option("--start", o.start_file, "Eq. (18) JSON file ({\"eta\": [...], \"cpg_phase\": p}) iterated --settle times as a second candidate");
   add_prosthesis_model_options(app, o.model_name);
-  app.add_option("--k", o.hydraulic_k, "knee stiffness (four-bar: hydraulic k [N/m]; default: the constants file's)");
-  app.add_option("--c", o.hydraulic_c, "knee damping (four-bar: hydraulic c [N s/m]; default: the constants file's)");
+  o.knee.add_to(app);
   app.add_option("--start-state", o.start_state_file,
                  "full state on the section ({\"names\", \"y\"}, e.g. another run's fixed_point_state.json) as a candidate, "
                  "iterated --settle times: continuation from a neighbouring parameter value");
@@ -88,8 +87,8 @@ std::string journal_fingerprint(const FindGaitOptions& o, double cpg_phase, cons
   return "find_gait v2 particles=" + std::to_string(pso.particles) + " iterations=" + std::to_string(pso.iterations) +
          " seed=" + std::to_string(pso.seed) + " w=" + format_field(pso.inertia) + " c1=" + format_field(pso.c1) +
          " c2=" + format_field(pso.c2) + " params=" + (o.params.empty() ? "default" : o.params) + " cpg=" + o.cpg_file +
-         " phase=" + format_field(cpg_phase) + " k=" + format_field(o.hydraulic_k.value_or(0)) +
-         " c=" + format_field(o.hydraulic_c.value_or(-1)) +
+         " phase=" + format_field(cpg_phase) + " k=" + format_field(o.knee.stiffness.value_or(0)) +
+         " c=" + format_field(o.knee.damping.value_or(-1)) +
          " inputs=" + inputs_fingerprint({o.params.empty() ? default_params_dir() : o.params}) +
          (subject_file.empty() ? "" : " model=" + o.model_name + " subject=" + inputs_fingerprint({subject_file}));
 }
@@ -106,8 +105,7 @@ GaitFinderOptions gait_finder_options(FindGaitOptions& o) {
   fo.map.model.cpg_file = o.cpg_file;
   fo.map.model.prosthesis_model = o.model_name;
   fo.map.model.body = subject_body_option(subject_file, o.model_name, o.params);
-  if (o.hydraulic_k) fo.map.model.hydraulic_stiffness = checked_knee_stiffness("--k", *o.hydraulic_k);
-  if (o.hydraulic_c) fo.map.model.hydraulic_damping = checked_knee_damping("--c", *o.hydraulic_c);
+  o.knee.apply(fo.map.model);
   double file_phase = -1;
   if (!o.start_file.empty()) fo.start_eta = read_eta_file(o.start_file, &file_phase), fo.start_label = "start " + o.start_file;
   // The CPG phase of the reset at heel strike (PoincareMap: the model's walk settings).

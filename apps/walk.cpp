@@ -48,7 +48,7 @@ struct WalkOptions {
   std::string eta_text, out = "out/walk", params_dir, cpg_file = "cpg_human.yaml", model_name = "prosthesis";
   bool no_healthy_limits = false;
   int strides = 5;
-  std::optional<double> hydraulic_k, hydraulic_c;  // default: the constants file's
+  KneeConstantOptions knee;
   bool quiet = false, opensim = false;
   ReferenceOptions reference;
   std::string gait_name;
@@ -68,8 +68,7 @@ void add_walk_options(CLI::App& app, WalkOptions& o) {
   app.add_option("--cpg-phase", o.start.cpg_phase, "initial CPG phase in [0, 1) (default: the eta file's cpg_phase, else params/walk.yaml cpg_initial_phase)");
   app.add_option("--cpg", o.cpg_file, "CPG parameter file in the parameter folder (default cpg_human.yaml, the human-like gait search's; cpg_walk.yaml: the earlier walking network; cpg.yaml: fitted to the measured gait)");
   add_prosthesis_model_options(app, o.model_name, " (a model other than prosthesis starts from params/human_gait_start.json)");
-  app.add_option("--k", o.hydraulic_k, "knee stiffness (four-bar: hydraulic k [N/m]; default: the constants file's)");
-  app.add_option("--c", o.hydraulic_c, "knee damping (four-bar: hydraulic c [N s/m]; default: the constants file's)");
+  o.knee.add_to(app);
   app.add_flag("--quiet", o.quiet, "no progress on stderr");
   add_opensim_option(app, o.opensim);
   app.add_option("--gait", o.gait_name,
@@ -93,8 +92,7 @@ CoupledGaitOptions walk_model_options(const WalkOptions& o, const std::string& s
   CoupledGaitOptions mo;
   mo.params_dir = o.params_dir;
   mo.prosthesis_model = o.model_name;
-  if (o.hydraulic_k) mo.hydraulic_stiffness = checked_knee_stiffness("--k", *o.hydraulic_k);
-  if (o.hydraulic_c) mo.hydraulic_damping = checked_knee_damping("--c", *o.hydraulic_c);
+  o.knee.apply(mo);
   mo.cpg_file = o.cpg_file;
   mo.healthy_joint_limits = !o.no_healthy_limits;
   mo.body = subject_body_option(subject_file, o.model_name, o.params_dir);

@@ -1,5 +1,6 @@
 #include "runtime/interface/shared_options.hpp"
 
+#include "runtime/mechanics/force_elements.hpp"
 #include "runtime/mechanics/model_loading.hpp"
 
 namespace gait {
@@ -12,6 +13,16 @@ void add_prosthesis_model_options(CLI::App& app, std::string& model, const std::
       "--cache", [](const std::string& dir) { set_model_cache_dir(dir); },
       "folder of the compiled --model PATH.yaml (default: $GAIT_MODEL_CACHE, else $XDG_CACHE_HOME/gaitgen, else "
       "~/.cache/gaitgen)");
+}
+
+void KneeConstantOptions::add_to(CLI::App& app) {
+  app.add_option("--k", stiffness, "knee stiffness (four-bar: hydraulic k [N/m]; default: the constants file's)");
+  app.add_option("--c", damping, "knee damping (four-bar: hydraulic c [N s/m]; default: the constants file's)");
+}
+
+void KneeConstantOptions::apply(CoupledGaitOptions& model) const {
+  if (stiffness) model.hydraulic_stiffness = checked_knee_stiffness("--k", *stiffness);
+  if (damping) model.hydraulic_damping = checked_knee_damping("--c", *damping);
 }
 
 void add_experiment_options(CLI::App& app, ProsthesisExperimentOptions& o) {
