@@ -384,14 +384,10 @@ const ModelDescriptor& knee_model(const MultibodySystem& system) {
   throw ParameterError("no subsystem of the model has a knee (a description with 'knee_fit: {k: ..., c: ...}')");
 }
 
-namespace {
-constexpr double kKneeStiffnessMax = 1e7, kKneeDampingMax = 1e6;
-}  // namespace
-
 double checked_knee_stiffness(const std::string& option, double k) {
-  if (!(std::isfinite(k) && k > 0 && k <= kKneeStiffnessMax)) {
+  if (!(std::isfinite(k) && k > kKneeStiffnessRange.lower && k <= kKneeStiffnessRange.upper)) {
     std::ostringstream os;
-    os << option << " = " << k << ": a knee stiffness must be above 0 and at most " << kKneeStiffnessMax
+    os << option << " = " << k << ": a knee stiffness must be above 0 and at most " << kKneeStiffnessRange.upper
        << " (N/m for the four-bar's cylinder, N m/rad for the single-axis knee)";
     throw ParameterError(os.str());
   }
@@ -399,9 +395,9 @@ double checked_knee_stiffness(const std::string& option, double k) {
 }
 
 double checked_knee_damping(const std::string& option, double c) {
-  if (!(std::isfinite(c) && c >= 0 && c <= kKneeDampingMax)) {
+  if (!(std::isfinite(c) && c >= kKneeDampingRange.lower && c <= kKneeDampingRange.upper)) {
     std::ostringstream os;
-    os << option << " = " << c << ": a knee damping must lie in [0, " << kKneeDampingMax
+    os << option << " = " << c << ": a knee damping must lie in [0, " << kKneeDampingRange.upper
        << "] (N s/m for the four-bar's cylinder, N m s/rad for the single-axis knee)";
     throw ParameterError(os.str());
   }

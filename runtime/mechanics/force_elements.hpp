@@ -185,6 +185,7 @@ const ModelDescriptor& knee_model(const MultibodySystem& system);
 // once: finite, 0 < k <= 1e7 and 0 <= c <= 1e6 in the knee's units (the four-bar's cylinder: N/m,
 // N s/m; the single-axis unit: N m/rad, N m s/rad). Outside, a ParameterError names `option`, the
 // value and this range; inside, the value is returned.
+constexpr InputRange kKneeStiffnessRange{0, 1e7, true, false}, kKneeDampingRange{0, 1e6};
 double checked_knee_stiffness(const std::string& option, double k);
 // Damping that follows the stiffness, c = ratio k (the paper's prosthesis: 0.05 s): period_sweep
 // and gait_continuation --c-over-k.

@@ -18,17 +18,17 @@ const SweepParameter kAllParameters[] = {SweepParameter::k,           SweepParam
 void check_axis_values(const SweepAxis& a, const std::string& what) {
   check_range(what + " points", a.points, 1, 1e6);
   const std::string name = std::string(what) + " (" + parameter_name(a.parameter) + ") ";
-  double lo = 0, hi = 0;
+  InputRange range = kKneeStiffnessRange;
   switch (a.parameter) {
-    case SweepParameter::k: lo = 0, hi = 1e7; break;
-    case SweepParameter::c: lo = 0, hi = 1e6; break;
-    case SweepParameter::c_over_k: lo = 0, hi = 10; break;
+    case SweepParameter::k: range = kKneeStiffnessRange; break;
+    case SweepParameter::c: range = kKneeDampingRange; break;
+    case SweepParameter::c_over_k: range = kDampingOverStiffnessRange; break;
     case SweepParameter::hip_y_scale:
-    case SweepParameter::thigh_scale: lo = 0, hi = 3; break;
-    case SweepParameter::hip_y_offset: lo = -0.5, hi = 0.5; break;
+    case SweepParameter::thigh_scale: range = kDriveScaleRange; break;
+    case SweepParameter::hip_y_offset: range = kHipHeightOffsetRange; break;
   }
-  check_range(name + "from", a.from, lo, hi);
-  check_range(name + "to", a.to, lo, hi);
+  range.check(name + "from", a.from);
+  range.check(name + "to", a.to);
 }
 
 }  // namespace
@@ -83,9 +83,9 @@ void PeriodSweepSettings::validate() const {
     const bool c2 = axis2->parameter == SweepParameter::c || axis2->parameter == SweepParameter::c_over_k;
     if (c1 && c2) throw ParameterError("c and c/k cannot both be swept");
   }
-  if (!std::isnan(k)) check_range("base k [N/m]", k, 0, 1e7);
+  if (!std::isnan(k)) kKneeStiffnessRange.check("base k [N/m]", k);
   kDampingOverStiffnessRange.check("c/k [s]", c_over_k);
-  if (!std::isnan(c)) check_range("fixed c [N s/m]", c, 0, 1e6);
+  if (!std::isnan(c)) kKneeDampingRange.check("fixed c [N s/m]", c);
   kDrivenCyclesRange.check("cycles", cycles);
   check_range("transient cycles", transient, 0, cycles - 1);
   check_range("output rows per cycle", output_per_cycle, 1, 100000);

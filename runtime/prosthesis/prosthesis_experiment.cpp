@@ -18,8 +18,8 @@ ProsthesisExperiment::ProsthesisExperiment(const ProsthesisExperimentOptions& op
   if (options_.gait_csv.empty()) options_.gait_csv = default_gait_csv_path();
   if (options_.events_csv.empty()) options_.events_csv = default_gait_events_path();
   if (options_.subject_file.empty()) options_.subject_file = shared_file("data/gait_primary.subject.yaml");
-  check_range("--hip-y-scale", options_.drive.hip_y_scale, 0.0, 3.0);
-  check_range("--thigh-scale", options_.drive.thigh_scale, 0.0, 3.0);
+  kDriveScaleRange.check("--hip-y-scale", options_.drive.hip_y_scale);
+  kDriveScaleRange.check("--thigh-scale", options_.drive.thigh_scale);
   check_range("--harmonics", options_.harmonics, 1, 40);
   const ParameterSet subject = ParameterSet::load(options_.subject_file);
   const ModelDescriptor* description = &prosthesis_model(options_.model);
@@ -69,7 +69,7 @@ ProsthesisExperiment::ProsthesisExperiment(const ProsthesisExperimentOptions& op
     stance_clearance_ = {min_clearance, max_clearance};
     hip_y_offset_ = 0.5 * (min_clearance + max_clearance) + penetration;
   } else {
-    hip_y_offset_ = check_range("--hip-y-offset [m]", options_.drive.hip_y_offset, -0.5, 0.5);
+    hip_y_offset_ = kHipHeightOffsetRange.check("--hip-y-offset [m]", options_.drive.hip_y_offset);
   }
   drive_options.drive.hip_y_offset = hip_y_offset_;
   drive_ = std::make_unique<HipDrive>(cycle_, drive_options);
@@ -150,8 +150,8 @@ TunableParameter ProsthesisExperiment::tunable(const std::string& alias) const {
 }
 
 ProsthesisRun ProsthesisExperiment::simulate(double k, double c, int cycles, int output_per_cycle) const {
-  check_range("hydraulic stiffness k [N/m]", k, 0.0, 1e7);
-  check_range("hydraulic damping c [N s/m]", c, 0.0, 1e6);
+  kKneeStiffnessRange.check("hydraulic stiffness k [N/m]", k);
+  kKneeDampingRange.check("hydraulic damping c [N s/m]", c);
   return simulate({{tunable("k").name, k}, {tunable("c").name, c}}, cycles, output_per_cycle);
 }
 

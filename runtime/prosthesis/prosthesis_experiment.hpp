@@ -80,6 +80,10 @@ struct ProsthesisRun {
 // Driving cycles of one simulation: prosthesis_sim --cycles, fit_knee --cycles, period_sweep
 // --cycles, Python's cycles.
 constexpr InputRange kDrivenCyclesRange{1, 1e5};
+// The drive's factors on the measured hip height excursion and thigh motion (--hip-y-scale,
+// --thigh-scale) and its hip height offset [m] (--hip-y-offset): the experiment's options and the
+// period sweep's axes.
+constexpr InputRange kDriveScaleRange{0, 3}, kHipHeightOffsetRange{-0.5, 0.5};
 
 class ProsthesisExperiment {
  public:
