@@ -29,6 +29,11 @@ if(GAIT_SANITIZE)
   # faster (knee_fit.cpp 34.9 -> 21.9 s, one run each), which outweighs the slower tests in CI's
   # time. The kernels keep their own -O3 (GAIT_KERNEL_FLAGS, later on their command line).
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all -g1 -O1)
+  # GCC 12's maybe-uninitialized analysis at -O1 under the instrumentation flags libstdc++'s own
+  # <regex> (std::function inside its automaton) in every file that builds a std::regex, a false
+  # positive of that combination. The release build keeps the warning, as an error in CI, on the
+  # same code, so the sanitizer build leaves this one class out and prints no warning.
+  add_compile_options(-Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
   # The sanitizer build compiles the kernels once (baseline only; the clones compute the same
   # bits): instrumenting three clones of the coupled kernels took 130 s instead of 37 s per file.

@@ -75,11 +75,3 @@ set_source_files_properties(integration/fast_nvector.cpp integration/eigen_linea
 
 add_library(gait_runtime INTERFACE)
 target_link_libraries(gait_runtime INTERFACE gait_interface)
-
-# libstdc++'s <regex>, instantiated in stride_import.cpp, warns maybe-uninitialized inside its own
-# code when compiled at -O1 with the sanitizers' instrumentation (a false positive of that
-# combination; the release build does not warn). The sanitizer build silences that one warning in
-# that one file, so CI's builds print none.
-if(GAIT_SANITIZE)
-  set_source_files_properties(signals/stride_import.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
-endif()
