@@ -108,7 +108,7 @@ nlohmann::json report_json(const GaitFinderOptions& options, const GaitFinderRes
                    {"gait_quality", "gait_quality.json (last cycle of the long run)"},
                    {"all_quality_targets_met", quality.all_targets_met()}};
   const CoupledGaitModel& model = *found.model;
-  j["body"] = model.body() ? model.body()->to_json() : nlohmann::json("default (models/healthy.yaml, MODEL.md 'Body parameters')");
+  j["body"] = body_json(model.body());
   j["paper"] = {{"f_min", 1.448}, {"largest_modulus", 5.94}, {"strides_before_fall", 5}};
   j["cost_definition"] = "swarm: f = |S (P(eta) - eta)| over Eq. (18)'s 10 numbers, S = 1 on angles [rad], 0.1 s on rates "
                          "[rad/s], CPG reset at heel strike; refinement: |S (F(s) - s)| over the 46 section coordinates, "

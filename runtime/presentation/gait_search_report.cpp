@@ -73,7 +73,7 @@ double write_gait_search_report(const GaitSearchProblem& problem, const GaitSear
                          {"start", problem.start()[i]}, {"best", r.best_x[i]}});
   j["best_cost"] = r.best_cost;
   j["model"] = run.model;
-  j["body"] = settings.body ? settings.body->to_json() : nlohmann::json("default (models/healthy.yaml, MODEL.md 'Body parameters')");
+  j["body"] = body_json(settings.body.get());
   j["best_run"] = r.best_island;
   j["best_walk"] = {{"outcome", outcome_name(run.best.outcome)}, {"message", run.best.message}, {"strides", run.best.strides},
                     {"periodicity", run.best.periodicity}, {"all_targets_met", run.best.quality.all_targets_met()}};

@@ -244,7 +244,7 @@ nlohmann::json walk_summary_json(const CoupledGaitModel& model, const WalkStart&
     per.push_back({{"t_start", s.t_start}, {"t_end", s.t_end}, {"duration", s.duration}, {"length", s.length}, {"speed", s.speed}});
   j["strides"] = per;
   j["t_end_s"] = w.run.t_end;
-  j["body"] = model.body() ? model.body()->to_json() : nlohmann::json("default (models/healthy.yaml, MODEL.md 'Body parameters')");
+  j["body"] = body_json(model.body());
   j["total_mass_kg"] = model.total_mass();
   j["eta"] = std::vector<double>(start.eta.begin(), start.eta.end());
   j["eta_source"] = d.start_source;

@@ -35,7 +35,10 @@ EventSpec CoupledGaitModel::fall_event() const {
 }
 
 SolverOptions CoupledGaitModel::walking_solver_options(const std::string& params_dir) {
-  const ParameterSet solver_file = load_params(params_dir, "solver.yaml");
+  return walking_solver_options(load_params(params_dir, "solver.yaml"));
+}
+
+SolverOptions CoupledGaitModel::walking_solver_options(const ParameterSet& solver_file) {
   SolverOptions o = SolverOptions::from(solver_file);
   o.use_tolerances(solver_file, "walker");
   return o;
@@ -49,8 +52,10 @@ CoupledGaitModel::CoupledGaitModel(const CoupledGaitOptions& o) {
       std::vector<const ModelDescriptor*>{find_model("healthy"), &prosthesis_model(o.prosthesis_model)});
   contact_ = ContactParameters::from(o.contact_parameters ? *o.contact_parameters : load_params(params_dir_, "contact.yaml"));
   walk_ = o.walk_settings ? *o.walk_settings : WalkSettings::from(load_params(params_dir_, "walk.yaml"));
-  solver_ = o.solver_options ? *o.solver_options : walking_solver_options(params_dir_);
-  fall_hip_height_ = load_params(params_dir_, "solver.yaml").get("fall_hip_height", "m");
+  // solver.yaml, read once: the integrator's settings (unless given) and the fall's height.
+  const ParameterSet solver_file = load_params(params_dir_, "solver.yaml");
+  solver_ = o.solver_options ? *o.solver_options : walking_solver_options(solver_file);
+  fall_hip_height_ = solver_file.get("fall_hip_height", "m");
 
   const ParameterSet prosthesis = prosthesis_constants(params_dir_, o.prosthesis_model);
   system_->apply_parameters(prosthesis);  // its description parameters (the cylinder's mounts), as the driven prosthesis does

@@ -95,6 +95,7 @@ class CoupledGaitModel {
   // <params_dir>/solver.yaml's settings with the walker's own tolerances (walker_*): what a model
   // built without explicit solver options integrates with.
   static SolverOptions walking_solver_options(const std::string& params_dir);
+  static SolverOptions walking_solver_options(const ParameterSet& solver_file);  // the same from the file's contents
   std::string params_dir() const { return params_dir_; }
   // The person's body the model was built with; null for the default body.
   const SubjectBody* body() const { return body_.get(); }

@@ -170,4 +170,8 @@ std::shared_ptr<const SubjectBody> subject_body_option(const std::string& subjec
   return std::make_shared<const SubjectBody>(load_subject_body(subject_file, prosthesis_model, params_dir));
 }
 
+nlohmann::json body_json(const SubjectBody* body) {
+  return body ? body->to_json() : nlohmann::json("default (models/healthy.yaml, MODEL.md 'Body parameters')");
+}
+
 }  // namespace gait

@@ -96,5 +96,7 @@ SubjectBody load_subject_body(const std::string& subject_file, const std::string
 // the prosthesis `prosthesis_model`; null without one (the descriptions' default body).
 std::shared_ptr<const SubjectBody> subject_body_option(const std::string& subject_file, const std::string& prosthesis_model,
                                                        const std::string& params_dir);
+// A report's "body" entry: the person's body (to_json), or, for null, the descriptions' default.
+nlohmann::json body_json(const SubjectBody* body);
 
 }  // namespace gait
