@@ -8,7 +8,7 @@
 #   integration   CVODE(S): the simulator, its linear solver and vector arithmetic
 #   signals       measured gait records, periodic (Fourier) signals, period detection
 #   control       the Matsuoka CPG and its joint drive
-#   numerics      fixed points, particle swarm, CMA-ES
+#   numerics      fixed points, particle swarm, CMA-ES, NSGA-II and Pareto utilities
 #   prosthesis    the driven prosthesis (section 3.2): experiment, knee fit, period sweeps
 #   walker        the coupled walker (section 3.3): Eq. (18), Poincare maps, stability, quality, search
 #   presentation  figures (gnuplot), stick figures, the animation page, OpenSim files
