@@ -11,6 +11,7 @@
 #   numerics      fixed points, particle swarm, CMA-ES, NSGA-II and Pareto utilities
 #   prosthesis    the driven prosthesis (section 3.2): experiment, knee fit, period sweeps
 #   walker        the coupled walker (section 3.3): Eq. (18), Poincare maps, stability, quality, search
+#   design        design by simulation: the prosthesis settings that make a subject walk best
 #   presentation  figures (gnuplot), stick figures, the animation page, OpenSim files
 #   interface     the programs' command line (CLI11): its conventions, the options several apps
 #                 share, exit statuses and error reporting
@@ -18,7 +19,7 @@
 # tests/test_layers.cpp checks every runtime file's includes against this order, and that the apps
 # and the Python module include runtime headers only.
 # gait_runtime is all of them, for the apps, tests, benchmarks and the Python module.
-set(GAIT_RUNTIME_LAYERS support mechanics integration signals control numerics prosthesis walker presentation interface CACHE INTERNAL "")
+set(GAIT_RUNTIME_LAYERS support mechanics integration signals control numerics prosthesis walker design presentation interface CACHE INTERNAL "")
 set(gait_layer_deps_support)
 set(gait_layer_deps_mechanics gait_support)
 set(gait_layer_deps_integration gait_mechanics)
@@ -27,7 +28,8 @@ set(gait_layer_deps_control gait_mechanics)
 set(gait_layer_deps_numerics gait_support)
 set(gait_layer_deps_prosthesis gait_integration gait_signals gait_numerics)
 set(gait_layer_deps_walker gait_integration gait_signals gait_control gait_numerics)
-set(gait_layer_deps_presentation gait_walker gait_prosthesis)
+set(gait_layer_deps_design gait_walker)
+set(gait_layer_deps_presentation gait_design gait_prosthesis)
 set(gait_layer_deps_interface gait_presentation CLI11::CLI11)
 foreach(layer ${GAIT_RUNTIME_LAYERS})
   file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)

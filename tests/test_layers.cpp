@@ -27,7 +27,8 @@ const std::map<std::string, std::set<std::string>>& allowed() {
         {"numerics", {"support"}},
         {"prosthesis", {"integration", "signals", "numerics"}},
         {"walker", {"integration", "signals", "control", "numerics"}},
-        {"presentation", {"walker", "prosthesis"}},
+        {"design", {"walker"}},
+        {"presentation", {"design", "prosthesis"}},
         {"interface", {"presentation"}},
     };
     std::map<std::string, std::set<std::string>> closure;

@@ -428,6 +428,54 @@ AnimationPage trajectory_animation(const MultibodySystem& system, const Trajecto
   return page;
 }
 
+namespace {
+
+// The x of a frame's points' centroid.
+double centroid_x(const std::vector<double>& xy) {
+  double sum = 0;
+  for (std::size_t i = 0; i < xy.size(); i += 2) sum += xy[i];
+  return sum / static_cast<double>(xy.size() / 2);
+}
+
+// Appends `page`'s figure, named `name`, to `merged` for frames [0, frames), moved into a frame
+// travelling at the page's mean speed and placed at x = offset.
+void append_side(AnimationPage& merged, const std::string& name, const AnimationPage& page, std::size_t frames, double offset) {
+  const int first_point = static_cast<int>(merged.points.size()), first_group = static_cast<int>(merged.groups.size());
+  for (const std::string& p : page.points) merged.points.push_back(name + " " + p);
+  for (const AnimationGroup& g : page.groups) merged.groups.push_back({name + ": " + g.name, g.colour});
+  for (const AnimationSegment& s : page.segments) merged.segments.push_back({s.from + first_point, s.to + first_point, s.group + first_group});
+  const double x0 = centroid_x(page.xy.front()), x1 = centroid_x(page.xy[frames - 1]);
+  const double speed = frames > 1 ? (x1 - x0) / (page.t[frames - 1] - page.t.front()) : 0;
+  for (std::size_t f = 0; f < frames; ++f) {
+    const double shift = offset - x0 - speed * (page.t[f] - page.t.front());
+    for (std::size_t i = 0; i < page.xy[f].size(); ++i) merged.xy[f].push_back(page.xy[f][i] + (i % 2 == 0 ? shift : 0.0));
+  }
+  for (const AnimationForce& force : page.forces)
+    merged.forces.push_back({force.point + first_point, {force.x.begin(), force.x.begin() + static_cast<long>(frames)},
+                             {force.y.begin(), force.y.begin() + static_cast<long>(frames)}});
+  for (const AnimationCurve& c : page.curves)
+    merged.curves.push_back({name + ": " + c.name, {c.value.begin(), c.value.begin() + static_cast<long>(frames)}});
+}
+
+}  // namespace
+
+AnimationPage side_by_side(const std::vector<std::pair<std::string, AnimationPage>>& pages, double spacing,
+                           const std::string& title, const std::string& note) {
+  if (pages.empty()) throw std::invalid_argument("side_by_side: no pages");
+  std::size_t frames = pages.front().second.t.size();
+  for (const auto& p : pages) frames = std::min(frames, p.second.t.size());
+  if (frames == 0) throw std::invalid_argument("side_by_side: a page has no frames");
+  AnimationPage merged;
+  merged.title = title;
+  merged.note = note;
+  merged.curve_label = pages.front().second.curve_label;
+  merged.t.assign(pages.front().second.t.begin(), pages.front().second.t.begin() + static_cast<long>(frames));
+  merged.xy.resize(frames);
+  for (std::size_t i = 0; i < pages.size(); ++i)
+    append_side(merged, pages[i].first, pages[i].second, frames, spacing * static_cast<double>(i));
+  return merged;
+}
+
 void write_animation_page(const AnimationPage& page, const std::string& path) {
   check_page(page, path);
   AtomicFile file(path);

@@ -66,6 +66,13 @@ constexpr double kAnimationFrameRate = 100;
 AnimationPage trajectory_animation(const MultibodySystem& system, const Trajectory& trajectory, const std::string& title,
                                    const std::string& note);
 
+// Several pages' motions on one page, side by side as on treadmills: each figure in a frame
+// moving at its own mean speed (so it walks in place), the figures `spacing` metres apart from
+// left to right, their groups and curves named "<name>: ..." (the name of each page). The frames
+// are the first page's; each other page contributes its frame of the same number (frames of the
+// same rate from t = 0, so at most one output step apart), up to the shortest page.
+AnimationPage side_by_side(const std::vector<std::pair<std::string, AnimationPage>>& pages, double spacing,
+                           const std::string& title, const std::string& note);
 // Writes the page to `path` atomically. Throws std::invalid_argument naming the path for
 // inconsistent sizes or non-increasing times, std::runtime_error when the file cannot be written.
 void write_animation_page(const AnimationPage& page, const std::string& path);

@@ -93,10 +93,10 @@ void validate(const Figure& figure) {
     if (s.x.size() != s.y.size())
       throw std::invalid_argument(name + ": " + std::to_string(s.x.size()) + " x values but " +
                                   std::to_string(s.y.size()) + " y values");
-    if (s.style != "lines" && s.style != "points" && s.style != "dots" &&
-        s.style != "linespoints")
+    if (s.style != "lines" && s.style != "points" && s.style != "dots" && s.style != "linespoints" &&
+        s.style != "rings" && s.style != "stars" && s.style != "squares")
       throw std::invalid_argument(name + ": unknown style '" + s.style +
-                                  "' (lines, points, dots, linespoints)");
+                                  "' (lines, points, dots, linespoints, rings, stars, squares)");
     bool any = false;
     for (std::size_t i = 0; i < s.x.size() && !any; ++i)
       any = std::isfinite(s.x[i]) && std::isfinite(s.y[i]);
@@ -133,6 +133,9 @@ std::string style_clause(const std::string& style) {
   if (style == "lines") return "with lines lw 2";
   if (style == "linespoints") return "with linespoints lw 2 pt 7 ps 0.6";
   if (style == "points") return "with points pt 7 ps 0.6";
+  if (style == "rings") return "with points pt 6 ps 2.6 lw 2";   // a marked point: a large open circle
+  if (style == "stars") return "with points pt 3 ps 2.6 lw 2";
+  if (style == "squares") return "with points pt 4 ps 1.5 lw 1.5";
   return "with dots";
 }
 
@@ -292,20 +295,27 @@ void write_png(const Figure& figure, const std::string& png_path) {
   render(dir, figure.width, figure.height, figure_commands(figure, dir, "series"), png_path);
 }
 
-void write_png(const std::vector<Figure>& panels, const std::string& png_path) {
+void write_png(const std::vector<Figure>& panels, const std::string& png_path) { write_png(panels, 1, png_path); }
+
+void write_png(const std::vector<Figure>& panels, int columns, const std::string& png_path) {
   if (panels.empty()) throw std::invalid_argument("multi-panel figure '" + png_path + "' is empty");
-  int width = 0, height = 0;
+  if (columns < 1) throw std::invalid_argument("multi-panel figure '" + png_path + "' needs at least one column");
+  const std::size_t cols = std::min(panels.size(), static_cast<std::size_t>(columns));
+  const std::size_t rows = (panels.size() + cols - 1) / cols;
+  int width = 0, height = 0, stacked = 0;  // one column: the panels' own heights, stacked
   for (const auto& p : panels) {
     validate(p);
     width = std::max(width, p.width);
-    height += p.height;
+    height = std::max(height, p.height);
+    stacked += p.height;
   }
+  if (cols == 1) height = stacked;
   TempDir dir;
-  std::string body = "set multiplot layout " + std::to_string(panels.size()) + ",1\n";
+  std::string body = "set multiplot layout " + std::to_string(rows) + "," + std::to_string(cols) + "\n";
   for (std::size_t i = 0; i < panels.size(); ++i)
     body += figure_commands(panels[i], dir, "panel" + std::to_string(i) + "_series");
   body += "unset multiplot\n";
-  render(dir, width, height, body, png_path);
+  render(dir, width * static_cast<int>(cols), cols == 1 ? height : height * static_cast<int>(rows), body, png_path);
 }
 
 void write_heatmap_png(const std::string& title, const std::string& xlabel,

@@ -21,7 +21,9 @@ namespace gait {
 struct Series {
   std::string label;              // legend entry; empty = not in the legend
   std::vector<double> x, y;
-  std::string style = "lines";    // "lines", "points", "dots" or "linespoints"
+  // "lines", "points", "dots", "linespoints", or a marker drawn large: "rings" (open circles),
+  // "stars", "squares" (open)
+  std::string style = "lines";
 };
 
 struct Figure {
@@ -49,6 +51,8 @@ void write_png(const Figure& figure, const std::string& png_path);
 // Several panels stacked vertically in one PNG (gnuplot "multiplot layout N,1"). The PNG is as
 // wide as the widest panel and as high as the panels' heights together.
 void write_png(const std::vector<Figure>& panels, const std::string& png_path);
+// Panels in a grid of `columns` columns, filled row by row; each cell as large as the largest panel.
+void write_png(const std::vector<Figure>& panels, int columns, const std::string& png_path);
 
 // A colour map of values[j][i] at (x[i], y[j]), e.g. the number of distinct stroboscopic points
 // (period) over a grid of two parameters. x and y strictly increasing (spacing may vary); each

@@ -57,7 +57,8 @@ CoupledGaitModel::CoupledGaitModel(const CoupledGaitOptions& o) {
   solver_ = o.solver_options ? *o.solver_options : walking_solver_options(solver_file);
   fall_hip_height_ = solver_file.get("fall_hip_height", "m");
 
-  const ParameterSet prosthesis = prosthesis_constants(params_dir_, o.prosthesis_model);
+  const ParameterSet prosthesis =
+      o.prosthesis_parameters ? *o.prosthesis_parameters : prosthesis_constants(params_dir_, o.prosthesis_model);
   system_->apply_parameters(prosthesis);  // its description parameters (the cylinder's mounts), as the driven prosthesis does
   if (o.body) {
     if (o.body->prosthesis_model != o.prosthesis_model)

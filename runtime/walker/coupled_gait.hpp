@@ -55,6 +55,9 @@ struct CoupledGaitOptions {
   std::string prosthesis_model = "prosthesis";
   double hydraulic_stiffness = 0;   // the knee's k (four-bar: N/m), <= 0: the constants file's
   double hydraulic_damping = -1;    // the knee's c (four-bar: N s/m), < 0: the constants file's
+  // The prosthesis constants instead of <params_dir>/<prosthesis_model>.yaml (a design study's
+  // settings: k, c, a mount); hydraulic_stiffness and hydraulic_damping still override them.
+  std::shared_ptr<const ParameterSet> prosthesis_parameters;
   // The CPG constants: <params_dir>/<cpg_file>. The default is the network of the human-like gait
   // search (params/cpg_human.yaml, apps/search_gait, docs/results/human_gait); "cpg_walk.yaml" is
   // the earlier walking network (docs/cpg.md section 10), "cpg.yaml" the one fitted to the measured

@@ -27,7 +27,8 @@ namespace {
 
 // The walk stage: the orbit's own stride (one map evaluation at the refined point: the settle
 // iterates before it belong to the previous design's orbit) and a continuous walk from it.
-void walk_from_fixed_point(const StrideStateMap& F, const PoincareOptions& design, int walk_strides, DesignGait& gait) {
+void walk_from_fixed_point(const StrideStateMap& F, const PoincareOptions& design, int walk_strides, bool keep_walk,
+                           DesignGait& gait) {
   std::vector<double> y;
   std::string why;
   WalkResult walk;
@@ -39,6 +40,7 @@ void walk_from_fixed_point(const StrideStateMap& F, const PoincareOptions& desig
   gait.strides_walked = walk.gait.strides.size();
   gait.walk_speed = walk.gait.mean_speed;
   gait.walk_stride_spread = stride_spread(walk);
+  if (keep_walk) gait.walk = std::move(walk);
 }
 
 // The judged fields of a refinement (NaN and false where there is no Jacobian).
@@ -58,7 +60,7 @@ void record_stability(const GaitStability& g, DesignGait& gait) {
 DesignGait gait_at_design(const PoincareOptions& design, const Eigen::VectorXd& start, const DesignGaitOptions& options) {
   const StrideStateMap F(fixed_point_map_options(design));
   DesignGait gait;
-  const SettleResult settled = settle(F, start, options.settle_iterates, "settle");
+  const SettleResult settled = settle(F, start, options.settle_iterates, options.progress ? "settle" : "");
   if (interrupted()) {
     gait.status = DesignGait::Status::interrupted;
     return gait;
@@ -71,6 +73,8 @@ DesignGait gait_at_design(const PoincareOptions& design, const Eigen::VectorXd& 
   }
   GaitStabilityOptions go;
   go.run.threads = options.threads;
+  go.run.progress = options.progress;
+  go.refine_iterations = options.refine_iterations;
   go.monodromy = !options.difference_jacobian;
   gait.stability = refine_and_judge(F, settled.s, go);
   if (gait.stability.fixed.outcome == Outcome::interrupted) {
@@ -78,7 +82,7 @@ DesignGait gait_at_design(const PoincareOptions& design, const Eigen::VectorXd& 
     return gait;
   }
   record_stability(gait.stability, gait);
-  walk_from_fixed_point(F, design, options.walk_strides, gait);
+  walk_from_fixed_point(F, design, options.walk_strides, options.keep_walk, gait);
   return gait;
 }
 

@@ -34,6 +34,9 @@ struct DesignGaitOptions {
   bool difference_jacobian = false;  // the stability Jacobian by differences of F (47 strides) instead of
                                      // the monodromy of one stride with forward sensitivities
   unsigned threads = 0;              // of the refinement and the Jacobian (0: all cores)
+  bool keep_walk = false;            // keep the continuous walk (its trajectory) in DesignGait::walk
+  int refine_iterations = 30;        // of the refinement (Levenberg-Marquardt)
+  bool progress = true;              // the settle's and the refinement's progress lines on stderr
 };
 
 // The periodic gait at one design (one row of continuation.csv after k and c). The stability
@@ -57,6 +60,7 @@ struct DesignGait {
   double walk_stride_spread = NAN;      // max - min of the walk's last six stride durations [s]
   Eigen::VectorXd fixed_point;          // section coordinates (size F.size(); NaN when lost)
   GaitStability stability;              // the refinement and the Jacobian in full (computed points only)
+  WalkResult walk;                      // the continuous walk, when DesignGaitOptions::keep_walk
 };
 
 // The gait at `design` (the model options at one knee setting) from the section point `start`
