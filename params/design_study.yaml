@@ -9,6 +9,7 @@ settle_iterates:        {value: 3,      unit: "1", note: "iterates of the stride
 walk_in_iterates:       {value: 12,     unit: "1", note: "the fallback when that fails: iterates from the current setting's gait (the person's first strides on the new setting), then the refinement"}
 walk_strides:           {value: 20,     unit: "1", note: "strides of the continuous walk from the fixed point; the objectives are measured on its last healthy cycle"}
 refine_iterations:      {value: 10,     unit: "1", note: "Levenberg-Marquardt iterations of each design's refinement (with the monodromy as its Jacobian a gait that exists converges in 2 to 4)"}
+chord_refinement:       {value: 1,      unit: "1", note: "1: each refinement takes the monodromy at its start as its Jacobian for every iteration (the chord method: one monodromy instead of one per iteration; the fixed point and its multipliers are judged as without it); 0: a new one per iteration"}
 residual_max:           {value: 1.0e-8, unit: "1", note: "constraint, periodic: the refined |S (F(s) - s)| below this"}
 largest_modulus_max:    {value: 0.8,    unit: "1", note: "constraint, stable with a margin: every Floquet multiplier's modulus at most this"}
 speed_tolerance:        {value: 0.05,   unit: "1", note: "constraint: the walk's mean speed within this fraction of the subject's"}

@@ -33,6 +33,7 @@ DesignStudySettings DesignStudySettings::from(const ParameterSet& f) {
   s.walk_in_iterates = count("walk_in_iterates", 0, 1000);
   s.walk_strides = count("walk_strides", 3, 1e4);
   s.refine_iterations = count("refine_iterations", 1, 1000);
+  s.chord_refinement = count("chord_refinement", 0, 1) == 1;
   s.residual_max = f.get_positive("residual_max", "1");
   s.largest_modulus_max = InputRange{0, 1, true, false}.check(f.where("largest_modulus_max"), f.get("largest_modulus_max", "1"));
   s.speed_tolerance = f.get_positive("speed_tolerance", "1");
@@ -105,6 +106,7 @@ DesignGait DesignEvaluator::gait_from(const std::vector<double>& values, const E
   o.threads = 1;  // the study runs designs in parallel, one thread each
   o.keep_walk = true;
   o.refine_iterations = settings_.refine_iterations;
+  o.chord_jacobian = settings_.chord_refinement;
   o.progress = false;  // the study reports per design
   return gait_at_design(design, start, o);
 }

@@ -46,6 +46,7 @@ struct DesignStudySettings {
   int population = 20;
   double crossover_probability = 0.95, crossover_distribution = 10, mutation_distribution = 20;
   int settle_iterates = 3, walk_in_iterates = 12, walk_strides = 20, refine_iterations = 10;
+  bool chord_refinement = true;
   double residual_max = 1e-8, largest_modulus_max = 0.8, speed_tolerance = 0.05;
   double infeasible_objective = 1e7;
   static DesignStudySettings from(const ParameterSet& file);

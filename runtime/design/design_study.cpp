@@ -286,6 +286,7 @@ DesignStudyResult run_design_study(const DesignStudyOptions& o) {
     study.run({space.current()}, result.designs);  // design 0: the current setting, from its own gait
     result.generations = run_search(o, evaluator, study, result.designs);
     result.evaluated = study.evaluated, result.replayed = study.replayed;
+    result.search_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     result.interrupted = interrupted();
     if (o.grid > 0 && !result.interrupted) {
       DesignBatches grid(evaluator, o.out + "/grid_journal.csv", study_fingerprint(o, space, settings, "tune_prosthesis grid"),

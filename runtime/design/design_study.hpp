@@ -76,6 +76,7 @@ struct DesignStudyResult {
   DesignComparison comparison;
   bool interrupted = false;
   double wall_seconds = 0;
+  double search_seconds = 0;             // of which the current setting and the search (the rest: the grid)
   std::vector<DesignParameter> parameters;
   double subject_speed = 0;              // m/s, the reference's
   std::vector<std::string> section_names;

@@ -115,6 +115,7 @@ nlohmann::json study_json(const DesignStudyResult& result, const std::string& co
   j["taken_from_the_journal"] = result.replayed;
   j["interrupted"] = result.interrupted;
   j["wall_seconds"] = result.wall_seconds;
+  j["search_wall_seconds"] = result.search_seconds;  // the current setting and the search, without the grid
   j["seconds_per_evaluated_design"] = result.evaluated > 0 ? result.wall_seconds / static_cast<double>(result.evaluated) : NAN;
   j["evaluation_seconds_by_path"] = seconds_by_path(result.designs);
   j["parameters"] = nlohmann::json::array();
@@ -145,9 +146,17 @@ AnimationPage report_design_gait(const DesignStudyResult& result, const DesignRe
   const nlohmann::json q = gait_quality_json(w.quality, e.measured());
   write_file_atomic(dir + "/gait_quality.json", q.dump(2) + "\n");
   if (gnuplot_available()) write_gait_quality_figures(w.quality, e.measured(), dir + "/gait_quality");
-  quality = {{"file", dir.substr(dir.find_last_of('/') + 1) + "/gait_quality.json"}, {"targets", q.value("targets", nlohmann::json())}};
+  quality = {{"file", dir.substr(dir.find_last_of('/') + 1) + "/gait_quality.json"},
+             {"targets", q.value("targets", nlohmann::json())},
+             {"walk", {{"strides", w.walk.gait.strides.size()}, {"outcome", outcome_name(w.walk.outcome)},
+                       {"seconds", w.walk.run.trajectory.rows.empty() ? 0.0 : w.walk.run.trajectory.rows.back()[0]}}}};
   const CoupledGaitModel model(e.space().model_at(r.values));
-  return trajectory_animation(model.system(), w.walk.run.trajectory, "", "");
+  AnimationPage page = trajectory_animation(model.system(), w.walk.run.trajectory, "", "");
+  // The knees only under the figures: all joints of two walkers are too many curves to read.
+  page.curves.erase(std::remove_if(page.curves.begin(), page.curves.end(),
+                                   [](const AnimationCurve& c) { return c.name.find("knee") == std::string::npos; }),
+                    page.curves.end());
+  return page;
 }
 
 Series points_of(const std::string& label, const std::vector<DesignRecord>& rs, const std::vector<std::size_t>& which,

@@ -75,6 +75,7 @@ DesignGait gait_at_design(const PoincareOptions& design, const Eigen::VectorXd& 
   go.run.threads = options.threads;
   go.run.progress = options.progress;
   go.refine_iterations = options.refine_iterations;
+  go.chord_jacobian = options.chord_jacobian && go.monodromy;
   go.monodromy = !options.difference_jacobian;
   gait.stability = refine_and_judge(F, settled.s, go);
   if (gait.stability.fixed.outcome == Outcome::interrupted) {

@@ -36,6 +36,7 @@ struct DesignGaitOptions {
   unsigned threads = 0;              // of the refinement and the Jacobian (0: all cores)
   bool keep_walk = false;            // keep the continuous walk (its trajectory) in DesignGait::walk
   int refine_iterations = 30;        // of the refinement (Levenberg-Marquardt)
+  bool chord_jacobian = false;       // the refinement's Jacobian once, at its start (GaitStabilityOptions)
   bool progress = true;              // the settle's and the refinement's progress lines on stderr
 };
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <memory>
 #include <mutex>
+#include <optional>
 
 #include "runtime/support/interrupt.hpp"
 #include "runtime/support/parallel_map.hpp"
@@ -121,6 +122,12 @@ GaitStability refine_and_judge(const SectionMap& F, const Eigen::VectorXd& start
   fp.scheme = DifferenceScheme::forward;
   fp.steps = F.perturbations;           // Eq. (20)
   if (by_monodromy) fp.jacobian = F.jacobian;  // one stride with sensitivities, not 47
+  std::optional<MapJacobian> chord;            // the start's Jacobian, for every iteration (o.chord_jacobian)
+  if (by_monodromy && o.chord_jacobian)
+    fp.jacobian = [&](const Eigen::VectorXd& x) {
+      if (!chord || !chord->ok) chord = F.jacobian(x);  // Ceres asks for Jacobians one at a time
+      return *chord;
+    };
   fp.run = o.run;  // its threads and stop (the refinement prints nothing itself)
   fp.residual_tolerance = o.residual_tolerance;
   fp.max_iterations = o.refine_iterations;

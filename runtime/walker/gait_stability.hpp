@@ -63,6 +63,12 @@ struct GaitStabilityOptions {
   double residual_tolerance = 1e-8;  // on |S (F(s) - s)|
   bool central = false;           // central differences for the stability Jacobian
   bool monodromy = true;          // the stability Jacobian from SectionMap::jacobian when there is one
+  // The chord method: the refinement's Jacobian is SectionMap::jacobian at the start, evaluated
+  // once and kept for every iteration, instead of one per iteration. From a start near the fixed
+  // point (a neighbouring design's) it converges at a linear rate set by how much the Jacobian
+  // changes in between, for one monodromy instead of two to four. The residual and the stability
+  // Jacobian (at the fixed point) are the same as without it. Needs `monodromy`.
+  bool chord_jacobian = false;
 };
 struct GaitStability {
   FixedPointResult fixed;         // the refinement
