@@ -20,6 +20,7 @@
 #include "runtime/interface/shared_options.hpp"
 #include "runtime/presentation/design_report.hpp"
 #include "runtime/support/atomic_file.hpp"
+#include "runtime/support/distributed.hpp"
 #include "runtime/support/interrupt.hpp"
 
 using namespace gait;
@@ -27,8 +28,8 @@ using namespace gait;
 namespace {
 
 struct TuneOptions {
-  std::string gait = "amputee_tf19", subject, model, free, out = "out/tune_prosthesis", settings;
-  std::vector<std::string> ranges;
+  std::string gait = "amputee_tf19", subject, model, out = "out/tune_prosthesis", settings;
+  std::vector<std::string> free, ranges;
   int designs = 200, grid = 0;
   unsigned seed = 1, threads = 0;
   bool overwrite = false;
@@ -40,27 +41,16 @@ void add_tune_options(CLI::App& app, TuneOptions& o) {
   app.add_option("--model", o.model, "the knee description (default: the gait's; a built-in name or PATH.yaml)");
   app.add_option("--free", o.free,
                  "free design parameters, comma-separated: k, c or names of the knee's constants file with a fit_range "
-                 "(default: k, c and the four-bar's cylinder_lower_offset)");
+                 "(default: k, c and the four-bar's cylinder_lower_offset)")
+      ->delimiter(',');
   app.add_option("--range", o.ranges, "a free parameter's search range NAME=LOWER:UPPER inside its fit_range (repeatable)");
   app.add_option("--designs", o.designs, "designs the search evaluates (a multiple of the population; the current setting is one more)");
   app.add_option("--grid", o.grid, "also evaluate an N x N grid of the two free parameters and compare the Pareto sets");
   app.add_option("--seed", o.seed, "NSGA-II's seed");
   app.add_option("--threads", o.threads, "threads (0: all cores); under mpirun the ranks share the designs instead");
-  app.add_option("--settings", o.settings, "the study's settings file (default: <params>/design_study.yaml)");
+  app.add_option("--settings", o.settings, "the study's settings file (default: the project's params/design_study.yaml)");
   app.add_flag("--overwrite", o.overwrite, "replace journals of another study in --out instead of refusing them");
   app.add_option("--out", o.out, "output folder");
-}
-
-std::vector<std::string> comma_list(const std::string& text) {
-  std::vector<std::string> items;
-  std::size_t start = 0;
-  while (start <= text.size() && !text.empty()) {
-    const std::size_t end = std::min(text.find(',', start), text.size());
-    if (end == start) throw ParameterError("--free '" + text + "': an empty name");
-    items.push_back(text.substr(start, end - start));
-    start = end + 1;
-  }
-  return items;
 }
 
 std::pair<std::string, std::pair<double, double>> parse_range(const std::string& text) {
@@ -80,7 +70,7 @@ std::pair<std::string, std::pair<double, double>> parse_range(const std::string&
 
 int run_tune(TuneOptions& o, const std::string& command) {
   DesignStudyOptions study = named_gait_study(o.gait, o.subject, o.model);
-  study.free = comma_list(o.free);
+  study.free = o.free;
   for (const std::string& r : o.ranges) study.ranges.push_back(parse_range(r));
   study.designs = o.designs;
   study.grid = o.grid;
@@ -91,6 +81,8 @@ int run_tune(TuneOptions& o, const std::string& command) {
   study.out = o.out;
   ensure_directory(o.out);
   InterruptGuard guard;
+  std::fprintf(stderr, "tune_prosthesis: gait %s, %d designs and the current setting on %s\n", o.gait.c_str(), o.designs,
+               workers_description(o.threads).c_str());
   const DesignStudyResult result = run_design_study(study);
   if (result.interrupted) {
     std::fprintf(stderr, "tune_prosthesis: interrupted; rerun the same command to resume from %s/design_journal.csv\n", o.out.c_str());
@@ -102,9 +94,11 @@ int run_tune(TuneOptions& o, const std::string& command) {
   if (result.recommended < 0) std::printf("no feasible design to recommend\n");
   else std::printf("recommended design %ld (report %s/report.json)\n", result.recommended, o.out.c_str());
   if (!result.grid.empty())
-    std::printf("tune_prosthesis: brute force on %zu grid designs: epsilon %.3g / %.3g against the grid's resolution %.3g: %s\n",
+    std::printf("tune_prosthesis: brute force on %zu grid designs: epsilon %.3g (study over grid) / %.3g (grid over study), "
+                "median grid resolution %.3g; %zu grid and %zu study Pareto points beyond their resolution: %s\n",
                 result.grid.size(), result.comparison.epsilon_study_over_grid, result.comparison.epsilon_grid_over_study,
-                result.comparison.resolution, result.comparison.agree ? "the fronts agree" : "the fronts differ");
+                result.comparison.median_resolution, result.comparison.grid_points_beyond, result.comparison.study_points_beyond,
+                result.comparison.agree ? "the fronts agree" : "the fronts differ");
   return 0;
 }
 

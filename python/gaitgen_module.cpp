@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <optional>
@@ -29,6 +30,9 @@
 #include <string>
 #include <vector>
 
+#include "runtime/design/design_study.hpp"
+#include "runtime/presentation/design_report.hpp"
+#include "runtime/support/atomic_file.hpp"
 #include "runtime/walker/subject_body.hpp"
 #include "runtime/walker/walk_start.hpp"
 #include "runtime/walker/named_gait.hpp"
@@ -391,6 +395,26 @@ py::dict walk(int strides, std::optional<std::string> state_file, std::optional<
                   "wall_seconds"_a = w.wall_seconds);
 }
 
+py::dict tune_prosthesis(const std::string& gait_name, int designs, const std::vector<std::string>& free,
+                         const std::map<std::string, std::pair<double, double>>& ranges, int grid, unsigned seed,
+                         unsigned threads, std::optional<std::string> subject, std::optional<std::string> model,
+                         std::optional<std::string> settings, const std::string& out, bool overwrite) {
+  gait::DesignStudyOptions o = gait::named_gait_study(gait_name, text_or_empty(subject), text_or_empty(model));
+  o.free = free;
+  for (const auto& [name, range] : ranges) o.ranges.push_back({name, range});
+  o.designs = designs, o.grid = grid, o.seed = seed, o.threads = threads;
+  o.settings_file = text_or_empty(settings);
+  o.out = out, o.overwrite = overwrite;
+  gait::ensure_directory(out);
+  const gait::DesignStudyResult result = interruptible([&] { return gait::run_design_study(o); });
+  if (result.interrupted) throw py::error_already_set();
+  gait::write_design_study_report(result, out, "gaitgen.tune_prosthesis(gait='" + gait_name + "', designs=" + std::to_string(designs) + ")");
+  std::ifstream report_file(out + "/report.json");
+  py::dict report = to_python(json::parse(report_file));
+  report["designs_csv"] = out + "/designs.csv";
+  return report;
+}
+
 std::string set_model_cache(const std::string& folder) {
   gait::set_model_cache_dir(folder);
   return gait::model_cache_dir();
@@ -473,8 +497,8 @@ constexpr const char* kModuleDoc = R"~(The gait model of a transfemoral amputee 
 
 The command-line apps' analyses as Python functions, with the apps' options as keyword arguments
 and the apps' defaults: the generated kernels (``gait_eval``), the prosthesis driven by measured hip
-motion (``prosthesis_sim``), the knee fit (``fit_knee``), period sweeps (``period_sweep``) and the
-coupled walker (``walk``). Results are dicts of numbers, strings and numpy arrays; ``help()`` of
+motion (``prosthesis_sim``), the knee fit (``fit_knee``), period sweeps (``period_sweep``), the
+coupled walker (``walk``) and design by simulation (``tune_prosthesis``). Results are dicts of numbers, strings and numpy arrays; ``help()`` of
 each function lists every parameter with its unit and every key of its result.
 
 Bad input (an unknown model, a missing file, a value out of range, an argument of the wrong type)
@@ -499,6 +523,8 @@ period_sweep
     The period of the driven prosthesis over one parameter (``period_sweep``).
 walk
     The coupled walker (``walk``).
+tune_prosthesis
+    The prosthesis settings that make a person walk best (``tune_prosthesis``).
 BadInput
     The exception of bad input (a ValueError).
 
@@ -995,6 +1021,69 @@ Examples
 array([1., 1., 1., 1.])
 )~";
 
+constexpr const char* kTuneDoc = R"~(Design by simulation: the prosthesis settings that make a person walk best.
+
+The in-process ``tune_prosthesis`` (``build/apps/tune_prosthesis``): NSGA-II over the knee's free
+settings of a named gait's subject, each design's periodic gait continued from its nearest
+evaluated neighbour with the subject's CPG fixed, judged by five objectives (step-time and
+step-length asymmetry [%], the sound foot's peak vertical force [body weights], the CPG torques'
+squared integral per metre [(N m)^2 s/m], the healthy leg's RMS distance from the sound side
+[deg]) under the constraints periodic, stable with a margin and at the subject's speed
+(params/design_study.yaml). Writes the app's files into `out` (designs.csv, report.json, figures,
+animation.html) and resumes from its journal there.
+
+Parameters
+----------
+gait : str, default 'amputee_tf19'
+    The named gait of params/gaits: the subject at its current setting (``--gait``).
+designs : int, default 200
+    Designs the search evaluates, a multiple of the population (``--designs``); the current setting
+    is one more.
+free : list of str, optional
+    Free parameters: 'k', 'c' or names of the knee's constants file with a fit_range (``--free``).
+    Default: k, c and the four-bar's cylinder_lower_offset.
+ranges : dict of str to (float, float), optional
+    Search ranges inside the fit_range, e.g. {'k': (10, 300)} (``--range``).
+grid : int, default 0
+    The brute-force check: also an N x N grid of the two free parameters (``--grid``).
+seed : int, default 1
+    NSGA-II's seed (``--seed``).
+threads : int, default 0
+    Threads (0: all cores); the designs.csv is the same for any number (``--threads``).
+subject : str, optional
+    The person's subject file (``--subject``). Default: the gait's reference record's.
+model : str, optional
+    The knee description (``--model``). Default: the gait's.
+settings : str, optional
+    The study's settings file (``--settings``). Default: params/design_study.yaml.
+out : str, default 'out/tune_prosthesis'
+    The output folder (``--out``).
+overwrite : bool, default False
+    Replace journals of another study in `out` (``--overwrite``).
+
+Returns
+-------
+dict
+    report.json as a dict: the study, `current` and `recommended` (parameters, objectives,
+    largest_modulus, gait-quality targets, the change against the current setting), the outcome
+    counts, the Pareto set, `brute_force` with a grid; and ``designs_csv``, the table's path.
+
+Raises
+------
+BadInput
+    For an unknown gait or parameter, a range outside its fit_range, or a budget that is not a
+    multiple of the population.
+
+Examples
+--------
+>>> import tempfile
+>>> try:
+...     gaitgen.tune_prosthesis(designs=30, out=tempfile.mkdtemp())
+... except gaitgen.BadInput as e:
+...     print(e)
+designs 30 must be a positive multiple of the population (20, design_study.yaml)
+)~";
+
 constexpr const char* kWalkDoc = R"~(The coupled walker: the healthy leg, the prosthesis and the CPG.
 
 The in-process ``walk``: the coupled model walks `strides` strides (prosthetic heel strike to
@@ -1139,12 +1228,18 @@ PYBIND11_MODULE(gaitgen, m) {
         "k"_a = py::none(), "c"_a = py::none(), "healthy_joint_limits"_a = true, "model"_a = "prosthesis",
         "subject"_a = py::none(), "gait"_a = py::none(), kWalkDoc);
 
+  m.def("tune_prosthesis", &tune_prosthesis, "gait"_a = "amputee_tf19", "designs"_a = 200,
+        "free"_a = std::vector<std::string>{}, "ranges"_a = std::map<std::string, std::pair<double, double>>{}, "grid"_a = 0,
+        "seed"_a = 1u, "threads"_a = 0u, "subject"_a = py::none(), "model"_a = py::none(), "settings"_a = py::none(),
+        "out"_a = "out/tune_prosthesis", "overwrite"_a = false, kTuneDoc);
+
   py::dict scope;
   py::exec(kWrapper, scope);
   const py::object checked = scope["checked"];
   const std::pair<const char*, py::tuple> functions[] = {
       {"models", converters(&models)}, {"set_model_cache", converters(&set_model_cache)}, {"evaluate", converters(&evaluate)},
       {"simulate_prosthesis", converters(&simulate_prosthesis)}, {"fit_knee", converters(&fit_knee)},
-      {"period_sweep", converters(&period_sweep)}, {"walk", converters(&walk)}};
+      {"period_sweep", converters(&period_sweep)}, {"walk", converters(&walk)},
+      {"tune_prosthesis", converters(&tune_prosthesis)}};
   for (const auto& [name, convert] : functions) m.attr(name) = checked(m.attr(name), convert, bad_input);
 }

@@ -193,6 +193,14 @@ def test_walk_a_named_gait_matches_the_app(tmp_path):
         gaitgen.walk(gait="nobody")
 
 
+def test_tune_prosthesis_bad_input_raises_naming_the_value(tmp_path):
+    for kwargs, shown in (({"designs": 30}, "designs 30"), ({"free": ["nonsense"]}, "'nonsense'"),
+                          ({"ranges": {"k": (0.01, 10)}}, "outside its fit_range"), ({"gait": "nobody"}, "nobody")):
+        with pytest.raises(gaitgen.BadInput) as e:
+            gaitgen.tune_prosthesis(out=str(tmp_path), **kwargs)
+        assert shown in str(e.value) and "\n" not in str(e.value), (kwargs, str(e.value))
+
+
 def test_walk_bad_input_raises():
     with pytest.raises(gaitgen.BadInput, match="give one of"):
         gaitgen.walk(paper_g=True, eta=[0.0] * 10)
@@ -308,9 +316,10 @@ def test_fit_cycles_and_the_validation_cycle_are_the_apps(tmp_path):
 
 # ---- the docstrings ----
 
-FUNCTIONS = ["models", "set_model_cache", "evaluate", "simulate_prosthesis", "fit_knee", "period_sweep", "walk"]
+FUNCTIONS = ["models", "set_model_cache", "evaluate", "simulate_prosthesis", "fit_knee", "period_sweep", "walk",
+             "tune_prosthesis"]
 APPS = {"evaluate": "gait_eval", "simulate_prosthesis": "prosthesis_sim", "fit_knee": "fit_knee",
-        "period_sweep": "period_sweep", "walk": "walk"}
+        "period_sweep": "period_sweep", "walk": "walk", "tune_prosthesis": "tune_prosthesis"}
 
 
 def sections(doc):

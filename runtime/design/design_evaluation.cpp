@@ -75,6 +75,24 @@ std::vector<double> walk_objectives(const GaitQuality& q, const Trajectory& traj
   return {q.step_time_symmetry, q.step_length_symmetry, q.force_peak_healthy, effort, distance};
 }
 
+void judge_constraints(DesignRecord& r, bool walked, bool has_cycle, double subject_speed, const DesignStudySettings& s) {
+  // The violations, each scaled to about 1 for a clear miss; the outcome names the first one.
+  const double residual = std::isfinite(r.scaled_residual) ? std::max(0.0, std::log10(r.scaled_residual / s.residual_max)) : 10;
+  const double modulus = std::isfinite(r.largest_modulus) ? std::max(0.0, (r.largest_modulus - s.largest_modulus_max) / 0.1) : 10;
+  const double speed_error = std::abs(r.walk_speed / subject_speed - 1);
+  const double speed = std::isfinite(speed_error) ? std::max(0.0, speed_error - s.speed_tolerance) / s.speed_tolerance : 10;
+  r.violation = (walked ? 0 : 50) + (has_cycle ? 0 : 50) + residual + modulus + speed;
+  if (!walked) r.outcome = "fell";
+  else if (!has_cycle) r.outcome = "no_cycle";
+  else if (!(r.scaled_residual < s.residual_max) || !r.converged) r.outcome = "not_periodic";
+  else if (!(r.largest_modulus < 1)) r.outcome = "unstable";
+  else if (!(r.largest_modulus <= s.largest_modulus_max)) r.outcome = "low_margin";
+  else if (!(speed_error <= s.speed_tolerance)) r.outcome = "speed";
+  else r.outcome = "feasible";
+  if (r.feasible()) r.violation = 0;
+  else r.violation = std::max(r.violation, 1e-3);  // an infeasible design never ties a feasible one
+}
+
 namespace {
 
 double speed_of(const MeasuredGait& m) { return m.amputee_pair ? m.belt_speed : m.speed; }
@@ -150,22 +168,7 @@ void DesignEvaluator::judge(const DesignGait& g, DesignRecord& r) const {
   r.stride_time = g.stride_time;
   const GaitQuality q = assess_gait(g.walk.run.trajectory, g.walk.gait, measured_, quality_);
   r.objectives = walk_objectives(q, g.walk.run.trajectory);
-  // The violations, each scaled to about 1 for a clear miss; the outcome names the first one.
-  const bool walked = g.walk.outcome == Outcome::completed;
-  const double residual = std::isfinite(r.scaled_residual) ? std::max(0.0, std::log10(r.scaled_residual / settings_.residual_max)) : 10;
-  const double modulus = std::isfinite(r.largest_modulus) ? std::max(0.0, (r.largest_modulus - settings_.largest_modulus_max) / 0.1) : 10;
-  const double speed_error = std::abs(r.walk_speed / subject_speed_ - 1);
-  const double speed = std::isfinite(speed_error) ? std::max(0.0, speed_error - settings_.speed_tolerance) / settings_.speed_tolerance : 10;
-  r.violation = (walked ? 0 : 50) + (q.ok ? 0 : 50) + residual + modulus + speed;
-  if (!walked) r.outcome = "fell";
-  else if (!q.ok) r.outcome = "no_cycle";
-  else if (!(r.scaled_residual < settings_.residual_max) || !r.converged) r.outcome = "not_periodic";
-  else if (!(r.largest_modulus < 1)) r.outcome = "unstable";
-  else if (!(r.largest_modulus <= settings_.largest_modulus_max)) r.outcome = "low_margin";
-  else if (!(speed_error <= settings_.speed_tolerance)) r.outcome = "speed";
-  else r.outcome = "feasible";
-  if (r.feasible()) r.violation = 0;
-  else r.violation = std::max(r.violation, 1e-3);  // an infeasible design never ties a feasible one
+  judge_constraints(r, g.walk.outcome == Outcome::completed, q.ok, subject_speed_, settings_);
 }
 
 DesignEvaluator::Walked DesignEvaluator::walk(const DesignRecord& record) const {
@@ -182,9 +185,9 @@ DesignEvaluator::Walked DesignEvaluator::walk(const DesignRecord& record) const 
   return w;
 }
 
-std::vector<double> DesignEvaluator::search_objectives(const DesignRecord& r) const {
+std::vector<double> search_objectives(const DesignRecord& r, const DesignStudySettings& s) {
   if (r.feasible()) return r.objectives;
-  return std::vector<double>(design_objectives().size(), settings_.infeasible_objective * (1 + r.violation));
+  return std::vector<double>(design_objectives().size(), s.infeasible_objective * (1 + r.violation));
 }
 
 std::vector<std::string> DesignEvaluator::journal_columns() const {

@@ -81,6 +81,15 @@ double squared_torque_integral(const Trajectory& trajectory, double t0, double t
 // The objectives of a walk against the subject's record; NaN when the walk has no complete cycle.
 std::vector<double> walk_objectives(const GaitQuality& quality, const Trajectory& trajectory);
 
+// The outcome and the violation of a design whose gait was found (r's converged, scaled_residual,
+// largest_modulus and walk_speed set): `walked` all strides of its walk, `has_cycle` a complete
+// cycle to measure, against the constraints of `s` and the subject's speed [m/s].
+void judge_constraints(DesignRecord& r, bool walked, bool has_cycle, double subject_speed, const DesignStudySettings& s);
+
+// What NSGA-II minimises: the objectives of a feasible design, else infeasible_objective
+// (1 + violation) for each, above every feasible value.
+std::vector<double> search_objectives(const DesignRecord& record, const DesignStudySettings& s);
+
 class DesignEvaluator {
  public:
   // `gait_state`: the full state of the subject's current gait (the named gait's fixed point).
@@ -96,10 +105,6 @@ class DesignEvaluator {
     GaitQuality quality;
   };
   Walked walk(const DesignRecord& record) const;
-
-  // What NSGA-II minimises: the objectives of a feasible design, else infeasible_objective
-  // (1 + violation) for each.
-  std::vector<double> search_objectives(const DesignRecord& record) const;
 
   // The journal of a study (EvaluationJournal): the values (the decision), then the record.
   std::vector<std::string> journal_columns() const;

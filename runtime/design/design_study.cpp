@@ -152,7 +152,7 @@ int run_search(const DesignStudyOptions& o, const DesignEvaluator& evaluator, De
     const std::size_t first = archive.size();
     batches.run(values, archive);
     std::vector<std::vector<double>> f;
-    for (std::size_t i = first; i < archive.size(); ++i) f.push_back(evaluator.search_objectives(archive[i]));
+    for (std::size_t i = first; i < archive.size(); ++i) f.push_back(search_objectives(archive[i], s));
     return f;
   };
   const Nsga2Result r = minimize_nsga2(batch, design_objectives().size(), std::vector<double>(space.size(), 0.0),
@@ -169,9 +169,9 @@ std::vector<std::vector<double>> grid_row(const DesignSpace& space, int n, int r
 }
 
 void check_options(const DesignStudyOptions& o, const DesignSpace& space, const DesignStudySettings& s) {
-  if (o.designs < 2 * s.population || o.designs % s.population != 0)
-    throw ParameterError("--designs " + std::to_string(o.designs) + " must be a multiple of the population (" +
-                         std::to_string(s.population) + ", design_study.yaml) and at least twice it");
+  if (o.designs < s.population || o.designs % s.population != 0)
+    throw ParameterError("--designs " + std::to_string(o.designs) + " must be a positive multiple of the population (" +
+                         std::to_string(s.population) + ", design_study.yaml)");
   if (s.population % 4 != 0) throw ParameterError("design_study.yaml: the population must be a multiple of 4");
   if (o.grid != 0 && (o.grid < 2 || space.size() != 2))
     throw ParameterError("--grid " + std::to_string(o.grid) + ": the brute-force grid needs at least 2 points per parameter "
@@ -210,39 +210,94 @@ std::vector<std::size_t> feasible_pareto_set(const std::vector<DesignRecord>& re
   return front;
 }
 
-DesignComparison compare_with_grid(const std::vector<DesignRecord>& study, const std::vector<std::size_t>& study_pareto,
-                                   const std::vector<DesignRecord>& grid, const std::vector<std::size_t>& grid_pareto,
-                                   int n) {
-  DesignComparison c;
-  const std::size_t m = design_objectives().size();
-  c.objective_lower.assign(m, INFINITY);
-  c.objective_upper.assign(m, -INFINITY);
-  for (const DesignRecord& r : grid)
-    if (r.feasible())
-      for (std::size_t j = 0; j < m; ++j)
-        c.objective_lower[j] = std::min(c.objective_lower[j], r.objectives[j]),
-        c.objective_upper[j] = std::max(c.objective_upper[j], r.objectives[j]);
-  if (grid_pareto.empty() || study_pareto.empty()) return c;
-  const auto scaled = [&](const std::vector<DesignRecord>& rs, const std::vector<std::size_t>& which) {
-    return normalised(objectives_of(rs, which), ObjectiveBox{c.objective_lower, c.objective_upper});
-  };
-  const auto S = scaled(study, study_pareto), G = scaled(grid, grid_pareto);
-  c.epsilon_study_over_grid = additive_epsilon(S, G);
-  c.epsilon_grid_over_study = additive_epsilon(G, S);
-  // The resolution: the largest normalised objective change between grid neighbours, both feasible.
-  c.resolution = 0;
-  const auto neighbours = [&](std::size_t a, std::size_t b) {
-    if (!grid[a].feasible() || !grid[b].feasible()) return;
-    const auto ab = normalised({grid[a].objectives, grid[b].objectives}, ObjectiveBox{c.objective_lower, c.objective_upper});
-    for (std::size_t j = 0; j < m; ++j) c.resolution = std::max(c.resolution, std::abs(ab[0][j] - ab[1][j]));
+namespace {
+
+// Each grid design's resolution delta_j (DesignComparison), and the median over neighbour pairs.
+std::vector<double> grid_resolution(const std::vector<std::vector<double>>& normalised_grid, const std::vector<char>& feasible,
+                                    int n, double& median) {
+  std::vector<double> delta(normalised_grid.size(), NAN), changes;
+  const auto change = [&](std::size_t a, std::size_t b) {
+    double d = 0;
+    for (std::size_t j = 0; j < normalised_grid[a].size(); ++j) d = std::max(d, std::abs(normalised_grid[a][j] - normalised_grid[b][j]));
+    return d;
   };
   for (int row = 0; row < n; ++row)
     for (int i = 0; i < n; ++i) {
       const auto at = static_cast<std::size_t>(row * n + i);
-      if (i + 1 < n) neighbours(at, at + 1);
-      if (row + 1 < n) neighbours(at, at + static_cast<std::size_t>(n));
+      if (!feasible[at]) continue;
+      for (const auto& [dr, di] : {std::pair{0, 1}, {0, -1}, {1, 0}, {-1, 0}}) {
+        if (row + dr < 0 || row + dr >= n || i + di < 0 || i + di >= n) continue;
+        const auto other = static_cast<std::size_t>((row + dr) * n + i + di);
+        if (!feasible[other]) continue;
+        const double d = change(at, other);
+        delta[at] = std::isnan(delta[at]) ? d : std::max(delta[at], d);
+        if (other > at) changes.push_back(d);
+      }
     }
-  c.agree = c.epsilon_study_over_grid <= c.resolution && c.epsilon_grid_over_study <= c.resolution;
+  std::sort(changes.begin(), changes.end());
+  median = changes.empty() ? NAN : changes[changes.size() / 2];
+  for (double& d : delta)
+    if (std::isnan(d)) d = median;  // an isolated feasible design (or an infeasible one)
+  return delta;
+}
+
+// e = min over `by` of max_i (b_i - p_i): the shift by which the set `by` weakly dominates p.
+double coverage_gap(const std::vector<std::vector<double>>& by, const std::vector<double>& p) {
+  double gap = INFINITY;
+  for (const auto& b : by) {
+    double shift = -INFINITY;
+    for (std::size_t i = 0; i < p.size(); ++i) shift = std::max(shift, b[i] - p[i]);
+    gap = std::min(gap, shift);
+  }
+  return gap;
+}
+
+// The largest delta_j of the feasible corners of the grid cell holding unit point u (none: NaN).
+double cell_resolution(const std::vector<double>& u, const std::vector<double>& delta, const std::vector<char>& feasible, int n) {
+  const auto index = [&](double t) { return std::clamp(static_cast<int>(std::floor(t * (n - 1))), 0, n - 2); };
+  const int i = index(u[0]), row = index(u[1]);
+  double d = NAN;
+  for (int corner : {row * n + i, row * n + i + 1, (row + 1) * n + i, (row + 1) * n + i + 1})
+    if (feasible[static_cast<std::size_t>(corner)]) d = std::isnan(d) ? delta[static_cast<std::size_t>(corner)] : std::max(d, delta[static_cast<std::size_t>(corner)]);
+  return d;
+}
+
+}  // namespace
+
+DesignComparison compare_with_grid(const std::vector<DesignRecord>& study, const std::vector<std::vector<double>>& study_unit,
+                                   const std::vector<std::size_t>& study_pareto, const std::vector<DesignRecord>& grid,
+                                   const std::vector<std::size_t>& grid_pareto, int n) {
+  DesignComparison c;
+  std::vector<std::size_t> grid_feasible;
+  std::vector<char> feasible(grid.size(), 0);
+  for (std::size_t j = 0; j < grid.size(); ++j)
+    if (grid[j].feasible()) grid_feasible.push_back(j), feasible[j] = 1;
+  if (grid_pareto.empty() || study_pareto.empty()) return c;
+  const ObjectiveBox box = objective_box(objectives_of(grid, grid_feasible));
+  c.objective_lower = box.lower, c.objective_upper = box.upper;
+  std::vector<std::vector<double>> G(grid.size()), S(study.size());
+  for (std::size_t j : grid_feasible) G[j] = normalised({grid[j].objectives}, box)[0];
+  for (std::size_t j : study_pareto) S[j] = normalised({study[j].objectives}, box)[0];
+  const std::vector<double> delta = grid_resolution(G, feasible, n, c.median_resolution);
+  std::vector<std::vector<double>> grid_front, study_front;
+  for (std::size_t j : grid_pareto) grid_front.push_back(G[j]);
+  for (std::size_t j : study_pareto) study_front.push_back(S[j]);
+  c.epsilon_study_over_grid = c.epsilon_grid_over_study = c.worst_excess = -INFINITY;
+  for (std::size_t j : grid_pareto) {
+    const double e = coverage_gap(study_front, G[j]);
+    c.epsilon_study_over_grid = std::max(c.epsilon_study_over_grid, e);
+    c.worst_excess = std::max(c.worst_excess, e - delta[j]);
+    if (e > std::max(0.0, delta[j])) ++c.grid_points_beyond;
+  }
+  for (std::size_t j : study_pareto) {
+    const double e = coverage_gap(grid_front, S[j]);
+    double d = cell_resolution(study_unit[j], delta, feasible, n);
+    if (std::isnan(d)) d = c.median_resolution;  // a cell with no feasible corner
+    c.epsilon_grid_over_study = std::max(c.epsilon_grid_over_study, e);
+    c.worst_excess = std::max(c.worst_excess, e - d);
+    if (e > std::max(0.0, d)) ++c.study_points_beyond;
+  }
+  c.agree = c.grid_points_beyond == 0 && c.study_points_beyond == 0;
   return c;
 }
 
@@ -269,8 +324,8 @@ DesignStudyResult run_design_study(const DesignStudyOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   DesignSpace space(o.base, o.free);
   for (const auto& [name, range] : o.ranges) space.set_range(name, range.first, range.second);
-  const std::string params = o.base.params_dir.empty() ? default_params_dir() : o.base.params_dir;
-  const std::string settings_file = o.settings_file.empty() ? params + "/design_study.yaml" : o.settings_file;
+  // The study's settings are the study's, not the subject's: the project's file, not the gait's folder.
+  const std::string settings_file = o.settings_file.empty() ? default_params_dir() + "/design_study.yaml" : o.settings_file;
   const DesignStudySettings settings = DesignStudySettings::from(ParameterSet::load(settings_file));
   check_options(o, space, settings);
   DesignStudyResult result;
@@ -304,7 +359,9 @@ DesignStudyResult run_design_study(const DesignStudyOptions& o) {
   result.recommended = recommended_design(result.designs, result.pareto, &result.recommended_dominates_current);
   if (!result.grid.empty()) {
     result.grid_pareto = feasible_pareto_set(result.grid);
-    result.comparison = compare_with_grid(result.designs, result.pareto, result.grid, result.grid_pareto, o.grid);
+    std::vector<std::vector<double>> unit;
+    for (const DesignRecord& r : result.designs) unit.push_back(space.to_unit(r.values));
+    result.comparison = compare_with_grid(result.designs, unit, result.pareto, result.grid, result.grid_pareto, o.grid);
   }
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;

@@ -22,8 +22,7 @@
 //
 // The brute-force check (`grid`): the same objectives on an n x n grid of two free parameters
 // (the unit cube's grid, so log-spaced for k and c), its own Pareto set, and the two sets compared
-// by the additive epsilon indicator (Zitzler et al. 2003) against the grid's resolution, the
-// largest change of a normalised objective between neighbouring feasible grid designs.
+// point by point against the grid's local resolution (DesignComparison).
 #pragma once
 #include <memory>
 #include <string>
@@ -40,7 +39,7 @@ struct DesignStudyOptions {
   std::vector<std::pair<std::string, std::pair<double, double>>> ranges;
   std::vector<double> gait_state;     // the current gait's full state
   MeasuredGaitSources reference;      // the subject's record (pair: sound and prosthetic side)
-  std::string settings_file;          // params/design_study.yaml (empty: <params>/design_study.yaml)
+  std::string settings_file;          // the study's settings (empty: the project's params/design_study.yaml)
   int designs = 200;                  // evaluated by the search, a multiple of the population
   unsigned seed = 1;
   unsigned threads = 0;               // 0: all cores
@@ -56,12 +55,25 @@ struct DesignStudyOptions {
 // fingerprint of those inputs. ParameterError / DataError naming a file that does not read.
 DesignStudyOptions named_gait_study(const std::string& gait, const std::string& subject, const std::string& model);
 
+// The study's Pareto set against the grid's, in objectives normalised to [0, 1] over the grid's
+// feasible designs. The grid resolves an objective only as finely as it changes between
+// neighbouring grid designs, so each point is judged against the resolution where it lies:
+//   delta_j   of grid design j: the largest normalised objective change to its feasible
+//             neighbours (none: the grid's median neighbour change);
+//   the study covers the grid: every grid Pareto point g is weakly dominated by a study Pareto
+//             point shifted by at most delta_g (e_g = min_s max_i (s_i - g_i) <= delta_g);
+//   the grid covers the study: every study Pareto point s likewise by a grid Pareto point shifted
+//             by at most the largest delta_j of the grid cell s lies in.
+// The additive epsilon indicators (Zitzler et al. 2003) are the largest e of each direction.
 struct DesignComparison {
-  double epsilon_study_over_grid = NAN;  // I(study, grid): how far the study's set is from covering the grid's
-  double epsilon_grid_over_study = NAN;  // I(grid, study)
-  double resolution = NAN;               // the grid's, in the same normalised objectives
-  bool agree = false;                    // both epsilons within the resolution
-  std::vector<double> objective_lower, objective_upper;  // the normalisation: the grid's feasible range
+  double epsilon_study_over_grid = NAN;  // max_g e_g: how far the study's set is from covering the grid's
+  double epsilon_grid_over_study = NAN;  // max_s e_s
+  double median_resolution = NAN;        // the grid's median neighbour change
+  std::size_t grid_points_beyond = 0;    // grid Pareto points the study's set misses beyond their delta
+  std::size_t study_points_beyond = 0;   // study Pareto points the grid's set misses beyond their cell's delta
+  double worst_excess = NAN;             // the largest e - delta of any point (<= 0: all within)
+  bool agree = false;                    // no point beyond its resolution
+  std::vector<double> objective_lower, objective_upper;  // the normalisation
 };
 
 struct DesignStudyResult {
@@ -91,11 +103,12 @@ long recommended_design(const std::vector<DesignRecord>& designs, const std::vec
                         bool* dominates_current = nullptr);
 // The feasible non-dominated designs of `records` (indices).
 std::vector<std::size_t> feasible_pareto_set(const std::vector<DesignRecord>& records);
-// The study's Pareto set against a grid's (normalised by the grid's feasible objective range);
-// `grid_size` points per parameter, row by row.
-DesignComparison compare_with_grid(const std::vector<DesignRecord>& study, const std::vector<std::size_t>& study_pareto,
-                                   const std::vector<DesignRecord>& grid, const std::vector<std::size_t>& grid_pareto,
-                                   int grid_size);
+// The study's Pareto set against a grid's (DesignComparison): `study_unit` holds each study
+// design's unit-cube coordinates (DesignSpace::to_unit), the grid has `grid_size` points per
+// parameter over the unit square, row by row (first parameter fastest).
+DesignComparison compare_with_grid(const std::vector<DesignRecord>& study, const std::vector<std::vector<double>>& study_unit,
+                                   const std::vector<std::size_t>& study_pareto, const std::vector<DesignRecord>& grid,
+                                   const std::vector<std::size_t>& grid_pareto, int grid_size);
 
 // Runs (or resumes) the study; progress with an ETA on stderr. ParameterError for bad options.
 DesignStudyResult run_design_study(const DesignStudyOptions& options);

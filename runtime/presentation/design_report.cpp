@@ -160,8 +160,8 @@ AnimationPage report_design_gait(const DesignStudyResult& result, const DesignRe
 }
 
 Series points_of(const std::string& label, const std::vector<DesignRecord>& rs, const std::vector<std::size_t>& which,
-                 std::size_t a, std::size_t b, const std::string& style = "points") {
-  Series s{label, {}, {}, style};
+                 std::size_t a, std::size_t b, const std::string& style, const std::string& colour) {
+  Series s{label, {}, {}, {style, colour}};
   for (std::size_t i : which) s.x.push_back(rs[i].objectives[a]), s.y.push_back(rs[i].objectives[b]);
   return s;
 }
@@ -179,14 +179,14 @@ void write_pareto_figure(const DesignStudyResult& result, const std::string& pat
       Figure f;
       f.xlabel = std::string(obj[a].name) + " [" + obj[a].unit + "]";
       f.ylabel = std::string(obj[b].name) + " [" + obj[b].unit + "]";
-      f.series = {points_of("feasible", result.designs, feasible, a, b, "dots"),
-                  points_of("Pareto set", result.designs, result.pareto, a, b)};
+      f.series = {points_of("feasible", result.designs, feasible, a, b, "points", "#bbbbbb"),
+                  points_of("Pareto set", result.designs, result.pareto, a, b, "points", "#009e73")};
       if (!result.grid_pareto.empty())
-        f.series.push_back(points_of("grid's Pareto set", result.grid, result.grid_pareto, a, b, "squares"));
-      if (result.designs[0].feasible()) f.series.push_back(points_of("current", result.designs, {0}, a, b, "rings"));
+        f.series.push_back(points_of("grid's Pareto set", result.grid, result.grid_pareto, a, b, "squares", "#0072b2"));
+      if (result.designs[0].feasible()) f.series.push_back(points_of("current", result.designs, {0}, a, b, "rings", "black"));
       if (result.recommended >= 0)
-        f.series.push_back(
-            points_of("recommended", result.designs, {static_cast<std::size_t>(result.recommended)}, a, b, "stars"));
+        f.series.push_back(points_of("recommended", result.designs, {static_cast<std::size_t>(result.recommended)}, a, b,
+                                     "stars", "#d55e00"));
       f.width = 620, f.height = 430;
       f.key = "outside bottom center horizontal maxrows 2";
       panels.push_back(f);
@@ -204,28 +204,35 @@ void write_design_map(const DesignStudyResult& result, const std::string& path) 
     const DesignParameter& p = result.parameters[j];
     return p.log_scale ? "log10 " + p.name + " [" + p.unit + "]" : p.name + " [" + p.unit + "]";
   };
+  // One colour per outcome (Okabe-Ito), the study's designs as points, the grid's as squares.
+  static const std::map<std::string, std::string> colour = {
+      {"feasible", "#009e73"}, {"speed", "#0072b2"},  {"low_margin", "#56b4e9"}, {"unstable", "#d55e00"},
+      {"not_periodic", "#cc79a7"}, {"no_cycle", "#999999"}, {"fell", "#e69f00"}, {"lost", "#000000"}};
   std::map<std::string, Series> by_outcome;
-  const auto add = [&](const std::vector<DesignRecord>& rs, const std::string& prefix) {
+  const auto add = [&](const std::vector<DesignRecord>& rs, const std::string& prefix, const std::string& style) {
     for (const DesignRecord& r : rs) {
       Series& s = by_outcome[prefix + r.outcome];
       s.label = prefix + r.outcome;
-      s.style = "points";
+      s.style = {style, colour.count(r.outcome) ? colour.at(r.outcome) : "#999999"};
       s.x.push_back(axis(0, r.values[0]));
       s.y.push_back(axis(1, r.values[1]));
     }
   };
-  add(result.designs, "");
-  add(result.grid, "grid: ");
+  add(result.designs, "", "points");
+  add(result.grid, "grid: ", "squares");
   Figure f;
   f.title = "where the gaits are found and lost (" + std::to_string(result.designs.size()) + " designs" +
             (result.grid.empty() ? "" : ", " + std::to_string(result.grid.size()) + " on the grid") + ")";
   f.xlabel = label(0);
   f.ylabel = label(1);
+  f.xrange = std::make_pair(axis(0, result.parameters[0].lower), axis(0, result.parameters[0].upper));  // the search box
+  f.yrange = std::make_pair(axis(1, result.parameters[1].lower), axis(1, result.parameters[1].upper));
   for (auto& [name, s] : by_outcome) f.series.push_back(s);
-  f.series.push_back({"current setting", {axis(0, result.designs[0].values[0])}, {axis(1, result.designs[0].values[1])}, "rings"});
+  f.series.push_back(
+      {"current setting", {axis(0, result.designs[0].values[0])}, {axis(1, result.designs[0].values[1])}, {"rings", "black"}});
   if (result.recommended >= 0) {
     const DesignRecord& r = result.designs[static_cast<std::size_t>(result.recommended)];
-    f.series.push_back({"recommended", {axis(0, r.values[0])}, {axis(1, r.values[1])}, "stars"});
+    f.series.push_back({"recommended", {axis(0, r.values[0])}, {axis(1, r.values[1])}, {"stars", "#d55e00"}});
   }
   f.key = "outside right top";
   f.width = 1100;
@@ -236,13 +243,20 @@ void write_design_map(const DesignStudyResult& result, const std::string& path) 
 nlohmann::json comparison_json(const DesignStudyResult& result) {
   const DesignComparison& c = result.comparison;
   return {{"grid_points", result.grid.size()},
+          {"grid_feasible", std::count_if(result.grid.begin(), result.grid.end(), [](const DesignRecord& r) { return r.feasible(); })},
           {"grid_pareto_size", result.grid_pareto.size()},
           {"study_pareto_size", result.pareto.size()},
           {"epsilon_study_over_grid", c.epsilon_study_over_grid},
           {"epsilon_grid_over_study", c.epsilon_grid_over_study},
-          {"grid_resolution", c.resolution},
+          {"median_grid_resolution", c.median_resolution},
+          {"grid_pareto_points_beyond_their_resolution", c.grid_points_beyond},
+          {"study_pareto_points_beyond_their_cells_resolution", c.study_points_beyond},
+          {"worst_excess_over_resolution", c.worst_excess},
           {"agree_within_resolution", c.agree},
           {"normalisation", "each objective scaled to [0, 1] over the grid's feasible designs"},
+          {"rule", "each Pareto point of one set weakly dominated by a Pareto point of the other shifted by at most the "
+                   "grid's resolution there: the largest normalised objective change between the grid design and its "
+                   "feasible neighbours (the study's points: the largest over the corners of their grid cell)"},
           {"indicator", "additive epsilon (Zitzler et al. 2003): I(A, B) = max over b of min over a of max_i (a_i - b_i)"}};
 }
 

@@ -93,9 +93,10 @@ void validate(const Figure& figure) {
     if (s.x.size() != s.y.size())
       throw std::invalid_argument(name + ": " + std::to_string(s.x.size()) + " x values but " +
                                   std::to_string(s.y.size()) + " y values");
-    if (s.style != "lines" && s.style != "points" && s.style != "dots" && s.style != "linespoints" &&
-        s.style != "rings" && s.style != "stars" && s.style != "squares")
-      throw std::invalid_argument(name + ": unknown style '" + s.style +
+    const std::string& kind = s.style.kind;
+    if (kind != "lines" && kind != "points" && kind != "dots" && kind != "linespoints" && kind != "rings" && kind != "stars" &&
+        kind != "squares")
+      throw std::invalid_argument(name + ": unknown style '" + kind +
                                   "' (lines, points, dots, linespoints, rings, stars, squares)");
     bool any = false;
     for (std::size_t i = 0; i < s.x.size() && !any; ++i)
@@ -129,7 +130,7 @@ std::string series_data(const Series& s) {
   return os.str();
 }
 
-std::string style_clause(const std::string& style) {
+std::string kind_clause(const std::string& style) {
   if (style == "lines") return "with lines lw 2";
   if (style == "linespoints") return "with linespoints lw 2 pt 7 ps 0.6";
   if (style == "points") return "with points pt 7 ps 0.6";
@@ -137,6 +138,10 @@ std::string style_clause(const std::string& style) {
   if (style == "stars") return "with points pt 3 ps 2.6 lw 2";
   if (style == "squares") return "with points pt 4 ps 1.5 lw 1.5";
   return "with dots";
+}
+
+std::string style_clause(const SeriesStyle& style) {
+  return kind_clause(style.kind) + (style.colour.empty() ? std::string() : " lc rgb " + quoted(style.colour));
 }
 
 // A legend entry split into rows that fit the figure's width: gnuplot drops the whole key when

@@ -18,12 +18,24 @@ namespace gait {
 // One curve. x and y have the same length (at least one point). A NaN in x or y ends the
 // current line so that the next point starts a new one: a stick figure is a Series of
 // segments separated by NaN points.
+// How a series is drawn: "lines", "points", "dots", "linespoints", or a marker drawn large:
+// "rings" (open circles), "stars", "squares" (open); and its colour ("#rrggbb" or a gnuplot
+// colour name; empty: gnuplot's next colour).
+struct SeriesStyle {
+  // Implicit: a style is written as its kind ("points"), or as {kind, colour}.
+  SeriesStyle(const char* drawn_as = "lines") : kind(drawn_as) {}
+  SeriesStyle(std::string drawn_as, std::string drawn_in = {}) : kind(std::move(drawn_as)), colour(std::move(drawn_in)) {}
+  std::string kind;
+  std::string colour;
+};
+
+// One curve. x and y have the same length (at least one point). A NaN in x or y ends the
+// current line so that the next point starts a new one: a stick figure is a Series of
+// segments separated by NaN points.
 struct Series {
   std::string label;              // legend entry; empty = not in the legend
   std::vector<double> x, y;
-  // "lines", "points", "dots", "linespoints", or a marker drawn large: "rings" (open circles),
-  // "stars", "squares" (open)
-  std::string style = "lines";
+  SeriesStyle style;
 };
 
 struct Figure {

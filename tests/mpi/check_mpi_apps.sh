@@ -6,7 +6,9 @@
 #      swarm_journal.csv, the swarm's best and the Jacobian's eigenvalues in report.json;
 #   3. search_gait's CMA-ES (3 runs x 1 generation x 5) on 3 ranks: search_journal.csv,
 #      convergence.csv and the best walk in report.json;
-#   4. a sweep whose rank 2 (a worker), then one whose rank 0 (the writer) is killed (SIGKILL) after
+#   4. a prosthesis design study (tune_prosthesis, 8 + 1 designs with short walks) on 3 ranks:
+#      designs.csv;
+#   5. a sweep whose rank 2 (a worker), then one whose rank 0 (the writer) is killed (SIGKILL) after
 #      some points were recorded: the launcher ends the job, the file holds complete lines only,
 #      and rerunning the command under MPI completes the same file as the threaded run, computing
 #      only the missing points.
@@ -74,7 +76,18 @@ for k in ("best_cost", "best_run", "best_walk", "evaluations", "free", "start_co
 print(f"search_gait: journal ({a['evaluations']} evaluations), convergence and best walk identical on 3 ranks and 2 threads")
 PY
 
-# 4. A killed rank (2, a worker; then 0, the rank that writes the file), then a rerun.
+# 4. The design study: its designs shared by 3 ranks, each batch's results broadcast to all of them.
+sed -e 's/^population: *{value: [0-9]*,/population: {value: 8,/' -e 's/^walk_strides: *{value: [0-9]*,/walk_strides: {value: 4,/' \
+  "$build/share/gaitgen/params/design_study.yaml" > "$tmp/design_study.yaml"
+tune=("$build/apps/tune_prosthesis" --gait amputee_tf19 --designs 8 --seed 2 --range k=70:95 --range c=5.5:8.2
+      --settings "$tmp/design_study.yaml")
+"${tune[@]}" --threads 2 --out "$tmp/tune_threads" > /dev/null 2> "$tmp/tune_threads.log"
+on_ranks "${tune[@]}" --out "$tmp/tune_mpi" > /dev/null 2> "$tmp/tune_mpi.log"
+grep -q "3 MPI ranks" "$tmp/tune_mpi.log" || { cat "$tmp/tune_mpi.log" >&2; fail "tune_prosthesis's log does not say 3 MPI ranks served it"; }
+cmp "$tmp/tune_threads/designs.csv" "$tmp/tune_mpi/designs.csv" || fail "tune_prosthesis's designs.csv differs between 2 threads and 3 ranks"
+echo "tune_prosthesis: designs.csv identical on 3 ranks and 2 threads ($(($(wc -l < "$tmp/tune_mpi/designs.csv") - 1)) designs)"
+
+# 5. A killed rank (2, a worker; then 0, the rank that writes the file), then a rerun.
 long_sweep=("$build/apps/period_sweep" --param hip_y_offset --from 0.060 --to 0.090 --points 30 --k 14000 --no-figures)
 "${long_sweep[@]}" --threads 2 --out "$tmp/long_threads" > /dev/null 2> /dev/null
 kill_and_resume() {
