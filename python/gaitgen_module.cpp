@@ -1039,11 +1039,11 @@ gait : str, default 'amputee_tf19'
 designs : int, default 200
     Designs the search evaluates, a multiple of the population (``--designs``); the current setting
     is one more.
-free : list of str, optional
-    Free parameters: 'k', 'c' or names of the knee's constants file with a fit_range (``--free``).
-    Default: k, c and the four-bar's cylinder_lower_offset.
-ranges : dict of str to (float, float), optional
-    Search ranges inside the fit_range, e.g. {'k': (10, 300)} (``--range``).
+free : list of str, default []
+    Free parameters: 'k', 'c' or names of the knee's constants file with a fit_range (``--free``);
+    empty: k, c and the four-bar's cylinder_lower_offset.
+ranges : dict of str to (float, float), default {}
+    Search ranges inside the fit_range, e.g. {'k': (10, 300)} (``--range``); empty: the fit_range.
 grid : int, default 0
     The brute-force check: also an N x N grid of the two free parameters (``--grid``).
 seed : int, default 1

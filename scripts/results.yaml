@@ -110,3 +110,11 @@ results:
     cost: 11 min
     sensitive: true
     compare: [report.json]
+
+  - name: design_tf19
+    what: "docs/design.md: the prosthesis design study of TF19's knee (NSGA-II, 200 designs) and its 12 x 12 brute-force grid"
+    command: build/apps/tune_prosthesis --gait amputee_tf19 --designs 200 --grid 12 --threads 2 --out {out}
+    folder: docs/results/design_tf19
+    cost: 14 min
+    sensitive: true
+    compare: [report.json]
