@@ -3,7 +3,9 @@
 // studies it for the driven prosthesis, this asks the same of the walker): at each k, from the
 // previous k's fixed point, a few iterates of the full-state stride map F (none once the orbit
 // has lost stability: they would push away from it), the Ceres refinement
-// of F(s) = s and the eigenvalues of its Jacobian (runtime/walker/gait_stability.hpp), and a short
+// of F(s) = s (its Jacobian the monodromy at the start, kept for every iteration: the chord method;
+// --jacobian-every-iteration for a new one each) and the eigenvalues of its Jacobian
+// (runtime/walker/gait_stability.hpp), and a short
 // continuous walk from the fixed point: the study runtime/walker/gait_continuation.hpp.
 //
 //   gait_continuation --start-state docs/results/gait_search/fixed_point_state.json
@@ -70,12 +72,16 @@ int main(int argc, char** argv) {
   app.add_option("--settle", d.settle_iterates, "iterates of F before each refinement");
   app.add_option("--strides", d.walk_strides, "strides of the continuous walk from each fixed point");
   app.add_option("--threads", d.threads, "threads (0: all cores)");
+  bool jacobian_every_iteration = false;
+  app.add_flag("--jacobian-every-iteration", jacobian_every_iteration,
+               "a new monodromy at every refinement iteration instead of the one at the start kept for all (the chord method)");
   app.add_flag("--difference-jacobian", d.difference_jacobian,
                "each k's stability Jacobian by differences of the stride map (47 strides) instead of the monodromy of one "
                "stride with forward sensitivities");
   app.add_option("--params", o.base.model.params_dir, "parameter folder");
   app.add_option("--out", out, "output folder");
   if (const auto status = gait::parse_command_line(app, argc, argv)) return *status;
+  d.chord_jacobian = !jacobian_every_iteration;
   return run_app([&]() -> int {
     o.ks = parse_list(k_text, "--k");
     for (double k : o.ks) checked_knee_stiffness("--k", k);

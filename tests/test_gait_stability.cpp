@@ -73,7 +73,64 @@ void expect_multipliers(const EigenAnalysis& e, const KnownMap& f, double tolera
   EXPECT_NEAR(e.largest_modulus, std::abs(f.multipliers[0]), tolerance);
 }
 
+// KnownMap's section map with its exact Jacobian A + d(quadratic)/ds as the map's one-call
+// Jacobian (what the walker's monodromy is), counting its calls.
+SectionMap with_exact_jacobian(const KnownMap& f, int& calls) {
+  SectionMap F = f.section_map();
+  const auto map = F.map;
+  F.jacobian = [&f, &calls, map](const Eigen::VectorXd& s) {
+    ++calls;
+    const Eigen::Vector3d d = s - f.fixed;
+    Eigen::Matrix3d dq = Eigen::Matrix3d::Zero();
+    dq(0, 0) = 0.6 * d[0];
+    dq(1, 0) = -0.2 * d[1], dq(1, 1) = -0.2 * d[0];
+    dq(2, 2) = 0.2 * d[2];
+    MapJacobian j;
+    j.ok = true;
+    j.J = f.A + dq;
+    j.px = map(s).s_next;
+    j.evaluations = 1;
+    return j;
+  };
+  return F;
+}
+
 }  // namespace
+
+// The chord method (GaitStabilityOptions::chord_jacobian): the refinement's Jacobian once, at its
+// start; the same fixed point and multipliers as a new Jacobian per iteration, for fewer Jacobians.
+TEST(RefineAndJudge, TheChordMethodReachesTheSameFixedPointWithOneRefinementJacobian) {
+  const KnownMap f(0.6, 0.5, 0.7);
+  const Eigen::Vector3d start = f.fixed + Eigen::Vector3d(0.02, -0.01, 0.03);
+  int full_calls = 0, chord_calls = 0;
+  GaitStabilityOptions o = quiet();
+  const GaitStability full = refine_and_judge(with_exact_jacobian(f, full_calls), start, o);
+  o.chord_jacobian = true;
+  const GaitStability chord = refine_and_judge(with_exact_jacobian(f, chord_calls), start, o);
+  ASSERT_TRUE(full.converged()) << full.fixed.message;
+  ASSERT_TRUE(chord.converged()) << chord.fixed.message;
+  EXPECT_LT((chord.fixed_point - f.fixed).norm(), 1e-8);
+  EXPECT_LT((chord.fixed_point - full.fixed_point).norm(), 1e-8);
+  EXPECT_EQ(chord_calls, 2) << "one Jacobian for the refinement, one at the fixed point for its multipliers";
+  EXPECT_GT(full_calls, chord_calls);
+  expect_multipliers(chord.eigen, f, 1e-7);
+}
+
+// Far from the fixed point the chord's linear rate does not reach the goal in the iterations
+// given; the refinement goes on from its best point with a new Jacobian at every iteration.
+TEST(RefineAndJudge, AChordThatDoesNotConvergeGoesOnWithANewJacobianEachIteration) {
+  const KnownMap f(0.6, 0.5, 0.7);
+  const Eigen::Vector3d start = f.fixed + Eigen::Vector3d(0.5, -0.4, 0.6);
+  int calls = 0;
+  GaitStabilityOptions o = quiet();
+  o.refine_iterations = 4;  // from here 4 iterations with a new Jacobian each end at 1.95e-8, above the goal
+  o.chord_jacobian = true;
+  const GaitStability g = refine_and_judge(with_exact_jacobian(f, calls), start, o);
+  ASSERT_TRUE(g.converged()) << g.fixed.message;
+  EXPECT_GT(g.fixed.iterations, 4) << "the chord's 4 iterations and the new Jacobians' after them";
+  EXPECT_GT(calls, 2);
+  EXPECT_LT((g.fixed_point - f.fixed).norm(), 1e-8);
+}
 
 TEST(Settle, AttractingOrbitPullsTheIteratesInAtItsLeadingMultiplier) {
   const KnownMap f(-0.8, 0.5, 0.6);  // leading multiplier -0.8

@@ -75,8 +75,8 @@ DesignGait gait_at_design(const PoincareOptions& design, const Eigen::VectorXd& 
   go.run.threads = options.threads;
   go.run.progress = options.progress;
   go.refine_iterations = options.refine_iterations;
-  go.chord_jacobian = options.chord_jacobian && go.monodromy;
   go.monodromy = !options.difference_jacobian;
+  go.chord_jacobian = options.chord_jacobian && go.monodromy;
   gait.stability = refine_and_judge(F, settled.s, go);
   if (gait.stability.fixed.outcome == Outcome::interrupted) {
     gait.status = DesignGait::Status::interrupted;
@@ -123,7 +123,7 @@ std::string continuation_fingerprint(const ContinuationOptions& options, const s
   return "gait_continuation v4; model " + m.prosthesis_model + "; k " + k_list + "; c " +
          (m.hydraulic_damping >= 0 ? format_field(m.hydraulic_damping) : std::string("file")) + "; c/k " +
          format_field(options.c_over_k) + "; settle " + std::to_string(d.settle_iterates) + "; strides " +
-         std::to_string(d.walk_strides) + (d.difference_jacobian ? "; difference Jacobian" : "; monodromy") + "; start " +
+         std::to_string(d.walk_strides) + (d.difference_jacobian ? "; difference Jacobian" : d.chord_jacobian ? "; monodromy, chord" : "; monodromy") + "; start " +
          start_state_file + "; params " + display_path(params) + "; inputs " + inputs_fingerprint({start_state_file, params});
 }
 

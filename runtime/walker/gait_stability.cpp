@@ -145,6 +145,20 @@ GaitStability refine_and_judge(const SectionMap& F, const Eigen::VectorXd& start
     std::fprintf(stderr, "refinement: %s, scaled residual %.3g after %d iterations, %ld map evaluations, %.1f s\n",
                  g.fixed.message.c_str(), g.fixed.scaled_residual_norm, g.fixed.iterations, g.fixed.map_evaluations,
                  g.fixed.wall_seconds);
+  // The chord's linear rate fails where the Jacobian changes fast (near a fold): there the
+  // refinement goes on from its best point with a new Jacobian at every iteration.
+  if (chord && !g.fixed.converged && g.fixed.outcome == Outcome::completed) {
+    fp.jacobian = F.jacobian;
+    fp.on_iteration = {};  // its progress line is gone
+    const FixedPointResult chord_result = g.fixed;
+    g.fixed = refine_fixed_point(map, chord_result.x.size() ? chord_result.x : start, fp);
+    g.fixed.iterations += chord_result.iterations;
+    g.fixed.map_evaluations += chord_result.map_evaluations;
+    g.fixed.wall_seconds += chord_result.wall_seconds;
+    if (o.run.progress)
+      std::fprintf(stderr, "refinement with a new Jacobian at every iteration: %s, scaled residual %.3g\n",
+                   g.fixed.message.c_str(), g.fixed.scaled_residual_norm);
+  }
   g.fixed_point = g.fixed.x.size() ? g.fixed.x : start;
   if (g.fixed.outcome == Outcome::interrupted) return g;
   const auto t0 = std::chrono::steady_clock::now();

@@ -67,7 +67,9 @@ struct GaitStabilityOptions {
   // once and kept for every iteration, instead of one per iteration. From a start near the fixed
   // point (a neighbouring design's) it converges at a linear rate set by how much the Jacobian
   // changes in between, for one monodromy instead of two to four. The residual and the stability
-  // Jacobian (at the fixed point) are the same as without it. Needs `monodromy`.
+  // Jacobian (at the fixed point) are the same as without it. A chord refinement that does not
+  // converge goes on from its best point with a new Jacobian at every iteration (another
+  // refine_iterations at most). Needs `monodromy`.
   bool chord_jacobian = false;
 };
 struct GaitStability {
