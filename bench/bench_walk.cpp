@@ -27,6 +27,7 @@
 #include "runtime/walker/coupled_gait.hpp"
 #include "runtime/walker/eq18_completion.hpp"
 #include "runtime/walker/walk_driver.hpp"
+#include "runtime/walker/gait_continuation.hpp"
 #include "runtime/walker/gait_stability.hpp"
 #include "runtime/walker/poincare_map.hpp"
 #include "runtime/numerics/pso.hpp"
@@ -234,6 +235,29 @@ void BM_StabilityJacobian(benchmark::State& state) {
   state.SetLabel(o.monodromy ? "monodromy: one stride with sensitivities" : "differences: 47 strides, 2 threads");
 }
 BENCHMARK(BM_StabilityJacobian)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
+
+// One continuation step (gait_continuation, the unit of a design study): the human-like gait at
+// k = 19000 N/m from the committed fixed point at 20400 (settle, refine, judge, a 20-stride walk),
+// on 2 threads. Arg 1 refines by the chord method (the monodromy at the start, kept), 0 with a new
+// monodromy at every iteration. Wall time.
+void BM_ContinuationStep(benchmark::State& state) {
+  PoincareOptions design;
+  design.model.hydraulic_stiffness = 19000;
+  const StrideStateMap F0(PoincareOptions{});
+  const std::string state_file = std::string(GAIT_SOURCE_DIR) + "/docs/results/gait_search/fixed_point_state.json";
+  const Eigen::VectorXd start = F0.coordinates(read_state_file(state_file, F0.model()));
+  DesignGaitOptions o;
+  o.threads = 2;
+  o.progress = false;
+  o.chord_jacobian = state.range(0) == 1;
+  DesignGait g;
+  for (auto _ : state) g = gait_at_design(design, start, o);
+  state.counters["converged"] = g.converged;
+  state.counters["largest_modulus"] = g.largest_modulus;
+  state.counters["iterations"] = g.stability.fixed.iterations;
+  state.SetLabel(o.chord_jacobian ? "chord: one monodromy for the refinement" : "a new monodromy every iteration");
+}
+BENCHMARK(BM_ContinuationStep)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3)->UseRealTime();
 
 // One evaluation of the paper's map P over Eq. (18)'s 10 numbers (CPG reset), from the best start.
 void BM_PoincareMap(benchmark::State& state) {

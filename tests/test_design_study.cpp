@@ -12,6 +12,7 @@
 #include "runtime/presentation/design_report.hpp"
 #include "runtime/support/shared_files.hpp"
 #include "runtime/walker/named_gait.hpp"
+#include "tests/params_copy.hpp"
 #include "tests/sanitizer_build.hpp"
 #include "tests/temp_dir.hpp"
 
@@ -244,23 +245,16 @@ namespace {
 // generation, one generation after the initial population, short walks, k and c within 20 % of
 // TF19's (where every design has its gait, so that none needs the fallback's long walk-in).
 DesignStudyOptions small_study(const std::string& out, unsigned threads) {
+  static const gait_test::TempDir settings("design_settings");
+  static const bool copied = [] {
+    gait_test::copy_params(default_params_dir(), settings,
+                           {{"design_study.yaml",
+                             {{"population", "8"}, {"walk_strides", "4"}, {"settle_iterates", "1"}, {"walk_in_iterates", "4"}}}});
+    return true;
+  }();
+  static_cast<void>(copied);
   DesignStudyOptions o = named_gait_study("amputee_tf19", "", "");
-  const std::string settings = out + "/design_study.yaml";
-  std::ifstream in(shared_file("params/design_study.yaml"));
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string s = text.str();
-  const auto replace = [&](const std::string& line_start, const std::string& value) {
-    const std::size_t at = s.find(line_start);
-    const std::size_t colon = s.find("value:", at), comma = s.find(',', colon);
-    s.replace(colon, comma - colon, "value: " + value);
-  };
-  replace("population:", "8");
-  replace("walk_strides:", "4");
-  replace("settle_iterates:", "1");
-  replace("walk_in_iterates:", "4");
-  std::ofstream(settings) << s;
-  o.settings_file = settings;
+  o.settings_file = settings.file("design_study.yaml");
   o.ranges = {{"k", {70, 95}}, {"c", {5.5, 8.2}}};
   o.designs = 16;
   o.seed = 3;
