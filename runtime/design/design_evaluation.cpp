@@ -210,7 +210,7 @@ std::vector<std::string> DesignEvaluator::journal_fields(const DesignRecord& r) 
   for (double v : {r.scaled_residual, r.largest_modulus, r.walk_speed, r.stride_time, r.violation, r.seconds}) f.push_back(format_field(v));
   for (double v : r.objectives) f.push_back(format_field(v));
   for (Eigen::Index j = 0; j < r.fixed_point.size(); ++j) f.push_back(format_field(r.fixed_point[j]));
-  while (f.size() < journal_columns().size()) f.push_back("nan");  // a lost design has no fixed point
+  f.resize(journal_columns().size(), "nan");  // a lost design has no fixed point
   return f;
 }
 

@@ -178,15 +178,6 @@ void check_options(const DesignStudyOptions& o, const DesignSpace& space, const 
                          "and exactly two free parameters (" + std::to_string(space.size()) + " given)");
 }
 
-bool dominates(const std::vector<double>& a, const std::vector<double>& b) {
-  bool better = false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (a[i] > b[i]) return false;
-    better = better || a[i] < b[i];
-  }
-  return better;
-}
-
 }  // namespace
 
 long recommended_design(const std::vector<DesignRecord>& designs, const std::vector<std::size_t>& pareto, bool* dominates_current) {

@@ -288,6 +288,8 @@ std::vector<std::size_t> non_dominated(const std::vector<std::vector<double>>& o
   return front;
 }
 
+bool dominates(const std::vector<double>& a, const std::vector<double>& b) { return pagmo::pareto_dominance(a, b); }
+
 double additive_epsilon(const std::vector<std::vector<double>>& A, const std::vector<std::vector<double>>& B) {
   if (A.empty() || B.empty()) throw std::invalid_argument("additive_epsilon: an empty set");
   std::vector<std::vector<double>> both = A;

@@ -86,6 +86,8 @@ std::vector<std::vector<double>> objectives_of(const std::vector<Evaluation>& ev
 // objective and < in one). Equal points do not dominate each other, so all copies of a
 // non-dominated point are kept.
 std::vector<std::size_t> non_dominated(const std::vector<std::vector<double>>& objectives);
+// Whether a dominates b in that sense (pagmo::pareto_dominance).
+bool dominates(const std::vector<double>& a, const std::vector<double>& b);
 
 // Zitzler et al. (2003)'s additive epsilon indicator I_eps+(A, B) = max over b in B of min over a in
 // A of max_i (a_i - b_i): the smallest amount by which A, shifted down, weakly dominates all of B.

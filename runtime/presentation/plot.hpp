@@ -15,9 +15,6 @@
 
 namespace gait {
 
-// One curve. x and y have the same length (at least one point). A NaN in x or y ends the
-// current line so that the next point starts a new one: a stick figure is a Series of
-// segments separated by NaN points.
 // How a series is drawn: "lines", "points", "dots", "linespoints", or a marker drawn large:
 // "rings" (open circles), "stars", "squares" (open); and its colour ("#rrggbb" or a gnuplot
 // colour name; empty: gnuplot's next colour).
