@@ -49,6 +49,9 @@ find_program(GAIT_PYTHON3 NAMES python3 REQUIRED)
 add_test(NAME Repository.NoMachinePathInCommittedFiles
          COMMAND ${GAIT_PYTHON3} ${CMAKE_SOURCE_DIR}/scripts/check_machine_paths.py ${CMAKE_SOURCE_DIR})
 
+# scripts/harmonic_floor.py (docs/amputees.md section 3) on a record with a known answer.
+add_test(NAME Scripts.HarmonicFloor COMMAND ${GAIT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_harmonic_floor.py)
+
 # The installed tree: a moved prefix's programs, the CMake package from an external project, and
 # the Python module from the prefix and from a virtual environment (tests/install/check_install.sh).
 # The sanitizer build checks the code, not the packaging: there it is skipped.

@@ -235,11 +235,21 @@ TEST(AnalyticJacobian, FreeCoupledModelWithContactsMatchesFiniteDifferences) {
 // or neuron (u = 0, where y = max(0, u) kinks) is within a differencing step of a switch. (The
 // default gait always has a stance foot at rest, inside the friction law's arctan zone, where
 // differences of C2 = 1e4 s/m cannot be compared; the stops' derivatives are in test_joint_stops.)
-TEST(AnalyticJacobian, CoupledWalkerWithCpgMatchesFiniteDifferences) {
+// The run is repeated with a stiffness-proportional damping on every joint (damping_per_stiffness,
+// 0.01 s), whose torque depends on the stiffness network's states as well.
+class CoupledWalkerJacobian : public ::testing::TestWithParam<double> {};
+
+TEST_P(CoupledWalkerJacobian, WithCpgMatchesFiniteDifferences) {
   double phase = -1;
   const Eq18Vector eta = read_eta_file(default_params_dir() + "/walk_best_eta.json", &phase);
   CoupledGaitOptions o;
   o.cpg_file = "cpg_walk.yaml";
+  if (GetParam() > 0) {
+    auto cpg = std::make_shared<ParameterSet>(load_params(default_params_dir(), "cpg_walk.yaml"));
+    for (const char* joint : {"hip1", "hip2", "knee", "ankle"})
+      cpg->set(std::string("damping_per_stiffness_") + joint, GetParam(), "s");
+    o.cpg_parameters = cpg;
+  }
   o.healthy_joint_limits = false;
   WalkSettings ws = WalkSettings::from(load_params(default_params_dir(), "walk.yaml"));
   ws.cpg_phase = phase;
@@ -275,6 +285,9 @@ TEST(AnalyticJacobian, CoupledWalkerWithCpgMatchesFiniteDifferences) {
   EXPECT_GE(s.states, 5);
   EXPECT_GE(s.with_contact, 3);
 }
+
+INSTANTIATE_TEST_SUITE_P(AnalyticJacobian, CoupledWalkerJacobian, ::testing::Values(0.0, 0.01),
+                         [](const ::testing::TestParamInfo<double>& p) { return p.param > 0 ? "StiffnessProportionalDamping" : "Eq12Damping"; });
 
 // An element with one internal state (a first-order lag of the knee angle driving a torque on
 // a22): its rows and its dQ are differenced by the fallback inside jacobian().

@@ -199,7 +199,7 @@ TEST(CoupledGait, CpgDriveTorquesAreEq12) {
   const double rate[4] = {Zd("a1"), Zd("a2"), Zd("a1") - Zd("a11"), Zd("b1") - Zd("a11")};
   double ref[4], stiff[4], tau[4];
   cpg.outputs(s, ref, stiff);
-  for (int j = 0; j < 4; ++j) tau[j] = -stiff[j] * (theta[j] - ref[j]) - cpg.damping(j) * rate[j];
+  for (int j = 0; j < 4; ++j) tau[j] = -stiff[j] * (theta[j] - ref[j]) - cpg.damping(j, stiff[j]) * rate[j];
 
   std::vector<double> Q(n, 0.0), out(drive.output_names().size());
   drive.apply(ctx, Q.data(), out.data());

@@ -182,6 +182,9 @@ std::vector<std::array<double, N>> section_states(const Trace& tr, double level,
   return out;
 }
 
+// Eq. (12)'s constant damping of joint j in a parameter file.
+double c_of(const ParameterSet& p, int j) { return p.get(std::string("damping_") + cpg_joint_name(j), "N*m*s/rad"); }
+
 double max_abs_diff(const std::array<double, N>& a, const std::array<double, N>& b) {
   double d = 0;
   for (int i = 0; i < N; ++i) d = std::max(d, std::fabs(a[i] - b[i]));
@@ -356,7 +359,7 @@ TEST_F(MatsuokaCpgTest, TorquesFollowEq12) {
     cpg_->torques(s, theta, rate_, tau);
     cpg_->outputs(s, ref, k);
     for (int j = 0; j < 4; ++j) {
-      EXPECT_EQ(cpg_->damping(j), c[j]);
+      EXPECT_EQ(cpg_->damping(j, k[j]), c[j]);  // no damping_per_stiffness in the file: Eq. (12) as printed
       const double expected = -k[j] * (theta[j] - ref[j]) - c[j] * rate_[j];
       EXPECT_NEAR(tau[j], expected, 1e-12 * (1 + std::fabs(expected)));
     }
@@ -377,6 +380,38 @@ TEST_F(MatsuokaCpgTest, TorquesFollowEq12) {
   cpg_->outputs(s, r, kk);
   cpg_->torques(s, r, zero, tau);
   for (int j = 0; j < 4; ++j) EXPECT_EQ(tau[j], 0.0);
+}
+
+// c_j = damping_j + damping_per_stiffness_j k_j: the damping torque of a joint grows with the
+// stiffness the network gives it, and is Eq. (12)'s alone where the stiffness is zero.
+TEST_F(MatsuokaCpgTest, StiffnessProportionalDampingScalesWithTheJointsStiffness) {
+  ParameterSet p = *params_;
+  const double per_stiffness[4] = {0.01, 0.0, 0.04, 0.02};  // s
+  for (int j = 0; j < 4; ++j) p.set(std::string("damping_per_stiffness_") + cpg_joint_name(j), per_stiffness[j], "s");
+  const MatsuokaCpg cpg = MatsuokaCpg::from_params(p);
+  double s[N] = {};
+  s[MatsuokaCpg::index(1, kCpgKnee, 0)] = 0.3;  // the knee's stiffness neuron active
+  double ref[4], k[4];
+  cpg.outputs(s, ref, k);
+  const double theta[4] = {0.1, -0.2, 0.4, 0.05}, rate[4] = {1.5, -2.0, 4.0, -3.0};
+  double tau[4];
+  cpg.torques(s, theta, rate, tau);
+  const double c_knee = params_->get("damping_knee", "N*m*s/rad");
+  const double k_knee = params_->get("k_min_knee", "N*m/rad") + params_->get("k_gain_knee", "N*m/rad") * 0.3;
+  EXPECT_NEAR(k[kCpgKnee], k_knee, 1e-12 * k_knee);
+  EXPECT_NEAR(tau[kCpgKnee], -k_knee * (0.4 - ref[kCpgKnee]) - (c_knee + 0.04 * k_knee) * 4.0, 1e-9);
+  for (int j = 0; j < 4; ++j) {
+    EXPECT_NEAR(cpg.damping(j, k[j]), c_of(*params_, j) + per_stiffness[j] * k[j], 1e-12);
+    EXPECT_EQ(cpg.damping(j, 0.0), c_of(*params_, j));
+  }
+  // A negative value is refused, naming the parameter.
+  p.set("damping_per_stiffness_knee", -0.01, "s");
+  try {
+    MatsuokaCpg::from_params(p);
+    FAIL() << "a negative damping_per_stiffness was accepted";
+  } catch (const ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("damping_per_stiffness_knee"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(MatsuokaCpgTest, FeedbackEntersAsDocumented) {

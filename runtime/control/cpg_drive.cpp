@@ -120,9 +120,10 @@ void CpgJointDrive::apply(const ForceContext& c, double* Q, double* outputs) con
   }
 }
 
-// Q = sum_j tau_j G_j with tau_j = -k_j (theta_j - ref_j) - c_j theta'_j, theta'_j = G_j qd:
+// Q = sum_j tau_j G_j with tau_j = -k_j (theta_j - ref_j) - c_j theta'_j, theta'_j = G_j qd,
+// c_j = damping_j + damping_per_stiffness_j k_j:
 //   dtau_j/dq = -k_j G_j - c_j (dG_j/dq)' qd,  dtau_j/dqd = -c_j G_j,
-//   dtau_j/ds = -(dk_j/ds) (theta_j - ref_j) + k_j dref_j/ds,
+//   dtau_j/ds = -(dk_j/ds) (theta_j - ref_j + damping_per_stiffness_j theta'_j) + k_j dref_j/ds,
 //   dQ/dq = sum_j G_j dtau_j/dq + tau_j dG_j/dq,  dQ/dqd, dQ/ds = sum_j G_j dtau_j/d(.).
 // The rates: ds'/ds from the network, ds'/dq through theta_hip (G) and the contact flags
 // tanh(load / F_ref), load = sum max(0, F_N) at heel and toe, F_N through the point's height
@@ -141,8 +142,9 @@ bool CpgJointDrive::add_state_jacobian(const ForceContext& c, double* dQ_dq, dou
     const int jj = joint_[j];
     const double* G = &k.G[jj * n];
     const double* HG = &dk.HG[static_cast<std::size_t>(jj) * n * n];
-    const double theta = k.theta[jj], rate = k.theta_rate[jj], damping = cpg_.damping(j);
+    const double theta = k.theta[jj], rate = k.theta_rate[jj], damping = cpg_.damping(j, stiff[j]);
     const double tau = -stiff[j] * (theta - ref[j]) - damping * rate;
+    const double dtau_dstiffness = -(theta - ref[j]) - cpg_.damping_per_stiffness(j) * rate;
     for (int m = 0; m < n; ++m) {
       double d = 0;
       for (int i = 0; i < n; ++i) d += HG[i * n + m] * c.qd[i];
@@ -156,7 +158,7 @@ bool CpgJointDrive::add_state_jacobian(const ForceContext& c, double* dQ_dq, dou
       }
     }
     for (int l = 0; l < N; ++l) {
-      const double dtau_ds = -dstiff[j * N + l] * (theta - ref[j]) + stiff[j] * dref[j * N + l];
+      const double dtau_ds = dstiff[j * N + l] * dtau_dstiffness + stiff[j] * dref[j * N + l];
       if (dtau_ds != 0)
         for (int i = 0; i < n; ++i) dQ_ds[i * N + l] += G[i] * dtau_ds;
     }

@@ -72,6 +72,8 @@ MatsuokaCpg MatsuokaCpg::from_params(const ParameterSet& p) {
     cpg.drive_from_traj_[j] = p.get(jn("w_s_from_trajectory", j), "1");
     cpg.drive_from_traj_v_[j] = p.get(jn("wv_s_from_trajectory", j), "1");
     cpg.damping_[j] = p.get_nonnegative(jn("damping", j), "N*m*s/rad");
+    const std::string per_stiffness = jn("damping_per_stiffness", j);  // optional (header)
+    cpg.damping_per_stiffness_[j] = p.has(per_stiffness) ? p.get_nonnegative(per_stiffness, "s") : 0.0;
   }
   cpg.fb_hip_angle_ = p.get_nonnegative("fb_hip_angle", "1/rad");
   cpg.fb_contact_hip_ = p.get_nonnegative("fb_contact_hip", "1");
@@ -219,7 +221,7 @@ void MatsuokaCpg::torques(const double* s, const double theta[kCpgJoints], const
                           double tau[kCpgJoints]) const {
   double ref[kCpgJoints], k[kCpgJoints];
   outputs(s, ref, k);
-  for (int j = 0; j < kCpgJoints; ++j) tau[j] = -k[j] * (theta[j] - ref[j]) - damping_[j] * theta_rate[j];
+  for (int j = 0; j < kCpgJoints; ++j) tau[j] = -k[j] * (theta[j] - ref[j]) - damping(j, k[j]) * theta_rate[j];
 }
 
 double MatsuokaCpg::natural_period() const {

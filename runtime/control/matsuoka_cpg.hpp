@@ -7,6 +7,13 @@
 //   * the stiffness network (Eq. 13) gives the adaptive stiffness k_j >= 0,
 // and Eq. (12) turns them into joint torques tau_j = -k_j (theta_j - theta_ref_j) - c_j dtheta_j/dt.
 //
+// The damping c_j = damping_j + damping_per_stiffness_j k_j: Eq. (12)'s constant c_j, plus an
+// optional part that rises with the joint's stiffness, as a muscle's viscosity rises with its
+// activation (docs/cpg.md section 12). With the stiffness network's k_j high in stance and low in
+// swing, a constant c_j that damps the stiff stance joint also holds the compliant swing joint
+// (c_j / k_j of seconds); the stiffness-proportional part damps each phase at its own stiffness.
+// damping_per_stiffness_j is optional in the parameter file: absent means 0, Eq. (12) as printed.
+//
 // Eqs. (13)/(14) as printed have one neuron per joint, inhibited only by its own adaptation
 // v_i; such a neuron relaxes to a fixed point and does not oscillate. Every joint here is the
 // classic Matsuoka half-centre pair (neuron e drives theta_ref_j up, i.e. towards flexion at
@@ -81,7 +88,7 @@ class MatsuokaCpg {
   void derivatives_jacobian(const double* s, double* d_ds, double* d_dtheta, double* d_dcontact) const;
   // d theta_ref_j / d s_l and d stiffness_j / d s_l, [j * 32 + l] (0 where theta_ref saturates).
   void outputs_jacobian(const double* s, double* dref_ds, double* dstiffness_ds) const;
-  // Eq. (12): tau_j = -k_j (theta_j - theta_ref_j) - c_j theta_rate_j, N m.
+  // Eq. (12): tau_j = -k_j (theta_j - theta_ref_j) - c_j theta_rate_j, N m, with c_j = damping(j, k_j).
   void torques(const double* s, const double theta[kCpgJoints], const double theta_rate[kCpgJoints],
                double tau[kCpgJoints]) const;
 
@@ -90,7 +97,10 @@ class MatsuokaCpg {
   // a_eff = a + 2 (D_hip1 - w_hip1_hip2). Infinite when the formula predicts no oscillation.
   double natural_period() const;
   const CpgClaims& claims() const { return claims_; }
-  double damping(int joint) const { return damping_[joint]; }
+  // c_j at stiffness k_j: damping_j + damping_per_stiffness_j k_j, N m s/rad.
+  double damping(int joint, double stiffness) const { return damping_[joint] + damping_per_stiffness_[joint] * stiffness; }
+  // d c_j / d k_j, s.
+  double damping_per_stiffness(int joint) const { return damping_per_stiffness_[joint]; }
 
   // State indices: net 0 = trajectory, 1 = stiffness; var 0 u_e, 1 u_f, 2 v_e, 3 v_f.
   static constexpr int index(int net, int joint, int var) { return net * 16 + joint * 4 + var; }
@@ -105,6 +115,7 @@ class MatsuokaCpg {
   Network traj_, stiff_;
   std::array<double, kCpgJoints> offset_{}, amplitude_{};
   std::array<double, kCpgJoints> k_min_{}, k_gain_{}, drive_from_traj_{}, drive_from_traj_v_{}, damping_{};
+  std::array<double, kCpgJoints> damping_per_stiffness_{};
   double fb_hip_angle_ = 0, fb_contact_hip_ = 0, fb_contact_stiffness_ = 0;
   CpgClaims claims_;
 };
