@@ -95,6 +95,46 @@ TEST(DesignSpace, ADesignsConstantsAreTheModelsKneeConstants) {
   EXPECT_EQ(k.unit, "N m/rad");
 }
 
+// A resume must never mix designs of two studies: every setting of params/design_study.yaml, the
+// seed, the design count and the free ranges change the journal's fingerprint.
+TEST(DesignStudy, EverySettingOfTheStudyChangesItsJournalsFingerprint) {
+  DesignStudyOptions o;
+  o.base = single_axis();
+  const DesignSpace space(o.base, {});
+  const DesignStudySettings base;
+  const std::string reference = study_fingerprint(o, space, base, "tune_prosthesis");
+  EXPECT_EQ(study_fingerprint(o, space, base, "tune_prosthesis"), reference);
+  EXPECT_NE(study_fingerprint(o, space, base, "tune_prosthesis grid"), reference);
+  const std::vector<std::pair<const char*, std::function<void(DesignStudySettings&)>>> changes = {
+      {"population", [](DesignStudySettings& s) { s.population += 2; }},
+      {"crossover_probability", [](DesignStudySettings& s) { s.crossover_probability = 0.9; }},
+      {"crossover_distribution", [](DesignStudySettings& s) { s.crossover_distribution = 12; }},
+      {"mutation_distribution", [](DesignStudySettings& s) { s.mutation_distribution = 25; }},
+      {"settle_iterates", [](DesignStudySettings& s) { s.settle_iterates += 1; }},
+      {"walk_in_iterates", [](DesignStudySettings& s) { s.walk_in_iterates += 1; }},
+      {"walk_strides", [](DesignStudySettings& s) { s.walk_strides += 1; }},
+      {"refine_iterations", [](DesignStudySettings& s) { s.refine_iterations += 1; }},
+      {"chord_refinement", [](DesignStudySettings& s) { s.chord_refinement = !s.chord_refinement; }},
+      {"residual_max", [](DesignStudySettings& s) { s.residual_max = 2e-8; }},
+      {"largest_modulus_max", [](DesignStudySettings& s) { s.largest_modulus_max = 0.9; }},
+      {"speed_tolerance", [](DesignStudySettings& s) { s.speed_tolerance = 0.1; }},
+      {"infeasible_objective", [](DesignStudySettings& s) { s.infeasible_objective = 1e6; }}};
+  for (const auto& [name, change] : changes) {
+    DesignStudySettings changed = base;
+    change(changed);
+    EXPECT_NE(study_fingerprint(o, space, changed, "tune_prosthesis"), reference) << name;
+  }
+  DesignStudyOptions other = o;
+  other.seed += 1;
+  EXPECT_NE(study_fingerprint(other, space, base, "tune_prosthesis"), reference) << "seed";
+  other = o;
+  other.designs += 20;
+  EXPECT_NE(study_fingerprint(other, space, base, "tune_prosthesis"), reference) << "designs";
+  DesignSpace narrower(o.base, {});
+  narrower.set_range("knee_damping", 1.0, 10.0);
+  EXPECT_NE(study_fingerprint(o, narrower, base, "tune_prosthesis"), reference) << "range";
+}
+
 TEST(DesignObjectives, SquaredTorquesIntegrateByTheTrapezoidRuleOverTheWindow) {
   Trajectory tr;
   tr.names = {"t", "tau_hip1", "tau_hip2", "tau_knee", "tau_ankle"};

@@ -175,12 +175,10 @@ DesignEvaluator::Walked DesignEvaluator::walk(const DesignRecord& record) const 
   PoincareOptions design;
   design.model = space_.model_at(record.values);
   const StrideStateMap F(design);
-  std::vector<double> y;
   std::string why;
-  if (!F.state(record.fixed_point, y, &why)) throw ParameterError("design " + std::to_string(record.index) + ": " + why);
   Walked w;
-  const CoupledGaitModel& model = F.model();
-  w.walk = simulate_walk(model, y, settings_.walk_strides, model.walk_settings());
+  w.walk = walk_from_section_point(F, F.model(), record.fixed_point, settings_.walk_strides, &why);
+  if (!why.empty()) throw ParameterError("design " + std::to_string(record.index) + ": " + why);
   w.quality = assess_gait(w.walk.run.trajectory, w.walk.gait, measured_, quality_);
   return w;
 }

@@ -122,17 +122,6 @@ std::vector<std::vector<double>> objectives_of(const std::vector<DesignRecord>& 
   return f;
 }
 
-std::string study_fingerprint(const DesignStudyOptions& o, const DesignSpace& space, const DesignStudySettings& s,
-                              const std::string& what) {
-  std::string text = what + " v1; " + o.fingerprint + "; model " + o.base.prosthesis_model + "; free";
-  for (const DesignParameter& p : space.parameters())
-    text += " " + p.name + " [" + format_field(p.lower) + ", " + format_field(p.upper) + "] from " + format_field(p.current);
-  text += "; seed " + std::to_string(o.seed) + "; designs " + std::to_string(o.designs) + "; population " +
-          std::to_string(s.population) + "; settle " + std::to_string(s.settle_iterates) + "/" +
-          std::to_string(s.walk_in_iterates) + "; strides " + std::to_string(s.walk_strides) + "; limits " +
-          format_field(s.residual_max) + " " + format_field(s.largest_modulus_max) + " " + format_field(s.speed_tolerance);
-  return what + " " + fingerprint_hash(text);
-}
 
 // NSGA-II over the design space's unit cube, each generation one batch.
 int run_search(const DesignStudyOptions& o, const DesignEvaluator& evaluator, DesignBatches& batches,
@@ -179,6 +168,21 @@ void check_options(const DesignStudyOptions& o, const DesignSpace& space, const 
 }
 
 }  // namespace
+
+std::string study_fingerprint(const DesignStudyOptions& o, const DesignSpace& space, const DesignStudySettings& s,
+                              const std::string& what) {
+  std::string text = what + " v2; " + o.fingerprint + "; model " + o.base.prosthesis_model + "; free";
+  for (const DesignParameter& p : space.parameters())
+    text += " " + p.name + " [" + format_field(p.lower) + ", " + format_field(p.upper) + "] from " + format_field(p.current);
+  text += "; seed " + std::to_string(o.seed) + "; designs " + std::to_string(o.designs) + "; population " +
+          std::to_string(s.population) + "; settle " + std::to_string(s.settle_iterates) + "/" +
+          std::to_string(s.walk_in_iterates) + "; strides " + std::to_string(s.walk_strides) + "; limits " +
+          format_field(s.residual_max) + " " + format_field(s.largest_modulus_max) + " " + format_field(s.speed_tolerance) +
+          "; refinement " + std::to_string(s.refine_iterations) + (s.chord_refinement ? " chord" : " newton") + "; nsga2 " +
+          format_field(s.crossover_probability) + " " + format_field(s.crossover_distribution) + " " +
+          format_field(s.mutation_distribution) + "; infeasible " + format_field(s.infeasible_objective);
+  return what + " " + fingerprint_hash(text);
+}
 
 long recommended_design(const std::vector<DesignRecord>& designs, const std::vector<std::size_t>& pareto, bool* dominates_current) {
   if (pareto.empty()) return -1;

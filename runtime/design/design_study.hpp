@@ -55,6 +55,13 @@ struct DesignStudyOptions {
 // fingerprint of those inputs. ParameterError / DataError naming a file that does not read.
 DesignStudyOptions named_gait_study(const std::string& gait, const std::string& subject, const std::string& model);
 
+// The fingerprint a study's journal (`what`: "tune_prosthesis", or "tune_prosthesis grid") is
+// written for: the options' gait and inputs, the model, the free parameters with their ranges, the
+// seed, the design count and every setting of the study's file. A journal of another fingerprint
+// is refused (or replaced with --overwrite), so that a resume never mixes designs of two studies.
+std::string study_fingerprint(const DesignStudyOptions& options, const DesignSpace& space,
+                              const DesignStudySettings& settings, const std::string& what);
+
 // The study's Pareto set against the grid's, in objectives normalised to [0, 1] over the grid's
 // feasible designs. The grid resolves an objective only as finely as it changes between
 // neighbouring grid designs, so each point is judged against the resolution where it lies:

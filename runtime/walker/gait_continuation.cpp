@@ -23,17 +23,25 @@ double stride_spread(const WalkResult& walk) {
   return hi - lo;
 }
 
+WalkResult walk_from_section_point(const StrideStateMap& F, const CoupledGaitModel& model, const Eigen::VectorXd& s,
+                                   int strides, std::string* why) {
+  std::vector<double> y;
+  std::string refused;
+  if (!F.state(s, y, &refused)) {
+    if (why) *why = refused.empty() ? "the section point has no state" : refused;
+    return {};
+  }
+  return simulate_walk(model, y, strides, model.walk_settings());
+}
+
 namespace {
 
 // The walk stage: the orbit's own stride (one map evaluation at the refined point: the settle
 // iterates before it belong to the previous design's orbit) and a continuous walk from it.
 void walk_from_fixed_point(const StrideStateMap& F, const PoincareOptions& design, int walk_strides, bool keep_walk,
                            DesignGait& gait) {
-  std::vector<double> y;
-  std::string why;
-  WalkResult walk;
-  const CoupledGaitModel model(design.model);
-  if (F.state(gait.fixed_point, y, &why)) walk = simulate_walk(model, y, walk_strides, model.walk_settings());
+  const CoupledGaitModel walking(design.model);
+  WalkResult walk = walk_from_section_point(F, walking, gait.fixed_point, walk_strides);
   const StateMapResult orbit = F(gait.fixed_point);
   gait.stride_time = orbit.ok() ? orbit.stride_time : NAN;
   gait.stride_length = orbit.ok() ? orbit.hip_advance : NAN;

@@ -71,6 +71,12 @@ struct DesignGait {
 // of G, `interrupted` on Ctrl-C during the settle or the refinement.
 DesignGait gait_at_design(const PoincareOptions& design, const Eigen::VectorXd& start, const DesignGaitOptions& options);
 
+// A continuous walk of `strides` strides in `model` (its walking tolerances: F's own model may be
+// on the fixed-point ones) from the state of F's section point `s`; the empty walk, with `why`
+// set when given, when `s` has no state (F.state refuses it).
+WalkResult walk_from_section_point(const StrideStateMap& F, const CoupledGaitModel& model, const Eigen::VectorXd& s,
+                                   int strides, std::string* why = nullptr);
+
 // max - min of the last six stride durations of a walk [s]: 0 on a period-1 gait, the size of the
 // alternation on a period-2 one (NaN with fewer than six strides).
 double stride_spread(const WalkResult& walk);
