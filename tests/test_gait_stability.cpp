@@ -454,3 +454,42 @@ TEST(Monodromy, TheCommittedGaitsMultipliersAreThoseOfTheDifferenceJacobian) {
   std::printf("%d multipliers above 0.01 compared\n", compared);
   EXPECT_GE(compared, 3);
 }
+
+#include "tests/params_copy.hpp"
+
+// The monodromy's sensitivities are held to walker_sensitivity_tolerance_factor (10) times the
+// state's tolerances: the human-like gait's multipliers stay within their tolerance (1e-3) of the
+// monodromy whose sensitivities have the state's own tolerances (factor 1, CVodeSensEEtolerances),
+// at the committed fixed point and at its next two iterates (points as close to the orbit as a
+// refinement ends). A cluster of three multipliers near 0.085 is the most sensitive: at factor 30
+// it moves by 2.5e-3 at the committed point, and at 100 by 6e-3 at find_gait's refined one.
+TEST(Monodromy, LooserSensitivityTolerancesKeepTheMultipliersWithinTheirTolerance) {
+  GAIT_NUMERICS_IN_THE_MAIN_BUILD_ONLY();
+  gait_test::TempDir own_tolerances("gait_sensitivity_tolerances");
+  gait_test::copy_params(default_params_dir(), own_tolerances, {{"solver.yaml", {{"walker_sensitivity_tolerance_factor", "1"}}}});
+  PoincareOptions tight;
+  tight.model.params_dir = own_tolerances.path().string();
+  const StrideStateMap F(fixed_point_map_options(PoincareOptions{})), F_tight(fixed_point_map_options(tight));
+  const std::string state_file = std::string(GAIT_SOURCE_DIR) + "/docs/results/gait_search/fixed_point_state.json";
+  Eigen::VectorXd s = F.coordinates(read_state_file(state_file, F.model()));
+  for (int point = 0; point < 3; ++point) {
+    const StateMapJacobian loose = F.monodromy(s), own = F_tight.monodromy(s);
+    ASSERT_TRUE(loose.ok) << loose.message;
+    ASSERT_TRUE(own.ok) << own.message;
+    const EigenAnalysis a = analyse_eigenvalues(loose.J), b = analyse_eigenvalues(own.J);
+    double worst = 0;
+    for (const auto& e : a.eigenvalues) {
+      if (std::abs(e) < 0.01) continue;
+      double nearest = INFINITY;
+      for (const auto& f : b.eigenvalues) nearest = std::min(nearest, std::abs(e - f));
+      worst = std::max(worst, nearest);
+    }
+    std::printf("point %d: largest moduli %.6f (factor of the file) and %.6f (factor 1); worst multiplier distance %.3g\n",
+                point, a.largest_modulus, b.largest_modulus, worst);
+    EXPECT_LT(worst, 1e-3) << "point " << point;
+    EXPECT_GT((loose.J - own.J).norm(), 0.0) << "the factor reached the sensitivities";
+    const StateMapResult next = F(s);
+    ASSERT_TRUE(next.ok()) << next.message;
+    s = next.s_next;
+  }
+}

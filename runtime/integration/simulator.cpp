@@ -57,6 +57,7 @@ void SolverOptions::use_tolerances(const ParameterSet& s, const std::string& pre
   if (s.has(prefix + "_absolute_tolerance")) set_uniform_tolerances(relative_tolerance, s.get_positive(prefix + "_absolute_tolerance", "1"));
   read("rate_absolute_tolerance", rate_absolute_tolerance);
   read("internal_absolute_tolerance", internal_absolute_tolerance);
+  read("sensitivity_tolerance_factor", sensitivity_tolerance_factor);
 }
 
 int Trajectory::column(const std::string& name) const {
@@ -267,6 +268,11 @@ void error_handler(int code, const char* module, const char* function, char* msg
   d->error_message = os.str();
 }
 
+// The absolute tolerance of component i of y: positions, rates, internal states (in that order).
+double absolute_tolerance(const SolverOptions& opt, int n_free, int i) {
+  return i < n_free ? opt.absolute_tolerance : i < 2 * n_free ? opt.rate_absolute_tolerance : opt.internal_absolute_tolerance;
+}
+
 // The integrator's settings (SolverOptions), the projection and the root functions of a run,
 // after CVodeInit; the first CVODE call that refused, if any.
 struct SettingFailure {
@@ -279,13 +285,9 @@ SettingFailure apply_settings(void* mem, const SolverOptions& opt, const Constra
   const auto set = [&](int flag, const char* call) {
     if (flag < 0 && failure.flag == 0) failure = {flag, call};
   };
-  // Absolute tolerances by component: positions, rates, internal states (in that order of y).
-  const int size = dyn.state_size(), nf = dyn.n_free();
+  const int size = dyn.state_size();
   N_Vector absolute_tolerances = N_VClone(y);
-  for (int i = 0; i < size; ++i)
-    NV_Ith_S(absolute_tolerances, i) = i < nf       ? opt.absolute_tolerance
-                                       : i < 2 * nf ? opt.rate_absolute_tolerance
-                                                    : opt.internal_absolute_tolerance;
+  for (int i = 0; i < size; ++i) NV_Ith_S(absolute_tolerances, i) = absolute_tolerance(opt, dyn.n_free(), i);
   set(CVodeSVtolerances(mem, opt.relative_tolerance, absolute_tolerances), "CVodeSVtolerances");
   N_VDestroy(absolute_tolerances);
   set(CVodeSetLinearSolver(mem, LS, A), "CVodeSetLinearSolver");
@@ -535,9 +537,25 @@ class SimulationRun {
     for (int i = 0; i < ns_; ++i)
       if (!sensitivities_[i].perturbed) data_.state_sensitivities.push_back(i);
     check(CVodeSensInit(mem_, ns_, CV_STAGGERED, sensitivity_rhs_callback, yS_), "CVodeSensInit");
-    check(CVodeSensEEtolerances(mem_), "CVodeSensEEtolerances");
+    set_sensitivity_tolerances();
     check(CVodeSetSensErrCon(mem_, SUNTRUE), "CVodeSetSensErrCon");
     root_sensitivities_.assign(ns_, {});
+  }
+
+  // The state's tolerances (CVodeSensEEtolerances), or sensitivity_tolerance_factor times them.
+  void set_sensitivity_tolerances() {
+    const double factor = opt_.sensitivity_tolerance_factor;
+    if (factor == 1) {
+      check(CVodeSensEEtolerances(mem_), "CVodeSensEEtolerances");
+      return;
+    }
+    N_Vector* absolute = N_VCloneVectorArray(ns_, y_);
+    if (absolute == nullptr) check(-1, "N_VCloneVectorArray");
+    for (int k = 0; k < ns_; ++k)
+      for (int i = 0; i < size_; ++i) NV_Ith_S(absolute[k], i) = factor * absolute_tolerance(opt_, dyn_.n_free(), i);
+    const int flag = CVodeSensSVtolerances(mem_, factor * opt_.relative_tolerance, absolute);
+    N_VDestroyVectorArray(absolute, ns_);
+    check(flag, "CVodeSensSVtolerances");
   }
 
   // The sensitivities at the state CVODE returned (t), into yS.

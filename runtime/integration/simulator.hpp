@@ -30,9 +30,15 @@ struct SolverOptions {
     relative_tolerance = relative;
     absolute_tolerance = rate_absolute_tolerance = internal_absolute_tolerance = absolute;
   }
+  // Forward sensitivities' tolerances (SensitivitySpec runs): this factor times the state's, every
+  // component (CVodeSensSVtolerances). 1: CVodeSensEEtolerances, the state's own. The walker's
+  // monodromy takes 10 (params/solver.yaml walker_sensitivity_tolerance_factor, where the measured
+  // accuracy that sets it is given).
+  double sensitivity_tolerance_factor = 1;
   // The tolerances of a named set of solver.yaml: <prefix>_relative_tolerance,
   // <prefix>_absolute_tolerance (every component), then <prefix>_rate_absolute_tolerance and
-  // <prefix>_internal_absolute_tolerance for those components; an absent key keeps its value.
+  // <prefix>_internal_absolute_tolerance for those components, and
+  // <prefix>_sensitivity_tolerance_factor; an absent key keeps its value.
   void use_tolerances(const ParameterSet& set, const std::string& prefix);
   double max_step = 0.005;
   long max_steps = 200000;

@@ -44,6 +44,7 @@ const std::vector<std::string>& known_parameter_names(const std::string& file) {
         "internal_states_in_newton_matrix", "max_order", "stability_limit_detection", "linear_setup_max_age",
         "linear_setup_gamma_change", "walker_absolute_tolerance", "walker_rate_absolute_tolerance",
         "walker_internal_absolute_tolerance",
+        "walker_sensitivity_tolerance_factor",
         "fixed_point_relative_tolerance", "fixed_point_absolute_tolerance", "swarm_relative_tolerance",
         "swarm_absolute_tolerance"}},
       {"walk.yaml",

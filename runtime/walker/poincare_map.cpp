@@ -197,6 +197,7 @@ StrideStateMap::StrideStateMap(PoincareOptions options)
   monodromy_solver_.rate_absolute_tolerance = walking.rate_absolute_tolerance;
   monodromy_solver_.internal_absolute_tolerance = walking.internal_absolute_tolerance;
   monodromy_solver_.internal_states_in_newton_matrix = walking.internal_states_in_newton_matrix;
+  monodromy_solver_.sensitivity_tolerance_factor = walking.sensitivity_tolerance_factor;
 }
 
 Eigen::VectorXd StrideStateMap::scales() const {
