@@ -40,6 +40,14 @@ struct SolverOptions {
   // <prefix>_internal_absolute_tolerance for those components, and
   // <prefix>_sensitivity_tolerance_factor; an absent key keeps its value.
   void use_tolerances(const ParameterSet& set, const std::string& prefix);
+  // Every tolerance above (state and sensitivities) of `other`, the other settings kept.
+  void take_tolerances(const SolverOptions& other) {
+    relative_tolerance = other.relative_tolerance;
+    absolute_tolerance = other.absolute_tolerance;
+    rate_absolute_tolerance = other.rate_absolute_tolerance;
+    internal_absolute_tolerance = other.internal_absolute_tolerance;
+    sensitivity_tolerance_factor = other.sensitivity_tolerance_factor;
+  }
   double max_step = 0.005;
   long max_steps = 200000;
   bool project_constraints = true;

@@ -192,12 +192,8 @@ StrideStateMap::StrideStateMap(PoincareOptions options)
   // of the fixed-point tolerances to 1e-6, 3.5x faster (tests/test_gait_stability.cpp, Monodromy).
   const SolverOptions walking = CoupledGaitModel::walking_solver_options(model.params_dir());
   monodromy_solver_ = model.solver_options();
-  monodromy_solver_.relative_tolerance = walking.relative_tolerance;
-  monodromy_solver_.absolute_tolerance = walking.absolute_tolerance;
-  monodromy_solver_.rate_absolute_tolerance = walking.rate_absolute_tolerance;
-  monodromy_solver_.internal_absolute_tolerance = walking.internal_absolute_tolerance;
+  monodromy_solver_.take_tolerances(walking);
   monodromy_solver_.internal_states_in_newton_matrix = walking.internal_states_in_newton_matrix;
-  monodromy_solver_.sensitivity_tolerance_factor = walking.sensitivity_tolerance_factor;
 }
 
 Eigen::VectorXd StrideStateMap::scales() const {
