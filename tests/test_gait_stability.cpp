@@ -15,6 +15,14 @@ using namespace gait;
 
 namespace {
 
+// The distance from the multiplier e to the nearest of `among` (a partner within a tolerance: the
+// same multiplier computed another way).
+double distance_to_nearest(const std::complex<double>& e, const Eigen::VectorXcd& among) {
+  double nearest = INFINITY;
+  for (Eigen::Index i = 0; i < among.size(); ++i) nearest = std::min(nearest, std::abs(among[i] - e));
+  return nearest;
+}
+
 // A = P B P^-1 with B a rotation-scaling block (multipliers r e^{+-i w}) and one real multiplier.
 struct KnownMap {
   Eigen::Vector3d fixed{0.2, -0.1, 1.5};
@@ -350,9 +358,7 @@ struct HopfRod {
 void expect_closed_form(const HopfRod& rod, const GaitStability& g, double tolerance) {
   ASSERT_EQ(g.eigen.eigenvalues.size(), 7);
   for (const auto& e : rod.closed_form_multipliers()) {  // each closed-form multiplier is one of the computed ones
-    double nearest = INFINITY;
-    for (int i = 0; i < 7; ++i) nearest = std::min(nearest, std::abs(g.eigen.eigenvalues[i] - e));
-    EXPECT_LT(nearest, tolerance) << "closed-form multiplier " << e;
+    EXPECT_LT(distance_to_nearest(e, g.eigen.eigenvalues), tolerance) << "closed-form multiplier " << e;
   }
   EXPECT_NEAR(g.eigen.largest_modulus, 0.7, tolerance);
 }
@@ -446,9 +452,7 @@ TEST(Monodromy, TheCommittedGaitsMultipliersAreThoseOfTheDifferenceJacobian) {
   int compared = 0;
   for (const auto& e : a.eigenvalues) {
     if (std::abs(e) < 0.01) continue;
-    double nearest = INFINITY;
-    for (const auto& f : b.eigenvalues) nearest = std::min(nearest, std::abs(e - f));
-    EXPECT_LT(nearest, 1e-3) << "monodromy multiplier " << e;
+    EXPECT_LT(distance_to_nearest(e, b.eigenvalues), 1e-3) << "monodromy multiplier " << e;
     ++compared;
   }
   std::printf("%d multipliers above 0.01 compared\n", compared);
@@ -461,8 +465,8 @@ TEST(Monodromy, TheCommittedGaitsMultipliersAreThoseOfTheDifferenceJacobian) {
 // state's tolerances: the human-like gait's multipliers stay within their tolerance (1e-3) of the
 // monodromy whose sensitivities have the state's own tolerances (factor 1, CVodeSensEEtolerances),
 // at the committed fixed point and at its next two iterates (points as close to the orbit as a
-// refinement ends). A cluster of three multipliers near 0.085 is the most sensitive: at factor 30
-// it moves by 2.5e-3 at the committed point, and at 100 by 6e-3 at find_gait's refined one.
+// refinement ends). A cluster of three multipliers near 0.085 is the most sensitive: at factor 10
+// it moves by up to 7.4e-4, at 30 by 2.6e-3 and at 100 by 5.7e-3 (docs/performance.md).
 TEST(Monodromy, LooserSensitivityTolerancesKeepTheMultipliersWithinTheirTolerance) {
   GAIT_NUMERICS_IN_THE_MAIN_BUILD_ONLY();
   gait_test::TempDir own_tolerances("gait_sensitivity_tolerances");
@@ -480,9 +484,7 @@ TEST(Monodromy, LooserSensitivityTolerancesKeepTheMultipliersWithinTheirToleranc
     double worst = 0;
     for (const auto& e : a.eigenvalues) {
       if (std::abs(e) < 0.01) continue;
-      double nearest = INFINITY;
-      for (const auto& f : b.eigenvalues) nearest = std::min(nearest, std::abs(e - f));
-      worst = std::max(worst, nearest);
+      worst = std::max(worst, distance_to_nearest(e, b.eigenvalues));
     }
     std::printf("point %d: largest moduli %.6f (factor of the file) and %.6f (factor 1); worst multiplier distance %.3g\n",
                 point, a.largest_modulus, b.largest_modulus, worst);
